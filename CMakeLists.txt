@@ -31,7 +31,6 @@ include(ompl_mgsDependencies)
 include(ompl_mgsModules)
 
 add_subdirectory(src)
-add_subdirectory(planners)
 ompl_mgs_finalize_library()
 add_subdirectory(src/apps)
 

@@ -2,22 +2,32 @@
 # dependencies on the other modules are stated and checked, and a module's tests build without the rest.
 # The installed library ompl_mgs is made of the objects of every module.
 
-# ompl_mgs_add_module(NAME SOURCES s.cpp... [DEPENDS other modules...] [LIBS external targets...])
-# defines the OBJECT library ompl_mgs_<NAME>.
+# ompl_mgs_add_module(NAME [DEPENDS other modules...] [LIBS external targets...])
+# defines the OBJECT library ompl_mgs_<NAME> from every .cpp file in the calling folder, so that engineers add
+# files to a module without editing its CMakeLists.txt. A folder without sources defines nothing.
 function(ompl_mgs_add_module name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "DEPENDS;LIBS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
   set(target ompl_mgs_${name})
-  add_library(${target} OBJECT ${ARG_SOURCES})
+  add_library(${target} OBJECT ${sources})
   target_include_directories(${target} PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
   target_link_libraries(${target} PUBLIC ompl_mgs_deps::ompl Eigen3::Eigen ${ARG_LIBS})
+  set(deps "")
   foreach(dep IN LISTS ARG_DEPENDS)
-    target_link_libraries(${target} PUBLIC ompl_mgs_${dep})
+    # A module without sources yet defines no target; while the tree grows, depend only on what exists.
+    if(TARGET ompl_mgs_${dep})
+      target_link_libraries(${target} PUBLIC ompl_mgs_${dep})
+      list(APPEND deps ${dep})
+    endif()
   endforeach()
   set_property(GLOBAL APPEND PROPERTY OMPL_MGS_MODULES ${name})
-  set_property(GLOBAL PROPERTY OMPL_MGS_MODULE_DEPS_${name} ${ARG_DEPENDS})
+  set_property(GLOBAL PROPERTY OMPL_MGS_MODULE_DEPS_${name} ${deps})
 endfunction()
 
 # The modules a module needs, itself first, then every module it depends on (transitively).
@@ -26,7 +36,7 @@ function(ompl_mgs_module_closure out)
   set(todo ${ARGN})
   while(todo)
     list(POP_FRONT todo m)
-    if(NOT m IN_LIST result)
+    if(NOT m IN_LIST result AND TARGET ompl_mgs_${m})
       list(APPEND result ${m})
       get_property(deps GLOBAL PROPERTY OMPL_MGS_MODULE_DEPS_${m})
       list(APPEND todo ${deps})
@@ -40,7 +50,7 @@ endfunction()
 function(ompl_mgs_link_modules target)
   ompl_mgs_module_closure(mods ${ARGN})
   foreach(m IN LISTS mods)
-    target_link_libraries(${target} PRIVATE ompl_mgs_${m} $<TARGET_OBJECTS:ompl_mgs_${m}>)
+    target_link_libraries(${target} PRIVATE ompl_mgs_${m})
   endforeach()
 endfunction()
 
@@ -51,6 +61,9 @@ function(ompl_mgs_finalize_library)
   foreach(m IN LISTS mods)
     list(APPEND objects $<TARGET_OBJECTS:ompl_mgs_${m}>)
   endforeach()
+  if(NOT mods)
+    message(FATAL_ERROR "ompl_mgs: no module has sources")
+  endif()
   add_library(ompl_mgs SHARED ${objects})
   add_library(ompl_mgs::ompl_mgs ALIAS ompl_mgs)
   set_target_properties(ompl_mgs PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})

@@ -1,7 +1,10 @@
-# One folder per module; each defines ompl_mgs_<module> with ompl_mgs_add_module (cmake/ompl_mgsModules.cmake).
-# Order follows the data flow; a module only depends on modules listed before it.
-foreach(module lattice search robot scene roots benchmark)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
-    add_subdirectory(${module})
-  endif()
-endforeach()
+# One folder per module, each an OBJECT library ompl_mgs_<module> (see cmake/ompl_mgsModules.cmake).
+# Data flows one way: a module depends only on modules above it in this file.
+# planners/ (top level) comes after roots and before benchmark.
+add_subdirectory(lattice)
+add_subdirectory(search)
+add_subdirectory(robot)
+add_subdirectory(scene)
+add_subdirectory(roots)
+add_subdirectory(${PROJECT_SOURCE_DIR}/planners ${PROJECT_BINARY_DIR}/planners)
+add_subdirectory(benchmark)

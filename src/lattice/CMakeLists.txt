@@ -1,0 +1,2 @@
+# Discretisation of OMPL state spaces: lattice, motion primitives, lattice state sampler.
+ompl_mgs_add_module(lattice)
