@@ -1,9 +1,11 @@
 # The programs are thin: they parse flags and call the library.
 #   mgs_plan, mgs_benchmark  the two user programs (installed)
 #   bench_*.cpp              micro-benchmarks (validity checks/s, MGS overhead, ...), one program each, not installed
+#   tool_*.cpp               developer tools (scenario generators, ...), one program each, not installed
 find_package(CLI11 REQUIRED)
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
-foreach(src ${CMAKE_CURRENT_SOURCE_DIR}/mgs_plan.cpp ${CMAKE_CURRENT_SOURCE_DIR}/mgs_benchmark.cpp ${bench_sources})
+file(GLOB tool_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tool_*.cpp)
+foreach(src ${CMAKE_CURRENT_SOURCE_DIR}/mgs_plan.cpp ${CMAKE_CURRENT_SOURCE_DIR}/mgs_benchmark.cpp ${bench_sources} ${tool_sources})
   if(EXISTS ${src})
     get_filename_component(app ${src} NAME_WE)
     add_executable(${app} ${src})
