@@ -1,0 +1,56 @@
+#pragma once
+// Root selection for Multi-Graph Search (paper: Algorithm 1, line "GetRoots"; Algorithm 2).
+// A RootSelector proposes the configurations the connect searches grow from. The anchor search is always rooted
+// at the start, so a selector never returns the start and never more than RootRequest::maxRoots states.
+
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <ompl/base/Goal.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/SpaceInformation.h>
+
+namespace ompl_mgs
+{
+    /// What a selector is asked for one planning query.
+    struct RootRequest
+    {
+        ompl::base::SpaceInformationPtr si;
+        const ompl::base::State* start{nullptr};
+        /// The goal configurations when the goal is given as states; empty for a pose or region goal.
+        std::vector<const ompl::base::State*> goalStates;
+        const ompl::base::Goal* goal{nullptr};
+        /// Budget m - 1: the anchor (start) is not counted.
+        std::size_t maxRoots{0};
+    };
+
+    /// What the last selectRoots() call did, for the planner to report as run properties.
+    struct RootSelectionStats
+    {
+        double seconds{0.0};                ///< wall time of the whole selection
+        std::size_t attractorsFound{0};     ///< workspace attractors (backward and forward, deduplicated)
+        std::size_t forwardAttractors{0};   ///< of which collected by the forward rollout
+        std::size_t ikFailures{0};          ///< attractors dropped because differential IK did not converge
+        std::size_t invalidConfigurations{0};  ///< attractors dropped because the IK answer was invalid
+        std::size_t goalRoots{0};           ///< roots that are goal states
+        std::size_t rootsReturned{0};       ///< size of the answer
+    };
+
+    class RootSelector
+    {
+    public:
+        virtual ~RootSelector() = default;
+        virtual std::string name() const = 0;
+        /// Valid configurations of request.si's space, in a deterministic order; never more than maxRoots.
+        virtual std::vector<ompl::base::ScopedState<>> selectRoots(const RootRequest& request) = 0;
+        /// Counts and timing of the last selectRoots() call (zeros for selectors that compute nothing).
+        virtual RootSelectionStats lastStats() const { return stats_; }
+
+    protected:
+        RootSelectionStats stats_;
+    };
+
+    using RootSelectorPtr = std::shared_ptr<RootSelector>;
+}  // namespace ompl_mgs
