@@ -79,7 +79,10 @@ namespace ompl_mgs
         int variableIndex(const std::string& name) const;  ///< -1 when unknown
         double variableLower(std::size_t i) const;
         double variableUpper(std::size_t i) const;
-        bool variableBounded(std::size_t i) const;  ///< false for continuous joints (and planar theta)
+        /// false for continuous joints (and planar theta), and for variables without finite limits (planar x/y
+        /// without <limit>, floating joints)
+        bool variableBounded(std::size_t i) const;
+        bool variableIsAngle(std::size_t i) const;  ///< continuous joints and planar theta: wrap around at +-pi
         double maxVelocity(std::size_t i) const;    ///< from URDF <limit velocity>, 0 if absent
         std::vector<double> defaultPositions() const;  ///< 0 clamped into the limits (identity quaternions)
 
@@ -121,6 +124,7 @@ namespace ompl_mgs
         /// Robots are built by load() and fromStrings() only; public for std::make_shared.
         struct Data;
         explicit RobotModel(std::unique_ptr<Data> data);
+        const Data& data() const;  ///< internal
         ~RobotModel();
         RobotModel(const RobotModel&) = delete;
         RobotModel& operator=(const RobotModel&) = delete;

@@ -1,0 +1,276 @@
+// Reads what urdfdom does not give us: capsules and the collision geometry of every link, and checks numbers
+// so that a bad value is reported with its joint and attribute rather than as a bare parser failure.
+
+#include <boost/property_tree/ptree.hpp>
+#include <boost/property_tree/xml_parser.hpp>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <ompl_mgs/InputError.h>
+#include <ompl_mgs/robot/MeshLoader.h>
+
+#include "RobotModelData.h"
+
+namespace pt = boost::property_tree;
+
+namespace ompl_mgs
+{
+    void parseDoubles(const std::string& text, std::size_t n, double* out, const std::string& where)
+    {
+        const char* cursor = text.c_str();
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            char* end = nullptr;
+            errno = 0;
+            const double value = std::strtod(cursor, &end);
+            if (end == cursor || errno == ERANGE)
+                throw InputError(where, "expected " + std::to_string(n) + " numbers, got '" + text + "'");
+            if (!std::isfinite(value))
+                throw InputError(where, "value is not finite: '" + text + "'");
+            out[i] = value;
+            cursor = end;
+        }
+        while (*cursor == ' ' || *cursor == '\t' || *cursor == '\n' || *cursor == '\r')
+            ++cursor;
+        if (*cursor != '\0')
+            throw InputError(where, "expected " + std::to_string(n) + " numbers, got '" + text + "'");
+    }
+
+    double parseDouble(const std::string& text, const std::string& where)
+    {
+        double value = 0;
+        parseDoubles(text, 1, &value, where);
+        return value;
+    }
+
+    namespace
+    {
+        const pt::ptree* attributes(const pt::ptree& element)
+        {
+            const auto it = element.find("<xmlattr>");
+            return it == element.not_found() ? nullptr : &it->second;
+        }
+
+        bool hasAttribute(const pt::ptree& element, const std::string& name)
+        {
+            const pt::ptree* attrs = attributes(element);
+            return attrs != nullptr && attrs->find(name) != attrs->not_found();
+        }
+
+        std::string attribute(const pt::ptree& element, const std::string& name, const std::string& where)
+        {
+            const pt::ptree* attrs = attributes(element);
+            if (attrs == nullptr || attrs->find(name) == attrs->not_found())
+                throw InputError(where, "missing attribute '" + name + "'");
+            return attrs->find(name)->second.data();
+        }
+
+        double positiveAttribute(const pt::ptree& element, const std::string& name, const std::string& where)
+        {
+            const double value = parseDouble(attribute(element, name, where), where + " " + name);
+            if (value <= 0)
+                throw InputError(where + " " + name, "must be positive, got " + std::to_string(value));
+            return value;
+        }
+
+        /// URDF <origin xyz rpy>: translation, then fixed-axis roll-pitch-yaw (R = Rz(y) Ry(p) Rx(r)).
+        Eigen::Isometry3d readOrigin(const pt::ptree& parent, const std::string& where)
+        {
+            Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();
+            const auto it = parent.find("origin");
+            if (it == parent.not_found())
+                return origin;
+            double xyz[3] = {0, 0, 0};
+            double rpy[3] = {0, 0, 0};
+            if (hasAttribute(it->second, "xyz"))
+                parseDoubles(attribute(it->second, "xyz", where), 3, xyz, where + " origin xyz");
+            if (hasAttribute(it->second, "rpy"))
+                parseDoubles(attribute(it->second, "rpy", where), 3, rpy, where + " origin rpy");
+            origin.translation() = Eigen::Vector3d(xyz[0], xyz[1], xyz[2]);
+            origin.linear() = (Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) *
+                               Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
+                               Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX()))
+                                  .toRotationMatrix();
+            return origin;
+        }
+
+        std::string formatNumber(double v)
+        {
+            std::ostringstream out;
+            out << v;
+            return out.str();
+        }
+
+        LinkGeometry readCollision(const pt::ptree& collision, const std::string& where,
+                                   const PackageResolver& packages, const std::string& baseDir)
+        {
+            LinkGeometry result;
+            result.origin = readOrigin(collision, where);
+            const auto geometryIt = collision.find("geometry");
+            if (geometryIt == collision.not_found())
+                throw InputError(where, "missing <geometry>");
+            for (const auto& [type, shape] : geometryIt->second)
+            {
+                if (type == "<xmlattr>" || type == "<xmlcomment>")
+                    continue;
+                const std::string shapeWhere = where + " <" + type + ">";
+                if (type == "box")
+                {
+                    double size[3];
+                    parseDoubles(attribute(shape, "size", shapeWhere), 3, size, shapeWhere + " size");
+                    if (size[0] <= 0 || size[1] <= 0 || size[2] <= 0)
+                        throw InputError(shapeWhere + " size", "must be positive");
+                    result.geometry = std::make_shared<fcl::Boxd>(size[0], size[1], size[2]);
+                    result.description = "box " + formatNumber(size[0]) + "x" + formatNumber(size[1]) + "x" +
+                                         formatNumber(size[2]);
+                }
+                else if (type == "cylinder" || type == "capsule")
+                {
+                    const double radius = positiveAttribute(shape, "radius", shapeWhere);
+                    const double length = positiveAttribute(shape, "length", shapeWhere);
+                    if (type == "cylinder")
+                        result.geometry = std::make_shared<fcl::Cylinderd>(radius, length);
+                    else
+                        result.geometry = std::make_shared<fcl::Capsuled>(radius, length);
+                    result.description = type + " r=" + formatNumber(radius) + " l=" + formatNumber(length);
+                }
+                else if (type == "sphere")
+                {
+                    const double radius = positiveAttribute(shape, "radius", shapeWhere);
+                    result.geometry = std::make_shared<fcl::Sphered>(radius);
+                    result.description = "sphere r=" + formatNumber(radius);
+                }
+                else if (type == "mesh")
+                {
+                    const std::string filename = attribute(shape, "filename", shapeWhere);
+                    Eigen::Vector3d scale(1, 1, 1);
+                    if (hasAttribute(shape, "scale"))
+                        parseDoubles(attribute(shape, "scale", shapeWhere), 3, scale.data(), shapeWhere + " scale");
+                    const std::string path = packages.resolve(filename, baseDir, shapeWhere + " filename");
+                    result.geometry = loadMesh(path, scale, shapeWhere + " '" + filename + "'");
+                    result.description = "mesh " + filename;
+                }
+                else
+                    throw InputError(shapeWhere, "unknown geometry type '" + type + "'");
+                if (result.geometry)
+                    break;
+            }
+            if (!result.geometry)
+                throw InputError(where + " <geometry>", "no shape given");
+            result.geometry->computeLocalAABB();
+            return result;
+        }
+
+        void checkJointNumbers(const pt::ptree& joint, const std::string& where)
+        {
+            readOrigin(joint, where);
+            const auto axis = joint.find("axis");
+            if (axis != joint.not_found())
+            {
+                double xyz[3];
+                parseDoubles(attribute(axis->second, "xyz", where + " <axis>"), 3, xyz, where + " axis xyz");
+                if (xyz[0] == 0 && xyz[1] == 0 && xyz[2] == 0)
+                    throw InputError(where + " axis xyz", "axis is zero");
+            }
+            for (const char* elementName : {"limit", "mimic", "dynamics", "safety_controller"})
+            {
+                const auto element = joint.find(elementName);
+                if (element == joint.not_found())
+                    continue;
+                const pt::ptree* attrs = attributes(element->second);
+                if (attrs == nullptr)
+                    continue;
+                for (const auto& [name, value] : *attrs)
+                    if (name != "joint")
+                        parseDouble(value.data(), where + " " + elementName + " " + name);
+            }
+        }
+    }  // namespace
+
+    UrdfPreRead preReadUrdf(const std::string& urdfXml, const std::string& where, const PackageResolver& packages,
+                            const std::string& baseDir)
+    {
+        pt::ptree tree;
+        try
+        {
+            std::istringstream in(urdfXml);
+            pt::read_xml(in, tree, pt::xml_parser::no_comments);
+        }
+        catch (const pt::xml_parser_error& e)
+        {
+            throw InputError(where + ":" + std::to_string(e.line()), "malformed XML: " + e.message());
+        }
+        const auto robotIt = tree.find("robot");
+        if (robotIt == tree.not_found())
+            throw InputError(where, "no <robot> element");
+        pt::ptree& robot = robotIt->second;
+
+        UrdfPreRead result;
+        std::set<std::string> linkNames;
+        std::map<std::string, std::string> parentOfChild;  // child link -> joint
+        std::vector<std::pair<std::string, std::string>> jointLinks;  // (joint where, parent link) to check
+        for (auto& [tag, element] : robot)
+        {
+            if (tag == "link")
+            {
+                const std::string linkName = attribute(element, "name", where + " <link>");
+                const std::string linkWhere = where + ": link '" + linkName + "'";
+                if (!linkNames.insert(linkName).second)
+                    throw InputError(linkWhere, "link defined twice");
+                std::vector<LinkGeometry>& shapes = result.geometry[linkName];
+                int index = 0;
+                for (const auto& [childTag, child] : element)
+                    if (childTag == "collision")
+                        shapes.push_back(readCollision(child, linkWhere + " collision " + std::to_string(index++),
+                                                       packages, baseDir));
+                // urdfdom gets the kinematics only: it rejects capsules and would load visual meshes for nothing.
+                for (auto it = element.begin(); it != element.end();)
+                    it = (it->first == "collision" || it->first == "visual") ? element.erase(it) : std::next(it);
+            }
+            else if (tag == "joint")
+            {
+                const std::string jointName = attribute(element, "name", where + " <joint>");
+                const std::string jointWhere = where + ": joint '" + jointName + "'";
+                checkJointNumbers(element, jointWhere);
+                const auto parent = element.find("parent");
+                const auto child = element.find("child");
+                if (parent == element.not_found() || child == element.not_found())
+                    throw InputError(jointWhere, "needs <parent link> and <child link>");
+                const std::string parentLink = attribute(parent->second, "link", jointWhere + " <parent>");
+                const std::string childLink = attribute(child->second, "link", jointWhere + " <child>");
+                if (!parentOfChild.emplace(childLink, jointName).second)
+                    throw InputError(jointWhere, "link '" + childLink + "' already has parent joint '" +
+                                                     parentOfChild[childLink] + "'");
+                jointLinks.emplace_back(jointWhere + " <parent>", parentLink);
+                jointLinks.emplace_back(jointWhere + " <child>", childLink);
+            }
+        }
+        for (const auto& [jointWhere, link] : jointLinks)
+            if (linkNames.count(link) == 0)
+                throw InputError(jointWhere, "unknown link '" + link + "'");
+        std::vector<std::string> roots;
+        for (const std::string& link : linkNames)
+            if (parentOfChild.count(link) == 0)
+                roots.push_back(link);
+        if (roots.size() != 1)
+        {
+            std::string list;
+            for (const std::string& r : roots)
+                list += (list.empty() ? "'" : ", '") + r + "'";
+            throw InputError(where, roots.empty() ? "no root link (the joints form a cycle)"
+                                                  : "the link tree must have one root, found " + list);
+        }
+        std::ostringstream out;
+        pt::write_xml(out, tree);
+        result.kinematicXml = out.str();
+        return result;
+    }
+}  // namespace ompl_mgs
