@@ -1,0 +1,85 @@
+#pragma once
+// The benchmark configuration (one YAML file; relative paths are relative to it). See docs/benchmark.md for
+// the format. Reading it checks every field and throws InputError("FILE: field", problem) on the first fault.
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace ompl_mgs
+{
+    struct RobotSpec
+    {
+        std::string urdf;
+        std::string srdf;                                         ///< "" when not given
+        std::vector<std::pair<std::string, std::string>> packages;  ///< NAME -> DIR, in file order
+        std::string group;
+        std::string endEffector;  ///< "" when not given
+    };
+
+    /// One scene + request pair.
+    struct QueryFiles
+    {
+        std::string scene;
+        std::string request;
+    };
+
+    /// A named set of queries (a scenario): a MotionBenchMaker folder or an explicit list.
+    struct ProblemSetSpec
+    {
+        std::string name;
+        std::string folder;               ///< "" for an explicit list
+        std::vector<QueryFiles> queries;  ///< the explicit list (empty for a folder)
+    };
+
+    struct PlannerSpec
+    {
+        std::string name;   ///< registry name
+        std::string label;  ///< unique name in the logs (defaults to name)
+        std::vector<std::pair<std::string, std::string>> params;  ///< KEY -> VALUE, in file order
+    };
+
+    /// Perturbed copies of every query: start and joint goal moved by uniform noise in [-size, size] per joint.
+    struct PerturbationSpec
+    {
+        unsigned int count{0};
+        double size{0.0};
+        std::uint64_t seed{1};
+        unsigned int attempts{100};  ///< draws per copy before giving it up
+    };
+
+    struct TimingSpec
+    {
+        double dt{0.1};                   ///< sampling step of V and A (s)
+        double velocityScale{1.0};        ///< applied to the URDF velocity limits
+        double accelerationScale{1.0};    ///< applied to the acceleration limits
+        double defaultVelocity{1.0};      ///< where the URDF gives no velocity limit
+        double defaultAcceleration{5.0};  ///< for joints not in accelerationLimits
+        std::vector<std::pair<std::string, double>> accelerationLimits;  ///< joint/variable name -> limit
+    };
+
+    struct BenchmarkConfig
+    {
+        std::string file;  ///< the configuration file, for messages
+        RobotSpec robot;
+        std::vector<ProblemSetSpec> problemSets;
+        std::vector<PlannerSpec> planners;
+        double timeLimit{5.0};
+        unsigned int runs{5};
+        double maxMemoryMb{4096.0};
+        bool simplify{true};
+        std::uint64_t seed{0};  ///< OMPL's global seed for the sampling planners; 0 leaves OMPL's own
+        PerturbationSpec perturbation;
+        TimingSpec timing;
+        std::string output;  ///< output folder ("" when not given)
+    };
+
+    /// Reads and checks a configuration file. @throws InputError
+    BenchmarkConfig loadBenchmarkConfig(const std::string& path);
+
+    /// Parses configuration text; file names it in messages and relative paths are resolved against baseDir.
+    /// Existence of files is checked here too. @throws InputError
+    BenchmarkConfig parseBenchmarkConfig(const std::string& text, const std::string& file,
+                                         const std::string& baseDir);
+}  // namespace ompl_mgs
