@@ -1,0 +1,105 @@
+#pragma once
+// OPEN ordered by f and FOCAL ordered by a second key, with FOCAL holding exactly
+// { s in OPEN : f(s) <= epsilon * f_min } at all times. Both are ordered sets, so when f_min rises the states
+// entering FOCAL are found by walking OPEN upward from the old bound, and when f_min falls (a merge inserts
+// states with small f) the states leaving FOCAL are found by walking OPEN between the new and the old bound:
+// both directions exact, each costing O(log n) per state that changes membership.
+// Ties break by key, then insertion order (a state that is pushed again gets a new insertion order).
+
+#include <ompl_mgs/search/NodeId.h>
+#include <ompl_mgs/search/PoolAllocator.h>
+
+#include <cstdint>
+#include <limits>
+#include <set>
+#include <vector>
+
+namespace ompl_mgs
+{
+    class FocalQueue
+    {
+    public:
+        explicit FocalQueue(double epsilon = 1.0);
+
+        /// epsilon >= 1; FOCAL is rebuilt for the new bound.
+        void setEpsilon(double epsilon);
+        double epsilon() const { return epsilon_; }
+
+        /// Inserts id, or moves it to the new keys if present.
+        void push(NodeId id, double f, double focalKey);
+        /// Removes id if present.
+        void remove(NodeId id);
+        bool contains(NodeId id) const { return id < slots_.size() && slots_[id].inOpen; }
+        bool inFocal(NodeId id) const { return id < slots_.size() && slots_[id].inFocal; }
+
+        bool empty() const { return open_.empty(); }
+        std::size_t size() const { return open_.size(); }
+        std::size_t focalSize() const { return focal_.size(); }
+        /// Best FOCAL state (smallest focal key); the queue must not be empty.
+        NodeId top() const { return focal_.begin()->id; }
+        NodeId pop();
+        /// Smallest f in OPEN (infinity when empty) and the FOCAL bound epsilon * f_min.
+        double minF() const { return open_.empty() ? std::numeric_limits<double>::infinity() : open_.begin()->key; }
+        double bound() const { return bound_; }
+        double f(NodeId id) const { return slots_[id].f; }
+        double focalKey(NodeId id) const { return slots_[id].focalKey; }
+        void clear();
+
+        /// Visits OPEN in f order / FOCAL in focal-key order; fn(NodeId).
+        template <class F>
+        void forEachOpen(F&& fn) const
+        {
+            for (const Entry& e : open_)
+                fn(e.id);
+        }
+        template <class F>
+        void forEachFocal(F&& fn) const
+        {
+            for (const Entry& e : focal_)
+                fn(e.id);
+        }
+
+        /// Checks FOCAL == { s in OPEN : f(s) <= epsilon * f_min } by brute force (tests).
+        bool invariantHolds() const;
+
+    private:
+        struct Entry
+        {
+            double key;
+            std::uint64_t order;
+            NodeId id;
+        };
+        struct Less
+        {
+            bool operator()(const Entry& a, const Entry& b) const
+            {
+                return a.key < b.key || (a.key == b.key && a.order < b.order);
+            }
+        };
+        using Set = std::set<Entry, Less, PoolAllocator<Entry>>;
+        struct Slot
+        {
+            double f = 0.0;
+            double focalKey = 0.0;
+            std::uint64_t order = 0;
+            Set::iterator openIt;
+            Set::iterator focalIt;
+            bool inOpen = false;
+            bool inFocal = false;
+        };
+
+        void addToFocal(NodeId id);
+        void removeFromFocal(NodeId id);
+        /// Restores the invariant after f_min (or epsilon) changed.
+        void updateBound();
+        /// First OPEN entry with f > value.
+        Set::iterator firstAbove(double value);
+
+        double epsilon_;
+        double bound_ = -std::numeric_limits<double>::infinity();
+        Set open_;
+        Set focal_;
+        std::vector<Slot> slots_;
+        std::uint64_t nextOrder_ = 0;
+    };
+}  // namespace ompl_mgs

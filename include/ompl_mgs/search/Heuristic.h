@@ -1,0 +1,82 @@
+#pragma once
+// Pluggable cost-to-go estimates over OMPL states. Planners call estimate() once per generated node
+// (the value is cached by the caller), through a virtual call rather than a std::function per successor.
+//  - JointDistanceHeuristic: joint-space Euclidean distance to the nearest goal state, times a scale
+//    (PrimitiveSet::costPerLength(): 1 for length costs, 1 / longest primitive for uniform costs), admissible.
+//  - TaskSpaceHeuristic: end-effector distance to the nearest goal position (a TaskSpaceProvider), times a
+//    scale; usually inadmissible, meant for FOCAL.
+//  - GoalDistanceHeuristic: GoalRegion::distanceGoal times a scale, for goals without goal states.
+//  - FunctionHeuristic: any user function of the state.
+
+#include <ompl/base/State.h>
+#include <ompl/base/goals/GoalRegion.h>
+
+#include <ompl_mgs/lattice/Lattice.h>
+#include <ompl_mgs/lattice/TaskSpaceProvider.h>
+
+#include <array>
+#include <functional>
+#include <memory>
+#include <vector>
+
+namespace ompl_mgs
+{
+    class Heuristic
+    {
+    public:
+        virtual ~Heuristic() = default;
+        /// Estimate for a node; state and values (lattice order) describe the same point.
+        virtual double estimate(const ompl::base::State* state, const double* values) const = 0;
+    };
+
+    class JointDistanceHeuristic : public Heuristic
+    {
+    public:
+        JointDistanceHeuristic(const Lattice& lattice, double scale) : lattice_(lattice), scale_(scale) {}
+        void addGoal(const double* values);
+        double estimate(const ompl::base::State* state, const double* values) const override;
+
+    private:
+        const Lattice& lattice_;
+        double scale_;
+        std::vector<double> goals_;  // flat, lattice dimension per goal
+    };
+
+    class TaskSpaceHeuristic : public Heuristic
+    {
+    public:
+        TaskSpaceHeuristic(std::shared_ptr<const TaskSpaceProvider> provider, double scale)
+          : provider_(std::move(provider)), scale_(scale)
+        {
+        }
+        void addGoal(const ompl::base::State* goal);
+        void addGoalPosition(const std::array<double, 3>& position) { goals_.push_back(position); }
+        double estimate(const ompl::base::State* state, const double* values) const override;
+
+    private:
+        std::shared_ptr<const TaskSpaceProvider> provider_;
+        double scale_;
+        std::vector<std::array<double, 3>> goals_;
+    };
+
+    class GoalDistanceHeuristic : public Heuristic
+    {
+    public:
+        GoalDistanceHeuristic(const ompl::base::GoalRegion* goal, double scale) : goal_(goal), scale_(scale) {}
+        double estimate(const ompl::base::State* state, const double* values) const override;
+
+    private:
+        const ompl::base::GoalRegion* goal_;
+        double scale_;
+    };
+
+    class FunctionHeuristic : public Heuristic
+    {
+    public:
+        explicit FunctionHeuristic(std::function<double(const ompl::base::State*)> fn) : fn_(std::move(fn)) {}
+        double estimate(const ompl::base::State* state, const double* values) const override;
+
+    private:
+        std::function<double(const ompl::base::State*)> fn_;
+    };
+}  // namespace ompl_mgs

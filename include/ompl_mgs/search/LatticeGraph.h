@@ -1,0 +1,150 @@
+#pragma once
+// The implicit graph of a lattice: the shared NodeTable, the primitive set with the adaptive rule, whole-motion
+// validity checks (si->checkMotion at the space's resolution, counted) and the straight connection to exact
+// goal states. It holds no search state: expand() asks the caller, per candidate edge, whether the edge could
+// improve its records before paying for a motion check, so one graph serves any number of searches
+// (weighted A*, focal search, every MGS sub-graph) with their own SearchRecords.
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/SpaceInformation.h>
+
+#include <ompl_mgs/lattice/AdaptivePrimitiveRule.h>
+#include <ompl_mgs/lattice/Lattice.h>
+#include <ompl_mgs/lattice/PrimitiveSet.h>
+#include <ompl_mgs/search/NodeTable.h>
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace ompl_mgs
+{
+    struct LatticeGraphOptions
+    {
+        /// Short primitives within this distance of the start or a goal (joint space, or metres with a
+        /// TaskSpaceProvider); 0 disables them.
+        double adaptiveThreshold = 0.0;
+        std::shared_ptr<const TaskSpaceProvider> taskSpace;
+        /// Straight motions to an exact goal state are tried from nodes within this joint-space distance.
+        double goalThreshold = 0.0;
+        /// No node is created beyond this count (capReached() tells).
+        std::size_t maxNodes = 2000000;
+    };
+
+    class LatticeGraph
+    {
+    public:
+        LatticeGraph(std::shared_ptr<Lattice> lattice, PrimitiveSet primitives, LatticeGraphOptions options);
+        ~LatticeGraph();
+        LatticeGraph(const LatticeGraph&) = delete;
+        LatticeGraph& operator=(const LatticeGraph&) = delete;
+
+        /// Forgets every node, puts the lattice origin at start and adds it as node 0.
+        NodeId reset(const ompl::base::State* start);
+        /// Adds an exact goal state: the lattice node itself when the state is a lattice point, otherwise an
+        /// off-lattice node reached by straight connections. Returns its id.
+        NodeId addGoal(const ompl::base::State* goal);
+        bool isGoalNode(NodeId id) const;
+        const std::vector<NodeId>& goalNodes() const { return goals_; }
+
+        /// Straight motion check between two states (counted in motionChecks()).
+        bool checkMotion(const ompl::base::State* from, const ompl::base::State* to)
+        {
+            ++motionChecks_;
+            return si_->checkMotion(from, to);
+        }
+        /// Cost of a straight connection between two nodes, in the primitives' cost units.
+        double connectionCost(NodeId a, NodeId b) const
+        {
+            return lattice_->distance(nodes_.values(a), nodes_.values(b)) * primitives_.costPerLength();
+        }
+
+        /// Generates the successors of u. For each candidate edge (v, cost) wants(v, cost) is asked first
+        /// (v == INVALID_NODE for a node not created yet); only then is the motion checked, and for a valid
+        /// motion the node is created if needed and take(v, cost) called. Returns false when ptc stopped it
+        /// before all edges were generated (the caller must expand u again later).
+        template <class Wants, class Take>
+        bool expand(NodeId u, const ompl::base::PlannerTerminationCondition& ptc, Wants&& wants, Take&& take);
+
+        Lattice& lattice() { return *lattice_; }
+        const Lattice& lattice() const { return *lattice_; }
+        const std::shared_ptr<Lattice>& latticePtr() const { return lattice_; }
+        const PrimitiveSet& primitives() const { return primitives_; }
+        const NodeTable& nodes() const { return nodes_; }
+        const LatticeGraphOptions& options() const { return options_; }
+        const ompl::base::SpaceInformationPtr& spaceInformation() const { return si_; }
+
+        std::uint64_t motionChecks() const { return motionChecks_; }
+        std::uint64_t generated() const { return generated_; }
+        bool capReached() const { return capReached_; }
+
+    private:
+        ompl::base::SpaceInformationPtr si_;
+        std::shared_ptr<Lattice> lattice_;
+        PrimitiveSet primitives_;
+        LatticeGraphOptions options_;
+        AdaptivePrimitiveRule adaptive_;
+        NodeTable nodes_;
+        std::vector<NodeId> goals_;
+        ompl::base::State* scratch_;
+        std::vector<LatticeCoord> coords_;
+        std::vector<double> values_;
+        std::uint64_t motionChecks_ = 0;
+        std::uint64_t generated_ = 0;
+        bool capReached_ = false;
+    };
+
+    template <class Wants, class Take>
+    bool LatticeGraph::expand(NodeId u, const ompl::base::PlannerTerminationCondition& ptc, Wants&& wants,
+                              Take&& take)
+    {
+        const ompl::base::State* from = nodes_.state(u);
+        const bool useShort = primitives_.hasShort() && adaptive_.useShort(from, nodes_.values(u));
+        for (std::size_t p = 0; p < primitives_.size(); ++p)
+        {
+            if (primitives_.isShort(p) && !useShort)
+                continue;
+            if (ptc())
+                return false;
+            // nodes_ may reallocate when a node is added: take the coordinates of u afresh each time.
+            if (!lattice_->applyDelta(nodes_.coords(u), primitives_.delta(p), coords_.data()))
+                continue;
+            const double cost = primitives_.cost(p);
+            NodeId v = nodes_.find(coords_.data());
+            if (v != INVALID_NODE)
+            {
+                if (wants(v, cost) && checkMotion(nodes_.state(u), nodes_.state(v)))
+                    take(v, cost);
+                continue;
+            }
+            if (!wants(INVALID_NODE, cost))
+                continue;
+            lattice_->coordsToValues(coords_.data(), values_.data());
+            lattice_->writeValues(values_.data(), scratch_);
+            if (!checkMotion(nodes_.state(u), scratch_))
+                continue;
+            if (nodes_.size() >= options_.maxNodes)
+            {
+                capReached_ = true;
+                continue;
+            }
+            v = nodes_.addLatticeNode(coords_.data(), values_.data(), scratch_);
+            ++generated_;
+            take(v, cost);
+        }
+        for (NodeId goal : goals_)
+        {
+            if (goal == u)
+                continue;
+            if (ptc())
+                return false;
+            const double d = lattice_->distance(nodes_.values(u), nodes_.values(goal));
+            if (d > options_.goalThreshold)
+                continue;
+            const double cost = d * primitives_.costPerLength();
+            if (wants(goal, cost) && checkMotion(nodes_.state(u), nodes_.state(goal)))
+                take(goal, cost);
+        }
+        return true;
+    }
+}  // namespace ompl_mgs

@@ -1,0 +1,50 @@
+#include <ompl_mgs/search/Heuristic.h>
+
+#include <cmath>
+#include <limits>
+
+namespace ompl_mgs
+{
+    void JointDistanceHeuristic::addGoal(const double* values)
+    {
+        goals_.insert(goals_.end(), values, values + lattice_.dimension());
+    }
+
+    double JointDistanceHeuristic::estimate(const ompl::base::State*, const double* values) const
+    {
+        const unsigned int n = lattice_.dimension();
+        double best = std::numeric_limits<double>::infinity();
+        for (std::size_t k = 0; k + n <= goals_.size(); k += n)
+            best = std::min(best, lattice_.distance(values, goals_.data() + k));
+        return goals_.empty() ? 0.0 : scale_ * best;
+    }
+
+    void TaskSpaceHeuristic::addGoal(const ompl::base::State* goal)
+    {
+        std::array<double, 3> p{};
+        provider_->endEffectorPosition(goal, p.data());
+        goals_.push_back(p);
+    }
+
+    double TaskSpaceHeuristic::estimate(const ompl::base::State* state, const double*) const
+    {
+        if (goals_.empty())
+            return 0.0;
+        double p[3];
+        provider_->endEffectorPosition(state, p);
+        double best = std::numeric_limits<double>::infinity();
+        for (const auto& g : goals_)
+        {
+            const double dx = p[0] - g[0], dy = p[1] - g[1], dz = p[2] - g[2];
+            best = std::min(best, dx * dx + dy * dy + dz * dz);
+        }
+        return scale_ * std::sqrt(best);
+    }
+
+    double GoalDistanceHeuristic::estimate(const ompl::base::State* state, const double*) const
+    {
+        return scale_ * std::max(0.0, goal_->distanceGoal(state));
+    }
+
+    double FunctionHeuristic::estimate(const ompl::base::State* state, const double*) const { return fn_(state); }
+}  // namespace ompl_mgs
