@@ -1,0 +1,103 @@
+#pragma once
+// Workspace attractors by backward BFS (paper: Algorithm 2; appendix "Backward and Forward Attractors").
+//
+// The BFS runs from the goal cell over free cells, 26-connected in 3D (8 in 2D), uniform cost, so a cell's
+// depth is its BFS distance in steps. Every reached cell carries an attractor. When a cell w' is first reached
+// from its BFS parent w (whose attractor is a), its greedy predecessor toward a is computed over Pred(w'): the
+// reached neighbours of w' with a smaller depth. If the greedy predecessor is not w, w is a branching point: w
+// becomes w''s attractor and is recorded (once, in discovery order); otherwise w' inherits a.
+//
+// Tie-break (greedy predecessor and forward rollout): the smallest squared Euclidean distance in whole cells
+// (exact integer arithmetic); among equals the BFS parent w if it is one of them, else the first in the fixed
+// neighbour order. The neighbour order is: face neighbours, then edge neighbours, then corner neighbours, each
+// group sorted by (dz, dy, dx) ascending. The BFS pushes neighbours in this order too.
+//
+// Forward rollout: from the start cell, repeatedly step to the neighbour one step shallower, choosing the one
+// nearest the current cell's attractor (same tie-break), until the goal cell; the attractors of the visited
+// cells, in order and without repeats, are the forward attractors (the goal cell is its own attractor, so it
+// is always among them).
+//
+// Occupied start or goal cells: the goal is moved to the nearest free cell and the start to the nearest
+// reached cell (smallest squared distance, then smallest cell index).
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include <ompl_mgs/roots/OccupancyGrid2D.h>
+#include <ompl_mgs/roots/OccupancyGrid3D.h>
+
+namespace ompl_mgs
+{
+    class WorkspaceAttractors
+    {
+    public:
+        static constexpr int UNREACHED = -1;
+
+        /// 26-connected over the grid's free cells (the occupancy is copied).
+        explicit WorkspaceAttractors(const OccupancyGrid3D& grid);
+        /// 8-connected over the grid's free cells.
+        explicit WorkspaceAttractors(const OccupancyGrid2D& grid);
+
+        /// The backward BFS from goalCell. Throws InputError when goalCell is outside the grid or every cell is
+        /// occupied.
+        void computeBackward(std::size_t goalCell);
+
+        /// The cell the BFS started from (goalCell, or the nearest free cell when goalCell was occupied).
+        std::size_t goalCell() const { return goal_; }
+        /// BFS depth of a cell in steps, UNREACHED for occupied and unreachable cells.
+        int depth(std::size_t cell) const { return depth_[cell]; }
+        const std::vector<std::int32_t>& depths() const { return depth_; }
+        /// The attractor of a reached cell (a cell index); the goal cell is its own attractor.
+        std::size_t attractorOf(std::size_t cell) const { return static_cast<std::size_t>(attractor_[cell]); }
+        /// The branching points recorded by the BFS, in discovery order (the goal cell is not among them).
+        const std::vector<std::size_t>& backwardAttractors() const { return backward_; }
+
+        /// The cells visited by the forward rollout from startCell (or the nearest reached cell), ending at
+        /// goalCell(). Throws InputError when startCell is outside the grid.
+        std::vector<std::size_t> rollout(std::size_t startCell) const;
+        /// The attractors of the cells rollout(startCell) visits, in order, without repeats.
+        std::vector<std::size_t> forwardAttractors(std::size_t startCell) const;
+
+        /// The free cell nearest to cell (itself when free). Throws InputError when every cell is occupied.
+        std::size_t nearestFreeCell(std::size_t cell) const;
+        /// The reached cell nearest to cell (itself when reached). Throws InputError before computeBackward().
+        std::size_t nearestReachedCell(std::size_t cell) const;
+
+        std::size_t cellCount() const { return occupied_.size(); }
+        bool occupied(std::size_t cell) const { return occupied_[cell] != 0; }
+        /// Integer coordinates of a cell (z = 0 on a 2D grid).
+        Eigen::Vector3i coordinates(std::size_t cell) const;
+        std::size_t index(const Eigen::Vector3i& c) const
+        {
+            return static_cast<std::size_t>(c.x()) +
+                   static_cast<std::size_t>(size_.x()) *
+                       (static_cast<std::size_t>(c.y()) + static_cast<std::size_t>(size_.y()) * c.z());
+        }
+        /// Neighbour offsets in the fixed order described above.
+        const std::vector<Eigen::Vector3i>& neighbourOffsets() const { return offsets_; }
+
+    private:
+        void initialise(const Eigen::Vector3i& size, const std::vector<std::uint8_t>& occupancy, bool planar);
+        bool inside(const Eigen::Vector3i& c) const
+        {
+            return (c.array() >= 0).all() && (c.array() < size_.array()).all();
+        }
+        /// The neighbour of `cell` with depth `wantedDepth` nearest to `target`, preferring `preferred` on ties;
+        /// returns cellCount() when there is none.
+        std::size_t greedyNeighbour(std::size_t cell, int wantedDepth, std::size_t target,
+                                    std::size_t preferred) const;
+        std::size_t nearestCell(std::size_t cell, bool wantReached) const;
+
+        Eigen::Vector3i size_;
+        std::vector<std::uint8_t> occupied_;
+        std::vector<Eigen::Vector3i> offsets_;
+        std::vector<std::int32_t> depth_;
+        std::vector<std::int32_t> attractor_;
+        std::vector<std::size_t> backward_;
+        std::size_t goal_{0};
+        bool computed_{false};
+    };
+}  // namespace ompl_mgs

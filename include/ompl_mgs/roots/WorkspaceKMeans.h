@@ -1,0 +1,34 @@
+#pragma once
+// Deterministic k-means in workspace coordinates, used to cut the attractors down to the root budget
+// (paper, Algorithm 2, "Cluster"; appendix "Root Selection": the attractor nearest each centroid is kept).
+//
+// Seeding is k-means++ driven by std::mt19937 (whose output the standard fixes) with our own conversion to
+// [0, 1), since std:: distributions differ between standard libraries. Lloyd iterations follow until no
+// assignment changes or maxIterations. Ties go to the lower index everywhere. An empty cluster is re-seeded
+// with the point farthest from its centroid.
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace ompl_mgs
+{
+    struct KMeansResult
+    {
+        std::vector<Eigen::Vector3d> centroids;  ///< k centroids (fewer when there are fewer points)
+        std::vector<std::size_t> assignment;     ///< cluster of each point
+        /// For each non-empty cluster, the index of the real point nearest its centroid; sorted ascending.
+        std::vector<std::size_t> representatives;
+        std::size_t iterations{0};
+    };
+
+    /// Clusters points into min(k, points.size()) clusters. With k >= points.size() every point is its own
+    /// representative. Same input, same seed: same result, bit for bit.
+    KMeansResult workspaceKMeans(const std::vector<Eigen::Vector3d>& points, std::size_t k, std::uint32_t seed,
+                                 std::size_t maxIterations = 100);
+
+    /// A double in [0, 1) from two draws of a 32-bit Mersenne Twister (53 random bits), portable.
+    double uniformUnit(std::uint32_t high, std::uint32_t low);
+}  // namespace ompl_mgs

@@ -1,0 +1,199 @@
+#include <ompl_mgs/roots/WorkspaceAttractors.h>
+
+#include <algorithm>
+#include <limits>
+#include <string>
+
+#include <ompl_mgs/InputError.h>
+
+namespace
+{
+    std::int64_t squaredDistance(const Eigen::Vector3i& a, const Eigen::Vector3i& b)
+    {
+        const Eigen::Matrix<std::int64_t, 3, 1> d = (a - b).cast<std::int64_t>();
+        return d.squaredNorm();
+    }
+}  // namespace
+
+ompl_mgs::WorkspaceAttractors::WorkspaceAttractors(const OccupancyGrid3D& grid)
+{
+    initialise(grid.size(), grid.occupancy(), false);
+}
+
+ompl_mgs::WorkspaceAttractors::WorkspaceAttractors(const OccupancyGrid2D& grid)
+{
+    initialise(Eigen::Vector3i(grid.size().x(), grid.size().y(), 1), grid.occupancy(), true);
+}
+
+void ompl_mgs::WorkspaceAttractors::initialise(const Eigen::Vector3i& size,
+                                               const std::vector<std::uint8_t>& occupancy, bool planar)
+{
+    size_ = size;
+    occupied_ = occupancy;
+    // Faces (one non-zero component), then edges (two), then corners (three); each group by (dz, dy, dx).
+    for (int nonZero = 1; nonZero <= 3; ++nonZero)
+        for (int dz = -1; dz <= 1; ++dz)
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx)
+                {
+                    if (planar && dz != 0)
+                        continue;
+                    if ((dx != 0) + (dy != 0) + (dz != 0) == nonZero)
+                        offsets_.emplace_back(dx, dy, dz);
+                }
+}
+
+Eigen::Vector3i ompl_mgs::WorkspaceAttractors::coordinates(std::size_t cell) const
+{
+    const std::size_t nx = static_cast<std::size_t>(size_.x());
+    const std::size_t ny = static_cast<std::size_t>(size_.y());
+    return Eigen::Vector3i(static_cast<int>(cell % nx), static_cast<int>((cell / nx) % ny),
+                           static_cast<int>(cell / (nx * ny)));
+}
+
+std::size_t ompl_mgs::WorkspaceAttractors::greedyNeighbour(std::size_t cell, int wantedDepth, std::size_t target,
+                                                           std::size_t preferred) const
+{
+    const Eigen::Vector3i c = coordinates(cell);
+    const Eigen::Vector3i t = coordinates(target);
+    std::size_t best = cellCount();
+    std::int64_t bestDistance = std::numeric_limits<std::int64_t>::max();
+    for (const Eigen::Vector3i& offset : offsets_)
+    {
+        const Eigen::Vector3i n = c + offset;
+        if (!inside(n))
+            continue;
+        const std::size_t ni = index(n);
+        if (depth_[ni] == UNREACHED || depth_[ni] > wantedDepth)
+            continue;
+        const std::int64_t d = squaredDistance(n, t);
+        // Strictly nearer wins; the preferred cell also wins a tie; otherwise the first in order stays.
+        if (d < bestDistance || (d == bestDistance && ni == preferred))
+        {
+            best = ni;
+            bestDistance = d;
+        }
+    }
+    return best;
+}
+
+void ompl_mgs::WorkspaceAttractors::computeBackward(std::size_t goalCell)
+{
+    if (goalCell >= cellCount())
+        throw InputError("WorkspaceAttractors: goal cell",
+                         std::to_string(goalCell) + " is outside the grid of " + std::to_string(cellCount()));
+    goal_ = nearestFreeCell(goalCell);
+    depth_.assign(cellCount(), UNREACHED);
+    attractor_.assign(cellCount(), -1);
+    backward_.clear();
+    std::vector<std::uint8_t> isAttractor(cellCount(), 0);
+
+    // FIFO queue as a vector read from the front: every cell enters at most once.
+    std::vector<std::int32_t> queue;
+    queue.reserve(1024);
+    depth_[goal_] = 0;
+    attractor_[goal_] = static_cast<std::int32_t>(goal_);
+    queue.push_back(static_cast<std::int32_t>(goal_));
+    for (std::size_t head = 0; head < queue.size(); ++head)
+    {
+        const std::size_t w = static_cast<std::size_t>(queue[head]);
+        const int wDepth = depth_[w];
+        const std::size_t a = static_cast<std::size_t>(attractor_[w]);
+        const Eigen::Vector3i wc = coordinates(w);
+        for (const Eigen::Vector3i& offset : offsets_)
+        {
+            const Eigen::Vector3i nc = wc + offset;
+            if (!inside(nc))
+                continue;
+            const std::size_t n = index(nc);
+            // With uniform cost a reached cell can never be improved: only first discoveries matter.
+            if (occupied_[n] != 0 || depth_[n] != UNREACHED)
+                continue;
+            depth_[n] = wDepth + 1;
+            const std::size_t greedyPredecessor = greedyNeighbour(n, wDepth, a, w);
+            if (greedyPredecessor != w)
+            {
+                attractor_[n] = static_cast<std::int32_t>(w);
+                if (isAttractor[w] == 0)
+                {
+                    isAttractor[w] = 1;
+                    backward_.push_back(w);
+                }
+            }
+            else
+                attractor_[n] = static_cast<std::int32_t>(a);
+            queue.push_back(static_cast<std::int32_t>(n));
+        }
+    }
+    computed_ = true;
+}
+
+std::vector<std::size_t> ompl_mgs::WorkspaceAttractors::rollout(std::size_t startCell) const
+{
+    if (startCell >= cellCount())
+        throw InputError("WorkspaceAttractors: start cell",
+                         std::to_string(startCell) + " is outside the grid of " + std::to_string(cellCount()));
+    std::size_t current = nearestReachedCell(startCell);
+    std::vector<std::size_t> path{current};
+    while (depth_[current] > 0)
+    {
+        // Every reached cell at depth d > 0 has a neighbour at depth d - 1 (its BFS parent).
+        current = greedyNeighbour(current, depth_[current] - 1, static_cast<std::size_t>(attractor_[current]),
+                                  cellCount());
+        path.push_back(current);
+    }
+    return path;
+}
+
+std::vector<std::size_t> ompl_mgs::WorkspaceAttractors::forwardAttractors(std::size_t startCell) const
+{
+    std::vector<std::size_t> result;
+    for (std::size_t cell : rollout(startCell))
+    {
+        const std::size_t a = attractorOf(cell);
+        if (std::find(result.begin(), result.end(), a) == result.end())
+            result.push_back(a);
+    }
+    return result;
+}
+
+std::size_t ompl_mgs::WorkspaceAttractors::nearestCell(std::size_t cell, bool wantReached) const
+{
+    const Eigen::Vector3i c = coordinates(cell);
+    std::size_t best = cellCount();
+    std::int64_t bestDistance = std::numeric_limits<std::int64_t>::max();
+    for (std::size_t i = 0; i < cellCount(); ++i)
+    {
+        const bool ok = wantReached ? depth_[i] != UNREACHED : occupied_[i] == 0;
+        if (!ok)
+            continue;
+        const std::int64_t d = squaredDistance(coordinates(i), c);
+        if (d < bestDistance)
+        {
+            best = i;
+            bestDistance = d;
+            if (d == 0)
+                break;
+        }
+    }
+    return best;
+}
+
+std::size_t ompl_mgs::WorkspaceAttractors::nearestFreeCell(std::size_t cell) const
+{
+    if (occupied_[cell] == 0)
+        return cell;
+    const std::size_t best = nearestCell(cell, false);
+    if (best == cellCount())
+        throw InputError("WorkspaceAttractors: occupancy", "every cell of the grid is occupied");
+    return best;
+}
+
+std::size_t ompl_mgs::WorkspaceAttractors::nearestReachedCell(std::size_t cell) const
+{
+    if (!computed_)
+        throw InputError("WorkspaceAttractors", "computeBackward() must run before the forward rollout");
+    if (depth_[cell] != UNREACHED)
+        return cell;
+    return nearestCell(cell, true);  // the goal cell is always reached
+}
