@@ -274,7 +274,7 @@ namespace ompl_mgs
                 if (g != nullptr)
                     graph_->addGoal(g);
             }
-            if (graph_->goalNodes().empty())
+            if (graph_->goalNodes().empty() && goal->hasType(ob::GOAL_LAZY_SAMPLES))
             {
                 // Lazy samplers (IK) may need time: block until one goal or ptc.
                 const ob::State* g = pis_.nextGoal(ptc);

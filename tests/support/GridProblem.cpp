@@ -2,6 +2,7 @@
 
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/util/Console.h>
 
 #include <ompl_mgs/InputError.h>
 
@@ -183,6 +184,8 @@ namespace ompl_mgs
                 values[i] = c[i];
             return state;
         }
+
+        void quietOmplLogs() { ompl::msg::setLogLevel(ompl::msg::LOG_WARN); }
 
         std::optional<double> gridDijkstra(const OccupancyGrid& grid, const Cell& start, const Cell& goal,
                                            const std::vector<MotionPrimitive>& primitives)

@@ -103,6 +103,9 @@ namespace ompl_mgs
         /// The state of a cell, in a state allocated by si (caller frees it).
         ompl::base::State* cellState(const ompl::base::SpaceInformationPtr& si, const Cell& cell);
 
+        /// Lowers OMPL's console output to warnings (planners inform on every solve).
+        void quietOmplLogs();
+
         /// Exact optimal cost from start to goal over the given primitives (both end cells free), or none.
         std::optional<double> gridDijkstra(const OccupancyGrid& grid, const Cell& start, const Cell& goal,
                                            const std::vector<MotionPrimitive>& primitives);

@@ -39,6 +39,7 @@ namespace ompl_mgs
         /// Frees every node and search record; the planner stays set up.
         void clear() override;
         ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
+        using ompl::base::Planner::solve;  // keep solve(seconds) visible
         void getPlannerData(ompl::base::PlannerData& data) const override;
 
         void setResolution(const std::string& resolution);
