@@ -1,0 +1,116 @@
+// FocalQueue and OpenList: ordering, tie-breaking and the exact FOCAL invariant under rising and falling f_min.
+
+#include <catch2/catch.hpp>
+
+#include <ompl_mgs/InputError.h>
+#include <ompl_mgs/search/FocalQueue.h>
+#include <ompl_mgs/search/OpenList.h>
+
+#include <algorithm>
+#include <map>
+#include <random>
+#include <set>
+
+using namespace ompl_mgs;
+
+TEST_CASE("OpenList pops by key, then insertion order, and re-keys on push", "[search][open]")
+{
+    OpenList open;
+    open.push(5, 3.0);
+    open.push(2, 1.0);
+    open.push(9, 3.0);
+    open.push(7, 1.0);
+    open.push(5, 0.5);  // moved to the front
+    REQUIRE(open.size() == 4);
+    CHECK(open.key(5) == 0.5);
+    CHECK(open.pop() == 5);
+    CHECK(open.pop() == 2);  // key 1, inserted before 7
+    CHECK(open.pop() == 7);
+    open.remove(9);
+    CHECK(open.empty());
+    CHECK_FALSE(open.contains(9));
+}
+
+TEST_CASE("FocalQueue on a hand-made sequence", "[search][focal]")
+{
+    FocalQueue q(2.0);
+    q.push(0, 10.0, 5.0);
+    q.push(1, 15.0, 1.0);
+    q.push(2, 25.0, 0.0);  // f > 2 * 10: waits outside FOCAL
+    CHECK(q.focalSize() == 2);
+    CHECK_FALSE(q.inFocal(2));
+    CHECK(q.top() == 1);
+    // A merge inserts a state with f = 6: the bound falls to 12, state 1 (f = 15) must leave FOCAL.
+    q.push(3, 6.0, 9.0);
+    CHECK(q.bound() == 12.0);
+    CHECK(q.inFocal(0));
+    CHECK_FALSE(q.inFocal(1));
+    CHECK(q.top() == 0);
+    CHECK(q.invariantHolds());
+    CHECK(q.pop() == 0);
+    CHECK(q.pop() == 3);  // f_min rises to 15: bound 30, states 1 and 2 enter
+    CHECK(q.bound() == 30.0);
+    CHECK(q.focalSize() == 2);
+    CHECK(q.pop() == 2);
+    CHECK(q.pop() == 1);
+    CHECK(q.empty());
+    CHECK_THROWS_AS(q.setEpsilon(0.5), InputError);
+}
+
+TEST_CASE("FocalQueue keeps FOCAL exact under random pushes, updates, removals and pops", "[search][focal]")
+{
+    for (std::uint32_t seed = 1; seed <= 20; ++seed)
+    {
+        std::mt19937 rng(seed);
+        const double eps = 1.0 + (seed % 4) * 0.5;
+        FocalQueue q(eps);
+        std::map<NodeId, std::pair<double, double>> model;  // id -> (f, focal key)
+        for (int step = 0; step < 2000; ++step)
+        {
+            const unsigned op = rng() % 10;
+            const NodeId id = rng() % 200;
+            if (op < 5)
+            {
+                // Small f values now and then: f_min falls, as after a merge.
+                const double f = (rng() % 8 == 0) ? (rng() % 20) * 0.5 : 10.0 + (rng() % 400) * 0.25;
+                const double k = (rng() % 50) * 1.0;
+                q.push(id, f, k);
+                model[id] = {f, k};
+            }
+            else if (op < 7)
+            {
+                q.remove(id);
+                model.erase(id);
+            }
+            else if (!model.empty())
+            {
+                // The popped state must be a smallest focal key among {f <= eps * f_min}.
+                double fmin = 1e300;
+                for (const auto& [n, v] : model)
+                    fmin = std::min(fmin, v.first);
+                double bestKey = 1e300;
+                for (const auto& [n, v] : model)
+                    if (v.first <= eps * fmin)
+                        bestKey = std::min(bestKey, v.second);
+                const NodeId popped = q.pop();
+                REQUIRE(model.count(popped) == 1);
+                CHECK(model[popped].first <= eps * fmin);
+                CHECK(model[popped].second == bestKey);
+                model.erase(popped);
+            }
+            REQUIRE(q.invariantHolds());
+            REQUIRE(q.size() == model.size());
+        }
+        q.setEpsilon(1.0);
+        CHECK(q.invariantHolds());
+    }
+}
+
+TEST_CASE("FocalQueue breaks ties by insertion order", "[search][focal]")
+{
+    FocalQueue q(1.0);
+    for (NodeId id = 10; id > 0; --id)
+        q.push(id, 4.0, 7.0);
+    for (NodeId id = 10; id > 0; --id)
+        CHECK(q.pop() == id);
+}
