@@ -1,0 +1,33 @@
+#pragma once
+// The knobs of one MGS search (the planner maps its declared parameters onto these).
+
+#include <cstddef>
+#include <limits>
+
+namespace ompl_mgs
+{
+    struct MgsSettings
+    {
+        /// Suboptimality bound of the anchor's focal search (>= 1).
+        double epsilon = 50.0;
+        /// m: sub-graphs including the anchor (1 = focal search alone), at most 64.
+        unsigned int maxSubgraphs = 10;
+        /// TryToConnect only tries frontier states within this distance (joint-space, the lattice metric);
+        /// infinity is the paper's rule (the nearest frontier state, however far).
+        double connectRadius = std::numeric_limits<double>::infinity();
+        /// Lazy re-evaluation of stale h_connect keys when a connect search pops (see docs/mgs.md).
+        bool refreshConnectKeys = true;
+        /// Re-evaluations allowed per pop before the best seen is taken.
+        unsigned int keyRefreshBudget = 8;
+        /// Reopen anchor states that are reached again with a smaller g. Needed for the bound of Theorem 1
+        /// under focal ordering; off gives the at-most-twice bound of Theorem 2 unconditionally.
+        bool reopenInAnchor = true;
+        /// Stop (status node cap) once the node table holds this many nodes; 0 = no cap.
+        std::size_t nodeCap = 0;
+        /// The anchor tries the straight motion to an off-lattice goal state from states this close to it
+        /// (joint-space distance); <= 0 means twice the longest primitive.
+        double goalConnectDistance = 0.0;
+        /// Record (node, sub-graph) of every expansion (figures, tests).
+        bool logExpansions = false;
+    };
+}  // namespace ompl_mgs

@@ -1,0 +1,203 @@
+// MGS on hand-made grids: exact answers, merges through roots, statuses, parameters, planner data.
+#include "MgsGridHarness.h"
+
+#include <ompl/base/PlannerData.h>
+
+#include <ompl_mgs/InputError.h>
+
+namespace ob = ompl::base;
+using namespace ompl_mgs;
+using namespace ompl_mgs::test;
+
+namespace
+{
+    // A wall with one gap; start left, goal right.
+    const std::vector<std::string> WALL_MAP = {
+        "..........#.........",
+        "..........#.........",
+        "..........#.........",
+        "..S.......#.......G.",
+        "..........#.........",
+        "..........#.........",
+        "....................",
+        "..........#.........",
+    };
+}  // namespace
+
+TEST_CASE("MGS with epsilon 1 finds the optimal cost on an open grid", "[mgs]")
+{
+    for (bool lengthCosts : {true, false})
+    {
+        Cell start, goal;
+        const auto grid = OccupancyGrid::fromAscii({"S.........", "..........", "..........", ".........G"}, &start, &goal);
+        const auto moves = gridPrimitives(GridConnectivity::Eight, lengthCosts);
+        const GridProblem problem = makeGridProblem(grid, start, goal);
+        auto mgs = makeGridMgs(problem, moves, 1.0, 2);  // anchor + goal: bidirectional
+        const MgsRun run = solveAndCheck(*mgs, problem, moves);
+        REQUIRE(run.status == ob::PlannerStatus::EXACT_SOLUTION);
+        const double optimal = *gridDijkstra(grid, start, goal, moves);
+        // 9 right, 3 down: 3 diagonals and 6 straight moves (or 9 uniform moves).
+        CHECK(optimal == Approx(lengthCosts ? 6.0 + 3.0 * std::sqrt(2.0) : 9.0));
+        CHECK(run.reportedCost <= optimal + 1e-9);
+    }
+}
+
+TEST_CASE("MGS merges a root placed in the gap and reports a continuous path", "[mgs]")
+{
+    Cell start, goal;
+    const auto grid = OccupancyGrid::fromAscii(WALL_MAP, &start, &goal);
+    const auto moves = gridPrimitives(GridConnectivity::Eight, true);
+    const GridProblem problem = makeGridProblem(grid, start, goal);
+    auto mgs = makeGridMgs(problem, moves, 10.0, 4);
+    mgs->setRoots("10,6");  // the gap
+    CHECK(mgs->getRootSelection() == "fixed");
+    const MgsRun run = solveAndCheck(*mgs, problem, moves);
+    REQUIRE(run.status == ob::PlannerStatus::EXACT_SOLUTION);
+    CHECK(mgs->rootsSelected() == 2);  // the goal and the gap
+    CHECK(run.merges >= 1);
+    const double optimal = *gridDijkstra(grid, start, goal, moves);
+    CHECK(run.reportedCost <= 10.0 * optimal + 1e-9);
+    // The path goes through the gap (x = 10 only at y = 6).
+    bool throughGap = false;
+    for (const auto& s : run.states)
+        throughGap = throughGap || (std::lround(s[0]) == 10 && std::lround(s[1]) == 6);
+    CHECK(throughGap);
+}
+
+TEST_CASE("MGS reports no solution when the goal is walled off", "[mgs]")
+{
+    Cell start, goal;
+    const auto grid = OccupancyGrid::fromAscii({"S...#...", "....#...", "....#..G", "....#..."}, &start, &goal);
+    const auto moves = gridPrimitives(GridConnectivity::Eight, true);
+    for (unsigned int m : {1u, 2u, 5u})
+    {
+        const GridProblem problem = makeGridProblem(grid, start, goal);
+        auto mgs = makeGridMgs(problem, moves, 3.0, m);
+        mgs->setRoots("6,0;1,3");  // one root on the goal side, one on the start side
+        const MgsRun run = solveAndCheck(*mgs, problem, moves);
+        CHECK(run.status == ob::PlannerStatus::ABORT);  // "no solution on this lattice" (INFEASIBLE from 1.6)
+        // The anchor exhausted its side: every free cell left of the wall was expanded by some sub-graph.
+        CHECK(run.expansions >= 16);
+    }
+}
+
+TEST_CASE("MGS statuses: invalid start, timeout, node cap", "[mgs]")
+{
+    Cell start, goal;
+    auto grid = OccupancyGrid::fromAscii(WALL_MAP, &start, &goal);
+    const auto moves = gridPrimitives(GridConnectivity::Eight, true);
+    {
+        auto blocked = grid;
+        blocked.setBlocked(start, true);
+        const GridProblem problem = makeGridProblem(blocked, start, goal);
+        auto mgs = makeGridMgs(problem, moves, 2.0, 3);
+        CHECK(mgs->solve(1.0) == ob::PlannerStatus::INVALID_START);
+    }
+    {
+        const GridProblem problem = makeGridProblem(grid, start, goal);
+        auto mgs = makeGridMgs(problem, moves, 2.0, 3);
+        CHECK(mgs->solve(ob::PlannerTerminationCondition([] { return true; })) == ob::PlannerStatus::TIMEOUT);
+        // The second solve continues the same search and finishes it.
+        CHECK(mgs->solve(10.0) == ob::PlannerStatus::EXACT_SOLUTION);
+    }
+    {
+        const GridProblem problem = makeGridProblem(grid, start, goal);
+        auto mgs = makeGridMgs(problem, moves, 2.0, 3);
+        mgs->setMaxNodes(20);
+        CHECK(mgs->solve(10.0) == ob::PlannerStatus::ABORT);
+        CHECK(mgs->search()->nodes().size() >= 20);
+    }
+}
+
+TEST_CASE("MGS clear() forgets the search and a new solve() gives the same answer", "[mgs]")
+{
+    Cell start, goal;
+    const auto grid = OccupancyGrid::fromAscii(WALL_MAP, &start, &goal);
+    const auto moves = gridPrimitives(GridConnectivity::Eight, false);
+    const GridProblem problem = makeGridProblem(grid, start, goal);
+    auto mgs = makeGridMgs(problem, moves, 5.0, 3);
+    mgs->setRoots("10,6");
+    const MgsRun first = solveAndCheck(*mgs, problem, moves);
+    REQUIRE(first.status == ob::PlannerStatus::EXACT_SOLUTION);
+    // Solving again without clear() returns the same solution without searching.
+    const std::size_t expansions = mgs->search()->stats().expansions;
+    CHECK(mgs->solve(1.0) == ob::PlannerStatus::EXACT_SOLUTION);
+    CHECK(mgs->search()->stats().expansions == expansions);
+    mgs->clear();
+    CHECK(mgs->search() == nullptr);
+    problem.pdef->clearSolutionPaths();
+    const MgsRun second = solveAndCheck(*mgs, problem, moves);
+    REQUIRE(second.status == ob::PlannerStatus::EXACT_SOLUTION);
+    CHECK(second.states == first.states);
+    CHECK(second.expansions == first.expansions);
+}
+
+TEST_CASE("MGS planner data: counters, vertices tagged by sub-graph", "[mgs]")
+{
+    Cell start, goal;
+    const auto grid = OccupancyGrid::fromAscii(WALL_MAP, &start, &goal);
+    const auto moves = gridPrimitives(GridConnectivity::Eight, true);
+    const GridProblem problem = makeGridProblem(grid, start, goal);
+    auto mgs = makeGridMgs(problem, moves, 10.0, 4);
+    mgs->setRoots("10,6");
+    mgs->setMaxNodes(100000);
+    REQUIRE(mgs->solve(10.0) == ob::PlannerStatus::EXACT_SOLUTION);
+    CHECK(mgs->getName() == "MGS");
+    ob::PlannerData data(problem.si);
+    mgs->getPlannerData(data);
+    for (const char* key : {"expansions INTEGER", "anchor_expansions INTEGER", "connect_expansions INTEGER",
+                            "merges INTEGER", "subgraphs INTEGER", "connect_attempts INTEGER",
+                            "collision_checks INTEGER", "time_expand REAL", "time_connect REAL", "time_merge REAL",
+                            "time_bookkeeping REAL", "root_selection_time REAL"})
+    {
+        INFO(key);
+        REQUIRE(data.properties.count(key) == 1);
+        CHECK(data.properties[key].find_first_of(",;") == std::string::npos);
+    }
+    const auto& stats = mgs->search()->stats();
+    CHECK(std::stoul(data.properties["subgraphs INTEGER"]) == 3);
+    CHECK(stats.expansions == stats.anchorExpansions + stats.connectExpansions);
+    CHECK(data.properties["expansions INTEGER"] == std::to_string(stats.expansions));
+    CHECK(data.numStartVertices() == 1);
+    CHECK(data.numGoalVertices() == 1);
+    std::size_t members = 0;
+    for (std::size_t i = 0; i < mgs->search()->subgraphCount(); ++i)
+        if (mgs->search()->subgraph(i).active())
+            members += mgs->search()->subgraph(i).members().size();
+    CHECK(data.numVertices() <= members);
+    CHECK(data.numVertices() > 10);
+    for (unsigned int i = 0; i < data.numVertices(); ++i)
+    {
+        const int tag = data.getVertex(i).getTag();
+        REQUIRE(tag >= 0);
+        REQUIRE(static_cast<std::size_t>(tag) < mgs->search()->subgraphCount());
+        CHECK(mgs->search()->subgraph(tag).active());
+    }
+}
+
+TEST_CASE("MGS parameters are validated and settable as strings", "[mgs]")
+{
+    Cell start, goal;
+    const auto grid = OccupancyGrid::fromAscii(WALL_MAP, &start, &goal);
+    const GridProblem problem = makeGridProblem(grid, start, goal);
+    MGS mgs(problem.si);
+    CHECK(mgs.getEpsilon() == 50.0);
+    CHECK(mgs.getMaxSubgraphs() == 10);
+    CHECK(mgs.getRootSelection() == "goal");
+    CHECK_THROWS_AS(mgs.setEpsilon(0.5), InputError);
+    CHECK_THROWS_AS(mgs.setMaxSubgraphs(0), InputError);
+    CHECK_THROWS_AS(mgs.setMaxSubgraphs(65), InputError);
+    CHECK_THROWS_AS(mgs.setRootSelection("workspace"), InputError);  // no workspace selector installed
+    CHECK_THROWS_AS(mgs.setRoots("1,2;3,x"), InputError);
+    CHECK(mgs.params().setParam("epsilon", "3.5"));
+    CHECK(mgs.getEpsilon() == 3.5);
+    CHECK(mgs.params().setParam("max_subgraphs", "5"));
+    CHECK(mgs.getMaxSubgraphs() == 5);
+    CHECK(mgs.params().setParam("roots", "1,2;3,4"));
+    CHECK(mgs.getFixedRoots() == std::vector<std::vector<double>>{{1, 2}, {3, 4}});
+    CHECK(mgs.getRootSelection() == "fixed");
+    CHECK(mgs.params().setParam("root_selection", "none"));
+    CHECK(mgs.getRootSelection() == "none");
+    CHECK(mgs.params().setParam("connect_radius", "2.5"));
+    CHECK(mgs.getConnectRadius() == 2.5);
+}
