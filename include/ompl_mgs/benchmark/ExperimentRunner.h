@@ -1,0 +1,42 @@
+#pragma once
+// One benchmark experiment: one query, every planner, through ompl::tools::Benchmark with a SimpleSetup of its
+// own. Benchmark's simplification (shortcutting) is applied to every planner alike; the post-run event adds
+// the properties of RunProperties.h; the log is written to a temporary file and moved into place when done.
+
+#include <ompl_mgs/benchmark/BenchmarkConfig.h>
+#include <ompl_mgs/benchmark/RunProperties.h>
+
+#include <ompl/base/Planner.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/SpaceInformation.h>
+
+#include <functional>
+#include <string>
+#include <tuple>
+#include <vector>
+
+namespace ompl_mgs
+{
+    /// Makes a configured planner for a configuration entry (registry name, parameters) on si.
+    using PlannerFactory =
+        std::function<ompl::base::PlannerPtr(const PlannerSpec& spec, const ompl::base::SpaceInformationPtr& si)>;
+
+    struct ExperimentSpec
+    {
+        std::string name;  ///< experiment name (also the log file name)
+        /// Experiment columns of the database: (name, SQL type, value), e.g. ("scenario", "TEXT", "shelf").
+        std::vector<std::tuple<std::string, std::string, std::string>> parameters;
+        ompl::base::SpaceInformationPtr si;
+        ompl::base::ProblemDefinitionPtr problem;
+        std::vector<PlannerSpec> planners;
+        double timeLimit{5.0};
+        unsigned int runs{5};
+        double maxMemoryMb{4096.0};
+        bool simplify{true};
+        PathMeasurement measurement;
+    };
+
+    /// Runs the experiment and writes its OMPL log to logFile. Every planner is named by its label (the log
+    /// says geometric_<label>). @throws std::runtime_error when the log cannot be written
+    void runExperiment(const ExperimentSpec& spec, const PlannerFactory& factory, const std::string& logFile);
+}  // namespace ompl_mgs

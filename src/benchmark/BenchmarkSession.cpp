@@ -1,0 +1,191 @@
+#include <ompl_mgs/InputError.h>
+#include <ompl_mgs/benchmark/BenchmarkSession.h>
+#include <ompl_mgs/benchmark/ExperimentRunner.h>
+#include <ompl_mgs/benchmark/GroupJointLimits.h>
+#include <ompl_mgs/benchmark/LogStore.h>
+#include <ompl_mgs/benchmark/ProgressReporter.h>
+#include <ompl_mgs/benchmark/QueryPerturbation.h>
+#include <ompl_mgs/scene/RequestYaml.h>
+#include <ompl_mgs/scene/SceneYaml.h>
+
+#include <ompl/util/String.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+
+namespace fs = std::filesystem;
+
+namespace ompl_mgs
+{
+    BenchmarkSession::BenchmarkSession(BenchmarkConfig config, SessionOptions options, PlannerRegistry registry,
+                                       ProblemContext::PoseGoalFactory poseGoals)
+      : config_(std::move(config))
+      , options_(std::move(options))
+      , registry_(std::move(registry))
+      , poseGoals_(std::move(poseGoals))
+    {
+        if (options_.timeLimit)
+        {
+            if (!(*options_.timeLimit > 0.0))
+                throw InputError("--time", "must be positive");
+            config_.timeLimit = *options_.timeLimit;
+        }
+        if (options_.runs)
+        {
+            if (*options_.runs == 0)
+                throw InputError("--runs", "must be at least 1");
+            config_.runs = *options_.runs;
+        }
+        if (!options_.planners.empty())
+        {
+            std::vector<PlannerSpec> kept;
+            for (const std::string& label : options_.planners)
+            {
+                auto found = std::find_if(config_.planners.begin(), config_.planners.end(),
+                                          [&](const PlannerSpec& p) { return p.label == label; });
+                if (found == config_.planners.end())
+                {
+                    std::string known;
+                    for (const PlannerSpec& p : config_.planners)
+                        known += (known.empty() ? "" : ", ") + p.label;
+                    throw InputError("--planners", "'" + label + "' is not a planner of " + config_.file +
+                                                       " (labels: " + known + ")");
+                }
+                if (std::none_of(kept.begin(), kept.end(), [&](const PlannerSpec& p) { return p.label == label; }))
+                    kept.push_back(*found);
+            }
+            config_.planners = kept;
+        }
+        for (std::size_t i = 0; i < config_.planners.size(); ++i)
+            if (!registry_.contains(config_.planners[i].name))
+            {
+                std::string known;
+                for (const std::string& n : registry_.names())
+                    known += (known.empty() ? "" : ", ") + n;
+                throw InputError(config_.file + ": planners[" + std::to_string(i) + "].name",
+                                 "unknown planner '" + config_.planners[i].name + "' (known: " + known + ")");
+            }
+        output_ = options_.output.empty() ? config_.output : fs::absolute(options_.output).lexically_normal().string();
+        if (output_.empty())
+            throw InputError(config_.file + ": output", "missing: give an output folder here or with --out");
+
+        std::vector<QuerySpec> base = firstQueriesPerScenario(listQueries(config_), options_.problemsPerScenario);
+        // Read every scene and request now: a broken file fails the benchmark before hours of runs, not after.
+        for (const QuerySpec& q : base)
+        {
+            readPlanningScene(q.scene);
+            readMotionPlanRequest(q.request);
+        }
+        queries_ = options_.shard.select(withPerturbedCopies(base, config_.perturbation.count));
+    }
+
+    ompl::base::PlannerPtr BenchmarkSession::makePlanner(const PlannerSpec& spec,
+                                                         const ompl::base::SpaceInformationPtr& si) const
+    {
+        ompl::base::PlannerPtr planner = registry_.create(spec.name, si);
+        std::vector<std::string> settings;
+        for (const auto& [key, value] : spec.params)
+            settings.push_back(key + "=" + value);
+        std::size_t index = 0;
+        while (config_.planners[index].label != spec.label)
+            ++index;
+        applyPlannerParams(*planner, settings, config_.file + ": planners[" + std::to_string(index) + "].params");
+        return planner;
+    }
+
+    SessionSummary BenchmarkSession::run(std::ostream& progress, bool terminal)
+    {
+        SessionSummary summary;
+        summary.queries = static_cast<unsigned int>(queries_.size());
+        summary.outputFolder = output_;
+        const LogStore store(output_);
+        store.removeTemporaries();
+
+        PackageResolver packages;
+        for (const auto& [name, dir] : config_.robot.packages)
+            packages.addPackage(name, dir);
+        // The robot is read once; scenes and requests per query.
+        const std::shared_ptr<const RobotModel> robot =
+            RobotModel::load(config_.robot.urdf, config_.robot.srdf, packages);
+
+        ProgressReporter reporter(progress, summary.queries, terminal);
+        const PlannerFactory factory = [this](const PlannerSpec& spec, const ompl::base::SpaceInformationPtr& si) {
+            return makePlanner(spec, si);
+        };
+        // Perturbed copies follow their query: keep the query's context for them.
+        std::shared_ptr<ProblemContext> context;
+        std::string contextOf;
+        for (const QuerySpec& query : queries_)
+        {
+            const std::string name = query.experimentName();
+            if (options_.resume && store.has(name))
+            {
+                ++summary.skipped;
+                reporter.queryDone(name, 0.0, true);
+                continue;
+            }
+            const auto started = std::chrono::steady_clock::now();
+            if (!context || contextOf != query.baseName())
+            {
+                context = ProblemContext::build(robot, readPlanningScene(query.scene), query.scene,
+                                                readMotionPlanRequest(query.request), query.request,
+                                                config_.robot.group, packages);
+                contextOf = query.baseName();
+            }
+            ompl::base::ProblemDefinitionPtr problem = context->makeProblemDefinition(poseGoals_);
+            if (query.perturbation > 0)
+            {
+                problem = perturbedProblem(problem, config_.perturbation, query.baseName(), query.perturbation);
+                if (!problem)
+                {
+                    ++summary.invalidPerturbations;
+                    reporter.queryDone(name + " (no valid perturbation)", 0.0, false);
+                    continue;
+                }
+            }
+
+            ExperimentSpec spec;
+            spec.name = name;
+            spec.parameters = {{"scenario", "TEXT", query.scenario},
+                               {"query_id", "TEXT", query.id},
+                               {"base_query", "TEXT", query.baseName()},
+                               {"perturbation", "INTEGER", std::to_string(query.perturbation)},
+                               {"cost_dt", "REAL", ompl::toString(config_.timing.dt)}};
+            spec.si = context->si;
+            spec.problem = problem;
+            spec.planners = config_.planners;
+            spec.timeLimit = config_.timeLimit;
+            spec.runs = config_.runs;
+            spec.maxMemoryMb = config_.maxMemoryMb;
+            spec.simplify = config_.simplify;
+            spec.measurement.limits =
+                groupJointLimits(*robot, context->group, *context->space, config_.timing, config_.file);
+            spec.measurement.dt = config_.timing.dt;
+            runExperiment(spec, factory, store.temporaryPath(name));
+            store.commit(name);
+            ++summary.ran;
+            reporter.queryDone(name, std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(),
+                               false);
+        }
+        reporter.finish();
+
+        if (options_.statistics)
+        {
+            const std::vector<std::string> logs = store.logs();
+            if (logs.empty())
+                return summary;
+            const std::string database = (fs::path(output_) / "results.db").string();
+            summary.statisticsStatus = makeStatisticsDatabase(
+                logs, database, true, (fs::path(output_) / "statistics.log").string(), options_.statisticsTool);
+            if (summary.statisticsStatus == 0)
+            {
+                summary.database = database;
+                const std::string pdf = (fs::path(output_) / "results.pdf").string();
+                if (fs::exists(pdf))
+                    summary.plots = pdf;
+            }
+        }
+        return summary;
+    }
+}  // namespace ompl_mgs

@@ -1,0 +1,45 @@
+#include <ompl_mgs/benchmark/ExperimentRunner.h>
+
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/tools/benchmark/Benchmark.h>
+
+#include <stdexcept>
+
+namespace ompl_mgs
+{
+    void runExperiment(const ExperimentSpec& spec, const PlannerFactory& factory, const std::string& logFile)
+    {
+        ompl::geometric::SimpleSetup setup(spec.si);
+        setup.getProblemDefinition() = spec.problem;
+
+        std::vector<ompl::base::PlannerPtr> planners;
+        for (const PlannerSpec& p : spec.planners)
+        {
+            ompl::base::PlannerPtr planner = factory(p, spec.si);
+            planner->setName(p.label);
+            planners.push_back(planner);
+        }
+        // SimpleSetup::setup (called by Benchmark) would otherwise allocate a default planner of its own.
+        if (!planners.empty())
+            setup.setPlanner(planners.front());
+
+        ompl::tools::Benchmark benchmark(setup, spec.name);
+        for (const auto& [name, type, value] : spec.parameters)
+            benchmark.addExperimentParameter(name, type, value);
+        for (const ompl::base::PlannerPtr& planner : planners)
+            benchmark.addPlanner(planner);
+        const PathMeasurement measurement = spec.measurement;
+        benchmark.setPostRunEvent(
+            [&setup, measurement](const ompl::base::PlannerPtr&, ompl::tools::Benchmark::RunProperties& run) {
+                addPathProperties(setup, measurement, run);
+            });
+
+        ompl::tools::Benchmark::Request request(spec.timeLimit, spec.maxMemoryMb, spec.runs);
+        request.displayProgress = false;    // mgs_benchmark reports progress per query itself
+        request.saveConsoleOutput = false;  // no console files in the working directory
+        request.simplify = spec.simplify;
+        benchmark.benchmark(request);
+        if (!benchmark.saveResultsToFile(logFile.c_str()))
+            throw std::runtime_error("cannot write the benchmark log '" + logFile + "'");
+    }
+}  // namespace ompl_mgs

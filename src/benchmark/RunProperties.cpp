@@ -1,0 +1,31 @@
+#include <ompl_mgs/benchmark/JointWaypoints.h>
+#include <ompl_mgs/benchmark/PathCost.h>
+#include <ompl_mgs/benchmark/PathRecheck.h>
+#include <ompl_mgs/benchmark/RunProperties.h>
+
+#include <ompl/util/String.h>
+
+namespace ompl_mgs
+{
+    void addPathProperties(const ompl::geometric::SimpleSetup& setup, const PathMeasurement& measurement,
+                           ompl::tools::Benchmark::RunProperties& run)
+    {
+        if (!setup.haveExactSolutionPath())
+            return;
+        // SimpleSetup::getSolutionPath is not const in OMPL 1.5; the problem definition gives the same path.
+        const auto path = std::dynamic_pointer_cast<ompl::geometric::PathGeometric>(
+            setup.getProblemDefinition()->getSolutionPath());
+        if (!path)
+            return;
+        const ompl::base::StateSpace& space = *setup.getStateSpace();
+        const Trajectory trajectory = parameterizeTrapezoidal(jointWaypoints(space, *path), measurement.limits);
+        const PathCost cost = computePathCost(trajectory, measurement.dt);
+        run[runprop::PAPER_COST] = ompl::toString(cost.total);
+        run[runprop::PATH_LENGTH] = ompl::toString(cost.length);
+        run[runprop::VELOCITY_SUM] = ompl::toString(cost.velocity);
+        run[runprop::ACCELERATION_SUM] = ompl::toString(cost.acceleration);
+        run[runprop::DURATION] = ompl::toString(trajectory.duration());
+        run[runprop::VALID_FINE] =
+            isPathValidFine(*setup.getSpaceInformation(), *path, measurement.recheckFactor) ? "1" : "0";
+    }
+}  // namespace ompl_mgs
