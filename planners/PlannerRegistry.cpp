@@ -124,9 +124,22 @@ namespace ompl_mgs
                 throw InputError(where + ": " + key, "unknown parameter of " + planner.getName() +
                                                          " (valid: " + joined(valid) + ")");
             }
-            if (!params.setParam(key, value))
-                throw InputError(where + ": " + key,
-                                 "value '" + value + "' rejected by " + planner.getName());
+            bool accepted = false;
+            try
+            {
+                accepted = params.setParam(key, value);
+            }
+            catch (const InputError&)
+            {
+                throw;
+            }
+            catch (const std::exception& e)
+            {
+                // OMPL reports unparsable numbers by exception; say which key and value.
+                throw InputError(where + ": " + key, "value '" + value + "' rejected: " + e.what());
+            }
+            if (!accepted)
+                throw InputError(where + ": " + key, "value '" + value + "' rejected by " + planner.getName());
         }
     }
 }  // namespace ompl_mgs
