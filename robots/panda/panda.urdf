@@ -33,7 +33,7 @@
       <geometry><capsule radius="0.065" length="0.1"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0825 0 0" rpy="0 0 0"/>
+      <origin xyz="0.0825 0 0" rpy="-1.5707963268 0 0"/>
       <geometry><capsule radius="0.065" length="0.1"/></geometry>
     </collision>
   </link>

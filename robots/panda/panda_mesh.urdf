@@ -33,7 +33,7 @@
       <geometry><mesh filename="package://panda/meshes/panda_link3_0.stl"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0825 0 0" rpy="0 0 0"/>
+      <origin xyz="0.0825 0 0" rpy="-1.5707963268 0 0"/>
       <geometry><mesh filename="package://panda/meshes/panda_link3_1.stl"/></geometry>
     </collision>
   </link>

@@ -89,6 +89,7 @@ namespace ompl_mgs
             }
             space->setBounds(bounds);
             space->setName(group.name);
+            space->setup();
             return space;
         }
 
@@ -122,6 +123,7 @@ namespace ompl_mgs
         }
         space->setName(group.name);
         space->lock();
+        space->setup();  // value locations, so that copyToReals works before a SpaceInformation exists
         return space;
     }
 

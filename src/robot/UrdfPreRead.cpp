@@ -240,6 +240,9 @@ namespace ompl_mgs
                 const std::string jointName = attribute(element, "name", where + " <joint>");
                 const std::string jointWhere = where + ": joint '" + jointName + "'";
                 checkJointNumbers(element, jointWhere);
+                const std::string type = attribute(element, "type", jointWhere);
+                if ((type == "revolute" || type == "prismatic") && element.find("limit") == element.not_found())
+                    throw InputError(jointWhere, "a " + type + " joint needs <limit lower upper effort velocity>");
                 const auto parent = element.find("parent");
                 const auto child = element.find("child");
                 if (parent == element.not_found() || child == element.not_found())

@@ -1,0 +1,137 @@
+// URDF reading: joint types, limits, link tree, and the messages for malformed input.
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include <ompl_mgs/InputError.h>
+#include <ompl_mgs/robot/RobotModel.h>
+
+#include "robot/RobotTestFiles.h"
+
+using namespace ompl_mgs;
+using namespace ompl_mgs_test;
+
+namespace
+{
+    const char* const twoJoints = R"(
+  <link name="base"/><link name="l1"/><link name="l2"/><link name="l3"/>
+  <joint name="rev" type="revolute"><parent link="base"/><child link="l1"/><axis xyz="0 0 2"/>
+    <limit lower="-1.5" upper="2" effort="10" velocity="1.25"/></joint>
+  <joint name="cont" type="continuous"><parent link="l1"/><child link="l2"/><origin xyz="0 0 1"/></joint>
+  <joint name="fix" type="fixed"><parent link="l2"/><child link="l3"/></joint>)";
+
+    /// Runs f, expects an InputError and returns its message.
+    template <typename F>
+    std::string errorOf(F f)
+    {
+        try
+        {
+            f();
+        }
+        catch (const InputError& e)
+        {
+            return e.what();
+        }
+        return "no error";
+    }
+
+    bool contains(const std::string& text, const std::string& part)
+    {
+        return text.find(part) != std::string::npos;
+    }
+}  // namespace
+
+TEST_CASE("URDF joints, variables and limits", "[robot][urdf]")
+{
+    const auto model = RobotModel::fromStrings(urdf(twoJoints, "two"), "", PackageResolver(), ".");
+    CHECK(model->name() == "two");
+    REQUIRE(model->linkCount() == 4);
+    CHECK(model->linkName(0) == "base");
+    REQUIRE(model->jointCount() == 3);
+    REQUIRE(model->variableCount() == 2);
+    CHECK(model->variableNames() == std::vector<std::string>{"rev", "cont"});
+    CHECK(model->variableIndex("cont") == 1);
+    CHECK(model->variableIndex("fix") == -1);
+    CHECK(model->variableLower(0) == -1.5);
+    CHECK(model->variableUpper(0) == 2);
+    CHECK(model->variableBounded(0));
+    CHECK_FALSE(model->variableBounded(1));
+    CHECK(model->variableIsAngle(1));
+    CHECK(model->maxVelocity(0) == 1.25);
+    CHECK(model->maxVelocity(1) == 0);  // no <limit>
+    CHECK(model->defaultPositions() == std::vector<double>{0.0, 0.0});
+
+    const Joint& rev = model->joint(model->jointIndex("rev"));
+    CHECK(rev.type == JointType::Revolute);
+    CHECK(rev.axis.isApprox(Eigen::Vector3d::UnitZ()));  // normalised
+    CHECK(rev.firstVariable == 0);
+    CHECK(rev.variableCount == 1);
+    const Joint& fix = model->joint(model->jointIndex("fix"));
+    CHECK(fix.type == JointType::Fixed);
+    CHECK(fix.firstVariable == -1);
+    CHECK(model->linkName(fix.parentLink) == "l2");
+    CHECK(model->linkName(fix.childLink) == "l3");
+    CHECK(model->joint(model->jointIndex("cont")).origin.translation().isApprox(Eigen::Vector3d(0, 0, 1)));
+    CHECK(model->jointIndex("nope") == -1);
+    CHECK(model->linkIndex("nope") == -1);
+}
+
+TEST_CASE("Default positions are zero clamped into the limits", "[robot][urdf]")
+{
+    const auto model = RobotModel::fromStrings(urdf(R"(
+  <link name="a"/><link name="b"/>
+  <joint name="j" type="prismatic"><parent link="a"/><child link="b"/>
+    <limit lower="0.2" upper="0.5" effort="1" velocity="1"/></joint>)"),
+                                               "", PackageResolver(), ".");
+    CHECK(model->defaultPositions() == std::vector<double>{0.2});
+}
+
+TEST_CASE("Malformed URDF input throws InputError naming file and element", "[robot][urdf][errors]")
+{
+    const std::string dir = scratchDir("urdf_errors");
+    auto load = [&](const std::string& name, const std::string& text) {
+        const std::string path = writeFile(dir, name, text);
+        return errorOf([&] { RobotModel::load(path, ""); });
+    };
+
+    CHECK(contains(errorOf([&] { RobotModel::load(dir + "/missing.urdf", ""); }), dir + "/missing.urdf"));
+    const std::string malformed = load("malformed.urdf", "<robot name=\"x\">\n<link name=\"a\">\n</robot>");
+    CHECK(contains(malformed, dir + "/malformed.urdf:"));
+    CHECK(contains(malformed, "malformed XML"));
+    CHECK(contains(load("norobot.urdf", "<robo/>"), "no <robot> element"));
+
+    const std::string nanOrigin = load("nan.urdf", urdf(R"(<link name="a"/><link name="b"/>
+  <joint name="j" type="fixed"><parent link="a"/><child link="b"/><origin xyz="0 nan 0"/></joint>)"));
+    CHECK(contains(nanOrigin, dir + "/nan.urdf: joint 'j' origin xyz"));
+    const std::string nanLimit = load("nanlimit.urdf", urdf(R"(<link name="a"/><link name="b"/>
+  <joint name="j" type="revolute"><parent link="a"/><child link="b"/>
+    <limit lower="0" upper="NaN" effort="1" velocity="1"/></joint>)"));
+    CHECK(contains(nanLimit, "joint 'j' limit upper"));
+    CHECK(contains(load("badnumber.urdf", urdf(R"(<link name="a"/><link name="b"/>
+  <joint name="j" type="fixed"><parent link="a"/><child link="b"/><origin xyz="0 0"/></joint>)")),
+                   "expected 3 numbers"));
+    CHECK(contains(load("unknownlink.urdf", urdf(R"(<link name="a"/>
+  <joint name="j" type="fixed"><parent link="a"/><child link="zz"/></joint>)")),
+                   "joint 'j' <child>: unknown link 'zz'"));
+    CHECK(contains(load("tworoots.urdf", urdf(R"(<link name="a"/><link name="b"/>)")),
+                   "one root, found 'a', 'b'"));
+    CHECK(contains(load("twoparents.urdf", urdf(R"(<link name="a"/><link name="b"/><link name="c"/>
+  <joint name="j1" type="fixed"><parent link="a"/><child link="c"/></joint>
+  <joint name="j2" type="fixed"><parent link="b"/><child link="c"/></joint>)")),
+                   "already has parent joint"));
+    CHECK(contains(load("duplicate.urdf", urdf(R"(<link name="a"/><link name="a"/>)")), "link 'a': link defined twice"));
+    CHECK(contains(load("nolimit.urdf", urdf(R"(<link name="a"/><link name="b"/>
+  <joint name="j" type="revolute"><parent link="a"/><child link="b"/></joint>)")),
+                   dir + "/nolimit.urdf: joint 'j': a revolute joint needs <limit"));
+    CHECK(contains(load("reversed.urdf", urdf(R"(<link name="a"/><link name="b"/>
+  <joint name="j" type="prismatic"><parent link="a"/><child link="b"/>
+    <limit lower="1" upper="0" effort="1" velocity="1"/></joint>)")),
+                   "joint 'j' limit: lower is above upper"));
+    CHECK(contains(load("badmimic.urdf", urdf(R"(<link name="a"/><link name="b"/>
+  <joint name="j" type="revolute"><parent link="a"/><child link="b"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/><mimic joint="ghost"/></joint>)")),
+                   "joint 'j' mimic: unknown joint 'ghost'"));
+    CHECK(contains(load("zeroaxis.urdf", urdf(R"(<link name="a"/><link name="b"/>
+  <joint name="j" type="continuous"><parent link="a"/><child link="b"/><axis xyz="0 0 0"/></joint>)")),
+                   "axis is zero"));
+}
