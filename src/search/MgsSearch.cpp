@@ -145,6 +145,25 @@ namespace ompl_mgs
         return primitives_.costPerLength() * lattice_.distance(nodes_->values(a), nodes_->values(b));
     }
 
+    double MgsSearch::connectionCost(NodeId a, NodeId b) const
+    {
+        // A straight connection that happens to be one primitive move costs what that move costs, so the same
+        // motion is never priced two ways; any other connection costs its length at the cheapest rate.
+        if (nodes_->onLattice(a) && nodes_->onLattice(b))
+        {
+            const LatticeCoord* ca = nodes_->coords(a);
+            const LatticeCoord* cb = nodes_->coords(b);
+            for (std::size_t i = 0; i < primitives_.size(); ++i)
+            {
+                if (!lattice_.applyDelta(ca, primitives_.delta(i), coordsScratch_.data()))
+                    continue;
+                if (std::equal(coordsScratch_.begin(), coordsScratch_.end(), cb))
+                    return primitives_.cost(i);
+            }
+        }
+        return edgeCostOffLattice(a, b);
+    }
+
     double MgsSearch::bookkeepingClock() const
     {
         double total = keySeconds_ + retiredFrontierSeconds_;
@@ -394,7 +413,7 @@ namespace ompl_mgs
             if (si_->checkMotion(nodes_->state(id), nodes_->state(n.key)))
             {
                 ++stats_.connections;
-                out.push_back(Connection{other->id(), n.key, edgeCostOffLattice(id, n.key)});
+                out.push_back(Connection{other->id(), n.key, connectionCost(id, n.key)});
             }
         }
     }
@@ -439,8 +458,15 @@ namespace ompl_mgs
             else
                 enqueue(receiver, id);
         }
-        else if (status == NodeStatus::Open && g < receiver.g(id))
-            receiver.setCost(id, g, parent);
+        else if (status == NodeStatus::Open)
+        {
+            if (g < receiver.g(id))
+                receiver.setCost(id, g, parent);
+            // Expanded by the absorbed graph: its successors arrive with this merge, so expanding it again in
+            // a connect search would be wasted (and break the at-most-twice bound).
+            if (absorbed.status(id) == NodeStatus::Closed && receiver.queued(id))
+                closeNode(receiver, id);
+        }
     }
 
     void MgsSearch::merge(SubGraph& receiver, SubGraph& absorbed, NodeId mergePoint)

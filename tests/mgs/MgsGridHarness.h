@@ -50,6 +50,16 @@ namespace ompl_mgs
             return v;
         }
 
+        /// Motion checks every 0.095 cells: an odd number of samples on every 8-/26-connected move, so no
+        /// sample falls on a move's exact midpoint (which rounds to an off-diagonal cell in mixed directions)
+        /// and the checked lattice is exactly the graph gridDijkstra searches.
+        constexpr double CHECK_STEP_CELLS = 0.095;
+
+        inline GridProblem makeProblem(const OccupancyGrid& grid, const Cell& start, const Cell& goal)
+        {
+            return makeGridProblem(grid, start, goal, CHECK_STEP_CELLS);
+        }
+
         /// The cost of one path edge as the planner defines it: a primitive's cost when the move is one,
         /// otherwise costPerLength times its length (connecting and off-lattice edges).
         inline double edgeCost(const std::vector<double>& a, const std::vector<double>& b,

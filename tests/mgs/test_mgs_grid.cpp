@@ -31,7 +31,7 @@ TEST_CASE("MGS with epsilon 1 finds the optimal cost on an open grid", "[mgs]")
         Cell start, goal;
         const auto grid = OccupancyGrid::fromAscii({"S.........", "..........", "..........", ".........G"}, &start, &goal);
         const auto moves = gridPrimitives(GridConnectivity::Eight, lengthCosts);
-        const GridProblem problem = makeGridProblem(grid, start, goal);
+        const GridProblem problem = makeProblem(grid, start, goal);
         auto mgs = makeGridMgs(problem, moves, 1.0, 2);  // anchor + goal: bidirectional
         const MgsRun run = solveAndCheck(*mgs, problem, moves);
         REQUIRE(run.status == ob::PlannerStatus::EXACT_SOLUTION);
@@ -47,7 +47,7 @@ TEST_CASE("MGS merges a root placed in the gap and reports a continuous path", "
     Cell start, goal;
     const auto grid = OccupancyGrid::fromAscii(WALL_MAP, &start, &goal);
     const auto moves = gridPrimitives(GridConnectivity::Eight, true);
-    const GridProblem problem = makeGridProblem(grid, start, goal);
+    const GridProblem problem = makeProblem(grid, start, goal);
     auto mgs = makeGridMgs(problem, moves, 10.0, 4);
     mgs->setRoots("10,6");  // the gap
     CHECK(mgs->getRootSelection() == "fixed");
@@ -71,7 +71,7 @@ TEST_CASE("MGS reports no solution when the goal is walled off", "[mgs]")
     const auto moves = gridPrimitives(GridConnectivity::Eight, true);
     for (unsigned int m : {1u, 2u, 5u})
     {
-        const GridProblem problem = makeGridProblem(grid, start, goal);
+        const GridProblem problem = makeProblem(grid, start, goal);
         auto mgs = makeGridMgs(problem, moves, 3.0, m);
         mgs->setRoots("6,0;1,3");  // one root on the goal side, one on the start side
         const MgsRun run = solveAndCheck(*mgs, problem, moves);
@@ -89,19 +89,19 @@ TEST_CASE("MGS statuses: invalid start, timeout, node cap", "[mgs]")
     {
         auto blocked = grid;
         blocked.setBlocked(start, true);
-        const GridProblem problem = makeGridProblem(blocked, start, goal);
+        const GridProblem problem = makeProblem(blocked, start, goal);
         auto mgs = makeGridMgs(problem, moves, 2.0, 3);
         CHECK(mgs->solve(1.0) == ob::PlannerStatus::INVALID_START);
     }
     {
-        const GridProblem problem = makeGridProblem(grid, start, goal);
+        const GridProblem problem = makeProblem(grid, start, goal);
         auto mgs = makeGridMgs(problem, moves, 2.0, 3);
         CHECK(mgs->solve(ob::PlannerTerminationCondition([] { return true; })) == ob::PlannerStatus::TIMEOUT);
         // The second solve continues the same search and finishes it.
         CHECK(mgs->solve(10.0) == ob::PlannerStatus::EXACT_SOLUTION);
     }
     {
-        const GridProblem problem = makeGridProblem(grid, start, goal);
+        const GridProblem problem = makeProblem(grid, start, goal);
         auto mgs = makeGridMgs(problem, moves, 2.0, 3);
         mgs->setMaxNodes(20);
         CHECK(mgs->solve(10.0) == ob::PlannerStatus::ABORT);
@@ -114,7 +114,7 @@ TEST_CASE("MGS clear() forgets the search and a new solve() gives the same answe
     Cell start, goal;
     const auto grid = OccupancyGrid::fromAscii(WALL_MAP, &start, &goal);
     const auto moves = gridPrimitives(GridConnectivity::Eight, false);
-    const GridProblem problem = makeGridProblem(grid, start, goal);
+    const GridProblem problem = makeProblem(grid, start, goal);
     auto mgs = makeGridMgs(problem, moves, 5.0, 3);
     mgs->setRoots("10,6");
     const MgsRun first = solveAndCheck(*mgs, problem, moves);
@@ -137,7 +137,7 @@ TEST_CASE("MGS planner data: counters, vertices tagged by sub-graph", "[mgs]")
     Cell start, goal;
     const auto grid = OccupancyGrid::fromAscii(WALL_MAP, &start, &goal);
     const auto moves = gridPrimitives(GridConnectivity::Eight, true);
-    const GridProblem problem = makeGridProblem(grid, start, goal);
+    const GridProblem problem = makeProblem(grid, start, goal);
     auto mgs = makeGridMgs(problem, moves, 10.0, 4);
     mgs->setRoots("10,6");
     mgs->setMaxNodes(100000);
@@ -179,7 +179,7 @@ TEST_CASE("MGS parameters are validated and settable as strings", "[mgs]")
 {
     Cell start, goal;
     const auto grid = OccupancyGrid::fromAscii(WALL_MAP, &start, &goal);
-    const GridProblem problem = makeGridProblem(grid, start, goal);
+    const GridProblem problem = makeProblem(grid, start, goal);
     MGS mgs(problem.si);
     CHECK(mgs.getEpsilon() == 50.0);
     CHECK(mgs.getMaxSubgraphs() == 10);

@@ -11,6 +11,7 @@
 //  - A connecting edge, an edge from an off-lattice node (root, goal) and the exact-goal edge cost
 //    PrimitiveSet::costPerLength() times their joint-space length: never more than the lattice path between
 //    their ends, so the admissible heuristic stays admissible, and a path's cost is the sum of its edges.
+//    A connection whose displacement is exactly one primitive costs that primitive.
 //  - MergeSubGraphs relaxes instead of overwriting: a state the receiver already holds keeps the smaller g.
 //  - The merge point of a connect-connect merge keeps its Closed status (no second connect expansion).
 //  - h_connect keys are computed on insertion and lazily re-evaluated when popped (settings).
@@ -120,6 +121,7 @@ namespace ompl_mgs
         void updateFrontierTracking();
         bool goalSatisfied(NodeId id) const;
         double edgeCostOffLattice(NodeId a, NodeId b) const;
+        double connectionCost(NodeId a, NodeId b) const;
 
         ompl::base::SpaceInformationPtr si_;
         const Lattice& lattice_;
@@ -157,7 +159,7 @@ namespace ompl_mgs
         std::vector<std::pair<NodeId, unsigned int>> expansionLog_;
 
         // Scratch (no allocation in the successor loop).
-        std::vector<LatticeCoord> coordsScratch_;
+        mutable std::vector<LatticeCoord> coordsScratch_;
         std::vector<LatticeCoord> baseScratch_;
         std::vector<double> valuesScratch_;
         std::vector<double> expandValues_;
