@@ -4,6 +4,7 @@
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/benchmark/BenchmarkConfig.h>
 #include <ompl_mgs/benchmark/BenchmarkSession.h>
+#include <ompl_mgs/planners/MGS.h>
 #include <ompl_mgs/planners/PlannerRegistry.h>
 
 #include <CLI/CLI.hpp>
@@ -59,8 +60,12 @@ int main(int argc, char** argv)
         options.resume = !noResume;
         options.statistics = !noStatistics;
 
-        ompl_mgs::BenchmarkSession session(std::move(config), std::move(options),
-                                           ompl_mgs::PlannerRegistry::withDefaults());
+        ompl_mgs::PlannerRegistry registry = ompl_mgs::PlannerRegistry::withDefaults();
+        if (!registry.contains("MGS"))
+            registry.add("MGS", [](const ompl::base::SpaceInformationPtr& si) {
+                return std::make_shared<ompl_mgs::MGS>(si);
+            });
+        ompl_mgs::BenchmarkSession session(std::move(config), std::move(options), std::move(registry));
         std::cerr << "mgs_benchmark: " << session.queries().size() << " queries x "
                   << session.config().planners.size() << " planners x " << session.config().runs << " runs, "
                   << session.config().timeLimit << " s each -> " << session.outputFolder() << std::endl;

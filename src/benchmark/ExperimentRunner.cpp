@@ -10,7 +10,14 @@ namespace ompl_mgs
     void runExperiment(const ExperimentSpec& spec, const PlannerFactory& factory, const std::string& logFile)
     {
         ompl::geometric::SimpleSetup setup(spec.si);
-        setup.getProblemDefinition() = spec.problem;
+        // Copied into SimpleSetup's own problem definition: replacing that object leaves OMPL 1.5's SimpleSetup
+        // without a path simplifier (and Benchmark's simplification crashes).
+        const ompl::base::ProblemDefinitionPtr& pdef = setup.getProblemDefinition();
+        for (unsigned int i = 0; i < spec.problem->getStartStateCount(); ++i)
+            pdef->addStartState(spec.problem->getStartState(i));
+        setup.setGoal(spec.problem->getGoal());
+        if (spec.problem->hasOptimizationObjective())
+            setup.setOptimizationObjective(spec.problem->getOptimizationObjective());
 
         std::vector<ompl::base::PlannerPtr> planners;
         for (const PlannerSpec& p : spec.planners)
