@@ -2,7 +2,6 @@
 
 #include <ompl_mgs/InputError.h>
 
-#include <cstring>
 
 namespace ompl_mgs
 {
@@ -18,6 +17,10 @@ namespace ompl_mgs
             x ^= x >> 31;
             return x;
         }
+        constexpr std::uint64_t EMPTY_SLOT = ~std::uint64_t(0);
+
+        std::uint64_t slotOf(NodeId id, std::uint64_t hash) { return (hash & 0xffffffff00000000ULL) | id; }
+        NodeId idOf(std::uint64_t slot) { return static_cast<NodeId>(slot & 0xffffffffULL); }
     }  // namespace
 
     NodeTable::NodeTable(ompl::base::SpaceInformationPtr si, unsigned int dimension)
@@ -25,7 +28,7 @@ namespace ompl_mgs
     {
         if (dimension_ == 0)
             throw InputError("NodeTable", "dimension must be > 0");
-        slots_.assign(1024, INVALID_NODE);
+        slots_.assign(1024, EMPTY_SLOT);
     }
 
     NodeTable::~NodeTable() { clear(); }
@@ -40,35 +43,41 @@ namespace ompl_mgs
 
     bool NodeTable::equal(NodeId id, const LatticeCoord* coords) const
     {
-        return std::memcmp(this->coords(id), coords, sizeof(LatticeCoord) * dimension_) == 0;
+        const LatticeCoord* c = this->coords(id);
+        for (unsigned int i = 0; i < dimension_; ++i)
+            if (c[i] != coords[i])
+                return false;
+        return true;
     }
 
     NodeId NodeTable::find(const LatticeCoord* coords) const
     {
         const std::size_t mask = slots_.size() - 1;
-        for (std::size_t i = hash(coords) & mask;; i = (i + 1) & mask)
+        const std::uint64_t h = hash(coords);
+        const std::uint64_t tag = h & 0xffffffff00000000ULL;
+        for (std::size_t i = h & mask;; i = (i + 1) & mask)
         {
-            const NodeId id = slots_[i];
-            if (id == INVALID_NODE)
+            const std::uint64_t slot = slots_[i];
+            if (slot == EMPTY_SLOT)
                 return INVALID_NODE;
-            if (equal(id, coords))
-                return id;
+            if ((slot & 0xffffffff00000000ULL) == tag && equal(idOf(slot), coords))
+                return idOf(slot);
         }
     }
 
     void NodeTable::grow()
     {
-        std::vector<NodeId> old(slots_.size() * 2, INVALID_NODE);
+        std::vector<std::uint64_t> old(slots_.size() * 2, EMPTY_SLOT);
         old.swap(slots_);
         const std::size_t mask = slots_.size() - 1;
-        for (NodeId id : old)
+        for (std::uint64_t slot : old)
         {
-            if (id == INVALID_NODE)
+            if (slot == EMPTY_SLOT)
                 continue;
-            std::size_t i = hash(coords(id)) & mask;
-            while (slots_[i] != INVALID_NODE)
+            std::size_t i = hash(coords(idOf(slot))) & mask;
+            while (slots_[i] != EMPTY_SLOT)
                 i = (i + 1) & mask;
-            slots_[i] = id;
+            slots_[i] = slot;
         }
     }
 
@@ -88,10 +97,11 @@ namespace ompl_mgs
             if (2 * (hashed_ + 1) > slots_.size())
                 grow();
             const std::size_t mask = slots_.size() - 1;
-            std::size_t i = hash(coords) & mask;
-            while (slots_[i] != INVALID_NODE)
+            const std::uint64_t h = hash(coords);
+            std::size_t i = h & mask;
+            while (slots_[i] != EMPTY_SLOT)
                 i = (i + 1) & mask;
-            slots_[i] = id;
+            slots_[i] = slotOf(id, h);
             ++hashed_;
         }
         return id;
@@ -117,7 +127,7 @@ namespace ompl_mgs
         coords_.clear();
         values_.clear();
         onLattice_.clear();
-        slots_.assign(1024, INVALID_NODE);
+        slots_.assign(1024, EMPTY_SLOT);
         hashed_ = 0;
     }
 
@@ -125,6 +135,6 @@ namespace ompl_mgs
     {
         return coords_.capacity() * sizeof(LatticeCoord) + values_.capacity() * sizeof(double) +
                states_.capacity() * (sizeof(void*) + si_->getStateSpace()->getSerializationLength()) +
-               onLattice_.capacity() + slots_.capacity() * sizeof(NodeId);
+               onLattice_.capacity() + slots_.capacity() * sizeof(std::uint64_t);
     }
 }  // namespace ompl_mgs

@@ -52,7 +52,9 @@ namespace ompl_mgs
         std::vector<double> values_;
         std::vector<ompl::base::State*> states_;
         std::vector<unsigned char> onLattice_;
-        std::vector<NodeId> slots_;  // open addressing, linear probing; size a power of two
+        // Open addressing with linear probing, size a power of two. A slot holds the node id (low 32 bits) and
+        // the high 32 bits of its hash, so most mismatches are rejected without touching the coordinates.
+        std::vector<std::uint64_t> slots_;
         std::size_t hashed_ = 0;
     };
 }  // namespace ompl_mgs
