@@ -29,9 +29,10 @@ namespace ompl_mgs
             int lastIndex = 0;
             for (int v : group.variables)
             {
-                const std::string where = "group '" + group.name + "' variable '" + model.variableNames()[v] + "'";
-                const Joint& joint = model.joint(model.jointIndex(model.variableNames()[v].substr(
-                    0, model.variableNames()[v].find('/'))));
+                const std::string where =
+                    "group '" + group.name + "' variable '" + model.variableNames()[v] + "'";
+                const Joint& joint = model.joint(
+                    model.jointIndex(model.variableNames()[v].substr(0, model.variableNames()[v].find('/'))));
                 if (joint.type == JointType::Floating)
                     throw InputError(where, "floating joints cannot be planned in a group state space");
                 if (model.variableIsAngle(v))
@@ -129,7 +130,7 @@ namespace ompl_mgs
 
     GroupStateMapping::GroupStateMapping(std::shared_ptr<const RobotModel> model, const PlanningGroup& group,
                                          std::vector<double> fixedPositions)
-      : model_(std::move(model)), variables_(group.variables)
+        : model_(std::move(model)), variables_(group.variables)
     {
         const Layout layout = layoutOf(*model_, group);
         for (std::size_t i = 0; i < variables_.size(); ++i)
@@ -146,7 +147,8 @@ namespace ompl_mgs
         fixedPositions_ = std::move(fixedPositions);
     }
 
-    double* GroupStateMapping::valueAddress(const ob::StateSpace& /*space*/, ob::State* state, std::size_t i) const
+    double* GroupStateMapping::valueAddress(const ob::StateSpace& /*space*/, ob::State* state,
+                                            std::size_t i) const
     {
         const Slot& slot = slots_[i];
         ob::State* component =
@@ -156,7 +158,8 @@ namespace ompl_mgs
         return &component->as<ob::RealVectorStateSpace::StateType>()->values[slot.index];
     }
 
-    void GroupStateMapping::toFull(const ob::StateSpace& space, const ob::State* state, double* fullPositions) const
+    void GroupStateMapping::toFull(const ob::StateSpace& space, const ob::State* state,
+                                   double* fullPositions) const
     {
         for (std::size_t i = 0; i < fixedPositions_.size(); ++i)
             fullPositions[i] = fixedPositions_[i];
@@ -164,7 +167,8 @@ namespace ompl_mgs
             fullPositions[variables_[i]] = *valueAddress(space, const_cast<ob::State*>(state), i);
     }
 
-    void GroupStateMapping::fromFull(const ob::StateSpace& space, const double* fullPositions, ob::State* state) const
+    void GroupStateMapping::fromFull(const ob::StateSpace& space, const double* fullPositions,
+                                     ob::State* state) const
     {
         for (std::size_t i = 0; i < variables_.size(); ++i)
         {

@@ -30,8 +30,8 @@ namespace ompl_mgs
         }
 
         /// frame * motion of joint j at positions q, written into out (out may not alias frame).
-        void applyMotion(const RobotModel::Data& d, std::size_t j, const double* q, const Eigen::Isometry3d& frame,
-                         Eigen::Isometry3d& out)
+        void applyMotion(const RobotModel::Data& d, std::size_t j, const double* q,
+                         const Eigen::Isometry3d& frame, Eigen::Isometry3d& out)
         {
             const Joint& joint = d.joints[j];
             switch (joint.type)
@@ -42,11 +42,13 @@ namespace ompl_mgs
                 case JointType::Revolute:
                 case JointType::Continuous:
                     out.translation() = frame.translation();
-                    out.linear() = frame.linear() * Eigen::AngleAxisd(jointValue(d, j, q), joint.axis).toRotationMatrix();
+                    out.linear() = frame.linear() *
+                                   Eigen::AngleAxisd(jointValue(d, j, q), joint.axis).toRotationMatrix();
                     return;
                 case JointType::Prismatic:
                     out.linear() = frame.linear();
-                    out.translation() = frame.translation() + frame.linear() * (joint.axis * jointValue(d, j, q));
+                    out.translation() =
+                        frame.translation() + frame.linear() * (joint.axis * jointValue(d, j, q));
                     return;
                 case JointType::Planar:
                 {
@@ -66,7 +68,8 @@ namespace ompl_mgs
                         rotation.coeffs() /= norm;
                     else
                         rotation.setIdentity();
-                    out.translation() = frame.translation() + frame.linear() * Eigen::Vector3d(p[0], p[1], p[2]);
+                    out.translation() =
+                        frame.translation() + frame.linear() * Eigen::Vector3d(p[0], p[1], p[2]);
                     out.linear() = frame.linear() * rotation.toRotationMatrix();
                     return;
                 }

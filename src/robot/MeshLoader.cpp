@@ -52,10 +52,11 @@ namespace ompl_mgs
             throw InputError(where, "mesh '" + path + "': scale must be finite and non-zero");
 
         Assimp::Importer importer;
-        // RViz and MoveIt show Collada files in their own axes; assimp would otherwise rotate Z-up files to Y-up.
+        // RViz and MoveIt show Collada files in their own axes; assimp would otherwise rotate Z-up files to
+        // Y-up.
         importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
-        const aiScene* scene =
-            importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
+        const aiScene* scene = importer.ReadFile(
+            path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
         if (scene == nullptr || scene->mRootNode == nullptr)
             throw InputError(where, "cannot read mesh '" + path + "': " + importer.GetErrorString());
 

@@ -50,8 +50,8 @@ namespace ompl_mgs
             }
         }
 
-        void addVariable(RobotModel::Data& d, const std::string& name, double lower, double upper, double velocity,
-                         bool angle)
+        void addVariable(RobotModel::Data& d, const std::string& name, double lower, double upper,
+                         double velocity, bool angle)
         {
             d.variableIndex[name] = static_cast<int>(d.variableNames.size());
             d.variableNames.push_back(name);
@@ -62,13 +62,15 @@ namespace ompl_mgs
             d.bounded.push_back(!angle && std::isfinite(lower) && std::isfinite(upper));
         }
 
-        /// Depth-first from the root: joints get indices parents-first, and child link of joint j is link j + 1.
+        /// Depth-first from the root: joints get indices parents-first, and child link of joint j is link j
+        /// + 1.
         void addSubtree(const urdf::ModelInterface& urdfModel, const urdf::Link& link, int linkIndex,
                         RobotModel::Data& d, std::vector<const urdf::Joint*>& urdfJoints)
         {
             std::vector<urdf::JointSharedPtr> children = link.child_joints;
             std::sort(children.begin(), children.end(),
-                      [](const urdf::JointSharedPtr& a, const urdf::JointSharedPtr& b) { return a->name < b->name; });
+                      [](const urdf::JointSharedPtr& a, const urdf::JointSharedPtr& b)
+                      { return a->name < b->name; });
             for (const urdf::JointSharedPtr& uj : children)
             {
                 const std::string where = d.where + ": joint '" + uj->name + "'";
@@ -79,7 +81,8 @@ namespace ompl_mgs
                 joint.childLink = static_cast<int>(d.joints.size()) + 1;
                 const urdf::Pose& pose = uj->parent_to_joint_origin_transform;
                 joint.origin = Eigen::Isometry3d::Identity();
-                joint.origin.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
+                joint.origin.translation() =
+                    Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
                 Eigen::Quaterniond q(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z);
                 joint.origin.linear() = q.normalized().toRotationMatrix();
                 joint.axis = Eigen::Vector3d(uj->axis.x, uj->axis.y, uj->axis.z);
@@ -95,7 +98,8 @@ namespace ompl_mgs
                 {
                     if (joint.type != JointType::Revolute && joint.type != JointType::Continuous &&
                         joint.type != JointType::Prismatic)
-                        throw InputError(where + " mimic", "only revolute, continuous and prismatic joints mimic");
+                        throw InputError(where + " mimic",
+                                         "only revolute, continuous and prismatic joints mimic");
                     joint.mimicMultiplier = uj->mimic->multiplier;
                     joint.mimicOffset = uj->mimic->offset;
                     // resolved to an index once every joint is known
@@ -209,9 +213,7 @@ namespace ompl_mgs
         }
     }  // namespace
 
-    RobotModel::RobotModel(std::unique_ptr<Data> data) : d_(std::move(data))
-    {
-    }
+    RobotModel::RobotModel(std::unique_ptr<Data> data) : d_(std::move(data)) {}
 
     RobotModel::~RobotModel() = default;
 
@@ -224,7 +226,8 @@ namespace ompl_mgs
             UrdfPreRead pre = preReadUrdf(urdfXml, urdfWhere, packages, baseDir);
             const urdf::ModelInterfaceSharedPtr urdfModel = urdf::parseURDF(pre.kinematicXml);
             if (!urdfModel || !urdfModel->getRoot())
-                throw InputError(urdfWhere, "urdfdom rejected the robot description (its message is printed above)");
+                throw InputError(urdfWhere,
+                                 "urdfdom rejected the robot description (its message is printed above)");
 
             auto data = std::make_unique<RobotModel::Data>();
             RobotModel::Data& d = *data;
@@ -236,7 +239,8 @@ namespace ompl_mgs
             std::vector<const urdf::Joint*> urdfJoints;
             addSubtree(*urdfModel, root, 0, d, urdfJoints);
             if (d.linkNames.size() != urdfModel->links_.size())
-                throw InputError(urdfWhere, "some links are not connected to the root link '" + root.name + "'");
+                throw InputError(urdfWhere,
+                                 "some links are not connected to the root link '" + root.name + "'");
             resolveMimics(d, urdfJoints);
 
             d.pathJoints.resize(d.linkNames.size());
@@ -261,7 +265,8 @@ namespace ompl_mgs
         }
     }  // namespace
 
-    std::shared_ptr<const RobotModel> RobotModel::load(const std::string& urdfPath, const std::string& srdfPath,
+    std::shared_ptr<const RobotModel> RobotModel::load(const std::string& urdfPath,
+                                                       const std::string& srdfPath,
                                                        const PackageResolver& packages)
     {
         const std::string urdf = readFile(urdfPath, "URDF");
@@ -272,7 +277,8 @@ namespace ompl_mgs
         return build(urdf, srdf, packages, baseDir.empty() ? "." : baseDir, urdfPath, srdfPath);
     }
 
-    std::shared_ptr<const RobotModel> RobotModel::fromStrings(const std::string& urdfXml, const std::string& srdfXml,
+    std::shared_ptr<const RobotModel> RobotModel::fromStrings(const std::string& urdfXml,
+                                                              const std::string& srdfXml,
                                                               const PackageResolver& packages,
                                                               const std::string& baseDir)
     {
@@ -392,7 +398,8 @@ namespace ompl_mgs
             for (const auto& [groupName, group] : d_->groups)
                 known += (known.empty() ? "" : ", ") + groupName;
             throw InputError("group '" + name + "'", "unknown planning group of robot '" + d_->name +
-                                                         "' (known: " + (known.empty() ? "none" : known) + ")");
+                                                         "' (known: " + (known.empty() ? "none" : known) +
+                                                         ")");
         }
         return it->second;
     }
@@ -440,8 +447,8 @@ namespace ompl_mgs
         {
             if (!inSubtree[link])
                 continue;
-            // Until the first rotating joint every frame keeps its orientation, so translations add up exactly
-            // in a box; after it, only the lengths add up (triangle inequality).
+            // Until the first rotating joint every frame keeps its orientation, so translations add up
+            // exactly in a box; after it, only the lengths add up (triangle inequality).
             Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
             Eigen::Vector3d boxLow = Eigen::Vector3d::Zero(), boxHigh = Eigen::Vector3d::Zero();
             bool rotated = false;

@@ -14,7 +14,8 @@ namespace ompl_mgs
         std::string name;
         std::string where;  ///< the URDF file, for messages
 
-        // Links: the root first, then the child link of joint j at index j + 1 (joints are in depth-first order).
+        // Links: the root first, then the child link of joint j at index j + 1 (joints are in depth-first
+        // order).
         std::vector<std::string> linkNames;
         std::map<std::string, int> linkIndex;
         std::vector<Joint> joints;
@@ -45,23 +46,24 @@ namespace ompl_mgs
     std::vector<std::pair<int, int>> readSrdf(const std::string& srdfXml, const std::string& srdfWhere,
                                               RobotModel::Data& data);
 
-    /// Reads the <collision> elements of every link (box, cylinder, sphere, capsule, mesh) from the URDF text.
-    /// Also checks the numbers of joints and returns the URDF text without <visual>/<collision> elements, which
-    /// is what urdfdom gets (it does not know capsules).
+    /// Reads the <collision> elements of every link (box, cylinder, sphere, capsule, mesh) from the URDF
+    /// text. Also checks the numbers of joints and returns the URDF text without <visual>/<collision>
+    /// elements, which is what urdfdom gets (it does not know capsules).
     struct UrdfPreRead
     {
         std::map<std::string, std::vector<LinkGeometry>> geometry;
         std::string kinematicXml;
     };
-    UrdfPreRead preReadUrdf(const std::string& urdfXml, const std::string& where, const PackageResolver& packages,
-                            const std::string& baseDir);
+    UrdfPreRead preReadUrdf(const std::string& urdfXml, const std::string& where,
+                            const PackageResolver& packages, const std::string& baseDir);
 
     /// Computes the enabled self-collision pairs of data (adjacency, disabled pairs and, without an SRDF, the
     /// sampling rules) and fills data.selfCollisionPairs / selfCollisionMatrix.
     void computeSelfCollisionPairs(const RobotModel& model, RobotModel::Data& data,
                                    const std::vector<std::pair<int, int>>& disabled, bool haveSrdf);
 
-    /// Parses a whitespace-separated list of exactly n finite doubles; throws InputError(where, ...) otherwise.
+    /// Parses a whitespace-separated list of exactly n finite doubles; throws InputError(where, ...)
+    /// otherwise.
     void parseDoubles(const std::string& text, std::size_t n, double* out, const std::string& where);
     /// Parses one finite double.
     double parseDouble(const std::string& text, const std::string& where);

@@ -11,13 +11,15 @@ namespace ompl_mgs
 {
     namespace
     {
-        /// Links joined by fixed joints move as one body; returns, per link, the index of its body's top link.
+        /// Links joined by fixed joints move as one body; returns, per link, the index of its body's top
+        /// link.
         std::vector<int> rigidBodies(const RobotModel::Data& d)
         {
             std::vector<int> body(d.linkNames.size());
             body[0] = 0;
             for (const Joint& joint : d.joints)
-                body[joint.childLink] = joint.type == JointType::Fixed ? body[joint.parentLink] : joint.childLink;
+                body[joint.childLink] =
+                    joint.type == JointType::Fixed ? body[joint.parentLink] : joint.childLink;
             return body;
         }
 
@@ -31,7 +33,8 @@ namespace ompl_mgs
             return fcl::collide(a.geometry.get(), ta, b.geometry.get(), tb, request, result) > 0;
         }
 
-        bool linksCollide(const RobotModel::Data& d, int a, int b, const std::vector<Eigen::Isometry3d>& poses)
+        bool linksCollide(const RobotModel::Data& d, int a, int b,
+                          const std::vector<Eigen::Isometry3d>& poses)
         {
             for (const LinkGeometry& ga : d.geometry[a])
                 for (const LinkGeometry& gb : d.geometry[b])
@@ -58,8 +61,8 @@ namespace ompl_mgs
                 if (!d.geometry[a].empty() && !d.geometry[b].empty())
                     at(a, b) = 1;
 
-        // Adjacent: same rigid body, or a body and the nearest body above it that has geometry (bodies without
-        // geometry are passed through, as MoveIt's setup assistant does).
+        // Adjacent: same rigid body, or a body and the nearest body above it that has geometry (bodies
+        // without geometry are passed through, as MoveIt's setup assistant does).
         const std::vector<int> body = rigidBodies(d);
         std::vector<char> bodyHasGeometry(n, 0);
         for (int l = 0; l < n; ++l)
@@ -77,7 +80,8 @@ namespace ompl_mgs
         }
         for (int a = 0; a < n; ++a)
             for (int b = a + 1; b < n; ++b)
-                if (body[a] == body[b] || adjacentBody[body[a]] == body[b] || adjacentBody[body[b]] == body[a])
+                if (body[a] == body[b] || adjacentBody[body[a]] == body[b] ||
+                    adjacentBody[body[b]] == body[a])
                     at(a, b) = 0;
         for (const auto& [a, b] : disabled)
             at(a, b) = 0;

@@ -34,7 +34,7 @@ namespace ompl_mgs
         {
         public:
             GroupBuilder(const std::map<std::string, GroupSpec>& specs, const RobotModel::Data& data)
-              : specs_(specs), data_(data)
+                : specs_(specs), data_(data)
             {
             }
 
@@ -62,8 +62,8 @@ namespace ompl_mgs
                         {
                             if (current == 0)
                                 throw InputError(where, "tip link '" + data_.linkNames[tip] +
-                                                            "' is not below base link '" + data_.linkNames[base] +
-                                                            "'");
+                                                            "' is not below base link '" +
+                                                            data_.linkNames[base] + "'");
                             chain.push_back(current - 1);  // the joint whose child is link current
                             current = data_.joints[current - 1].parentLink;
                         }
@@ -114,11 +114,12 @@ namespace ompl_mgs
             std::map<std::string, std::set<int>> resolved_;
         };
 
-        /// Base and tip of a group: its own first chain; else those of its first nested group; else the parent
-        /// link of its first joint and the child link of its last joint.
+        /// Base and tip of a group: its own first chain; else those of its first nested group; else the
+        /// parent link of its first joint and the child link of its last joint.
         std::pair<std::string, std::string> baseAndTip(const std::string& name,
                                                        const std::map<std::string, GroupSpec>& specs,
-                                                       const std::set<int>& joints, const RobotModel::Data& data)
+                                                       const std::set<int>& joints,
+                                                       const RobotModel::Data& data)
         {
             const pt::ptree& element = *specs.at(name).element;
             for (const auto& [tag, child] : element)
@@ -130,7 +131,8 @@ namespace ompl_mgs
                     const std::string sub = attribute(child, "name", "");
                     for (const auto& [subTag, subChild] : *specs.at(sub).element)
                         if (subTag == "chain")
-                            return {attribute(subChild, "base_link", ""), attribute(subChild, "tip_link", "")};
+                            return {attribute(subChild, "base_link", ""),
+                                    attribute(subChild, "tip_link", "")};
                     break;
                 }
             if (joints.empty())

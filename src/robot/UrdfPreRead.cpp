@@ -153,7 +153,8 @@ namespace ompl_mgs
                     const std::string filename = attribute(shape, "filename", shapeWhere);
                     Eigen::Vector3d scale(1, 1, 1);
                     if (hasAttribute(shape, "scale"))
-                        parseDoubles(attribute(shape, "scale", shapeWhere), 3, scale.data(), shapeWhere + " scale");
+                        parseDoubles(attribute(shape, "scale", shapeWhere), 3, scale.data(),
+                                     shapeWhere + " scale");
                     const std::string path = packages.resolve(filename, baseDir, shapeWhere + " filename");
                     result.geometry = loadMesh(path, scale, shapeWhere + " '" + filename + "'");
                     result.description = "mesh " + filename;
@@ -195,8 +196,8 @@ namespace ompl_mgs
         }
     }  // namespace
 
-    UrdfPreRead preReadUrdf(const std::string& urdfXml, const std::string& where, const PackageResolver& packages,
-                            const std::string& baseDir)
+    UrdfPreRead preReadUrdf(const std::string& urdfXml, const std::string& where,
+                            const PackageResolver& packages, const std::string& baseDir)
     {
         pt::ptree tree;
         try
@@ -215,7 +216,7 @@ namespace ompl_mgs
 
         UrdfPreRead result;
         std::set<std::string> linkNames;
-        std::map<std::string, std::string> parentOfChild;  // child link -> joint
+        std::map<std::string, std::string> parentOfChild;             // child link -> joint
         std::vector<std::pair<std::string, std::string>> jointLinks;  // (joint where, parent link) to check
         for (auto& [tag, element] : robot)
         {
@@ -229,11 +230,13 @@ namespace ompl_mgs
                 int index = 0;
                 for (const auto& [childTag, child] : element)
                     if (childTag == "collision")
-                        shapes.push_back(readCollision(child, linkWhere + " collision " + std::to_string(index++),
-                                                       packages, baseDir));
-                // urdfdom gets the kinematics only: it rejects capsules and would load visual meshes for nothing.
+                        shapes.push_back(readCollision(
+                            child, linkWhere + " collision " + std::to_string(index++), packages, baseDir));
+                // urdfdom gets the kinematics only: it rejects capsules and would load visual meshes for
+                // nothing.
                 for (auto it = element.begin(); it != element.end();)
-                    it = (it->first == "collision" || it->first == "visual") ? element.erase(it) : std::next(it);
+                    it = (it->first == "collision" || it->first == "visual") ? element.erase(it)
+                                                                             : std::next(it);
             }
             else if (tag == "joint")
             {
@@ -241,8 +244,10 @@ namespace ompl_mgs
                 const std::string jointWhere = where + ": joint '" + jointName + "'";
                 checkJointNumbers(element, jointWhere);
                 const std::string type = attribute(element, "type", jointWhere);
-                if ((type == "revolute" || type == "prismatic") && element.find("limit") == element.not_found())
-                    throw InputError(jointWhere, "a " + type + " joint needs <limit lower upper effort velocity>");
+                if ((type == "revolute" || type == "prismatic") &&
+                    element.find("limit") == element.not_found())
+                    throw InputError(jointWhere,
+                                     "a " + type + " joint needs <limit lower upper effort velocity>");
                 const auto parent = element.find("parent");
                 const auto child = element.find("child");
                 if (parent == element.not_found() || child == element.not_found())

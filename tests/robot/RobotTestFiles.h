@@ -15,7 +15,8 @@ namespace ompl_mgs_test
     /// An empty folder for one test's files, under the build tree.
     inline std::string scratchDir(const std::string& name)
     {
-        const std::filesystem::path dir = std::filesystem::path(OMPL_MGS_BINARY_DIR) / "test_scratch" / "robot" / name;
+        const std::filesystem::path dir =
+            std::filesystem::path(OMPL_MGS_BINARY_DIR) / "test_scratch" / "robot" / name;
         std::filesystem::remove_all(dir);
         std::filesystem::create_directories(dir);
         return dir.string();

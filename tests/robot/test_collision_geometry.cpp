@@ -24,8 +24,13 @@ namespace
     /// A binary STL of an axis-aligned box [0, sx] x [0, sy] x [0, sz] (12 triangles).
     std::string boxStl(double sx, double sy, double sz)
     {
-        const float c[8][3] = {{0, 0, 0}, {float(sx), 0, 0}, {0, float(sy), 0}, {float(sx), float(sy), 0},
-                               {0, 0, float(sz)}, {float(sx), 0, float(sz)}, {0, float(sy), float(sz)},
+        const float c[8][3] = {{0, 0, 0},
+                               {float(sx), 0, 0},
+                               {0, float(sy), 0},
+                               {float(sx), float(sy), 0},
+                               {0, 0, float(sz)},
+                               {float(sx), 0, float(sz)},
+                               {0, float(sy), float(sz)},
                                {float(sx), float(sy), float(sz)}};
         const int faces[12][3] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
                                   {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
@@ -110,7 +115,8 @@ TEST_CASE("STL mesh loaded from a file the test writes", "[robot][geometry][mesh
 TEST_CASE("OBJ mesh through a URDF with package:// and scale", "[robot][geometry][mesh]")
 {
     const std::string dir = scratchDir("mesh_obj");
-    writeFile(dir, "pkg/meshes/tet.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n");
+    writeFile(dir, "pkg/meshes/tet.obj",
+              "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n");
     const std::string path = writeFile(dir, "robot.urdf", urdf(R"(
   <link name="a"><collision><geometry><mesh filename="package://pkg/meshes/tet.obj" scale="0.5 0.5 2"/></geometry>
   </collision></link>)"));
@@ -189,6 +195,7 @@ TEST_CASE("Mesh errors name the URDF, the link and the path", "[robot][geometry]
     CHECK_THROWS_WITH(RobotModel::load(badShape, ""), Catch::Contains("unknown geometry type 'cone'"));
     const std::string negative = writeFile(dir, "negative.urdf", urdf(R"(
   <link name="a"><collision><geometry><capsule radius="-1" length="1"/></geometry></collision></link>)"));
-    CHECK_THROWS_WITH(RobotModel::load(negative, ""), Catch::Contains("link 'a' collision 0 <capsule> radius"));
+    CHECK_THROWS_WITH(RobotModel::load(negative, ""),
+                      Catch::Contains("link 'a' collision 0 <capsule> radius"));
     CHECK_THROWS_AS(loadMesh(dir + "/none.stl", Eigen::Vector3d(1, 1, 1), "w"), InputError);
 }

@@ -89,13 +89,14 @@ TEST_CASE("Mobile manipulator group: RealVector and SO2 parts in group order", "
 
 TEST_CASE("Group state spaces reject what they cannot represent", "[robot][space][errors]")
 {
-    const auto model = RobotModel::fromStrings(urdf(R"(
+    const auto model =
+        RobotModel::fromStrings(urdf(R"(
   <link name="a"/><link name="b"/><link name="c"/>
   <joint name="free" type="floating"><parent link="a"/><child link="b"/></joint>
   <joint name="flat" type="planar"><parent link="b"/><child link="c"/><axis xyz="0 0 1"/></joint>)"),
-                                               R"(<robot name="t"><group name="free"><joint name="free"/></group>
+                                R"(<robot name="t"><group name="free"><joint name="free"/></group>
   <group name="flat"><joint name="flat"/></group></robot>)",
-                                               PackageResolver(), ".");
+                                PackageResolver(), ".");
     CHECK_THROWS_WITH(makeGroupStateSpace(*model, model->group("free")), Catch::Contains("floating"));
     CHECK_THROWS_WITH(makeGroupStateSpace(*model, model->group("flat")), Catch::Contains("flat/x"));
     CHECK_THROWS_AS(GroupStateMapping(model, model->group("flat"), {}), InputError);

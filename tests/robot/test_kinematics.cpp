@@ -94,7 +94,8 @@ namespace
     }
 
     /// Checks J against central differences of FK for a point on a link, at positions q.
-    void checkJacobian(const RobotModel& model, std::vector<double> q, std::size_t link, const Eigen::Vector3d& point)
+    void checkJacobian(const RobotModel& model, std::vector<double> q, std::size_t link,
+                       const Eigen::Vector3d& point)
     {
         const std::size_t n = model.variableCount();
         Eigen::Matrix<double, 6, Eigen::Dynamic> J(6, n);
@@ -199,8 +200,8 @@ TEST_CASE("UR10e FK matches the published standard DH parameters", "[robot][kine
         Eigen::Isometry3d expected = Eigen::Isometry3d::Identity();
         for (int i = 0; i < 6; ++i)
             expected = expected * standardDh(a[i], alpha[i], d[i], q[3 + i]);
-        const Eigen::Isometry3d base = Eigen::Translation3d(q[0], q[1], 0.296) *
-                                       Eigen::AngleAxisd(q[2], Eigen::Vector3d::UnitZ());
+        const Eigen::Isometry3d base =
+            Eigen::Translation3d(q[0], q[1], 0.296) * Eigen::AngleAxisd(q[2], Eigen::Vector3d::UnitZ());
         expected = base * expected;
         CHECK((poses[tool].translation() - expected.translation()).norm() < 1e-9);
         CHECK((poses[tool].linear() - expected.linear()).norm() < 1e-9);

@@ -18,7 +18,8 @@ TEST_CASE("PackageResolver resolves package, file, absolute and relative paths",
     resolver.useRosPackagePath(false);
     resolver.addPackage("my_robot", dir + "/pkgs/my_robot");
 
-    CHECK(resolver.resolve("package://my_robot/meshes/a.stl", "/nowhere", "w") == dir + "/pkgs/my_robot/meshes/a.stl");
+    CHECK(resolver.resolve("package://my_robot/meshes/a.stl", "/nowhere", "w") ==
+          dir + "/pkgs/my_robot/meshes/a.stl");
     CHECK(resolver.resolve("file://" + dir + "/rel/b.stl", "/nowhere", "w") == dir + "/rel/b.stl");
     CHECK(resolver.resolve(dir + "/rel/b.stl", "/nowhere", "w") == dir + "/rel/b.stl");
     CHECK(resolver.resolve("rel/b.stl", dir, "w") == dir + "/rel/b.stl");

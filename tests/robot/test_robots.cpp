@@ -1,4 +1,5 @@
-// The robots shipped in robots/: groups, end effectors, collision pairs and the claims made in docs/robots.md.
+// The robots shipped in robots/: groups, end effectors, collision pairs and the claims made in
+// docs/robots.md.
 
 #include <catch2/catch.hpp>
 #include <fcl/geometry/bvh/BVH_model.h>
@@ -9,7 +10,6 @@
 #include <random>
 
 #include <ompl_mgs/InputError.h>
-
 #include <ompl_mgs/robot/RobotModel.h>
 
 #include "robot/RobotTestFiles.h"
@@ -59,7 +59,8 @@ namespace
     {
         std::vector<double> q(model.variableCount());
         for (std::size_t i = 0; i < q.size(); ++i)
-            q[i] = std::uniform_real_distribution<double>(model.variableLower(i), model.variableUpper(i))(rng);
+            q[i] =
+                std::uniform_real_distribution<double>(model.variableLower(i), model.variableUpper(i))(rng);
         return q;
     }
 }  // namespace
@@ -125,7 +126,8 @@ TEST_CASE("Panda SRDF disables only pairs touching in every pose or never collid
     }
 }
 
-TEST_CASE("Meshed Panda: same model, package:// meshes, tessellations covering the primitives", "[robot][robots]")
+TEST_CASE("Meshed Panda: same model, package:// meshes, tessellations covering the primitives",
+          "[robot][robots]")
 {
     const auto primitives = shipped("panda");
     const auto meshed = shipped("panda", "panda_mesh.urdf");
@@ -153,9 +155,9 @@ TEST_CASE("Ridgeback + UR10e: groups, limits, end effector", "[robot][robots]")
 {
     const auto model = shipped("ridgeback_ur10e");
     CHECK(model->groupNames() == std::vector<std::string>{"base", "mobile_manipulator", "ur_arm"});
-    const std::vector<std::string> expected{"base_x", "base_y", "base_theta", "shoulder_pan_joint",
-                                            "shoulder_lift_joint", "elbow_joint", "wrist_1_joint",
-                                            "wrist_2_joint", "wrist_3_joint"};
+    const std::vector<std::string> expected{
+        "base_x",      "base_y",        "base_theta",    "shoulder_pan_joint", "shoulder_lift_joint",
+        "elbow_joint", "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"};
     const PlanningGroup& group = model->group("mobile_manipulator");
     REQUIRE(group.variables.size() == 9);
     for (int i = 0; i < 9; ++i)

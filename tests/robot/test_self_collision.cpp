@@ -11,8 +11,9 @@ using namespace ompl_mgs_test;
 
 namespace
 {
-    // base (box) - slide (prismatic x) - cart (box) ; base - fixed - mount (sphere far away, same body as base);
-    // cart - hinge (revolute) - stick (no geometry) - fixed - tip (sphere); base - high (fixed) - lamp, above all.
+    // base (box) - slide (prismatic x) - cart (box) ; base - fixed - mount (sphere far away, same body as
+    // base); cart - hinge (revolute) - stick (no geometry) - fixed - tip (sphere); base - high (fixed) -
+    // lamp, above all.
     const std::string robot = urdf(R"(
   <link name="base"><collision><geometry><box size="0.2 0.2 0.2"/></geometry></collision></link>
   <link name="cart"><collision><geometry><box size="0.2 0.2 0.2"/></geometry></collision></link>
@@ -63,8 +64,8 @@ TEST_CASE("Self-collision pairs with an SRDF: all but adjacent and disabled", "[
 
 TEST_CASE("Self-collision pairs without an SRDF: sampled 'never' rule", "[robot][selfcollision]")
 {
-    // The tip (0.4 from the hinge) can reach the base box when the cart is near it; it can never reach the lamp
-    // (5 m up) or the mount (2 m behind).
+    // The tip (0.4 from the hinge) can reach the base box when the cart is near it; it can never reach the
+    // lamp (5 m up) or the mount (2 m behind).
     const auto model = RobotModel::fromStrings(robot, "", PackageResolver(), ".");
     using P = std::pair<std::string, std::string>;
     CHECK(named(*model) == std::vector<P>{P{"base", "tip"}});
@@ -75,8 +76,8 @@ TEST_CASE("Self-collision pairs without an SRDF: sampled 'never' rule", "[robot]
 
 TEST_CASE("Self-collision pairs without an SRDF: 'default' rule", "[robot][selfcollision]")
 {
-    // a and c are boxes about the same centre, c turning about it: they overlap in every pose. b (between them,
-    // with geometry far away) keeps them from being adjacent.
+    // a and c are boxes about the same centre, c turning about it: they overlap in every pose. b (between
+    // them, with geometry far away) keeps them from being adjacent.
     const std::string text = urdf(R"(
   <link name="a"><collision><geometry><box size="1 1 1"/></geometry></collision></link>
   <link name="b"><collision><origin xyz="5 0 0"/><geometry><sphere radius="0.1"/></geometry></collision></link>

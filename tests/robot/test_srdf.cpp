@@ -24,7 +24,8 @@ namespace
 
     std::shared_ptr<const RobotModel> withSrdf(const std::string& srdfBody)
     {
-        return RobotModel::fromStrings(tree, "<robot name=\"t\">" + srdfBody + "</robot>", PackageResolver(), ".");
+        return RobotModel::fromStrings(tree, "<robot name=\"t\">" + srdfBody + "</robot>", PackageResolver(),
+                                       ".");
     }
 }  // namespace
 
@@ -37,7 +38,8 @@ TEST_CASE("SRDF groups from chains, joints, links and nested groups", "[robot][s
   <group name="nested"><group name="links"/><joint name="jb"/></group>
   <group name="outer"><group name="nested"/></group>)");
     CHECK(model->groupNames() == std::vector<std::string>{"chain", "joints", "links", "nested", "outer"});
-    const int j1 = model->variableIndex("j1"), j2 = model->variableIndex("j2"), jb = model->variableIndex("jb");
+    const int j1 = model->variableIndex("j1"), j2 = model->variableIndex("j2"),
+              jb = model->variableIndex("jb");
 
     const PlanningGroup& chain = model->group("chain");
     CHECK(chain.jointNames == std::vector<std::string>{"j1", "j2", "j3"});
@@ -72,19 +74,23 @@ TEST_CASE("Bad SRDF input throws InputError naming the element", "[robot][srdf][
                       Catch::Contains("unknown link 'nolink'"));
     CHECK_THROWS_WITH(withSrdf(R"(<group name="g"><group name="h"/></group>)"),
                       Catch::Contains("unknown group 'h'"));
-    CHECK_THROWS_WITH(withSrdf(R"(<group name="g"><group name="h"/></group><group name="h"><group name="g"/></group>)"),
-                      Catch::Contains("includes itself"));
+    CHECK_THROWS_WITH(
+        withSrdf(R"(<group name="g"><group name="h"/></group><group name="h"><group name="g"/></group>)"),
+        Catch::Contains("includes itself"));
     CHECK_THROWS_WITH(withSrdf(R"(<group name="g"/><group name="g"/>)"), Catch::Contains("defined twice"));
     CHECK_THROWS_WITH(withSrdf(R"(<disable_collisions link1="l1" link2="ghost"/>)"),
                       Catch::Contains("<disable_collisions> link2: unknown link 'ghost'"));
-    CHECK_THROWS_WITH(withSrdf(R"(<group name="g"><joint/></group>)"), Catch::Contains("missing attribute 'name'"));
+    CHECK_THROWS_WITH(withSrdf(R"(<group name="g"><joint/></group>)"),
+                      Catch::Contains("missing attribute 'name'"));
 
     const std::string dir = scratchDir("srdf_errors");
     const std::string urdfPath = writeFile(dir, "t.urdf", tree);
-    const std::string srdfPath = writeFile(dir, "t.srdf", "<robot name=\"t\">\n<group name=\"g\">\n</robot>\n");
-    CHECK_THROWS_WITH(RobotModel::load(urdfPath, srdfPath), Catch::Contains(srdfPath + ":") &&
-                                                                Catch::Contains("malformed XML"));
+    const std::string srdfPath =
+        writeFile(dir, "t.srdf", "<robot name=\"t\">\n<group name=\"g\">\n</robot>\n");
+    CHECK_THROWS_WITH(RobotModel::load(urdfPath, srdfPath),
+                      Catch::Contains(srdfPath + ":") && Catch::Contains("malformed XML"));
     CHECK_THROWS_WITH(RobotModel::load(urdfPath, dir + "/none.srdf"), Catch::Contains(dir + "/none.srdf"));
-    const std::string badJoint = writeFile(dir, "j.srdf", "<robot name=\"t\"><group name=\"g\"><joint name=\"x\"/></group></robot>");
+    const std::string badJoint =
+        writeFile(dir, "j.srdf", "<robot name=\"t\"><group name=\"g\"><joint name=\"x\"/></group></robot>");
     CHECK_THROWS_WITH(RobotModel::load(urdfPath, badJoint), Catch::StartsWith(badJoint + ": group 'g'"));
 }

@@ -89,7 +89,8 @@ TEST_CASE("Default positions are zero clamped into the limits", "[robot][urdf]")
 TEST_CASE("Malformed URDF input throws InputError naming file and element", "[robot][urdf][errors]")
 {
     const std::string dir = scratchDir("urdf_errors");
-    auto load = [&](const std::string& name, const std::string& text) {
+    auto load = [&](const std::string& name, const std::string& text)
+    {
         const std::string path = writeFile(dir, name, text);
         return errorOf([&] { RobotModel::load(path, ""); });
     };
@@ -119,7 +120,8 @@ TEST_CASE("Malformed URDF input throws InputError naming file and element", "[ro
   <joint name="j1" type="fixed"><parent link="a"/><child link="c"/></joint>
   <joint name="j2" type="fixed"><parent link="b"/><child link="c"/></joint>)")),
                    "already has parent joint"));
-    CHECK(contains(load("duplicate.urdf", urdf(R"(<link name="a"/><link name="a"/>)")), "link 'a': link defined twice"));
+    CHECK(contains(load("duplicate.urdf", urdf(R"(<link name="a"/><link name="a"/>)")),
+                   "link 'a': link defined twice"));
     CHECK(contains(load("nolimit.urdf", urdf(R"(<link name="a"/><link name="b"/>
   <joint name="j" type="revolute"><parent link="a"/><child link="b"/></joint>)")),
                    dir + "/nolimit.urdf: joint 'j': a revolute joint needs <limit"));

@@ -24,8 +24,10 @@ namespace ompl_mgs
         GroupStateMapping(std::shared_ptr<const RobotModel> model, const PlanningGroup& group,
                           std::vector<double> fixedPositions);
 
-        /// Writes all robot positions: the group's from the state, the others from fixedPositions. No allocation.
-        void toFull(const ompl::base::StateSpace& space, const ompl::base::State* state, double* fullPositions) const;
+        /// Writes all robot positions: the group's from the state, the others from fixedPositions. No
+        /// allocation.
+        void toFull(const ompl::base::StateSpace& space, const ompl::base::State* state,
+                    double* fullPositions) const;
         /// Writes the group's variables of fullPositions into state. No allocation.
         void fromFull(const ompl::base::StateSpace& space, const double* fullPositions,
                       ompl::base::State* state) const;
@@ -36,14 +38,16 @@ namespace ompl_mgs
         void setFixedPositions(std::vector<double> fixedPositions);
 
     private:
-        /// Where group variable i lives in a state: component (-1 for a plain RealVector space), index, SO2 or not.
+        /// Where group variable i lives in a state: component (-1 for a plain RealVector space), index, SO2
+        /// or not.
         struct Slot
         {
             int component;
             int index;
             bool so2;
         };
-        double* valueAddress(const ompl::base::StateSpace& space, ompl::base::State* state, std::size_t i) const;
+        double* valueAddress(const ompl::base::StateSpace& space, ompl::base::State* state,
+                             std::size_t i) const;
 
         std::shared_ptr<const RobotModel> model_;
         std::vector<int> variables_;

@@ -10,7 +10,8 @@ namespace ompl_mgs
 {
     /// Loads every mesh of the file at path (node transforms applied, Collada up-axis ignored as RViz does),
     /// scales it per axis and returns an fcl::BVHModel<fcl::OBBRSSd>.
-    /// Throws InputError(where, ...) naming the path when the file is missing, unreadable or has no triangles.
+    /// Throws InputError(where, ...) naming the path when the file is missing, unreadable or has no
+    /// triangles.
     std::shared_ptr<fcl::CollisionGeometryd> loadMesh(const std::string& path, const Eigen::Vector3d& scale,
                                                       const std::string& where);
 }  // namespace ompl_mgs

@@ -19,10 +19,13 @@ namespace ompl_mgs
         void useRosPackagePath(bool use);
 
         /// Returns the path of an existing file. Relative paths are taken relative to baseDir.
-        /// Throws InputError(where, "package 'NAME' not found (searched: ...)") or (where, "file not found: PATH").
-        std::string resolve(const std::string& uri, const std::string& baseDir, const std::string& where) const;
+        /// Throws InputError(where, "package 'NAME' not found (searched: ...)") or (where, "file not found:
+        /// PATH").
+        std::string resolve(const std::string& uri, const std::string& baseDir,
+                            const std::string& where) const;
 
-        /// Directory of package NAME, or "" when it is not found (explicit packages first, then ROS_PACKAGE_PATH).
+        /// Directory of package NAME, or "" when it is not found (explicit packages first, then
+        /// ROS_PACKAGE_PATH).
         std::string packageDirectory(const std::string& name) const;
 
     private:

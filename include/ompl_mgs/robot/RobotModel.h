@@ -63,10 +63,12 @@ namespace ompl_mgs
 
         /// Reads a URDF and optionally an SRDF (srdfPath "" = none). Throws InputError naming the file (and
         /// element, joint or link) for every malformed input.
-        static std::shared_ptr<const RobotModel> load(const std::string& urdfPath, const std::string& srdfPath,
+        static std::shared_ptr<const RobotModel> load(const std::string& urdfPath,
+                                                      const std::string& srdfPath,
                                                       const PackageResolver& packages = PackageResolver());
         /// Same from XML text; srdfXml "" = none; relative mesh paths are taken relative to baseDir.
-        static std::shared_ptr<const RobotModel> fromStrings(const std::string& urdfXml, const std::string& srdfXml,
+        static std::shared_ptr<const RobotModel> fromStrings(const std::string& urdfXml,
+                                                             const std::string& srdfXml,
                                                              const PackageResolver& packages,
                                                              const std::string& baseDir);
 
@@ -79,16 +81,17 @@ namespace ompl_mgs
         int variableIndex(const std::string& name) const;  ///< -1 when unknown
         double variableLower(std::size_t i) const;
         double variableUpper(std::size_t i) const;
-        /// false for continuous joints (and planar theta), and for variables without finite limits (planar x/y
-        /// without <limit>, floating joints)
+        /// false for continuous joints (and planar theta), and for variables without finite limits (planar
+        /// x/y without <limit>, floating joints)
         bool variableBounded(std::size_t i) const;
-        bool variableIsAngle(std::size_t i) const;  ///< continuous joints and planar theta: wrap around at +-pi
-        double maxVelocity(std::size_t i) const;    ///< from URDF <limit velocity>, 0 if absent
+        bool variableIsAngle(
+            std::size_t i) const;                 ///< continuous joints and planar theta: wrap around at +-pi
+        double maxVelocity(std::size_t i) const;  ///< from URDF <limit velocity>, 0 if absent
         std::vector<double> defaultPositions() const;  ///< 0 clamped into the limits (identity quaternions)
 
         std::size_t linkCount() const;
         const std::string& linkName(std::size_t i) const;
-        int linkIndex(const std::string& name) const;  ///< -1 when unknown
+        int linkIndex(const std::string& name) const;   ///< -1 when unknown
         int parentJointOfLink(std::size_t link) const;  ///< -1 for the root link
 
         std::size_t jointCount() const;
@@ -97,21 +100,21 @@ namespace ompl_mgs
 
         bool hasGroup(const std::string& name) const;
         const PlanningGroup& group(const std::string& name) const;  ///< throws InputError naming the group
-        std::vector<std::string> groupNames() const;                 ///< sorted by name
+        std::vector<std::string> groupNames() const;                ///< sorted by name
 
         /// World poses of all links (root link at identity), written into out[0..linkCount()); no allocation.
         void forwardKinematics(const double* positions, Eigen::Isometry3d* out) const;
 
-        /// Geometric Jacobian (rows: linear xyz, then angular xyz; columns: all variables) of a point given in
-        /// the link's frame, in world coordinates. J must be 6 x variableCount(); no allocation.
+        /// Geometric Jacobian (rows: linear xyz, then angular xyz; columns: all variables) of a point given
+        /// in the link's frame, in world coordinates. J must be 6 x variableCount(); no allocation.
         void jacobian(const double* positions, std::size_t link, const Eigen::Vector3d& pointInLink,
                       Eigen::Ref<Eigen::Matrix<double, 6, Eigen::Dynamic>> J) const;
 
         const std::vector<LinkGeometry>& collisionGeometry(std::size_t link) const;
 
-        /// Self-collision pairs to check (a < b, sorted): all pairs of links with geometry except adjacent links
-        /// (parent-child, also across fixed joints) and SRDF <disable_collisions>. Without an SRDF, pairs also
-        /// disabled are those in collision at defaultPositions() and those never in collision over
+        /// Self-collision pairs to check (a < b, sorted): all pairs of links with geometry except adjacent
+        /// links (parent-child, also across fixed joints) and SRDF <disable_collisions>. Without an SRDF,
+        /// pairs also disabled are those in collision at defaultPositions() and those never in collision over
         /// SELF_COLLISION_SAMPLES configurations drawn uniformly in the limits by a fixed-seed generator
         /// (MoveIt setup assistant's "default" and "never" rules).
         const std::vector<std::pair<int, int>>& selfCollisionPairs() const;
