@@ -86,11 +86,15 @@ def ring(radius, z, n):
     return [(radius * math.cos(2 * math.pi * k / n), radius * math.sin(2 * math.pi * k / n), z) for k in range(n)]
 
 
+# STL stores float32: grow every mesh by 10 micrometres so that rounding never leaves a primitive point outside.
+GROW = 1e-5
+
+
 def tessellate(kind, params, n=16, m=4):
-    """Triangles (lists of 3 points) of a primitive in its own frame."""
+    """Triangles (lists of 3 points) of a primitive in its own frame, covering the primitive."""
     tris = []
     if kind == "box":
-        sx, sy, sz = [s / 2 for s in params["size"]]
+        sx, sy, sz = [s / 2 + GROW for s in params["size"]]
         c = [(x, y, z) for x in (-sx, sx) for y in (-sy, sy) for z in (-sz, sz)]
         faces = [(0, 1, 3, 2), (4, 6, 7, 5), (0, 4, 5, 1), (2, 3, 7, 6), (0, 2, 6, 4), (1, 5, 7, 3)]
         for a, b, cc, d in faces:
@@ -98,8 +102,8 @@ def tessellate(kind, params, n=16, m=4):
             tris.append((c[a], c[cc], c[d]))
         return tris
     if kind == "cylinder":
-        r = params["radius"] / math.cos(math.pi / n)
-        h = params["length"] / 2
+        r = params["radius"] / math.cos(math.pi / n) + GROW
+        h = params["length"] / 2 + GROW
         bottom, top = ring(r, -h, n), ring(r, h, n)
         for k in range(n):
             k2 = (k + 1) % n
@@ -110,7 +114,10 @@ def tessellate(kind, params, n=16, m=4):
         return tris
     # capsule and sphere: latitude rings; a sphere is a capsule of zero length
     h = params.get("length", 0.0) / 2
-    r = params["radius"] / (math.cos(math.pi / n) * math.cos(math.pi / (4 * m)))
+    # A triangle with vertices on a sphere of radius R lies at R cos(rho) from its centre, rho the triangle's
+    # angular circumradius, at most half the diagonal of a (pi/(2m) x 2pi/n) latitude-longitude cell.
+    rho = math.hypot(math.pi / (4 * m), math.pi / n)
+    r = params["radius"] / math.cos(rho) + GROW
     rings = []
     for i in range(1, m + 1):  # lower hemisphere, from the pole up
         a = math.pi / 2 * i / m
