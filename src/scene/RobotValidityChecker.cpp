@@ -5,6 +5,7 @@
 #include <fcl/narrowphase/distance.h>
 #include <ompl/base/SpaceInformation.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 
@@ -112,11 +113,51 @@ namespace ompl_mgs
                 robotBodies_.push_back({static_cast<int>(link), static_cast<int>(g)});
         }
         firstBodyOfLink[model_->linkCount()] = static_cast<int>(robotBodies_.size());
+
+        // Links that no group variable moves keep one pose for the whole query: their collisions (with the
+        // world and with each other) are decided once here instead of in every check.
+        std::vector<char> linkMoves(model_->linkCount(), 0);
+        for (std::size_t link = 0; link < model_->linkCount(); ++link)
+            linkMoves[link] = linkMovesWithGroup(static_cast<int>(link)) ? 1 : 0;
+        for (std::size_t i = 0; i < robotBodies_.size(); ++i)
+            if (linkMoves[static_cast<std::size_t>(robotBodies_[i].link)])
+                movingBodies_.push_back(static_cast<int>(i));
+            else
+                staticBodies_.push_back(static_cast<int>(i));
+        std::vector<std::pair<int, int>> staticPairs;
         for (const auto& [linkA, linkB] : model_->selfCollisionPairs())
             for (int a = firstBodyOfLink[linkA]; a < firstBodyOfLink[linkA + 1]; ++a)
                 for (int b = firstBodyOfLink[linkB]; b < firstBodyOfLink[linkB + 1]; ++b)
-                    selfPairs_.emplace_back(a, b);
+                {
+                    const bool fixed = !linkMoves[static_cast<std::size_t>(linkA)] &&
+                                       !linkMoves[static_cast<std::size_t>(linkB)];
+                    (fixed ? staticPairs : selfPairs_).emplace_back(a, b);
+                }
         pool_.reserve(16);
+
+        std::unique_ptr<Scratch> scratch = acquire();
+        placeRobot(*scratch);
+        staticFinding_ = findCollision(*scratch, staticPairs, staticBodies_);
+        release(std::move(scratch));
+    }
+
+    bool RobotValidityChecker::linkMovesWithGroup(int link) const
+    {
+        const auto inGroup = [this](const Joint& joint) {
+            for (int k = 0; k < joint.variableCount; ++k)
+                if (std::find(group_.variables.begin(), group_.variables.end(), joint.firstVariable + k) !=
+                    group_.variables.end())
+                    return true;
+            return false;
+        };
+        for (int j = model_->parentJointOfLink(static_cast<std::size_t>(link)); j >= 0;)
+        {
+            const Joint& joint = model_->joint(static_cast<std::size_t>(j));
+            if (inGroup(joint) || (joint.mimicJoint >= 0 && inGroup(model_->joint(static_cast<std::size_t>(joint.mimicJoint)))))
+                return true;
+            j = model_->parentJointOfLink(static_cast<std::size_t>(joint.parentLink));
+        }
+        return false;
     }
 
     std::unique_ptr<RobotValidityChecker::Scratch> RobotValidityChecker::acquire() const
@@ -184,9 +225,18 @@ namespace ompl_mgs
             }
         }
 
+        if (staticFinding_.kind != Finding::Kind::None)
+            return staticFinding_;
         placeRobot(scratch);
+        return findCollision(scratch, selfPairs_, movingBodies_);
+    }
 
-        for (const auto& [a, b] : selfPairs_)
+    RobotValidityChecker::Finding RobotValidityChecker::findCollision(Scratch& scratch,
+                                                                      const std::vector<std::pair<int, int>>& pairs,
+                                                                      const std::vector<int>& worldBodies) const
+    {
+        Finding finding;
+        for (const auto& [a, b] : pairs)
         {
             fcl::CollisionObjectd& objectA = *scratch.bodies[static_cast<std::size_t>(a)];
             fcl::CollisionObjectd& objectB = *scratch.bodies[static_cast<std::size_t>(b)];
@@ -206,15 +256,16 @@ namespace ompl_mgs
 
         if (world_->bodyCount() == 0)
             return finding;
-        for (std::size_t i = 0; i < scratch.bodies.size(); ++i)
+        for (const int i : worldBodies)
         {
-            WorldQuery query{scratch.bodies[i].get(), &scratch.collisionRequest, &scratch.collisionResult,
-                             &scratch.distanceRequest, &scratch.distanceResult, world_.get()};
-            world_->manager().collide(scratch.bodies[i].get(), &query, collideCallback);
+            fcl::CollisionObjectd* body = scratch.bodies[static_cast<std::size_t>(i)].get();
+            WorldQuery query{body, &scratch.collisionRequest, &scratch.collisionResult, &scratch.distanceRequest,
+                             &scratch.distanceResult, world_.get()};
+            world_->manager().collide(body, &query, collideCallback);
             if (query.hitBody >= 0)
             {
                 finding.kind = Finding::Kind::WorldCollision;
-                finding.first = static_cast<int>(i);
+                finding.first = i;
                 finding.second = query.hitBody;
                 return finding;
             }

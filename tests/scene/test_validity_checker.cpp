@@ -186,6 +186,27 @@ TEST_CASE("Joints outside the group stay at the request's start values", "[scene
     CHECK(straight->fullPositions(zero.get())[0] == 0.0);
 }
 
+TEST_CASE("A collision of links the group cannot move makes every state invalid", "[scene][checker]")
+{
+    // link1 is held by joint1 (outside group "elbow"); a block across it is decided once, for all states.
+    PlanningScene scene;
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation() = Eigen::Vector3d(0.25, 0.0, 0.11);
+    scene.objects.push_back(boxObject("block", Eigen::Vector3d(0.05, 0.3, 0.05), pose));
+    const auto ctx = context(scene, armRequest("elbow", {0.0, 0.0, 0.0}));
+    for (const double q2 : {-2.0, 0.0, 1.0})
+        CHECK(ctx->checker->explainInvalid(groupState(*ctx, {q2, 0.5}).get()).value_or("") == "link1 <-> block");
+    CHECK(ctx->checker->explainInvalid(groupState(*ctx, {3.0, 0.5}).get()).value_or("") ==
+          "joint joint2 out of limits");
+    // Turning joint1 (start) away clears it.
+    const auto away = context(scene, armRequest("elbow", {M_PI / 2, 0.0, 0.0}));
+    CHECK(away->checker->isValid(groupState(*away, {0.0, 0.5}).get()));
+    // Planned with joint1 in the group, link1 moves and the block only blocks some states.
+    const auto full = context(scene, armRequest("arm", {0.0, 0.0, 0.0}));
+    CHECK_FALSE(full->checker->isValid(groupState(*full, {0.0, 0.0, 0.5}).get()));
+    CHECK(full->checker->isValid(groupState(*full, {M_PI / 2, 0.0, 0.5}).get()));
+}
+
 TEST_CASE("A state beyond a joint limit names the joint", "[scene][checker]")
 {
     const auto ctx = context(PlanningScene(), armRequest("arm", {0.0, 0.0, 0.0}));

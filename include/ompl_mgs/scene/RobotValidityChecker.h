@@ -46,7 +46,8 @@ namespace ompl_mgs
 
         /// Why a state is invalid: "joint panda_joint4 out of limits", "panda_link5 <-> shelf_top" (robot
         /// link and world object) or "panda_link3 <-> panda_link7" (self); nullopt when valid.
-        /// Limits are reported first, then self-collision, then the world, each in a fixed order.
+        /// Limits are reported first, then collisions of links the group cannot move (decided once, at
+        /// construction), then self-collision, then the world, each in a fixed order.
         std::optional<std::string> explainInvalid(const ompl::base::State* state) const;
 
         /// The same three checks on full robot positions (model->variableCount() values).
@@ -91,6 +92,12 @@ namespace ompl_mgs
         void release(std::unique_ptr<Scratch> scratch) const;
         /// Runs the checks on scratch.positions and stops at the first finding.
         Finding evaluate(Scratch& scratch) const;
+        /// The first colliding pair among pairs, else the first of worldBodies touching the world
+        /// (robot placed already).
+        Finding findCollision(Scratch& scratch, const std::vector<std::pair<int, int>>& pairs,
+                              const std::vector<int>& worldBodies) const;
+        /// Whether a group variable moves link (through its chain of parent joints, mimic joints included).
+        bool linkMovesWithGroup(int link) const;
         /// Places the robot's FCL objects at the link poses of scratch.positions.
         void placeRobot(Scratch& scratch) const;
         /// Smallest robot-world distance at scratch.positions.
@@ -104,7 +111,10 @@ namespace ompl_mgs
 
         std::vector<int> boundedGroupVariables_;       ///< group variables with limits
         std::vector<RobotBody> robotBodies_;           ///< every shape of every link, link order
-        std::vector<std::pair<int, int>> selfPairs_;   ///< robot body pairs from model.selfCollisionPairs()
+        std::vector<std::pair<int, int>> selfPairs_;   ///< pairs from model.selfCollisionPairs(), one moving
+        std::vector<int> movingBodies_;                ///< bodies a group variable moves
+        std::vector<int> staticBodies_;                ///< bodies that keep their pose (joints held fixed)
+        Finding staticFinding_;                        ///< collision among static bodies, decided at construction
 
         mutable std::mutex poolMutex_;
         mutable std::vector<std::unique_ptr<Scratch>> pool_;
