@@ -27,8 +27,9 @@ namespace ompl_mgs
             std::string item;
             while (std::getline(ss, item, ','))
             {
-                item.erase(std::remove_if(item.begin(), item.end(), [](unsigned char c) { return std::isspace(c); }),
-                           item.end());
+                item.erase(
+                    std::remove_if(item.begin(), item.end(), [](unsigned char c) { return std::isspace(c); }),
+                    item.end());
                 if (item.empty())
                 {
                     if (text.find_first_not_of(" \t") == std::string::npos)
@@ -61,15 +62,15 @@ namespace ompl_mgs
     }  // namespace
 
     LatticePlannerBase::LatticePlannerBase(const ob::SpaceInformationPtr& si, const std::string& name)
-      : ob::Planner(si, name)
+        : ob::Planner(si, name)
     {
         specs_.approximateSolutions = false;
         specs_.optimizingPaths = false;
         specs_.multithreaded = false;
         declareParam<std::string>("resolution", this, &LatticePlannerBase::setResolution,
                                   &LatticePlannerBase::getResolution);
-        declareParam<int>("long_steps", this, &LatticePlannerBase::setLongSteps, &LatticePlannerBase::getLongSteps,
-                          "1:1:1000");
+        declareParam<int>("long_steps", this, &LatticePlannerBase::setLongSteps,
+                          &LatticePlannerBase::getLongSteps, "1:1:1000");
         declareParam<int>("short_steps", this, &LatticePlannerBase::setShortSteps,
                           &LatticePlannerBase::getShortSteps, "0:1:1000");
         declareParam<double>("adaptive_threshold", this, &LatticePlannerBase::setAdaptiveThreshold,
@@ -150,7 +151,8 @@ namespace ompl_mgs
     {
         const std::string lower = lowerCase(name);
         if (lower != "joint" && lower != "task" && lower != "user")
-            throw InputError(getName() + ": heuristic", "unknown heuristic '" + name + "' (valid: joint, task, user)");
+            throw InputError(getName() + ": heuristic",
+                             "unknown heuristic '" + name + "' (valid: joint, task, user)");
         heuristicName_ = lower;
         invalidate();
     }
@@ -191,12 +193,15 @@ namespace ompl_mgs
         if (!si_->isSetup())
             si_->setup();
         auto lattice = std::make_shared<Lattice>(si_);
-        lattice->setSteps(parseResolution(resolution_, getName() + ": resolution"), getName() + ": resolution");
+        lattice->setSteps(parseResolution(resolution_, getName() + ": resolution"),
+                          getName() + ": resolution");
         const std::vector<MotionPrimitive> primitives =
-            userPrimitives_.empty() ? lattice->singleJointPrimitives(longSteps_, shortSteps_) : userPrimitives_;
+            userPrimitives_.empty() ? lattice->singleJointPrimitives(longSteps_, shortSteps_)
+                                    : userPrimitives_;
         PrimitiveSet set(*lattice, primitives, edgeCost_, getName() + ": primitives");
         if (heuristicName_ == "task" && !taskSpace_)
-            throw InputError(getName() + ": heuristic", "'task' needs a TaskSpaceProvider (setTaskSpaceProvider)");
+            throw InputError(getName() + ": heuristic",
+                             "'task' needs a TaskSpaceProvider (setTaskSpaceProvider)");
         if (heuristicName_ == "user" && !userHeuristic_)
             throw InputError(getName() + ": heuristic", "'user' needs a heuristic function (setHeuristic)");
 
@@ -237,7 +242,8 @@ namespace ompl_mgs
         }
     }
 
-    bool LatticePlannerBase::beginSearch(const ob::PlannerTerminationCondition& ptc, ob::PlannerStatus& status)
+    bool LatticePlannerBase::beginSearch(const ob::PlannerTerminationCondition& ptc,
+                                         ob::PlannerStatus& status)
     {
         pis_.restart();
         const ob::State* start = pis_.nextStart();
@@ -294,8 +300,7 @@ namespace ompl_mgs
         if (!graph_->goalNodes().empty())
         {
             auto h = std::make_unique<JointDistanceHeuristic>(graph_->lattice(), scale);
-            for (NodeId g : graph_->goalNodes())
-                h->addGoal(graph_->nodes().values(g));
+            for (NodeId g : graph_->goalNodes()) h->addGoal(graph_->nodes().values(g));
             joint = std::move(h);
         }
         else
@@ -304,8 +309,7 @@ namespace ompl_mgs
         if (taskSpace_ && !graph_->goalNodes().empty())
         {
             auto h = std::make_unique<TaskSpaceHeuristic>(taskSpace_, 1.0);
-            for (NodeId g : graph_->goalNodes())
-                h->addGoal(graph_->nodes().state(g));
+            for (NodeId g : graph_->goalNodes()) h->addGoal(graph_->nodes().state(g));
             task = std::move(h);
         }
         if (heuristicName_ == "user")
@@ -360,8 +364,7 @@ namespace ompl_mgs
     void LatticePlannerBase::publishSolution(NodeId id)
     {
         auto path = std::make_shared<og::PathGeometric>(si_);
-        for (NodeId n : reconstructPath(records_, id))
-            path->append(graph_->nodes().state(n));
+        for (NodeId n : reconstructPath(records_, id)) path->append(graph_->nodes().state(n));
         pdef_->addSolutionPath(path, false, 0.0, getName());
     }
 
@@ -386,9 +389,10 @@ namespace ompl_mgs
         {
             if (openEmpty())
             {
-                OMPL_INFORM("%s: the lattice is exhausted after %llu expansions: no solution exists on this "
-                            "lattice (resolution, primitives)",
-                            getName().c_str(), static_cast<unsigned long long>(expansions_));
+                OMPL_INFORM(
+                    "%s: the lattice is exhausted after %llu expansions: no solution exists on this "
+                    "lattice (resolution, primitives)",
+                    getName().c_str(), static_cast<unsigned long long>(expansions_));
 #if OMPL_VERSION_VALUE >= 1006000
                 return ob::PlannerStatus::INFEASIBLE;
 #else
@@ -401,7 +405,8 @@ namespace ompl_mgs
             {
                 solutionNode_ = u;
                 OMPL_INFORM("%s: solution of cost %g after %llu expansions, %zu nodes", getName().c_str(),
-                            records_.g(u), static_cast<unsigned long long>(expansions_), graph_->nodes().size());
+                            records_.g(u), static_cast<unsigned long long>(expansions_),
+                            graph_->nodes().size());
                 publishSolution(u);
                 return ob::PlannerStatus::EXACT_SOLUTION;
             }
@@ -431,8 +436,8 @@ namespace ompl_mgs
             ++expansions_;
             if (graph_->capReached())
             {
-                OMPL_WARN("%s: node cap reached (max_nodes = %u); stopping without a solution", getName().c_str(),
-                          maxNodes_);
+                OMPL_WARN("%s: node cap reached (max_nodes = %u); stopping without a solution",
+                          getName().c_str(), maxNodes_);
                 return ob::PlannerStatus::ABORT;
             }
         }

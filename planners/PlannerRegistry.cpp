@@ -31,14 +31,14 @@ namespace ompl_mgs
         template <class P>
         ob::PlannerAllocator allocatorOf()
         {
-            return [](const ob::SpaceInformationPtr& si) -> ob::PlannerPtr { return std::make_shared<P>(si); };
+            return [](const ob::SpaceInformationPtr& si) -> ob::PlannerPtr
+            { return std::make_shared<P>(si); };
         }
 
         std::string joined(const std::vector<std::string>& items)
         {
             std::string out;
-            for (const auto& s : items)
-                out += (out.empty() ? "" : ", ") + s;
+            for (const auto& s : items) out += (out.empty() ? "" : ", ") + s;
             return out;
         }
     }  // namespace
@@ -83,13 +83,15 @@ namespace ompl_mgs
         return nullptr;
     }
 
-    bool PlannerRegistry::contains(const std::string& name) const { return find(name) != nullptr; }
+    bool PlannerRegistry::contains(const std::string& name) const
+    {
+        return find(name) != nullptr;
+    }
 
     std::vector<std::string> PlannerRegistry::names() const
     {
         std::vector<std::string> out;
-        for (const Entry& e : entries_)
-            out.push_back(e.name);
+        for (const Entry& e : entries_) out.push_back(e.name);
         return out;
     }
 
@@ -106,7 +108,8 @@ namespace ompl_mgs
         return allocator(name)(si);
     }
 
-    void applyPlannerParams(ob::Planner& planner, const std::vector<std::string>& settings, const std::string& where)
+    void applyPlannerParams(ob::Planner& planner, const std::vector<std::string>& settings,
+                            const std::string& where)
     {
         ob::ParamSet& params = planner.params();
         for (const std::string& setting : settings)
@@ -139,7 +142,8 @@ namespace ompl_mgs
                 throw InputError(where + ": " + key, "value '" + value + "' rejected: " + e.what());
             }
             if (!accepted)
-                throw InputError(where + ": " + key, "value '" + value + "' rejected by " + planner.getName());
+                throw InputError(where + ": " + key,
+                                 "value '" + value + "' rejected by " + planner.getName());
         }
     }
 }  // namespace ompl_mgs

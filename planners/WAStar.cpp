@@ -14,10 +14,14 @@ namespace ompl_mgs
     void WAStar::setWeight(double weight)
     {
         if (!(weight >= 1.0) || !std::isfinite(weight))
-            throw InputError(getName() + ": weight", "must be finite and >= 1, got " + std::to_string(weight));
+            throw InputError(getName() + ": weight",
+                             "must be finite and >= 1, got " + std::to_string(weight));
         weight_ = weight;
         invalidate();
     }
 
-    void WAStar::pushOpen(NodeId id) { open_.push(id, records_.g(id) + weight_ * heuristic(id)); }
+    void WAStar::pushOpen(NodeId id)
+    {
+        open_.push(id, records_.g(id) + weight_ * heuristic(id));
+    }
 }  // namespace ompl_mgs

@@ -6,7 +6,7 @@ namespace ompl_mgs
 {
     AdaptivePrimitiveRule::AdaptivePrimitiveRule(const Lattice* lattice, double threshold,
                                                  std::shared_ptr<const TaskSpaceProvider> provider)
-      : lattice_(lattice), threshold_(threshold), provider_(std::move(provider))
+        : lattice_(lattice), threshold_(threshold), provider_(std::move(provider))
     {
     }
 

@@ -19,5 +19,8 @@ namespace ompl_mgs
         throw InputError(where, "unknown edge cost kind '" + text + "' (valid: uniform, length)");
     }
 
-    std::string toString(EdgeCostKind kind) { return kind == EdgeCostKind::Uniform ? "uniform" : "length"; }
+    std::string toString(EdgeCostKind kind)
+    {
+        return kind == EdgeCostKind::Uniform ? "uniform" : "length";
+    }
 }  // namespace ompl_mgs

@@ -82,10 +82,11 @@ namespace ompl_mgs
             }
             return;
         }
-        throw InputError("Lattice: " + path,
-                         "a lattice supports RealVector and SO2 spaces (and compounds of them); this subspace "
-                         "is of another type (type id " +
-                             std::to_string(space.getType()) + ")");
+        throw InputError(
+            "Lattice: " + path,
+            "a lattice supports RealVector and SO2 spaces (and compounds of them); this subspace "
+            "is of another type (type id " +
+                std::to_string(space.getType()) + ")");
     }
 
     void Lattice::setSteps(const std::vector<double>& steps, const std::string& where)

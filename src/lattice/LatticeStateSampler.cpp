@@ -9,8 +9,9 @@ namespace ob = ompl::base;
 
 namespace ompl_mgs
 {
-    LatticeStateSampler::LatticeStateSampler(const ob::StateSpace* space, std::shared_ptr<const Lattice> lattice)
-      : ob::StateSampler(space), lattice_(std::move(lattice))
+    LatticeStateSampler::LatticeStateSampler(const ob::StateSpace* space,
+                                             std::shared_ptr<const Lattice> lattice)
+        : ob::StateSampler(space), lattice_(std::move(lattice))
     {
         if (!lattice_ || !lattice_->hasOrigin())
             throw InputError("LatticeStateSampler", "needs a lattice with its origin set");
@@ -31,7 +32,8 @@ namespace ompl_mgs
         for (unsigned int i = 0; i < lattice_->dimension(); ++i)
         {
             const LatticeAxis& a = lattice_->axis(i);
-            coords_[i] = a.angular ? rng_.uniformInt(0, a.period - 1) : rng_.uniformInt(a.minCoord, a.maxCoord);
+            coords_[i] =
+                a.angular ? rng_.uniformInt(0, a.period - 1) : rng_.uniformInt(a.minCoord, a.maxCoord);
         }
         writeCoords(state);
     }
@@ -59,8 +61,7 @@ namespace ompl_mgs
     void LatticeStateSampler::sampleGaussian(ob::State* state, const ob::State* mean, double stdDev)
     {
         lattice_->readValues(mean, values_.data());
-        for (unsigned int i = 0; i < lattice_->dimension(); ++i)
-            values_[i] += rng_.gaussian(0.0, stdDev);
+        for (unsigned int i = 0; i < lattice_->dimension(); ++i) values_[i] += rng_.gaussian(0.0, stdDev);
         lattice_->nearestCoords(values_.data(), coords_.data());
         writeCoords(state);
     }

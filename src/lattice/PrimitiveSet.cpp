@@ -10,7 +10,7 @@ namespace ompl_mgs
 {
     PrimitiveSet::PrimitiveSet(const Lattice& lattice, const std::vector<MotionPrimitive>& primitives,
                                EdgeCostKind kind, const std::string& where)
-      : dimension_(lattice.dimension())
+        : dimension_(lattice.dimension())
     {
         if (primitives.empty())
             throw InputError(where, "no motion primitives");

@@ -6,12 +6,16 @@
 
 namespace ompl_mgs
 {
-    FocalQueue::FocalQueue(double epsilon) : epsilon_(1.0) { setEpsilon(epsilon); }
+    FocalQueue::FocalQueue(double epsilon) : epsilon_(1.0)
+    {
+        setEpsilon(epsilon);
+    }
 
     void FocalQueue::setEpsilon(double epsilon)
     {
         if (!(epsilon >= 1.0) || !std::isfinite(epsilon))
-            throw InputError("FocalQueue: epsilon", "must be finite and >= 1, got " + std::to_string(epsilon));
+            throw InputError("FocalQueue: epsilon",
+                             "must be finite and >= 1, got " + std::to_string(epsilon));
         epsilon_ = epsilon;
         updateBound();
     }
@@ -70,7 +74,8 @@ namespace ompl_mgs
         s.openIt = open_.insert(Entry{f, s.order, id}).first;
         s.inOpen = true;
         updateBound();
-        // updateBound only walks the band between the old and the new bound; the new state may lie below both.
+        // updateBound only walks the band between the old and the new bound; the new state may lie below
+        // both.
         if (!slots_[id].inFocal && f <= bound_)
             addToFocal(id);
     }
@@ -105,7 +110,8 @@ namespace ompl_mgs
 
     bool FocalQueue::invariantHolds() const
     {
-        const double b = open_.empty() ? -std::numeric_limits<double>::infinity() : epsilon_ * open_.begin()->key;
+        const double b =
+            open_.empty() ? -std::numeric_limits<double>::infinity() : epsilon_ * open_.begin()->key;
         if (b != bound_)
             return false;
         std::size_t expected = 0;

@@ -46,5 +46,8 @@ namespace ompl_mgs
         return scale_ * std::max(0.0, goal_->distanceGoal(state));
     }
 
-    double FunctionHeuristic::estimate(const ompl::base::State* state, const double*) const { return fn_(state); }
+    double FunctionHeuristic::estimate(const ompl::base::State* state, const double*) const
+    {
+        return fn_(state);
+    }
 }  // namespace ompl_mgs

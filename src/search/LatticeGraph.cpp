@@ -8,12 +8,12 @@ namespace ompl_mgs
 {
     LatticeGraph::LatticeGraph(std::shared_ptr<Lattice> lattice, PrimitiveSet primitives,
                                LatticeGraphOptions options)
-      : si_(lattice ? lattice->spaceInformation() : nullptr)
-      , lattice_(std::move(lattice))
-      , primitives_(std::move(primitives))
-      , options_(std::move(options))
-      , adaptive_(lattice_.get(), options_.adaptiveThreshold, options_.taskSpace)
-      , nodes_(si_, lattice_ ? lattice_->dimension() : 1)
+        : si_(lattice ? lattice->spaceInformation() : nullptr),
+          lattice_(std::move(lattice)),
+          primitives_(std::move(primitives)),
+          options_(std::move(options)),
+          adaptive_(lattice_.get(), options_.adaptiveThreshold, options_.taskSpace),
+          nodes_(si_, lattice_ ? lattice_->dimension() : 1)
     {
         if (!lattice_)
             throw InputError("LatticeGraph", "no lattice");
@@ -24,7 +24,10 @@ namespace ompl_mgs
         values_.resize(lattice_->dimension());
     }
 
-    LatticeGraph::~LatticeGraph() { si_->freeState(scratch_); }
+    LatticeGraph::~LatticeGraph()
+    {
+        si_->freeState(scratch_);
+    }
 
     NodeId LatticeGraph::reset(const ompl::base::State* start)
     {

@@ -2,7 +2,6 @@
 
 #include <ompl_mgs/InputError.h>
 
-
 namespace ompl_mgs
 {
     namespace
@@ -19,25 +18,33 @@ namespace ompl_mgs
         }
         constexpr std::uint64_t EMPTY_SLOT = ~std::uint64_t(0);
 
-        std::uint64_t slotOf(NodeId id, std::uint64_t hash) { return (hash & 0xffffffff00000000ULL) | id; }
-        NodeId idOf(std::uint64_t slot) { return static_cast<NodeId>(slot & 0xffffffffULL); }
+        std::uint64_t slotOf(NodeId id, std::uint64_t hash)
+        {
+            return (hash & 0xffffffff00000000ULL) | id;
+        }
+        NodeId idOf(std::uint64_t slot)
+        {
+            return static_cast<NodeId>(slot & 0xffffffffULL);
+        }
     }  // namespace
 
     NodeTable::NodeTable(ompl::base::SpaceInformationPtr si, unsigned int dimension)
-      : si_(std::move(si)), dimension_(dimension)
+        : si_(std::move(si)), dimension_(dimension)
     {
         if (dimension_ == 0)
             throw InputError("NodeTable", "dimension must be > 0");
         slots_.assign(1024, EMPTY_SLOT);
     }
 
-    NodeTable::~NodeTable() { clear(); }
+    NodeTable::~NodeTable()
+    {
+        clear();
+    }
 
     std::uint64_t NodeTable::hash(const LatticeCoord* coords) const
     {
         std::uint64_t h = 0x9e3779b97f4a7c15ULL;
-        for (unsigned int i = 0; i < dimension_; ++i)
-            h = mix(h ^ static_cast<std::uint32_t>(coords[i]));
+        for (unsigned int i = 0; i < dimension_; ++i) h = mix(h ^ static_cast<std::uint32_t>(coords[i]));
         return h;
     }
 
@@ -75,8 +82,7 @@ namespace ompl_mgs
             if (slot == EMPTY_SLOT)
                 continue;
             std::size_t i = hash(coords(idOf(slot))) & mask;
-            while (slots_[i] != EMPTY_SLOT)
-                i = (i + 1) & mask;
+            while (slots_[i] != EMPTY_SLOT) i = (i + 1) & mask;
             slots_[i] = slot;
         }
     }
@@ -99,8 +105,7 @@ namespace ompl_mgs
             const std::size_t mask = slots_.size() - 1;
             const std::uint64_t h = hash(coords);
             std::size_t i = h & mask;
-            while (slots_[i] != EMPTY_SLOT)
-                i = (i + 1) & mask;
+            while (slots_[i] != EMPTY_SLOT) i = (i + 1) & mask;
             slots_[i] = slotOf(id, h);
             ++hashed_;
         }
@@ -121,8 +126,7 @@ namespace ompl_mgs
 
     void NodeTable::clear()
     {
-        for (ompl::base::State* s : states_)
-            si_->freeState(s);
+        for (ompl::base::State* s : states_) si_->freeState(s);
         states_.clear();
         coords_.clear();
         values_.clear();

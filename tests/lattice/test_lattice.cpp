@@ -1,4 +1,5 @@
-// Lattice over OMPL spaces: axes and default steps, coordinates, wrap-around, primitives, adaptive rule, sampler.
+// Lattice over OMPL spaces: axes and default steps, coordinates, wrap-around, primitives, adaptive rule,
+// sampler.
 
 #include <catch2/catch.hpp>
 
@@ -94,7 +95,8 @@ TEST_CASE("spaces without a lattice representation are rejected, naming the subs
     }
 }
 
-TEST_CASE("the origin is the start: coordinates are integers around it, values computed from them", "[lattice]")
+TEST_CASE("the origin is the start: coordinates are integers around it, values computed from them",
+          "[lattice]")
 {
     auto si = baseAndArm();
     Lattice lattice(si);
@@ -187,7 +189,8 @@ TEST_CASE("single-joint primitives move every joint, long and short", "[lattice]
     CHECK_THROWS_AS(parseEdgeCostKind("manhattan", "x"), InputError);
 }
 
-TEST_CASE("the adaptive rule switches short primitives on near the start and the goals", "[lattice][primitives]")
+TEST_CASE("the adaptive rule switches short primitives on near the start and the goals",
+          "[lattice][primitives]")
 {
     auto si = baseAndArm();
     Lattice lattice(si);

@@ -42,8 +42,8 @@ namespace
     {
         auto planner = std::make_shared<WAStar>(p.si);
         planner->setResolution("1");
-        planner->setPrimitives(gridPrimitives(p.grid.dims() == 2 ? GridConnectivity::Eight : GridConnectivity::TwentySix,
-                                              true));
+        planner->setPrimitives(
+            gridPrimitives(p.grid.dims() == 2 ? GridConnectivity::Eight : GridConnectivity::TwentySix, true));
         planner->setGoalThreshold(0.0);
         planner->setWeight(weight);
         planner->setProblemDefinition(p.pdef);
@@ -68,8 +68,7 @@ namespace
     ob::SpaceInformationPtr armSpace(std::function<bool(const ob::State*)> valid)
     {
         auto space = std::make_shared<ob::CompoundStateSpace>();
-        for (int i = 0; i < 3; ++i)
-            space->addSubspace(std::make_shared<ob::SO2StateSpace>(), 1.0);
+        for (int i = 0; i < 3; ++i) space->addSubspace(std::make_shared<ob::SO2StateSpace>(), 1.0);
         auto si = std::make_shared<ob::SpaceInformation>(space);
         si->setStateValidityChecker(std::move(valid));
         si->setStateValidityCheckingResolution(0.002);
@@ -148,8 +147,7 @@ TEST_CASE("a second solve() continues the search and clear() restarts it", "[pla
     // An open 3D grid with a wall: a search of a few thousand expansions.
     OccupancyGrid grid(3, 20, 20, 20);
     for (int x = 0; x < 20; ++x)
-        for (int y = 0; y < 18; ++y)
-            grid.setBlocked({x, y, 10}, true);
+        for (int y = 0; y < 18; ++y) grid.setBlocked({x, y, 10}, true);
     const Cell s{2, 2, 2}, g{17, 3, 17};
 
     const auto full = makeGridProblem(grid, s, g);
@@ -203,7 +201,8 @@ TEST_CASE("SO2 joints wrap: the search goes the short way round", "[planners][so
     // Every intermediate state passes through +-180 degrees, never through 0.
     for (std::size_t i = 0; i < path->getStateCount(); ++i)
     {
-        const double a = path->getState(i)->as<ob::CompoundState>()->as<ob::SO2StateSpace::StateType>(0)->value;
+        const double a =
+            path->getState(i)->as<ob::CompoundState>()->as<ob::SO2StateSpace::StateType>(0)->value;
         CHECK(std::fabs(a) >= 169.0 * PI / 180.0);
     }
     si->freeState(start);
@@ -249,8 +248,9 @@ TEST_CASE("an off-lattice goal is reached exactly through a checked straight mot
         CHECK(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
         CHECK(path->check());
         // Each motion is valid at a 4x finer resolution as well.
-        auto fine = armSpace(si->getStateValidityChecker() ? [si](const ob::State* s) { return si->isValid(s); }
-                                                           : std::function<bool(const ob::State*)>());
+        auto fine =
+            armSpace(si->getStateValidityChecker() ? [si](const ob::State* s) { return si->isValid(s); }
+                                                   : std::function<bool(const ob::State*)>());
         fine->setStateValidityCheckingResolution(0.0005);
         fine->setup();
         for (std::size_t i = 1; i < path->getStateCount(); ++i)
@@ -349,8 +349,8 @@ TEST_CASE("parameters are set as strings and bad ones are rejected with the key 
     CHECK(planner.getEdgeCost() == "uniform");
     CHECK(planner.params().setParam("max_nodes", "1234"));
     CHECK(planner.getMaxNodes() == 1234u);
-    for (const char* key : {"long_steps", "short_steps", "adaptive_threshold", "goal_threshold", "heuristic",
-                            "reopen"})
+    for (const char* key :
+         {"long_steps", "short_steps", "adaptive_threshold", "goal_threshold", "heuristic", "reopen"})
         CHECK(planner.params().hasParam(key));
     CHECK_THROWS_AS(planner.setWeight(0.5), InputError);
     CHECK_THROWS_AS(planner.setEdgeCost("cheap"), InputError);

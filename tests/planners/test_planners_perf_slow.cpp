@@ -59,10 +59,11 @@ namespace
         const ob::PlannerStatus status = planner->solve(5.0);
         const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         std::cout << label << ": " << status.asString() << " in " << s << " s, " << planner->expansions()
-                  << " expansions (" << planner->expansions() / s << "/s), " << planner->graph()->nodes().size()
-                  << " nodes (" << planner->graph()->nodes().size() / s << "/s), " << planner->motionChecks()
-                  << " motion checks (" << planner->motionChecks() / s << "/s), "
-                  << planner->graph()->nodes().memoryBytes() / 1048576.0 << " MiB node table" << std::endl;
+                  << " expansions (" << planner->expansions() / s << "/s), "
+                  << planner->graph()->nodes().size() << " nodes (" << planner->graph()->nodes().size() / s
+                  << "/s), " << planner->motionChecks() << " motion checks (" << planner->motionChecks() / s
+                  << "/s), " << planner->graph()->nodes().memoryBytes() / 1048576.0 << " MiB node table"
+                  << std::endl;
         // Solved or not within 5 s, the search must keep expanding at a rate far from pathological.
         CHECK(planner->expansions() / s > 1000.0);
         if (status == ob::PlannerStatus::EXACT_SOLUTION)

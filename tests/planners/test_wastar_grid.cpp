@@ -21,7 +21,8 @@ using namespace ompl_mgs::test;
 
 namespace
 {
-    // Configures a lattice planner for a grid: unit resolution, the grid's moves, goals reached by moves only.
+    // Configures a lattice planner for a grid: unit resolution, the grid's moves, goals reached by moves
+    // only.
     void configureForGrid(LatticePlannerBase& planner, const std::vector<MotionPrimitive>& moves)
     {
         planner.setResolution("1");
@@ -93,9 +94,8 @@ TEST_CASE("WAStar matches Dijkstra with w = 1 and stays within w times it", "[pl
         GridConnectivity connectivity;
         bool lengthCosts;
     };
-    const Mode modes[] = {{GridConnectivity::Four, false},
-                          {GridConnectivity::Eight, true},
-                          {GridConnectivity::Eight, false}};
+    const Mode modes[] = {
+        {GridConnectivity::Four, false}, {GridConnectivity::Eight, true}, {GridConnectivity::Eight, false}};
     int solved = 0, unsolvable = 0;
     for (const Mode& mode : modes)
         for (std::uint32_t seed = 1; seed <= 25; ++seed)

@@ -94,16 +94,19 @@ TEST_CASE("LatticeGraph generates valid successors and checks motions only when 
 
     // Nothing wanted: no motion checked, nothing created.
     const ob::PlannerTerminationCondition never([] { return false; });
-    CHECK(graph.expand(start, never, [](NodeId, double) { return false; }, [](NodeId, double) {}));
+    CHECK(graph.expand(
+        start, never, [](NodeId, double) { return false; }, [](NodeId, double) {}));
     CHECK(graph.motionChecks() == 0);
     CHECK(graph.nodes().size() == 2);
 
     std::vector<std::pair<std::vector<double>, double>> taken;
-    CHECK(graph.expand(start, never, [](NodeId, double) { return true; },
-                       [&](NodeId v, double cost) {
-                           const double* x = graph.nodes().values(v);
-                           taken.push_back({{x[0], x[1]}, cost});
-                       }));
+    CHECK(graph.expand(
+        start, never, [](NodeId, double) { return true; },
+        [&](NodeId v, double cost)
+        {
+            const double* x = graph.nodes().values(v);
+            taken.push_back({{x[0], x[1]}, cost});
+        }));
     CHECK(graph.motionChecks() == 8);
     // 8 neighbours of (1,1) minus the blocked (2,1): seven valid edges, the goal (2,2) among them.
     REQUIRE(taken.size() == 7);
@@ -120,7 +123,8 @@ TEST_CASE("LatticeGraph generates valid successors and checks motions only when 
 
     // A stopped termination condition interrupts the expansion.
     const ob::PlannerTerminationCondition always([] { return true; });
-    CHECK_FALSE(graph.expand(start, always, [](NodeId, double) { return true; }, [](NodeId, double) {}));
+    CHECK_FALSE(graph.expand(
+        start, always, [](NodeId, double) { return true; }, [](NodeId, double) {}));
     problem.si->freeState(goalState);
 }
 
@@ -135,9 +139,11 @@ TEST_CASE("grid support: Dijkstra on hand-made maps", "[support]")
     const auto walled = OccupancyGrid::fromAscii({"S#.", ".#.", ".#G"}, &s, &g);
     CHECK_FALSE(gridDijkstra(walled, s, g, gridPrimitives(GridConnectivity::Eight, true)).has_value());
     OccupancyGrid cube(3, 3, 3, 3);
-    CHECK(gridDijkstra(cube, {0, 0, 0}, {2, 2, 2}, gridPrimitives(GridConnectivity::TwentySix, true)).value() ==
-          Approx(2.0 * std::sqrt(3.0)));
-    CHECK(gridDijkstra(cube, {0, 0, 0}, {2, 2, 2}, gridPrimitives(GridConnectivity::Six, true)).value() == 6.0);
+    CHECK(
+        gridDijkstra(cube, {0, 0, 0}, {2, 2, 2}, gridPrimitives(GridConnectivity::TwentySix, true)).value() ==
+        Approx(2.0 * std::sqrt(3.0)));
+    CHECK(gridDijkstra(cube, {0, 0, 0}, {2, 2, 2}, gridPrimitives(GridConnectivity::Six, true)).value() ==
+          6.0);
     CHECK(gridPrimitives(GridConnectivity::TwentySix, true).size() == 26);
     CHECK(gridPrimitives(GridConnectivity::Four, true).size() == 4);
     // Same seed, same grid; the checker rounds states to cells.

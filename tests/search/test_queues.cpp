@@ -1,4 +1,5 @@
-// FocalQueue and OpenList: ordering, tie-breaking and the exact FOCAL invariant under rising and falling f_min.
+// FocalQueue and OpenList: ordering, tie-breaking and the exact FOCAL invariant under rising and falling
+// f_min.
 
 #include <catch2/catch.hpp>
 
@@ -86,8 +87,7 @@ TEST_CASE("FocalQueue keeps FOCAL exact under random pushes, updates, removals a
             {
                 // The popped state must be a smallest focal key among {f <= eps * f_min}.
                 double fmin = 1e300;
-                for (const auto& [n, v] : model)
-                    fmin = std::min(fmin, v.first);
+                for (const auto& [n, v] : model) fmin = std::min(fmin, v.first);
                 double bestKey = 1e300;
                 for (const auto& [n, v] : model)
                     if (v.first <= eps * fmin)
@@ -109,8 +109,6 @@ TEST_CASE("FocalQueue keeps FOCAL exact under random pushes, updates, removals a
 TEST_CASE("FocalQueue breaks ties by insertion order", "[search][focal]")
 {
     FocalQueue q(1.0);
-    for (NodeId id = 10; id > 0; --id)
-        q.push(id, 4.0, 7.0);
-    for (NodeId id = 10; id > 0; --id)
-        CHECK(q.pop() == id);
+    for (NodeId id = 10; id > 0; --id) q.push(id, 4.0, 7.0);
+    for (NodeId id = 10; id > 0; --id) CHECK(q.pop() == id);
 }

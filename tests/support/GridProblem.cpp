@@ -32,8 +32,8 @@ namespace ompl_mgs
             return fromAscii3D({rows}, start, goal);
         }
 
-        OccupancyGrid OccupancyGrid::fromAscii3D(const std::vector<std::vector<std::string>>& layers, Cell* start,
-                                                 Cell* goal)
+        OccupancyGrid OccupancyGrid::fromAscii3D(const std::vector<std::vector<std::string>>& layers,
+                                                 Cell* start, Cell* goal)
         {
             if (layers.empty() || layers[0].empty() || layers[0][0].empty())
                 throw InputError("OccupancyGrid::fromAscii", "empty map");
@@ -44,7 +44,8 @@ namespace ompl_mgs
             for (int z = 0; z < nz; ++z)
             {
                 if (static_cast<int>(layers[z].size()) != ny)
-                    throw InputError("OccupancyGrid::fromAscii: layer " + std::to_string(z), "row count differs");
+                    throw InputError("OccupancyGrid::fromAscii: layer " + std::to_string(z),
+                                     "row count differs");
                 for (int y = 0; y < ny; ++y)
                 {
                     const std::string& row = layers[z][y];
@@ -70,7 +71,8 @@ namespace ompl_mgs
             return grid;
         }
 
-        OccupancyGrid OccupancyGrid::random(int dims, int nx, int ny, int nz, double density, std::uint32_t seed)
+        OccupancyGrid OccupancyGrid::random(int dims, int nx, int ny, int nz, double density,
+                                            std::uint32_t seed)
         {
             OccupancyGrid grid(dims, nx, ny, nz);
             std::mt19937 rng(seed);
@@ -88,11 +90,14 @@ namespace ompl_mgs
         std::size_t OccupancyGrid::index(const Cell& c) const
         {
             return static_cast<std::size_t>(c.x) +
-                   static_cast<std::size_t>(size_[0]) * (static_cast<std::size_t>(c.y) +
-                                                         static_cast<std::size_t>(size_[1]) * c.z);
+                   static_cast<std::size_t>(size_[0]) *
+                       (static_cast<std::size_t>(c.y) + static_cast<std::size_t>(size_[1]) * c.z);
         }
 
-        bool OccupancyGrid::isFree(const Cell& c) const { return inside(c) && blocked_[index(c)] == 0; }
+        bool OccupancyGrid::isFree(const Cell& c) const
+        {
+            return inside(c) && blocked_[index(c)] == 0;
+        }
 
         void OccupancyGrid::setBlocked(const Cell& c, bool blocked)
         {
@@ -103,7 +108,8 @@ namespace ompl_mgs
 
         std::vector<MotionPrimitive> gridPrimitives(GridConnectivity connectivity, bool lengthCosts)
         {
-            const bool is3d = connectivity == GridConnectivity::Six || connectivity == GridConnectivity::TwentySix;
+            const bool is3d =
+                connectivity == GridConnectivity::Six || connectivity == GridConnectivity::TwentySix;
             const bool diagonals =
                 connectivity == GridConnectivity::Eight || connectivity == GridConnectivity::TwentySix;
             const int dims = is3d ? 3 : 2;
@@ -125,7 +131,7 @@ namespace ompl_mgs
         }
 
         GridValidityChecker::GridValidityChecker(const ob::SpaceInformationPtr& si, const OccupancyGrid& grid)
-          : ob::StateValidityChecker(si), grid_(grid)
+            : ob::StateValidityChecker(si), grid_(grid)
         {
         }
 
@@ -180,12 +186,14 @@ namespace ompl_mgs
             ob::State* state = si->allocState();
             auto* values = state->as<ob::RealVectorStateSpace::StateType>()->values;
             const int c[3] = {cell.x, cell.y, cell.z};
-            for (unsigned int i = 0; i < si->getStateDimension(); ++i)
-                values[i] = c[i];
+            for (unsigned int i = 0; i < si->getStateDimension(); ++i) values[i] = c[i];
             return state;
         }
 
-        void quietOmplLogs() { ompl::msg::setLogLevel(ompl::msg::LOG_WARN); }
+        void quietOmplLogs()
+        {
+            ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+        }
 
         std::optional<double> gridDijkstra(const OccupancyGrid& grid, const Cell& start, const Cell& goal,
                                            const std::vector<MotionPrimitive>& primitives)

@@ -1,6 +1,7 @@
 #pragma once
-// Shared test support: 2D and 3D occupancy grids as OMPL problems, their primitive sets and an exact Dijkstra.
-// Cells have unit size; the state of cell (x, y, z) is the point (x, y, z), so the bounds of axis i are
+// Shared test support: 2D and 3D occupancy grids as OMPL problems, their primitive sets and an exact
+// Dijkstra. Cells have unit size; the state of cell (x, y, z) is the point (x, y, z), so the bounds of axis i
+// are
 // [-0.5, size_i - 0.5]. A state is valid when the cell it rounds to is inside the grid and free.
 // ASCII maps: one string per row, y = row index (first row y = 0), x = column; '#' blocked, '.' free,
 // 'S' start, 'G' goal (both free). 3D ASCII maps stack 2D layers (z = layer index).
@@ -36,13 +37,15 @@ namespace ompl_mgs
             /// A free grid; dims is 2 (nz must be 1) or 3.
             OccupancyGrid(int dims, int nx, int ny, int nz = 1);
 
-            /// Parses a 2D map (see the header comment); start and goal receive the 'S' / 'G' cells if present.
+            /// Parses a 2D map (see the header comment); start and goal receive the 'S' / 'G' cells if
+            /// present.
             static OccupancyGrid fromAscii(const std::vector<std::string>& rows, Cell* start = nullptr,
                                            Cell* goal = nullptr);
             /// Parses a 3D map given as layers of 2D rows (layer z = index in layers).
             static OccupancyGrid fromAscii3D(const std::vector<std::vector<std::string>>& layers,
                                              Cell* start = nullptr, Cell* goal = nullptr);
-            /// Each cell blocked with probability density, drawn from a seeded mt19937 (same seed, same grid).
+            /// Each cell blocked with probability density, drawn from a seeded mt19937 (same seed, same
+            /// grid).
             static OccupancyGrid random(int dims, int nx, int ny, int nz, double density, std::uint32_t seed);
 
             int dims() const { return dims_; }
@@ -72,7 +75,8 @@ namespace ompl_mgs
         /// lengthCosts: costs 1 / sqrt(2) / sqrt(3) by the move's length; otherwise every cost is 1.
         std::vector<MotionPrimitive> gridPrimitives(GridConnectivity connectivity, bool lengthCosts);
 
-        /// Valid when the state rounds to a free cell; counts its calls (the planners' checks are counted by them).
+        /// Valid when the state rounds to a free cell; counts its calls (the planners' checks are counted by
+        /// them).
         class GridValidityChecker : public ompl::base::StateValidityChecker
         {
         public:
@@ -95,8 +99,8 @@ namespace ompl_mgs
             std::shared_ptr<GridValidityChecker> checker;
         };
 
-        /// An OMPL problem over RealVectorStateSpace(grid.dims()) from start to the exact goal state (GoalState).
-        /// Motions are checked every checkStepCells cells (0.1 by default).
+        /// An OMPL problem over RealVectorStateSpace(grid.dims()) from start to the exact goal state
+        /// (GoalState). Motions are checked every checkStepCells cells (0.1 by default).
         GridProblem makeGridProblem(const OccupancyGrid& grid, const Cell& start, const Cell& goal,
                                     double checkStepCells = 0.1);
 

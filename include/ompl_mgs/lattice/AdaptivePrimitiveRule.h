@@ -30,7 +30,7 @@ namespace ompl_mgs
         const Lattice* lattice_ = nullptr;
         double threshold_ = 0.0;
         std::shared_ptr<const TaskSpaceProvider> provider_;
-        std::vector<double> jointAnchors_;               // flat, dimension() per anchor
+        std::vector<double> jointAnchors_;  // flat, dimension() per anchor
         std::vector<std::array<double, 3>> taskAnchors_;
     };
 }  // namespace ompl_mgs

@@ -21,9 +21,9 @@ namespace ompl_mgs
     {
         bool angular = false;  ///< an SO2 value: wraps around, default step 1 degree
         double step = 0.0;
-        double low = 0.0;   ///< bounds of the value (SO2: -pi, pi)
+        double low = 0.0;  ///< bounds of the value (SO2: -pi, pi)
         double high = 0.0;
-        int period = 0;     ///< steps per full turn (angular axes only)
+        int period = 0;             ///< steps per full turn (angular axes only)
         LatticeCoord minCoord = 0;  ///< coordinate range reachable inside the bounds (linear axes only)
         LatticeCoord maxCoord = 0;
         std::string subspace;  ///< name of the OMPL subspace the value belongs to, for messages
@@ -33,14 +33,15 @@ namespace ompl_mgs
     {
     public:
         static constexpr double DEFAULT_ANGULAR_STEP = 3.14159265358979323846 / 180.0;  // 1 degree
-        static constexpr double DEFAULT_LINEAR_STEP = 0.01;                            // 1 cm
+        static constexpr double DEFAULT_LINEAR_STEP = 0.01;                             // 1 cm
 
         /// Analyses the space of si (which must be set up); throws InputError naming the subspace the lattice
         /// cannot represent (anything but RealVector, SO2 and compounds of them, or unbounded values).
         explicit Lattice(ompl::base::SpaceInformationPtr si);
 
-        /// Overrides the steps: empty keeps the defaults, one value applies to every axis, otherwise one value
-        /// per axis (values <= 0 keep that axis' default). Throws InputError(where, ...) on a wrong count.
+        /// Overrides the steps: empty keeps the defaults, one value applies to every axis, otherwise one
+        /// value per axis (values <= 0 keep that axis' default). Throws InputError(where, ...) on a wrong
+        /// count.
         void setSteps(const std::vector<double>& steps, const std::string& where = "Lattice::setSteps");
         /// Puts the lattice origin at origin (coordinates 0). Must be called before the coordinate functions.
         void setOrigin(const ompl::base::State* origin);

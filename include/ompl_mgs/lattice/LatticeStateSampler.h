@@ -19,7 +19,8 @@ namespace ompl_mgs
 
         void sampleUniform(ompl::base::State* state) override;
         /// A lattice point with every value within distance (per axis) of near.
-        void sampleUniformNear(ompl::base::State* state, const ompl::base::State* near, double distance) override;
+        void sampleUniformNear(ompl::base::State* state, const ompl::base::State* near,
+                               double distance) override;
         /// A lattice point near a Gaussian sample (per-axis standard deviation stdDev) around mean.
         void sampleGaussian(ompl::base::State* state, const ompl::base::State* mean, double stdDev) override;
 

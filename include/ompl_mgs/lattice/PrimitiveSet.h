@@ -13,10 +13,11 @@ namespace ompl_mgs
     {
     public:
         PrimitiveSet() = default;
-        /// Validates every primitive against the lattice (dimension, non-zero, angular moves below half a turn)
-        /// and throws InputError(where, ...) naming the offending primitive. Costs < 0 are derived from kind.
-        PrimitiveSet(const Lattice& lattice, const std::vector<MotionPrimitive>& primitives, EdgeCostKind kind,
-                     const std::string& where = "PrimitiveSet");
+        /// Validates every primitive against the lattice (dimension, non-zero, angular moves below half a
+        /// turn) and throws InputError(where, ...) naming the offending primitive. Costs < 0 are derived from
+        /// kind.
+        PrimitiveSet(const Lattice& lattice, const std::vector<MotionPrimitive>& primitives,
+                     EdgeCostKind kind, const std::string& where = "PrimitiveSet");
 
         std::size_t size() const { return costs_.size(); }
         const int* delta(std::size_t i) const { return deltas_.data() + i * dimension_; }

@@ -3,7 +3,8 @@
 // holding exactly the OPEN states with f <= epsilon * f_min, expanded in order of a second heuristic
 // (end-effector distance with a TaskSpaceProvider, otherwise h itself). Closed states are re-opened when
 // their g improves (parameter reopen, default on), as the epsilon bound requires with an inconsistent
-// focal order. Parameters: those of LatticePlannerBase, and epsilon (>= 1, default 50 as the paper's baselines).
+// focal order. Parameters: those of LatticePlannerBase, and epsilon (>= 1, default 50 as the paper's
+// baselines).
 
 #include <ompl_mgs/planners/LatticePlannerBase.h>
 #include <ompl_mgs/search/FocalQueue.h>

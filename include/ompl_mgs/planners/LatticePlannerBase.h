@@ -84,7 +84,8 @@ namespace ompl_mgs
         /// Builds the graph for the current parameters (called by setup() and when a parameter changed).
         void configure();
         /// First call of a search: start, goals and heuristics. Returns false with status set on failure.
-        bool beginSearch(const ompl::base::PlannerTerminationCondition& ptc, ompl::base::PlannerStatus& status);
+        bool beginSearch(const ompl::base::PlannerTerminationCondition& ptc,
+                         ompl::base::PlannerStatus& status);
         /// Cached admissible heuristic / the task-space (focal) heuristic of a node.
         double heuristic(NodeId id);
         double focalHeuristic(NodeId id);

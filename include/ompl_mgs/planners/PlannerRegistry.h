@@ -27,7 +27,8 @@ namespace ompl_mgs
         /// The allocator of name; unknown names throw InputError listing the known ones.
         const ompl::base::PlannerAllocator& allocator(const std::string& name) const;
         /// allocator(name)(si).
-        ompl::base::PlannerPtr create(const std::string& name, const ompl::base::SpaceInformationPtr& si) const;
+        ompl::base::PlannerPtr create(const std::string& name,
+                                      const ompl::base::SpaceInformationPtr& si) const;
 
     private:
         struct Entry

@@ -39,7 +39,10 @@ namespace ompl_mgs
         NodeId top() const { return focal_.begin()->id; }
         NodeId pop();
         /// Smallest f in OPEN (infinity when empty) and the FOCAL bound epsilon * f_min.
-        double minF() const { return open_.empty() ? std::numeric_limits<double>::infinity() : open_.begin()->key; }
+        double minF() const
+        {
+            return open_.empty() ? std::numeric_limits<double>::infinity() : open_.begin()->key;
+        }
         double bound() const { return bound_; }
         double f(NodeId id) const { return slots_[id].f; }
         double focalKey(NodeId id) const { return slots_[id].focalKey; }
@@ -49,14 +52,12 @@ namespace ompl_mgs
         template <class F>
         void forEachOpen(F&& fn) const
         {
-            for (const Entry& e : open_)
-                fn(e.id);
+            for (const Entry& e : open_) fn(e.id);
         }
         template <class F>
         void forEachFocal(F&& fn) const
         {
-            for (const Entry& e : focal_)
-                fn(e.id);
+            for (const Entry& e : focal_) fn(e.id);
         }
 
         /// Checks FOCAL == { s in OPEN : f(s) <= epsilon * f_min } by brute force (tests).

@@ -2,7 +2,8 @@
 // Pluggable cost-to-go estimates over OMPL states. Planners call estimate() once per generated node
 // (the value is cached by the caller), through a virtual call rather than a std::function per successor.
 //  - JointDistanceHeuristic: joint-space Euclidean distance to the nearest goal state, times a scale
-//    (PrimitiveSet::costPerLength(): 1 for length costs, 1 / longest primitive for uniform costs), admissible.
+//    (PrimitiveSet::costPerLength(): 1 for length costs, 1 / longest primitive for uniform costs),
+//    admissible.
 //  - TaskSpaceHeuristic: end-effector distance to the nearest goal position (a TaskSpaceProvider), times a
 //    scale; usually inadmissible, meant for FOCAL.
 //  - GoalDistanceHeuristic: GoalRegion::distanceGoal times a scale, for goals without goal states.
@@ -46,7 +47,7 @@ namespace ompl_mgs
     {
     public:
         TaskSpaceHeuristic(std::shared_ptr<const TaskSpaceProvider> provider, double scale)
-          : provider_(std::move(provider)), scale_(scale)
+            : provider_(std::move(provider)), scale_(scale)
         {
         }
         void addGoal(const ompl::base::State* goal);
@@ -62,7 +63,9 @@ namespace ompl_mgs
     class GoalDistanceHeuristic : public Heuristic
     {
     public:
-        GoalDistanceHeuristic(const ompl::base::GoalRegion* goal, double scale) : goal_(goal), scale_(scale) {}
+        GoalDistanceHeuristic(const ompl::base::GoalRegion* goal, double scale) : goal_(goal), scale_(scale)
+        {
+        }
         double estimate(const ompl::base::State* state, const double* values) const override;
 
     private:

@@ -1,9 +1,9 @@
 #pragma once
-// The implicit graph of a lattice: the shared NodeTable, the primitive set with the adaptive rule, whole-motion
-// validity checks (si->checkMotion at the space's resolution, counted) and the straight connection to exact
-// goal states. It holds no search state: expand() asks the caller, per candidate edge, whether the edge could
-// improve its records before paying for a motion check, so one graph serves any number of searches
-// (weighted A*, focal search, every MGS sub-graph) with their own SearchRecords.
+// The implicit graph of a lattice: the shared NodeTable, the primitive set with the adaptive rule,
+// whole-motion validity checks (si->checkMotion at the space's resolution, counted) and the straight
+// connection to exact goal states. It holds no search state: expand() asks the caller, per candidate edge,
+// whether the edge could improve its records before paying for a motion check, so one graph serves any number
+// of searches (weighted A*, focal search, every MGS sub-graph) with their own SearchRecords.
 
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/SpaceInformation.h>

@@ -24,9 +24,11 @@ namespace ompl_mgs
         /// The lattice node with these coordinates, or INVALID_NODE.
         NodeId find(const LatticeCoord* coords) const;
         /// Adds a lattice node (its coordinates must not be present); copies state.
-        NodeId addLatticeNode(const LatticeCoord* coords, const double* values, const ompl::base::State* state);
+        NodeId addLatticeNode(const LatticeCoord* coords, const double* values,
+                              const ompl::base::State* state);
         /// Adds a node that is not a lattice point (never returned by find); coords are its nearest point.
-        NodeId addOffLatticeNode(const LatticeCoord* coords, const double* values, const ompl::base::State* state);
+        NodeId addOffLatticeNode(const LatticeCoord* coords, const double* values,
+                                 const ompl::base::State* state);
 
         std::size_t size() const { return states_.size(); }
         unsigned int dimension() const { return dimension_; }
@@ -41,7 +43,8 @@ namespace ompl_mgs
         std::size_t memoryBytes() const;
 
     private:
-        NodeId add(const LatticeCoord* coords, const double* values, const ompl::base::State* state, bool hashed);
+        NodeId add(const LatticeCoord* coords, const double* values, const ompl::base::State* state,
+                   bool hashed);
         std::uint64_t hash(const LatticeCoord* coords) const;
         bool equal(NodeId id, const LatticeCoord* coords) const;
         void grow();
@@ -52,8 +55,8 @@ namespace ompl_mgs
         std::vector<double> values_;
         std::vector<ompl::base::State*> states_;
         std::vector<unsigned char> onLattice_;
-        // Open addressing with linear probing, size a power of two. A slot holds the node id (low 32 bits) and
-        // the high 32 bits of its hash, so most mismatches are rejected without touching the coordinates.
+        // Open addressing with linear probing, size a power of two. A slot holds the node id (low 32 bits)
+        // and the high 32 bits of its hash, so most mismatches are rejected without touching the coordinates.
         std::vector<std::uint64_t> slots_;
         std::size_t hashed_ = 0;
     };

@@ -40,8 +40,7 @@ namespace ompl_mgs
         template <class F>
         void forEach(F&& f) const
         {
-            for (const Entry& e : set_)
-                f(e);
+            for (const Entry& e : set_) f(e);
         }
 
     private:

@@ -31,7 +31,10 @@ namespace ompl_mgs
         }
         std::size_t size() const { return g_.size(); }
 
-        double g(NodeId id) const { return id < g_.size() ? g_[id] : std::numeric_limits<double>::infinity(); }
+        double g(NodeId id) const
+        {
+            return id < g_.size() ? g_[id] : std::numeric_limits<double>::infinity();
+        }
         NodeId parent(NodeId id) const { return id < parent_.size() ? parent_[id] : INVALID_NODE; }
         NodeStatus status(NodeId id) const { return id < status_.size() ? status_[id] : NodeStatus::Unseen; }
 
