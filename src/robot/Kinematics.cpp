@@ -3,6 +3,8 @@
 
 #include <ompl_mgs/robot/RobotModel.h>
 
+#include <cmath>
+
 #include "RobotModelData.h"
 
 namespace ompl_mgs
@@ -41,10 +43,23 @@ namespace ompl_mgs
                     return;
                 case JointType::Revolute:
                 case JointType::Continuous:
+                {
+                    const double angle = jointValue(d, j, q);
                     out.translation() = frame.translation();
-                    out.linear() = frame.linear() *
-                                   Eigen::AngleAxisd(jointValue(d, j, q), joint.axis).toRotationMatrix();
+                    if (d.axisIsZ[j])
+                    {
+                        // Most URDF joints turn about z: R * Rz(angle) only mixes R's first two columns.
+                        const double c = std::cos(angle), s = std::sin(angle);
+                        const auto& r = frame.linear();
+                        out.linear().col(0) = c * r.col(0) + s * r.col(1);
+                        out.linear().col(1) = c * r.col(1) - s * r.col(0);
+                        out.linear().col(2) = r.col(2);
+                    }
+                    else
+                        out.linear() =
+                            frame.linear() * Eigen::AngleAxisd(angle, joint.axis).toRotationMatrix();
                     return;
+                }
                 case JointType::Prismatic:
                     out.linear() = frame.linear();
                     out.translation() =

@@ -243,6 +243,8 @@ namespace ompl_mgs
                                  "some links are not connected to the root link '" + root.name + "'");
             resolveMimics(d, urdfJoints);
 
+            for (const Joint& joint : d.joints)
+                d.axisIsZ.push_back(joint.axis == Eigen::Vector3d::UnitZ());
             d.pathJoints.resize(d.linkNames.size());
             for (std::size_t j = 0; j < d.joints.size(); ++j)
             {

@@ -31,6 +31,7 @@ namespace ompl_mgs
         std::vector<int> mimicSource;
         std::vector<double> mimicMultiplier, mimicOffset;
 
+        std::vector<char> axisIsZ;                 ///< per joint: axis exactly (0, 0, 1), for a faster FK
         std::vector<std::vector<int>> pathJoints;  ///< per link: the joints from the root down to it
         std::vector<std::vector<LinkGeometry>> geometry;
         std::map<std::string, PlanningGroup> groups;
