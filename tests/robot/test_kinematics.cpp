@@ -8,6 +8,9 @@
 #include <new>
 #include <random>
 
+#include <ompl/base/ScopedState.h>
+
+#include <ompl_mgs/robot/GroupStateSpace.h>
 #include <ompl_mgs/robot/RobotModel.h>
 
 #include "robot/RobotTestFiles.h"
@@ -311,9 +314,14 @@ TEST_CASE("Mimic joints follow multiplier and offset, also in the Jacobian", "[r
     checkJacobian(*model, {q1}, model->linkIndex("d"), Eigen::Vector3d(0.2, 0.1, 0));
 }
 
-TEST_CASE("FK and Jacobian do not allocate", "[robot][kinematics]")
+TEST_CASE("FK, Jacobian and group state mapping do not allocate", "[robot][kinematics]")
 {
-    const auto model = panda();
+    const auto model = RobotModel::load(robotsDir() + "/ridgeback_ur10e/ridgeback_ur10e.urdf",
+                                        robotsDir() + "/ridgeback_ur10e/ridgeback_ur10e.srdf");
+    const PlanningGroup& group = model->group("mobile_manipulator");
+    const auto space = makeGroupStateSpace(*model, group);
+    GroupStateMapping mapping(model, group, model->defaultPositions());
+    ompl::base::ScopedState<> state(space);
     std::vector<Eigen::Isometry3d> poses(model->linkCount());
     Eigen::Matrix<double, 6, Eigen::Dynamic> J(6, model->variableCount());
     std::vector<double> q(model->variableCount(), 0.1);
@@ -322,8 +330,10 @@ TEST_CASE("FK and Jacobian do not allocate", "[robot][kinematics]")
     for (int i = 0; i < 100; ++i)
     {
         q[0] = 0.01 * i;
+        mapping.fromFull(*space, q.data(), state.get());
+        mapping.toFull(*space, state.get(), q.data());
         model->forwardKinematics(q.data(), poses.data());
-        model->jacobian(q.data(), model->linkIndex("panda_link8"), Eigen::Vector3d(0, 0, 0.1), J);
+        model->jacobian(q.data(), model->linkIndex("tool0"), Eigen::Vector3d(0, 0, 0.1), J);
     }
     countAllocations = false;
     CHECK(allocations == 0);
