@@ -1,6 +1,5 @@
-#include <ompl_mgs/planners/FocalSearch.h>
-
 #include <ompl_mgs/InputError.h>
+#include <ompl_mgs/planners/FocalSearch.h>
 
 #include <cmath>
 

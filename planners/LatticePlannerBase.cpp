@@ -1,11 +1,9 @@
-#include <ompl_mgs/planners/LatticePlannerBase.h>
-
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/goals/GoalStates.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
-
 #include <ompl_mgs/InputError.h>
+#include <ompl_mgs/planners/LatticePlannerBase.h>
 
 #include <algorithm>
 #include <cctype>
@@ -300,7 +298,8 @@ namespace ompl_mgs
         if (!graph_->goalNodes().empty())
         {
             auto h = std::make_unique<JointDistanceHeuristic>(graph_->lattice(), scale);
-            for (NodeId g : graph_->goalNodes()) h->addGoal(graph_->nodes().values(g));
+            for (NodeId g : graph_->goalNodes())
+                h->addGoal(graph_->nodes().values(g));
             joint = std::move(h);
         }
         else
@@ -309,7 +308,8 @@ namespace ompl_mgs
         if (taskSpace_ && !graph_->goalNodes().empty())
         {
             auto h = std::make_unique<TaskSpaceHeuristic>(taskSpace_, 1.0);
-            for (NodeId g : graph_->goalNodes()) h->addGoal(graph_->nodes().state(g));
+            for (NodeId g : graph_->goalNodes())
+                h->addGoal(graph_->nodes().state(g));
             task = std::move(h);
         }
         if (heuristicName_ == "user")
@@ -364,7 +364,8 @@ namespace ompl_mgs
     void LatticePlannerBase::publishSolution(NodeId id)
     {
         auto path = std::make_shared<og::PathGeometric>(si_);
-        for (NodeId n : reconstructPath(records_, id)) path->append(graph_->nodes().state(n));
+        for (NodeId n : reconstructPath(records_, id))
+            path->append(graph_->nodes().state(n));
         pdef_->addSolutionPath(path, false, 0.0, getName());
     }
 

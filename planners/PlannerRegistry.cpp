@@ -1,14 +1,12 @@
-#include <ompl_mgs/planners/PlannerRegistry.h>
-
 #include <ompl/geometric/planners/est/BiEST.h>
 #include <ompl/geometric/planners/prm/PRM.h>
 #include <ompl/geometric/planners/rrt/BiTRRT.h>
 #include <ompl/geometric/planners/rrt/RRT.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
-
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/planners/FocalSearch.h>
+#include <ompl_mgs/planners/PlannerRegistry.h>
 #include <ompl_mgs/planners/WAStar.h>
 
 #include <algorithm>
@@ -32,13 +30,16 @@ namespace ompl_mgs
         ob::PlannerAllocator allocatorOf()
         {
             return [](const ob::SpaceInformationPtr& si) -> ob::PlannerPtr
-            { return std::make_shared<P>(si); };
+            {
+                return std::make_shared<P>(si);
+            };
         }
 
         std::string joined(const std::vector<std::string>& items)
         {
             std::string out;
-            for (const auto& s : items) out += (out.empty() ? "" : ", ") + s;
+            for (const auto& s : items)
+                out += (out.empty() ? "" : ", ") + s;
             return out;
         }
     }  // namespace
@@ -91,7 +92,8 @@ namespace ompl_mgs
     std::vector<std::string> PlannerRegistry::names() const
     {
         std::vector<std::string> out;
-        for (const Entry& e : entries_) out.push_back(e.name);
+        for (const Entry& e : entries_)
+            out.push_back(e.name);
         return out;
     }
 

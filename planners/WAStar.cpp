@@ -1,6 +1,5 @@
-#include <ompl_mgs/planners/WAStar.h>
-
 #include <ompl_mgs/InputError.h>
+#include <ompl_mgs/planners/WAStar.h>
 
 #include <cmath>
 

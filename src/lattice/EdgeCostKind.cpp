@@ -1,6 +1,5 @@
-#include <ompl_mgs/lattice/EdgeCostKind.h>
-
 #include <ompl_mgs/InputError.h>
+#include <ompl_mgs/lattice/EdgeCostKind.h>
 
 #include <algorithm>
 #include <cctype>

@@ -1,9 +1,7 @@
-#include <ompl_mgs/lattice/Lattice.h>
-
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SO2StateSpace.h>
-
 #include <ompl_mgs/InputError.h>
+#include <ompl_mgs/lattice/Lattice.h>
 
 #include <cmath>
 #include <limits>

@@ -1,6 +1,5 @@
-#include <ompl_mgs/lattice/LatticeStateSampler.h>
-
 #include <ompl_mgs/InputError.h>
+#include <ompl_mgs/lattice/LatticeStateSampler.h>
 
 #include <algorithm>
 #include <cmath>
@@ -61,7 +60,8 @@ namespace ompl_mgs
     void LatticeStateSampler::sampleGaussian(ob::State* state, const ob::State* mean, double stdDev)
     {
         lattice_->readValues(mean, values_.data());
-        for (unsigned int i = 0; i < lattice_->dimension(); ++i) values_[i] += rng_.gaussian(0.0, stdDev);
+        for (unsigned int i = 0; i < lattice_->dimension(); ++i)
+            values_[i] += rng_.gaussian(0.0, stdDev);
         lattice_->nearestCoords(values_.data(), coords_.data());
         writeCoords(state);
     }
@@ -69,6 +69,8 @@ namespace ompl_mgs
     ob::StateSamplerAllocator latticeStateSamplerAllocator(std::shared_ptr<const Lattice> lattice)
     {
         return [lattice](const ob::StateSpace* space) -> ob::StateSamplerPtr
-        { return std::make_shared<LatticeStateSampler>(space, lattice); };
+        {
+            return std::make_shared<LatticeStateSampler>(space, lattice);
+        };
     }
 }  // namespace ompl_mgs

@@ -1,6 +1,5 @@
-#include <ompl_mgs/lattice/PrimitiveSet.h>
-
 #include <ompl_mgs/InputError.h>
+#include <ompl_mgs/lattice/PrimitiveSet.h>
 
 #include <cmath>
 #include <cstdlib>

@@ -1,6 +1,5 @@
-#include <ompl_mgs/search/FocalQueue.h>
-
 #include <ompl_mgs/InputError.h>
+#include <ompl_mgs/search/FocalQueue.h>
 
 #include <cmath>
 

@@ -1,6 +1,5 @@
-#include <ompl_mgs/search/LatticeGraph.h>
-
 #include <ompl_mgs/InputError.h>
+#include <ompl_mgs/search/LatticeGraph.h>
 
 #include <algorithm>
 

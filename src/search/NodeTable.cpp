@@ -1,6 +1,5 @@
-#include <ompl_mgs/search/NodeTable.h>
-
 #include <ompl_mgs/InputError.h>
+#include <ompl_mgs/search/NodeTable.h>
 
 namespace ompl_mgs
 {
@@ -44,7 +43,8 @@ namespace ompl_mgs
     std::uint64_t NodeTable::hash(const LatticeCoord* coords) const
     {
         std::uint64_t h = 0x9e3779b97f4a7c15ULL;
-        for (unsigned int i = 0; i < dimension_; ++i) h = mix(h ^ static_cast<std::uint32_t>(coords[i]));
+        for (unsigned int i = 0; i < dimension_; ++i)
+            h = mix(h ^ static_cast<std::uint32_t>(coords[i]));
         return h;
     }
 
@@ -82,7 +82,8 @@ namespace ompl_mgs
             if (slot == EMPTY_SLOT)
                 continue;
             std::size_t i = hash(coords(idOf(slot))) & mask;
-            while (slots_[i] != EMPTY_SLOT) i = (i + 1) & mask;
+            while (slots_[i] != EMPTY_SLOT)
+                i = (i + 1) & mask;
             slots_[i] = slot;
         }
     }
@@ -105,7 +106,8 @@ namespace ompl_mgs
             const std::size_t mask = slots_.size() - 1;
             const std::uint64_t h = hash(coords);
             std::size_t i = h & mask;
-            while (slots_[i] != EMPTY_SLOT) i = (i + 1) & mask;
+            while (slots_[i] != EMPTY_SLOT)
+                i = (i + 1) & mask;
             slots_[i] = slotOf(id, h);
             ++hashed_;
         }
@@ -126,7 +128,8 @@ namespace ompl_mgs
 
     void NodeTable::clear()
     {
-        for (ompl::base::State* s : states_) si_->freeState(s);
+        for (ompl::base::State* s : states_)
+            si_->freeState(s);
         states_.clear();
         coords_.clear();
         values_.clear();

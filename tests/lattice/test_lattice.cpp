@@ -1,13 +1,10 @@
 // Lattice over OMPL spaces: axes and default steps, coordinates, wrap-around, primitives, adaptive rule,
 // sampler.
 
-#include <catch2/catch.hpp>
-
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/base/spaces/SO2StateSpace.h>
 #include <ompl/base/spaces/SO3StateSpace.h>
-
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/lattice/AdaptivePrimitiveRule.h>
 #include <ompl_mgs/lattice/EdgeCostKind.h>
@@ -15,6 +12,7 @@
 #include <ompl_mgs/lattice/LatticeStateSampler.h>
 #include <ompl_mgs/lattice/PrimitiveSet.h>
 
+#include <catch2/catch.hpp>
 #include <cmath>
 
 namespace ob = ompl::base;

@@ -1,8 +1,6 @@
 // Behaviour of the lattice planners as OMPL planners: statuses, continuation, clear(), determinism,
 // wrap-around, exact goals, re-checked motions, planner data and parameters.
 
-#include <catch2/catch.hpp>
-
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -10,16 +8,16 @@
 #include <ompl/base/spaces/SO2StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Time.h>
-
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/planners/FocalSearch.h>
 #include <ompl_mgs/planners/WAStar.h>
 
-#include "support/GridProblem.h"
-
+#include <catch2/catch.hpp>
 #include <chrono>
 #include <cmath>
 #include <cstring>
+
+#include "support/GridProblem.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -68,7 +66,8 @@ namespace
     ob::SpaceInformationPtr armSpace(std::function<bool(const ob::State*)> valid)
     {
         auto space = std::make_shared<ob::CompoundStateSpace>();
-        for (int i = 0; i < 3; ++i) space->addSubspace(std::make_shared<ob::SO2StateSpace>(), 1.0);
+        for (int i = 0; i < 3; ++i)
+            space->addSubspace(std::make_shared<ob::SO2StateSpace>(), 1.0);
         auto si = std::make_shared<ob::SpaceInformation>(space);
         si->setStateValidityChecker(std::move(valid));
         si->setStateValidityCheckingResolution(0.002);
@@ -147,7 +146,8 @@ TEST_CASE("a second solve() continues the search and clear() restarts it", "[pla
     // An open 3D grid with a wall: a search of a few thousand expansions.
     OccupancyGrid grid(3, 20, 20, 20);
     for (int x = 0; x < 20; ++x)
-        for (int y = 0; y < 18; ++y) grid.setBlocked({x, y, 10}, true);
+        for (int y = 0; y < 18; ++y)
+            grid.setBlocked({x, y, 10}, true);
     const Cell s{2, 2, 2}, g{17, 3, 17};
 
     const auto full = makeGridProblem(grid, s, g);

@@ -1,20 +1,18 @@
 // Throughput of the lattice planners on a 7-joint planar arm among circles (a cheap analytic checker, so the
 // numbers measure the search core): expansions, nodes and motion checks per second.
 
-#include <catch2/catch.hpp>
-
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
-
 #include <ompl_mgs/planners/FocalSearch.h>
 #include <ompl_mgs/planners/WAStar.h>
 
-#include "support/GridProblem.h"
-
+#include <catch2/catch.hpp>
 #include <chrono>
 #include <cmath>
 #include <iostream>
+
+#include "support/GridProblem.h"
 
 namespace ob = ompl::base;
 using namespace ompl_mgs;

@@ -6,7 +6,6 @@
 // --- snippet begins ---
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
-
 #include <ompl_mgs/planners/WAStar.h>
 
 #include <cmath>

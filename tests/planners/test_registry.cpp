@@ -1,12 +1,11 @@
 // PlannerRegistry lookups and KEY=VALUE parameter application.
 
-#include <catch2/catch.hpp>
-
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
-
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/planners/PlannerRegistry.h>
 #include <ompl_mgs/planners/WAStar.h>
+
+#include <catch2/catch.hpp>
 
 #include "support/GridProblem.h"
 

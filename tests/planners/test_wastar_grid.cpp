@@ -1,18 +1,16 @@
 // WAStar and FocalSearch on occupancy grids, checked against an exact Dijkstra over the same moves.
 
-#include <catch2/catch.hpp>
-
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/geometric/PathGeometric.h>
-
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/planners/FocalSearch.h>
 #include <ompl_mgs/planners/WAStar.h>
 
-#include "support/GridProblem.h"
-
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
+
+#include "support/GridProblem.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;

@@ -1,18 +1,16 @@
 // NodeTable hashing of integer coordinates, SearchRecords and path reconstruction, LatticeGraph expansion.
 
-#include <catch2/catch.hpp>
-
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
-
 #include <ompl_mgs/search/LatticeGraph.h>
 #include <ompl_mgs/search/NodeTable.h>
 #include <ompl_mgs/search/SearchRecords.h>
 
-#include "support/GridProblem.h"
-
+#include <catch2/catch.hpp>
 #include <random>
 #include <set>
+
+#include "support/GridProblem.h"
 
 namespace ob = ompl::base;
 using namespace ompl_mgs;

@@ -1,13 +1,12 @@
 // FocalQueue and OpenList: ordering, tie-breaking and the exact FOCAL invariant under rising and falling
 // f_min.
 
-#include <catch2/catch.hpp>
-
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/search/FocalQueue.h>
 #include <ompl_mgs/search/OpenList.h>
 
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <map>
 #include <random>
 #include <set>
@@ -87,7 +86,8 @@ TEST_CASE("FocalQueue keeps FOCAL exact under random pushes, updates, removals a
             {
                 // The popped state must be a smallest focal key among {f <= eps * f_min}.
                 double fmin = 1e300;
-                for (const auto& [n, v] : model) fmin = std::min(fmin, v.first);
+                for (const auto& [n, v] : model)
+                    fmin = std::min(fmin, v.first);
                 double bestKey = 1e300;
                 for (const auto& [n, v] : model)
                     if (v.first <= eps * fmin)
@@ -109,6 +109,8 @@ TEST_CASE("FocalQueue keeps FOCAL exact under random pushes, updates, removals a
 TEST_CASE("FocalQueue breaks ties by insertion order", "[search][focal]")
 {
     FocalQueue q(1.0);
-    for (NodeId id = 10; id > 0; --id) q.push(id, 4.0, 7.0);
-    for (NodeId id = 10; id > 0; --id) CHECK(q.pop() == id);
+    for (NodeId id = 10; id > 0; --id)
+        q.push(id, 4.0, 7.0);
+    for (NodeId id = 10; id > 0; --id)
+        CHECK(q.pop() == id);
 }

@@ -3,7 +3,6 @@
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/util/Console.h>
-
 #include <ompl_mgs/InputError.h>
 
 #include <cmath>
@@ -186,7 +185,8 @@ namespace ompl_mgs
             ob::State* state = si->allocState();
             auto* values = state->as<ob::RealVectorStateSpace::StateType>()->values;
             const int c[3] = {cell.x, cell.y, cell.z};
-            for (unsigned int i = 0; i < si->getStateDimension(); ++i) values[i] = c[i];
+            for (unsigned int i = 0; i < si->getStateDimension(); ++i)
+                values[i] = c[i];
             return state;
         }
 

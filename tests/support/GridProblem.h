@@ -9,7 +9,6 @@
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateValidityChecker.h>
-
 #include <ompl_mgs/lattice/MotionPrimitive.h>
 
 #include <array>
@@ -33,7 +32,7 @@ namespace ompl_mgs
 
         class OccupancyGrid
         {
-        public:
+          public:
             /// A free grid; dims is 2 (nz must be 1) or 3.
             OccupancyGrid(int dims, int nx, int ny, int nz = 1);
 
@@ -57,7 +56,7 @@ namespace ompl_mgs
             std::size_t cellCount() const { return blocked_.size(); }
             std::size_t index(const Cell& c) const;
 
-        private:
+          private:
             int dims_;
             std::array<int, 3> size_;
             std::vector<std::uint8_t> blocked_;
@@ -79,12 +78,12 @@ namespace ompl_mgs
         /// them).
         class GridValidityChecker : public ompl::base::StateValidityChecker
         {
-        public:
+          public:
             GridValidityChecker(const ompl::base::SpaceInformationPtr& si, const OccupancyGrid& grid);
             bool isValid(const ompl::base::State* state) const override;
             std::size_t calls() const { return calls_.load(); }
 
-        private:
+          private:
             const OccupancyGrid grid_;
             mutable std::atomic<std::size_t> calls_{0};
         };

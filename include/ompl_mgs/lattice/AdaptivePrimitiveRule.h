@@ -13,7 +13,7 @@ namespace ompl_mgs
 {
     class AdaptivePrimitiveRule
     {
-    public:
+      public:
         AdaptivePrimitiveRule() = default;
         /// threshold in joint-space distance, or in metres when provider is given (task space).
         AdaptivePrimitiveRule(const Lattice* lattice, double threshold,
@@ -26,7 +26,7 @@ namespace ompl_mgs
         bool useShort(const ompl::base::State* state, const double* values) const;
         bool inTaskSpace() const { return provider_ != nullptr; }
 
-    private:
+      private:
         const Lattice* lattice_ = nullptr;
         double threshold_ = 0.0;
         std::shared_ptr<const TaskSpaceProvider> provider_;

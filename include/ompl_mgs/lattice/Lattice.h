@@ -6,7 +6,6 @@
 // SO2 axes wrap: their step is adjusted to divide a full turn and coordinates live in [0, period).
 
 #include <ompl/base/SpaceInformation.h>
-
 #include <ompl_mgs/lattice/MotionPrimitive.h>
 
 #include <cstdint>
@@ -31,7 +30,7 @@ namespace ompl_mgs
 
     class Lattice
     {
-    public:
+      public:
         static constexpr double DEFAULT_ANGULAR_STEP = 3.14159265358979323846 / 180.0;  // 1 degree
         static constexpr double DEFAULT_LINEAR_STEP = 0.01;                             // 1 cm
 
@@ -92,7 +91,7 @@ namespace ompl_mgs
         /// Single-joint primitives: +-longSteps on every axis, and +-shortSteps marked short (0 = none).
         std::vector<MotionPrimitive> singleJointPrimitives(int longSteps, int shortSteps) const;
 
-    private:
+      private:
         void collectAxes(const ompl::base::StateSpace& space, const std::string& path);
         void updateRanges();
 

@@ -3,7 +3,6 @@
 // (e.g. PRM on the same discretisation). Random numbers come from the sampler's own ompl::RNG.
 
 #include <ompl/base/StateSampler.h>
-
 #include <ompl_mgs/lattice/Lattice.h>
 
 #include <memory>
@@ -13,7 +12,7 @@ namespace ompl_mgs
 {
     class LatticeStateSampler : public ompl::base::StateSampler
     {
-    public:
+      public:
         /// lattice must have its origin set and be built over space.
         LatticeStateSampler(const ompl::base::StateSpace* space, std::shared_ptr<const Lattice> lattice);
 
@@ -24,7 +23,7 @@ namespace ompl_mgs
         /// A lattice point near a Gaussian sample (per-axis standard deviation stdDev) around mean.
         void sampleGaussian(ompl::base::State* state, const ompl::base::State* mean, double stdDev) override;
 
-    private:
+      private:
         void writeCoords(ompl::base::State* state);
 
         std::shared_ptr<const Lattice> lattice_;

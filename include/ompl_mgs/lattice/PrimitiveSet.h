@@ -11,7 +11,7 @@ namespace ompl_mgs
 {
     class PrimitiveSet
     {
-    public:
+      public:
         PrimitiveSet() = default;
         /// Validates every primitive against the lattice (dimension, non-zero, angular moves below half a
         /// turn) and throws InputError(where, ...) naming the offending primitive. Costs < 0 are derived from
@@ -31,7 +31,7 @@ namespace ompl_mgs
         double costPerLength() const { return costPerLength_; }
         double longestLength() const { return longestLength_; }
 
-    private:
+      private:
         unsigned int dimension_ = 0;
         std::vector<int> deltas_;
         std::vector<double> costs_;

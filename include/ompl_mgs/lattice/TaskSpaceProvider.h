@@ -8,7 +8,7 @@ namespace ompl_mgs
 {
     class TaskSpaceProvider
     {
-    public:
+      public:
         virtual ~TaskSpaceProvider() = default;
         /// Writes the end-effector position of state (metres) to xyz. Called from hot paths: do not allocate.
         virtual void endEffectorPosition(const ompl::base::State* state, double xyz[3]) const = 0;

@@ -13,19 +13,19 @@ namespace ompl_mgs
 {
     class FocalSearch : public LatticePlannerBase
     {
-    public:
+      public:
         explicit FocalSearch(const ompl::base::SpaceInformationPtr& si);
 
         void setEpsilon(double epsilon);
         double getEpsilon() const { return queue_.epsilon(); }
 
-    protected:
+      protected:
         void pushOpen(NodeId id) override;
         bool openEmpty() const override { return queue_.empty(); }
         NodeId popBest() override { return queue_.pop(); }
         void clearOpen() override { queue_.clear(); }
 
-    private:
+      private:
         FocalQueue queue_{50.0};
     };
 }  // namespace ompl_mgs

@@ -12,7 +12,6 @@
 
 #include <ompl/base/Planner.h>
 #include <ompl/base/goals/GoalRegion.h>
-
 #include <ompl_mgs/lattice/EdgeCostKind.h>
 #include <ompl_mgs/lattice/Lattice.h>
 #include <ompl_mgs/lattice/MotionPrimitive.h>
@@ -30,7 +29,7 @@ namespace ompl_mgs
 {
     class LatticePlannerBase : public ompl::base::Planner
     {
-    public:
+      public:
         LatticePlannerBase(const ompl::base::SpaceInformationPtr& si, const std::string& name);
         ~LatticePlannerBase() override;
 
@@ -74,7 +73,7 @@ namespace ompl_mgs
         std::uint64_t generated() const { return graph_ ? graph_->generated() : 0; }
         std::uint64_t motionChecks() const { return graph_ ? graph_->motionChecks() : 0; }
 
-    protected:
+      protected:
         /// The queue of a derived planner: insert or re-key id (records_ holds its g, heuristic(id) its h).
         virtual void pushOpen(NodeId id) = 0;
         virtual bool openEmpty() const = 0;
@@ -104,7 +103,7 @@ namespace ompl_mgs
         bool searchStarted_ = false;
         std::uint64_t expansions_ = 0;
 
-    private:
+      private:
         std::string resolution_;
         int longSteps_ = 7;
         int shortSteps_ = 4;

@@ -13,7 +13,7 @@ namespace ompl_mgs
 {
     class PlannerRegistry
     {
-    public:
+      public:
         /// An empty registry.
         PlannerRegistry() = default;
         /// Our lattice planners and OMPL's common ones.
@@ -30,7 +30,7 @@ namespace ompl_mgs
         ompl::base::PlannerPtr create(const std::string& name,
                                       const ompl::base::SpaceInformationPtr& si) const;
 
-    private:
+      private:
         struct Entry
         {
             std::string name;

@@ -11,19 +11,19 @@ namespace ompl_mgs
 {
     class WAStar : public LatticePlannerBase
     {
-    public:
+      public:
         explicit WAStar(const ompl::base::SpaceInformationPtr& si);
 
         void setWeight(double weight);
         double getWeight() const { return weight_; }
 
-    protected:
+      protected:
         void pushOpen(NodeId id) override;
         bool openEmpty() const override { return open_.empty(); }
         NodeId popBest() override { return open_.pop(); }
         void clearOpen() override { open_.clear(); }
 
-    private:
+      private:
         double weight_ = 10.0;
         OpenList open_;
     };

@@ -18,7 +18,7 @@ namespace ompl_mgs
 {
     class FocalQueue
     {
-    public:
+      public:
         explicit FocalQueue(double epsilon = 1.0);
 
         /// epsilon >= 1; FOCAL is rebuilt for the new bound.
@@ -52,18 +52,20 @@ namespace ompl_mgs
         template <class F>
         void forEachOpen(F&& fn) const
         {
-            for (const Entry& e : open_) fn(e.id);
+            for (const Entry& e : open_)
+                fn(e.id);
         }
         template <class F>
         void forEachFocal(F&& fn) const
         {
-            for (const Entry& e : focal_) fn(e.id);
+            for (const Entry& e : focal_)
+                fn(e.id);
         }
 
         /// Checks FOCAL == { s in OPEN : f(s) <= epsilon * f_min } by brute force (tests).
         bool invariantHolds() const;
 
-    private:
+      private:
         struct Entry
         {
             double key;

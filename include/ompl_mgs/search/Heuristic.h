@@ -11,7 +11,6 @@
 
 #include <ompl/base/State.h>
 #include <ompl/base/goals/GoalRegion.h>
-
 #include <ompl_mgs/lattice/Lattice.h>
 #include <ompl_mgs/lattice/TaskSpaceProvider.h>
 
@@ -24,7 +23,7 @@ namespace ompl_mgs
 {
     class Heuristic
     {
-    public:
+      public:
         virtual ~Heuristic() = default;
         /// Estimate for a node; state and values (lattice order) describe the same point.
         virtual double estimate(const ompl::base::State* state, const double* values) const = 0;
@@ -32,12 +31,12 @@ namespace ompl_mgs
 
     class JointDistanceHeuristic : public Heuristic
     {
-    public:
+      public:
         JointDistanceHeuristic(const Lattice& lattice, double scale) : lattice_(lattice), scale_(scale) {}
         void addGoal(const double* values);
         double estimate(const ompl::base::State* state, const double* values) const override;
 
-    private:
+      private:
         const Lattice& lattice_;
         double scale_;
         std::vector<double> goals_;  // flat, lattice dimension per goal
@@ -45,7 +44,7 @@ namespace ompl_mgs
 
     class TaskSpaceHeuristic : public Heuristic
     {
-    public:
+      public:
         TaskSpaceHeuristic(std::shared_ptr<const TaskSpaceProvider> provider, double scale)
             : provider_(std::move(provider)), scale_(scale)
         {
@@ -54,7 +53,7 @@ namespace ompl_mgs
         void addGoalPosition(const std::array<double, 3>& position) { goals_.push_back(position); }
         double estimate(const ompl::base::State* state, const double* values) const override;
 
-    private:
+      private:
         std::shared_ptr<const TaskSpaceProvider> provider_;
         double scale_;
         std::vector<std::array<double, 3>> goals_;
@@ -62,24 +61,24 @@ namespace ompl_mgs
 
     class GoalDistanceHeuristic : public Heuristic
     {
-    public:
+      public:
         GoalDistanceHeuristic(const ompl::base::GoalRegion* goal, double scale) : goal_(goal), scale_(scale)
         {
         }
         double estimate(const ompl::base::State* state, const double* values) const override;
 
-    private:
+      private:
         const ompl::base::GoalRegion* goal_;
         double scale_;
     };
 
     class FunctionHeuristic : public Heuristic
     {
-    public:
+      public:
         explicit FunctionHeuristic(std::function<double(const ompl::base::State*)> fn) : fn_(std::move(fn)) {}
         double estimate(const ompl::base::State* state, const double* values) const override;
 
-    private:
+      private:
         std::function<double(const ompl::base::State*)> fn_;
     };
 }  // namespace ompl_mgs

@@ -7,7 +7,6 @@
 
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/SpaceInformation.h>
-
 #include <ompl_mgs/lattice/AdaptivePrimitiveRule.h>
 #include <ompl_mgs/lattice/Lattice.h>
 #include <ompl_mgs/lattice/PrimitiveSet.h>
@@ -33,7 +32,7 @@ namespace ompl_mgs
 
     class LatticeGraph
     {
-    public:
+      public:
         LatticeGraph(std::shared_ptr<Lattice> lattice, PrimitiveSet primitives, LatticeGraphOptions options);
         ~LatticeGraph();
         LatticeGraph(const LatticeGraph&) = delete;
@@ -78,7 +77,7 @@ namespace ompl_mgs
         std::uint64_t generated() const { return generated_; }
         bool capReached() const { return capReached_; }
 
-    private:
+      private:
         ompl::base::SpaceInformationPtr si_;
         std::shared_ptr<Lattice> lattice_;
         PrimitiveSet primitives_;

@@ -5,7 +5,6 @@
 // Off-lattice nodes (an exact goal, a connection point) are stored but not hashed.
 
 #include <ompl/base/SpaceInformation.h>
-
 #include <ompl_mgs/lattice/Lattice.h>
 #include <ompl_mgs/search/NodeId.h>
 
@@ -15,7 +14,7 @@ namespace ompl_mgs
 {
     class NodeTable
     {
-    public:
+      public:
         NodeTable(ompl::base::SpaceInformationPtr si, unsigned int dimension);
         ~NodeTable();
         NodeTable(const NodeTable&) = delete;
@@ -42,7 +41,7 @@ namespace ompl_mgs
         /// Rough bytes held (for memory reports).
         std::size_t memoryBytes() const;
 
-    private:
+      private:
         NodeId add(const LatticeCoord* coords, const double* values, const ompl::base::State* state,
                    bool hashed);
         std::uint64_t hash(const LatticeCoord* coords) const;

@@ -14,7 +14,7 @@ namespace ompl_mgs
 {
     class OpenList
     {
-    public:
+      public:
         struct Entry
         {
             double key;
@@ -40,10 +40,11 @@ namespace ompl_mgs
         template <class F>
         void forEach(F&& f) const
         {
-            for (const Entry& e : set_) f(e);
+            for (const Entry& e : set_)
+                f(e);
         }
 
-    private:
+      private:
         struct Less
         {
             bool operator()(const Entry& a, const Entry& b) const

@@ -11,7 +11,7 @@ namespace ompl_mgs
 {
     class BlockPool
     {
-    public:
+      public:
         void* allocate(std::size_t bytes)
         {
             if (blockSize_ == 0)
@@ -44,7 +44,7 @@ namespace ompl_mgs
         }
         std::size_t bytesReserved() const { return chunks_.size() * blockSize_ * BLOCKS_PER_CHUNK; }
 
-    private:
+      private:
         struct FreeBlock
         {
             FreeBlock* next;
@@ -65,7 +65,7 @@ namespace ompl_mgs
     template <class T>
     class PoolAllocator
     {
-    public:
+      public:
         using value_type = T;
         PoolAllocator() : pool_(std::make_shared<BlockPool>()) {}
         template <class U>
@@ -97,7 +97,7 @@ namespace ompl_mgs
             return pool_ != o.pool();
         }
 
-    private:
+      private:
         std::shared_ptr<BlockPool> pool_;
     };
 }  // namespace ompl_mgs

@@ -18,7 +18,7 @@ namespace ompl_mgs
 
     class SearchRecords
     {
-    public:
+      public:
         /// Makes ids below size addressable (new ones Unseen, g = infinity).
         void ensure(std::size_t size)
         {
@@ -56,7 +56,7 @@ namespace ompl_mgs
             status_.clear();
         }
 
-    private:
+      private:
         std::vector<double> g_;
         std::vector<NodeId> parent_;
         std::vector<NodeStatus> status_;
