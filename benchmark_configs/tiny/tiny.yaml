@@ -12,6 +12,9 @@ planners:
   - {name: RRTConnect}
   - {name: BiTRRT}
 time_limit: 1
+# Check motions in 8-step segments of 8 degrees instead of 1-degree segments (same states checked): BiTRRT only
+# tries to connect its trees closer than 10 segments, which at 1 degree it almost never does.
+valid_segment_count_factor: 8
 runs: 1
 time_parameterization:
   dt: 0.1

@@ -380,7 +380,7 @@ namespace ompl_mgs
             throw InputError(file, "expected a mapping with robot, problems and planners");
         r.allowOnly(root, "",
                     {"robot", "problems", "planners", "time_limit", "runs", "max_memory", "simplify", "seed",
-                     "perturbation", "time_parameterization", "output"});
+                     "valid_segment_count_factor", "perturbation", "time_parameterization", "output"});
         BenchmarkConfig config;
         config.file = file;
         for (const char* required : {"robot", "problems", "planners"})
@@ -399,6 +399,13 @@ namespace ompl_mgs
             config.simplify = r.boolean(root["simplify"], "simplify");
         if (root["seed"])
             config.seed = r.count(root["seed"], "seed", 0);
+        if (root["valid_segment_count_factor"])
+        {
+            const std::uint64_t factor = r.count(root["valid_segment_count_factor"], "valid_segment_count_factor", 1);
+            if (factor > 1000)
+                r.fail("valid_segment_count_factor", "at most 1000", root["valid_segment_count_factor"]);
+            config.validSegmentCountFactor = static_cast<unsigned int>(factor);
+        }
         if (root["perturbation"])
             config.perturbation = readPerturbation(r, root["perturbation"]);
         if (root["time_parameterization"])

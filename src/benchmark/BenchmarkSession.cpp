@@ -18,6 +18,32 @@ namespace fs = std::filesystem;
 
 namespace ompl_mgs
 {
+    namespace
+    {
+        /// A query's context, and the projections its space had before applySegmentFactor set it up again:
+        /// OMPL 1.5 keeps the old projections' parameters in the space's parameter set, so they must outlive
+        /// the space (members are destroyed in reverse order: the context first).
+        struct LoadedContext
+        {
+            std::vector<ompl::base::ProjectionEvaluatorPtr> replacedProjections;
+            std::shared_ptr<ProblemContext> context;
+        };
+
+        /// Same motion-check density in `factor` times longer segments (see BenchmarkConfig).
+        void applySegmentFactor(LoadedContext& loaded, unsigned int factor)
+        {
+            if (factor <= 1)
+                return;
+            ompl::base::StateSpace& space = *loaded.context->si->getStateSpace();
+            for (const auto& entry : space.getRegisteredProjections())
+                loaded.replacedProjections.push_back(entry.second);
+            const double segment = space.getLongestValidSegmentLength() * factor;
+            space.setLongestValidSegmentFraction(std::min(1.0, segment / space.getMaximumExtent()));
+            space.setValidSegmentCountFactor(space.getValidSegmentCountFactor() * factor);
+            space.setup();  // recomputes the segment length from the fraction
+        }
+    }  // namespace
+
     BenchmarkSession::BenchmarkSession(BenchmarkConfig config, SessionOptions options, PlannerRegistry registry,
                                        ProblemContext::PoseGoalFactory poseGoals)
       : config_(std::move(config))
@@ -114,7 +140,7 @@ namespace ompl_mgs
             return makePlanner(spec, si);
         };
         // Perturbed copies follow their query: keep the query's context for them.
-        std::shared_ptr<ProblemContext> context;
+        LoadedContext loaded;
         std::string contextOf;
         for (const QuerySpec& query : queries_)
         {
@@ -126,13 +152,17 @@ namespace ompl_mgs
                 continue;
             }
             const auto started = std::chrono::steady_clock::now();
-            if (!context || contextOf != query.baseName())
+            if (!loaded.context || contextOf != query.baseName())
             {
-                context = ProblemContext::build(robot, readPlanningScene(query.scene), query.scene,
-                                                readMotionPlanRequest(query.request), query.request,
-                                                config_.robot.group, packages);
+                loaded.context.reset();  // the space first, then the projections it may refer to
+                loaded.replacedProjections.clear();
+                loaded.context = ProblemContext::build(robot, readPlanningScene(query.scene), query.scene,
+                                                       readMotionPlanRequest(query.request), query.request,
+                                                       config_.robot.group, packages);
                 contextOf = query.baseName();
+                applySegmentFactor(loaded, config_.validSegmentCountFactor);
             }
+            const ProblemContext* context = loaded.context.get();
             ompl::base::ProblemDefinitionPtr problem = context->makeProblemDefinition(poseGoals_);
             if (query.perturbation > 0)
             {
@@ -151,7 +181,9 @@ namespace ompl_mgs
                                {"query_id", "TEXT", query.id},
                                {"base_query", "TEXT", query.baseName()},
                                {"perturbation", "INTEGER", std::to_string(query.perturbation)},
-                               {"cost_dt", "REAL", ompl::toString(config_.timing.dt)}};
+                               {"cost_dt", "REAL", ompl::toString(config_.timing.dt)},
+                               {"valid_segment_count_factor", "INTEGER",
+                                std::to_string(context->si->getStateSpace()->getValidSegmentCountFactor())}};
             spec.si = context->si;
             spec.problem = problem;
             spec.planners = config_.planners;

@@ -80,6 +80,7 @@ runs: 3
 max_memory: 1024
 simplify: false
 seed: 42
+valid_segment_count_factor: 8
 perturbation: {count: 4, size: 0.05, seed: 7}
 time_parameterization: {dt: 0.05, velocity_scale: 0.5, default_acceleration: 3, acceleration_limits: {j1: 15}}
 output: out/run1
@@ -104,6 +105,7 @@ output: out/run1
     CHECK(c.maxMemoryMb == 1024.0);
     CHECK_FALSE(c.simplify);
     CHECK(c.seed == 42);
+    CHECK(c.validSegmentCountFactor == 8);
     CHECK(c.perturbation.count == 4);
     CHECK(c.perturbation.size == 0.05);
     CHECK(c.perturbation.seed == 7);
@@ -125,6 +127,7 @@ TEST_CASE("defaults: 5 s, 5 runs, simplification on, no perturbation")
     CHECK(c.timing.dt == 0.1);
     CHECK(c.planners[1].name == "RRTConnect");
     CHECK(c.output.empty());
+    CHECK(c.validSegmentCountFactor == 1);
 }
 
 TEST_CASE("faults name the file and the field")
@@ -150,6 +153,7 @@ TEST_CASE("faults name the file and the field")
     CHECK(whereOf(s, MINIMAL + "perturbation: {count: 3}\n").rfind("cfg.yaml: perturbation.size", 0) == 0);
     CHECK(whereOf(s, MINIMAL + "time_parameterization: {dt: 0}\n")
               .rfind("cfg.yaml: time_parameterization.dt", 0) == 0);
+    CHECK(whereOf(s, MINIMAL + "valid_segment_count_factor: 0\n").rfind("cfg.yaml: valid_segment_count_factor", 0) == 0);
     CHECK(whereOf(s, MINIMAL + "simplify: maybe\n").rfind("cfg.yaml: simplify", 0) == 0);
     CHECK(whereOf(s, "robot: [\n").rfind("cfg.yaml", 0) == 0);
     CHECK_THROWS_AS(loadBenchmarkConfig((s.dir / "missing.yaml").string()), InputError);

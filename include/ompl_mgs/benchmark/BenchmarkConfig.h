@@ -70,6 +70,10 @@ namespace ompl_mgs
         double maxMemoryMb{4096.0};
         bool simplify{true};
         std::uint64_t seed{0};  ///< OMPL's global seed for the sampling planners; 0 leaves OMPL's own
+        /// Motions are checked in K times longer segments of K sub-steps each: the same states are checked,
+        /// but planners that scale a distance with the segment length (BiTRRT connects trees only closer
+        /// than 10 segments) see OMPL-like segments. 1 leaves the problem's setting.
+        unsigned int validSegmentCountFactor{1};
         PerturbationSpec perturbation;
         TimingSpec timing;
         std::string output;  ///< output folder ("" when not given)

@@ -1,0 +1,329 @@
+#!/usr/bin/python3
+"""Tables and plots of an mgs_benchmark database (the SQLite file of ompl_benchmark_statistics).
+
+    /usr/bin/python3 scripts/benchmark_report.py DIR/results.db [--out DIR] [--reference MGS]
+
+Writes DIR/report.md (Markdown: the paper's Table I for our runs, consistency, per-scenario success) and PNG
+plots beside it. Definitions (docs/benchmark.md has the long form):
+  success rate        solved runs / runs, over the unperturbed queries
+  relative cost       mean over the queries both planners solved (at least once) of
+                      mean paper_cost(reference) / mean paper_cost(planner) on that query
+  time, successful    mean (and median) planning time of the solved runs
+  time, all runs      mean planning time of every run, unsolved ones counted at the experiment's time limit
+  CV repeats          per query with >= 2 solved runs: std/mean of paper_cost over its runs; mean over queries
+  CV perturbation     per base query with >= 2 solved variants (the query and its perturbed copies): std/mean of
+                      the variants' mean paper_cost; mean over base queries
+  fine re-check       solved runs whose path is valid at 4x finer resolution / solved runs
+std is the population standard deviation (numpy's default), CVs are in percent.
+"""
+import argparse
+import math
+import os
+import re
+import sqlite3
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+# Experiment names are scenario_NNNN or scenario_NNNN_pKK (used when the database lacks our columns).
+NAME_PATTERN = re.compile(r"^(?P<scenario>.+)_(?P<query>\d+)(?:_p(?P<copy>\d+))?$")
+
+
+class Run:
+    __slots__ = ("experiment", "scenario", "base", "copy", "planner", "solved", "time", "limit", "cost",
+                 "valid_fine")
+
+    def __init__(self, **kw):
+        for k, v in kw.items():
+            setattr(self, k, v)
+
+
+def columns(cursor, table):
+    return {row[1] for row in cursor.execute("PRAGMA table_info(%s)" % table)}
+
+
+def load_runs(path):
+    if not os.path.isfile(path):
+        sys.exit("benchmark_report.py: %s: no such database" % path)
+    connection = sqlite3.connect(path)
+    cursor = connection.cursor()
+    tables = {row[0] for row in cursor.execute("SELECT name FROM sqlite_master WHERE type='table'")}
+    if not {"runs", "experiments", "plannerConfigs"} <= tables:
+        sys.exit("benchmark_report.py: %s: not an OMPL benchmark database" % path)
+    exp_cols = columns(cursor, "experiments")
+    run_cols = columns(cursor, "runs")
+    ours = {"scenario", "base_query", "perturbation"} <= exp_cols
+    cost = "runs.paper_cost" if "paper_cost" in run_cols else "NULL"
+    fine = "runs.path_valid_fine" if "path_valid_fine" in run_cols else "NULL"
+    extra = "experiments.scenario, experiments.base_query, experiments.perturbation" if ours else "NULL, NULL, NULL"
+    query = ("SELECT experiments.name, %s, plannerConfigs.name, plannerConfigs.id, runs.solved, runs.time, "
+             "experiments.timelimit, %s, %s FROM runs JOIN experiments ON runs.experimentid = experiments.id "
+             "JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id ORDER BY runs.id" % (extra, cost, fine))
+    runs = []
+    first_seen = {}
+    for (name, scenario, base, copy, planner, planner_id, solved, time, limit, paper_cost,
+         valid_fine) in cursor.execute(query):
+        if scenario is None:
+            match = NAME_PATTERN.match(name)
+            if match:
+                scenario = match.group("scenario")
+                base = "%s_%s" % (scenario, match.group("query"))
+                copy = int(match.group("copy") or 0)
+            else:
+                scenario, base, copy = "all", name, 0
+        planner = planner[len("geometric_"):] if planner.startswith("geometric_") else planner
+        first_seen.setdefault(planner, planner_id)
+        runs.append(Run(experiment=name, scenario=scenario, base=base, copy=int(copy or 0), planner=planner,
+                        solved=bool(solved), time=float(time), limit=float(limit),
+                        cost=None if paper_cost is None else float(paper_cost),
+                        valid_fine=None if valid_fine is None else bool(valid_fine)))
+    connection.close()
+    if not runs:
+        sys.exit("benchmark_report.py: %s: the database holds no runs" % path)
+    planners = sorted(first_seen, key=lambda p: first_seen[p])  # configuration order
+    return runs, planners
+
+
+def cv_percent(values):
+    values = np.asarray(values, dtype=float)
+    if len(values) < 2 or values.mean() == 0.0:
+        return None
+    return 100.0 * values.std() / values.mean()
+
+
+def mean_or_none(values):
+    return float(np.mean(values)) if len(values) else None
+
+
+class Stats:
+    """Every number of the report, per planner."""
+
+    def __init__(self, runs, planners, reference):
+        self.planners = planners
+        self.reference = reference
+        self.base_runs = [r for r in runs if r.copy == 0]
+        self.scenarios = sorted({r.scenario for r in runs})
+        self.rows = {}
+        # planner -> experiment -> solved costs (unperturbed queries)
+        costs = {p: {} for p in planners}
+        for r in self.base_runs:
+            if r.solved and r.cost is not None:
+                costs[r.planner].setdefault(r.experiment, []).append(r.cost)
+        self.costs = costs
+        for p in planners:
+            mine = [r for r in self.base_runs if r.planner == p]
+            solved = [r for r in mine if r.solved]
+            row = {"runs": len(mine), "solved": len(solved)}
+            row["success"] = 100.0 * len(solved) / len(mine) if mine else None
+            row["time_success_mean"] = mean_or_none([r.time for r in solved])
+            row["time_success_median"] = float(np.median([r.time for r in solved])) if solved else None
+            row["time_all_mean"] = mean_or_none([r.time if r.solved else r.limit for r in mine])
+            row["cost_mean"] = mean_or_none([r.cost for r in solved if r.cost is not None])
+            checked = [r.valid_fine for r in solved if r.valid_fine is not None]
+            row["valid_fine"] = 100.0 * sum(checked) / len(checked) if checked else None
+            ratios = []
+            if reference in costs and p != reference:
+                for experiment, ref_costs in costs[reference].items():
+                    other = costs[p].get(experiment)
+                    if other:
+                        ratios.append(np.mean(ref_costs) / np.mean(other))
+            row["relative_cost"] = float(np.mean(ratios)) if ratios else None
+            row["relative_cost_queries"] = len(ratios)
+            row["ratios"] = ratios
+            repeats = [cv_percent(c) for c in costs[p].values()]
+            repeats = [c for c in repeats if c is not None]
+            row["cv_repeats"] = mean_or_none(repeats)
+            row["cv_repeats_queries"] = len(repeats)
+            row["cv_repeats_values"] = repeats
+            # Perturbation: mean cost of each variant (the query and its copies) of a base query.
+            variants = {}
+            for r in runs:
+                if r.planner == p and r.solved and r.cost is not None:
+                    variants.setdefault(r.base, {}).setdefault(r.copy, []).append(r.cost)
+            perturbed = [cv_percent([np.mean(v) for v in per_copy.values()])
+                         for per_copy in variants.values() if len(per_copy) > 1]
+            perturbed = [c for c in perturbed if c is not None]
+            row["cv_perturbation"] = mean_or_none(perturbed)
+            row["cv_perturbation_queries"] = len(perturbed)
+            row["cv_perturbation_values"] = perturbed
+            row["scenario_success"] = {}
+            for s in self.scenarios:
+                here = [r for r in mine if r.scenario == s]
+                row["scenario_success"][s] = (100.0 * sum(r.solved for r in here) / len(here)) if here else None
+            self.rows[p] = row
+        self.has_perturbations = any(r.copy > 0 for r in runs)
+
+
+def fmt(value, digits=2, suffix=""):
+    if value is None or (isinstance(value, float) and math.isnan(value)):
+        return "-"
+    return ("%." + str(digits) + "f%s") % (value, suffix)
+
+
+def markdown_table(header, rows):
+    lines = ["| " + " | ".join(header) + " |", "|" + "|".join(["---"] + ["---:"] * (len(header) - 1)) + "|"]
+    lines += ["| " + " | ".join(row) + " |" for row in rows]
+    return "\n".join(lines)
+
+
+def write_markdown(stats, path, database, images):
+    p = stats.planners
+    rows = stats.rows
+    ref = stats.reference
+    queries = len({r.experiment for r in stats.base_runs})
+    limit = sorted({r.limit for r in stats.base_runs})
+    out = ["# Benchmark report", "",
+           "Database `%s`: %d queries, %d scenarios, planners %s; time limit %s s." % (
+               database, queries, len(stats.scenarios), ", ".join(p), "/".join(fmt(x, 3).rstrip("0").rstrip(".")
+                                                                                for x in limit)), "",
+           "## Table I (as in the paper, for our runs)", ""]
+    table = [
+        ["Success rate [%]"] + [fmt(rows[x]["success"], 1) for x in p],
+        ["Pairwise relative cost [%s / planner]" % ref] + [
+            "-" if x == ref else "%s (%d)" % (fmt(rows[x]["relative_cost"]), rows[x]["relative_cost_queries"])
+            for x in p],
+        ["Planning time [s], successful runs (mean)"] + [fmt(rows[x]["time_success_mean"], 3) for x in p],
+        ["Planning time [s], successful runs (median)"] + [fmt(rows[x]["time_success_median"], 3) for x in p],
+        ["Planning time [s], all runs (failures at the limit)"] + [fmt(rows[x]["time_all_mean"], 3) for x in p],
+        ["Mean paper cost, solved runs"] + [fmt(rows[x]["cost_mean"]) for x in p],
+        ["Valid at 4x finer resolution [%]"] + [fmt(rows[x]["valid_fine"], 1) for x in p],
+        ["Runs (solved / all)"] + ["%d / %d" % (rows[x]["solved"], rows[x]["runs"]) for x in p],
+    ]
+    out += [markdown_table(["Metric"] + p, table), "",
+            "Relative cost: in brackets the number of queries both solved; below 1 means %s's paths cost less." % ref,
+            "", "## Consistency (coefficient of variation of the paper cost, %)", ""]
+    consistency = [
+        ["Over repeated runs of a query"] + [
+            "%s (%d)" % (fmt(rows[x]["cv_repeats"], 1), rows[x]["cv_repeats_queries"]) for x in p],
+        ["Over perturbed copies of a query"] + [
+            "%s (%d)" % (fmt(rows[x]["cv_perturbation"], 1), rows[x]["cv_perturbation_queries"]) for x in p],
+    ]
+    out += [markdown_table(["CV [%]"] + p, consistency), "",
+            "In brackets the number of queries the mean is over (those with at least two solved runs/variants)."]
+    if not stats.has_perturbations:
+        out += ["No perturbed copies in this database (perturbation.count in the configuration)."]
+    out += ["", "## Success rate per scenario [%]", ""]
+    out += [markdown_table(["Scenario"] + p, [[s] + [fmt(rows[x]["scenario_success"][s], 1) for x in p]
+                                              for s in stats.scenarios]), "", "## Plots", ""]
+    out += ["![%s](%s)" % (title, os.path.basename(image)) for title, image in images]
+    with open(path, "w") as f:
+        f.write("\n".join(out) + "\n")
+
+
+def bar_labels(ax, bars, values, digits):
+    for bar, value in zip(bars, values):
+        if value is not None:
+            ax.annotate(fmt(value, digits), (bar.get_x() + bar.get_width() / 2, bar.get_height()),
+                        ha="center", va="bottom", fontsize=8)
+
+
+def plot_all(stats, out_dir):
+    p = stats.planners
+    rows = stats.rows
+    colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    color = {x: colors[i % len(colors)] for i, x in enumerate(p)}
+    images = []
+
+    # Success per scenario: grouped bars.
+    fig, ax = plt.subplots(figsize=(max(6, 1.2 * len(stats.scenarios) * len(p) * 0.5 + 2), 4))
+    width = 0.8 / len(p)
+    x = np.arange(len(stats.scenarios))
+    for i, planner in enumerate(p):
+        values = [rows[planner]["scenario_success"][s] for s in stats.scenarios]
+        bars = ax.bar(x + i * width - 0.4 + width / 2, [v or 0.0 for v in values], width, label=planner,
+                      color=color[planner])
+        bar_labels(ax, bars, values, 0)
+    ax.set_xticks(x)
+    ax.set_xticklabels(stats.scenarios)
+    ax.set_ylim(0, 110)
+    ax.set_ylabel("success rate [%]")
+    ax.set_title("Success rate per scenario")
+    ax.legend(fontsize=8, ncol=min(len(p), 4), loc="lower right")
+    images.append(("success rate per scenario", save(fig, out_dir, "success_rate.png")))
+
+    # Planning time: box plots, all runs with failures at the limit.
+    fig, ax = plt.subplots(figsize=(max(6, 1.1 * len(p)), 4))
+    data = [[r.time if r.solved else r.limit for r in stats.base_runs if r.planner == x] for x in p]
+    ax.boxplot(data, labels=p, showfliers=True)
+    ax.set_yscale("log")
+    ax.set_ylabel("planning time [s] (log)")
+    ax.set_title("Planning time, all runs (failures at the time limit)")
+    images.append(("planning time", save(fig, out_dir, "planning_time.png")))
+
+    # Cost of solved runs.
+    fig, ax = plt.subplots(figsize=(max(6, 1.1 * len(p)), 4))
+    data = [[r.cost for r in stats.base_runs if r.planner == x and r.solved and r.cost is not None] or [np.nan]
+            for x in p]
+    ax.boxplot(data, labels=p)
+    ax.set_ylabel("paper cost L + 0.1 V + 0.01 A")
+    ax.set_title("Path cost of solved runs")
+    images.append(("path cost", save(fig, out_dir, "cost.png")))
+
+    # Pairwise relative cost.
+    others = [x for x in p if x != stats.reference]
+    if others:
+        fig, ax = plt.subplots(figsize=(max(6, 1.1 * len(others)), 4))
+        values = [rows[x]["relative_cost"] for x in others]
+        bars = ax.bar(others, [v or 0.0 for v in values], color=[color[x] for x in others])
+        bar_labels(ax, bars, values, 2)
+        ax.axhline(1.0, color="black", linewidth=0.8, linestyle="--")
+        ax.set_ylabel("%s cost / planner cost" % stats.reference)
+        ax.set_title("Pairwise relative cost (queries both solved)")
+        images.append(("pairwise relative cost", save(fig, out_dir, "relative_cost.png")))
+
+    # Consistency.
+    fig, ax = plt.subplots(figsize=(max(6, 1.3 * len(p)), 4))
+    x = np.arange(len(p))
+    repeats = [rows[y]["cv_repeats"] for y in p]
+    perturbed = [rows[y]["cv_perturbation"] for y in p]
+    bars = ax.bar(x - 0.2, [v or 0.0 for v in repeats], 0.4, label="repeated runs")
+    bar_labels(ax, bars, repeats, 1)
+    bars = ax.bar(x + 0.2, [v or 0.0 for v in perturbed], 0.4, label="perturbed copies")
+    bar_labels(ax, bars, perturbed, 1)
+    ax.set_xticks(x)
+    ax.set_xticklabels(p)
+    ax.set_ylabel("CV of path cost [%]")
+    ax.set_title("Consistency (lower is more consistent)")
+    ax.legend(fontsize=8)
+    images.append(("consistency", save(fig, out_dir, "consistency.png")))
+    return images
+
+
+def save(fig, out_dir, name):
+    path = os.path.join(out_dir, name)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("database")
+    parser.add_argument("--out", help="output folder (default: the database's folder)")
+    parser.add_argument("--reference", default="MGS", help="planner label the relative cost divides by")
+    args = parser.parse_args()
+    runs, planners = load_runs(args.database)
+    reference = args.reference
+    if reference not in planners:
+        candidates = [p for p in planners if reference.lower() in p.lower()]
+        reference = candidates[0] if candidates else planners[0]
+        print("benchmark_report.py: no planner '%s'; relative costs against %s" % (args.reference, reference),
+              file=sys.stderr)
+    out_dir = args.out or os.path.dirname(os.path.abspath(args.database))
+    os.makedirs(out_dir, exist_ok=True)
+    stats = Stats(runs, planners, reference)
+    images = plot_all(stats, out_dir)
+    report = os.path.join(out_dir, "report.md")
+    write_markdown(stats, report, args.database, images)
+    print("report: %s" % report)
+    for _, image in images:
+        print("plot: %s" % image)
+
+
+if __name__ == "__main__":
+    main()
