@@ -66,7 +66,7 @@ namespace ompl_mgs
         declareParam<double>("epsilon", this, &MGS::setEpsilon, &MGS::getEpsilon, "1.:0.1:1000.");
         declareParam<unsigned int>("max_subgraphs", this, &MGS::setMaxSubgraphs, &MGS::getMaxSubgraphs, "1:1:64");
         declareParam<double>("connect_radius", this, &MGS::setConnectRadius, &MGS::getConnectRadius,
-                             "-1.:0.01:1000.");
+                             "-1.:0.5:1000.");
         declareParam<std::string>("root_selection", this, &MGS::setRootSelection, &MGS::getRootSelection);
         declareParam<std::string>("roots", this, &MGS::setRoots, &MGS::getRoots);
         declareParam<bool>("refresh_keys", this, &MGS::setRefreshKeys, &MGS::getRefreshKeys);
@@ -97,7 +97,6 @@ namespace ompl_mgs
         if (std::isnan(radius))
             throw InputError(getName() + ": connect_radius", "must be a number (< 0 = no radius)");
         connectRadius_ = radius;
-        settings_.connectRadius = radius < 0.0 ? std::numeric_limits<double>::infinity() : radius;
     }
 
     void MGS::setRootSelection(const std::string& name)
@@ -242,6 +241,8 @@ namespace ompl_mgs
         settings.reopenInAnchor = getReopen();
         settings.nodeCap = getMaxNodes();
         settings.goalConnectDistance = g.options().goalThreshold;
+        settings.connectRadius = connectRadius_ < 0.0 ? std::numeric_limits<double>::infinity()
+                                                      : connectRadius_ * g.primitives().longestLength();
         search_ = std::make_unique<MgsSearch>(si_, lattice, g.primitives(), g.primitives().hasShort() ? rule_.get() : nullptr,
                                               *admissible_, focal_ ? *focal_ : *admissible_, settings);
         search_->begin(start, exactGoalsOnly ? nullptr : goal, goals, rootStates);

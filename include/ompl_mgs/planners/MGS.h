@@ -6,7 +6,8 @@
 // the OMPL contract (start/goal, parameters, statuses, planner data) on top of LatticePlannerBase.
 //
 // Parameters (besides those of LatticePlannerBase): epsilon (>= 1, default 50), max_subgraphs (m, anchor
-// included, 1..64, default 10), connect_radius (joint-space distance, < 0 = infinite as in the paper),
+// included, 1..64, default 10), connect_radius (in lengths of the longest primitive, so that one value
+// fits grids and arms alike; < 0 = infinite, the paper's rule; default DEFAULT_CONNECT_RADIUS),
 // root_selection ("goal" | "none" | "fixed" | "workspace" once a workspace selector is installed), roots
 // ("q1;q2;..." with comma-separated values, used by "fixed" after the goal roots), refresh_keys and
 // key_refresh_budget (lazy h_connect re-evaluation). reopen defaults to on (the epsilon bound needs it).
@@ -36,7 +37,11 @@ namespace ompl_mgs
         double getEpsilon() const { return settings_.epsilon; }
         void setMaxSubgraphs(unsigned int m);
         unsigned int getMaxSubgraphs() const { return settings_.maxSubgraphs; }
-        /// < 0: no radius (the paper).
+        /// Measured on the Figure 1 grid and random 3D grids (docs/mgs.md): far connections cost long failing
+        /// motion checks and give long straight detours.
+        static constexpr double DEFAULT_CONNECT_RADIUS = 8.0;
+
+        /// In lengths of the longest primitive; < 0: no radius (the paper).
         void setConnectRadius(double radius);
         double getConnectRadius() const { return connectRadius_; }
         void setRefreshKeys(bool refresh) { settings_.refreshConnectKeys = refresh; }
@@ -80,7 +85,7 @@ namespace ompl_mgs
                                                            const std::vector<const ompl::base::State*>& goals);
 
         MgsSettings settings_;
-        double connectRadius_{-1.0};
+        double connectRadius_{DEFAULT_CONNECT_RADIUS};
         std::string rootSelection_{"goal"};
         RootSelectorPtr customSelector_;
         std::string rootsText_;
