@@ -39,7 +39,11 @@ void ompl_mgs::WorkspaceAttractors::initialise(const Eigen::Vector3i& size,
                     if (planar && dz != 0)
                         continue;
                     if ((dx != 0) + (dy != 0) + (dz != 0) == nonZero)
+                    {
                         offsets_.emplace_back(dx, dy, dz);
+                        linearOffsets_.push_back(dx + static_cast<std::ptrdiff_t>(size.x()) *
+                                                          (dy + static_cast<std::ptrdiff_t>(size.y()) * dz));
+                    }
                 }
 }
 
@@ -54,16 +58,21 @@ Eigen::Vector3i ompl_mgs::WorkspaceAttractors::coordinates(std::size_t cell) con
 std::size_t ompl_mgs::WorkspaceAttractors::greedyNeighbour(std::size_t cell, int wantedDepth, std::size_t target,
                                                            std::size_t preferred) const
 {
-    const Eigen::Vector3i c = coordinates(cell);
-    const Eigen::Vector3i t = coordinates(target);
+    return greedyNeighbour(cell, coordinates(cell), wantedDepth, coordinates(target), preferred);
+}
+
+std::size_t ompl_mgs::WorkspaceAttractors::greedyNeighbour(std::size_t cell, const Eigen::Vector3i& c,
+                                                           int wantedDepth, const Eigen::Vector3i& t,
+                                                           std::size_t preferred) const
+{
     std::size_t best = cellCount();
     std::int64_t bestDistance = std::numeric_limits<std::int64_t>::max();
-    for (const Eigen::Vector3i& offset : offsets_)
+    for (std::size_t k = 0; k < offsets_.size(); ++k)
     {
-        const Eigen::Vector3i n = c + offset;
+        const Eigen::Vector3i n = c + offsets_[k];
         if (!inside(n))
             continue;
-        const std::size_t ni = index(n);
+        const std::size_t ni = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(cell) + linearOffsets_[k]);
         if (depth_[ni] == UNREACHED || depth_[ni] > wantedDepth)
             continue;
         const std::int64_t d = squaredDistance(n, t);
@@ -100,17 +109,18 @@ void ompl_mgs::WorkspaceAttractors::computeBackward(std::size_t goalCell)
         const int wDepth = depth_[w];
         const std::size_t a = static_cast<std::size_t>(attractor_[w]);
         const Eigen::Vector3i wc = coordinates(w);
-        for (const Eigen::Vector3i& offset : offsets_)
+        const Eigen::Vector3i ac = coordinates(a);
+        for (std::size_t k = 0; k < offsets_.size(); ++k)
         {
-            const Eigen::Vector3i nc = wc + offset;
+            const Eigen::Vector3i nc = wc + offsets_[k];
             if (!inside(nc))
                 continue;
-            const std::size_t n = index(nc);
+            const std::size_t n = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(w) + linearOffsets_[k]);
             // With uniform cost a reached cell can never be improved: only first discoveries matter.
             if (occupied_[n] != 0 || depth_[n] != UNREACHED)
                 continue;
             depth_[n] = wDepth + 1;
-            const std::size_t greedyPredecessor = greedyNeighbour(n, wDepth, a, w);
+            const std::size_t greedyPredecessor = greedyNeighbour(n, nc, wDepth, ac, w);
             if (greedyPredecessor != w)
             {
                 attractor_[n] = static_cast<std::int32_t>(w);

@@ -26,6 +26,7 @@ namespace roots_test
         const std::string dir = std::string(OMPL_MGS_SOURCE_DIR) + "/robots/panda";
         const std::string srdf = R"(<robot name="panda">
   <group name="panda_arm"><chain base_link="panda_link0" tip_link="panda_hand"/></group>
+  <disable_collisions link1="panda_link5" link2="panda_link7" reason="Default"/>
 </robot>)";
         return ompl_mgs::RobotModel::fromStrings(readText(dir + "/panda.urdf"), srdf, ompl_mgs::PackageResolver(),
                                                  dir);

@@ -30,10 +30,14 @@ namespace ompl_mgs
     struct RootSelectionStats
     {
         double seconds{0.0};                ///< wall time of the whole selection
+        double gridSeconds{0.0};            ///< of which building the occupancy grid (0 when cached)
+        double bfsSeconds{0.0};             ///< of which the backward BFS and forward rollout
+        double ikSeconds{0.0};              ///< of which differential IK and validity checks
         std::size_t attractorsFound{0};     ///< workspace attractors (backward and forward, deduplicated)
         std::size_t forwardAttractors{0};   ///< of which collected by the forward rollout
         std::size_t ikFailures{0};          ///< attractors dropped because differential IK did not converge
         std::size_t invalidConfigurations{0};  ///< attractors dropped because the IK answer was invalid
+        std::size_t attractorsValid{0};     ///< attractors mapped to valid configurations
         std::size_t goalRoots{0};           ///< roots that are goal states
         std::size_t rootsReturned{0};       ///< size of the answer
     };

@@ -83,17 +83,24 @@ namespace ompl_mgs
         void initialise(const Eigen::Vector3i& size, const std::vector<std::uint8_t>& occupancy, bool planar);
         bool inside(const Eigen::Vector3i& c) const
         {
-            return (c.array() >= 0).all() && (c.array() < size_.array()).all();
+            // Negative values wrap to large unsigned ones: one comparison per axis.
+            return static_cast<unsigned>(c.x()) < static_cast<unsigned>(size_.x()) &&
+                   static_cast<unsigned>(c.y()) < static_cast<unsigned>(size_.y()) &&
+                   static_cast<unsigned>(c.z()) < static_cast<unsigned>(size_.z());
         }
         /// The neighbour of `cell` with depth `wantedDepth` nearest to `target`, preferring `preferred` on ties;
         /// returns cellCount() when there is none.
         std::size_t greedyNeighbour(std::size_t cell, int wantedDepth, std::size_t target,
                                     std::size_t preferred) const;
+        /// Same with the coordinates of cell and target already known (the BFS's inner loop).
+        std::size_t greedyNeighbour(std::size_t cell, const Eigen::Vector3i& cellCoordinates, int wantedDepth,
+                                    const Eigen::Vector3i& targetCoordinates, std::size_t preferred) const;
         std::size_t nearestCell(std::size_t cell, bool wantReached) const;
 
         Eigen::Vector3i size_;
         std::vector<std::uint8_t> occupied_;
         std::vector<Eigen::Vector3i> offsets_;
+        std::vector<std::ptrdiff_t> linearOffsets_;  ///< index change of each offset
         std::vector<std::int32_t> depth_;
         std::vector<std::int32_t> attractor_;
         std::vector<std::size_t> backward_;

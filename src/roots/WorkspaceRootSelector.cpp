@@ -1,0 +1,207 @@
+#include <ompl_mgs/roots/WorkspaceRootSelector.h>
+
+#include <algorithm>
+#include <chrono>
+
+#include <ompl/util/Console.h>
+
+#include <ompl_mgs/InputError.h>
+#include <ompl_mgs/roots/GoalRootSelector.h>
+#include <ompl_mgs/roots/WorkspaceKMeans.h>
+#include <ompl_mgs/scene/PoseGoal.h>
+
+namespace
+{
+    double secondsSince(std::chrono::steady_clock::time_point begin)
+    {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    }
+}  // namespace
+
+std::vector<ompl_mgs::WorkspaceObstacle> ompl_mgs::workspaceObstacles(const CollisionWorld& world)
+{
+    std::vector<WorkspaceObstacle> obstacles;
+    obstacles.reserve(world.bodyCount());
+    for (std::size_t i = 0; i < world.bodyCount(); ++i)
+        obstacles.push_back(WorkspaceObstacle{world.body(i).geometry, world.body(i).pose});
+    return obstacles;
+}
+
+ompl_mgs::WorkspaceRootSelector::WorkspaceRootSelector(std::shared_ptr<const RobotModel> model,
+                                                       const PlanningGroup& group, GroupStateMapping mapping,
+                                                       std::vector<WorkspaceObstacle> obstacles,
+                                                       WorkspaceRootSettings settings, const std::string& tipLink,
+                                                       const Eigen::Vector3d& pointInTip)
+  : model_(std::move(model))
+  , group_(group)
+  , mapping_(std::move(mapping))
+  , obstacles_(std::move(obstacles))
+  , settings_(std::move(settings))
+  , tipLink_(tipLink.empty() ? group.tipLink : tipLink)
+  , pointInTip_(pointInTip)
+  , ik_(model_, group, tipLink_, pointInTip, settings_.ik)
+{
+    if (!(settings_.voxelSize > 0.0))
+        throw InputError("WorkspaceRootSelector: voxel size", "must be positive");
+    if (!(settings_.inflation >= 0.0))
+        throw InputError("WorkspaceRootSelector: inflation", "must be >= 0");
+    for (std::size_t i = 0; i < obstacles_.size(); ++i)
+        if (!obstacles_[i].geometry)
+            throw InputError("WorkspaceRootSelector: obstacle " + std::to_string(i), "geometry is null");
+}
+
+const ompl_mgs::OccupancyGrid3D& ompl_mgs::WorkspaceRootSelector::grid()
+{
+    if (grid_)
+        return *grid_;
+    const auto begin = std::chrono::steady_clock::now();
+    Eigen::AlignedBox3d box;
+    if (settings_.bounds)
+        box = *settings_.bounds;
+    else
+    {
+        // The root link sits at the origin of the planning frame (RobotModel's FK convention).
+        const double reach = model_->reachRadius(tipLink_);
+        box = Eigen::AlignedBox3d(Eigen::Vector3d::Constant(-reach), Eigen::Vector3d::Constant(reach));
+    }
+    grid_ = std::make_unique<OccupancyGrid3D>(box.min(), box.max(), settings_.voxelSize);
+    if (!settings_.bounds)
+    {
+        // The end effector never leaves the reach sphere: closing the corners of the cube halves the BFS.
+        const double limit = model_->reachRadius(tipLink_) + settings_.voxelSize;
+        for (std::size_t i = 0; i < grid_->cellCount(); ++i)
+            if (grid_->centre(i).squaredNorm() > limit * limit)
+                grid_->setOccupied(i, true);
+    }
+    voxelizeObstacles(obstacles_, settings_.inflation, *grid_);
+    gridSeconds_ = secondsSince(begin);
+    return *grid_;
+}
+
+std::shared_ptr<const ompl_mgs::WorkspaceDistanceField> ompl_mgs::WorkspaceRootSelector::distanceField()
+{
+    if (!field_ && bfs_ && grid_)
+        field_ = std::make_shared<WorkspaceDistanceField>(*grid_, *bfs_);
+    return field_;
+}
+
+std::vector<ompl::base::ScopedState<>> ompl_mgs::WorkspaceRootSelector::selectRoots(const RootRequest& request)
+{
+    const auto begin = std::chrono::steady_clock::now();
+    if (!request.si || request.start == nullptr)
+        throw InputError("WorkspaceRootSelector", "RootRequest needs si and start");
+    const ompl::base::SpaceInformationPtr& si = request.si;
+    const ompl::base::StateSpace& space = *si->getStateSpace();
+    RootSelectionStats stats;
+    records_.clear();
+
+    // Goal states first (Algorithm 2, line 1).
+    GoalRootSelector goalSelector;
+    std::vector<ompl::base::ScopedState<>> roots = goalSelector.selectRoots(request);
+    stats.goalRoots = roots.size();
+
+    // The goal end-effector position.
+    const std::vector<const ompl::base::State*> goalStates = goalStatesOf(request);
+    std::vector<double> positions(model_->variableCount());
+    bool haveGoal = false;
+    if (!goalStates.empty())
+    {
+        mapping_.toFull(space, goalStates.front(), positions.data());
+        goalPosition_ = ik_.controlledPose(positions.data()).translation();
+        haveGoal = true;
+    }
+    else if (const auto* pose = dynamic_cast<const PoseGoal*>(request.goal))
+    {
+        if (pose->region().shape != PoseGoalRegion::Shape::Unconstrained)
+        {
+            goalPosition_ = pose->targetPosition();
+            haveGoal = true;
+        }
+    }
+    if (!haveGoal)
+    {
+        OMPL_WARN("WorkspaceRootSelector: the goal gives no end-effector position; only goal roots are used");
+        stats.rootsReturned = roots.size();
+        stats.seconds = secondsSince(begin);
+        stats_ = stats;
+        return roots;
+    }
+
+    const bool gridCached = static_cast<bool>(grid_);
+    const OccupancyGrid3D& cells = grid();
+    stats.gridSeconds = gridCached ? 0.0 : gridSeconds_;
+
+    // Backward BFS and forward rollout.
+    const auto bfsBegin = std::chrono::steady_clock::now();
+    std::vector<double> startPositions(model_->variableCount());
+    mapping_.toFull(space, request.start, startPositions.data());
+    const Eigen::Vector3d startPosition = ik_.controlledPose(startPositions.data()).translation();
+    field_.reset();
+    bfs_ = std::make_unique<WorkspaceAttractors>(cells);
+    WorkspaceAttractors& field = *bfs_;
+    field.computeBackward(cells.index(cells.clampedCellOf(goalPosition_)));
+    std::vector<std::size_t> order = field.backwardAttractors();
+    const std::size_t backwardCount = order.size();
+    if (settings_.forwardAttractors)
+        for (std::size_t a : field.forwardAttractors(cells.index(cells.clampedCellOf(startPosition))))
+            if (std::find(order.begin(), order.end(), a) == order.end())
+                order.push_back(a);
+    // With a goal state among the roots, the goal cell's attractor would only duplicate it.
+    if (!roots.empty())
+        order.erase(std::remove(order.begin(), order.end(), field.goalCell()), order.end());
+    stats.bfsSeconds = secondsSince(bfsBegin);
+    stats.attractorsFound = order.size();
+    stats.forwardAttractors = order.size() - std::min(order.size(), backwardCount);
+
+    // Attractors to configurations, each IK seeded with the previous success (the first with the start).
+    const auto ikBegin = std::chrono::steady_clock::now();
+    std::vector<double> seed = startPositions;
+    std::vector<ompl::base::ScopedState<>> candidates;
+    std::vector<Eigen::Vector3d> candidatePositions;
+    std::vector<std::size_t> candidateRecords;
+    ompl::base::ScopedState<> state(si->getStateSpace());
+    for (std::size_t k = 0; k < order.size(); ++k)
+    {
+        AttractorRecord record{order[k], cells.centre(order[k]), k >= backwardCount, false, false, false};
+        positions = seed;
+        record.ikSucceeded = ik_.solvePosition(record.position, positions.data()).success;
+        if (!record.ikSucceeded)
+            ++stats.ikFailures;
+        else
+        {
+            mapping_.fromFull(space, positions.data(), state.get());
+            si->enforceBounds(state.get());
+            record.valid = si->satisfiesBounds(state.get()) && si->isValid(state.get());
+            if (!record.valid)
+                ++stats.invalidConfigurations;
+            else
+            {
+                seed = positions;
+                candidates.push_back(state);
+                candidatePositions.push_back(record.position);
+                candidateRecords.push_back(records_.size());
+            }
+        }
+        records_.push_back(record);
+    }
+    stats.ikSeconds = secondsSince(ikBegin);
+    stats.attractorsValid = candidates.size();
+
+    // Within the budget as they are, else one representative per k-means cluster.
+    const std::size_t budget = request.maxRoots > roots.size() ? request.maxRoots - roots.size() : 0;
+    std::vector<std::size_t> chosen;
+    if (candidates.size() <= budget)
+        for (std::size_t i = 0; i < candidates.size(); ++i)
+            chosen.push_back(i);
+    else
+        chosen = workspaceKMeans(candidatePositions, budget, settings_.kMeansSeed).representatives;
+    for (std::size_t i : chosen)
+    {
+        roots.push_back(candidates[i]);
+        records_[candidateRecords[i]].root = true;
+    }
+    stats.rootsReturned = roots.size();
+    stats.seconds = secondsSince(begin);
+    stats_ = stats;
+    return roots;
+}

@@ -1,0 +1,122 @@
+// WorkspaceRootSelector and the task-space heuristics on a Panda with a wall.
+
+#include <catch2/catch.hpp>
+
+#include <ompl_mgs/roots/TaskSpaceHeuristics.h>
+#include <ompl_mgs/roots/WorkspaceRootSelector.h>
+
+#include "PandaWallProblem.h"
+
+using namespace ompl_mgs;
+
+namespace
+{
+    WorkspaceRootSelector makeSelector(const roots_test::PandaProblem& p)
+    {
+        return WorkspaceRootSelector(p.model, p.group, p.checker->mapping(), workspaceObstacles(*p.world));
+    }
+
+    bool sameStates(const std::vector<ompl::base::ScopedState<>>& a, const std::vector<ompl::base::ScopedState<>>& b)
+    {
+        if (a.size() != b.size())
+            return false;
+        for (std::size_t i = 0; i < a.size(); ++i)
+            if (a[i].reals() != b[i].reals())
+                return false;
+        return true;
+    }
+}  // namespace
+
+TEST_CASE("Workspace roots around a wall: valid, within budget, counted, deterministic", "[roots][selector]")
+{
+    const auto p = roots_test::pandaWallProblem(true);
+    REQUIRE(p.si->isValid(p.start->get()));
+    REQUIRE(p.si->isValid(p.goal->get()));
+    WorkspaceRootSelector selector = makeSelector(p);
+    RootRequest request{p.si, p.start->get(), {p.goal->get()}, nullptr, 9};
+    const auto roots = selector.selectRoots(request);
+    const RootSelectionStats stats = selector.lastStats();
+
+    REQUIRE(!roots.empty());
+    CHECK(roots.size() <= 9);
+    CHECK(roots.front() == *p.goal);  // the goal state is the first root
+    for (const auto& r : roots)
+        CHECK(p.si->isValid(r.get()));
+    // The wall makes the BFS branch: there are attractors.
+    CHECK(stats.attractorsFound > 0);
+    CHECK(stats.attractorsFound == selector.attractors().size());
+    CHECK(stats.ikFailures + stats.invalidConfigurations + stats.attractorsValid == stats.attractorsFound);
+    CHECK(stats.goalRoots == 1);
+    CHECK(stats.rootsReturned == roots.size());
+    CHECK(roots.size() == 1 + std::min<std::size_t>(8, stats.attractorsValid));
+    std::size_t marked = 0;
+    for (const auto& a : selector.attractors())
+    {
+        CHECK((!a.root || a.valid));
+        CHECK((!a.valid || a.ikSucceeded));
+        marked += a.root ? 1 : 0;
+        CHECK(a.cell != selector.attractors().empty());  // records are real cells
+    }
+    CHECK(marked + 1 == roots.size());
+    CHECK(stats.seconds >= stats.gridSeconds + stats.bfsSeconds);
+
+    // Deterministic: the same selector again (grid cached) and a fresh one give the same roots, bit for bit.
+    const auto again = selector.selectRoots(request);
+    CHECK(selector.lastStats().gridSeconds == 0.0);
+    CHECK(sameStates(roots, again));
+    WorkspaceRootSelector fresh = makeSelector(p);
+    CHECK(sameStates(roots, fresh.selectRoots(request)));
+
+    SECTION("a small budget clusters the attractors")
+    {
+        RootRequest small = request;
+        small.maxRoots = 3;
+        const auto few = selector.selectRoots(small);
+        CHECK(few.size() <= 3);
+        CHECK(few.front() == *p.goal);
+        for (const auto& r : few)
+            CHECK(p.si->isValid(r.get()));
+        if (selector.lastStats().attractorsValid >= 2)
+            CHECK(few.size() == 3);
+    }
+    SECTION("the distance field is zero at the goal and grows around the wall")
+    {
+        const auto field = selector.distanceField();
+        REQUIRE(field);
+        CHECK(field->distance(selector.goalPosition()) == 0.0);
+        auto provider = std::make_shared<EndEffectorPositionProvider>(p.model, p.group, p.checker->mapping(),
+                                                                      p.si->getStateSpace());
+        const Eigen::Vector3d startEe = (*provider)(p.start->get());
+        const Eigen::Vector3d goalEe = (*provider)(p.goal->get());
+        CHECK((goalEe - selector.goalPosition()).norm() < 1e-12);
+        EndEffectorDistanceHeuristic euclid(provider, goalEe);
+        WorkspaceDistanceHeuristic bfs(provider, field);
+        CHECK(euclid(p.goal->get()) == 0.0);
+        CHECK(euclid(p.start->get()) == Approx((startEe - goalEe).norm()));
+        // 26-connected steps: never shorter than the Chebyshev distance (less one cell for the rounding to
+        // cell centres), never longer than the Manhattan one plus the wall's detour.
+        const double chebyshev = (startEe - goalEe).cwiseAbs().maxCoeff();
+        CHECK(bfs(p.start->get()) >= chebyshev - ARM_VOXEL_SIZE);
+        CHECK(bfs(p.start->get()) <= (startEe - goalEe).cwiseAbs().sum() + 1.0);
+        double xyz[3];
+        provider->endEffectorPosition(p.start->get(), xyz);
+        CHECK(Eigen::Vector3d(xyz[0], xyz[1], xyz[2]) == startEe);
+    }
+}
+
+TEST_CASE("Workspace roots in free space: no wall, no attractor except the goal's", "[roots][selector]")
+{
+    const auto p = roots_test::pandaWallProblem(false);
+    WorkspaceRootSelector selector = makeSelector(p);
+    RootRequest request{p.si, p.start->get(), {p.goal->get()}, nullptr, 9};
+    const auto roots = selector.selectRoots(request);
+    CHECK(selector.lastStats().attractorsFound == 0);
+    REQUIRE(roots.size() == 1);
+    CHECK(roots.front() == *p.goal);
+
+    SECTION("budget zero gives nothing")
+    {
+        request.maxRoots = 0;
+        CHECK(selector.selectRoots(request).empty());
+    }
+}
