@@ -80,11 +80,25 @@ namespace ompl_mgs
             }
             return;
         }
-        throw InputError(
-            "Lattice: " + path,
-            "a lattice supports RealVector and SO2 spaces (and compounds of them); this subspace "
-            "is of another type (type id " +
-                std::to_string(space.getType()) + ")");
+        const std::size_t reals = space.getValueLocations().size();
+        if (reals > 0 && reals == space.getDimension())
+        {
+            // Plain real values of a space we know nothing more about (e.g. MoveIt's joint-model space):
+            // linear axes without known bounds; successors are checked with si->satisfiesBounds instead.
+            for (std::size_t i = 0; i < reals; ++i)
+            {
+                LatticeAxis a;
+                a.low = -std::numeric_limits<double>::infinity();
+                a.high = std::numeric_limits<double>::infinity();
+                a.subspace = path + "[" + std::to_string(i) + "]";
+                axes_.push_back(a);
+            }
+            return;
+        }
+        throw InputError("Lattice: " + path,
+                         "a lattice supports RealVector, SO2, compounds of them and spaces whose values are "
+                         "plain reals (as many as dimensions); this subspace is of another type (type id " +
+                             std::to_string(space.getType()) + ")");
     }
 
     void Lattice::setSteps(const std::vector<double>& steps, const std::string& where)
@@ -136,8 +150,10 @@ namespace ompl_mgs
             LatticeAxis& a = axes_[i];
             if (a.angular)
                 continue;
-            const double spanLow = (a.low - origin_[i]) / a.step;
-            const double spanHigh = (a.high - origin_[i]) / a.step;
+            // Unbounded axes get a range well inside 32 bits so that applyDelta cannot overflow.
+            constexpr double FAR = 1 << 29;
+            const double spanLow = std::isfinite(a.low) ? (a.low - origin_[i]) / a.step : -FAR;
+            const double spanHigh = std::isfinite(a.high) ? (a.high - origin_[i]) / a.step : FAR;
             if (spanHigh - spanLow > 2e9)
                 throw InputError("Lattice: " + a.subspace, "too many lattice steps for 32-bit coordinates");
             a.minCoord = static_cast<LatticeCoord>(std::ceil(spanLow - 1e-9));

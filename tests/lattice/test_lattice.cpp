@@ -5,6 +5,7 @@
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/base/spaces/SO2StateSpace.h>
 #include <ompl/base/spaces/SO3StateSpace.h>
+#include <ompl/base/spaces/TimeStateSpace.h>
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/lattice/AdaptivePrimitiveRule.h>
 #include <ompl_mgs/lattice/EdgeCostKind.h>
@@ -91,6 +92,34 @@ TEST_CASE("spaces without a lattice representation are rejected, naming the subs
     {
         CHECK_THAT(e.where(), Catch::Contains("SO3"));
     }
+}
+
+TEST_CASE("other spaces of plain reals become unbounded linear axes", "[lattice]")
+{
+    auto time = std::make_shared<ob::TimeStateSpace>();
+    time->setBounds(0.0, 10.0);
+    auto space = std::make_shared<ob::CompoundStateSpace>();
+    space->addSubspace(std::make_shared<ob::SO2StateSpace>(), 1.0);
+    space->addSubspace(time, 1.0);
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    si->setStateValidityChecker([](const ob::State*) { return true; });
+    si->setup();
+    Lattice lattice(si);
+    REQUIRE(lattice.dimension() == 2);
+    CHECK(lattice.axis(0).angular);
+    CHECK_FALSE(lattice.axis(1).angular);
+    CHECK(std::isinf(lattice.axis(1).high));
+    ob::State* origin = stateOf(si, {0.0, 2.0});
+    lattice.setOrigin(origin);
+    CHECK(lattice.axis(1).maxCoord == (1 << 29));
+    const LatticeCoord c[2] = {0, 0};
+    LatticeCoord d[2];
+    const int up[2] = {0, 300};
+    REQUIRE(lattice.applyDelta(c, up, d));
+    double v[2];
+    lattice.coordsToValues(d, v);
+    CHECK(v[1] == Approx(5.0));
+    si->freeState(origin);
 }
 
 TEST_CASE("the origin is the start: coordinates are integers around it, values computed from them",

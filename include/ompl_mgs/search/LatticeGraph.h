@@ -120,7 +120,8 @@ namespace ompl_mgs
                 continue;
             lattice_->coordsToValues(coords_.data(), values_.data());
             lattice_->writeValues(values_.data(), scratch_);
-            if (!checkMotion(nodes_.state(u), scratch_))
+            // The lattice knows the bounds of RealVector axes only; the space is the authority.
+            if (!si_->satisfiesBounds(scratch_) || !checkMotion(nodes_.state(u), scratch_))
                 continue;
             if (nodes_.size() >= options_.maxNodes)
             {
