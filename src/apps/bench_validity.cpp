@@ -9,7 +9,6 @@
 #include <ompl_mgs/scene/SceneYaml.h>
 
 #include <CLI/CLI.hpp>
-
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -27,8 +26,8 @@ namespace
     };
 
     /// Group states drawn uniformly within the joint limits.
-    std::vector<ompl::base::ScopedState<>> randomStates(const ompl_mgs::ProblemContext& context, std::size_t count,
-                                                        std::uint64_t seed)
+    std::vector<ompl::base::ScopedState<>> randomStates(const ompl_mgs::ProblemContext& context,
+                                                        std::size_t count, std::uint64_t seed)
     {
         std::mt19937_64 generator(seed);
         std::vector<ompl::base::ScopedState<>> states;
@@ -80,7 +79,8 @@ int main(int argc, char** argv)
     std::string scene = std::string(OMPL_MGS_SOURCE_DIR) + "/benchmark_configs/micro/panda_shelf.yaml";
     const std::string panda = std::string(OMPL_MGS_SOURCE_DIR) + "/robots/panda";
 
-    CLI::App app{"Validity checks per second: Panda (primitive and meshed) in a shelf scene", "bench_validity"};
+    CLI::App app{"Validity checks per second: Panda (primitive and meshed) in a shelf scene",
+                 "bench_validity"};
     app.add_option("--configs", configs, "random configurations per model")->check(CLI::PositiveNumber);
     app.add_option("--seed", seed, "random seed of the configurations");
     app.add_option("--scene", scene, "MoveIt scene YAML");

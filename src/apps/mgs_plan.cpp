@@ -2,18 +2,19 @@
 //
 //   mgs_plan --urdf FILE [--srdf FILE] [--package NAME=DIR]... [--group NAME]
 //            --scene S.yaml --request R.yaml --check
+//   mgs_plan ... --scene S.yaml --request R.yaml --planner NAME --time SECONDS [--param KEY=VALUE]...
+//            [--simplify] [--json OUT.json] [--end-effector LINK]
 //
 // Flow: flags -> ProblemContext (robot + scene + request) -> one mode. Modes:
 //   --check   prints one line per state of the request (start, then each goal):
-//             "start valid", "goal 0 invalid: panda_link5 <-> shelf", "goal 1 invalid: joint j out of limits",
-//             "goal 2 pose goal (not checked)"; exit 0 when all are valid, 1 when any is invalid.
+//             "start valid", "goal 0 invalid: panda_link5 <-> shelf", "goal 1 invalid: joint j out of
+//             limits", "goal 2 pose goal (not checked)"; exit 0 when all are valid, 1 when any is invalid.
 // Bad input exits 2 with one line on stderr.
 
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/scene/ProblemContext.h>
 
 #include <CLI/CLI.hpp>
-
 #include <iostream>
 #include <string>
 #include <vector>
@@ -33,6 +34,12 @@ namespace
         ompl_mgs::ProblemFiles files;
         std::vector<std::string> packages;  ///< NAME=DIR
         bool check{false};
+        std::string planner{"MGS"};
+        double time{-1.0};  ///< < 0: the request's allowed_planning_time, else 5 s
+        std::vector<std::string> params;  ///< KEY=VALUE, the planner's declareParam names
+        bool simplify{false};
+        std::string json;
+        std::string endEffector;
     };
 
     /// Messages go out on one line, whatever the libraries put in them.
@@ -59,7 +66,8 @@ namespace
     int runCheck(const ompl_mgs::ProblemContext& context)
     {
         bool allValid = true;
-        const auto report = [&](const std::string& label, const ompl::base::State* state) {
+        const auto report = [&](const std::string& label, const ompl::base::State* state)
+        {
             const auto reason = context.checker->explainInvalid(state);
             if (reason)
                 std::cout << label << " invalid: " << *reason << '\n';
@@ -72,7 +80,8 @@ namespace
         for (std::size_t i = 0; i < context.request.goals.size(); ++i)
         {
             const std::string label = "goal " + std::to_string(i);
-            if (nextJointGoal < context.jointGoalIndices.size() && context.jointGoalIndices[nextJointGoal] == i)
+            if (nextJointGoal < context.jointGoalIndices.size() &&
+                context.jointGoalIndices[nextJointGoal] == i)
                 report(label, context.jointGoals[nextJointGoal++].get());
             else
                 std::cout << label << " pose goal (not checked)\n";
@@ -81,14 +90,139 @@ namespace
         return allValid ? ExitValid : ExitInvalid;
     }
 
+    /// A JSON string literal (names and messages may hold quotes or control characters).
+    std::string quoted(const std::string& text)
+    {
+        std::ostringstream out;
+        out << '"';
+        for (const char c : text)
+        {
+            if (c == '"' || c == '\\')
+                out << '\\' << c;
+            else if (static_cast<unsigned char>(c) < 0x20)
+                out << "\\u" << std::hex << std::setw(4) << std::setfill('0') << static_cast<int>(c) << std::dec;
+            else
+                out << c;
+        }
+        out << '"';
+        return out.str();
+    }
+
+    /// A JSON number; non-finite values have no JSON form and become null.
+    std::string number(double value)
+    {
+        if (!std::isfinite(value))
+            return "null";
+        std::ostringstream out;
+        out << std::setprecision(17) << value;
+        return out.str();
+    }
+
+    struct PlanOutcome
+    {
+        ompl::base::PlannerStatus status;
+        double seconds{0.0};
+        std::shared_ptr<ompl::geometric::PathGeometric> path;  ///< null when there is no solution
+        std::map<std::string, std::string> counters;           ///< the planner's PlannerData properties
+    };
+
+    void writeJson(const std::string& file, const Options& options, const ompl_mgs::ProblemContext& context,
+                   const ompl::base::Planner& planner, const PlanOutcome& outcome)
+    {
+        std::ofstream out(file);
+        if (!out)
+            throw ompl_mgs::InputError(file, "cannot write the --json file");
+        out << "{\n  \"status\": " << quoted(outcome.status.asString()) << ",\n  \"exact\": "
+            << (outcome.status == ompl::base::PlannerStatus::EXACT_SOLUTION ? "true" : "false")
+            << ",\n  \"planner\": " << quoted(planner.getName()) << ",\n  \"planning_time\": "
+            << number(outcome.seconds) << ",\n  \"simplified\": " << (options.simplify ? "true" : "false")
+            << ",\n  \"group\": " << quoted(context.group.name) << ",\n  \"joint_names\": [";
+        for (std::size_t i = 0; i < context.group.jointNames.size(); ++i)
+            out << (i ? ", " : "") << quoted(context.group.jointNames[i]);
+        out << "],\n  \"length\": " << (outcome.path ? number(outcome.path->length()) : "null")
+            << ",\n  \"path\": [";
+        if (outcome.path)
+        {
+            std::vector<double> values;
+            for (std::size_t i = 0; i < outcome.path->getStateCount(); ++i)
+            {
+                context.space->copyToReals(values, outcome.path->getState(i));
+                out << (i ? ",\n    [" : "\n    [");
+                for (std::size_t k = 0; k < values.size(); ++k)
+                    out << (k ? ", " : "") << number(values[k]);
+                out << "]";
+            }
+            out << (outcome.path->getStateCount() ? "\n  " : "");
+        }
+        out << "],\n  \"counters\": {";
+        bool first = true;
+        for (const auto& [key, value] : outcome.counters)
+        {
+            out << (first ? "\n    " : ",\n    ") << quoted(key) << ": " << quoted(value);
+            first = false;
+        }
+        out << (first ? "" : "\n  ") << "}\n}\n";
+        if (!out)
+            throw ompl_mgs::InputError(file, "cannot write the --json file");
+    }
+
+    /// Planning mode: one planner of the registry, configured for the robot, on the request.
+    int runPlan(const Options& options, const ompl_mgs::ProblemContext& context)
+    {
+        const ompl_mgs::PlannerRegistry registry = ompl_mgs::PlannerRegistry::withDefaults();
+        const ompl::base::PlannerPtr planner = registry.create(options.planner, context.si);
+        planner->setProblemDefinition(context.makeProblemDefinition(ompl_mgs::makePoseGoalFactory()));
+        ompl_mgs::RobotPlannerOptions robotOptions;
+        robotOptions.endEffectorLink = options.endEffector;
+        ompl_mgs::configurePlannerForRobot(*planner, context, robotOptions);
+        ompl_mgs::applyPlannerParams(*planner, options.params, "mgs_plan: --param");
+        planner->setup();
+
+        double seconds = options.time;
+        if (seconds < 0.0)
+            seconds = context.request.allowedPlanningTime > 0.0 ? context.request.allowedPlanningTime : 5.0;
+        PlanOutcome outcome;
+        const ompl::time::point started = ompl::time::now();
+        outcome.status = planner->solve(seconds);
+        outcome.seconds = ompl::time::seconds(ompl::time::now() - started);
+
+        const auto& pdef = planner->getProblemDefinition();
+        if (pdef->hasSolution())
+        {
+            outcome.path = std::make_shared<ompl::geometric::PathGeometric>(
+                *pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>());
+            if (options.simplify)
+                ompl::geometric::PathSimplifier(context.si, pdef->getGoal()).simplify(*outcome.path, seconds);
+        }
+        ompl::base::PlannerData data(context.si);
+        planner->getPlannerData(data);
+        outcome.counters = data.properties;
+
+        std::cout << planner->getName() << ": " << outcome.status.asString() << " in " << std::fixed
+                  << std::setprecision(3) << outcome.seconds << " s";
+        if (outcome.path)
+            std::cout << ", " << outcome.path->getStateCount() << " states, length " << outcome.path->length();
+        for (const char* key : {"expansions INTEGER", "collision_checks INTEGER"})
+        {
+            const auto it = outcome.counters.find(key);
+            if (it != outcome.counters.end())
+                std::cout << ", " << std::string(key, std::string(key).find(' ')) << " " << it->second;
+        }
+        std::cout << std::endl;
+        if (!options.json.empty())
+            writeJson(options.json, options, context, *planner, outcome);
+        return outcome.status == ompl::base::PlannerStatus::EXACT_SOLUTION ? ExitValid : ExitInvalid;
+    }
+
     int run(Options& options)
     {
         addPackages(options);
         const auto context = ompl_mgs::ProblemContext::load(options.files);
         if (options.check)
             return runCheck(*context);
-        // Planning mode goes here (the lead adds it); until then a mode is required.
-        throw ompl_mgs::InputError("mgs_plan", "no mode given (use --check)");
+        if (options.files.request.empty())
+            throw ompl_mgs::InputError("mgs_plan", "planning needs --request");
+        return runPlan(options, *context);
     }
 }  // namespace
 
@@ -106,6 +240,12 @@ int main(int argc, char** argv)
     app.add_option("--resolution", options.files.motionResolution,
                    "longest joint-space step checked as one (radians; default 1 degree)");
     app.add_flag("--check", options.check, "check the start and goal states and exit");
+    app.add_option("--planner", options.planner, "planner name (MGS, WAStar, FocalSearch, RRTConnect, ...)");
+    app.add_option("--time", options.time, "time limit in seconds (default: the request's, else 5)");
+    app.add_option("--param", options.params, "planner parameter KEY=VALUE (repeatable)");
+    app.add_flag("--simplify", options.simplify, "shortcut the path (OMPL's PathSimplifier)");
+    app.add_option("--json", options.json, "write the result as JSON to this file");
+    app.add_option("--end-effector", options.endEffector, "end-effector link (default: the group's tip)");
 
     try
     {

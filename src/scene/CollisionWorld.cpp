@@ -1,13 +1,12 @@
-#include <ompl_mgs/InputError.h>
-#include <ompl_mgs/robot/MeshLoader.h>
-#include <ompl_mgs/scene/CollisionWorld.h>
-
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/cone.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/math/bv/OBBRSS.h>
+#include <ompl_mgs/InputError.h>
+#include <ompl_mgs/robot/MeshLoader.h>
+#include <ompl_mgs/scene/CollisionWorld.h>
 
 #include <cstdint>
 #include <sstream>
@@ -81,7 +80,8 @@ namespace ompl_mgs
     int CollisionWorld::bodyIndex(const fcl::CollisionObjectd* object) const
     {
         const auto index = reinterpret_cast<std::intptr_t>(object->getUserData());
-        if (index < 0 || static_cast<std::size_t>(index) >= objects_.size() || objects_[index].get() != object)
+        if (index < 0 || static_cast<std::size_t>(index) >= objects_.size() ||
+            objects_[index].get() != object)
             return -1;
         return static_cast<int>(index);
     }
@@ -104,7 +104,7 @@ namespace ompl_mgs
     }
 
     std::shared_ptr<fcl::CollisionGeometryd> CollisionWorld::makeInlineMesh(const MeshShape& mesh,
-                                                                           const std::string& where)
+                                                                            const std::string& where)
     {
         if (mesh.vertices.empty() || mesh.triangles.empty())
             throw InputError(where, "inline mesh has no triangles");
@@ -129,9 +129,9 @@ namespace ompl_mgs
     }
 
     std::shared_ptr<const CollisionWorld> CollisionWorld::fromScene(const PlanningScene& scene,
-                                                                   const std::string& sceneFile,
-                                                                   const FrameLookup& frames,
-                                                                   const PackageResolver& packages)
+                                                                    const std::string& sceneFile,
+                                                                    const FrameLookup& frames,
+                                                                    const PackageResolver& packages)
     {
         const std::string folder = folderOf(sceneFile);
         std::vector<Body> bodies;
@@ -161,7 +161,8 @@ namespace ompl_mgs
                 body.objectId = object.id;
                 if (mesh.isInline())
                 {
-                    body.description = "inline mesh of " + std::to_string(mesh.triangles.size()) + " triangles";
+                    body.description =
+                        "inline mesh of " + std::to_string(mesh.triangles.size()) + " triangles";
                     body.geometry = makeInlineMesh(mesh, where);
                 }
                 else

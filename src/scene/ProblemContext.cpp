@@ -1,10 +1,9 @@
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/goals/GoalStates.h>
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/scene/ProblemContext.h>
 #include <ompl_mgs/scene/RequestYaml.h>
 #include <ompl_mgs/scene/SceneYaml.h>
-
-#include <ompl/base/goals/GoalState.h>
-#include <ompl/base/goals/GoalStates.h>
 
 #include <algorithm>
 #include <cmath>
@@ -48,9 +47,7 @@ namespace ompl_mgs
         }
     }  // namespace
 
-    ProblemContext::ProblemContext(const ompl::base::StateSpacePtr& stateSpace) : start(stateSpace)
-    {
-    }
+    ProblemContext::ProblemContext(const ompl::base::StateSpacePtr& stateSpace) : start(stateSpace) {}
 
     std::shared_ptr<ProblemContext> ProblemContext::load(const ProblemFiles& files)
     {
@@ -61,16 +58,16 @@ namespace ompl_mgs
             packages.addPackage(name, dir);
         std::shared_ptr<const RobotModel> robot = RobotModel::load(files.urdf, files.srdf, packages);
         PlanningScene scene = files.scene.empty() ? PlanningScene() : readPlanningScene(files.scene);
-        MotionPlanRequest request = files.request.empty() ? MotionPlanRequest() : readMotionPlanRequest(files.request);
-        return build(std::move(robot), std::move(scene), files.scene, std::move(request), files.request, files.group,
-                     packages, files.motionResolution);
+        MotionPlanRequest request =
+            files.request.empty() ? MotionPlanRequest() : readMotionPlanRequest(files.request);
+        return build(std::move(robot), std::move(scene), files.scene, std::move(request), files.request,
+                     files.group, packages, files.motionResolution);
     }
 
-    std::shared_ptr<ProblemContext> ProblemContext::build(std::shared_ptr<const RobotModel> robot,
-                                                          PlanningScene scene, const std::string& sceneFile,
-                                                          MotionPlanRequest request, const std::string& requestFile,
-                                                          const std::string& groupOverride,
-                                                          const PackageResolver& packages, double motionResolution)
+    std::shared_ptr<ProblemContext> ProblemContext::build(
+        std::shared_ptr<const RobotModel> robot, PlanningScene scene, const std::string& sceneFile,
+        MotionPlanRequest request, const std::string& requestFile, const std::string& groupOverride,
+        const PackageResolver& packages, double motionResolution)
     {
         if (!robot)
             throw std::invalid_argument("ProblemContext::build: no robot");
@@ -82,14 +79,15 @@ namespace ompl_mgs
         if (groupName.empty())
             throw InputError(groupWhere, "no planning group (give --group or the request's group_name)");
         if (!robot->hasGroup(groupName))
-            throw InputError(groupWhere, "unknown group '" + groupName + "' (groups: " +
-                                             joinNames(robot->groupNames()) + ")");
+            throw InputError(groupWhere, "unknown group '" + groupName +
+                                             "' (groups: " + joinNames(robot->groupNames()) + ")");
         const PlanningGroup& group = robot->group(groupName);
         if (group.variables.empty())
             throw InputError(groupWhere, "group '" + groupName + "' has no movable joint");
 
         std::vector<double> startPositions = robot->defaultPositions();
-        applyJointState(*robot, scene.robotState, fieldOf(sceneFile, "robot_state.joint_state"), startPositions);
+        applyJointState(*robot, scene.robotState, fieldOf(sceneFile, "robot_state.joint_state"),
+                        startPositions);
         applyJointState(*robot, request.startState, fieldOf(requestFile, "start_state.joint_state"),
                         startPositions);
 
@@ -97,7 +95,8 @@ namespace ompl_mgs
         // that name (MoveIt's usual virtual joint from "world" to the root link).
         std::vector<Eigen::Isometry3d> linkPoses(robot->linkCount());
         robot->forwardKinematics(startPositions.data(), linkPoses.data());
-        const auto frames = [&](const std::string& frame) -> std::optional<Eigen::Isometry3d> {
+        const auto frames = [&](const std::string& frame) -> std::optional<Eigen::Isometry3d>
+        {
             const std::string name = !frame.empty() && frame[0] == '/' ? frame.substr(1) : frame;
             const int link = robot->linkIndex(name);
             if (link >= 0)
@@ -135,15 +134,18 @@ namespace ompl_mgs
                 for (std::size_t j = 0; j < goal.jointConstraints.size(); ++j)
                 {
                     const JointConstraint& c = goal.jointConstraints[j];
-                    const std::string where = goalField + ".joint_constraints[" + std::to_string(j) + "].joint_name";
+                    const std::string where =
+                        goalField + ".joint_constraints[" + std::to_string(j) + "].joint_name";
                     const int variable = robot->variableIndex(c.jointName);
                     if (variable < 0)
                         throw InputError(where, "unknown joint '" + c.jointName + "'");
-                    const bool inGroup =
-                        std::find(group.variables.begin(), group.variables.end(), variable) != group.variables.end();
-                    // A constraint on a joint the group cannot move is harmless if the start already meets it.
+                    const bool inGroup = std::find(group.variables.begin(), group.variables.end(),
+                                                   variable) != group.variables.end();
+                    // A constraint on a joint the group cannot move is harmless if the start already meets
+                    // it.
                     const double tolerance = std::max({c.toleranceAbove, c.toleranceBelow, 1e-9});
-                    if (!inGroup && std::abs(c.position - startPositions[static_cast<std::size_t>(variable)]) > tolerance)
+                    if (!inGroup &&
+                        std::abs(c.position - startPositions[static_cast<std::size_t>(variable)]) > tolerance)
                         throw InputError(where, "joint '" + c.jointName + "' is not in group '" + groupName +
                                                     "' and the goal moves it");
                     positions[static_cast<std::size_t>(variable)] = c.position;
@@ -157,13 +159,14 @@ namespace ompl_mgs
             {
                 for (std::size_t j = 0; j < goal.positionConstraints.size(); ++j)
                     if (robot->linkIndex(goal.positionConstraints[j].linkName) < 0)
-                        throw InputError(goalField + ".position_constraints[" + std::to_string(j) + "].link_name",
-                                         "unknown link '" + goal.positionConstraints[j].linkName + "'");
+                        throw InputError(
+                            goalField + ".position_constraints[" + std::to_string(j) + "].link_name",
+                            "unknown link '" + goal.positionConstraints[j].linkName + "'");
                 for (std::size_t j = 0; j < goal.orientationConstraints.size(); ++j)
                     if (robot->linkIndex(goal.orientationConstraints[j].linkName) < 0)
-                        throw InputError(goalField + ".orientation_constraints[" + std::to_string(j) +
-                                             "].link_name",
-                                         "unknown link '" + goal.orientationConstraints[j].linkName + "'");
+                        throw InputError(
+                            goalField + ".orientation_constraints[" + std::to_string(j) + "].link_name",
+                            "unknown link '" + goal.orientationConstraints[j].linkName + "'");
                 context->poseGoalIndices.push_back(i);
             }
             else

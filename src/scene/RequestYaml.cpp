@@ -1,10 +1,10 @@
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/scene/RequestYaml.h>
 
+#include <fstream>
+
 #include "YamlField.h"
 #include "YamlGeometry.h"
-
-#include <fstream>
 
 namespace ompl_mgs
 {
@@ -58,8 +58,8 @@ namespace ompl_mgs
                 primitives.fail("a position constraint needs at least one region primitive");
             for (std::size_t i = 0; i < primitives.size(); ++i)
                 constraint.regionPrimitives.push_back(readSolidPrimitive(primitives.element(i)));
-            constraint.regionPoses =
-                readPoses(region.required("primitive_poses"), constraint.regionPrimitives.size(), "primitives");
+            constraint.regionPoses = readPoses(region.required("primitive_poses"),
+                                               constraint.regionPrimitives.size(), "primitives");
             constraint.weight = optionalNonNegative(field, "weight", 1.0);
             return constraint;
         }

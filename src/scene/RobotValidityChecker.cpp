@@ -1,9 +1,8 @@
-#include <ompl_mgs/InputError.h>
-#include <ompl_mgs/scene/RobotValidityChecker.h>
-
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 #include <ompl/base/SpaceInformation.h>
+#include <ompl_mgs/InputError.h>
+#include <ompl_mgs/scene/RobotValidityChecker.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -38,6 +37,13 @@ namespace ompl_mgs
             double minDistance{std::numeric_limits<double>::infinity()};
         };
 
+        /// fcl::AABB::overlap lives in FCL's shared library; inlined here it costs a few comparisons.
+        inline bool boxesOverlap(const fcl::AABBd& a, const fcl::AABBd& b)
+        {
+            return a.min_[0] <= b.max_[0] && b.min_[0] <= a.max_[0] && a.min_[1] <= b.max_[1] &&
+                   b.min_[1] <= a.max_[1] && a.min_[2] <= b.max_[2] && b.min_[2] <= a.max_[2];
+        }
+
         bool collideCallback(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data)
         {
             auto& query = *static_cast<WorldQuery*>(data);
@@ -67,11 +73,11 @@ namespace ompl_mgs
                                                const PlanningGroup& group,
                                                std::shared_ptr<const CollisionWorld> world,
                                                std::vector<double> fixedPositions)
-      : ompl::base::StateValidityChecker(si)
-      , model_(std::move(model))
-      , group_(group)
-      , world_(std::move(world))
-      , mapping_(model_, group_, fixedPositions)
+        : ompl::base::StateValidityChecker(si),
+          model_(std::move(model)),
+          group_(group),
+          world_(std::move(world)),
+          mapping_(model_, group_, fixedPositions)
     {
         initialise(std::move(fixedPositions));
     }
@@ -81,11 +87,11 @@ namespace ompl_mgs
                                                const PlanningGroup& group,
                                                std::shared_ptr<const CollisionWorld> world,
                                                std::vector<double> fixedPositions)
-      : ompl::base::StateValidityChecker(si)
-      , model_(std::move(model))
-      , group_(group)
-      , world_(std::move(world))
-      , mapping_(model_, group_, fixedPositions)
+        : ompl::base::StateValidityChecker(si),
+          model_(std::move(model)),
+          group_(group),
+          world_(std::move(world)),
+          mapping_(model_, group_, fixedPositions)
     {
         initialise(std::move(fixedPositions));
     }
@@ -97,7 +103,8 @@ namespace ompl_mgs
         if (!model_ || !world_)
             throw std::invalid_argument("RobotValidityChecker: model and world are required");
         if (fixedPositions.size() != model_->variableCount())
-            throw std::invalid_argument("RobotValidityChecker: fixedPositions needs one value per robot variable");
+            throw std::invalid_argument(
+                "RobotValidityChecker: fixedPositions needs one value per robot variable");
         specs_.clearanceComputationType = ompl::base::StateValidityCheckerSpecs::APPROXIMATE;
 
         for (const int v : group_.variables)
@@ -143,7 +150,8 @@ namespace ompl_mgs
 
     bool RobotValidityChecker::linkMovesWithGroup(int link) const
     {
-        const auto inGroup = [this](const Joint& joint) {
+        const auto inGroup = [this](const Joint& joint)
+        {
             for (int k = 0; k < joint.variableCount; ++k)
                 if (std::find(group_.variables.begin(), group_.variables.end(), joint.firstVariable + k) !=
                     group_.variables.end())
@@ -153,7 +161,8 @@ namespace ompl_mgs
         for (int j = model_->parentJointOfLink(static_cast<std::size_t>(link)); j >= 0;)
         {
             const Joint& joint = model_->joint(static_cast<std::size_t>(j));
-            if (inGroup(joint) || (joint.mimicJoint >= 0 && inGroup(model_->joint(static_cast<std::size_t>(joint.mimicJoint)))))
+            if (inGroup(joint) ||
+                (joint.mimicJoint >= 0 && inGroup(model_->joint(static_cast<std::size_t>(joint.mimicJoint)))))
                 return true;
             j = model_->parentJointOfLink(static_cast<std::size_t>(joint.parentLink));
         }
@@ -178,8 +187,8 @@ namespace ompl_mgs
         scratch->bodies.reserve(robotBodies_.size());
         for (std::size_t i = 0; i < robotBodies_.size(); ++i)
         {
-            const LinkGeometry& shape =
-                model_->collisionGeometry(static_cast<std::size_t>(robotBodies_[i].link))[robotBodies_[i].geometry];
+            const LinkGeometry& shape = model_->collisionGeometry(
+                static_cast<std::size_t>(robotBodies_[i].link))[robotBodies_[i].geometry];
             auto object = std::make_unique<fcl::CollisionObjectd>(shape.geometry);
             object->setUserData(reinterpret_cast<void*>(static_cast<std::intptr_t>(i)));
             scratch->bodies.push_back(std::move(object));
@@ -203,7 +212,8 @@ namespace ompl_mgs
         for (std::size_t i = 0; i < robotBodies_.size(); ++i)
         {
             const RobotBody& body = robotBodies_[i];
-            const LinkGeometry& shape = model_->collisionGeometry(static_cast<std::size_t>(body.link))[body.geometry];
+            const LinkGeometry& shape =
+                model_->collisionGeometry(static_cast<std::size_t>(body.link))[body.geometry];
             fcl::CollisionObjectd& object = *scratch.bodies[i];
             object.setTransform(scratch.linkPoses[static_cast<std::size_t>(body.link)] * shape.origin);
             object.computeAABB();
@@ -231,9 +241,9 @@ namespace ompl_mgs
         return findCollision(scratch, selfPairs_, movingBodies_);
     }
 
-    RobotValidityChecker::Finding RobotValidityChecker::findCollision(Scratch& scratch,
-                                                                      const std::vector<std::pair<int, int>>& pairs,
-                                                                      const std::vector<int>& worldBodies) const
+    RobotValidityChecker::Finding RobotValidityChecker::findCollision(
+        Scratch& scratch, const std::vector<std::pair<int, int>>& pairs,
+        const std::vector<int>& worldBodies) const
     {
         Finding finding;
         for (const auto& [a, b] : pairs)
@@ -241,7 +251,7 @@ namespace ompl_mgs
             fcl::CollisionObjectd& objectA = *scratch.bodies[static_cast<std::size_t>(a)];
             fcl::CollisionObjectd& objectB = *scratch.bodies[static_cast<std::size_t>(b)];
             // FCL's narrow phase does not test bounding boxes first; this rejects most pairs cheaply.
-            if (!objectA.getAABB().overlap(objectB.getAABB()))
+            if (!boxesOverlap(objectA.getAABB(), objectB.getAABB()))
                 continue;
             scratch.collisionResult.clear();
             fcl::collide(&objectA, &objectB, scratch.collisionRequest, scratch.collisionResult);
@@ -259,8 +269,12 @@ namespace ompl_mgs
         for (const int i : worldBodies)
         {
             fcl::CollisionObjectd* body = scratch.bodies[static_cast<std::size_t>(i)].get();
-            WorldQuery query{body, &scratch.collisionRequest, &scratch.collisionResult, &scratch.distanceRequest,
-                             &scratch.distanceResult, world_.get()};
+            WorldQuery query{body,
+                             &scratch.collisionRequest,
+                             &scratch.collisionResult,
+                             &scratch.distanceRequest,
+                             &scratch.distanceResult,
+                             world_.get()};
             world_->manager().collide(body, &query, collideCallback);
             if (query.hitBody >= 0)
             {
@@ -275,8 +289,10 @@ namespace ompl_mgs
 
     std::string RobotValidityChecker::describe(const Finding& finding) const
     {
-        const auto linkOf = [this](int body) -> const std::string& {
-            return model_->linkName(static_cast<std::size_t>(robotBodies_[static_cast<std::size_t>(body)].link));
+        const auto linkOf = [this](int body) -> const std::string&
+        {
+            return model_->linkName(
+                static_cast<std::size_t>(robotBodies_[static_cast<std::size_t>(body)].link));
         };
         switch (finding.kind)
         {
@@ -342,8 +358,8 @@ namespace ompl_mgs
         double best = std::numeric_limits<double>::infinity();
         for (std::size_t i = 0; i < scratch.bodies.size() && best > 0.0; ++i)
         {
-            WorldQuery query{scratch.bodies[i].get(), &scratch.collisionRequest, &scratch.collisionResult,
-                             &scratch.distanceRequest, &scratch.distanceResult, world_.get()};
+            WorldQuery query{scratch.bodies[i].get(),  &scratch.collisionRequest, &scratch.collisionResult,
+                             &scratch.distanceRequest, &scratch.distanceResult,   world_.get()};
             query.minDistance = best;
             world_->manager().distance(scratch.bodies[i].get(), &query, distanceCallback);
             best = std::min(best, query.minDistance);

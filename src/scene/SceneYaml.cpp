@@ -1,11 +1,11 @@
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/scene/SceneYaml.h>
 
-#include "YamlField.h"
-#include "YamlGeometry.h"
-
 #include <fstream>
 #include <set>
+
+#include "YamlField.h"
+#include "YamlGeometry.h"
 
 namespace ompl_mgs
 {
@@ -22,7 +22,8 @@ namespace ompl_mgs
         Eigen::Vector3d readScale(const YamlField& field)
         {
             // A single number scales uniformly (URDF-like files); otherwise three factors.
-            Eigen::Vector3d scale = field.isScalar() ? Eigen::Vector3d::Constant(field.number()) : readVector3(field);
+            Eigen::Vector3d scale =
+                field.isScalar() ? Eigen::Vector3d::Constant(field.number()) : readVector3(field);
             for (int i = 0; i < 3; ++i)
                 if (!(scale[i] > 0.0))
                     field.fail("scale factors must be positive");
@@ -41,7 +42,9 @@ namespace ompl_mgs
                 field.fail("a mesh needs a file (resource) or inline vertices and triangles");
             if (hasFile)
             {
-                const char* key = field.has("resource") ? "resource" : field.has("file") ? "file" : "filename";
+                const char* key = field.has("resource") ? "resource"
+                                  : field.has("file")   ? "file"
+                                                        : "filename";
                 const YamlField resource = field.required(key);
                 mesh.resource = resource.text();
                 if (mesh.resource.empty())
@@ -67,7 +70,8 @@ namespace ompl_mgs
                 if (triangle.isMap())
                     triangle = triangle.required("vertex_indices");
                 if (triangle.size() != 3)
-                    triangle.fail("a triangle needs 3 vertex indices, got " + std::to_string(triangle.size()));
+                    triangle.fail("a triangle needs 3 vertex indices, got " +
+                                  std::to_string(triangle.size()));
                 std::array<unsigned int, 3> indices{};
                 for (std::size_t k = 0; k < 3; ++k)
                 {
@@ -162,7 +166,7 @@ namespace ompl_mgs
                         scene.objects.push_back(readObject(objects.element(i)));
                         if (!ids.insert(scene.objects.back().id).second)
                             objects.element(i).required("id").fail("object id '" + scene.objects.back().id +
-                                                                    "' appears twice");
+                                                                   "' appears twice");
                     }
                 }
             }
@@ -185,7 +189,8 @@ namespace ompl_mgs
                 out << YAML::Key << "triangles" << YAML::Value << YAML::BeginSeq;
                 for (const auto& t : mesh.triangles)
                     out << YAML::Flow << YAML::BeginMap << YAML::Key << "vertex_indices" << YAML::Value
-                        << YAML::Flow << YAML::BeginSeq << t[0] << t[1] << t[2] << YAML::EndSeq << YAML::EndMap;
+                        << YAML::Flow << YAML::BeginSeq << t[0] << t[1] << t[2] << YAML::EndSeq
+                        << YAML::EndMap;
                 out << YAML::EndSeq;
             }
             out << YAML::Key << "scale" << YAML::Value;

@@ -25,7 +25,7 @@ namespace ompl_mgs
     }  // namespace
 
     YamlField::YamlField(YAML::Node node, std::string source, std::string path)
-      : node_(std::move(node)), source_(std::move(source)), path_(std::move(path))
+        : node_(std::move(node)), source_(std::move(source)), path_(std::move(path))
     {
     }
 
@@ -49,8 +49,9 @@ namespace ompl_mgs
         {
             if (e.mark.is_null())
                 throw InputError(source, "malformed YAML: " + e.msg);
-            throw InputError(source, "malformed YAML: " + e.msg + " (line " + std::to_string(e.mark.line + 1) +
-                                         ", column " + std::to_string(e.mark.column + 1) + ")");
+            throw InputError(source, "malformed YAML: " + e.msg + " (line " +
+                                         std::to_string(e.mark.line + 1) + ", column " +
+                                         std::to_string(e.mark.column + 1) + ")");
         }
     }
 

@@ -13,7 +13,7 @@ namespace ompl_mgs
 {
     class YamlField
     {
-    public:
+      public:
         YamlField(YAML::Node node, std::string source, std::string path);
 
         /// Loads a file / parses text. @throws InputError (missing file, malformed YAML)
@@ -47,7 +47,7 @@ namespace ompl_mgs
         [[noreturn]] void fail(const std::string& problem) const;
         void requireMap() const;
 
-    private:
+      private:
         YAML::Node node_;
         std::string source_;
         std::string path_;

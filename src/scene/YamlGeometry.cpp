@@ -19,7 +19,8 @@ namespace ompl_mgs
             if (field.isSequence())
             {
                 if (field.size() != N)
-                    field.fail("expected " + std::to_string(N) + " numbers, got " + std::to_string(field.size()));
+                    field.fail("expected " + std::to_string(N) + " numbers, got " +
+                               std::to_string(field.size()));
                 for (int i = 0; i < N; ++i)
                     values[i] = field.element(i).number();
                 return values;
@@ -70,7 +71,8 @@ namespace ompl_mgs
         else if (typeText == "1" || typeText == "2" || typeText == "3" || typeText == "4")
             primitive.type = static_cast<SolidPrimitive::Type>(typeText[0] - '0');
         else
-            typeField.fail("unknown primitive type '" + typeText + "' (expected box, sphere, cylinder or cone)");
+            typeField.fail("unknown primitive type '" + typeText +
+                           "' (expected box, sphere, cylinder or cone)");
 
         const YamlField dimensionsField = field.required("dimensions");
         primitive.dimensions = dimensionsField.numbers();
@@ -186,6 +188,7 @@ namespace ompl_mgs
 
     void emitHeader(YAML::Emitter& out, const std::string& frameId)
     {
-        out << YAML::Flow << YAML::BeginMap << YAML::Key << "frame_id" << YAML::Value << frameId << YAML::EndMap;
+        out << YAML::Flow << YAML::BeginMap << YAML::Key << "frame_id" << YAML::Value << frameId
+            << YAML::EndMap;
     }
 }  // namespace ompl_mgs

@@ -4,13 +4,12 @@
 // Points and quaternions are read as maps {x, y, z[, w]} (MoveIt) or lists [x, y, z[, w]] (robowflex);
 // they are written as maps.
 
-#include "YamlField.h"
-
 #include <ompl_mgs/scene/JointState.h>
 #include <ompl_mgs/scene/Pose.h>
 #include <ompl_mgs/scene/SolidPrimitive.h>
-
 #include <yaml-cpp/yaml.h>
+
+#include "YamlField.h"
 
 namespace ompl_mgs
 {

@@ -57,7 +57,8 @@ namespace ompl_mgs_test
 <robot name="tiny_arm">
   <group name="arm"><chain base_link="base_link" tip_link="link3"/></group>
   <group name="elbow"><joint name="joint2"/><joint name="joint3"/></group>
-)" + extraSrdf + R"(
+)" + extraSrdf +
+               R"(
 </robot>
 )";
     }

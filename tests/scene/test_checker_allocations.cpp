@@ -6,15 +6,14 @@
 // Counting needs the global operator new replaced in this test executable; the counter only counts on the
 // thread that turned counting on, so other tests are unaffected.
 
-#include <catch2/catch.hpp>
-
-#include "scene/TinyArm.h"
-
 #include <ompl_mgs/scene/ProblemContext.h>
 #include <ompl_mgs/scene/SceneYaml.h>
 
+#include <catch2/catch.hpp>
 #include <cstdlib>
 #include <new>
+
+#include "scene/TinyArm.h"
 
 namespace
 {
@@ -68,8 +67,10 @@ namespace
             for (std::size_t k = 0; k < variables.size(); ++k)
             {
                 const auto v = static_cast<std::size_t>(variables[k]);
-                const double t = 0.5 + 0.5 * std::sin(0.7 * static_cast<double>(i) * static_cast<double>(k + 1) + k);
-                state[k] = ctx.robot->variableLower(v) + t * (ctx.robot->variableUpper(v) - ctx.robot->variableLower(v));
+                const double t =
+                    0.5 + 0.5 * std::sin(0.7 * static_cast<double>(i) * static_cast<double>(k + 1) + k);
+                state[k] = ctx.robot->variableLower(v) +
+                           t * (ctx.robot->variableUpper(v) - ctx.robot->variableLower(v));
             }
             states.push_back(state);
         }
@@ -112,8 +113,8 @@ TEST_CASE("isValid allocates nothing after warm-up (boxes against spheres)", "[s
     scene.objects.push_back(balls);
     MotionPlanRequest request;
     request.groupName = "arm";
-    const auto ctx =
-        ProblemContext::build(ompl_mgs_test::tinyArm(), scene, "scene", request, "request", "", PackageResolver());
+    const auto ctx = ProblemContext::build(ompl_mgs_test::tinyArm(), scene, "scene", request, "request", "",
+                                           PackageResolver());
     // Elbow and wrist within +-1.2 rad keep link3's bounding box away from link1's: no box-box narrow phase.
     std::vector<ompl::base::ScopedState<>> states;
     for (int i = 0; i < 300; ++i)
@@ -130,7 +131,8 @@ TEST_CASE("isValid allocates nothing after warm-up (boxes against spheres)", "[s
     CHECK(valid < 270);
 }
 
-TEST_CASE("Panda checks: FCL's narrow-phase allocations per check stay bounded", "[scene][checker][allocation]")
+TEST_CASE("Panda checks: FCL's narrow-phase allocations per check stay bounded",
+          "[scene][checker][allocation]")
 {
     const std::string panda = std::string(OMPL_MGS_SOURCE_DIR) + "/robots/panda";
     for (const std::string urdf : {"panda.urdf", "panda_mesh.urdf"})
@@ -140,8 +142,8 @@ TEST_CASE("Panda checks: FCL's narrow-phase allocations per check stay bounded",
         const auto robot = RobotModel::load(panda + "/" + urdf, panda + "/panda.srdf", packages);
         MotionPlanRequest request;
         request.groupName = "panda_arm";
-        const auto ctx = ProblemContext::build(robot, parsePlanningScene(shelfScene, "shelf"), "shelf", request,
-                                               "request", "", packages);
+        const auto ctx = ProblemContext::build(robot, parsePlanningScene(shelfScene, "shelf"), "shelf",
+                                               request, "request", "", packages);
         const auto states = spreadStates(*ctx, 200);
         long valid = 0;
         const long allocations = allocationsOfChecks(*ctx, states, valid);

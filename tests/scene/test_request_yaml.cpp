@@ -1,10 +1,9 @@
 // MoveIt motion plan request YAML: joint and pose goals, MotionBenchMaker layout, round trips, errors.
 
-#include <catch2/catch.hpp>
-
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/scene/RequestYaml.h>
 
+#include <catch2/catch.hpp>
 #include <cstdio>
 #include <fstream>
 
@@ -184,8 +183,9 @@ TEST_CASE("Request errors name the file, the field and the problem", "[scene][ya
 
     std::string text = jointRequest;
     text.replace(text.find("position: 0.5"), 13, "position: .nan");
-    CHECK(requestError(text) == "request0001.yaml: goal_constraints[0].joint_constraints[0].position: expected a "
-                                "finite number, got '.nan'");
+    CHECK(requestError(text) ==
+          "request0001.yaml: goal_constraints[0].joint_constraints[0].position: expected a "
+          "finite number, got '.nan'");
 
     text = jointRequest;
     text.replace(text.find("position: [0.1, 0.2]"), 20, "position: [0.1]");
@@ -204,14 +204,16 @@ TEST_CASE("Request errors name the file, the field and the problem", "[scene][ya
 
     text = jointRequest;
     text.replace(text.find("num_planning_attempts: 2"), 24, "num_planning_attempts: two");
-    CHECK(requestError(text) == "request0001.yaml: num_planning_attempts: expected a whole number, got 'two'");
+    CHECK(requestError(text) ==
+          "request0001.yaml: num_planning_attempts: expected a whole number, got 'two'");
 
     CHECK(requestError("goal_constraints:\n  - name: nothing\n") ==
           "request0001.yaml: goal_constraints[0]: a goal needs joint constraints or position/orientation "
           "constraints");
     CHECK(requestError("goal_constraints:\n  - orientation_constraints:\n      - link_name: hand\n"
                        "        orientation: [0, 0, 0, 0]\n") ==
-          "request0001.yaml: goal_constraints[0].orientation_constraints[0].orientation: quaternion has zero length");
+          "request0001.yaml: goal_constraints[0].orientation_constraints[0].orientation: quaternion has zero "
+          "length");
     CHECK(requestError("goal_constraints:\n  - position_constraints:\n      - link_name: hand\n"
                        "        constraint_region: {primitives: [{type: box, dimensions: [1, 1]}], "
                        "primitive_poses: []}\n") ==

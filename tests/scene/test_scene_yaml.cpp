@@ -1,10 +1,9 @@
 // MoveIt scene YAML: reading (MoveIt and MotionBenchMaker layouts), writing, round trips, and errors.
 
-#include <catch2/catch.hpp>
-
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/scene/SceneYaml.h>
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
 
@@ -240,18 +239,21 @@ TEST_CASE("Scene errors name the file, the field and the problem", "[scene][yaml
 
     std::string text = boxObject;
     text.replace(text.find("[1, 2, 3]"), 9, "[1, 2]");
-    CHECK(sceneError(text) ==
-          "scene0001.yaml: world.collision_objects[0].primitives[0].dimensions: box needs 3 dimensions, got 2");
+    CHECK(
+        sceneError(text) ==
+        "scene0001.yaml: world.collision_objects[0].primitives[0].dimensions: box needs 3 dimensions, got 2");
 
     text = boxObject;
     text.replace(text.find("type: box"), 9, "type: torus");
-    CHECK(sceneError(text) == "scene0001.yaml: world.collision_objects[0].primitives[0].type: unknown primitive "
-                              "type 'torus' (expected box, sphere, cylinder or cone)");
+    CHECK(sceneError(text) ==
+          "scene0001.yaml: world.collision_objects[0].primitives[0].type: unknown primitive "
+          "type 'torus' (expected box, sphere, cylinder or cone)");
 
     text = boxObject;
     text.replace(text.find("[1, 2, 3]"), 9, "[1, .nan, 3]");
     CHECK(sceneError(text) ==
-          "scene0001.yaml: world.collision_objects[0].primitives[0].dimensions[1]: expected a finite number, got "
+          "scene0001.yaml: world.collision_objects[0].primitives[0].dimensions[1]: expected a finite number, "
+          "got "
           "'.nan'");
 
     text = boxObject;
@@ -261,17 +263,20 @@ TEST_CASE("Scene errors name the file, the field and the problem", "[scene][yaml
     text = boxObject;
     text.replace(text.find("[1, 2, 3]"), 9, "[1, abc, 3]");
     CHECK(sceneError(text) ==
-          "scene0001.yaml: world.collision_objects[0].primitives[0].dimensions[1]: expected a number, got 'abc'");
+          "scene0001.yaml: world.collision_objects[0].primitives[0].dimensions[1]: expected a number, got "
+          "'abc'");
 
     text = boxObject;
     text.replace(text.find("[1, 2, 3]"), 9, "[1, -2, 3]");
     CHECK(sceneError(text) ==
-          "scene0001.yaml: world.collision_objects[0].primitives[0].dimensions[1]: dimensions must be positive");
+          "scene0001.yaml: world.collision_objects[0].primitives[0].dimensions[1]: dimensions must be "
+          "positive");
 
     text = boxObject;
     text.replace(text.find("w: 1"), 4, "w: 0");
-    CHECK(sceneError(text) == "scene0001.yaml: world.collision_objects[0].primitive_poses[0].orientation: "
-                              "quaternion has zero length");
+    CHECK(sceneError(text) ==
+          "scene0001.yaml: world.collision_objects[0].primitive_poses[0].orientation: "
+          "quaternion has zero length");
 
     text = boxObject;
     text.replace(text.find("dimensions: [1, 2, 3]"), 21, "dimensions: {a: 1}");
@@ -296,7 +301,8 @@ TEST_CASE("Scene errors name the file, the field and the problem", "[scene][yaml
                      "[[0, 0, 5]]}], mesh_poses: [{position: [0,0,0], orientation: [0,0,0,1]}]}]}") ==
           "scene0001.yaml: world.collision_objects[0].meshes[0].triangles[0][2]: vertex index 5 out of range "
           "(the mesh has 1 vertices)");
-    CHECK(sceneError(std::string(boxObject) + std::string(boxObject).substr(std::string(boxObject).find("    - id"))) ==
+    CHECK(sceneError(std::string(boxObject) +
+                     std::string(boxObject).substr(std::string(boxObject).find("    - id"))) ==
           "scene0001.yaml: world.collision_objects[1].id: object id 'shelf' appears twice");
 
     const std::string malformed = sceneError("world: {collision_objects: [\n");

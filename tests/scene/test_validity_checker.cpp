@@ -1,19 +1,18 @@
 // The FCL validity checker and the problem context on the hand-made tiny arm (TinyArm.h), where contacts,
 // distances and limits are known exactly.
 
-#include <catch2/catch.hpp>
-
-#include "scene/TinyArm.h"
-
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/scene/ProblemContext.h>
 
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <thread>
+
+#include "scene/TinyArm.h"
 
 using namespace ompl_mgs;
 using ompl_mgs_test::tinyArm;
@@ -127,8 +126,8 @@ TEST_CASE("Self-collision is found, and SRDF-disabled pairs are skipped", "[scen
     CHECK_FALSE(checked->checker->isValid(checked->start.get()));
     CHECK(checked->checker->explainInvalid(checked->start.get()).value_or("") == "link1 <-> link3");
 
-    const auto disabled =
-        context(PlanningScene(), folded, R"(<disable_collisions link1="link1" link2="link3" reason="test"/>)");
+    const auto disabled = context(PlanningScene(), folded,
+                                  R"(<disable_collisions link1="link1" link2="link3" reason="test"/>)");
     const auto& fewer = disabled->robot->selfCollisionPairs();
     CHECK(std::find(fewer.begin(), fewer.end(), std::make_pair(link1, link3)) == fewer.end());
     CHECK(disabled->checker->isValid(disabled->start.get()));
@@ -195,7 +194,8 @@ TEST_CASE("A collision of links the group cannot move makes every state invalid"
     scene.objects.push_back(boxObject("block", Eigen::Vector3d(0.05, 0.3, 0.05), pose));
     const auto ctx = context(scene, armRequest("elbow", {0.0, 0.0, 0.0}));
     for (const double q2 : {-2.0, 0.0, 1.0})
-        CHECK(ctx->checker->explainInvalid(groupState(*ctx, {q2, 0.5}).get()).value_or("") == "link1 <-> block");
+        CHECK(ctx->checker->explainInvalid(groupState(*ctx, {q2, 0.5}).get()).value_or("") ==
+              "link1 <-> block");
     CHECK(ctx->checker->explainInvalid(groupState(*ctx, {3.0, 0.5}).get()).value_or("") ==
           "joint joint2 out of limits");
     // Turning joint1 (start) away clears it.
@@ -317,8 +317,12 @@ TEST_CASE("Objects in a link frame or a fixed frame are placed through it", "[sc
 
     PlanningScene unknown = inLink;
     unknown.objects[0].frameId = "nowhere";
-    CHECK(inputError([&] { context(unknown, armRequest("elbow", {0.0, 0.0, 0.0})); }) ==
-          "scene.yaml: world.collision_objects[0].header.frame_id: unknown frame 'nowhere' (not a robot link nor "
+    CHECK(inputError(
+              [&] {
+                  context(unknown, armRequest("elbow", {0.0, 0.0, 0.0}));
+              }) ==
+          "scene.yaml: world.collision_objects[0].header.frame_id: unknown frame 'nowhere' (not a robot link "
+          "nor "
           "a fixed frame)");
 }
 
@@ -332,7 +336,8 @@ TEST_CASE("Concurrent checks from several threads give the single-thread answers
 
     std::vector<ompl::base::ScopedState<>> states;
     for (int i = 0; i < 400; ++i)
-        states.push_back(groupState(*ctx, {-3.0 + 0.015 * i, 2.9 * std::sin(0.37 * i), 2.9 * std::cos(0.11 * i)}));
+        states.push_back(
+            groupState(*ctx, {-3.0 + 0.015 * i, 2.9 * std::sin(0.37 * i), 2.9 * std::cos(0.11 * i)}));
     std::vector<char> expected;
     for (const auto& s : states)
         expected.push_back(ctx->checker->isValid(s.get()) ? 1 : 0);
@@ -344,11 +349,14 @@ TEST_CASE("Concurrent checks from several threads give the single-thread answers
     std::vector<std::vector<char>> answers(4, std::vector<char>(states.size()));
     std::vector<std::thread> threads;
     for (std::size_t t = 0; t < answers.size(); ++t)
-        threads.emplace_back([&, t] {
-            for (int round = 0; round < 5; ++round)
-                for (std::size_t i = 0; i < states.size(); ++i)
-                    answers[t][i] = ctx->checker->isValid(states[(i + 97 * t) % states.size()].get()) ? 1 : 0;
-        });
+        threads.emplace_back(
+            [&, t]
+            {
+                for (int round = 0; round < 5; ++round)
+                    for (std::size_t i = 0; i < states.size(); ++i)
+                        answers[t][i] =
+                            ctx->checker->isValid(states[(i + 97 * t) % states.size()].get()) ? 1 : 0;
+            });
     for (auto& thread : threads)
         thread.join();
     for (std::size_t t = 0; t < answers.size(); ++t)
@@ -390,10 +398,14 @@ TEST_CASE("The context sets a 1 degree motion resolution and builds joint goals"
 TEST_CASE("Bad input to the context is an InputError naming file and field", "[scene][context][errors]")
 {
     const PlanningScene none;
-    CHECK(inputError([&] { context(none, armRequest("legs", {0, 0, 0})); }) ==
-          "request.yaml: group_name: unknown group 'legs' (groups: arm, elbow)");
-    CHECK(inputError([&] { context(none, armRequest("", {0, 0, 0})); }) ==
-          "request.yaml: group_name: no planning group (give --group or the request's group_name)");
+    CHECK(inputError(
+              [&] {
+                  context(none, armRequest("legs", {0, 0, 0}));
+              }) == "request.yaml: group_name: unknown group 'legs' (groups: arm, elbow)");
+    CHECK(inputError(
+              [&] {
+                  context(none, armRequest("", {0, 0, 0}));
+              }) == "request.yaml: group_name: no planning group (give --group or the request's group_name)");
 
     MotionPlanRequest unknownStart = armRequest("arm", {0, 0, 0});
     unknownStart.startState.names[1] = "joint9";
@@ -403,8 +415,10 @@ TEST_CASE("Bad input to the context is an InputError naming file and field", "[s
     PlanningScene unknownSceneJoint;
     unknownSceneJoint.robotState.names = {"elbow_joint"};
     unknownSceneJoint.robotState.positions = {0.0};
-    CHECK(inputError([&] { context(unknownSceneJoint, armRequest("arm", {0, 0, 0})); }) ==
-          "scene.yaml: robot_state.joint_state.name[0]: unknown joint 'elbow_joint'");
+    CHECK(inputError(
+              [&] {
+                  context(unknownSceneJoint, armRequest("arm", {0, 0, 0}));
+              }) == "scene.yaml: robot_state.joint_state.name[0]: unknown joint 'elbow_joint'");
 
     MotionPlanRequest unknownGoal = armRequest("arm", {0, 0, 0});
     GoalConstraints goal;
@@ -450,5 +464,6 @@ TEST_CASE("Bad input to the context is an InputError naming file and field", "[s
 
     ProblemFiles files;
     files.urdf = "/nonexistent/robot.urdf";
-    CHECK(inputError([&] { ProblemContext::load(files); }).find("/nonexistent/robot.urdf") != std::string::npos);
+    CHECK(inputError([&] { ProblemContext::load(files); }).find("/nonexistent/robot.urdf") !=
+          std::string::npos);
 }

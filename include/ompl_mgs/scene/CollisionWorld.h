@@ -2,13 +2,12 @@
 // The obstacles of a scene as FCL collision objects in one broadphase manager (dynamic AABB tree).
 // Immutable once built, so any number of threads may query it at once (FCL's manager queries are const).
 
+#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/narrowphase/collision_object.h>
 #include <ompl_mgs/robot/PackageResolver.h>
 #include <ompl_mgs/scene/PlanningScene.h>
 
 #include <Eigen/Geometry>
-#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
-#include <fcl/narrowphase/collision_object.h>
-
 #include <functional>
 #include <memory>
 #include <optional>
@@ -19,7 +18,7 @@ namespace ompl_mgs
 {
     class CollisionWorld
     {
-    public:
+      public:
         /// One rigid shape of the world, placed in the planning frame.
         struct Body
         {
@@ -40,18 +39,20 @@ namespace ompl_mgs
         CollisionWorld(const CollisionWorld&) = delete;
         CollisionWorld& operator=(const CollisionWorld&) = delete;
 
-        /// Builds the world of a scene. Frames are resolved in this order: "" (the planning frame), the scene's
-        /// fixed frames, then frames. Mesh files are resolved through packages, relative paths against the
-        /// scene file's folder. sceneFile names the file in errors. @throws InputError (unknown frame, mesh
-        /// not found or unreadable, degenerate inline mesh)
+        /// Builds the world of a scene. Frames are resolved in this order: "" (the planning frame), the
+        /// scene's fixed frames, then frames. Mesh files are resolved through packages, relative paths
+        /// against the scene file's folder. sceneFile names the file in errors. @throws InputError (unknown
+        /// frame, mesh not found or unreadable, degenerate inline mesh)
         static std::shared_ptr<const CollisionWorld> fromScene(const PlanningScene& scene,
                                                                const std::string& sceneFile,
                                                                const FrameLookup& frames,
                                                                const PackageResolver& packages);
 
-        /// FCL geometry of a solid primitive (MoveIt's dimension order: cylinder and cone are height, radius).
+        /// FCL geometry of a solid primitive (MoveIt's dimension order: cylinder and cone are height,
+        /// radius).
         static std::shared_ptr<fcl::CollisionGeometryd> makePrimitive(const SolidPrimitive& primitive);
-        /// FCL geometry (a BVH of OBBRSS) of an inline mesh, scaled. @throws InputError(where, ...) when empty
+        /// FCL geometry (a BVH of OBBRSS) of an inline mesh, scaled. @throws InputError(where, ...) when
+        /// empty
         static std::shared_ptr<fcl::CollisionGeometryd> makeInlineMesh(const MeshShape& mesh,
                                                                        const std::string& where);
 
@@ -62,7 +63,7 @@ namespace ompl_mgs
 
         const fcl::DynamicAABBTreeCollisionManagerd& manager() const { return manager_; }
 
-    private:
+      private:
         std::vector<Body> bodies_;
         std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects_;  ///< one per body, same order
         fcl::DynamicAABBTreeCollisionManagerd manager_;

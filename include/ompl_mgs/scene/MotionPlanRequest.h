@@ -40,8 +40,9 @@ namespace ompl_mgs
 
         bool operator==(const PositionConstraint& o) const
         {
-            return frameId == o.frameId && linkName == o.linkName && targetPointOffset == o.targetPointOffset &&
-                   regionPrimitives == o.regionPrimitives && regionPoses == o.regionPoses && weight == o.weight;
+            return frameId == o.frameId && linkName == o.linkName &&
+                   targetPointOffset == o.targetPointOffset && regionPrimitives == o.regionPrimitives &&
+                   regionPoses == o.regionPoses && weight == o.weight;
         }
     };
 
@@ -80,7 +81,8 @@ namespace ompl_mgs
         }
         bool isPoseGoal() const
         {
-            return jointConstraints.empty() && (!positionConstraints.empty() || !orientationConstraints.empty());
+            return jointConstraints.empty() &&
+                   (!positionConstraints.empty() || !orientationConstraints.empty());
         }
 
         bool operator==(const GoalConstraints& o) const

@@ -11,6 +11,10 @@
 // Pose goals (position + orientation constraints) are kept as data here (poseGoalIndices); turning them
 // into OMPL goals is the job of a PoseGoalFactory, passed to makeProblemDefinition (see PoseGoal.h).
 
+#include <ompl/base/Goal.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/SpaceInformation.h>
 #include <ompl_mgs/robot/GroupStateSpace.h>
 #include <ompl_mgs/robot/PackageResolver.h>
 #include <ompl_mgs/robot/RobotModel.h>
@@ -18,11 +22,6 @@
 #include <ompl_mgs/scene/MotionPlanRequest.h>
 #include <ompl_mgs/scene/PlanningScene.h>
 #include <ompl_mgs/scene/RobotValidityChecker.h>
-
-#include <ompl/base/Goal.h>
-#include <ompl/base/ProblemDefinition.h>
-#include <ompl/base/ScopedState.h>
-#include <ompl/base/SpaceInformation.h>
 
 #include <functional>
 #include <memory>
@@ -37,7 +36,8 @@ namespace ompl_mgs
     {
         std::string urdf;
         std::string srdf;  ///< "" = none
-        std::vector<std::pair<std::string, std::string>> packages;  ///< NAME, DIR (searched before ROS_PACKAGE_PATH)
+        std::vector<std::pair<std::string, std::string>>
+            packages;         ///< NAME, DIR (searched before ROS_PACKAGE_PATH)
         std::string scene;    ///< "" = empty world
         std::string request;  ///< "" = no request (start from the scene's robot state, no goals)
         std::string group;    ///< overrides the request's group_name when not empty
@@ -48,7 +48,7 @@ namespace ompl_mgs
 
     class ProblemContext
     {
-    public:
+      public:
         /// Makes the OMPL goal of the request's goal goalIndex, a pose goal (GoalConstraints::isPoseGoal()).
         using PoseGoalFactory =
             std::function<ompl::base::GoalPtr(const ProblemContext& context, std::size_t goalIndex)>;
@@ -58,18 +58,17 @@ namespace ompl_mgs
 
         /// Builds a context from data already in memory (tests, generators). sceneFile and requestFile name
         /// the sources in errors and anchor relative mesh paths. @throws InputError
-        static std::shared_ptr<ProblemContext> build(std::shared_ptr<const RobotModel> robot,
-                                                     PlanningScene scene, const std::string& sceneFile,
-                                                     MotionPlanRequest request, const std::string& requestFile,
-                                                     const std::string& groupOverride,
-                                                     const PackageResolver& packages,
-                                                     double motionResolution = ProblemFiles().motionResolution);
+        static std::shared_ptr<ProblemContext> build(
+            std::shared_ptr<const RobotModel> robot, PlanningScene scene, const std::string& sceneFile,
+            MotionPlanRequest request, const std::string& requestFile, const std::string& groupOverride,
+            const PackageResolver& packages, double motionResolution = ProblemFiles().motionResolution);
 
         /// A problem definition with the start state and the goals: the joint goals as one GoalState (one
         /// goal) or GoalStates (several); pose goals through poseGoalFactory. A request whose goals are all
         /// pose goals needs a factory; a request that mixes both kinds uses only the joint goals when no
         /// factory is given. @throws InputError when the request has no goal that can be built
-        ompl::base::ProblemDefinitionPtr makeProblemDefinition(const PoseGoalFactory& poseGoalFactory = {}) const;
+        ompl::base::ProblemDefinitionPtr makeProblemDefinition(
+            const PoseGoalFactory& poseGoalFactory = {}) const;
 
         /// Full robot positions of a group state (a copy; for reports and tests, not for hot loops).
         std::vector<double> fullPositions(const ompl::base::State* state) const;

@@ -1,7 +1,8 @@
 #pragma once
 // Reading and writing MoveIt MotionPlanRequest YAML (group_name, start_state.joint_state, goal_constraints
-// with joint or position + orientation constraints, allowed_planning_time, planner_id, num_planning_attempts).
-// Same rules as SceneYaml.h: unused fields ignored, used fields checked, InputError naming file and field.
+// with joint or position + orientation constraints, allowed_planning_time, planner_id,
+// num_planning_attempts). Same rules as SceneYaml.h: unused fields ignored, used fields checked, InputError
+// naming file and field.
 
 #include <ompl_mgs/scene/MotionPlanRequest.h>
 

@@ -9,11 +9,10 @@
 // check allocates nothing once the pool holds one scratch set per concurrent thread. Robot geometry and the
 // world are shared read-only. Counters are atomics.
 
+#include <ompl/base/StateValidityChecker.h>
 #include <ompl_mgs/robot/GroupStateSpace.h>
 #include <ompl_mgs/robot/RobotModel.h>
 #include <ompl_mgs/scene/CollisionWorld.h>
-
-#include <ompl/base/StateValidityChecker.h>
 
 #include <atomic>
 #include <cstdint>
@@ -27,12 +26,12 @@ namespace ompl_mgs
 {
     class RobotValidityChecker : public ompl::base::StateValidityChecker
     {
-    public:
+      public:
         /// si's state space must be makeGroupStateSpace(*model, group). fixedPositions: full robot positions
         /// (model->variableCount() values) giving the joints outside the group.
-        RobotValidityChecker(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<const RobotModel> model,
-                             const PlanningGroup& group, std::shared_ptr<const CollisionWorld> world,
-                             std::vector<double> fixedPositions);
+        RobotValidityChecker(const ompl::base::SpaceInformationPtr& si,
+                             std::shared_ptr<const RobotModel> model, const PlanningGroup& group,
+                             std::shared_ptr<const CollisionWorld> world, std::vector<double> fixedPositions);
         /// Same with a raw SpaceInformation (OMPL's own constructor style; si must outlive the checker).
         RobotValidityChecker(ompl::base::SpaceInformation* si, std::shared_ptr<const RobotModel> model,
                              const PlanningGroup& group, std::shared_ptr<const CollisionWorld> world,
@@ -65,7 +64,7 @@ namespace ompl_mgs
         const CollisionWorld& world() const { return *world_; }
         const PlanningGroup& group() const { return group_; }
 
-    private:
+      private:
         struct Scratch;
         /// What made a state invalid: the kind and the bodies or joint involved.
         struct Finding
@@ -109,12 +108,12 @@ namespace ompl_mgs
         std::shared_ptr<const CollisionWorld> world_;
         GroupStateMapping mapping_;
 
-        std::vector<int> boundedGroupVariables_;       ///< group variables with limits
-        std::vector<RobotBody> robotBodies_;           ///< every shape of every link, link order
-        std::vector<std::pair<int, int>> selfPairs_;   ///< pairs from model.selfCollisionPairs(), one moving
-        std::vector<int> movingBodies_;                ///< bodies a group variable moves
-        std::vector<int> staticBodies_;                ///< bodies that keep their pose (joints held fixed)
-        Finding staticFinding_;                        ///< collision among static bodies, decided at construction
+        std::vector<int> boundedGroupVariables_;      ///< group variables with limits
+        std::vector<RobotBody> robotBodies_;          ///< every shape of every link, link order
+        std::vector<std::pair<int, int>> selfPairs_;  ///< pairs from model.selfCollisionPairs(), one moving
+        std::vector<int> movingBodies_;               ///< bodies a group variable moves
+        std::vector<int> staticBodies_;               ///< bodies that keep their pose (joints held fixed)
+        Finding staticFinding_;  ///< collision among static bodies, decided at construction
 
         mutable std::mutex poolMutex_;
         mutable std::vector<std::unique_ptr<Scratch>> pool_;

@@ -13,10 +13,11 @@ namespace ompl_mgs
     struct SceneObject
     {
         std::string id;
-        /// The frame the poses are given in: empty or the planning frame, a robot link, or a fixed frame of the
-        /// scene (PlanningScene::fixedFrames).
+        /// The frame the poses are given in: empty or the planning frame, a robot link, or a fixed frame of
+        /// the scene (PlanningScene::fixedFrames).
         std::string frameId;
-        /// The object's own pose in frameId; shape poses are relative to it (identity when the file has none).
+        /// The object's own pose in frameId; shape poses are relative to it (identity when the file has
+        /// none).
         Pose pose;
         std::vector<SolidPrimitive> primitives;
         std::vector<Pose> primitivePoses;  ///< one per primitive

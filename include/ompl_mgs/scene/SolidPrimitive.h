@@ -10,7 +10,8 @@ namespace ompl_mgs
 {
     struct SolidPrimitive
     {
-        /// The numbers are MoveIt's (BOX = 1 ... CONE = 4), so files that store the type as a number read too.
+        /// The numbers are MoveIt's (BOX = 1 ... CONE = 4), so files that store the type as a number read
+        /// too.
         enum class Type
         {
             Box = 1,
