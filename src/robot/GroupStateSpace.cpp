@@ -20,6 +20,18 @@ namespace ompl_mgs
             std::vector<char> so2;
         };
 
+        bool floatingVariable(const RobotModel& model, int v)
+        {
+            for (std::size_t j = 0; j < model.jointCount(); ++j)
+            {
+                const Joint& joint = model.joint(j);
+                if (joint.variableCount > 0 && v >= joint.firstVariable &&
+                    v < joint.firstVariable + joint.variableCount)
+                    return joint.type == JointType::Floating;
+            }
+            return false;
+        }
+
         /// The one rule deciding both the space and the mapping, so they cannot disagree.
         Layout layoutOf(const RobotModel& model, const PlanningGroup& group)
         {
@@ -31,9 +43,7 @@ namespace ompl_mgs
             {
                 const std::string where =
                     "group '" + group.name + "' variable '" + model.variableNames()[v] + "'";
-                const Joint& joint = model.joint(
-                    model.jointIndex(model.variableNames()[v].substr(0, model.variableNames()[v].find('/'))));
-                if (joint.type == JointType::Floating)
+                if (floatingVariable(model, v))
                     throw InputError(where, "floating joints cannot be planned in a group state space");
                 if (model.variableIsAngle(v))
                 {

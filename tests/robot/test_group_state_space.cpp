@@ -101,3 +101,29 @@ TEST_CASE("Group state spaces reject what they cannot represent", "[robot][space
     CHECK_THROWS_WITH(makeGroupStateSpace(*model, model->group("flat")), Catch::Contains("flat/x"));
     CHECK_THROWS_AS(GroupStateMapping(model, model->group("flat"), {}), InputError);
 }
+
+TEST_CASE("Joint names with slashes and continuous joints between bounded ones", "[robot][space]")
+{
+    const auto model =
+        RobotModel::fromStrings(urdf(R"(
+  <link name="a"/><link name="b"/><link name="c"/><link name="d"/>
+  <joint name="arm/j1" type="revolute"><parent link="a"/><child link="b"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+  <joint name="arm/j2" type="continuous"><parent link="b"/><child link="c"/></joint>
+  <joint name="arm/j3" type="prismatic"><parent link="c"/><child link="d"/>
+    <limit lower="0" upper="0.5" effort="1" velocity="1"/></joint>)"),
+                                R"(<robot name="t"><group name="arm"><chain base_link="a" tip_link="d"/>
+  </group></robot>)",
+                                PackageResolver(), ".");
+    const auto space = makeGroupStateSpace(*model, model->group("arm"));
+    auto* compound = dynamic_cast<ob::CompoundStateSpace*>(space.get());
+    REQUIRE(compound != nullptr);
+    CHECK(compound->getSubspaceCount() == 3);
+    GroupStateMapping mapping(model, model->group("arm"), model->defaultPositions());
+    const std::vector<double> full{0.5, -2.0, 0.25};
+    ob::ScopedState<> state(space);
+    mapping.fromFull(*space, full.data(), state.get());
+    std::vector<double> reals;
+    space->copyToReals(reals, state.get());
+    CHECK(reals == full);
+}
