@@ -6,6 +6,7 @@
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/planners/FocalSearch.h>
+#include <ompl_mgs/planners/MGS.h>
 #include <ompl_mgs/planners/PlannerRegistry.h>
 #include <ompl_mgs/planners/WAStar.h>
 
@@ -47,6 +48,7 @@ namespace ompl_mgs
     PlannerRegistry PlannerRegistry::withDefaults()
     {
         PlannerRegistry r;
+        r.add("MGS", allocatorOf<MGS>());
         r.add("WAStar", allocatorOf<WAStar>());
         r.add("FocalSearch", allocatorOf<FocalSearch>());
         r.add("RRTConnect", allocatorOf<og::RRTConnect>());

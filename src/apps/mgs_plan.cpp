@@ -9,13 +9,30 @@
 //   --check   prints one line per state of the request (start, then each goal):
 //             "start valid", "goal 0 invalid: panda_link5 <-> shelf", "goal 1 invalid: joint j out of
 //             limits", "goal 2 pose goal (not checked)"; exit 0 when all are valid, 1 when any is invalid.
+//   planning  (the default) plans with a planner of the registry (MGS unless --planner says otherwise),
+//             prints a one-line summary and, with --json, writes status, planner, planning time, joint
+//             names, the path's states, its length and the planner's counters; exit 0 on an exact
+//             solution, 1 on none.
 // Bad input exits 2 with one line on stderr.
 
 #include <ompl_mgs/InputError.h>
+#include <ompl_mgs/planners/PlannerRegistry.h>
+#include <ompl_mgs/planners/RobotPlannerSetup.h>
+#include <ompl_mgs/scene/PoseGoal.h>
 #include <ompl_mgs/scene/ProblemContext.h>
 
 #include <CLI/CLI.hpp>
+#include <ompl/base/PlannerData.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/util/Time.h>
+
+#include <cmath>
+#include <fstream>
+#include <iomanip>
 #include <iostream>
+#include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 

@@ -17,8 +17,8 @@ TEST_CASE("the default registry holds our planners and OMPL's, found case-insens
 {
     const auto problem = makeGridProblem(OccupancyGrid(2, 5, 5), {0, 0, 0}, {4, 4, 0});
     PlannerRegistry registry = PlannerRegistry::withDefaults();
-    const std::vector<std::string> expected{"WAStar", "FocalSearch", "RRTConnect", "BiTRRT",
-                                            "PRM",    "RRT",         "BiEST",      "RRTstar"};
+    const std::vector<std::string> expected{"MGS", "WAStar", "FocalSearch", "RRTConnect", "BiTRRT",
+                                            "PRM", "RRT",    "BiEST",       "RRTstar"};
     CHECK(registry.names() == expected);
     for (const auto& name : expected)
     {

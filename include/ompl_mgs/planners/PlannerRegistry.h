@@ -1,7 +1,7 @@
 #pragma once
 // Planner names -> ompl::base::PlannerAllocator, shared by the programs and the benchmarks.
-// withDefaults() holds WAStar, FocalSearch and OMPL's RRTConnect, BiTRRT, PRM, RRT, BiEST and RRTstar;
-// add() registers more (the MGS planner is added by its module). Lookup is case-insensitive; names are
+// withDefaults() holds MGS, WAStar, FocalSearch and OMPL's RRTConnect, BiTRRT, PRM, RRT, BiEST and RRTstar;
+// add() registers more. Lookup is case-insensitive; names are
 // listed in registration order.
 
 #include <ompl/base/Planner.h>

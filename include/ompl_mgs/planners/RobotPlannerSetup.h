@@ -1,0 +1,32 @@
+#pragma once
+// What a robot model and a scene add to a planner that only knows an OMPL SpaceInformation:
+//  - every lattice planner (WAStar, FocalSearch, MGS) gets the end-effector position of its states, so FOCAL's
+//    h-hat is the task-space distance and short primitives switch on near start and goal in task space;
+//  - MGS gets workspace-aware root selection (paper, Algorithm 2) installed and selected, so its default on a
+//    robot is the workspace attractors (root_selection "goal" / "none" / "fixed" still override it);
+//  - OMPL's planners are left as they are.
+// mgs_plan and mgs_benchmark call this for every planner they make; library users with a ProblemContext may too.
+
+#include <ompl/base/Planner.h>
+#include <ompl_mgs/scene/ProblemContext.h>
+
+#include <string>
+
+namespace ompl_mgs
+{
+    struct RobotPlannerOptions
+    {
+        /// The end-effector link; "" = the group's tip link.
+        std::string endEffectorLink;
+        /// Workspace voxel size; <= 0 picks the paper's defaults: 5 cm when the group moves a prismatic joint
+        /// (a mobile base), else 2 cm.
+        double voxelSize{0.0};
+        /// Install workspace root selection in MGS.
+        bool workspaceRoots{true};
+    };
+
+    /// Configures planner for context's robot and scene (see above). Returns true when the planner is one of
+    /// ours and was configured. Throws InputError for an unknown end-effector link.
+    bool configurePlannerForRobot(ompl::base::Planner& planner, const ProblemContext& context,
+                                  const RobotPlannerOptions& options = RobotPlannerOptions());
+}  // namespace ompl_mgs
