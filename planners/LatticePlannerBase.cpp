@@ -82,7 +82,8 @@ namespace ompl_mgs
         declareParam<std::string>("heuristic", this, &LatticePlannerBase::setHeuristicName,
                                   &LatticePlannerBase::getHeuristicName);
         declareParam<bool>("reopen", this, &LatticePlannerBase::setReopen, &LatticePlannerBase::getReopen);
-        addPlannerProgressProperty("expansions INTEGER", [this] { return std::to_string(expansions_); });
+        addPlannerProgressProperty("expansions INTEGER",
+                                   [this] { return std::to_string(expansions_.load()); });
     }
 
     LatticePlannerBase::~LatticePlannerBase() = default;
@@ -393,7 +394,7 @@ namespace ompl_mgs
                 OMPL_INFORM(
                     "%s: the lattice is exhausted after %llu expansions: no solution exists on this "
                     "lattice (resolution, primitives)",
-                    getName().c_str(), static_cast<unsigned long long>(expansions_));
+                    getName().c_str(), static_cast<unsigned long long>(expansions_.load()));
 #if OMPL_VERSION_VALUE >= 1006000
                 return ob::PlannerStatus::INFEASIBLE;
 #else
@@ -406,7 +407,7 @@ namespace ompl_mgs
             {
                 solutionNode_ = u;
                 OMPL_INFORM("%s: solution of cost %g after %llu expansions, %zu nodes", getName().c_str(),
-                            records_.g(u), static_cast<unsigned long long>(expansions_),
+                            records_.g(u), static_cast<unsigned long long>(expansions_.load()),
                             graph_->nodes().size());
                 publishSolution(u);
                 return ob::PlannerStatus::EXACT_SOLUTION;
@@ -448,7 +449,7 @@ namespace ompl_mgs
     void LatticePlannerBase::getPlannerData(ob::PlannerData& data) const
     {
         ob::Planner::getPlannerData(data);
-        data.properties["expansions INTEGER"] = std::to_string(expansions_);
+        data.properties["expansions INTEGER"] = std::to_string(expansions_.load());
         data.properties["generated INTEGER"] = std::to_string(generated());
         data.properties["collision_checks INTEGER"] = std::to_string(motionChecks());
         data.properties["nodes INTEGER"] = std::to_string(graph_ ? graph_->nodes().size() : 0);

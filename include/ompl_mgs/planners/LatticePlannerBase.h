@@ -20,6 +20,7 @@
 #include <ompl_mgs/search/LatticeGraph.h>
 #include <ompl_mgs/search/SearchRecords.h>
 
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <string>
@@ -101,7 +102,7 @@ namespace ompl_mgs
         NodeId startNode_ = INVALID_NODE;
         NodeId solutionNode_ = INVALID_NODE;
         bool searchStarted_ = false;
-        std::uint64_t expansions_ = 0;
+        std::atomic<std::uint64_t> expansions_{0};  // read by the progress property from another thread
 
       private:
         std::string resolution_;
