@@ -11,6 +11,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <unistd.h>
@@ -35,7 +36,18 @@ int main(int argc, char** argv)
     app.add_option("--shard", shard, "I/N: run queries I, I+N, I+2N, ... (0 <= I < N)");
     app.add_flag("--no-resume", noResume, "run every query again even when its log exists");
     app.add_flag("--no-statistics", noStatistics, "do not make the database and plots at the end");
-    CLI11_PARSE(app, argc, argv);
+    try
+    {
+        app.parse(argc, argv);
+    }
+    catch (const CLI::ParseError& e)
+    {
+        if (e.get_exit_code() == 0)
+            return app.exit(e);  // --help
+        // Bad options are bad input like a bad configuration: one line, status 2.
+        std::cerr << "mgs_benchmark: " << e.what() << std::endl;
+        return 2;
+    }
 
     try
     {
