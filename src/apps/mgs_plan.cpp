@@ -154,8 +154,10 @@ namespace
             << ",\n  \"planner\": " << quoted(planner.getName()) << ",\n  \"planning_time\": "
             << number(outcome.seconds) << ",\n  \"simplified\": " << (options.simplify ? "true" : "false")
             << ",\n  \"group\": " << quoted(context.group.name) << ",\n  \"joint_names\": [";
-        for (std::size_t i = 0; i < context.group.jointNames.size(); ++i)
-            out << (i ? ", " : "") << quoted(context.group.jointNames[i]);
+        // The group's variables (what a path state holds), not its joints: chains include fixed joints.
+        for (std::size_t i = 0; i < context.group.variables.size(); ++i)
+            out << (i ? ", " : "")
+                << quoted(context.robot->variableNames()[static_cast<std::size_t>(context.group.variables[i])]);
         out << "],\n  \"length\": " << (outcome.path ? number(outcome.path->length()) : "null")
             << ",\n  \"path\": [";
         if (outcome.path)
