@@ -86,6 +86,28 @@ std::size_t ompl_mgs::WorkspaceAttractors::greedyNeighbour(std::size_t cell, con
     return best;
 }
 
+bool ompl_mgs::WorkspaceAttractors::hasNearerPredecessor(std::size_t cell, const Eigen::Vector3i& c,
+                                                         int maxDepth, const Eigen::Vector3i& t,
+                                                         std::int64_t bound) const
+{
+    const std::int64_t cx = c.x() - t.x(), cy = c.y() - t.y(), cz = c.z() - t.z();
+    for (std::size_t k = 0; k < offsets_.size(); ++k)
+    {
+        const Eigen::Vector3i& o = offsets_[k];
+        if (static_cast<unsigned>(c.x() + o.x()) >= static_cast<unsigned>(size_.x()) ||
+            static_cast<unsigned>(c.y() + o.y()) >= static_cast<unsigned>(size_.y()) ||
+            static_cast<unsigned>(c.z() + o.z()) >= static_cast<unsigned>(size_.z()))
+            continue;
+        const std::int32_t d = depth_[static_cast<std::size_t>(static_cast<std::ptrdiff_t>(cell) + linearOffsets_[k])];
+        if (d == UNREACHED || d > maxDepth)
+            continue;
+        const std::int64_t dx = cx + o.x(), dy = cy + o.y(), dz = cz + o.z();
+        if (dx * dx + dy * dy + dz * dz < bound)
+            return true;
+    }
+    return false;
+}
+
 void ompl_mgs::WorkspaceAttractors::computeBackward(std::size_t goalCell)
 {
     if (goalCell >= cellCount())
@@ -120,8 +142,9 @@ void ompl_mgs::WorkspaceAttractors::computeBackward(std::size_t goalCell)
             if (occupied_[n] != 0 || depth_[n] != UNREACHED)
                 continue;
             depth_[n] = wDepth + 1;
-            const std::size_t greedyPredecessor = greedyNeighbour(n, nc, wDepth, ac, w);
-            if (greedyPredecessor != w)
+            // The greedy predecessor differs from w exactly when some predecessor is strictly nearer to a
+            // than w (w wins ties), so the first such one settles it.
+            if (hasNearerPredecessor(n, nc, wDepth, ac, squaredDistance(wc, ac)))
             {
                 attractor_[n] = static_cast<std::int32_t>(w);
                 if (isAttractor[w] == 0)
@@ -172,20 +195,26 @@ std::size_t ompl_mgs::WorkspaceAttractors::nearestCell(std::size_t cell, bool wa
     const Eigen::Vector3i c = coordinates(cell);
     std::size_t best = cellCount();
     std::int64_t bestDistance = std::numeric_limits<std::int64_t>::max();
-    for (std::size_t i = 0; i < cellCount(); ++i)
-    {
-        const bool ok = wantReached ? depth_[i] != UNREACHED : occupied_[i] == 0;
-        if (!ok)
-            continue;
-        const std::int64_t d = squaredDistance(coordinates(i), c);
-        if (d < bestDistance)
+    std::size_t i = 0;  // cells in index order: x fastest, so ties keep the lowest index
+    for (int z = 0; z < size_.z(); ++z)
+        for (int y = 0; y < size_.y(); ++y)
         {
-            best = i;
-            bestDistance = d;
-            if (d == 0)
-                break;
+            const std::int64_t dz = z - c.z(), dy = y - c.y();
+            const std::int64_t base = dz * dz + dy * dy;
+            for (int x = 0; x < size_.x(); ++x, ++i)
+            {
+                const bool ok = wantReached ? depth_[i] != UNREACHED : occupied_[i] == 0;
+                if (!ok)
+                    continue;
+                const std::int64_t dx = x - c.x();
+                const std::int64_t d = base + dx * dx;
+                if (d < bestDistance)
+                {
+                    best = i;
+                    bestDistance = d;
+                }
+            }
         }
-    }
     return best;
 }
 

@@ -96,6 +96,9 @@ namespace ompl_mgs
         std::size_t greedyNeighbour(std::size_t cell, const Eigen::Vector3i& cellCoordinates, int wantedDepth,
                                     const Eigen::Vector3i& targetCoordinates, std::size_t preferred) const;
         std::size_t nearestCell(std::size_t cell, bool wantReached) const;
+        /// Whether a neighbour of cell with depth <= maxDepth is strictly nearer to t than bound (squared).
+        bool hasNearerPredecessor(std::size_t cell, const Eigen::Vector3i& c, int maxDepth,
+                                  const Eigen::Vector3i& t, std::int64_t bound) const;
 
         Eigen::Vector3i size_;
         std::vector<std::uint8_t> occupied_;
