@@ -239,10 +239,11 @@ def plot_all(stats, out_dir):
         bar_labels(ax, bars, values, 0)
     ax.set_xticks(x)
     ax.set_xticklabels(stats.scenarios)
-    ax.set_ylim(0, 110)
+    ax.set_ylim(0, 128)  # room above the bars for the legend
+    ax.set_yticks(range(0, 101, 20))
     ax.set_ylabel("success rate [%]")
     ax.set_title("Success rate per scenario")
-    ax.legend(fontsize=8, ncol=min(len(p), 4), loc="lower right")
+    ax.legend(fontsize=8, ncol=min(len(p), 6), loc="upper center")
     images.append(("success rate per scenario", save(fig, out_dir, "success_rate.png")))
 
     # Planning time: box plots, all runs with failures at the limit.
