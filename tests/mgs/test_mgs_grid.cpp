@@ -201,3 +201,67 @@ TEST_CASE("MGS parameters are validated and settable as strings", "[mgs]")
     CHECK(mgs.params().setParam("connect_radius", "2.5"));
     CHECK(mgs.getConnectRadius() == 2.5);
 }
+
+TEST_CASE("MGS with roots in pockets cut off from the start still returns a valid path", "[mgs]")
+{
+    // Two sealed pockets (top left, bottom right) hold roots that can never connect; one root is useful.
+    const std::vector<std::string> map = {
+        "#####...............",
+        "#...#...............",
+        "#...#.......#.......",
+        "#####.......#.......",
+        "..S.........#.....G.",
+        "............#.......",
+        "............#..#####",
+        "...............#...#",
+        "...............#####",
+    };
+    Cell start, goal;
+    const auto grid = OccupancyGrid::fromAscii(map, &start, &goal);
+    for (bool lengthCosts : {true, false})
+    {
+        const auto moves = gridPrimitives(GridConnectivity::Eight, lengthCosts);
+        const GridProblem problem = makeProblem(grid, start, goal);
+        auto mgs = makeGridMgs(problem, moves, 2.0, 5);
+        mgs->setRoots("2,2;17,7;12,7");
+        const MgsRun run = solveAndCheck(*mgs, problem, moves);  // checks continuity and cost == sum of edges
+        REQUIRE(run.status == ob::PlannerStatus::EXACT_SOLUTION);
+        CHECK(mgs->rootsSelected() == 4);
+        CHECK(run.reportedCost <= 2.0 * *gridDijkstra(grid, start, goal, moves) + 1e-9);
+        // The pocket sub-graphs are still there, never merged (their states are not on the path).
+        CHECK(mgs->search()->subgraph(2).active());
+        CHECK(mgs->search()->subgraph(3).active());
+        for (const auto& s : run.states)
+            CHECK_FALSE((s[0] < 4.5 && s[1] < 3.5));
+    }
+}
+
+TEST_CASE("MGS h_connect keys are re-evaluated lazily on pop", "[mgs]")
+{
+    Cell start, goal;
+    const auto grid = OccupancyGrid::fromAscii(WALL_MAP, &start, &goal);
+    const auto moves = gridPrimitives(GridConnectivity::Eight, true);
+    std::size_t expansionsWith = 0, expansionsWithout = 0;
+    for (bool refresh : {true, false})
+    {
+        const GridProblem problem = makeProblem(grid, start, goal);
+        auto mgs = makeGridMgs(problem, moves, 10.0, 3);
+        mgs->setConnectRadius(1.0);
+        mgs->setRefreshKeys(refresh);
+        REQUIRE(solveAndCheck(*mgs, problem, moves).status == ob::PlannerStatus::EXACT_SOLUTION);
+        const auto& st = mgs->search()->stats();
+        if (refresh)
+        {
+            CHECK(st.keyRefreshes > 0);
+            CHECK(st.keysRaised <= st.keyRefreshes);
+            expansionsWith = st.expansions;
+        }
+        else
+        {
+            CHECK(st.keyRefreshes == 0);
+            expansionsWithout = st.expansions;
+        }
+    }
+    CHECK(expansionsWith > 0);
+    CHECK(expansionsWithout > 0);
+}
