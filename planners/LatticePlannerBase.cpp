@@ -245,6 +245,7 @@ namespace ompl_mgs
                                          ob::PlannerStatus& status)
     {
         pis_.restart();
+        searchProblem_ = pdef_;
         const ob::State* start = pis_.nextStart();
         if (start == nullptr)
         {
@@ -375,6 +376,8 @@ namespace ompl_mgs
         checkValidity();
         if (!configured_ || !graph_)
             configure();
+        if (searchStarted_ && searchProblem_ != pdef_)
+            searchStarted_ = false;
         if (!searchStarted_)
         {
             ob::PlannerStatus status;

@@ -179,6 +179,25 @@ TEST_CASE("a second solve() continues the search and clear() restarts it", "[pla
     CHECK(split.pdef->getSolutionPath()->length() == Approx(fullLength).epsilon(1e-12));
 }
 
+TEST_CASE("a new problem definition restarts the search", "[planners]")
+{
+    quietOmplLogs();
+    Cell s, g;
+    const auto grid = OccupancyGrid::fromAscii({"S....", "####.", "G...."}, &s, &g);
+    const auto first = makeGridProblem(grid, s, g);
+    auto planner = gridWAStar(first, 1.0);
+    REQUIRE(planner->solve(5.0) == ob::PlannerStatus::EXACT_SOLUTION);
+    const auto second = makeGridProblem(grid, g, {4, 0, 0});
+    planner->setProblemDefinition(second.pdef);
+    REQUIRE(planner->solve(5.0) == ob::PlannerStatus::EXACT_SOLUTION);
+    auto path = second.pdef->getSolutionPath()->as<og::PathGeometric>();
+    std::vector<double> a, b;
+    second.si->getStateSpace()->copyToReals(a, path->getState(0));
+    second.si->getStateSpace()->copyToReals(b, path->getState(path->getStateCount() - 1));
+    CHECK(a == std::vector<double>{0.0, 2.0});
+    CHECK(b == std::vector<double>{4.0, 0.0});
+}
+
 TEST_CASE("SO2 joints wrap: the search goes the short way round", "[planners][so2]")
 {
     quietOmplLogs();

@@ -118,6 +118,8 @@ namespace ompl_mgs
         std::shared_ptr<const TaskSpaceProvider> taskSpace_;
         std::function<double(const ompl::base::State*)> userHeuristic_;
         bool configured_ = false;
+        // The problem the current search belongs to: a new problem definition restarts the search.
+        ompl::base::ProblemDefinitionPtr searchProblem_;
 
         // Goals: exact states (GoalState(s), sampleable regions) become nodes; regions without samples are
         // recognised by isSatisfied on expansion.
