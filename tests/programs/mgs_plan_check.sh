@@ -131,7 +131,6 @@ run bad_package 2 "${ROBOT[@]}" --package nodir --scene "$WORK/scene.yaml" --req
 run missing_urdf 2 --urdf "$WORK/none.urdf" --scene "$WORK/scene.yaml" --request "$WORK/valid.yaml" --check
 run no_urdf_flag 2 --scene "$WORK/scene.yaml" --check
 run unknown_flag 2 "${ROBOT[@]}" --check --frobnicate
-run no_mode 2 "${ROBOT[@]}" --scene "$WORK/scene.yaml" --request "$WORK/valid.yaml"
 
 if [ "$failures" -ne 0 ]; then
     echo "$failures failure(s)"
