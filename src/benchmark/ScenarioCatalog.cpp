@@ -1,6 +1,5 @@
-#include <ompl_mgs/benchmark/ScenarioCatalog.h>
-
 #include <ompl_mgs/InputError.h>
+#include <ompl_mgs/benchmark/ScenarioCatalog.h>
 #include <ompl_mgs/benchmark/ScenarioMobile.h>
 #include <ompl_mgs/benchmark/ScenarioPanda.h>
 
@@ -17,6 +16,10 @@ namespace ompl_mgs
             info.armGroup = "panda_arm";
             info.endEffectorLink = "panda_hand";
             info.planningFrame = "panda_link0";
+            info.readyPositions = {{"panda_joint1", 0.0},   {"panda_joint2", -0.785},
+                                   {"panda_joint3", 0.0},   {"panda_joint4", -2.356},
+                                   {"panda_joint5", 0.0},   {"panda_joint6", 1.571},
+                                   {"panda_joint7", 0.785}, {"panda_finger_joint1", 0.035}};
         }
         else
         {
@@ -25,15 +28,22 @@ namespace ompl_mgs
             info.srdf = "robots/ridgeback_ur10e/ridgeback_ur10e.srdf";
             info.armGroup = "mobile_manipulator";
             info.endEffectorLink = "tool0";
-            info.planningFrame = "world";
+            info.planningFrame = "odom";
+            info.readyPositions = {{"shoulder_pan_joint", 3.1416}, {"shoulder_lift_joint", -1.2},
+                                   {"elbow_joint", 1.5},           {"wrist_1_joint", -1.9},
+                                   {"wrist_2_joint", -1.5708},     {"wrist_3_joint", 0.0}};
+            info.tuckedPositions = {{"shoulder_pan_joint", 3.1416}, {"shoulder_lift_joint", -1.3},
+                                    {"elbow_joint", 2.8},           {"wrist_1_joint", -1.5},
+                                    {"wrist_2_joint", -1.5708},     {"wrist_3_joint", 0.0}};
+            info.baseVariables = {"base_x", "base_y", "base_theta"};
         }
         return info;
     }
 
     std::vector<std::string> scenarioNames()
     {
-        return {"panda_shelf", "panda_bin",     "panda_cage", "mm_passage",
-                "mm_deep_shelf", "mm_table", "mm_warehouse", "nav_xytheta"};
+        return {"panda_shelf",   "panda_bin", "panda_cage",   "mm_passage",
+                "mm_deep_shelf", "mm_table",  "mm_warehouse", "nav_xytheta"};
     }
 
     std::uint32_t scenarioStream(const std::string& name)
@@ -47,9 +57,15 @@ namespace ompl_mgs
         return hash;
     }
 
-    ScenarioEnvironment makeScenarioEnvironment(const std::string& name, std::uint32_t seed, std::uint32_t index)
+    ScenarioEnvironment makeScenarioEnvironment(const std::string& name, std::uint32_t seed,
+                                                std::uint32_t index)
     {
         ScenarioRandom random(seed, scenarioStream(name), index);
+        return makeScenarioEnvironment(name, random);
+    }
+
+    ScenarioEnvironment makeScenarioEnvironment(const std::string& name, ScenarioRandom& random)
+    {
         const std::string panda = scenarioRobotInfo(ScenarioRobot::Panda).planningFrame;
         const std::string mobile = scenarioRobotInfo(ScenarioRobot::RidgebackUr10e).planningFrame;
         ScenarioEnvironment env;

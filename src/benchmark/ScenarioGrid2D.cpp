@@ -1,6 +1,5 @@
-#include <ompl_mgs/benchmark/ScenarioGrid2D.h>
-
 #include <ompl_mgs/InputError.h>
+#include <ompl_mgs/benchmark/ScenarioGrid2D.h>
 
 #include <algorithm>
 #include <deque>
@@ -92,9 +91,9 @@ namespace ompl_mgs
                 {
                     ++lineNumber;
                     if (!std::getline(in, line))
-                        throw InputError(lineWhere(source, lineNumber),
-                                         "map has " + std::to_string(y) + " rows, size says " +
-                                             std::to_string(map.height));
+                        throw InputError(lineWhere(source, lineNumber), "map has " + std::to_string(y) +
+                                                                            " rows, size says " +
+                                                                            std::to_string(map.height));
                     if (!line.empty() && line.back() == '\r')
                         line.pop_back();
                     if (static_cast<int>(line.size()) != map.width)
@@ -104,8 +103,9 @@ namespace ompl_mgs
                     for (int x = 0; x < map.width; ++x)
                     {
                         if (line[x] != '.' && line[x] != '#')
-                            throw InputError(lineWhere(source, lineNumber),
-                                             std::string("cell character '") + line[x] + "' (use '.' or '#')");
+                            throw InputError(
+                                lineWhere(source, lineNumber),
+                                std::string("cell character '") + line[x] + "' (use '.' or '#')");
                         map.blocked[static_cast<std::size_t>(y) * map.width + x] = line[x] == '#' ? 1 : 0;
                     }
                 }

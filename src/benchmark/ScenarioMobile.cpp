@@ -1,5 +1,4 @@
 #include <ompl_mgs/benchmark/ScenarioMobile.h>
-
 #include <ompl_mgs/benchmark/ScenarioSceneBuilder.h>
 
 #include <algorithm>
@@ -63,12 +62,14 @@ namespace ompl_mgs
             {
                 const double lx = cx + ((i & 1) ? 1.0 : -1.0) * (0.5 * sx - 0.05);
                 const double ly = cy + ((i & 2) ? 1.0 : -1.0) * (0.5 * sy - 0.05);
-                builder.addAlignedBox(id, {lx - 0.025, ly - 0.025, 0.0}, {lx + 0.025, ly + 0.025, height - 0.04});
+                builder.addAlignedBox(id, {lx - 0.025, ly - 0.025, 0.0},
+                                      {lx + 0.025, ly + 0.025, height - 0.04});
             }
         }
 
-        /// A shelf unit open towards -x (facing a robot at smaller x) in its own frame, then placed by a turn of
-        /// quarterTurns * 90 degrees about z and a shift; returns the reach region of each cell (world frame).
+        /// A shelf unit open towards -x (facing a robot at smaller x) in its own frame, then placed by a turn
+        /// of quarterTurns * 90 degrees about z and a shift; returns the reach region of each cell (world
+        /// frame).
         struct ShelfSpec
         {
             double depth, width, bottom, cell;
@@ -97,7 +98,8 @@ namespace ompl_mgs
                         return {frontCenter.x() + p.x(), frontCenter.y() + p.y(), p.z()};
                 }
             };
-            auto addLocalBox = [&](const std::string& name, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi)
+            auto addLocalBox =
+                [&](const std::string& name, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi)
             {
                 const Eigen::Vector3d a = place(lo);
                 const Eigen::Vector3d b = place(hi);
@@ -141,9 +143,9 @@ namespace ompl_mgs
                 {
                     const double c0 = walls[c] + 0.5 * PLANK;
                     const double c1 = walls[c + 1] - 0.5 * PLANK;
-                    const int objects = random.chance(s.objectsPerCell - std::floor(s.objectsPerCell)) ?
-                                            static_cast<int>(s.objectsPerCell) + 1 :
-                                            static_cast<int>(s.objectsPerCell);
+                    const int objects = random.chance(s.objectsPerCell - std::floor(s.objectsPerCell))
+                                            ? static_cast<int>(s.objectsPerCell) + 1
+                                            : static_cast<int>(s.objectsPerCell);
                     for (int i = 0; i < objects; ++i)
                     {
                         const Eigen::Vector3d size(random.uniform(0.08, 0.2), random.uniform(0.08, 0.2),
@@ -157,9 +159,9 @@ namespace ompl_mgs
                                     {x + 0.5 * size.x(), y + 0.5 * size.y(), floorZ + size.z()});
                     }
                     if (c1 - c0 > 2.0 * TOOL_MARGIN + 0.05)
-                        cells.push_back(localRegion({reachDepthMin, c0 + TOOL_MARGIN, floorZ + TOOL_MARGIN},
-                                                    {reachDepthMax, c1 - TOOL_MARGIN,
-                                                     floorZ + s.cell - PLANK - TOOL_MARGIN}));
+                        cells.push_back(localRegion(
+                            {reachDepthMin, c0 + TOOL_MARGIN, floorZ + TOOL_MARGIN},
+                            {reachDepthMax, c1 - TOOL_MARGIN, floorZ + s.cell - PLANK - TOOL_MARGIN}));
                 }
             }
             return cells;
@@ -185,8 +187,9 @@ namespace ompl_mgs
         const double wx1 = wallX + 0.5 * thickness;
         const double g0 = gapY - 0.5 * gapWidth;
         const double g1 = gapY + 0.5 * gapWidth;
-        builder.addAlignedBox("wall", {wx0, -3.5, 0.0}, {wx1, g0, WALL_HEIGHT});
-        builder.addAlignedBox("wall", {wx0, g1, 0.0}, {wx1, 3.5, WALL_HEIGHT});
+        // The wall runs past the base's y limits (+-5 m), so the tunnel is the only way through.
+        builder.addAlignedBox("wall", {wx0, -5.6, 0.0}, {wx1, g0, WALL_HEIGHT});
+        builder.addAlignedBox("wall", {wx0, g1, 0.0}, {wx1, 5.6, WALL_HEIGHT});
         builder.addAlignedBox("beam", {wx0, g0, beamZ}, {wx1, g1, WALL_HEIGHT});
 
         const double tableX = wx1 + random.uniform(1.6, 2.2);
@@ -197,10 +200,10 @@ namespace ompl_mgs
         for (int i = 0; i < items; ++i)
         {
             const double r = random.uniform(0.03, 0.05);
-            builder.addCylinder("table_item_" + std::to_string(i),
-                                {tableX + random.uniform(-0.22, 0.22), tableY + random.uniform(-0.32, 0.32),
-                                 tableHeight},
-                                random.uniform(0.08, 0.2), r);
+            builder.addCylinder(
+                "table_item_" + std::to_string(i),
+                {tableX + random.uniform(-0.22, 0.22), tableY + random.uniform(-0.32, 0.32), tableHeight},
+                random.uniform(0.08, 0.2), r);
         }
 
         ScenarioEnvironment env;
@@ -229,8 +232,8 @@ namespace ompl_mgs
         const double front = random.uniform(1.6, 2.4);
         const double centerY = random.uniform(-1.0, 1.0);
         // Deep reach: the tool origin from 0.3 m into the shelf to near its back.
-        const std::vector<ScenarioBox> cells = addShelf(builder, random, "shelf", s, {front, centerY}, 0, 0.30,
-                                                        s.depth - 0.18);
+        const std::vector<ScenarioBox> cells =
+            addShelf(builder, random, "shelf", s, {front, centerY}, 0, 0.30, s.depth - 0.18);
 
         ScenarioEnvironment env;
         env.scenario = "mm_deep_shelf";
@@ -257,8 +260,8 @@ namespace ompl_mgs
             const double x = random.uniform(cx - 0.5 * sx + 0.08, cx + 0.5 * sx - 0.08);
             const double y = random.uniform(cy - 0.5 * sy + 0.08, cy + 0.5 * sy - 0.08);
             if (random.chance(0.5))
-                builder.addCylinder("clutter_" + std::to_string(i), {x, y, height}, random.uniform(0.06, 0.25),
-                                    random.uniform(0.025, 0.05));
+                builder.addCylinder("clutter_" + std::to_string(i), {x, y, height},
+                                    random.uniform(0.06, 0.25), random.uniform(0.025, 0.05));
             else
             {
                 const Eigen::Vector3d size(random.uniform(0.05, 0.12), random.uniform(0.05, 0.12),
@@ -322,12 +325,13 @@ namespace ompl_mgs
         addTable(builder, "table", tableX, tableY, 0.8, 0.8, tableHeight);
         builder.addAlignedBox("back_wall", {tableX + 1.6, -3.0, 0.0}, {tableX + 1.8, 3.0, WALL_HEIGHT});
 
-        const ScenarioEndpoint shelfA = reach(rowA, Eigen::Vector3d(0, 1, 0), Eigen::Vector2d(0, -1), 0.75, 1.0);
-        const ScenarioEndpoint shelfB = reach(rowB, Eigen::Vector3d(0, -1, 0), Eigen::Vector2d(0, 1), 0.75, 1.0);
-        const ScenarioEndpoint table =
-            reach({box(tableX - 0.3, tableX + 0.3, tableY - 0.3, tableY + 0.3, tableHeight + 0.12,
-                       tableHeight + 0.35)},
-                  Eigen::Vector3d(0, 0, -1), Eigen::Vector2d(-1, 0), 0.8, 1.1);
+        const ScenarioEndpoint shelfA =
+            reach(rowA, Eigen::Vector3d(0, 1, 0), Eigen::Vector2d(0, -1), 0.75, 1.0);
+        const ScenarioEndpoint shelfB =
+            reach(rowB, Eigen::Vector3d(0, -1, 0), Eigen::Vector2d(0, 1), 0.75, 1.0);
+        const ScenarioEndpoint table = reach({box(tableX - 0.3, tableX + 0.3, tableY - 0.3, tableY + 0.3,
+                                                  tableHeight + 0.12, tableHeight + 0.35)},
+                                             Eigen::Vector3d(0, 0, -1), Eigen::Vector2d(-1, 0), 0.8, 1.1);
         // Pick from one row, place on the table or into the other row.
         const bool fromA = random.chance(0.5);
         ScenarioEnvironment env;
@@ -354,11 +358,17 @@ namespace ompl_mgs
 
         // A wall across x splits the room; the right half is split again along y. Each has one door.
         const double splitX = random.uniform(-0.8, 0.8);
-        const double door1 = random.uniform(-halfY + 1.0, halfY - 1.0);
+        const double splitY = random.uniform(-0.4, 0.4);
+        // The door of the first wall opens into one of the two right-hand rooms, clear of the second wall.
         const double doorWidth1 = random.uniform(1.1, 1.4);
-        builder.addAlignedBox("walls", {splitX - 0.5 * T, -halfY, 0.0}, {splitX + 0.5 * T, door1 - 0.5 * doorWidth1, H});
-        builder.addAlignedBox("walls", {splitX - 0.5 * T, door1 + 0.5 * doorWidth1, 0.0}, {splitX + 0.5 * T, halfY, H});
-        const double splitY = random.uniform(-0.6, 0.6);
+        const bool upperDoor = random.chance(0.5);
+        const double door1 =
+            upperDoor ? random.uniform(splitY + 0.4 + 0.5 * doorWidth1, halfY - 0.3 - 0.5 * doorWidth1)
+                      : random.uniform(-halfY + 0.3 + 0.5 * doorWidth1, splitY - 0.4 - 0.5 * doorWidth1);
+        builder.addAlignedBox("walls", {splitX - 0.5 * T, -halfY, 0.0},
+                              {splitX + 0.5 * T, door1 - 0.5 * doorWidth1, H});
+        builder.addAlignedBox("walls", {splitX - 0.5 * T, door1 + 0.5 * doorWidth1, 0.0},
+                              {splitX + 0.5 * T, halfY, H});
         const double door2 = random.uniform(splitX + 1.0, halfX - 1.0);
         const double doorWidth2 = random.uniform(1.1, 1.4);
         builder.addAlignedBox("walls", {splitX + 0.5 * T, splitY - 0.5 * T, 0.0},
@@ -367,7 +377,8 @@ namespace ompl_mgs
                               {halfX, splitY + 0.5 * T, H});
 
         // Furniture stays 1.3 m clear of the doors so every room stays reachable.
-        const std::array<Eigen::Vector2d, 2> doors{Eigen::Vector2d(splitX, door1), Eigen::Vector2d(door2, splitY)};
+        const std::array<Eigen::Vector2d, 2> doors{Eigen::Vector2d(splitX, door1),
+                                                   Eigen::Vector2d(door2, splitY)};
         auto clearOfDoors = [&](double x0, double x1, double y0, double y1)
         {
             for (const Eigen::Vector2d& d : doors)
@@ -389,7 +400,8 @@ namespace ompl_mgs
             const bool north = (i % 2) == 0;
             const double y0 = north ? halfY - depth : -halfY;
             const double y1 = north ? halfY : -halfY + depth;
-            if (std::fabs(x - splitX) < 0.5 * length + 0.1 || !clearOfDoors(x - 0.5 * length, x + 0.5 * length, y0, y1))
+            if (std::fabs(x - splitX) < 0.5 * length + 0.1 ||
+                !clearOfDoors(x - 0.5 * length, x + 0.5 * length, y0, y1))
                 continue;
             builder.addAlignedBox("shelf_" + std::to_string(furniture++), {x - 0.5 * length, y0, 0.0},
                                   {x + 0.5 * length, y1, 1.8});

@@ -1,5 +1,4 @@
 #include <ompl_mgs/benchmark/ScenarioPanda.h>
-
 #include <ompl_mgs/benchmark/ScenarioSceneBuilder.h>
 
 #include <algorithm>
@@ -22,6 +21,12 @@ namespace ompl_mgs
             b.lower = Eigen::Vector3d(x0, y0, z0);
             b.upper = Eigen::Vector3d(x1, y1, z1);
             return b;
+        }
+
+        /// The table the robot stands on: its top just below the base, so the arm cannot sweep under it.
+        void addRobotTable(ScenarioSceneBuilder& builder, double x0, double x1, double y0, double y1)
+        {
+            builder.addAlignedBox("robot_table", {x0, y0, -0.041}, {x1, y1, -0.001});
         }
 
         /// A horizontal reach along +x (into a shelf or a cage).
@@ -51,6 +56,7 @@ namespace ompl_mgs
     ScenarioEnvironment makePandaShelf(ScenarioRandom& random, const std::string& frameId)
     {
         ScenarioSceneBuilder builder("panda_shelf", frameId);
+        addRobotTable(builder, -0.4, 1.2, -0.8, 0.8);
         const int levels = random.integer(2, 4);
         const double front = random.uniform(0.45, 0.58);
         const double depth = random.uniform(0.30, 0.38);
@@ -102,7 +108,8 @@ namespace ompl_mgs
         env.robot = ScenarioRobot::Panda;
         env.scene = builder.scene();
         env.goal = forwardReach(cells);
-        // Start: either backed out in front of the shelf or inside another cell (pick-and-place between cells).
+        // Start: either backed out in front of the shelf or inside another cell (pick-and-place between
+        // cells).
         std::vector<ScenarioBox> starts = cells;
         starts.push_back(box(0.25, front - 0.15, -0.35, 0.35, 0.25, 0.70));
         env.start = forwardReach(starts);
@@ -114,11 +121,11 @@ namespace ompl_mgs
     {
         ScenarioSceneBuilder builder("panda_bin", frameId);
         const double side = random.chance(0.5) ? 1.0 : -1.0;
-        const double cx = random.uniform(0.40, 0.58);
+        const double cx = random.uniform(0.45, 0.58);
         const double cy = side * random.uniform(0.10, 0.35);
         const double sx = random.uniform(0.35, 0.50);
         const double sy = random.uniform(0.30, 0.45);
-        const double wallHeight = random.uniform(0.15, 0.28);
+        const double wallHeight = random.uniform(0.18, 0.30);
         const double floorZ = random.uniform(-0.20, 0.05);
         constexpr double WALL = 0.015;
         const double x0 = cx - 0.5 * sx;
@@ -127,7 +134,8 @@ namespace ompl_mgs
         const double y1 = cy + 0.5 * sy;
         const double rim = floorZ + wallHeight;
 
-        // The bin stands on a low table; the robot base is beside it, the table top below the base.
+        // The robot stands on a pedestal; the bin stands on a low table beside it, below the robot's base.
+        builder.addAlignedBox("robot_pedestal", {-0.11, -0.11, -0.6}, {0.11, 0.11, -0.001});
         builder.addAlignedBox("bin_table", {x0 - 0.05, y0 - 0.05, floorZ - WALL - 0.05},
                               {x1 + 0.05, y1 + 0.05, floorZ - WALL});
         builder.addAlignedBox("bin", {x0 - WALL, y0 - WALL, floorZ - WALL}, {x1 + WALL, y1 + WALL, floorZ});
@@ -152,15 +160,14 @@ namespace ompl_mgs
         const double ty = -side * random.uniform(0.30, 0.48);
         const double tz = random.uniform(0.00, 0.20);
         builder.addAlignedBox("tray", {tx - 0.15, ty - 0.12, tz - 0.03}, {tx + 0.15, ty + 0.12, tz});
-        if (tz > 0.03)
-            builder.addAlignedBox("tray", {tx - 0.03, ty - 0.03, 0.0}, {tx + 0.03, ty + 0.03, tz - 0.03});
+        builder.addAlignedBox("tray", {tx - 0.03, ty - 0.03, -0.6}, {tx + 0.03, ty + 0.03, tz - 0.03});
 
         ScenarioEnvironment env;
         env.scenario = "panda_bin";
         env.robot = ScenarioRobot::Panda;
         env.scene = builder.scene();
-        env.goal = topDownReach({box(x0 + 0.07, x1 - 0.07, y0 + 0.07, y1 - 0.07, floorZ + HAND_LENGTH + 0.02,
-                                     rim + 0.05)});
+        env.goal = topDownReach(
+            {box(x0 + 0.07, x1 - 0.07, y0 + 0.07, y1 - 0.07, floorZ + HAND_LENGTH + 0.02, rim + 0.02)});
         env.start = topDownReach({box(tx - 0.08, tx + 0.08, ty - 0.06, ty + 0.06, tz + HAND_LENGTH + 0.04,
                                       tz + HAND_LENGTH + 0.25)});
         env.minimumSeparation = 0.25;
@@ -170,6 +177,7 @@ namespace ompl_mgs
     ScenarioEnvironment makePandaCage(ScenarioRandom& random, const std::string& frameId)
     {
         ScenarioSceneBuilder builder("panda_cage", frameId);
+        addRobotTable(builder, -0.4, 1.0, -0.7, 0.7);
         const double cx = random.uniform(0.50, 0.62);
         const double cy = random.uniform(-0.25, 0.25);
         const double sx = random.uniform(0.30, 0.38);
@@ -190,8 +198,9 @@ namespace ompl_mgs
         builder.addAlignedBox("cage", {x0 - PLANK, y0 - PLANK, z0}, {x1, y0, z1});
         builder.addAlignedBox("cage", {x0 - PLANK, y1, z0}, {x1, y1 + PLANK, z1});
         // Front wall (facing the robot) with one window.
-        const double windowWidth = random.uniform(0.18, 0.24);
-        const double windowHeight = random.uniform(0.16, 0.21);
+        // The hand is 0.2 m across its fingers: the window is just large enough for it to pass flat.
+        const double windowWidth = random.uniform(0.22, 0.28);
+        const double windowHeight = random.uniform(0.19, 0.24);
         const double wy = random.uniform(y0 + 0.5 * windowWidth + 0.02, y1 - 0.5 * windowWidth - 0.02);
         const double wz = random.uniform(z0 + 0.5 * windowHeight + 0.02, z1 - 0.5 * windowHeight - 0.02);
         const double wy0 = wy - 0.5 * windowWidth;
@@ -208,12 +217,13 @@ namespace ompl_mgs
         env.robot = ScenarioRobot::Panda;
         env.scene = builder.scene();
         // Hand inside, its fingers short of the back wall.
-        env.goal = forwardReach({box(x0 + 0.03, x1 - HAND_LENGTH - 0.03, wy0 + 0.05, wy1 - 0.05, wz0 + 0.04,
-                                     wz1 - 0.04)});
+        env.goal = forwardReach(
+            {box(x0 + 0.03, x1 - HAND_LENGTH - 0.03, wy0 + 0.05, wy1 - 0.05, wz0 + 0.04, wz1 - 0.04)});
         env.goal.yawJitter = 0.2;
-        // Start outside: in front of the cage, or above it.
-        ScenarioEndpoint front = forwardReach({box(0.25, x0 - HAND_LENGTH - 0.08, -0.40, 0.40, 0.20, 0.65)});
-        env.start = front;
+        env.goal.rollJitter = 0.3;
+        // Start outside, above the cage (the hand must come down, turn and enter through the window).
+        env.start = topDownReach(
+            {box(x0, x1, y0, y1, z1 + PLANK + HAND_LENGTH + 0.05, z1 + PLANK + HAND_LENGTH + 0.25)});
         env.minimumSeparation = 0.2;
         return env;
     }

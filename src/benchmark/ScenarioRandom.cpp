@@ -12,7 +12,7 @@ namespace ompl_mgs
     }  // namespace
 
     ScenarioRandom::ScenarioRandom(std::uint32_t seed, std::uint32_t stream, std::uint32_t index)
-      : engine_(seededEngine(seed, stream, index))
+        : engine_(seededEngine(seed, stream, index))
     {
     }
 
@@ -21,7 +21,8 @@ namespace ompl_mgs
         // 27 + 26 bits from two draws, as in the reference mt19937 genrand_res53.
         const std::uint32_t high = static_cast<std::uint32_t>(engine_()) >> 5;
         const std::uint32_t low = static_cast<std::uint32_t>(engine_()) >> 6;
-        return (static_cast<double>(high) * 67108864.0 + static_cast<double>(low)) * (1.0 / 9007199254740992.0);
+        return (static_cast<double>(high) * 67108864.0 + static_cast<double>(low)) *
+               (1.0 / 9007199254740992.0);
     }
 
     double ScenarioRandom::uniform(double lo, double hi)

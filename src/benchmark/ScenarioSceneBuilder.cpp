@@ -1,6 +1,5 @@
-#include <ompl_mgs/benchmark/ScenarioSceneBuilder.h>
-
 #include <ompl_mgs/InputError.h>
+#include <ompl_mgs/benchmark/ScenarioSceneBuilder.h>
 
 #include <cmath>
 #include <utility>
@@ -17,7 +16,7 @@ namespace ompl_mgs
     }  // namespace
 
     ScenarioSceneBuilder::ScenarioSceneBuilder(std::string sceneName, std::string frameId)
-      : frameId_(std::move(frameId))
+        : frameId_(std::move(frameId))
     {
         scene_.name = std::move(sceneName);
     }
@@ -53,7 +52,8 @@ namespace ompl_mgs
         pose.position = roundVector(center);
         const double roundedYaw = std::round(yaw * 1000.0) / 1000.0;
         if (roundedYaw != 0.0)
-            pose.orientation = Eigen::Quaterniond(std::cos(0.5 * roundedYaw), 0.0, 0.0, std::sin(0.5 * roundedYaw));
+            pose.orientation =
+                Eigen::Quaterniond(std::cos(0.5 * roundedYaw), 0.0, 0.0, std::sin(0.5 * roundedYaw));
         SceneObject& o = object(id);
         o.primitives.push_back(box);
         o.primitivePoses.push_back(pose);
@@ -65,13 +65,14 @@ namespace ompl_mgs
         addBox(id, 0.5 * (lower + upper), upper - lower);
     }
 
-    void ScenarioSceneBuilder::addCylinder(const std::string& id, const Eigen::Vector3d& baseCenter, double height,
-                                           double radius)
+    void ScenarioSceneBuilder::addCylinder(const std::string& id, const Eigen::Vector3d& baseCenter,
+                                           double height, double radius)
     {
         const double h = roundLength(height);
         const double r = roundLength(radius);
         if (!(h > 0.0 && r > 0.0))
-            throw InputError("scenario " + scene_.name + ": object " + id, "cylinder with a non-positive size");
+            throw InputError("scenario " + scene_.name + ": object " + id,
+                             "cylinder with a non-positive size");
         SolidPrimitive cylinder;
         cylinder.type = SolidPrimitive::Type::Cylinder;
         cylinder.dimensions = {h, r};

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ompl_mgs
@@ -18,6 +19,12 @@ namespace ompl_mgs
         std::string armGroup;         ///< the group of the reaching queries
         std::string endEffectorLink;  ///< the link of pose goals and IK targets
         std::string planningFrame;    ///< the frame obstacles are given in (the URDF root link)
+        /// The arm's posture IK seeds start from (joint name, position).
+        std::vector<std::pair<std::string, double>> readyPositions;
+        /// Mobile robots: the folded arm of Tucked endpoints (empty for fixed arms).
+        std::vector<std::pair<std::string, double>> tuckedPositions;
+        /// Mobile robots: the base variables (x, y, heading), in that order (empty for fixed arms).
+        std::vector<std::string> baseVariables;
     };
 
     ScenarioRobotInfo scenarioRobotInfo(ScenarioRobot robot);
@@ -29,7 +36,11 @@ namespace ompl_mgs
     /// The stream of random numbers of a scenario (FNV-1a of its name, so adding scenarios changes nothing).
     std::uint32_t scenarioStream(const std::string& name);
 
-    /// Instance `index` of scenario `name` for `seed` (ScenarioRandom(seed, scenarioStream(name), index)).
+    /// A new instance of scenario `name` drawn from random (group set to the scenario's planning group).
     /// @throws InputError for an unknown name
-    ScenarioEnvironment makeScenarioEnvironment(const std::string& name, std::uint32_t seed, std::uint32_t index);
+    ScenarioEnvironment makeScenarioEnvironment(const std::string& name, ScenarioRandom& random);
+    /// Instance `index` of scenario `name` for `seed`: the first environment ScenarioRandom(seed,
+    /// scenarioStream(name), index) draws. @throws InputError for an unknown name
+    ScenarioEnvironment makeScenarioEnvironment(const std::string& name, std::uint32_t seed,
+                                                std::uint32_t index);
 }  // namespace ompl_mgs

@@ -1,7 +1,7 @@
 #pragma once
-// One randomised instance of a scenario environment: the obstacles (a MoveIt planning scene) and where the start
-// and the goal of a query may lie. The generators (ScenarioPanda.h, ScenarioMobile.h) make these; the query
-// generator (ScenarioQueries.h) turns the endpoints into valid robot configurations.
+// One randomised instance of a scenario environment: the obstacles (a MoveIt planning scene) and where the
+// start and the goal of a query may lie. The generators (ScenarioPanda.h, ScenarioMobile.h) make these; the
+// query generator (ScenarioQueries.h) turns the endpoints into valid robot configurations.
 
 #include <ompl_mgs/benchmark/ScenarioRandom.h>
 #include <ompl_mgs/scene/PlanningScene.h>
@@ -47,9 +47,9 @@ namespace ompl_mgs
         /// Mobile robots, Tucked: the base heading is drawn in baseYaw +- baseYawJitter.
         double baseYaw{0.0};
         double baseYawJitter{0.0};
-        /// Mobile robots, Reach: IK seeds place the base at standoff in [standoffMin, standoffMax] from the target
-        /// along baseDirection (x, y; from the target towards the base), shifted sideways by up to +-lateral,
-        /// facing the target.
+        /// Mobile robots, Reach: IK seeds place the base at standoff in [standoffMin, standoffMax] from the
+        /// target along baseDirection (x, y; from the target towards the base), shifted sideways by up to
+        /// +-lateral, facing the target.
         Eigen::Vector2d baseDirection{-1.0, 0.0};
         double standoffMin{0.6};
         double standoffMax{0.9};

@@ -1,5 +1,6 @@
 #pragma once
-// The 2D grid domain: occupancy maps with queries, as small text files (format "grid2d 1", docs/scenarios.md):
+// The 2D grid domain: occupancy maps with queries, as small text files (format "grid2d 1",
+// docs/scenarios.md):
 //
 //   # comment lines start with '#'
 //   grid2d 1

@@ -16,7 +16,7 @@ namespace ompl_mgs
     {
         static constexpr double HALF_LENGTH = 0.48;  ///< base, along its heading
         static constexpr double HALF_WIDTH = 0.40;
-        static constexpr double TUCKED_HEIGHT = 1.10;  ///< highest point of the robot with the arm tucked
+        static constexpr double TUCKED_HEIGHT = 1.16;  ///< highest point of the robot with the arm tucked
     };
 
     /// Two rooms joined by a short tunnel under a low beam: the start is tucked on one side, the goal reaches

@@ -1,7 +1,8 @@
 #pragma once
-// The three Panda (7-DOF) environments of the paper (Fig. 2, left): shelf pick-and-place, bin picking and cage
-// extraction. The robot's base link is the planning frame, at the origin, the floor at z = 0, the robot facing
-// +x. Every call draws a new instance from random; dimensions and randomisation are in docs/scenarios.md.
+// The three Panda (7-DOF) environments of the paper (Fig. 2, left): shelf pick-and-place, bin picking and
+// cage extraction. The robot's base link is the planning frame, at the origin, the floor at z = 0, the robot
+// facing +x. Every call draws a new instance from random; dimensions and randomisation are in
+// docs/scenarios.md.
 
 #include <ompl_mgs/benchmark/ScenarioEnvironment.h>
 

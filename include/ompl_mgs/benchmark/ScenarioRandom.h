@@ -1,6 +1,6 @@
 #pragma once
-// The random numbers of the scenario generators: std::mt19937 (fully specified by the standard) seeded through
-// std::seed_seq (also specified), with our own mapping to doubles and integers, because the standard
+// The random numbers of the scenario generators: std::mt19937 (fully specified by the standard) seeded
+// through std::seed_seq (also specified), with our own mapping to doubles and integers, because the standard
 // distributions differ between standard libraries and the generated files must not.
 
 #include <cstdint>
@@ -10,7 +10,7 @@ namespace ompl_mgs
 {
     class ScenarioRandom
     {
-    public:
+      public:
         /// One independent stream per (seed, stream, index): e.g. (user seed, scenario id, query number).
         ScenarioRandom(std::uint32_t seed, std::uint32_t stream, std::uint32_t index);
 
@@ -23,7 +23,7 @@ namespace ompl_mgs
         /// True with probability p.
         bool chance(double p);
 
-    private:
+      private:
         std::mt19937 engine_;
     };
 }  // namespace ompl_mgs

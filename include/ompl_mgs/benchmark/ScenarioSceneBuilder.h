@@ -1,7 +1,7 @@
 #pragma once
 // Builds the planning scene of a generated environment: named obstacles made of boxes and upright cylinders,
-// all numbers rounded to a millimetre (and headings to a milliradian) so the files stay short and readable and
-// the obstacles checked are exactly those written.
+// all numbers rounded to a millimetre (and headings to a milliradian) so the files stay short and readable
+// and the obstacles checked are exactly those written.
 
 #include <ompl_mgs/scene/PlanningScene.h>
 
@@ -12,7 +12,7 @@ namespace ompl_mgs
 {
     class ScenarioSceneBuilder
     {
-    public:
+      public:
         /// frameId: the planning frame every obstacle is given in.
         ScenarioSceneBuilder(std::string sceneName, std::string frameId);
 
@@ -23,14 +23,15 @@ namespace ompl_mgs
         /// A box given by its lower and upper corners (axis-aligned).
         void addAlignedBox(const std::string& id, const Eigen::Vector3d& lower, const Eigen::Vector3d& upper);
         /// An upright cylinder standing on its base centre.
-        void addCylinder(const std::string& id, const Eigen::Vector3d& baseCenter, double height, double radius);
+        void addCylinder(const std::string& id, const Eigen::Vector3d& baseCenter, double height,
+                         double radius);
 
         const PlanningScene& scene() const { return scene_; }
 
         /// v rounded to a millimetre (the resolution of every generated length).
         static double roundLength(double v);
 
-    private:
+      private:
         SceneObject& object(const std::string& id);
 
         PlanningScene scene_;

@@ -1,0 +1,30 @@
+# The paper's manipulation benchmark (Section V-A): the three Panda scenarios, joint goals, 100 queries each,
+# every planner at 5 s, 5 runs. A benchmark configuration holds one robot, so the four Ridgeback + UR10e
+# scenarios cannot join this file: run mm_passage.yaml, mm_deep_shelf.yaml, mm_table.yaml and
+# mm_warehouse.yaml beside it (docs/scenarios.md, "Running the benchmark").
+robot:
+  urdf: ../robots/panda/panda.urdf
+  srdf: ../robots/panda/panda.srdf
+  group: panda_arm
+  end_effector: panda_hand
+problems:
+  - {name: panda_shelf, folder: scenarios/panda_shelf}
+  - {name: panda_bin, folder: scenarios/panda_bin}
+  - {name: panda_cage, folder: scenarios/panda_cage}
+planners:
+  - {name: MGS}
+  - {name: WAStar}
+  - {name: RRTConnect}
+  - {name: BiTRRT}
+  - {name: PRM}
+  - {name: RRT}
+  - {name: BiEST}
+  - {name: RRTstar}
+time_limit: 5
+runs: 5
+time_parameterization:
+  dt: 0.1
+  # Franka Emika's published joint acceleration limits (rad/s^2); velocities come from the URDF.
+  acceleration_limits: {panda_joint1: 15, panda_joint2: 7.5, panda_joint3: 10, panda_joint4: 12.5,
+                        panda_joint5: 15, panda_joint6: 20, panda_joint7: 20}
+output: ../build/results/full

@@ -1,0 +1,28 @@
+# Deep shelf reach (paper Fig. 2e): drive up to a 0.6-0.8 m deep shelf and reach to its back.
+# 100 generated queries (benchmark_configs/scenarios/mm_deep_shelf, docs/scenarios.md), joint goals and the pose-goal
+# variant; the paper's protocol: every planner, 5 s per run, 5 runs per query.
+robot:
+  urdf: ../robots/ridgeback_ur10e/ridgeback_ur10e.urdf
+  srdf: ../robots/ridgeback_ur10e/ridgeback_ur10e.srdf
+  group: mobile_manipulator
+  end_effector: tool0
+problems:
+  - {name: mm_deep_shelf, folder: scenarios/mm_deep_shelf}
+  - {name: mm_deep_shelf_pose, folder: scenarios/mm_deep_shelf_pose}
+planners:
+  - {name: MGS}
+  - {name: WAStar}
+  - {name: RRTConnect}
+  - {name: BiTRRT}
+  - {name: PRM}
+  - {name: RRT}
+  - {name: BiEST}
+  - {name: RRTstar}
+time_limit: 5
+runs: 5
+time_parameterization:
+  dt: 0.1
+  # Velocities come from the URDF; UR publishes no per-joint acceleration limits, so every joint uses
+  # default_acceleration (rad/s^2, m/s^2 for the base).
+  default_acceleration: 5
+output: ../build/results/mm_deep_shelf

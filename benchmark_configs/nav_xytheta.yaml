@@ -1,0 +1,26 @@
+# x-y-theta navigation: the Ridgeback base (group "base", arm tucked) in a room divided by walls with doors,
+# shelves and tables; 100 generated queries (benchmark_configs/scenarios/nav_xytheta, docs/scenarios.md).
+robot:
+  urdf: ../robots/ridgeback_ur10e/ridgeback_ur10e.urdf
+  srdf: ../robots/ridgeback_ur10e/ridgeback_ur10e.srdf
+  group: base
+  end_effector: tool0
+problems:
+  - {name: nav_xytheta, folder: scenarios/nav_xytheta}
+planners:
+  - {name: MGS}
+  - {name: WAStar}
+  - {name: RRTConnect}
+  - {name: BiTRRT}
+  - {name: PRM}
+  - {name: RRT}
+  - {name: BiEST}
+  - {name: RRTstar}
+time_limit: 5
+runs: 5
+time_parameterization:
+  dt: 0.1
+  # Velocities come from the URDF; UR publishes no per-joint acceleration limits, so every joint uses
+  # default_acceleration (rad/s^2, m/s^2 for the base).
+  default_acceleration: 5
+output: ../build/results/nav_xytheta

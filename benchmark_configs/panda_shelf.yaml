@@ -1,0 +1,28 @@
+# Shelf pick-and-place (paper Fig. 2a): a 2-4 level shelf in front of the Panda, reach into a cell.
+# 100 generated queries (benchmark_configs/scenarios/panda_shelf, docs/scenarios.md), joint goals and the pose-goal
+# variant; the paper's protocol: every planner, 5 s per run, 5 runs per query.
+robot:
+  urdf: ../robots/panda/panda.urdf
+  srdf: ../robots/panda/panda.srdf
+  group: panda_arm
+  end_effector: panda_hand
+problems:
+  - {name: panda_shelf, folder: scenarios/panda_shelf}
+  - {name: panda_shelf_pose, folder: scenarios/panda_shelf_pose}
+planners:
+  - {name: MGS}
+  - {name: WAStar}
+  - {name: RRTConnect}
+  - {name: BiTRRT}
+  - {name: PRM}
+  - {name: RRT}
+  - {name: BiEST}
+  - {name: RRTstar}
+time_limit: 5
+runs: 5
+time_parameterization:
+  dt: 0.1
+  # Franka Emika's published joint acceleration limits (rad/s^2); velocities come from the URDF.
+  acceleration_limits: {panda_joint1: 15, panda_joint2: 7.5, panda_joint3: 10, panda_joint4: 12.5,
+                        panda_joint5: 15, panda_joint6: 20, panda_joint7: 20}
+output: ../build/results/panda_shelf

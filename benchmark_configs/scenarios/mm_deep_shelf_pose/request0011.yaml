@@ -1,0 +1,32 @@
+group_name: mobile_manipulator
+start_state:
+  joint_state:
+    name: [base_x, base_y, base_theta, shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint]
+    position: [-1.160135, -0.665817, 2.285684, 3.1416, -1.3, 2.8, -1.5, -1.5708, 0.0]
+goal_constraints:
+  - name: ""
+    joint_constraints:
+      []
+    position_constraints:
+      - header: {frame_id: odom}
+        link_name: tool0
+        target_point_offset: {x: 0.0, y: 0.0, z: 0.0}
+        constraint_region:
+          primitives:
+            - type: sphere
+              dimensions: [0.01]
+          primitive_poses:
+            - position: {x: 2.303324, y: 0.402483, z: 0.650203}
+              orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+        weight: 1.0
+    orientation_constraints:
+      - header: {frame_id: odom}
+        link_name: tool0
+        orientation: {x: -0.6741500651217484, y: 0.21335772103853143, z: -0.6608629891193488, w: 0.2515159680454226}
+        absolute_x_axis_tolerance: 0.05
+        absolute_y_axis_tolerance: 0.05
+        absolute_z_axis_tolerance: 0.05
+        weight: 1.0
+allowed_planning_time: 5.0
+planner_id: ""
+num_planning_attempts: 1

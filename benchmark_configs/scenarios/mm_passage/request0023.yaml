@@ -1,0 +1,60 @@
+group_name: mobile_manipulator
+start_state:
+  joint_state:
+    name: [base_x, base_y, base_theta, shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint]
+    position: [-1.065206, 1.150951, -1.83162, 3.1416, -1.3, 2.8, -1.5, -1.5708, 0.0]
+goal_constraints:
+  - name: ""
+    joint_constraints:
+      - joint_name: base_x
+        position: 1.975674
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+      - joint_name: base_y
+        position: -1.255099
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+      - joint_name: base_theta
+        position: 0.643611
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+      - joint_name: shoulder_pan_joint
+        position: 3.615499
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+      - joint_name: shoulder_lift_joint
+        position: -1.327737
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+      - joint_name: elbow_joint
+        position: 1.381226
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+      - joint_name: wrist_1_joint
+        position: -1.62429
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+      - joint_name: wrist_2_joint
+        position: -1.570796
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+      - joint_name: wrist_3_joint
+        position: -1.318387
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+    position_constraints:
+      []
+    orientation_constraints:
+      []
+allowed_planning_time: 5.0
+planner_id: ""
+num_planning_attempts: 1

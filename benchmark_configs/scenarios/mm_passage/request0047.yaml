@@ -1,0 +1,60 @@
+group_name: mobile_manipulator
+start_state:
+  joint_state:
+    name: [base_x, base_y, base_theta, shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint]
+    position: [-2.213851, 0.070453, -0.925283, 3.1416, -1.3, 2.8, -1.5, -1.5708, 0.0]
+goal_constraints:
+  - name: ""
+    joint_constraints:
+      - joint_name: base_x
+        position: 2.148253
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+      - joint_name: base_y
+        position: 1.930926
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+      - joint_name: base_theta
+        position: -0.904928
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+      - joint_name: shoulder_pan_joint
+        position: 2.115057
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+      - joint_name: shoulder_lift_joint
+        position: -1.312004
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+      - joint_name: elbow_joint
+        position: 1.371268
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+      - joint_name: wrist_1_joint
+        position: -1.630059
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+      - joint_name: wrist_2_joint
+        position: -1.570796
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+      - joint_name: wrist_3_joint
+        position: 1.498827
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+    position_constraints:
+      []
+    orientation_constraints:
+      []
+allowed_planning_time: 5.0
+planner_id: ""
+num_planning_attempts: 1

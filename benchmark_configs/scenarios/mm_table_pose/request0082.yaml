@@ -1,0 +1,32 @@
+group_name: mobile_manipulator
+start_state:
+  joint_state:
+    name: [base_x, base_y, base_theta, shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint]
+    position: [-1.695302, -0.162079, -0.046474, 3.162962, -1.384101, 1.372656, -1.559355, -1.570796, -0.384777]
+goal_constraints:
+  - name: ""
+    joint_constraints:
+      []
+    position_constraints:
+      - header: {frame_id: odom}
+        link_name: tool0
+        target_point_offset: {x: 0.0, y: 0.0, z: 0.0}
+        constraint_region:
+          primitives:
+            - type: sphere
+              dimensions: [0.01]
+          primitive_poses:
+            - position: {x: 0.354659, y: 0.367652, z: 1.003214}
+              orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+        weight: 1.0
+    orientation_constraints:
+      - header: {frame_id: odom}
+        link_name: tool0
+        orientation: {x: -0.9985400319288982, y: -0.0540167069961537, z: 6.729999999520785e-07, w: 5.229999999627595e-07}
+        absolute_x_axis_tolerance: 0.05
+        absolute_y_axis_tolerance: 0.05
+        absolute_z_axis_tolerance: 0.05
+        weight: 1.0
+allowed_planning_time: 5.0
+planner_id: ""
+num_planning_attempts: 1

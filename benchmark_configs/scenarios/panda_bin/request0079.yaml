@@ -1,0 +1,50 @@
+group_name: panda_arm
+start_state:
+  joint_state:
+    name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
+    position: [0.044156, 0.324451, 0.977082, -2.180975, -0.373323, 2.33129, 2.8973, 0.035]
+goal_constraints:
+  - name: ""
+    joint_constraints:
+      - joint_name: panda_joint1
+        position: -0.368739
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+      - joint_name: panda_joint2
+        position: 0.232396
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+      - joint_name: panda_joint3
+        position: 0.050857
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+      - joint_name: panda_joint4
+        position: -2.641263
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+      - joint_name: panda_joint5
+        position: -0.044124
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+      - joint_name: panda_joint6
+        position: 2.873119
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+      - joint_name: panda_joint7
+        position: 1.895454
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+    position_constraints:
+      []
+    orientation_constraints:
+      []
+allowed_planning_time: 5.0
+planner_id: ""
+num_planning_attempts: 1

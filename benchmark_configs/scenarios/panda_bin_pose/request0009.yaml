@@ -1,0 +1,32 @@
+group_name: panda_arm
+start_state:
+  joint_state:
+    name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
+    position: [0.326985, 0.017566, 0.555516, -1.846009, -0.009665, 1.860927, 0.854291, 0.035]
+goal_constraints:
+  - name: ""
+    joint_constraints:
+      []
+    position_constraints:
+      - header: {frame_id: panda_link0}
+        link_name: panda_hand
+        target_point_offset: {x: 0.0, y: 0.0, z: 0.0}
+        constraint_region:
+          primitives:
+            - type: sphere
+              dimensions: [0.01]
+          primitive_poses:
+            - position: {x: 0.468504, y: -0.25674, z: 0.132262}
+              orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+        weight: 1.0
+    orientation_constraints:
+      - header: {frame_id: panda_link0}
+        link_name: panda_hand
+        orientation: {x: -0.7934488248534467, y: 0.6086369708875822, z: -2.4079999995552324e-06, w: 1.2939999997609927e-06}
+        absolute_x_axis_tolerance: 0.05
+        absolute_y_axis_tolerance: 0.05
+        absolute_z_axis_tolerance: 0.05
+        weight: 1.0
+allowed_planning_time: 5.0
+planner_id: ""
+num_planning_attempts: 1

@@ -1,0 +1,32 @@
+group_name: panda_arm
+start_state:
+  joint_state:
+    name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
+    position: [-0.129549, 0.310202, -0.676302, -1.6586, 0.203104, 1.897218, -0.666448, 0.035]
+goal_constraints:
+  - name: ""
+    joint_constraints:
+      []
+    position_constraints:
+      - header: {frame_id: panda_link0}
+        link_name: panda_hand
+        target_point_offset: {x: 0.0, y: 0.0, z: 0.0}
+        constraint_region:
+          primitives:
+            - type: sphere
+              dimensions: [0.01]
+          primitive_poses:
+            - position: {x: 0.637675, y: 0.148002, z: 0.027701}
+              orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+        weight: 1.0
+    orientation_constraints:
+      - header: {frame_id: panda_link0}
+        link_name: panda_hand
+        orientation: {x: -0.7978314738397748, y: 0.6028805348789261, z: -2.3719999995236413e-06, w: 3.0209999993933054e-06}
+        absolute_x_axis_tolerance: 0.05
+        absolute_y_axis_tolerance: 0.05
+        absolute_z_axis_tolerance: 0.05
+        weight: 1.0
+allowed_planning_time: 5.0
+planner_id: ""
+num_planning_attempts: 1

@@ -1,0 +1,32 @@
+group_name: panda_arm
+start_state:
+  joint_state:
+    name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
+    position: [0.113833, 0.383065, 0.76875, -2.342585, -0.498499, 2.566988, 2.805163, 0.035]
+goal_constraints:
+  - name: ""
+    joint_constraints:
+      []
+    position_constraints:
+      - header: {frame_id: panda_link0}
+        link_name: panda_hand
+        target_point_offset: {x: 0.0, y: 0.0, z: 0.0}
+        constraint_region:
+          primitives:
+            - type: sphere
+              dimensions: [0.01]
+          primitive_poses:
+            - position: {x: 0.490494, y: -0.336698, z: 0.026556}
+              orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+        weight: 1.0
+    orientation_constraints:
+      - header: {frame_id: panda_link0}
+        link_name: panda_hand
+        orientation: {x: 0.8344486828327128, y: 0.5510856518895204, z: 2.7999999994386667e-07, w: 4.179999999162009e-07}
+        absolute_x_axis_tolerance: 0.05
+        absolute_y_axis_tolerance: 0.05
+        absolute_z_axis_tolerance: 0.05
+        weight: 1.0
+allowed_planning_time: 5.0
+planner_id: ""
+num_planning_attempts: 1

@@ -1,0 +1,50 @@
+group_name: panda_arm
+start_state:
+  joint_state:
+    name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
+    position: [-0.101436, 0.000831, 0.294494, -1.158413, -0.000262, 1.159217, 1.739211, 0.035]
+goal_constraints:
+  - name: ""
+    joint_constraints:
+      - joint_name: panda_joint1
+        position: -1.445914
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+      - joint_name: panda_joint2
+        position: -1.095748
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+      - joint_name: panda_joint3
+        position: 1.456673
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+      - joint_name: panda_joint4
+        position: -2.435496
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+      - joint_name: panda_joint5
+        position: 0.04454
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+      - joint_name: panda_joint6
+        position: 3.741389
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+      - joint_name: panda_joint7
+        position: 1.547468
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+    position_constraints:
+      []
+    orientation_constraints:
+      []
+allowed_planning_time: 5.0
+planner_id: ""
+num_planning_attempts: 1

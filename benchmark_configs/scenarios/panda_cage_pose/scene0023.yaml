@@ -1,0 +1,87 @@
+name: panda_cage_0023
+fixed_frame_transforms:
+  []
+robot_state:
+  joint_state:
+    name: []
+    position: []
+world:
+  collision_objects:
+    - id: robot_table
+      header: {frame_id: panda_link0}
+      pose:
+        position: {x: 0.0, y: 0.0, z: 0.0}
+        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+      primitives:
+        - type: box
+          dimensions: [1.4, 1.4, 0.04]
+      primitive_poses:
+        - position: {x: 0.3, y: 0.0, z: -0.021}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+      meshes:
+        []
+      mesh_poses:
+        []
+    - id: cage_stand
+      header: {frame_id: panda_link0}
+      pose:
+        position: {x: 0.0, y: 0.0, z: 0.0}
+        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+      primitives:
+        - type: box
+          dimensions: [0.1, 0.1, 0.139]
+      primitive_poses:
+        - position: {x: 0.542, y: 0.201, z: 0.069}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+      meshes:
+        []
+      mesh_poses:
+        []
+    - id: cage
+      header: {frame_id: panda_link0}
+      pose:
+        position: {x: 0.0, y: 0.0, z: 0.0}
+        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+      primitives:
+        - type: box
+          dimensions: [0.417, 0.444, 0.02]
+        - type: box
+          dimensions: [0.417, 0.444, 0.02]
+        - type: box
+          dimensions: [0.02, 0.444, 0.288]
+        - type: box
+          dimensions: [0.397, 0.02, 0.288]
+        - type: box
+          dimensions: [0.397, 0.02, 0.288]
+        - type: box
+          dimensions: [0.02, 0.073, 0.288]
+        - type: box
+          dimensions: [0.02, 0.102, 0.288]
+        - type: box
+          dimensions: [0.02, 0.228, 0.022]
+        - type: box
+          dimensions: [0.02, 0.228, 0.059]
+      primitive_poses:
+        - position: {x: 0.542, y: 0.201, z: 0.149}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+        - position: {x: 0.542, y: 0.201, z: 0.457}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+        - position: {x: 0.74, y: 0.201, z: 0.303}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+        - position: {x: 0.532, y: -0.011, z: 0.303}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+        - position: {x: 0.532, y: 0.413, z: 0.303}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+        - position: {x: 0.343, y: 0.036, z: 0.303}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+        - position: {x: 0.343, y: 0.352, z: 0.303}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+        - position: {x: 0.343, y: 0.187, z: 0.17}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+        - position: {x: 0.343, y: 0.187, z: 0.417}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+      meshes:
+        []
+      mesh_poses:
+        []
+is_diff: false

@@ -1,0 +1,87 @@
+name: panda_cage_0081
+fixed_frame_transforms:
+  []
+robot_state:
+  joint_state:
+    name: []
+    position: []
+world:
+  collision_objects:
+    - id: robot_table
+      header: {frame_id: panda_link0}
+      pose:
+        position: {x: 0.0, y: 0.0, z: 0.0}
+        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+      primitives:
+        - type: box
+          dimensions: [1.4, 1.4, 0.04]
+      primitive_poses:
+        - position: {x: 0.3, y: 0.0, z: -0.021}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+      meshes:
+        []
+      mesh_poses:
+        []
+    - id: cage_stand
+      header: {frame_id: panda_link0}
+      pose:
+        position: {x: 0.0, y: 0.0, z: 0.0}
+        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+      primitives:
+        - type: box
+          dimensions: [0.1, 0.1, 0.139]
+      primitive_poses:
+        - position: {x: 0.561, y: 0.159, z: 0.07}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+      meshes:
+        []
+      mesh_poses:
+        []
+    - id: cage
+      header: {frame_id: panda_link0}
+      pose:
+        position: {x: 0.0, y: 0.0, z: 0.0}
+        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+      primitives:
+        - type: box
+          dimensions: [0.375, 0.419, 0.02]
+        - type: box
+          dimensions: [0.375, 0.419, 0.02]
+        - type: box
+          dimensions: [0.02, 0.419, 0.33]
+        - type: box
+          dimensions: [0.355, 0.02, 0.33]
+        - type: box
+          dimensions: [0.355, 0.02, 0.33]
+        - type: box
+          dimensions: [0.02, 0.044, 0.33]
+        - type: box
+          dimensions: [0.02, 0.059, 0.33]
+        - type: box
+          dimensions: [0.02, 0.276, 0.041]
+        - type: box
+          dimensions: [0.02, 0.276, 0.095]
+      primitive_poses:
+        - position: {x: 0.561, y: 0.159, z: 0.149}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+        - position: {x: 0.561, y: 0.159, z: 0.5}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+        - position: {x: 0.738, y: 0.159, z: 0.324}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+        - position: {x: 0.551, y: -0.041, z: 0.324}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+        - position: {x: 0.551, y: 0.358, z: 0.324}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+        - position: {x: 0.383, y: -0.009, z: 0.324}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+        - position: {x: 0.383, y: 0.319, z: 0.324}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+        - position: {x: 0.383, y: 0.151, z: 0.18}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+        - position: {x: 0.383, y: 0.151, z: 0.442}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+      meshes:
+        []
+      mesh_poses:
+        []
+is_diff: false

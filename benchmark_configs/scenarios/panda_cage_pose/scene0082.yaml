@@ -1,0 +1,87 @@
+name: panda_cage_0082
+fixed_frame_transforms:
+  []
+robot_state:
+  joint_state:
+    name: []
+    position: []
+world:
+  collision_objects:
+    - id: robot_table
+      header: {frame_id: panda_link0}
+      pose:
+        position: {x: 0.0, y: 0.0, z: 0.0}
+        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+      primitives:
+        - type: box
+          dimensions: [1.4, 1.4, 0.04]
+      primitive_poses:
+        - position: {x: 0.3, y: 0.0, z: -0.021}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+      meshes:
+        []
+      mesh_poses:
+        []
+    - id: cage_stand
+      header: {frame_id: panda_link0}
+      pose:
+        position: {x: 0.0, y: 0.0, z: 0.0}
+        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+      primitives:
+        - type: box
+          dimensions: [0.1, 0.1, 0.187]
+      primitive_poses:
+        - position: {x: 0.571, y: -0.247, z: 0.093}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+      meshes:
+        []
+      mesh_poses:
+        []
+    - id: cage
+      header: {frame_id: panda_link0}
+      pose:
+        position: {x: 0.0, y: 0.0, z: 0.0}
+        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+      primitives:
+        - type: box
+          dimensions: [0.39, 0.352, 0.02]
+        - type: box
+          dimensions: [0.39, 0.352, 0.02]
+        - type: box
+          dimensions: [0.02, 0.352, 0.301]
+        - type: box
+          dimensions: [0.37, 0.02, 0.301]
+        - type: box
+          dimensions: [0.37, 0.02, 0.301]
+        - type: box
+          dimensions: [0.02, 0.069, 0.301]
+        - type: box
+          dimensions: [0.02, 0.024, 0.301]
+        - type: box
+          dimensions: [0.02, 0.22, 0.053]
+        - type: box
+          dimensions: [0.02, 0.22, 0.032]
+      primitive_poses:
+        - position: {x: 0.571, y: -0.247, z: 0.197}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+        - position: {x: 0.571, y: -0.247, z: 0.518}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+        - position: {x: 0.756, y: -0.247, z: 0.357}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+        - position: {x: 0.561, y: -0.413, z: 0.357}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+        - position: {x: 0.561, y: -0.081, z: 0.357}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+        - position: {x: 0.386, y: -0.369, z: 0.357}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+        - position: {x: 0.386, y: -0.103, z: 0.357}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+        - position: {x: 0.386, y: -0.224, z: 0.233}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+        - position: {x: 0.386, y: -0.224, z: 0.492}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+      meshes:
+        []
+      mesh_poses:
+        []
+is_diff: false

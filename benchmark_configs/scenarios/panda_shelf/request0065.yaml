@@ -1,0 +1,50 @@
+group_name: panda_arm
+start_state:
+  joint_state:
+    name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
+    position: [-0.586249, -1.185897, 1.740475, -2.893454, 0.751509, 3.747962, 1.771168, 0.035]
+goal_constraints:
+  - name: ""
+    joint_constraints:
+      - joint_name: panda_joint1
+        position: -1.668759
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+      - joint_name: panda_joint2
+        position: -1.739152
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+      - joint_name: panda_joint3
+        position: 1.512263
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+      - joint_name: panda_joint4
+        position: -2.013487
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+      - joint_name: panda_joint5
+        position: 2.8973
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+      - joint_name: panda_joint6
+        position: 2.810268
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+      - joint_name: panda_joint7
+        position: 0.08128
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+    position_constraints:
+      []
+    orientation_constraints:
+      []
+allowed_planning_time: 5.0
+planner_id: ""
+num_planning_attempts: 1

@@ -1,0 +1,50 @@
+group_name: panda_arm
+start_state:
+  joint_state:
+    name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
+    position: [-0.25599, -1.093455, 0.409632, -2.853895, -0.367407, 3.423184, 0.788342, 0.035]
+goal_constraints:
+  - name: ""
+    joint_constraints:
+      - joint_name: panda_joint1
+        position: 1.60192
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+      - joint_name: panda_joint2
+        position: -1.396797
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+      - joint_name: panda_joint3
+        position: -1.450543
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+      - joint_name: panda_joint4
+        position: -2.086719
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+      - joint_name: panda_joint5
+        position: -2.8973
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+      - joint_name: panda_joint6
+        position: 2.655169
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+      - joint_name: panda_joint7
+        position: 2.232328
+        tolerance_above: 0.001
+        tolerance_below: 0.001
+        weight: 1.0
+    position_constraints:
+      []
+    orientation_constraints:
+      []
+allowed_planning_time: 5.0
+planner_id: ""
+num_planning_attempts: 1
