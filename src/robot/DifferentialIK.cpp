@@ -1,12 +1,10 @@
+#include <ompl_mgs/InputError.h>
 #include <ompl_mgs/robot/DifferentialIK.h>
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 #include <limits>
-
-#include <Eigen/Cholesky>
-
-#include <ompl_mgs/InputError.h>
 
 namespace
 {
@@ -29,7 +27,7 @@ namespace
 ompl_mgs::DifferentialIK::DifferentialIK(std::shared_ptr<const RobotModel> model, const PlanningGroup& group,
                                          const std::string& tipLink, const Eigen::Vector3d& pointInTip,
                                          DifferentialIKOptions options)
-  : model_(std::move(model)), variables_(group.variables), pointInTip_(pointInTip), options_(options)
+    : model_(std::move(model)), variables_(group.variables), pointInTip_(pointInTip), options_(options)
 {
     if (!model_)
         throw InputError("DifferentialIK", "robot model is null");
@@ -38,7 +36,8 @@ ompl_mgs::DifferentialIK::DifferentialIK(std::shared_ptr<const RobotModel> model
     const std::string& link = tipLink.empty() ? group.tipLink : tipLink;
     tip_ = model_->linkIndex(link);
     if (tip_ < 0)
-        throw InputError("DifferentialIK: tip link", "unknown link '" + link + "' of robot '" + model_->name() + "'");
+        throw InputError("DifferentialIK: tip link",
+                         "unknown link '" + link + "' of robot '" + model_->name() + "'");
     linkPoses_.resize(model_->linkCount());
     fullJacobian_.setZero(6, static_cast<Eigen::Index>(model_->variableCount()));
     groupJacobian_.setZero(6, static_cast<Eigen::Index>(variables_.size()));
@@ -62,7 +61,7 @@ Eigen::Isometry3d ompl_mgs::DifferentialIK::controlledPose(const double* positio
 }
 
 ompl_mgs::DifferentialIKResult ompl_mgs::DifferentialIK::solvePosition(const Eigen::Vector3d& target,
-                                                                      double* positions)
+                                                                       double* positions)
 {
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     pose.translation() = target;
@@ -70,13 +69,13 @@ ompl_mgs::DifferentialIKResult ompl_mgs::DifferentialIK::solvePosition(const Eig
 }
 
 ompl_mgs::DifferentialIKResult ompl_mgs::DifferentialIK::solvePose(const Eigen::Isometry3d& target,
-                                                                  double* positions)
+                                                                   double* positions)
 {
     return solve(target, true, positions);
 }
 
 ompl_mgs::DifferentialIKResult ompl_mgs::DifferentialIK::solve(const Eigen::Isometry3d& target,
-                                                              bool withOrientation, double* positions)
+                                                               bool withOrientation, double* positions)
 {
     const std::size_t n = variables_.size();
     const int rows = withOrientation ? 6 : 3;

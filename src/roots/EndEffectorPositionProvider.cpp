@@ -1,14 +1,13 @@
+#include <ompl_mgs/InputError.h>
 #include <ompl_mgs/roots/TaskSpaceHeuristics.h>
 
-#include <ompl_mgs/InputError.h>
-
-ompl_mgs::EndEffectorPositionProvider::EndEffectorPositionProvider(std::shared_ptr<const RobotModel> model,
-                                                                   const PlanningGroup& group,
-                                                                   GroupStateMapping mapping,
-                                                                   ompl::base::StateSpacePtr space,
-                                                                   const std::string& tipLink,
-                                                                   const Eigen::Vector3d& pointInTip)
-  : model_(std::move(model)), mapping_(std::move(mapping)), space_(std::move(space)), pointInTip_(pointInTip)
+ompl_mgs::EndEffectorPositionProvider::EndEffectorPositionProvider(
+    std::shared_ptr<const RobotModel> model, const PlanningGroup& group, GroupStateMapping mapping,
+    ompl::base::StateSpacePtr space, const std::string& tipLink, const Eigen::Vector3d& pointInTip)
+    : model_(std::move(model)),
+      mapping_(std::move(mapping)),
+      space_(std::move(space)),
+      pointInTip_(pointInTip)
 {
     if (!model_ || !space_)
         throw InputError("EndEffectorPositionProvider", "robot model and state space are required");
@@ -33,7 +32,8 @@ Eigen::Vector3d ompl_mgs::EndEffectorPositionProvider::operator()(const ompl::ba
     return fromFull(positions_.data());
 }
 
-void ompl_mgs::EndEffectorPositionProvider::endEffectorPosition(const ompl::base::State* state, double xyz[3]) const
+void ompl_mgs::EndEffectorPositionProvider::endEffectorPosition(const ompl::base::State* state,
+                                                                double xyz[3]) const
 {
     const Eigen::Vector3d p = (*this)(state);
     xyz[0] = p.x();

@@ -1,13 +1,11 @@
+#include <ompl/util/Console.h>
+#include <ompl_mgs/InputError.h>
 #include <ompl_mgs/roots/FixedRootSelector.h>
 
 #include <chrono>
 
-#include <ompl/util/Console.h>
-
-#include <ompl_mgs/InputError.h>
-
 ompl_mgs::FixedRootSelector::FixedRootSelector(std::vector<std::vector<double>> roots, std::string where)
-  : roots_(std::move(roots)), where_(std::move(where))
+    : roots_(std::move(roots)), where_(std::move(where))
 {
 }
 
@@ -37,7 +35,8 @@ std::vector<ompl::base::ScopedState<>> ompl_mgs::FixedRootSelector::selectRoots(
         space->copyFromReals(root.get(), roots_[i]);
         if (!request.si->satisfiesBounds(root.get()) || !request.si->isValid(root.get()))
         {
-            OMPL_WARN("%s: root %zu is invalid (out of bounds or in collision) and is dropped", where_.c_str(), i);
+            OMPL_WARN("%s: root %zu is invalid (out of bounds or in collision) and is dropped",
+                      where_.c_str(), i);
             continue;
         }
         result.push_back(std::move(root));

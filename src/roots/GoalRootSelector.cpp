@@ -1,12 +1,10 @@
-#include <ompl_mgs/roots/GoalRootSelector.h>
-
-#include <chrono>
-
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/goals/GoalStates.h>
 #include <ompl/util/Console.h>
-
 #include <ompl_mgs/InputError.h>
+#include <ompl_mgs/roots/GoalRootSelector.h>
+
+#include <chrono>
 
 std::vector<const ompl::base::State*> ompl_mgs::goalStatesOf(const RootRequest& request)
 {

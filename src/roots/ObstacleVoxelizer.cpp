@@ -1,16 +1,14 @@
-#include <ompl_mgs/roots/ObstacleVoxelizer.h>
-
-#include <algorithm>
-#include <cmath>
-#include <string>
-
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/collision_object.h>
-
 #include <ompl_mgs/InputError.h>
+#include <ompl_mgs/roots/ObstacleVoxelizer.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
 
 namespace
 {
@@ -21,13 +19,14 @@ namespace
                                        "must be finite and >= 0, got " + std::to_string(inflation));
         for (std::size_t i = 0; i < obstacles.size(); ++i)
             if (!obstacles[i].geometry)
-                throw ompl_mgs::InputError("voxelizeObstacles: obstacle " + std::to_string(i), "geometry is null");
+                throw ompl_mgs::InputError("voxelizeObstacles: obstacle " + std::to_string(i),
+                                           "geometry is null");
     }
 
     /// A probe shape moved over the cells and collided with one obstacle; built once per obstacle.
     class Probe
     {
-    public:
+      public:
         explicit Probe(std::shared_ptr<fcl::CollisionGeometryd> shape) : object_(std::move(shape)) {}
         bool hits(const Eigen::Vector3d& centre, const fcl::CollisionObjectd& obstacle)
         {
@@ -37,14 +36,15 @@ namespace
             return fcl::collide(&object_, &obstacle, request_, result_) > 0;
         }
 
-    private:
+      private:
         fcl::CollisionObjectd object_;
         fcl::CollisionRequestd request_;  // one contact is enough
         fcl::CollisionResultd result_;
     };
 
     /// Inclusive index range of the cells whose centres lie in [lo, hi] along one axis.
-    void cellRange(double lo, double hi, double gridLower, double resolution, int cells, int& first, int& last)
+    void cellRange(double lo, double hi, double gridLower, double resolution, int cells, int& first,
+                   int& last)
     {
         first = std::max(0, static_cast<int>(std::ceil((lo - gridLower) / resolution - 0.5)));
         last = std::min(cells - 1, static_cast<int>(std::floor((hi - gridLower) / resolution - 0.5)));
@@ -88,8 +88,8 @@ void ompl_mgs::voxelizeObstacles(const std::vector<WorkspaceObstacle>& obstacles
         const double pad = std::max(inflation, needBoxTest ? halfDiagonal : 0.0);
         int first[3], last[3];
         for (int d = 0; d < 3; ++d)
-            cellRange(aabb.min()[d] - pad, aabb.max()[d] + pad, grid.lower()[d], res, grid.size()[d], first[d],
-                      last[d]);
+            cellRange(aabb.min()[d] - pad, aabb.max()[d] + pad, grid.lower()[d], res, grid.size()[d],
+                      first[d], last[d]);
         for (int z = first[2]; z <= last[2]; ++z)
             for (int y = first[1]; y <= last[1]; ++y)
                 for (int x = first[0]; x <= last[0]; ++x)
@@ -105,8 +105,8 @@ void ompl_mgs::voxelizeObstacles(const std::vector<WorkspaceObstacle>& obstacles
     }
 }
 
-void ompl_mgs::voxelizeObstacles(const std::vector<WorkspaceObstacle>& obstacles, double inflation, double zMin,
-                                 double zMax, OccupancyGrid2D& grid)
+void ompl_mgs::voxelizeObstacles(const std::vector<WorkspaceObstacle>& obstacles, double inflation,
+                                 double zMin, double zMax, OccupancyGrid2D& grid)
 {
     checkInputs(obstacles, inflation);
     if (!(zMax > zMin) || !std::isfinite(zMin) || !std::isfinite(zMax))
@@ -132,8 +132,8 @@ void ompl_mgs::voxelizeObstacles(const std::vector<WorkspaceObstacle>& obstacles
         const double pad = std::max(inflation, needBoxTest ? halfDiagonal : 0.0);
         int first[2], last[2];
         for (int d = 0; d < 2; ++d)
-            cellRange(aabb.min()[d] - pad, aabb.max()[d] + pad, grid.lower()[d], res, grid.size()[d], first[d],
-                      last[d]);
+            cellRange(aabb.min()[d] - pad, aabb.max()[d] + pad, grid.lower()[d], res, grid.size()[d],
+                      first[d], last[d]);
         for (int y = first[1]; y <= last[1]; ++y)
             for (int x = first[0]; x <= last[0]; ++x)
             {

@@ -1,17 +1,17 @@
+#include <ompl_mgs/InputError.h>
 #include <ompl_mgs/roots/OccupancyGrid2D.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include <ompl_mgs/InputError.h>
-
 ompl_mgs::OccupancyGrid2D::OccupancyGrid2D(const Eigen::Vector2d& lower, const Eigen::Vector2d& upper,
                                            double resolution)
-  : lower_(lower), resolution_(resolution)
+    : lower_(lower), resolution_(resolution)
 {
     if (!(resolution > 0.0) || !std::isfinite(resolution))
-        throw InputError("OccupancyGrid2D: resolution", "must be positive, got " + std::to_string(resolution));
+        throw InputError("OccupancyGrid2D: resolution",
+                         "must be positive, got " + std::to_string(resolution));
     if (!lower.allFinite() || !upper.allFinite() || !(upper.array() > lower.array()).all())
         throw InputError("OccupancyGrid2D: bounds", "upper must exceed lower in x and y");
     double cells = 1.0;

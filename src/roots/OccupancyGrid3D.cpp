@@ -1,17 +1,17 @@
+#include <ompl_mgs/InputError.h>
 #include <ompl_mgs/roots/OccupancyGrid3D.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include <ompl_mgs/InputError.h>
-
 ompl_mgs::OccupancyGrid3D::OccupancyGrid3D(const Eigen::Vector3d& lower, const Eigen::Vector3d& upper,
                                            double resolution)
-  : lower_(lower), resolution_(resolution)
+    : lower_(lower), resolution_(resolution)
 {
     if (!(resolution > 0.0) || !std::isfinite(resolution))
-        throw InputError("OccupancyGrid3D: resolution", "must be positive, got " + std::to_string(resolution));
+        throw InputError("OccupancyGrid3D: resolution",
+                         "must be positive, got " + std::to_string(resolution));
     if (!lower.allFinite() || !upper.allFinite() || !(upper.array() > lower.array()).all())
         throw InputError("OccupancyGrid3D: bounds", "upper must exceed lower in x, y and z");
     double cells = 1.0;

@@ -1,17 +1,15 @@
+#include <ompl/util/Console.h>
+#include <ompl_mgs/InputError.h>
+#include <ompl_mgs/roots/GoalRootSelector.h>
 #include <ompl_mgs/roots/PlanarRootSelector.h>
+#include <ompl_mgs/roots/WorkspaceKMeans.h>
 
 #include <algorithm>
 #include <chrono>
 
-#include <ompl/util/Console.h>
-
-#include <ompl_mgs/InputError.h>
-#include <ompl_mgs/roots/GoalRootSelector.h>
-#include <ompl_mgs/roots/WorkspaceKMeans.h>
-
 ompl_mgs::PlanarRootSelector::PlanarRootSelector(std::vector<WorkspaceObstacle> obstacles,
                                                  PlanarRootSettings settings)
-  : obstacles_(std::move(obstacles)), settings_(std::move(settings))
+    : obstacles_(std::move(obstacles)), settings_(std::move(settings))
 {
     if (!(settings_.cellSize > 0.0))
         throw InputError("PlanarRootSelector: cell size", "must be positive");
@@ -123,8 +121,8 @@ std::vector<ompl::base::ScopedState<>> ompl_mgs::PlanarRootSelector::selectRoots
         reals = startReals;
         reals[settings_.xIndex] = xy.x();
         reals[settings_.yIndex] = xy.y();
-        reals[settings_.thetaIndex] = record.thetaFromStart ? startReals[settings_.thetaIndex]
-                                                            : goalReals[settings_.thetaIndex];
+        reals[settings_.thetaIndex] =
+            record.thetaFromStart ? startReals[settings_.thetaIndex] : goalReals[settings_.thetaIndex];
         space->copyFromReals(state.get(), reals);
         record.valid = si->satisfiesBounds(state.get()) && si->isValid(state.get());
         if (record.valid)

@@ -1,10 +1,9 @@
+#include <ompl_mgs/InputError.h>
 #include <ompl_mgs/roots/WorkspaceAttractors.h>
 
 #include <algorithm>
 #include <limits>
 #include <string>
-
-#include <ompl_mgs/InputError.h>
 
 namespace
 {
@@ -55,8 +54,8 @@ Eigen::Vector3i ompl_mgs::WorkspaceAttractors::coordinates(std::size_t cell) con
                            static_cast<int>(cell / (nx * ny)));
 }
 
-std::size_t ompl_mgs::WorkspaceAttractors::greedyNeighbour(std::size_t cell, int wantedDepth, std::size_t target,
-                                                           std::size_t preferred) const
+std::size_t ompl_mgs::WorkspaceAttractors::greedyNeighbour(std::size_t cell, int wantedDepth,
+                                                           std::size_t target, std::size_t preferred) const
 {
     return greedyNeighbour(cell, coordinates(cell), wantedDepth, coordinates(target), preferred);
 }
@@ -72,7 +71,8 @@ std::size_t ompl_mgs::WorkspaceAttractors::greedyNeighbour(std::size_t cell, con
         const Eigen::Vector3i n = c + offsets_[k];
         if (!inside(n))
             continue;
-        const std::size_t ni = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(cell) + linearOffsets_[k]);
+        const std::size_t ni =
+            static_cast<std::size_t>(static_cast<std::ptrdiff_t>(cell) + linearOffsets_[k]);
         if (depth_[ni] == UNREACHED || depth_[ni] > wantedDepth)
             continue;
         const std::int64_t d = squaredDistance(n, t);
@@ -98,7 +98,8 @@ bool ompl_mgs::WorkspaceAttractors::hasNearerPredecessor(std::size_t cell, const
             static_cast<unsigned>(c.y() + o.y()) >= static_cast<unsigned>(size_.y()) ||
             static_cast<unsigned>(c.z() + o.z()) >= static_cast<unsigned>(size_.z()))
             continue;
-        const std::int32_t d = depth_[static_cast<std::size_t>(static_cast<std::ptrdiff_t>(cell) + linearOffsets_[k])];
+        const std::int32_t d =
+            depth_[static_cast<std::size_t>(static_cast<std::ptrdiff_t>(cell) + linearOffsets_[k])];
         if (d == UNREACHED || d > maxDepth)
             continue;
         const std::int64_t dx = cx + o.x(), dy = cy + o.y(), dz = cz + o.z();
@@ -137,7 +138,8 @@ void ompl_mgs::WorkspaceAttractors::computeBackward(std::size_t goalCell)
             const Eigen::Vector3i nc = wc + offsets_[k];
             if (!inside(nc))
                 continue;
-            const std::size_t n = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(w) + linearOffsets_[k]);
+            const std::size_t n =
+                static_cast<std::size_t>(static_cast<std::ptrdiff_t>(w) + linearOffsets_[k]);
             // With uniform cost a reached cell can never be improved: only first discoveries matter.
             if (occupied_[n] != 0 || depth_[n] != UNREACHED)
                 continue;
@@ -164,8 +166,9 @@ void ompl_mgs::WorkspaceAttractors::computeBackward(std::size_t goalCell)
 std::vector<std::size_t> ompl_mgs::WorkspaceAttractors::rollout(std::size_t startCell) const
 {
     if (startCell >= cellCount())
-        throw InputError("WorkspaceAttractors: start cell",
-                         std::to_string(startCell) + " is outside the grid of " + std::to_string(cellCount()));
+        throw InputError(
+            "WorkspaceAttractors: start cell",
+            std::to_string(startCell) + " is outside the grid of " + std::to_string(cellCount()));
     std::size_t current = nearestReachedCell(startCell);
     std::vector<std::size_t> path{current};
     while (depth_[current] > 0)

@@ -1,17 +1,17 @@
+#include <ompl_mgs/InputError.h>
 #include <ompl_mgs/roots/WorkspaceDistanceField.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include <ompl_mgs/InputError.h>
-
 ompl_mgs::WorkspaceDistanceField::WorkspaceDistanceField(const OccupancyGrid3D& grid,
                                                          const WorkspaceAttractors& attractors)
-  : lower_(grid.lower()), resolution_(grid.resolution()), size_(grid.size())
+    : lower_(grid.lower()), resolution_(grid.resolution()), size_(grid.size())
 {
     if (attractors.cellCount() != grid.cellCount() || attractors.depths().size() != grid.cellCount())
-        throw InputError("WorkspaceDistanceField", "the attractor field does not belong to this grid or has not run");
+        throw InputError("WorkspaceDistanceField",
+                         "the attractor field does not belong to this grid or has not run");
     const std::vector<std::int32_t>& depth = attractors.depths();
     const std::int32_t unset = std::numeric_limits<std::int32_t>::max();
     steps_.assign(depth.size(), unset);

@@ -1,14 +1,12 @@
-#include <ompl_mgs/roots/WorkspaceRootSelector.h>
-
-#include <algorithm>
-#include <chrono>
-
 #include <ompl/util/Console.h>
-
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/roots/GoalRootSelector.h>
 #include <ompl_mgs/roots/WorkspaceKMeans.h>
+#include <ompl_mgs/roots/WorkspaceRootSelector.h>
 #include <ompl_mgs/scene/PoseGoal.h>
+
+#include <algorithm>
+#include <chrono>
 
 namespace
 {
@@ -30,16 +28,17 @@ std::vector<ompl_mgs::WorkspaceObstacle> ompl_mgs::workspaceObstacles(const Coll
 ompl_mgs::WorkspaceRootSelector::WorkspaceRootSelector(std::shared_ptr<const RobotModel> model,
                                                        const PlanningGroup& group, GroupStateMapping mapping,
                                                        std::vector<WorkspaceObstacle> obstacles,
-                                                       WorkspaceRootSettings settings, const std::string& tipLink,
+                                                       WorkspaceRootSettings settings,
+                                                       const std::string& tipLink,
                                                        const Eigen::Vector3d& pointInTip)
-  : model_(std::move(model))
-  , group_(group)
-  , mapping_(std::move(mapping))
-  , obstacles_(std::move(obstacles))
-  , settings_(std::move(settings))
-  , tipLink_(tipLink.empty() ? group.tipLink : tipLink)
-  , pointInTip_(pointInTip)
-  , ik_(model_, group, tipLink_, pointInTip, settings_.ik)
+    : model_(std::move(model)),
+      group_(group),
+      mapping_(std::move(mapping)),
+      obstacles_(std::move(obstacles)),
+      settings_(std::move(settings)),
+      tipLink_(tipLink.empty() ? group.tipLink : tipLink),
+      pointInTip_(pointInTip),
+      ik_(model_, group, tipLink_, pointInTip, settings_.ik)
 {
     if (!(settings_.voxelSize > 0.0))
         throw InputError("WorkspaceRootSelector: voxel size", "must be positive");
@@ -85,7 +84,8 @@ std::shared_ptr<const ompl_mgs::WorkspaceDistanceField> ompl_mgs::WorkspaceRootS
     return field_;
 }
 
-std::vector<ompl::base::ScopedState<>> ompl_mgs::WorkspaceRootSelector::selectRoots(const RootRequest& request)
+std::vector<ompl::base::ScopedState<>> ompl_mgs::WorkspaceRootSelector::selectRoots(
+    const RootRequest& request)
 {
     const auto begin = std::chrono::steady_clock::now();
     if (!request.si || request.start == nullptr)

@@ -1,29 +1,29 @@
+#include <ompl_mgs/InputError.h>
+#include <ompl_mgs/PortableRandom.h>
 #include <ompl_mgs/scene/PoseGoal.h>
 
 #include <algorithm>
 #include <cmath>
-
-#include <ompl_mgs/InputError.h>
-#include <ompl_mgs/PortableRandom.h>
 
 namespace
 {
     const double PI = 3.14159265358979323846;
 }
 
-ompl_mgs::PoseGoal::PoseGoal(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<const RobotModel> model,
-                             const PlanningGroup& group, GroupStateMapping mapping, PoseGoalRegion region,
-                             const ompl::base::State* start, PoseGoalOptions options)
-  : ompl::base::GoalSampleableRegion(si)
-  , model_(std::move(model))
-  , group_(group)
-  , mapping_(std::move(mapping))
-  , region_(std::move(region))
-  , options_(options)
-  , link_(model_ ? model_->linkIndex(region_.link) : -1)
-  , rng_(options.seed)
-  , ik_(model_, group, region_.link, region_.pointInLink, options.ik)
-  , work_(nullptr)
+ompl_mgs::PoseGoal::PoseGoal(const ompl::base::SpaceInformationPtr& si,
+                             std::shared_ptr<const RobotModel> model, const PlanningGroup& group,
+                             GroupStateMapping mapping, PoseGoalRegion region, const ompl::base::State* start,
+                             PoseGoalOptions options)
+    : ompl::base::GoalSampleableRegion(si),
+      model_(std::move(model)),
+      group_(group),
+      mapping_(std::move(mapping)),
+      region_(std::move(region)),
+      options_(options),
+      link_(model_ ? model_->linkIndex(region_.link) : -1),
+      rng_(options.seed),
+      ik_(model_, group, region_.link, region_.pointInLink, options.ik),
+      work_(nullptr)
 {
     const std::string where = "pose goal on link '" + region_.link + "'";
     if (link_ < 0)
@@ -146,10 +146,11 @@ bool ompl_mgs::PoseGoal::findNext() const
         }
         else
         {
-            const DifferentialIKResult r = region_.shape == PoseGoalRegion::Shape::Unconstrained
-                                               ? DifferentialIKResult{}
-                                               : (region_.orientationConstrained ? ik_.solvePose(target, q.data())
-                                                                                 : ik_.solvePosition(target.translation(), q.data()));
+            const DifferentialIKResult r =
+                region_.shape == PoseGoalRegion::Shape::Unconstrained
+                    ? DifferentialIKResult{}
+                    : (region_.orientationConstrained ? ik_.solvePose(target, q.data())
+                                                      : ik_.solvePosition(target.translation(), q.data()));
             if (region_.shape != PoseGoalRegion::Shape::Unconstrained && !r.success)
                 continue;
         }
@@ -158,12 +159,15 @@ bool ompl_mgs::PoseGoal::findNext() const
         if (!si_->satisfiesBounds(work_) || excess(work_) > 0.0 || !si_->isValid(work_))
             continue;
         mapping_.toFull(space, work_, q.data());
-        const bool duplicate = std::any_of(found_.begin(), found_.end(), [&](const std::vector<double>& f) {
-            for (int v : group_.variables)
-                if (std::abs(f[static_cast<std::size_t>(v)] - q[static_cast<std::size_t>(v)]) > 1e-6)
-                    return false;
-            return true;
-        });
+        const bool duplicate = std::any_of(
+            found_.begin(), found_.end(),
+            [&](const std::vector<double>& f)
+            {
+                for (int v : group_.variables)
+                    if (std::abs(f[static_cast<std::size_t>(v)] - q[static_cast<std::size_t>(v)]) > 1e-6)
+                        return false;
+                return true;
+            });
         if (duplicate)
             continue;
         found_.push_back(q);
@@ -229,7 +233,8 @@ ompl_mgs::PoseGoalRegion ompl_mgs::PoseGoal::regionFromConstraints(const GoalCon
             throw InputError(field + ".constraint_region", "needs a primitive and its pose");
         region.link = pc.linkName;
         region.pointInLink = pc.targetPointOffset;
-        region.regionPose = frame(pc.frameId, "position_constraints[0]") * pc.regionPoses.front().toIsometry();
+        region.regionPose =
+            frame(pc.frameId, "position_constraints[0]") * pc.regionPoses.front().toIsometry();
         const SolidPrimitive& primitive = pc.regionPrimitives.front();
         const std::string dims = field + ".constraint_region.primitives[0].dimensions";
         if (primitive.type == SolidPrimitive::Type::Sphere)
@@ -241,12 +246,13 @@ ompl_mgs::PoseGoalRegion ompl_mgs::PoseGoal::regionFromConstraints(const GoalCon
         }
         else if (primitive.type == SolidPrimitive::Type::Box)
         {
-            if (primitive.dimensions.size() < 3 || !(primitive.dimensions[0] > 0.0 && primitive.dimensions[1] > 0.0 &&
-                                                     primitive.dimensions[2] > 0.0))
+            if (primitive.dimensions.size() < 3 ||
+                !(primitive.dimensions[0] > 0.0 && primitive.dimensions[1] > 0.0 &&
+                  primitive.dimensions[2] > 0.0))
                 throw InputError(dims, "a box needs three positive sides");
             region.shape = PoseGoalRegion::Shape::Box;
-            region.halfExtents =
-                0.5 * Eigen::Vector3d(primitive.dimensions[0], primitive.dimensions[1], primitive.dimensions[2]);
+            region.halfExtents = 0.5 * Eigen::Vector3d(primitive.dimensions[0], primitive.dimensions[1],
+                                                       primitive.dimensions[2]);
         }
         else
             throw InputError(field + ".constraint_region.primitives[0].type",
@@ -259,14 +265,16 @@ ompl_mgs::PoseGoalRegion ompl_mgs::PoseGoal::regionFromConstraints(const GoalCon
         if (model.linkIndex(oc.linkName) < 0)
             throw InputError(field + ".link_name", "unknown link '" + oc.linkName + "'");
         if (!region.link.empty() && region.link != oc.linkName)
-            throw InputError(field + ".link_name", "'" + oc.linkName + "' differs from the position constraint's '" +
-                                                       region.link + "'");
+            throw InputError(
+                field + ".link_name",
+                "'" + oc.linkName + "' differs from the position constraint's '" + region.link + "'");
         region.link = oc.linkName;
         region.orientationConstrained = true;
-        region.orientation =
-            Eigen::Quaterniond(frame(oc.frameId, "orientation_constraints[0]").linear() * oc.orientation.toRotationMatrix());
+        region.orientation = Eigen::Quaterniond(frame(oc.frameId, "orientation_constraints[0]").linear() *
+                                                oc.orientation.toRotationMatrix());
         region.orientationTolerance =
-            Eigen::Vector3d(oc.absoluteXAxisTolerance, oc.absoluteYAxisTolerance, oc.absoluteZAxisTolerance).cwiseAbs();
+            Eigen::Vector3d(oc.absoluteXAxisTolerance, oc.absoluteYAxisTolerance, oc.absoluteZAxisTolerance)
+                .cwiseAbs();
     }
     if (region.link.empty())
         throw InputError(where, "a pose goal needs a position or an orientation constraint");
@@ -278,13 +286,13 @@ ompl_mgs::ProblemContext::PoseGoalFactory ompl_mgs::makePoseGoalFactory(PoseGoal
     return [options](const ProblemContext& context, std::size_t goalIndex) -> ompl::base::GoalPtr
     {
         const std::string where =
-            (context.requestFile.empty() ? std::string("request") : context.requestFile) + ": goal_constraints[" +
-            std::to_string(goalIndex) + "]";
+            (context.requestFile.empty() ? std::string("request") : context.requestFile) +
+            ": goal_constraints[" + std::to_string(goalIndex) + "]";
         if (goalIndex >= context.request.goals.size())
             throw InputError(where, "no such goal");
-        const PoseGoalRegion region = PoseGoal::regionFromConstraints(context.request.goals[goalIndex],
-                                                                      *context.robot, context.startPositions, where);
-        return std::make_shared<PoseGoal>(context.si, context.robot, context.group, context.checker->mapping(),
-                                          region, context.start.get(), options);
+        const PoseGoalRegion region = PoseGoal::regionFromConstraints(
+            context.request.goals[goalIndex], *context.robot, context.startPositions, where);
+        return std::make_shared<PoseGoal>(context.si, context.robot, context.group,
+                                          context.checker->mapping(), region, context.start.get(), options);
     };
 }

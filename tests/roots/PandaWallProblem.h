@@ -1,16 +1,15 @@
 #pragma once
 // A Panda with a small wall between the end effector's start and goal positions.
 
-#include <memory>
-#include <vector>
-
 #include <fcl/geometry/shape/box.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
-
 #include <ompl_mgs/robot/GroupStateSpace.h>
 #include <ompl_mgs/scene/CollisionWorld.h>
 #include <ompl_mgs/scene/RobotValidityChecker.h>
+
+#include <memory>
+#include <vector>
 
 #include "RootsTestRobots.h"
 
@@ -48,7 +47,8 @@ namespace roots_test
         auto space = ompl_mgs::makeGroupStateSpace(*p.model, p.group);
         p.si = std::make_shared<ompl::base::SpaceInformation>(space);
         p.startPositions = p.model->defaultPositions();
-        p.checker = std::make_shared<ompl_mgs::RobotValidityChecker>(p.si, p.model, p.group, p.world, p.startPositions);
+        p.checker = std::make_shared<ompl_mgs::RobotValidityChecker>(p.si, p.model, p.group, p.world,
+                                                                     p.startPositions);
         p.si->setStateValidityChecker(p.checker);
         p.si->setStateValidityCheckingResolution(0.005);
         p.si->setup();

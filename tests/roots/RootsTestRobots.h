@@ -1,15 +1,15 @@
 #pragma once
 // Robots for the roots tests: the shipped Panda and planar arm URDFs with small inline SRDFs.
 
+#include <ompl_mgs/robot/RobotModel.h>
+#include <ompl_mgs/roots/WorkspaceKMeans.h>
+
 #include <fstream>
 #include <memory>
 #include <random>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <ompl_mgs/robot/RobotModel.h>
-#include <ompl_mgs/roots/WorkspaceKMeans.h>
 
 namespace roots_test
 {
@@ -28,8 +28,8 @@ namespace roots_test
   <group name="panda_arm"><chain base_link="panda_link0" tip_link="panda_hand"/></group>
   <disable_collisions link1="panda_link5" link2="panda_link7" reason="Default"/>
 </robot>)";
-        return ompl_mgs::RobotModel::fromStrings(readText(dir + "/panda.urdf"), srdf, ompl_mgs::PackageResolver(),
-                                                 dir);
+        return ompl_mgs::RobotModel::fromStrings(readText(dir + "/panda.urdf"), srdf,
+                                                 ompl_mgs::PackageResolver(), dir);
     }
 
     inline std::shared_ptr<const ompl_mgs::RobotModel> planarArm()

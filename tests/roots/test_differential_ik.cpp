@@ -1,9 +1,10 @@
-// Differential IK on the Panda and the planar arm: reachable targets, limits, unreachable targets, determinism.
-
-#include <catch2/catch.hpp>
+// Differential IK on the Panda and the planar arm: reachable targets, limits, unreachable targets,
+// determinism.
 
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/robot/DifferentialIK.h>
+
+#include <catch2/catch.hpp>
 
 #include "RootsTestRobots.h"
 
@@ -37,12 +38,14 @@ TEST_CASE("Panda: position IK reaches FK of random configurations from several s
         const Eigen::Vector3d p = ik.controlledPose(goal.data()).translation();
         for (int seed = 0; seed < 3; ++seed)
         {
-            std::vector<double> q = seed == 0 ? model->defaultPositions() : roots_test::randomPositions(*model, group, rng);
+            std::vector<double> q =
+                seed == 0 ? model->defaultPositions() : roots_test::randomPositions(*model, group, rng);
             const auto result = ik.solvePosition(p, q.data());
             ++attempts;
             CHECK(withinLimits(*model, group, q));
             // The reported residual is the real one at the returned configuration.
-            CHECK(std::abs((ik.controlledPose(q.data()).translation() - p).norm() - result.positionError) < 1e-12);
+            CHECK(std::abs((ik.controlledPose(q.data()).translation() - p).norm() - result.positionError) <
+                  1e-12);
             if (result.success)
             {
                 ++solved;
@@ -96,8 +99,8 @@ TEST_CASE("Planar arm: exact reachable targets, an unreachable one fails with it
     std::vector<double> q = model->defaultPositions();
     // Links 0.4 + 0.3 + 0.2: the tip starts at (0.9, 0, 0).
     CHECK(ik.controlledPose(q.data()).translation().isApprox(Eigen::Vector3d(0.9, 0, 0)));
-    for (const Eigen::Vector3d& target : {Eigen::Vector3d(0.5, 0.3, 0), Eigen::Vector3d(-0.2, 0.6, 0),
-                                         Eigen::Vector3d(0.1, -0.4, 0)})
+    for (const Eigen::Vector3d& target :
+         {Eigen::Vector3d(0.5, 0.3, 0), Eigen::Vector3d(-0.2, 0.6, 0), Eigen::Vector3d(0.1, -0.4, 0)})
     {
         std::vector<double> x = model->defaultPositions();
         const auto r = ik.solvePosition(target, x.data());

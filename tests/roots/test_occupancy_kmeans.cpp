@@ -1,16 +1,14 @@
 // Occupancy grids, obstacle voxelisation and workspace k-means.
 
-#include <catch2/catch.hpp>
-
-#include <algorithm>
-#include <set>
-
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/sphere.h>
-
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/roots/ObstacleVoxelizer.h>
 #include <ompl_mgs/roots/WorkspaceKMeans.h>
+
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <set>
 
 using namespace ompl_mgs;
 
@@ -57,7 +55,8 @@ TEST_CASE("Voxelising a box: exact cell counts with and without inflation", "[ro
     SECTION("a rotated box only touches cells near it")
     {
         WorkspaceObstacle slab{std::make_shared<fcl::Boxd>(0.6, 0.02, 0.02), Eigen::Isometry3d::Identity()};
-        slab.pose.translate(Eigen::Vector3d(0.5, 0.5, 0.5)).rotate(Eigen::AngleAxisd(M_PI / 4, Eigen::Vector3d::UnitZ()));
+        slab.pose.translate(Eigen::Vector3d(0.5, 0.5, 0.5))
+            .rotate(Eigen::AngleAxisd(M_PI / 4, Eigen::Vector3d::UnitZ()));
         OccupancyGrid3D grid(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones(), 0.05);
         voxelizeObstacles({slab}, 0.0, grid);
         CHECK(grid.occupiedCount() > 0);
@@ -77,9 +76,9 @@ TEST_CASE("Voxelising a box: exact cell counts with and without inflation", "[ro
             voxelizeObstacles({cube}, inflation, zMin, zMax, grid);
             return grid.occupiedCount();
         };
-        CHECK(count2d(0.0, 0.3, 0.1) == 0);   // the cube starts 0.12 above the band
-        CHECK(count2d(0.0, 0.4, 0.0) == 0);   // 0.02 above it, no inflation
-        CHECK(count2d(0.0, 1.0, 0.0) == 9);   // the band crosses the cube: its 3 x 3 footprint
+        CHECK(count2d(0.0, 0.3, 0.1) == 0);  // the cube starts 0.12 above the band
+        CHECK(count2d(0.0, 0.4, 0.0) == 0);  // 0.02 above it, no inflation
+        CHECK(count2d(0.0, 1.0, 0.0) == 9);  // the band crosses the cube: its 3 x 3 footprint
         // 0.02 above the band with 0.1 inflation: horizontal reach sqrt(0.01 - 0.0004) = 0.098, so the four
         // side rows (0.07 away) join and the corners (0.099) stay out: 9 + 4 * 3.
         CHECK(count2d(0.0, 0.4, 0.1) == 21);
@@ -96,7 +95,8 @@ TEST_CASE("k-means: separated blobs give their centre points as representatives"
     // Each blob: four points around its centre, then the centre (indices 4, 9, 14).
     for (const auto& c : centres)
     {
-        for (const auto& d : std::vector<Eigen::Vector3d>{{0.02, 0, 0}, {-0.02, 0, 0}, {0, 0.02, 0}, {0, -0.02, 0}})
+        for (const auto& d :
+             std::vector<Eigen::Vector3d>{{0.02, 0, 0}, {-0.02, 0, 0}, {0, 0.02, 0}, {0, -0.02, 0}})
             points.push_back(c + d);
         points.push_back(c);
     }
@@ -138,7 +138,8 @@ TEST_CASE("k-means: deterministic, real representatives, k >= n returns all", "[
         for (const auto& centroid : a.centroids)
             CHECK((points[i] - a.centroids[a.assignment[i]]).norm() <= (points[i] - centroid).norm());
 
-    const KMeansResult all = workspaceKMeans(std::vector<Eigen::Vector3d>(points.begin(), points.begin() + 5), 5, 1);
+    const KMeansResult all =
+        workspaceKMeans(std::vector<Eigen::Vector3d>(points.begin(), points.begin() + 5), 5, 1);
     CHECK(all.representatives == std::vector<std::size_t>{0, 1, 2, 3, 4});
     CHECK(workspaceKMeans(points, 0, 1).representatives.empty());
     CHECK(workspaceKMeans({}, 3, 1).representatives.empty());

@@ -1,11 +1,10 @@
 // PlanarRootSelector on an SE(2) problem: a wall with a gap between start and goal.
 
-#include <catch2/catch.hpp>
-
 #include <fcl/geometry/shape/box.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
-
 #include <ompl_mgs/roots/PlanarRootSelector.h>
+
+#include <catch2/catch.hpp>
 
 using namespace ompl_mgs;
 namespace ob = ompl::base;

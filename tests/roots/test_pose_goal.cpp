@@ -1,14 +1,13 @@
 // PoseGoal: satisfaction and distance from FK, deterministic valid samples, MoveIt constraints, RRTConnect.
 
-#include <catch2/catch.hpp>
-
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
-
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/roots/WorkspaceRootSelector.h>
 #include <ompl_mgs/scene/PoseGoal.h>
+
+#include <catch2/catch.hpp>
 
 #include "PandaWallProblem.h"
 
@@ -111,7 +110,8 @@ TEST_CASE("PoseGoal regions from MoveIt constraints", "[roots][posegoal]")
     oc.absoluteZAxisTolerance = 0.3;
     goal.orientationConstraints.push_back(oc);
 
-    const PoseGoalRegion region = PoseGoal::regionFromConstraints(goal, *p.model, q, "req.yaml: goal_constraints[0]");
+    const PoseGoalRegion region =
+        PoseGoal::regionFromConstraints(goal, *p.model, q, "req.yaml: goal_constraints[0]");
     CHECK(region.link == "panda_hand");
     CHECK(region.shape == PoseGoalRegion::Shape::Box);
     CHECK(region.halfExtents.isApprox(Eigen::Vector3d(0.01, 0.02, 0.03)));
@@ -129,7 +129,8 @@ TEST_CASE("PoseGoal regions from MoveIt constraints", "[roots][posegoal]")
     }
     catch (const InputError& e)
     {
-        CHECK(e.where() == "req.yaml: goal_constraints[0].position_constraints[0].constraint_region.primitives[0].type");
+        CHECK(e.where() ==
+              "req.yaml: goal_constraints[0].position_constraints[0].constraint_region.primitives[0].type");
     }
     GoalConstraints otherLink = goal;
     otherLink.orientationConstraints[0].linkName = "panda_link7";
@@ -150,7 +151,8 @@ TEST_CASE("RRTConnect solves a Panda pose goal in free space through PoseGoal", 
     ompl::geometric::RRTConnect planner(p.si);
     planner.setProblemDefinition(pdef);
     planner.setup();
-    const ompl::base::PlannerStatus status = planner.solve(ompl::base::timedPlannerTerminationCondition(10.0));
+    const ompl::base::PlannerStatus status =
+        planner.solve(ompl::base::timedPlannerTerminationCondition(10.0));
     REQUIRE(status == ompl::base::PlannerStatus::EXACT_SOLUTION);
     const auto path = pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
     CHECK(goal->isSatisfied(path->getStates().back()));

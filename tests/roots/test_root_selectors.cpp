@@ -1,15 +1,14 @@
 // GoalRootSelector, FixedRootSelector and NoRootSelector on a 2D unit square with a disc obstacle.
 
-#include <catch2/catch.hpp>
-
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/goals/GoalStates.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
-
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/roots/FixedRootSelector.h>
 #include <ompl_mgs/roots/GoalRootSelector.h>
 #include <ompl_mgs/roots/NoRootSelector.h>
+
+#include <catch2/catch.hpp>
 
 namespace ob = ompl::base;
 

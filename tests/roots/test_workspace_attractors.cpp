@@ -1,12 +1,11 @@
 // Algorithm 2 on hand-made grids: depths, backward attractors, forward rollout.
 
-#include <catch2/catch.hpp>
-
-#include <algorithm>
-#include <string>
-
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/roots/WorkspaceAttractors.h>
+
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <string>
 
 using ompl_mgs::OccupancyGrid2D;
 using ompl_mgs::OccupancyGrid3D;
@@ -26,7 +25,10 @@ namespace
         return grid;
     }
 
-    std::size_t at(const OccupancyGrid2D& g, int x, int y) { return g.index({x, y}); }
+    std::size_t at(const OccupancyGrid2D& g, int x, int y)
+    {
+        return g.index({x, y});
+    }
 
     std::vector<std::size_t> cells(const OccupancyGrid2D& g, const std::vector<std::pair<int, int>>& xy)
     {
@@ -61,8 +63,9 @@ TEST_CASE("One wall: a single branching point behind the wall's end", "[roots][a
     WorkspaceAttractors field(grid);
     field.computeBackward(at(grid, 0, 1));
     CHECK(depthMap(grid, field) == "11234\n01#34\n11#44\n");
-    // (4,2) is first reached from (3,2), but its greedy predecessor toward the goal is (3,1) (squared distance
-    // 9 < 10): (3,2) is a branching point. (4,1) also gets (3,2). (3,0) and (4,0) come from (3,1) and inherit G.
+    // (4,2) is first reached from (3,2), but its greedy predecessor toward the goal is (3,1) (squared
+    // distance 9 < 10): (3,2) is a branching point. (4,1) also gets (3,2). (3,0) and (4,0) come from (3,1)
+    // and inherit G.
     CHECK(field.backwardAttractors() == cells(grid, {{3, 2}}));
     CHECK(field.attractorOf(at(grid, 4, 2)) == at(grid, 3, 2));
     CHECK(field.attractorOf(at(grid, 4, 1)) == at(grid, 3, 2));
@@ -89,13 +92,15 @@ TEST_CASE("One wall: a single branching point behind the wall's end", "[roots][a
     SECTION("an occupied start or goal moves to the nearest free or reached cell")
     {
         WorkspaceAttractors moved(grid);
-        moved.computeBackward(at(grid, 2, 1));  // occupied: nearest free by squared distance, then index: (1,1)
+        moved.computeBackward(
+            at(grid, 2, 1));  // occupied: nearest free by squared distance, then index: (1,1)
         CHECK(moved.goalCell() == at(grid, 1, 1));
         CHECK(moved.rollout(at(grid, 2, 0)).front() == at(grid, 1, 0));
     }
 }
 
-TEST_CASE("L-shaped obstacle around the goal: one attractor at the corner of the long way round", "[roots][attractors]")
+TEST_CASE("L-shaped obstacle around the goal: one attractor at the corner of the long way round",
+          "[roots][attractors]")
 {
     // y=5  . . . . . .
     // y=4  . . . . . .
@@ -126,7 +131,8 @@ TEST_CASE("L-shaped obstacle around the goal: one attractor at the corner of the
     CHECK(field.forwardAttractors(at(grid, 0, 5)) == cells(grid, {{0, 4}, {2, 2}}));
 }
 
-TEST_CASE("Box with one opening: an attractor just inside the opening and one outside it", "[roots][attractors]")
+TEST_CASE("Box with one opening: an attractor just inside the opening and one outside it",
+          "[roots][attractors]")
 {
     // y=6  . . . . . . .
     // y=5  . # # # # # .
@@ -150,8 +156,18 @@ TEST_CASE("Box with one opening: an attractor just inside the opening and one ou
         CHECK(field.attractorOf(at(grid, xy.first, xy.second)) == at(grid, 6, 3));
     CHECK(field.attractorOf(at(grid, 3, 4)) == at(grid, 0, 0));
     // From the back of the box: to the opening, out, down the right side, along the bottom.
-    CHECK(field.rollout(at(grid, 2, 3)) == cells(grid, {{2, 3}, {3, 3}, {4, 3}, {5, 3}, {6, 2}, {6, 1}, {5, 0},
-                                                        {4, 0}, {3, 0}, {2, 0}, {1, 0}, {0, 0}}));
+    CHECK(field.rollout(at(grid, 2, 3)) == cells(grid, {{2, 3},
+                                                        {3, 3},
+                                                        {4, 3},
+                                                        {5, 3},
+                                                        {6, 2},
+                                                        {6, 1},
+                                                        {5, 0},
+                                                        {4, 0},
+                                                        {3, 0},
+                                                        {2, 0},
+                                                        {1, 0},
+                                                        {0, 0}}));
     CHECK(field.forwardAttractors(at(grid, 2, 3)) == cells(grid, {{4, 3}, {0, 0}}));
     CHECK(field.forwardAttractors(at(grid, 6, 6)) == cells(grid, {{6, 3}, {0, 0}}));
     SECTION("a start inside a sealed pocket rolls out from the nearest reached cell")

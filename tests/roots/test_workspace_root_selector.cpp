@@ -1,9 +1,9 @@
 // WorkspaceRootSelector and the task-space heuristics on a Panda with a wall.
 
-#include <catch2/catch.hpp>
-
 #include <ompl_mgs/roots/TaskSpaceHeuristics.h>
 #include <ompl_mgs/roots/WorkspaceRootSelector.h>
+
+#include <catch2/catch.hpp>
 
 #include "PandaWallProblem.h"
 
@@ -16,7 +16,8 @@ namespace
         return WorkspaceRootSelector(p.model, p.group, p.checker->mapping(), workspaceObstacles(*p.world));
     }
 
-    bool sameStates(const std::vector<ompl::base::ScopedState<>>& a, const std::vector<ompl::base::ScopedState<>>& b)
+    bool sameStates(const std::vector<ompl::base::ScopedState<>>& a,
+                    const std::vector<ompl::base::ScopedState<>>& b)
     {
         if (a.size() != b.size())
             return false;

@@ -11,15 +11,14 @@
 // further out is frozen for that iteration (its column zeroed, the step recomputed), so the others keep
 // reducing the error instead of the step being eaten by the clamp. Deterministic: no randomness at all.
 
+#include <ompl_mgs/robot/RobotModel.h>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cstddef>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
-
-#include <ompl_mgs/robot/RobotModel.h>
 
 namespace ompl_mgs
 {
@@ -30,8 +29,8 @@ namespace ompl_mgs
         double orientationTolerance{1e-2};  ///< radians (full-pose solves only)
         double damping{0.1};                ///< lambda of the damped least squares
         double maxJointStep{0.2};           ///< largest change of one variable per iteration (rad or m)
-        double maxPositionStep{0.1};        ///< task-space position error used per iteration is clamped to this
-        double maxRotationStep{0.5};        ///< same for the rotation error (rad)
+        double maxPositionStep{0.1};  ///< task-space position error used per iteration is clamped to this
+        double maxRotationStep{0.5};  ///< same for the rotation error (rad)
         /// Gain of the null-space motion toward the middle of each joint range (0 = none).
         double limitAvoidanceGain{0.3};
     };
@@ -46,11 +45,12 @@ namespace ompl_mgs
 
     class DifferentialIK
     {
-    public:
+      public:
         /// tipLink "" = the group's tip link; pointInTip is the controlled point in the tip link's frame.
         /// Throws InputError for an unknown link or a group without variables.
         DifferentialIK(std::shared_ptr<const RobotModel> model, const PlanningGroup& group,
-                       const std::string& tipLink = "", const Eigen::Vector3d& pointInTip = Eigen::Vector3d::Zero(),
+                       const std::string& tipLink = "",
+                       const Eigen::Vector3d& pointInTip = Eigen::Vector3d::Zero(),
                        DifferentialIKOptions options = DifferentialIKOptions());
 
         /// Moves the controlled point to target (position only). positions: full robot positions
@@ -70,7 +70,7 @@ namespace ompl_mgs
         const std::shared_ptr<const RobotModel>& model() const { return model_; }
         const std::vector<int>& variables() const { return variables_; }
 
-    private:
+      private:
         DifferentialIKResult solve(const Eigen::Isometry3d& target, bool withOrientation, double* positions);
 
         std::shared_ptr<const RobotModel> model_;

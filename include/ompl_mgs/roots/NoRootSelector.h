@@ -1,5 +1,6 @@
 #pragma once
-// No intermediate roots: MGS then runs the anchor search alone (plus goal roots if another selector adds them).
+// No intermediate roots: MGS then runs the anchor search alone (plus goal roots if another selector adds
+// them).
 
 #include <ompl_mgs/roots/RootSelector.h>
 
@@ -7,7 +8,7 @@ namespace ompl_mgs
 {
     class NoRootSelector : public RootSelector
     {
-    public:
+      public:
         std::string name() const override { return "none"; }
         std::vector<ompl::base::ScopedState<>> selectRoots(const RootRequest& request) override;
     };

@@ -1,15 +1,15 @@
 #pragma once
-// Occupancy from FCL obstacles (paper appendix "Root Selection": voxels marked occupied near obstacle geometry,
-// obstacles inflated by the gripper's size). Only the cells inside each obstacle's inflated world AABB are tested.
+// Occupancy from FCL obstacles (paper appendix "Root Selection": voxels marked occupied near obstacle
+// geometry, obstacles inflated by the gripper's size). Only the cells inside each obstacle's inflated world
+// AABB are tested.
 
-#include <memory>
-#include <vector>
-
-#include <Eigen/Geometry>
 #include <fcl/geometry/collision_geometry.h>
-
 #include <ompl_mgs/roots/OccupancyGrid2D.h>
 #include <ompl_mgs/roots/OccupancyGrid3D.h>
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <vector>
 
 namespace ompl_mgs
 {
@@ -29,11 +29,12 @@ namespace ompl_mgs
     /// one (the second test only matters when inflation is below half the cell diagonal). Cells are only ever
     /// set, never cleared, so several calls accumulate. Throws InputError for a null geometry or a negative
     /// inflation.
-    void voxelizeObstacles(const std::vector<WorkspaceObstacle>& obstacles, double inflation, OccupancyGrid3D& grid);
+    void voxelizeObstacles(const std::vector<WorkspaceObstacle>& obstacles, double inflation,
+                           OccupancyGrid3D& grid);
 
     /// 2D: a cell is occupied when an obstacle comes within `inflation` of the vertical segment
-    /// [zMin, zMax] above its centre, or intersects the cell's column of that height (obstacles projected onto
-    /// x-y within the height band). Throws InputError for zMax <= zMin.
+    /// [zMin, zMax] above its centre, or intersects the cell's column of that height (obstacles projected
+    /// onto x-y within the height band). Throws InputError for zMax <= zMin.
     void voxelizeObstacles(const std::vector<WorkspaceObstacle>& obstacles, double inflation, double zMin,
                            double zMax, OccupancyGrid2D& grid);
 

@@ -1,18 +1,17 @@
 #pragma once
-// A 2D grid over an axis-aligned rectangle of the x-y plane (for x-y-theta navigation): cells indexed x fastest.
-// Cell (i, j) covers [lower + (i, j) * resolution, lower + (i + 1, j + 1) * resolution).
+// A 2D grid over an axis-aligned rectangle of the x-y plane (for x-y-theta navigation): cells indexed x
+// fastest. Cell (i, j) covers [lower + (i, j) * resolution, lower + (i + 1, j + 1) * resolution).
 
+#include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace ompl_mgs
 {
     class OccupancyGrid2D
     {
-    public:
+      public:
         /// Throws InputError for a non-positive resolution, an empty rectangle or more than 2^31 cells.
         OccupancyGrid2D(const Eigen::Vector2d& lower, const Eigen::Vector2d& upper, double resolution);
 
@@ -45,7 +44,7 @@ namespace ompl_mgs
         std::size_t occupiedCount() const;
         const std::vector<std::uint8_t>& occupancy() const { return occupied_; }
 
-    private:
+      private:
         Eigen::Vector2d lower_;
         double resolution_;
         Eigen::Vector2i size_;

@@ -2,17 +2,16 @@
 // A 3D voxel grid over an axis-aligned box of the workspace: cells indexed x fastest, then y, then z.
 // Cell (i, j, k) covers [lower + (i, j, k) * resolution, lower + (i + 1, j + 1, k + 1) * resolution).
 
+#include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace ompl_mgs
 {
     class OccupancyGrid3D
     {
-    public:
+      public:
         /// Cells cover [lower, upper] (the upper side rounded up to whole cells). Throws InputError for a
         /// non-positive resolution, an empty box or more than 2^31 cells.
         OccupancyGrid3D(const Eigen::Vector3d& lower, const Eigen::Vector3d& upper, double resolution);
@@ -50,7 +49,7 @@ namespace ompl_mgs
         std::size_t occupiedCount() const;
         const std::vector<std::uint8_t>& occupancy() const { return occupied_; }
 
-    private:
+      private:
         Eigen::Vector3d lower_;
         double resolution_;
         Eigen::Vector3i size_;

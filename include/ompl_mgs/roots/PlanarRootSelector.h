@@ -6,14 +6,13 @@
 // from the goal for those nearer the goal. Invalid configurations are dropped; k-means cuts to the budget.
 // The goal must be given as states (the first one is the BFS root).
 
-#include <optional>
-#include <vector>
-
-#include <Eigen/Geometry>
-
 #include <ompl_mgs/roots/ObstacleVoxelizer.h>
 #include <ompl_mgs/roots/RootSelector.h>
 #include <ompl_mgs/roots/WorkspaceAttractors.h>
+
+#include <Eigen/Geometry>
+#include <optional>
+#include <vector>
 
 namespace ompl_mgs
 {
@@ -34,7 +33,7 @@ namespace ompl_mgs
 
     class PlanarRootSelector : public RootSelector
     {
-    public:
+      public:
         /// One x-y attractor of the last selection and what became of it.
         struct Record
         {
@@ -56,7 +55,7 @@ namespace ompl_mgs
         const OccupancyGrid2D* grid() const { return grid_.get(); }
         const std::vector<Record>& attractors() const { return records_; }
 
-    private:
+      private:
         void buildGrid(const Eigen::Vector2d& start, const Eigen::Vector2d& goal);
 
         std::vector<WorkspaceObstacle> obstacles_;

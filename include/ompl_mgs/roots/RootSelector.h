@@ -1,16 +1,17 @@
 #pragma once
 // Root selection for Multi-Graph Search (paper: Algorithm 1, line "GetRoots"; Algorithm 2).
-// A RootSelector proposes the configurations the connect searches grow from. The anchor search is always rooted
-// at the start, so a selector never returns the start and never more than RootRequest::maxRoots states.
+// A RootSelector proposes the configurations the connect searches grow from. The anchor search is always
+// rooted at the start, so a selector never returns the start and never more than RootRequest::maxRoots
+// states.
+
+#include <ompl/base/Goal.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/SpaceInformation.h>
 
 #include <cstddef>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <ompl/base/Goal.h>
-#include <ompl/base/ScopedState.h>
-#include <ompl/base/SpaceInformation.h>
 
 namespace ompl_mgs
 {
@@ -29,22 +30,22 @@ namespace ompl_mgs
     /// What the last selectRoots() call did, for the planner to report as run properties.
     struct RootSelectionStats
     {
-        double seconds{0.0};                ///< wall time of the whole selection
-        double gridSeconds{0.0};            ///< of which building the occupancy grid (0 when cached)
-        double bfsSeconds{0.0};             ///< of which the backward BFS and forward rollout
-        double ikSeconds{0.0};              ///< of which differential IK and validity checks
-        std::size_t attractorsFound{0};     ///< workspace attractors (backward and forward, deduplicated)
-        std::size_t forwardAttractors{0};   ///< of which collected by the forward rollout
-        std::size_t ikFailures{0};          ///< attractors dropped because differential IK did not converge
+        double seconds{0.0};               ///< wall time of the whole selection
+        double gridSeconds{0.0};           ///< of which building the occupancy grid (0 when cached)
+        double bfsSeconds{0.0};            ///< of which the backward BFS and forward rollout
+        double ikSeconds{0.0};             ///< of which differential IK and validity checks
+        std::size_t attractorsFound{0};    ///< workspace attractors (backward and forward, deduplicated)
+        std::size_t forwardAttractors{0};  ///< of which collected by the forward rollout
+        std::size_t ikFailures{0};         ///< attractors dropped because differential IK did not converge
         std::size_t invalidConfigurations{0};  ///< attractors dropped because the IK answer was invalid
-        std::size_t attractorsValid{0};     ///< attractors mapped to valid configurations
-        std::size_t goalRoots{0};           ///< roots that are goal states
-        std::size_t rootsReturned{0};       ///< size of the answer
+        std::size_t attractorsValid{0};        ///< attractors mapped to valid configurations
+        std::size_t goalRoots{0};              ///< roots that are goal states
+        std::size_t rootsReturned{0};          ///< size of the answer
     };
 
     class RootSelector
     {
-    public:
+      public:
         virtual ~RootSelector() = default;
         virtual std::string name() const = 0;
         /// Valid configurations of request.si's space, in a deterministic order; never more than maxRoots.
@@ -52,7 +53,7 @@ namespace ompl_mgs
         /// Counts and timing of the last selectRoots() call (zeros for selectors that compute nothing).
         virtual RootSelectionStats lastStats() const { return stats_; }
 
-    protected:
+      protected:
         RootSelectionStats stats_;
     };
 

@@ -6,25 +6,24 @@
 //  - WorkspaceDistanceHeuristic: the BFS workspace distance of that point (Algorithm 2's depths).
 // None allocates per call. The provider keeps scratch buffers: use one provider per thread.
 
-#include <memory>
-#include <string>
-#include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 #include <ompl/base/State.h>
 #include <ompl/base/StateSpace.h>
-
 #include <ompl_mgs/lattice/TaskSpaceProvider.h>
 #include <ompl_mgs/robot/GroupStateSpace.h>
 #include <ompl_mgs/robot/RobotModel.h>
 #include <ompl_mgs/roots/WorkspaceDistanceField.h>
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <memory>
+#include <string>
+#include <vector>
+
 namespace ompl_mgs
 {
     class EndEffectorPositionProvider : public TaskSpaceProvider
     {
-    public:
+      public:
         /// space: the group's state space (makeGroupStateSpace); tipLink "" = the group's tip link.
         /// Throws InputError for an unknown link.
         EndEffectorPositionProvider(std::shared_ptr<const RobotModel> model, const PlanningGroup& group,
@@ -41,7 +40,7 @@ namespace ompl_mgs
         int tipLinkIndex() const { return tip_; }
         const Eigen::Vector3d& pointInTip() const { return pointInTip_; }
 
-    private:
+      private:
         std::shared_ptr<const RobotModel> model_;
         GroupStateMapping mapping_;
         ompl::base::StateSpacePtr space_;
@@ -53,31 +52,34 @@ namespace ompl_mgs
 
     class EndEffectorDistanceHeuristic
     {
-    public:
+      public:
         EndEffectorDistanceHeuristic(std::shared_ptr<const EndEffectorPositionProvider> provider,
                                      const Eigen::Vector3d& goalPosition)
-          : provider_(std::move(provider)), goal_(goalPosition)
+            : provider_(std::move(provider)), goal_(goalPosition)
         {
         }
-        double operator()(const ompl::base::State* state) const { return ((*provider_)(state) - goal_).norm(); }
+        double operator()(const ompl::base::State* state) const { return ((*provider_)(state)-goal_).norm(); }
         const Eigen::Vector3d& goalPosition() const { return goal_; }
 
-    private:
+      private:
         std::shared_ptr<const EndEffectorPositionProvider> provider_;
         Eigen::Vector3d goal_;
     };
 
     class WorkspaceDistanceHeuristic
     {
-    public:
+      public:
         WorkspaceDistanceHeuristic(std::shared_ptr<const EndEffectorPositionProvider> provider,
                                    std::shared_ptr<const WorkspaceDistanceField> field)
-          : provider_(std::move(provider)), field_(std::move(field))
+            : provider_(std::move(provider)), field_(std::move(field))
         {
         }
-        double operator()(const ompl::base::State* state) const { return field_->distance((*provider_)(state)); }
+        double operator()(const ompl::base::State* state) const
+        {
+            return field_->distance((*provider_)(state));
+        }
 
-    private:
+      private:
         std::shared_ptr<const EndEffectorPositionProvider> provider_;
         std::shared_ptr<const WorkspaceDistanceField> field_;
     };

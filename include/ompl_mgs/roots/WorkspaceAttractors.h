@@ -2,15 +2,16 @@
 // Workspace attractors by backward BFS (paper: Algorithm 2; appendix "Backward and Forward Attractors").
 //
 // The BFS runs from the goal cell over free cells, 26-connected in 3D (8 in 2D), uniform cost, so a cell's
-// depth is its BFS distance in steps. Every reached cell carries an attractor. When a cell w' is first reached
-// from its BFS parent w (whose attractor is a), its greedy predecessor toward a is computed over Pred(w'): the
-// reached neighbours of w' with a smaller depth. If the greedy predecessor is not w, w is a branching point: w
-// becomes w''s attractor and is recorded (once, in discovery order); otherwise w' inherits a.
+// depth is its BFS distance in steps. Every reached cell carries an attractor. When a cell w' is first
+// reached from its BFS parent w (whose attractor is a), its greedy predecessor toward a is computed over
+// Pred(w'): the reached neighbours of w' with a smaller depth. If the greedy predecessor is not w, w is a
+// branching point: w becomes w''s attractor and is recorded (once, in discovery order); otherwise w' inherits
+// a.
 //
 // Tie-break (greedy predecessor and forward rollout): the smallest squared Euclidean distance in whole cells
 // (exact integer arithmetic); among equals the BFS parent w if it is one of them, else the first in the fixed
-// neighbour order. The neighbour order is: face neighbours, then edge neighbours, then corner neighbours, each
-// group sorted by (dz, dy, dx) ascending. The BFS pushes neighbours in this order too.
+// neighbour order. The neighbour order is: face neighbours, then edge neighbours, then corner neighbours,
+// each group sorted by (dz, dy, dx) ascending. The BFS pushes neighbours in this order too.
 //
 // Forward rollout: from the start cell, repeatedly step to the neighbour one step shallower, choosing the one
 // nearest the current cell's attractor (same tie-break), until the goal cell; the attractors of the visited
@@ -20,20 +21,19 @@
 // Occupied start or goal cells: the goal is moved to the nearest free cell and the start to the nearest
 // reached cell (smallest squared distance, then smallest cell index).
 
+#include <ompl_mgs/roots/OccupancyGrid2D.h>
+#include <ompl_mgs/roots/OccupancyGrid3D.h>
+
+#include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
-
-#include <Eigen/Core>
-
-#include <ompl_mgs/roots/OccupancyGrid2D.h>
-#include <ompl_mgs/roots/OccupancyGrid3D.h>
 
 namespace ompl_mgs
 {
     class WorkspaceAttractors
     {
-    public:
+      public:
         static constexpr int UNREACHED = -1;
 
         /// 26-connected over the grid's free cells (the occupancy is copied).
@@ -41,8 +41,8 @@ namespace ompl_mgs
         /// 8-connected over the grid's free cells.
         explicit WorkspaceAttractors(const OccupancyGrid2D& grid);
 
-        /// The backward BFS from goalCell. Throws InputError when goalCell is outside the grid or every cell is
-        /// occupied.
+        /// The backward BFS from goalCell. Throws InputError when goalCell is outside the grid or every cell
+        /// is occupied.
         void computeBackward(std::size_t goalCell);
 
         /// The cell the BFS started from (goalCell, or the nearest free cell when goalCell was occupied).
@@ -63,7 +63,8 @@ namespace ompl_mgs
 
         /// The free cell nearest to cell (itself when free). Throws InputError when every cell is occupied.
         std::size_t nearestFreeCell(std::size_t cell) const;
-        /// The reached cell nearest to cell (itself when reached). Throws InputError before computeBackward().
+        /// The reached cell nearest to cell (itself when reached). Throws InputError before
+        /// computeBackward().
         std::size_t nearestReachedCell(std::size_t cell) const;
 
         std::size_t cellCount() const { return occupied_.size(); }
@@ -79,7 +80,7 @@ namespace ompl_mgs
         /// Neighbour offsets in the fixed order described above.
         const std::vector<Eigen::Vector3i>& neighbourOffsets() const { return offsets_; }
 
-    private:
+      private:
         void initialise(const Eigen::Vector3i& size, const std::vector<std::uint8_t>& occupancy, bool planar);
         bool inside(const Eigen::Vector3i& c) const
         {
@@ -88,8 +89,8 @@ namespace ompl_mgs
                    static_cast<unsigned>(c.y()) < static_cast<unsigned>(size_.y()) &&
                    static_cast<unsigned>(c.z()) < static_cast<unsigned>(size_.z());
         }
-        /// The neighbour of `cell` with depth `wantedDepth` nearest to `target`, preferring `preferred` on ties;
-        /// returns cellCount() when there is none.
+        /// The neighbour of `cell` with depth `wantedDepth` nearest to `target`, preferring `preferred` on
+        /// ties; returns cellCount() when there is none.
         std::size_t greedyNeighbour(std::size_t cell, int wantedDepth, std::size_t target,
                                     std::size_t preferred) const;
         /// Same with the coordinates of cell and target already known (the BFS's inner loop).

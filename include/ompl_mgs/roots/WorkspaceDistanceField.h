@@ -4,19 +4,18 @@
 // reached cell plus the steps to it, ignoring occupancy; points outside the grid add their distance to the
 // nearest grid cell. Immutable once built, so it can be shared by several heuristics and threads.
 
-#include <cstdint>
-#include <vector>
-
-#include <Eigen/Core>
-
 #include <ompl_mgs/roots/OccupancyGrid3D.h>
 #include <ompl_mgs/roots/WorkspaceAttractors.h>
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
 
 namespace ompl_mgs
 {
     class WorkspaceDistanceField
     {
-    public:
+      public:
         /// attractors must have run computeBackward() on a field of this grid.
         WorkspaceDistanceField(const OccupancyGrid3D& grid, const WorkspaceAttractors& attractors);
 
@@ -26,7 +25,7 @@ namespace ompl_mgs
         /// The filled depth of a cell in steps.
         std::int32_t steps(std::size_t cell) const { return steps_[cell]; }
 
-    private:
+      private:
         Eigen::Vector3d lower_;
         double resolution_;
         Eigen::Vector3i size_;

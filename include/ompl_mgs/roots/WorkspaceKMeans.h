@@ -7,11 +7,10 @@
 // assignment changes or maxIterations. Ties go to the lower index everywhere. An empty cluster is re-seeded
 // with the point farthest from its centroid.
 
+#include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace ompl_mgs
 {
@@ -26,8 +25,8 @@ namespace ompl_mgs
 
     /// Clusters points into min(k, points.size()) clusters. With k >= points.size() every point is its own
     /// representative. Same input, same seed: same result, bit for bit.
-    KMeansResult workspaceKMeans(const std::vector<Eigen::Vector3d>& points, std::size_t k, std::uint32_t seed,
-                                 std::size_t maxIterations = 100);
+    KMeansResult workspaceKMeans(const std::vector<Eigen::Vector3d>& points, std::size_t k,
+                                 std::uint32_t seed, std::size_t maxIterations = 100);
 
     /// A double in [0, 1) from two draws of a 32-bit Mersenne Twister (53 random bits), portable.
     double uniformUnit(std::uint32_t high, std::uint32_t low);

@@ -17,13 +17,6 @@
 // The distance field of the last selection (BFS depths) is available for the workspace heuristic, and the
 // counts and times of each stage in lastStats().
 
-#include <memory>
-#include <optional>
-#include <string>
-#include <vector>
-
-#include <Eigen/Geometry>
-
 #include <ompl_mgs/robot/DifferentialIK.h>
 #include <ompl_mgs/robot/GroupStateSpace.h>
 #include <ompl_mgs/robot/RobotModel.h>
@@ -32,6 +25,12 @@
 #include <ompl_mgs/roots/WorkspaceAttractors.h>
 #include <ompl_mgs/roots/WorkspaceDistanceField.h>
 #include <ompl_mgs/scene/CollisionWorld.h>
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
 
 namespace ompl_mgs
 {
@@ -54,8 +53,8 @@ namespace ompl_mgs
         Eigen::Vector3d position;  ///< cell centre
         bool forward;              ///< collected by the forward rollout (not a backward attractor)
         bool ikSucceeded;
-        bool valid;                ///< IK succeeded and the configuration is valid
-        bool root;                 ///< handed out as a root
+        bool valid;  ///< IK succeeded and the configuration is valid
+        bool root;   ///< handed out as a root
     };
 
     /// The obstacles of a collision world, for the voxeliser.
@@ -63,7 +62,7 @@ namespace ompl_mgs
 
     class WorkspaceRootSelector : public RootSelector
     {
-    public:
+      public:
         /// mapping: between the group's states and full positions (joints outside the group at their start
         /// values). tipLink "" = the group's tip. Throws InputError for an unknown link or bad settings.
         WorkspaceRootSelector(std::shared_ptr<const RobotModel> model, const PlanningGroup& group,
@@ -90,7 +89,7 @@ namespace ompl_mgs
         const Eigen::Vector3d& goalPosition() const { return goalPosition_; }
         const WorkspaceRootSettings& settings() const { return settings_; }
 
-    private:
+      private:
         std::shared_ptr<const RobotModel> model_;
         PlanningGroup group_;
         GroupStateMapping mapping_;

@@ -11,21 +11,20 @@
 // distanceGoal: the distance of the point outside the region (metres) plus the norm of the orientation
 // components beyond their tolerances (radians); zero exactly when satisfied.
 
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl_mgs/robot/DifferentialIK.h>
+#include <ompl_mgs/robot/GroupStateSpace.h>
+#include <ompl_mgs/robot/RobotModel.h>
+#include <ompl_mgs/scene/MotionPlanRequest.h>
+#include <ompl_mgs/scene/ProblemContext.h>
+
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <memory>
 #include <mutex>
 #include <random>
 #include <string>
 #include <vector>
-
-#include <Eigen/Geometry>
-#include <ompl/base/goals/GoalSampleableRegion.h>
-
-#include <ompl_mgs/robot/DifferentialIK.h>
-#include <ompl_mgs/robot/GroupStateSpace.h>
-#include <ompl_mgs/robot/RobotModel.h>
-#include <ompl_mgs/scene/MotionPlanRequest.h>
-#include <ompl_mgs/scene/ProblemContext.h>
 
 namespace ompl_mgs
 {
@@ -42,7 +41,7 @@ namespace ompl_mgs
         /// Pose of the position region in the planning frame (its centre is the target position).
         Eigen::Isometry3d regionPose{Eigen::Isometry3d::Identity()};
         Shape shape{Shape::Sphere};
-        double radius{0.005};                                     ///< Sphere
+        double radius{0.005};                                           ///< Sphere
         Eigen::Vector3d halfExtents{Eigen::Vector3d::Constant(0.005)};  ///< Box, in the region frame
         bool orientationConstrained{false};
         Eigen::Quaterniond orientation{Eigen::Quaterniond::Identity()};  ///< target orientation of the link
@@ -59,7 +58,7 @@ namespace ompl_mgs
 
     class PoseGoal : public ompl::base::GoalSampleableRegion
     {
-    public:
+      public:
         /// start: the first IK seed (a state of si's space). mapping gives the joints outside the group.
         /// Throws InputError for an unknown link or a degenerate region.
         PoseGoal(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<const RobotModel> model,
@@ -87,7 +86,7 @@ namespace ompl_mgs
                                                     const std::vector<double>& startPositions,
                                                     const std::string& where);
 
-    private:
+      private:
         /// Runs IK from the next seeds until one more goal state is found or the attempts run out.
         bool findNext() const;
         double positionExcess(const Eigen::Vector3d& p) const;
