@@ -244,7 +244,12 @@ int main(int argc, char** argv)
         std::cout << "MGS: " << mgsStatus.asString() << ", expansions " << st.expansions << " (anchor "
                   << st.anchorExpansions << ", connect " << st.connectExpansions << "), merges " << st.merges
                   << ", cost " << search.solutionCost() << "\n";
-        std::cout << "WAStar: " << waStatus.asString() << ", expansions " << wastar.expansions() << "\n";
+        const double waCost = waProblem->hasExactSolution()
+                                  ? (uniform ? double(waProblem->getSolutionPath()->as<og::PathGeometric>()->getStateCount() - 1)
+                                             : waProblem->getSolutionPath()->as<og::PathGeometric>()->length())
+                                  : 0.0;
+        std::cout << "WAStar: " << waStatus.asString() << ", expansions " << wastar.expansions() << ", cost " << waCost
+                  << "\n";
         std::cout << "MGS expansions " << st.expansions << "\nWAStar expansions " << wastar.expansions() << "\n";
         return mgsStatus == ob::PlannerStatus::EXACT_SOLUTION && waStatus == ob::PlannerStatus::EXACT_SOLUTION ? 0 : 1;
     }
