@@ -467,3 +467,27 @@ TEST_CASE("Bad input to the context is an InputError naming file and field", "[s
     CHECK(inputError([&] { ProblemContext::load(files); }).find("/nonexistent/robot.urdf") !=
           std::string::npos);
 }
+
+TEST_CASE("Cylinder and cone dimensions follow MoveIt's order (height, radius)", "[scene][checker]")
+{
+    // The arm lies along x at zero: link3 spans x in [1.0, 1.4], y in [-0.05, 0.05], z in [0.06, 0.16].
+    const auto clearanceWith = [](SolidPrimitive primitive, const Eigen::Vector3d& centre)
+    {
+        PlanningScene scene;
+        SceneObject object;
+        object.id = "shape";
+        object.primitives.push_back(std::move(primitive));
+        Pose at;
+        at.position = centre;
+        object.primitivePoses.push_back(at);
+        scene.objects.push_back(object);
+        const auto ctx = context(scene, armRequest("arm", {0.0, 0.0, 0.0}));
+        return ctx->checker->clearance(ctx->start.get());
+    };
+    // A vertical pole (height 1, radius 0.05) 0.2 m to the side of link3: 0.2 - 0.05 - 0.05.
+    CHECK(clearanceWith({SolidPrimitive::Type::Cylinder, {1.0, 0.05}}, {1.2, 0.2, 0.11}) ==
+          Approx(0.1).margin(1e-6));
+    // A cone (height 0.4, radius 0.1) whose base is 1 cm above link3's top face.
+    CHECK(clearanceWith({SolidPrimitive::Type::Cone, {0.4, 0.1}}, {1.2, 0.0, 0.16 + 0.01 + 0.2}) ==
+          Approx(0.01).margin(1e-5));
+}
