@@ -1,24 +1,24 @@
 // mgs_benchmark: runs a benchmark configuration (MGS against OMPL's planners) through ompl::tools::Benchmark,
 // one OMPL log per query, then OMPL's SQLite database and plots. See docs/benchmark.md.
 
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/benchmark/BenchmarkConfig.h>
 #include <ompl_mgs/benchmark/BenchmarkSession.h>
 #include <ompl_mgs/planners/MGS.h>
 #include <ompl_mgs/planners/PlannerRegistry.h>
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
-#include <ompl/util/Console.h>
-#include <ompl/util/RandomNumbers.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
-#include <unistd.h>
 
 int main(int argc, char** argv)
 {
-    CLI::App app{"Benchmarks MGS and OMPL planners on the queries of a configuration file (docs/benchmark.md)."};
+    CLI::App app{
+        "Benchmarks MGS and OMPL planners on the queries of a configuration file (docs/benchmark.md)."};
     std::string configPath;
     ompl_mgs::SessionOptions options;
     double timeLimit = 0.0;
@@ -32,7 +32,8 @@ int main(int argc, char** argv)
     auto* timeOption = app.add_option("--time", timeLimit, "time limit per run, seconds");
     auto* runsOption = app.add_option("--runs", runs, "runs per planner and query");
     app.add_option("--planners", planners, "comma-separated planner labels to run (default: all)");
-    app.add_option("--problems", options.problemsPerScenario, "first N queries of each scenario (default: all)");
+    app.add_option("--problems", options.problemsPerScenario,
+                   "first N queries of each scenario (default: all)");
     app.add_option("--shard", shard, "I/N: run queries I, I+N, I+2N, ... (0 <= I < N)");
     app.add_flag("--no-resume", noResume, "run every query again even when its log exists");
     app.add_flag("--no-statistics", noStatistics, "do not make the database and plots at the end");
@@ -74,9 +75,8 @@ int main(int argc, char** argv)
 
         ompl_mgs::PlannerRegistry registry = ompl_mgs::PlannerRegistry::withDefaults();
         if (!registry.contains("MGS"))
-            registry.add("MGS", [](const ompl::base::SpaceInformationPtr& si) {
-                return std::make_shared<ompl_mgs::MGS>(si);
-            });
+            registry.add("MGS", [](const ompl::base::SpaceInformationPtr& si)
+                         { return std::make_shared<ompl_mgs::MGS>(si); });
         ompl_mgs::BenchmarkSession session(std::move(config), std::move(options), std::move(registry));
         std::cerr << "mgs_benchmark: " << session.queries().size() << " queries x "
                   << session.config().planners.size() << " planners x " << session.config().runs << " runs, "
@@ -92,8 +92,9 @@ int main(int argc, char** argv)
         {
             if (summary.statisticsStatus != 0)
             {
-                std::cerr << "mgs_benchmark: ompl_benchmark_statistics failed (status " << summary.statisticsStatus
-                          << "), see " << summary.outputFolder << "/statistics.log" << std::endl;
+                std::cerr << "mgs_benchmark: ompl_benchmark_statistics failed (status "
+                          << summary.statisticsStatus << "), see " << summary.outputFolder
+                          << "/statistics.log" << std::endl;
                 return 1;
             }
             if (!summary.database.empty())

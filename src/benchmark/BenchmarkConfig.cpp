@@ -1,6 +1,5 @@
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/benchmark/BenchmarkConfig.h>
-
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -20,12 +19,14 @@ namespace ompl_mgs
         /// Field access with messages that name the file and the field path.
         class FieldReader
         {
-        public:
-            FieldReader(std::string file, std::string baseDir) : file_(std::move(file)), baseDir_(std::move(baseDir))
+          public:
+            FieldReader(std::string file, std::string baseDir)
+                : file_(std::move(file)), baseDir_(std::move(baseDir))
             {
             }
 
-            [[noreturn]] void fail(const std::string& field, const std::string& problem, const YAML::Node& node) const
+            [[noreturn]] void fail(const std::string& field, const std::string& problem,
+                                   const YAML::Node& node) const
             {
                 std::string where = file_ + ": " + field;
                 if (node.IsDefined() && node.Mark().line >= 0)
@@ -33,7 +34,8 @@ namespace ompl_mgs
                 throw InputError(where, problem);
             }
 
-            void allowOnly(const YAML::Node& map, const std::string& field, const std::set<std::string>& keys) const
+            void allowOnly(const YAML::Node& map, const std::string& field,
+                           const std::set<std::string>& keys) const
             {
                 for (const auto& entry : map)
                 {
@@ -82,7 +84,8 @@ namespace ompl_mgs
                 if (!node.IsScalar())
                     fail(field, "expected a whole number", node);
                 const std::string& text = node.Scalar();
-                if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos || text.size() > 18)
+                if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos ||
+                    text.size() > 18)
                     fail(field, "expected a whole number, got '" + text + "'", node);
                 const std::uint64_t value = std::stoull(text);
                 if (value < minimum)
@@ -130,7 +133,7 @@ namespace ompl_mgs
                 return field + "[" + std::to_string(i) + "]";
             }
 
-        private:
+          private:
             double number(const YAML::Node& node, const std::string& field) const
             {
                 double value = 0.0;
@@ -146,9 +149,11 @@ namespace ompl_mgs
         /// Names end up in experiment names, log file names and the database: keep them plain.
         bool isPlainName(const std::string& name)
         {
-            return !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
-                return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '+';
-            });
+            return !name.empty() && std::all_of(name.begin(), name.end(),
+                                                [](char c) {
+                                                    return std::isalnum(static_cast<unsigned char>(c)) ||
+                                                           c == '_' || c == '-' || c == '+';
+                                                });
         }
 
         RobotSpec readRobot(const FieldReader& r, const YAML::Node& node)
@@ -167,7 +172,8 @@ namespace ompl_mgs
                 for (const auto& entry : packages)
                 {
                     const std::string name = entry.first.as<std::string>();
-                    robot.packages.emplace_back(name, r.existingFolder(entry.second, "robot.packages." + name));
+                    robot.packages.emplace_back(name,
+                                                r.existingFolder(entry.second, "robot.packages." + name));
                 }
             }
             if (!node["group"])
@@ -197,8 +203,9 @@ namespace ompl_mgs
             set.folder = r.existingFolder(node, field);
             set.name = name.empty() ? fs::path(set.folder).filename().string() : std::move(name);
             if (!isPlainName(set.name))
-                r.fail(field, "the folder name '" + set.name +
-                                  "' is not a plain name (letters, digits, _ - +): give the set a name",
+                r.fail(field,
+                       "the folder name '" + set.name +
+                           "' is not a plain name (letters, digits, _ - +): give the set a name",
                        node);
             return set;
         }
@@ -212,7 +219,8 @@ namespace ompl_mgs
                 return sets;
             }
             if (!node.IsSequence() || node.size() == 0)
-                r.fail("problems", "expected a folder, a list of {scene, request} or a list of named sets", node);
+                r.fail("problems", "expected a folder, a list of {scene, request} or a list of named sets",
+                       node);
             ProblemSetSpec pairs;
             pairs.name = "queries";
             for (std::size_t i = 0; i < node.size(); ++i)
@@ -235,7 +243,8 @@ namespace ompl_mgs
                     r.fail(field + ".name", "missing", item);
                 const std::string name = r.string(item["name"], field + ".name");
                 if (!isPlainName(name))
-                    r.fail(field + ".name", "'" + name + "' is not a plain name (letters, digits, _ - +)", item["name"]);
+                    r.fail(field + ".name", "'" + name + "' is not a plain name (letters, digits, _ - +)",
+                           item["name"]);
                 if (item["folder"] && item["queries"])
                     r.fail(field, "give either folder or queries, not both", item);
                 if (item["folder"])
@@ -255,15 +264,16 @@ namespace ompl_mgs
             if (!pairs.queries.empty())
             {
                 if (!sets.empty())
-                    r.fail("problems", "mixes {scene, request} pairs with named sets: put the pairs in a named set",
+                    r.fail("problems",
+                           "mixes {scene, request} pairs with named sets: put the pairs in a named set",
                            node);
                 sets.push_back(std::move(pairs));
             }
             std::set<std::string> names;
             for (std::size_t i = 0; i < sets.size(); ++i)
                 if (!names.insert(sets[i].name).second)
-                    r.fail(FieldReader::index("problems", i), "scenario name '" + sets[i].name + "' used twice",
-                           node[i]);
+                    r.fail(FieldReader::index("problems", i),
+                           "scenario name '" + sets[i].name + "' used twice", node[i]);
             return sets;
         }
 
@@ -295,17 +305,19 @@ namespace ompl_mgs
                         for (const auto& entry : params)
                         {
                             const std::string key = entry.first.as<std::string>();
-                            planner.params.emplace_back(key, r.string(entry.second, field + ".params." + key));
+                            planner.params.emplace_back(key,
+                                                        r.string(entry.second, field + ".params." + key));
                         }
                     }
                 }
                 if (planner.label.empty())
                     planner.label = planner.name;
                 if (!isPlainName(planner.label))
-                    r.fail(field + ".label", "'" + planner.label + "' is not a plain name (letters, digits, _ - +)",
-                           item);
+                    r.fail(field + ".label",
+                           "'" + planner.label + "' is not a plain name (letters, digits, _ - +)", item);
                 if (!labels.insert(planner.label).second)
-                    r.fail(field, "label '" + planner.label + "' used twice: give each configuration a label", item);
+                    r.fail(field, "label '" + planner.label + "' used twice: give each configuration a label",
+                           item);
                 planners.push_back(std::move(planner));
             }
             return planners;
@@ -336,8 +348,8 @@ namespace ompl_mgs
             const std::string f = "time_parameterization";
             r.requireMap(node, f);
             r.allowOnly(node, f,
-                        {"dt", "velocity_scale", "acceleration_scale", "default_velocity", "default_acceleration",
-                         "acceleration_limits"});
+                        {"dt", "velocity_scale", "acceleration_scale", "default_velocity",
+                         "default_acceleration", "acceleration_limits"});
             TimingSpec t;
             if (node["dt"])
                 t.dt = r.positive(node["dt"], f + ".dt");
@@ -401,7 +413,8 @@ namespace ompl_mgs
             config.seed = r.count(root["seed"], "seed", 0);
         if (root["valid_segment_count_factor"])
         {
-            const std::uint64_t factor = r.count(root["valid_segment_count_factor"], "valid_segment_count_factor", 1);
+            const std::uint64_t factor =
+                r.count(root["valid_segment_count_factor"], "valid_segment_count_factor", 1);
             if (factor > 1000)
                 r.fail("valid_segment_count_factor", "at most 1000", root["valid_segment_count_factor"]);
             config.validSegmentCountFactor = static_cast<unsigned int>(factor);

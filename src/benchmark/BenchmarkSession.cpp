@@ -1,3 +1,4 @@
+#include <ompl/util/String.h>
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/benchmark/BenchmarkSession.h>
 #include <ompl_mgs/benchmark/ExperimentRunner.h>
@@ -7,8 +8,6 @@
 #include <ompl_mgs/benchmark/QueryPerturbation.h>
 #include <ompl_mgs/scene/RequestYaml.h>
 #include <ompl_mgs/scene/SceneYaml.h>
-
-#include <ompl/util/String.h>
 
 #include <algorithm>
 #include <chrono>
@@ -44,12 +43,12 @@ namespace ompl_mgs
         }
     }  // namespace
 
-    BenchmarkSession::BenchmarkSession(BenchmarkConfig config, SessionOptions options, PlannerRegistry registry,
-                                       ProblemContext::PoseGoalFactory poseGoals)
-      : config_(std::move(config))
-      , options_(std::move(options))
-      , registry_(std::move(registry))
-      , poseGoals_(std::move(poseGoals))
+    BenchmarkSession::BenchmarkSession(BenchmarkConfig config, SessionOptions options,
+                                       PlannerRegistry registry, ProblemContext::PoseGoalFactory poseGoals)
+        : config_(std::move(config)),
+          options_(std::move(options)),
+          registry_(std::move(registry)),
+          poseGoals_(std::move(poseGoals))
     {
         if (options_.timeLimit)
         {
@@ -78,7 +77,8 @@ namespace ompl_mgs
                     throw InputError("--planners", "'" + label + "' is not a planner of " + config_.file +
                                                        " (labels: " + known + ")");
                 }
-                if (std::none_of(kept.begin(), kept.end(), [&](const PlannerSpec& p) { return p.label == label; }))
+                if (std::none_of(kept.begin(), kept.end(),
+                                 [&](const PlannerSpec& p) { return p.label == label; }))
                     kept.push_back(*found);
             }
             config_.planners = kept;
@@ -92,12 +92,15 @@ namespace ompl_mgs
                 throw InputError(config_.file + ": planners[" + std::to_string(i) + "].name",
                                  "unknown planner '" + config_.planners[i].name + "' (known: " + known + ")");
             }
-        output_ = options_.output.empty() ? config_.output : fs::absolute(options_.output).lexically_normal().string();
+        output_ = options_.output.empty() ? config_.output
+                                          : fs::absolute(options_.output).lexically_normal().string();
         if (output_.empty())
             throw InputError(config_.file + ": output", "missing: give an output folder here or with --out");
 
-        std::vector<QuerySpec> base = firstQueriesPerScenario(listQueries(config_), options_.problemsPerScenario);
-        // Read every scene and request now: a broken file fails the benchmark before hours of runs, not after.
+        std::vector<QuerySpec> base =
+            firstQueriesPerScenario(listQueries(config_), options_.problemsPerScenario);
+        // Read every scene and request now: a broken file fails the benchmark before hours of runs, not
+        // after.
         for (const QuerySpec& q : base)
         {
             readPlanningScene(q.scene);
@@ -116,7 +119,8 @@ namespace ompl_mgs
         std::size_t index = 0;
         while (config_.planners[index].label != spec.label)
             ++index;
-        applyPlannerParams(*planner, settings, config_.file + ": planners[" + std::to_string(index) + "].params");
+        applyPlannerParams(*planner, settings,
+                           config_.file + ": planners[" + std::to_string(index) + "].params");
         return planner;
     }
 
@@ -136,7 +140,9 @@ namespace ompl_mgs
             RobotModel::load(config_.robot.urdf, config_.robot.srdf, packages);
 
         ProgressReporter reporter(progress, summary.queries, terminal);
-        const PlannerFactory factory = [this](const PlannerSpec& spec, const ompl::base::SpaceInformationPtr& si) {
+        const PlannerFactory factory =
+            [this](const PlannerSpec& spec, const ompl::base::SpaceInformationPtr& si)
+        {
             return makePlanner(spec, si);
         };
         // Perturbed copies follow their query: keep the query's context for them.
@@ -166,7 +172,8 @@ namespace ompl_mgs
             ompl::base::ProblemDefinitionPtr problem = context->makeProblemDefinition(poseGoals_);
             if (query.perturbation > 0)
             {
-                problem = perturbedProblem(problem, config_.perturbation, query.baseName(), query.perturbation);
+                problem =
+                    perturbedProblem(problem, config_.perturbation, query.baseName(), query.perturbation);
                 if (!problem)
                 {
                     ++summary.invalidPerturbations;
@@ -197,8 +204,9 @@ namespace ompl_mgs
             runExperiment(spec, factory, store.temporaryPath(name));
             store.commit(name);
             ++summary.ran;
-            reporter.queryDone(name, std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(),
-                               false);
+            reporter.queryDone(
+                name, std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(),
+                false);
         }
         reporter.finish();
 
@@ -208,8 +216,9 @@ namespace ompl_mgs
             if (logs.empty())
                 return summary;
             const std::string database = (fs::path(output_) / "results.db").string();
-            summary.statisticsStatus = makeStatisticsDatabase(
-                logs, database, true, (fs::path(output_) / "statistics.log").string(), options_.statisticsTool);
+            summary.statisticsStatus =
+                makeStatisticsDatabase(logs, database, true, (fs::path(output_) / "statistics.log").string(),
+                                       options_.statisticsTool);
             if (summary.statisticsStatus == 0)
             {
                 summary.database = database;

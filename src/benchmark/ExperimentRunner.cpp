@@ -1,7 +1,6 @@
-#include <ompl_mgs/benchmark/ExperimentRunner.h>
-
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/tools/benchmark/Benchmark.h>
+#include <ompl_mgs/benchmark/ExperimentRunner.h>
 
 #include <stdexcept>
 
@@ -10,8 +9,8 @@ namespace ompl_mgs
     void runExperiment(const ExperimentSpec& spec, const PlannerFactory& factory, const std::string& logFile)
     {
         ompl::geometric::SimpleSetup setup(spec.si);
-        // Copied into SimpleSetup's own problem definition: replacing that object leaves OMPL 1.5's SimpleSetup
-        // without a path simplifier (and Benchmark's simplification crashes).
+        // Copied into SimpleSetup's own problem definition: replacing that object leaves OMPL 1.5's
+        // SimpleSetup without a path simplifier (and Benchmark's simplification crashes).
         const ompl::base::ProblemDefinitionPtr& pdef = setup.getProblemDefinition();
         for (unsigned int i = 0; i < spec.problem->getStartStateCount(); ++i)
             pdef->addStartState(spec.problem->getStartState(i));
@@ -37,9 +36,8 @@ namespace ompl_mgs
             benchmark.addPlanner(planner);
         const PathMeasurement measurement = spec.measurement;
         benchmark.setPostRunEvent(
-            [&setup, measurement](const ompl::base::PlannerPtr&, ompl::tools::Benchmark::RunProperties& run) {
-                addPathProperties(setup, measurement, run);
-            });
+            [&setup, measurement](const ompl::base::PlannerPtr&, ompl::tools::Benchmark::RunProperties& run)
+            { addPathProperties(setup, measurement, run); });
 
         ompl::tools::Benchmark::Request request(spec.timeLimit, spec.maxMemoryMb, spec.runs);
         request.displayProgress = false;    // mgs_benchmark reports progress per query itself

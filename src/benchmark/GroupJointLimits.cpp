@@ -13,7 +13,8 @@ namespace ompl_mgs
         const std::size_t n = group.variables.size();
         if (space.getDimension() != n)
             throw InputError(configFile, "group '" + group.name + "' has " + std::to_string(n) +
-                                             " variables but its state space " + std::to_string(space.getDimension()));
+                                             " variables but its state space " +
+                                             std::to_string(space.getDimension()));
         JointLimits limits;
         limits.velocity.resize(static_cast<Eigen::Index>(n));
         limits.acceleration.resize(static_cast<Eigen::Index>(n));

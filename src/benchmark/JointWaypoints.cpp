@@ -1,7 +1,7 @@
-#include <ompl_mgs/benchmark/JointWaypoints.h>
-
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SO2StateSpace.h>
+#include <ompl_mgs/benchmark/JointWaypoints.h>
+
 #include <stdexcept>
 
 namespace ompl_mgs
@@ -47,7 +47,8 @@ namespace ompl_mgs
         for (std::size_t i = 0; i < path.getStateCount(); ++i)
         {
             space.copyToReals(reals, path.getState(i));
-            waypoints.emplace_back(Eigen::Map<const Eigen::VectorXd>(reals.data(), static_cast<Eigen::Index>(reals.size())));
+            waypoints.emplace_back(
+                Eigen::Map<const Eigen::VectorXd>(reals.data(), static_cast<Eigen::Index>(reals.size())));
         }
         return waypoints;
     }

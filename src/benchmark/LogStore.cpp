@@ -15,7 +15,8 @@ namespace ompl_mgs
         const char* const TEMPORARY_SUFFIX = ".log.partial";
         bool endsWith(const std::string& s, const std::string& suffix)
         {
-            return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+            return s.size() >= suffix.size() &&
+                   s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
         }
     }  // namespace
 

@@ -24,7 +24,8 @@ namespace ompl_mgs
             cost.length += s.delta.norm();
 
         const double duration = trajectory.duration();
-        // The small tolerance keeps a duration that is a multiple of dt from producing a duplicate last sample.
+        // The small tolerance keeps a duration that is a multiple of dt from producing a duplicate last
+        // sample.
         const long steps = duration > 0.0 ? static_cast<long>(std::ceil(duration / dt - 1e-9)) : 0;
         Eigen::VectorXd q(trajectory.dimension()), qd(trajectory.dimension()), qdd(trajectory.dimension());
         for (long k = 0; k <= steps; ++k)

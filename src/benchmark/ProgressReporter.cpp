@@ -7,7 +7,7 @@
 namespace ompl_mgs
 {
     ProgressReporter::ProgressReporter(std::ostream& out, unsigned int total, bool terminal)
-      : out_(out), total_(total), terminal_(terminal), start_(std::chrono::steady_clock::now())
+        : out_(out), total_(total), terminal_(terminal), start_(std::chrono::steady_clock::now())
     {
     }
 
@@ -39,10 +39,12 @@ namespace ompl_mgs
             ++run_;
             runSeconds_ += seconds;
         }
-        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+        const double elapsed =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
         lastLine_ = "[" + std::to_string(done_) + "/" + std::to_string(total_) + "] " + experiment +
                     (skipped ? " (log exists, skipped)" : " " + formatDuration(seconds)) + ", elapsed " +
-                    formatDuration(elapsed) + ", left ~" + (run_ == 0 ? std::string("?") : formatDuration(estimatedRemaining()));
+                    formatDuration(elapsed) + ", left ~" +
+                    (run_ == 0 ? std::string("?") : formatDuration(estimatedRemaining()));
         if (terminal_)
             out_ << "\r\033[K" << lastLine_ << std::flush;
         else

@@ -1,9 +1,8 @@
-#include <ompl_mgs/benchmark/JointWaypoints.h>
-#include <ompl_mgs/benchmark/QueryPerturbation.h>
-
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/goals/GoalStates.h>
+#include <ompl_mgs/benchmark/JointWaypoints.h>
+#include <ompl_mgs/benchmark/QueryPerturbation.h>
 
 #include <cmath>
 #include <stdexcept>
@@ -15,10 +14,11 @@ namespace ompl_mgs
 {
     namespace
     {
-        /// SplitMix64: a small, fully specified generator, so the noise is the same with any standard library.
+        /// SplitMix64: a small, fully specified generator, so the noise is the same with any standard
+        /// library.
         class SplitMix64
         {
-        public:
+          public:
             explicit SplitMix64(std::uint64_t seed) : state_(seed) {}
             std::uint64_t next()
             {
@@ -30,13 +30,14 @@ namespace ompl_mgs
             /// Uniform in [-1, 1).
             double symmetric() { return static_cast<double>(next() >> 11) * 0x1.0p-52 - 1.0; }
 
-        private:
+          private:
             std::uint64_t state_;
         };
 
         /// Draws a valid perturbation of `state` into `out`; false after `attempts` invalid draws.
-        bool perturbState(const ob::SpaceInformation& si, const ob::State* state, const std::vector<bool>& wraps,
-                          double size, unsigned int attempts, SplitMix64& rng, ob::State* out)
+        bool perturbState(const ob::SpaceInformation& si, const ob::State* state,
+                          const std::vector<bool>& wraps, double size, unsigned int attempts, SplitMix64& rng,
+                          ob::State* out)
         {
             const ob::StateSpace& space = *si.getStateSpace();
             std::vector<double> original;
@@ -67,8 +68,9 @@ namespace ompl_mgs
         return mix.next();
     }
 
-    ob::ProblemDefinitionPtr perturbedProblem(const ob::ProblemDefinitionPtr& base, const PerturbationSpec& spec,
-                                              const std::string& queryName, unsigned int copy)
+    ob::ProblemDefinitionPtr perturbedProblem(const ob::ProblemDefinitionPtr& base,
+                                              const PerturbationSpec& spec, const std::string& queryName,
+                                              unsigned int copy)
     {
         if (base->getStartStateCount() != 1)
             throw std::invalid_argument("perturbedProblem: the query must have exactly one start state");
@@ -99,7 +101,8 @@ namespace ompl_mgs
             auto moved = std::make_shared<ob::GoalStates>(si);
             for (std::size_t i = 0; i < several->getStateCount(); ++i)
             {
-                if (!perturbState(*si, several->getState(i), wraps, spec.size, spec.attempts, rng, scratch.get()))
+                if (!perturbState(*si, several->getState(i), wraps, spec.size, spec.attempts, rng,
+                                  scratch.get()))
                     return nullptr;
                 moved->addState(scratch);
             }

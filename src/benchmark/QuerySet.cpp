@@ -63,11 +63,13 @@ namespace ompl_mgs
             }
             for (const auto& entry : requests)
                 if (scenes.count(entry.first) == 0)
-                    throw InputError(where, "request" + entry.first + ".yaml has no scene" + entry.first + ".yaml");
+                    throw InputError(where,
+                                     "request" + entry.first + ".yaml has no scene" + entry.first + ".yaml");
             // Ids of different widths ("9" and "10") sort by value.
-            std::stable_sort(queries.begin(), queries.end(), [](const QuerySpec& a, const QuerySpec& b) {
-                return a.id.size() != b.id.size() ? a.id.size() < b.id.size() : a.id < b.id;
-            });
+            std::stable_sort(queries.begin(), queries.end(),
+                             [](const QuerySpec& a, const QuerySpec& b) {
+                                 return a.id.size() != b.id.size() ? a.id.size() < b.id.size() : a.id < b.id;
+                             });
             return queries;
         }
     }  // namespace
@@ -84,12 +86,14 @@ namespace ompl_mgs
                 continue;
             }
             for (std::size_t i = 0; i < set.queries.size(); ++i)
-                all.push_back(QuerySpec{set.name, positionId(i + 1), set.queries[i].scene, set.queries[i].request, 0});
+                all.push_back(
+                    QuerySpec{set.name, positionId(i + 1), set.queries[i].scene, set.queries[i].request, 0});
         }
         return all;
     }
 
-    std::vector<QuerySpec> firstQueriesPerScenario(const std::vector<QuerySpec>& queries, unsigned int perScenario)
+    std::vector<QuerySpec> firstQueriesPerScenario(const std::vector<QuerySpec>& queries,
+                                                   unsigned int perScenario)
     {
         if (perScenario == 0)
             return queries;

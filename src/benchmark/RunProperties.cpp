@@ -1,9 +1,8 @@
+#include <ompl/util/String.h>
 #include <ompl_mgs/benchmark/JointWaypoints.h>
 #include <ompl_mgs/benchmark/PathCost.h>
 #include <ompl_mgs/benchmark/PathRecheck.h>
 #include <ompl_mgs/benchmark/RunProperties.h>
-
-#include <ompl/util/String.h>
 
 namespace ompl_mgs
 {
@@ -18,7 +17,8 @@ namespace ompl_mgs
         if (!path)
             return;
         const ompl::base::StateSpace& space = *setup.getStateSpace();
-        const Trajectory trajectory = parameterizeTrapezoidal(jointWaypoints(space, *path), measurement.limits);
+        const Trajectory trajectory =
+            parameterizeTrapezoidal(jointWaypoints(space, *path), measurement.limits);
         const PathCost cost = computePathCost(trajectory, measurement.dt);
         run[runprop::PAPER_COST] = ompl::toString(cost.total);
         run[runprop::PATH_LENGTH] = ompl::toString(cost.length);

@@ -1,6 +1,5 @@
-#include <ompl_mgs/benchmark/StatisticsDatabase.h>
-
 #include <fcntl.h>
+#include <ompl_mgs/benchmark/StatisticsDatabase.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -26,8 +25,8 @@ namespace ompl_mgs
 
         posix_spawn_file_actions_t actions;
         posix_spawn_file_actions_init(&actions);
-        posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, outputLog.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
-                                         0644);
+        posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, outputLog.c_str(),
+                                         O_WRONLY | O_CREAT | O_TRUNC, 0644);
         posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
         pid_t pid = 0;
         const int started = posix_spawn(&pid, tool.python.c_str(), &actions, nullptr, argv.data(), environ);

@@ -17,7 +17,8 @@ namespace ompl_mgs
         return d;
     }
 
-    Trajectory parameterizeTrapezoidal(const std::vector<Eigen::VectorXd>& waypoints, const JointLimits& limits)
+    Trajectory parameterizeTrapezoidal(const std::vector<Eigen::VectorXd>& waypoints,
+                                       const JointLimits& limits)
     {
         const unsigned int n = limits.dimension();
         if (limits.acceleration.size() != limits.velocity.size() || limits.wraps.size() != n)
@@ -31,13 +32,15 @@ namespace ompl_mgs
             throw std::invalid_argument("parameterizeTrapezoidal: no waypoint");
         for (const Eigen::VectorXd& w : waypoints)
             if (w.size() != static_cast<Eigen::Index>(n))
-                throw std::invalid_argument("parameterizeTrapezoidal: waypoint dimension differs from the limits'");
+                throw std::invalid_argument(
+                    "parameterizeTrapezoidal: waypoint dimension differs from the limits'");
 
         Trajectory trajectory(n, limits.wraps);
         for (std::size_t i = 0; i + 1 < waypoints.size(); ++i)
         {
             const Eigen::VectorXd delta = jointDisplacement(waypoints[i], waypoints[i + 1], limits.wraps);
-            // Bounds of the segment parameter s in [0, 1]: joint j moves delta_j * s, so s' <= v_j / |delta_j|.
+            // Bounds of the segment parameter s in [0, 1]: joint j moves delta_j * s, so s' <= v_j /
+            // |delta_j|.
             double sVelocity = std::numeric_limits<double>::infinity();
             double sAcceleration = std::numeric_limits<double>::infinity();
             for (unsigned int j = 0; j < n; ++j)

@@ -20,7 +20,7 @@ namespace ompl_mgs
     }  // namespace
 
     Trajectory::Trajectory(unsigned int dimension, std::vector<bool> wraps)
-      : dimension_(dimension), wraps_(std::move(wraps))
+        : dimension_(dimension), wraps_(std::move(wraps))
     {
         if (wraps_.size() != dimension_)
             throw std::invalid_argument("Trajectory: one wrap flag per joint expected");
@@ -38,7 +38,8 @@ namespace ompl_mgs
         duration_ += profile.duration();
     }
 
-    void Trajectory::sample(double t, Eigen::Ref<Eigen::VectorXd> position, Eigen::Ref<Eigen::VectorXd> velocity,
+    void Trajectory::sample(double t, Eigen::Ref<Eigen::VectorXd> position,
+                            Eigen::Ref<Eigen::VectorXd> velocity,
                             Eigen::Ref<Eigen::VectorXd> acceleration) const
     {
         if (segments_.empty())

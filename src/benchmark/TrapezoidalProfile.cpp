@@ -7,7 +7,7 @@
 namespace ompl_mgs
 {
     TrapezoidalProfile::TrapezoidalProfile(double distance, double maxVelocity, double maxAcceleration)
-      : distance_(distance), acceleration_(maxAcceleration)
+        : distance_(distance), acceleration_(maxAcceleration)
     {
         if (!(distance >= 0.0) || !std::isfinite(distance))
             throw std::invalid_argument("TrapezoidalProfile: distance must be finite and non-negative");

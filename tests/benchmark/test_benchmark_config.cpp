@@ -1,14 +1,14 @@
-// Benchmark configuration: a full file parsed field by field, every kind of fault reported with file and field,
-// MotionBenchMaker folders paired and ordered, query selection and shards.
+// Benchmark configuration: a full file parsed field by field, every kind of fault reported with file and
+// field, MotionBenchMaker folders paired and ordered, query selection and shards.
 
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/benchmark/BenchmarkConfig.h>
 #include <ompl_mgs/benchmark/QuerySet.h>
+#include <unistd.h>
 
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 using namespace ompl_mgs;
 namespace fs = std::filesystem;
@@ -97,8 +97,8 @@ output: out/run1
     CHECK(c.problemSets[1].queries.size() == 1);
     REQUIRE(c.planners.size() == 2);
     CHECK(c.planners[0].label == "MGS");
-    CHECK(c.planners[0].params == std::vector<std::pair<std::string, std::string>>{{"epsilon", "50"},
-                                                                                    {"roots", "workspace"}});
+    CHECK(c.planners[0].params ==
+          std::vector<std::pair<std::string, std::string>>{{"epsilon", "50"}, {"roots", "workspace"}});
     CHECK(c.planners[1].label == "RRTConnect_r05");
     CHECK(c.timeLimit == 2.5);
     CHECK(c.runs == 3);
@@ -144,8 +144,10 @@ TEST_CASE("faults name the file and the field")
     CHECK(whereOf(s, MINIMAL + "time_limt: 1\n").rfind("cfg.yaml: time_limt", 0) == 0);
     CHECK(whereOf(s, ROBOT + "problems: nowhere\nplanners: [MGS]\n").rfind("cfg.yaml: problems", 0) == 0);
     CHECK(whereOf(s, ROBOT + "problems: shelf\nplanners: []\n").rfind("cfg.yaml: planners", 0) == 0);
-    CHECK(whereOf(s, ROBOT + "problems: shelf\nplanners: [MGS, MGS]\n").rfind("cfg.yaml: planners[1]", 0) == 0);
-    CHECK(whereOf(s, ROBOT + "problems: shelf\nplanners: [{label: x}]\n").rfind("cfg.yaml: planners[0]", 0) == 0);
+    CHECK(whereOf(s, ROBOT + "problems: shelf\nplanners: [MGS, MGS]\n").rfind("cfg.yaml: planners[1]", 0) ==
+          0);
+    CHECK(whereOf(s, ROBOT + "problems: shelf\nplanners: [{label: x}]\n").rfind("cfg.yaml: planners[0]", 0) ==
+          0);
     CHECK(whereOf(s, ROBOT + "problems: shelf\nplanners: [{name: MGS, label: 'a b'}]\n")
               .rfind("cfg.yaml: planners[0].label", 0) == 0);
     CHECK(whereOf(s, ROBOT + "problems: [{scene: shelf/scene0001.yaml}]\nplanners: [MGS]\n")
@@ -153,7 +155,8 @@ TEST_CASE("faults name the file and the field")
     CHECK(whereOf(s, MINIMAL + "perturbation: {count: 3}\n").rfind("cfg.yaml: perturbation.size", 0) == 0);
     CHECK(whereOf(s, MINIMAL + "time_parameterization: {dt: 0}\n")
               .rfind("cfg.yaml: time_parameterization.dt", 0) == 0);
-    CHECK(whereOf(s, MINIMAL + "valid_segment_count_factor: 0\n").rfind("cfg.yaml: valid_segment_count_factor", 0) == 0);
+    CHECK(whereOf(s, MINIMAL + "valid_segment_count_factor: 0\n")
+              .rfind("cfg.yaml: valid_segment_count_factor", 0) == 0);
     CHECK(whereOf(s, MINIMAL + "simplify: maybe\n").rfind("cfg.yaml: simplify", 0) == 0);
     CHECK(whereOf(s, "robot: [\n").rfind("cfg.yaml", 0) == 0);
     CHECK_THROWS_AS(loadBenchmarkConfig((s.dir / "missing.yaml").string()), InputError);
@@ -178,9 +181,10 @@ TEST_CASE("a MotionBenchMaker folder pairs scenes with requests in id order")
 TEST_CASE("explicit pairs are numbered by position; selection and perturbed copies")
 {
     Scratch s;
-    const std::vector<QuerySpec> q = listQueries(s.parse(
-        ROBOT + "problems:\n  - {scene: shelf/scene0002.yaml, request: shelf/request0002.yaml}\n"
-                "  - {scene: shelf/scene0001.yaml, request: shelf/request0001.yaml}\nplanners: [MGS]\n"));
+    const std::vector<QuerySpec> q =
+        listQueries(s.parse(
+            ROBOT + "problems:\n  - {scene: shelf/scene0002.yaml, request: shelf/request0002.yaml}\n"
+                    "  - {scene: shelf/scene0001.yaml, request: shelf/request0001.yaml}\nplanners: [MGS]\n"));
     REQUIRE(q.size() == 2);
     CHECK(q[0].experimentName() == "queries_0001");
     CHECK(q[1].scene == (s.dir / "shelf/scene0001.yaml").string());

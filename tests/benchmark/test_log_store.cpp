@@ -2,12 +2,12 @@
 
 #include <ompl_mgs/benchmark/LogStore.h>
 #include <ompl_mgs/benchmark/ProgressReporter.h>
+#include <unistd.h>
 
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 using namespace ompl_mgs;
 namespace fs = std::filesystem;
@@ -35,7 +35,8 @@ TEST_CASE("a log appears only when committed; resume sees committed logs only")
         CHECK_FALSE(fs::exists(store.temporaryPath("shelf_0002")));
         std::ofstream(store.temporaryPath("bin_0001")) << "done";
         store.commit("bin_0001");
-        CHECK(store.logs() == std::vector<std::string>{store.logPath("bin_0001"), store.logPath("shelf_0001")});
+        CHECK(store.logs() ==
+              std::vector<std::string>{store.logPath("bin_0001"), store.logPath("shelf_0001")});
         CHECK_THROWS_AS(store.commit("never_written"), std::runtime_error);
     }
     fs::remove_all(dir);

@@ -1,15 +1,15 @@
 // The paper's cost L + 0.1 V + 0.01 A on hand-made paths, and the path adapters around it.
 
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl_mgs/benchmark/JointWaypoints.h>
 #include <ompl_mgs/benchmark/PathCost.h>
 #include <ompl_mgs/benchmark/PathRecheck.h>
 #include <ompl_mgs/benchmark/TimeParameterization.h>
 
 #include <catch2/catch.hpp>
-#include <ompl/base/ScopedState.h>
-#include <ompl/base/SpaceInformation.h>
-#include <ompl/base/spaces/RealVectorStateSpace.h>
-#include <ompl/base/spaces/SE2StateSpace.h>
 
 using namespace ompl_mgs;
 using Catch::Matchers::WithinAbs;
@@ -20,7 +20,8 @@ namespace
 {
     JointLimits unitLimits(unsigned int n, double v, double a)
     {
-        return JointLimits{Eigen::VectorXd::Constant(n, v), Eigen::VectorXd::Constant(n, a), std::vector<bool>(n)};
+        return JointLimits{Eigen::VectorXd::Constant(n, v), Eigen::VectorXd::Constant(n, a),
+                           std::vector<bool>(n)};
     }
 }  // namespace
 
@@ -101,13 +102,16 @@ TEST_CASE("fine re-check finds an obstacle that the coarse motion check steps ov
     rv->setBounds(0.0, 1.0);
     auto si = std::make_shared<ob::SpaceInformation>(rv);
     // A thin wall at x in (0.52, 0.53): between the coarse checks at 0.5 and 0.6, on the fine one at 0.525.
-    si->setStateValidityChecker([](const ob::State* s) {
-        const double x = s->as<ob::RealVectorStateSpace::StateType>()->values[0];
-        return !(x > 0.52 && x < 0.53);
-    });
+    si->setStateValidityChecker(
+        [](const ob::State* s)
+        {
+            const double x = s->as<ob::RealVectorStateSpace::StateType>()->values[0];
+            return !(x > 0.52 && x < 0.53);
+        });
     si->setStateValidityCheckingResolution(0.1);
     si->setup();
-    auto makePath = [&](double from, double to) {
+    auto makePath = [&](double from, double to)
+    {
         og::PathGeometric path(si);
         ob::ScopedState<> s(rv);
         s = std::vector<double>{from};

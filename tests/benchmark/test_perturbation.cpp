@@ -1,15 +1,15 @@
 // Perturbed copies: within the noise bound, valid, reproducible per (seed, query, copy), and given up when no
 // valid draw exists. Joint limits of a group from a hand-made URDF and the configuration.
 
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/benchmark/GroupJointLimits.h>
 #include <ompl_mgs/benchmark/QueryPerturbation.h>
 #include <ompl_mgs/robot/GroupStateSpace.h>
 
 #include <catch2/catch.hpp>
-#include <ompl/base/ScopedState.h>
-#include <ompl/base/goals/GoalState.h>
-#include <ompl/base/spaces/RealVectorStateSpace.h>
 
 using namespace ompl_mgs;
 namespace ob = ompl::base;
@@ -22,10 +22,12 @@ namespace
         auto space = std::make_shared<ob::RealVectorStateSpace>(2);
         space->setBounds(-1.0, 1.0);
         auto si = std::make_shared<ob::SpaceInformation>(space);
-        si->setStateValidityChecker([everythingInvalid](const ob::State* s) {
-            const double* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
-            return !everythingInvalid && v[0] * v[0] + v[1] * v[1] > 0.09;
-        });
+        si->setStateValidityChecker(
+            [everythingInvalid](const ob::State* s)
+            {
+                const double* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
+                return !everythingInvalid && v[0] * v[0] + v[1] * v[1] > 0.09;
+            });
         si->setup();
         auto pdef = std::make_shared<ob::ProblemDefinition>(si);
         ob::ScopedState<> start(space), goal(space);
@@ -98,7 +100,8 @@ TEST_CASE("group joint limits: URDF velocities, configured accelerations, defaul
     <limit lower="-1" upper="1" effort="1" velocity="2"/></joint>
   <joint name="j2" type="continuous"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/></joint>
 </robot>)";
-    const std::string srdf = R"(<robot name="two"><group name="arm"><joint name="j1"/><joint name="j2"/></group></robot>)";
+    const std::string srdf =
+        R"(<robot name="two"><group name="arm"><joint name="j1"/><joint name="j2"/></group></robot>)";
     const auto robot = RobotModel::fromStrings(urdf, srdf, PackageResolver(), ".");
     const PlanningGroup& group = robot->group("arm");
     const ob::StateSpacePtr space = makeGroupStateSpace(*robot, group);
@@ -109,8 +112,8 @@ TEST_CASE("group joint limits: URDF velocities, configured accelerations, defaul
     timing.accelerationLimits = {{"j1", 8.0}};
     const JointLimits limits = groupJointLimits(*robot, group, *space, timing, "cfg.yaml");
     REQUIRE(limits.dimension() == 2);
-    CHECK(limits.velocity[0] == 1.0);    // 2 (URDF) x 0.5
-    CHECK(limits.velocity[1] == 0.25);   // no URDF velocity: 0.5 x 0.5
+    CHECK(limits.velocity[0] == 1.0);   // 2 (URDF) x 0.5
+    CHECK(limits.velocity[1] == 0.25);  // no URDF velocity: 0.5 x 0.5
     CHECK(limits.acceleration[0] == 8.0);
     CHECK(limits.acceleration[1] == 3.0);
     CHECK(limits.wraps == std::vector<bool>{false, true});

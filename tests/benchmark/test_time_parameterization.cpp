@@ -65,7 +65,8 @@ TEST_CASE("profile rejects bad bounds")
 TEST_CASE("two-point trajectory: duration and peak velocity, joints synchronised")
 {
     // Joint 0 moves 1 rad (limits v 1, a 2 -> 1.5 s); joint 1 moves 0.5 and must take the same 1.5 s.
-    const Trajectory t = parameterizeTrapezoidal({vec({0.0, 0.0}), vec({1.0, 0.5})}, limits({1.0, 1.0}, {2.0, 2.0}));
+    const Trajectory t =
+        parameterizeTrapezoidal({vec({0.0, 0.0}), vec({1.0, 0.5})}, limits({1.0, 1.0}, {2.0, 2.0}));
     REQUIRE(t.segments().size() == 1);
     CHECK(t.duration() == 1.5);
     CHECK(t.peakJointVelocity(0) == 1.0);
@@ -84,7 +85,8 @@ TEST_CASE("two-point trajectory: duration and peak velocity, joints synchronised
 TEST_CASE("the most constrained joint sets the pace")
 {
     // Joint 1 is slower (v 0.5): it needs 0.5 / 0.5 + 0.5 / 2 ... with d = 1: ramp 0.25 s, cruise 1.75 s.
-    const Trajectory t = parameterizeTrapezoidal({vec({0.0, 0.0}), vec({1.0, 1.0})}, limits({1.0, 0.5}, {2.0, 2.0}));
+    const Trajectory t =
+        parameterizeTrapezoidal({vec({0.0, 0.0}), vec({1.0, 1.0})}, limits({1.0, 0.5}, {2.0, 2.0}));
     CHECK(t.duration() == 2.25);
     CHECK(t.peakJointVelocity(0) == 0.5);
     CHECK(t.peakJointVelocity(1) == 0.5);
@@ -92,8 +94,8 @@ TEST_CASE("the most constrained joint sets the pace")
 
 TEST_CASE("segments stop at every waypoint; repeated waypoints take no time")
 {
-    const Trajectory t = parameterizeTrapezoidal({vec({0.0}), vec({1.0}), vec({1.0}), vec({0.0})},
-                                                 limits({1.0}, {2.0}));
+    const Trajectory t =
+        parameterizeTrapezoidal({vec({0.0}), vec({1.0}), vec({1.0}), vec({0.0})}, limits({1.0}, {2.0}));
     REQUIRE(t.segments().size() == 2);
     CHECK(t.duration() == 3.0);
     Eigen::VectorXd q(1), qd(1), qdd(1);
@@ -128,7 +130,8 @@ TEST_CASE("a path that never moves is one rest sample")
 
 TEST_CASE("bad limits and dimensions are rejected")
 {
-    CHECK_THROWS_AS(parameterizeTrapezoidal({vec({0.0}), vec({1.0})}, limits({0.0}, {1.0})), std::invalid_argument);
+    CHECK_THROWS_AS(parameterizeTrapezoidal({vec({0.0}), vec({1.0})}, limits({0.0}, {1.0})),
+                    std::invalid_argument);
     CHECK_THROWS_AS(parameterizeTrapezoidal({vec({0.0}), vec({1.0, 2.0})}, limits({1.0}, {1.0})),
                     std::invalid_argument);
     CHECK_THROWS_AS(parameterizeTrapezoidal({}, limits({1.0}, {1.0})), std::invalid_argument);

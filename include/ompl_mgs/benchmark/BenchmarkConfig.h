@@ -12,7 +12,7 @@ namespace ompl_mgs
     struct RobotSpec
     {
         std::string urdf;
-        std::string srdf;                                         ///< "" when not given
+        std::string srdf;                                           ///< "" when not given
         std::vector<std::pair<std::string, std::string>> packages;  ///< NAME -> DIR, in file order
         std::string group;
         std::string endEffector;  ///< "" when not given
@@ -40,7 +40,8 @@ namespace ompl_mgs
         std::vector<std::pair<std::string, std::string>> params;  ///< KEY -> VALUE, in file order
     };
 
-    /// Perturbed copies of every query: start and joint goal moved by uniform noise in [-size, size] per joint.
+    /// Perturbed copies of every query: start and joint goal moved by uniform noise in [-size, size] per
+    /// joint.
     struct PerturbationSpec
     {
         unsigned int count{0};

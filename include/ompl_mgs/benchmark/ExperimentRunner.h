@@ -1,14 +1,14 @@
 #pragma once
-// One benchmark experiment: one query, every planner, through ompl::tools::Benchmark with a SimpleSetup of its
-// own. Benchmark's simplification (shortcutting) is applied to every planner alike; the post-run event adds
-// the properties of RunProperties.h; the log is written to a temporary file and moved into place when done.
-
-#include <ompl_mgs/benchmark/BenchmarkConfig.h>
-#include <ompl_mgs/benchmark/RunProperties.h>
+// One benchmark experiment: one query, every planner, through ompl::tools::Benchmark with a SimpleSetup of
+// its own. Benchmark's simplification (shortcutting) is applied to every planner alike; the post-run event
+// adds the properties of RunProperties.h; the log is written to a temporary file and moved into place when
+// done.
 
 #include <ompl/base/Planner.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/SpaceInformation.h>
+#include <ompl_mgs/benchmark/BenchmarkConfig.h>
+#include <ompl_mgs/benchmark/RunProperties.h>
 
 #include <functional>
 #include <string>
@@ -18,8 +18,8 @@
 namespace ompl_mgs
 {
     /// Makes a configured planner for a configuration entry (registry name, parameters) on si.
-    using PlannerFactory =
-        std::function<ompl::base::PlannerPtr(const PlannerSpec& spec, const ompl::base::SpaceInformationPtr& si)>;
+    using PlannerFactory = std::function<ompl::base::PlannerPtr(const PlannerSpec& spec,
+                                                                const ompl::base::SpaceInformationPtr& si)>;
 
     struct ExperimentSpec
     {

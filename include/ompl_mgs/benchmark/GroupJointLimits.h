@@ -2,11 +2,11 @@
 // The joint limits the time parameterisation uses for a planning group: velocities from the URDF (<limit
 // velocity>), accelerations from the benchmark configuration (URDF has none), both scaled as configured.
 
+#include <ompl/base/StateSpace.h>
 #include <ompl_mgs/benchmark/BenchmarkConfig.h>
 #include <ompl_mgs/benchmark/TimeParameterization.h>
 #include <ompl_mgs/robot/RobotModel.h>
 
-#include <ompl/base/StateSpace.h>
 #include <string>
 
 namespace ompl_mgs

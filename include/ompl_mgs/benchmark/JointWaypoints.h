@@ -1,9 +1,10 @@
 #pragma once
 // From OMPL paths to the joint vectors the time parameterisation and the metrics work on.
 
-#include <Eigen/Core>
 #include <ompl/base/StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
+
+#include <Eigen/Core>
 #include <vector>
 
 namespace ompl_mgs

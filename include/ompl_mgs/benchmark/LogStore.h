@@ -1,7 +1,7 @@
 #pragma once
 // The folder of OMPL benchmark logs, one per query: DIR/logs/<experiment>.log. A log appears only complete
-// (written to a temporary file beside it, then renamed), so an interrupted benchmark keeps every finished query
-// and a rerun can skip them; shards run elsewhere merge by copying their logs into one folder.
+// (written to a temporary file beside it, then renamed), so an interrupted benchmark keeps every finished
+// query and a rerun can skip them; shards run elsewhere merge by copying their logs into one folder.
 
 #include <string>
 #include <vector>
@@ -10,7 +10,7 @@ namespace ompl_mgs
 {
     class LogStore
     {
-    public:
+      public:
         /// Creates outputDir/logs when missing. @throws InputError when it cannot
         explicit LogStore(const std::string& outputDir);
 
@@ -29,7 +29,7 @@ namespace ompl_mgs
         /// Every finished log, sorted by file name.
         std::vector<std::string> logs() const;
 
-    private:
+      private:
         std::string folder_;
     };
 }  // namespace ompl_mgs

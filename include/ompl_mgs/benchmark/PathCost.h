@@ -5,7 +5,8 @@
 //   V  sum over samples t_k = k dt (k = 0..K, K = ceil(T / dt), the last sample clamped to the duration T)
 //      of the Euclidean norm of the joint velocity of the time-parameterised trajectory;
 //   A  the same sum of the Euclidean norm of the joint acceleration.
-// V and A are sums, not integrals: the integral of |q'| dt would equal L again for a path-following trajectory.
+// V and A are sums, not integrals: the integral of |q'| dt would equal L again for a path-following
+// trajectory.
 
 #include <ompl_mgs/benchmark/Trajectory.h>
 

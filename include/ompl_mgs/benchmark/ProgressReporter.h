@@ -1,7 +1,7 @@
 #pragma once
-// Progress of a benchmark on a stream (stderr): queries done / total, elapsed time and an estimate of the time
-// left from the mean time of the queries run so far. On a terminal one line is rewritten in place; otherwise
-// (logs, CI) one line per query.
+// Progress of a benchmark on a stream (stderr): queries done / total, elapsed time and an estimate of the
+// time left from the mean time of the queries run so far. On a terminal one line is rewritten in place;
+// otherwise (logs, CI) one line per query.
 
 #include <chrono>
 #include <ostream>
@@ -11,7 +11,7 @@ namespace ompl_mgs
 {
     class ProgressReporter
     {
-    public:
+      public:
         ProgressReporter(std::ostream& out, unsigned int total, bool terminal);
 
         /// A query has finished after `seconds` (skipped: its log existed, it took no time to speak of).
@@ -27,7 +27,7 @@ namespace ompl_mgs
         /// Formats seconds as "42s", "3m07s" or "2h05m".
         static std::string formatDuration(double seconds);
 
-    private:
+      private:
         std::ostream& out_;
         unsigned int total_;
         bool terminal_;

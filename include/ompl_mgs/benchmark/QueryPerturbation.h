@@ -5,9 +5,9 @@
 // The noise of copy k of a query comes from its own generator seeded by (seed, query name, k), so a copy is
 // the same whatever else runs, on whichever machine or shard.
 
+#include <ompl/base/ProblemDefinition.h>
 #include <ompl_mgs/benchmark/BenchmarkConfig.h>
 
-#include <ompl/base/ProblemDefinition.h>
 #include <cstdint>
 #include <string>
 
@@ -21,6 +21,6 @@ namespace ompl_mgs
     /// spec.attempts draws. `base` must hold one start state and a GoalState, a GoalStates, or another goal
     /// (kept unchanged).
     ompl::base::ProblemDefinitionPtr perturbedProblem(const ompl::base::ProblemDefinitionPtr& base,
-                                                      const PerturbationSpec& spec, const std::string& queryName,
-                                                      unsigned int copy);
+                                                      const PerturbationSpec& spec,
+                                                      const std::string& queryName, unsigned int copy);
 }  // namespace ompl_mgs

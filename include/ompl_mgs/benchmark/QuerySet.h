@@ -25,17 +25,19 @@ namespace ompl_mgs
     };
 
     /// Every base query of the configuration. A MotionBenchMaker folder pairs sceneNNNN.yaml with
-    /// requestNNNN.yaml (other files are ignored); a scene without its request, a request without its scene or
-    /// an empty folder throws InputError naming the folder.
+    /// requestNNNN.yaml (other files are ignored); a scene without its request, a request without its scene
+    /// or an empty folder throws InputError naming the folder.
     std::vector<QuerySpec> listQueries(const BenchmarkConfig& config);
 
     /// Keeps the first `perScenario` queries of every scenario (0 keeps all).
-    std::vector<QuerySpec> firstQueriesPerScenario(const std::vector<QuerySpec>& queries, unsigned int perScenario);
+    std::vector<QuerySpec> firstQueriesPerScenario(const std::vector<QuerySpec>& queries,
+                                                   unsigned int perScenario);
 
     /// Each query followed by its `count` perturbed copies.
     std::vector<QuerySpec> withPerturbedCopies(const std::vector<QuerySpec>& queries, unsigned int count);
 
-    /// One of `count` disjoint shards: the queries at positions index, index + count, ... (0 <= index < count).
+    /// One of `count` disjoint shards: the queries at positions index, index + count, ... (0 <= index <
+    /// count).
     struct Shard
     {
         unsigned int index{0};

@@ -11,10 +11,9 @@
 // The planner's own counters (expansions, sub-graphs, ...) need nothing here: OMPL's Benchmark copies every
 // PlannerData property the planner reports into the run before this event.
 
-#include <ompl_mgs/benchmark/TimeParameterization.h>
-
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/tools/benchmark/Benchmark.h>
+#include <ompl_mgs/benchmark/TimeParameterization.h>
 
 namespace ompl_mgs
 {

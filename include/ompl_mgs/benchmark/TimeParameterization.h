@@ -1,7 +1,7 @@
 #pragma once
 // Time parameterisation used for every planner alike before the path cost is measured: each segment of the
-// (shortcut) path is traversed rest to rest with a trapezoidal profile of the segment parameter, its bounds set
-// by the joint that is most constrained on that segment (velocity and acceleration limits divided by that
+// (shortcut) path is traversed rest to rest with a trapezoidal profile of the segment parameter, its bounds
+// set by the joint that is most constrained on that segment (velocity and acceleration limits divided by that
 // joint's displacement). All joints are synchronised and the motion follows the checked straight segment.
 // Stopping at every waypoint is conservative (durations are upper bounds of what a blending parameteriser
 // gets) but exact, deterministic and identical for every planner, which is what a comparison needs.
@@ -29,5 +29,6 @@ namespace ompl_mgs
 
     /// Time-parameterises the polyline through waypoints (at least one). Throws std::invalid_argument when
     /// dimensions disagree or a limit is not finite and positive.
-    Trajectory parameterizeTrapezoidal(const std::vector<Eigen::VectorXd>& waypoints, const JointLimits& limits);
+    Trajectory parameterizeTrapezoidal(const std::vector<Eigen::VectorXd>& waypoints,
+                                       const JointLimits& limits);
 }  // namespace ompl_mgs

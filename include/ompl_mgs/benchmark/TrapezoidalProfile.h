@@ -7,7 +7,7 @@ namespace ompl_mgs
 {
     class TrapezoidalProfile
     {
-    public:
+      public:
         /// Position, velocity and acceleration of the profile at one instant.
         struct Sample
         {
@@ -35,7 +35,7 @@ namespace ompl_mgs
         /// deceleration (a profile of zero distance has zero everywhere).
         Sample sample(double t) const;
 
-    private:
+      private:
         double distance_{0.0};
         double acceleration_{0.0};
         double accelerationTime_{0.0};
