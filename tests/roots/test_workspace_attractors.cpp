@@ -2,6 +2,7 @@
 
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/roots/WorkspaceAttractors.h>
+#include <ompl_mgs/roots/WorkspaceDistanceField.h>
 
 #include <algorithm>
 #include <catch2/catch.hpp>
@@ -240,4 +241,24 @@ TEST_CASE("Bad cells throw InputError", "[roots][attractors]")
         grid.setOccupied(i, true);
     WorkspaceAttractors full(grid);
     CHECK_THROWS_AS(full.computeBackward(0), ompl_mgs::InputError);
+}
+
+TEST_CASE("Distance field: BFS depths in metres, filled through the wall, extended outside",
+          "[roots][attractors]")
+{
+    // The one-wall grid as one 3D layer with 0.5 m cells: depths 11234 / 01#34 / 11#44 (top row y = 2).
+    OccupancyGrid3D grid(Eigen::Vector3d::Zero(), Eigen::Vector3d(2.5, 1.5, 0.5), 0.5);
+    grid.setOccupied(grid.index({2, 0, 0}), true);
+    grid.setOccupied(grid.index({2, 1, 0}), true);
+    WorkspaceAttractors field(grid);
+    field.computeBackward(grid.index({0, 1, 0}));
+    const ompl_mgs::WorkspaceDistanceField distance(grid, field);
+    CHECK(distance.distance(grid.centre(Eigen::Vector3i(0, 1, 0))) == 0.0);
+    CHECK(distance.distance(grid.centre(Eigen::Vector3i(4, 0, 0))) == 2.0);  // depth 4
+    CHECK(distance.distance(grid.centre(Eigen::Vector3i(3, 1, 0))) == 1.5);  // depth 3
+    // The wall cells take their nearest reached neighbour (depth 1) plus one step.
+    CHECK(distance.steps(grid.index({2, 1, 0})) == 2);
+    CHECK(distance.steps(grid.index({2, 0, 0})) == 2);
+    // Outside the grid: the clamped cell plus the distance to the grid (3 m beyond x = 2.5 at cell (4,0)).
+    CHECK(distance.distance(Eigen::Vector3d(5.5, 0.25, 0.25)) == Approx(2.0 + 3.0));
 }

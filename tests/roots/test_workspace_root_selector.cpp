@@ -56,7 +56,7 @@ TEST_CASE("Workspace roots around a wall: valid, within budget, counted, determi
         CHECK((!a.root || a.valid));
         CHECK((!a.valid || a.ikSucceeded));
         marked += a.root ? 1 : 0;
-        CHECK(a.cell != selector.attractors().empty());  // records are real cells
+        CHECK(a.cell < selector.grid().cellCount());
     }
     CHECK(marked + 1 == roots.size());
     CHECK(stats.seconds >= stats.gridSeconds + stats.bfsSeconds);
