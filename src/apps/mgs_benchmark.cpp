@@ -8,6 +8,7 @@
 #include <ompl_mgs/benchmark/BenchmarkSession.h>
 #include <ompl_mgs/planners/MGS.h>
 #include <ompl_mgs/planners/PlannerRegistry.h>
+#include <ompl_mgs/scene/PoseGoal.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -77,7 +78,8 @@ int main(int argc, char** argv)
         if (!registry.contains("MGS"))
             registry.add("MGS", [](const ompl::base::SpaceInformationPtr& si)
                          { return std::make_shared<ompl_mgs::MGS>(si); });
-        ompl_mgs::BenchmarkSession session(std::move(config), std::move(options), std::move(registry));
+        ompl_mgs::BenchmarkSession session(std::move(config), std::move(options), std::move(registry),
+                                           ompl_mgs::makePoseGoalFactory());
         std::cerr << "mgs_benchmark: " << session.queries().size() << " queries x "
                   << session.config().planners.size() << " planners x " << session.config().runs << " runs, "
                   << session.config().timeLimit << " s each -> " << session.outputFolder() << std::endl;

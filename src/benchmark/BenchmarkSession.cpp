@@ -1,3 +1,5 @@
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/goals/GoalStates.h>
 #include <ompl/util/String.h>
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/benchmark/BenchmarkSession.h>
@@ -201,6 +203,13 @@ namespace ompl_mgs
             spec.measurement.limits =
                 groupJointLimits(*robot, context->group, *context->space, config_.timing, config_.file);
             spec.measurement.dt = config_.timing.dt;
+            const bool jointGoal = std::dynamic_pointer_cast<ompl::base::GoalState>(problem->getGoal()) ||
+                                   std::dynamic_pointer_cast<ompl::base::GoalStates>(problem->getGoal());
+            if (!jointGoal)
+                spec.freshGoal = [context, this]()
+                {
+                    return context->makeProblemDefinition(poseGoals_)->getGoal();
+                };
             runExperiment(spec, factory, store.temporaryPath(name));
             store.commit(name);
             ++summary.ran;

@@ -39,6 +39,10 @@ namespace ompl_mgs
             [&setup, measurement](const ompl::base::PlannerPtr&, ompl::tools::Benchmark::RunProperties& run)
             { addPathProperties(setup, measurement, run); });
 
+        if (spec.freshGoal)
+            benchmark.setPreRunEvent([&setup, &spec](const ompl::base::PlannerPtr&)
+                                     { setup.setGoal(spec.freshGoal()); });
+
         ompl::tools::Benchmark::Request request(spec.timeLimit, spec.maxMemoryMb, spec.runs);
         request.displayProgress = false;    // mgs_benchmark reports progress per query itself
         request.saveConsoleOutput = false;  // no console files in the working directory

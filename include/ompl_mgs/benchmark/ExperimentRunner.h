@@ -34,6 +34,9 @@ namespace ompl_mgs
         double maxMemoryMb{4096.0};
         bool simplify{true};
         PathMeasurement measurement;
+        /// When set, every run gets a goal of its own from it (before the run): goals that keep state between
+        /// samples (pose goals solving IK from a seeded sequence) then hand every planner the same sequence.
+        std::function<ompl::base::GoalPtr()> freshGoal;
     };
 
     /// Runs the experiment and writes its OMPL log to logFile. Every planner is named by its label (the log
