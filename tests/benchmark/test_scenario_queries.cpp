@@ -27,15 +27,9 @@ namespace
 {
     std::shared_ptr<const RobotModel> robotFor(ScenarioRobot robot)
     {
-        static std::map<ScenarioRobot, std::shared_ptr<const RobotModel>> cache;  // test-only load cache
-        auto& model = cache[robot];
-        if (!model)
-        {
-            const ScenarioRobotInfo info = scenarioRobotInfo(robot);
-            model = RobotModel::load(std::string(OMPL_MGS_SOURCE_DIR) + "/" + info.urdf,
-                                     std::string(OMPL_MGS_SOURCE_DIR) + "/" + info.srdf);
-        }
-        return model;
+        const ScenarioRobotInfo info = scenarioRobotInfo(robot);
+        return RobotModel::load(std::string(OMPL_MGS_SOURCE_DIR) + "/" + info.urdf,
+                                std::string(OMPL_MGS_SOURCE_DIR) + "/" + info.srdf);
     }
 
     std::shared_ptr<const RobotModel> robotForScenario(const std::string& name)
