@@ -1,11 +1,9 @@
-#include <ompl_mgs/planners/MGS.h>
-
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/goals/GoalStates.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
-
 #include <ompl_mgs/InputError.h>
+#include <ompl_mgs/planners/MGS.h>
 #include <ompl_mgs/roots/FixedRootSelector.h>
 #include <ompl_mgs/roots/GoalRootSelector.h>
 #include <ompl_mgs/roots/NoRootSelector.h>
@@ -40,7 +38,8 @@ namespace ompl_mgs
                     double v = 0.0;
                     const std::size_t first = item.find_first_not_of(" \t");
                     const std::size_t last = item.find_last_not_of(" \t");
-                    const std::string trimmed = first == std::string::npos ? "" : item.substr(first, last - first + 1);
+                    const std::string trimmed =
+                        first == std::string::npos ? "" : item.substr(first, last - first + 1);
                     try
                     {
                         v = std::stod(trimmed, &used);
@@ -64,16 +63,17 @@ namespace ompl_mgs
     {
         setReopen(true);  // the anchor's focal bound needs reopening (see MgsSettings::reopenInAnchor)
         declareParam<double>("epsilon", this, &MGS::setEpsilon, &MGS::getEpsilon, "1.:0.1:1000.");
-        declareParam<unsigned int>("max_subgraphs", this, &MGS::setMaxSubgraphs, &MGS::getMaxSubgraphs, "1:1:64");
+        declareParam<unsigned int>("max_subgraphs", this, &MGS::setMaxSubgraphs, &MGS::getMaxSubgraphs,
+                                   "1:1:64");
         declareParam<double>("connect_radius", this, &MGS::setConnectRadius, &MGS::getConnectRadius,
                              "-1.:0.5:1000.");
         declareParam<std::string>("root_selection", this, &MGS::setRootSelection, &MGS::getRootSelection);
         declareParam<std::string>("roots", this, &MGS::setRoots, &MGS::getRoots);
         declareParam<bool>("refresh_keys", this, &MGS::setRefreshKeys, &MGS::getRefreshKeys);
-        declareParam<unsigned int>("key_refresh_budget", this, &MGS::setKeyRefreshBudget, &MGS::getKeyRefreshBudget,
-                                   "0:1:1000");
-        addPlannerProgressProperty("subgraphs INTEGER",
-                                   [this] { return std::to_string(search_ ? search_->activeSubgraphs() : 0); });
+        declareParam<unsigned int>("key_refresh_budget", this, &MGS::setKeyRefreshBudget,
+                                   &MGS::getKeyRefreshBudget, "0:1:1000");
+        addPlannerProgressProperty(
+            "subgraphs INTEGER", [this] { return std::to_string(search_ ? search_->activeSubgraphs() : 0); });
     }
 
     MGS::~MGS() = default;
@@ -81,7 +81,8 @@ namespace ompl_mgs
     void MGS::setEpsilon(double epsilon)
     {
         if (!(epsilon >= 1.0) || !std::isfinite(epsilon))
-            throw InputError(getName() + ": epsilon", "must be finite and >= 1, got " + std::to_string(epsilon));
+            throw InputError(getName() + ": epsilon",
+                             "must be finite and >= 1, got " + std::to_string(epsilon));
         settings_.epsilon = epsilon;
     }
 
@@ -156,7 +157,8 @@ namespace ompl_mgs
         published_ = false;
     }
 
-    std::vector<ob::ScopedState<>> MGS::selectRoots(const ob::State* start, const std::vector<const ob::State*>& goals)
+    std::vector<ob::ScopedState<>> MGS::selectRoots(const ob::State* start,
+                                                    const std::vector<const ob::State*>& goals)
     {
         RootRequest request;
         request.si = si_;
@@ -186,7 +188,8 @@ namespace ompl_mgs
         if (getHeuristicName() == "user")
         {
             // The base keeps the user function private; MGS cannot evaluate it (reported to the lead).
-            OMPL_ERROR("%s: heuristic 'user' is not supported by MGS; use 'joint' or 'task'", getName().c_str());
+            OMPL_ERROR("%s: heuristic 'user' is not supported by MGS; use 'joint' or 'task'",
+                       getName().c_str());
             status = ob::PlannerStatus::ABORT;
             return false;
         }
@@ -211,7 +214,8 @@ namespace ompl_mgs
             admissible_ = std::move(joint);
         }
         else
-            admissible_ = std::make_unique<GoalDistanceHeuristic>(dynamic_cast<const ob::GoalRegion*>(goal), scale);
+            admissible_ =
+                std::make_unique<GoalDistanceHeuristic>(dynamic_cast<const ob::GoalRegion*>(goal), scale);
         focal_.reset();
         if (task && !goals.empty())
         {
@@ -243,8 +247,9 @@ namespace ompl_mgs
         settings.goalConnectDistance = g.options().goalThreshold;
         settings.connectRadius = connectRadius_ < 0.0 ? std::numeric_limits<double>::infinity()
                                                       : connectRadius_ * g.primitives().longestLength();
-        search_ = std::make_unique<MgsSearch>(si_, lattice, g.primitives(), g.primitives().hasShort() ? rule_.get() : nullptr,
-                                              *admissible_, focal_ ? *focal_ : *admissible_, settings);
+        search_ = std::make_unique<MgsSearch>(si_, lattice, g.primitives(),
+                                              g.primitives().hasShort() ? rule_.get() : nullptr, *admissible_,
+                                              focal_ ? *focal_ : *admissible_, settings);
         search_->begin(start, exactGoalsOnly ? nullptr : goal, goals, rootStates);
         rootsSelected_ = search_->subgraphCount() - 1;
         published_ = false;
@@ -281,23 +286,25 @@ namespace ompl_mgs
         {
             case MgsOutcome::Solved:
                 if (!published_)
-                    OMPL_INFORM("%s: solution of cost %g after %zu expansions (%zu anchor), %zu merges, %zu nodes",
-                                getName().c_str(), search_->solutionCost(), search_->stats().expansions,
-                                search_->stats().anchorExpansions, search_->stats().merges, search_->nodes().size());
+                    OMPL_INFORM(
+                        "%s: solution of cost %g after %zu expansions (%zu anchor), %zu merges, %zu nodes",
+                        getName().c_str(), search_->solutionCost(), search_->stats().expansions,
+                        search_->stats().anchorExpansions, search_->stats().merges, search_->nodes().size());
                 publish();
                 return ob::PlannerStatus::EXACT_SOLUTION;
             case MgsOutcome::Exhausted:
-                OMPL_INFORM("%s: the anchor's OPEN is empty after %zu expansions: no solution on this lattice "
-                            "within the bound (resolution, primitives)",
-                            getName().c_str(), search_->stats().expansions);
+                OMPL_INFORM(
+                    "%s: the anchor's OPEN is empty after %zu expansions: no solution on this lattice "
+                    "within the bound (resolution, primitives)",
+                    getName().c_str(), search_->stats().expansions);
 #if OMPL_VERSION_VALUE >= 1006000
                 return ob::PlannerStatus::INFEASIBLE;
 #else
                 return ob::PlannerStatus::ABORT;
 #endif
             case MgsOutcome::NodeCap:
-                OMPL_WARN("%s: node cap reached (max_nodes = %u); stopping without a solution", getName().c_str(),
-                          getMaxNodes());
+                OMPL_WARN("%s: node cap reached (max_nodes = %u); stopping without a solution",
+                          getName().c_str(), getMaxNodes());
                 return ob::PlannerStatus::ABORT;
             case MgsOutcome::Timeout:
                 break;
@@ -348,7 +355,8 @@ namespace ompl_mgs
                     data.addVertex(vertex);
                     continue;
                 }
-                const double cost = graph.isAnchor() ? search_->anchorEdgeCost(id) : graph.g(id) - graph.g(parent);
+                const double cost =
+                    graph.isAnchor() ? search_->anchorEdgeCost(id) : graph.g(id) - graph.g(parent);
                 data.addEdge(ob::PlannerDataVertex(nodes.state(parent), tag), vertex, ob::PlannerDataEdge(),
                              ob::Cost(cost));
             }

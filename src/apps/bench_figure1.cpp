@@ -9,13 +9,11 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
-
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/planners/MGS.h>
 #include <ompl_mgs/planners/WAStar.h>
 
 #include <CLI/CLI.hpp>
-
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -86,8 +84,9 @@ namespace
 
     class MapValidityChecker : public ob::StateValidityChecker
     {
-    public:
-        MapValidityChecker(const ob::SpaceInformationPtr& si, const GridMap& map) : ob::StateValidityChecker(si), map_(map)
+      public:
+        MapValidityChecker(const ob::SpaceInformationPtr& si, const GridMap& map)
+            : ob::StateValidityChecker(si), map_(map)
         {
         }
         bool isValid(const ob::State* state) const override
@@ -96,18 +95,18 @@ namespace
             return map_.isFree(static_cast<int>(std::lround(v[0])), static_cast<int>(std::lround(v[1])));
         }
 
-    private:
+      private:
         const GridMap& map_;
     };
 
     /// WAStar that remembers the order in which it expands nodes (for the figure).
     class RecordingWAStar : public WAStar
     {
-    public:
+      public:
         using WAStar::WAStar;
         std::vector<NodeId> expanded;
 
-    protected:
+      protected:
         NodeId popBest() override
         {
             const NodeId id = WAStar::popBest();
@@ -156,7 +155,8 @@ int main(int argc, char** argv)
     app.add_option("--map", mapFile, "ASCII map (. # S G R)");
     app.add_option("--out", outDir, "directory for figure1_expansions.csv and figure1_paths.csv");
     app.add_option("--epsilon", epsilon, "bound of both planners (MGS epsilon, WA* weight)");
-    app.add_option("--connect-radius", connectRadius, "MGS connect_radius in cells (< 0: infinite; default: MGS's)");
+    app.add_option("--connect-radius", connectRadius,
+                   "MGS connect_radius in cells (< 0: infinite; default: MGS's)");
     app.add_flag("--uniform", uniform, "uniform edge costs (default: lengths 1 and sqrt 2)");
     app.add_flag("--goal-only", goalOnly, "ignore the map's roots (bidirectional MGS)");
     CLI11_PARSE(app, argc, argv);
@@ -244,14 +244,19 @@ int main(int argc, char** argv)
         std::cout << "MGS: " << mgsStatus.asString() << ", expansions " << st.expansions << " (anchor "
                   << st.anchorExpansions << ", connect " << st.connectExpansions << "), merges " << st.merges
                   << ", cost " << search.solutionCost() << "\n";
-        const double waCost = waProblem->hasExactSolution()
-                                  ? (uniform ? double(waProblem->getSolutionPath()->as<og::PathGeometric>()->getStateCount() - 1)
-                                             : waProblem->getSolutionPath()->as<og::PathGeometric>()->length())
-                                  : 0.0;
-        std::cout << "WAStar: " << waStatus.asString() << ", expansions " << wastar.expansions() << ", cost " << waCost
+        const double waCost =
+            waProblem->hasExactSolution()
+                ? (uniform
+                       ? double(waProblem->getSolutionPath()->as<og::PathGeometric>()->getStateCount() - 1)
+                       : waProblem->getSolutionPath()->as<og::PathGeometric>()->length())
+                : 0.0;
+        std::cout << "WAStar: " << waStatus.asString() << ", expansions " << wastar.expansions() << ", cost "
+                  << waCost << "\n";
+        std::cout << "MGS expansions " << st.expansions << "\nWAStar expansions " << wastar.expansions()
                   << "\n";
-        std::cout << "MGS expansions " << st.expansions << "\nWAStar expansions " << wastar.expansions() << "\n";
-        return mgsStatus == ob::PlannerStatus::EXACT_SOLUTION && waStatus == ob::PlannerStatus::EXACT_SOLUTION ? 0 : 1;
+        return mgsStatus == ob::PlannerStatus::EXACT_SOLUTION && waStatus == ob::PlannerStatus::EXACT_SOLUTION
+                   ? 0
+                   : 1;
     }
     catch (const InputError& e)
     {

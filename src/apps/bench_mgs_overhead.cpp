@@ -7,12 +7,10 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/util/Console.h>
-
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/planners/MGS.h>
 
 #include <CLI/CLI.hpp>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -39,16 +37,17 @@ namespace
 
     class GridChecker : public ob::StateValidityChecker
     {
-    public:
+      public:
         GridChecker(const ob::SpaceInformationPtr& si, const Grid3& grid, double checkMicros)
-          : ob::StateValidityChecker(si), grid_(grid), checkMicros_(checkMicros)
+            : ob::StateValidityChecker(si), grid_(grid), checkMicros_(checkMicros)
         {
         }
         bool isValid(const ob::State* state) const override
         {
             if (checkMicros_ > 0.0)
             {
-                const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double, std::micro>(checkMicros_);
+                const auto until = std::chrono::steady_clock::now() +
+                                   std::chrono::duration<double, std::micro>(checkMicros_);
                 while (std::chrono::steady_clock::now() < until)
                 {
                 }
@@ -57,7 +56,7 @@ namespace
             return grid_.isFree(int(std::lround(v[0])), int(std::lround(v[1])), int(std::lround(v[2])));
         }
 
-    private:
+      private:
         const Grid3& grid_;
         double checkMicros_;
     };
@@ -149,8 +148,8 @@ int main(int argc, char** argv)
     CLI11_PARSE(app, argc, argv);
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
 
-    std::printf("# %d problems of %d^3 cells, density %.2f, check %.1f us, epsilon %g%s\n", problems, size, density,
-                checkMicros, epsilon, noRefresh ? ", no key refresh" : "");
+    std::printf("# %d problems of %d^3 cells, density %.2f, check %.1f us, epsilon %g%s\n", problems, size,
+                density, checkMicros, epsilon, noRefresh ? ", no key refresh" : "");
     std::printf("%4s %7s %10s %9s %10s %9s %9s %9s %9s %7s %7s\n", "m", "solved", "expansions", "time_s",
                 "exp_per_s", "expand_s", "connect_s", "merge_s", "bookkp_s", "ratio", "merges");
     for (unsigned int m : ms)
@@ -185,7 +184,8 @@ int main(int argc, char** argv)
             if (radius > -2.0)
                 mgs.setConnectRadius(radius);
             if (m > 2)
-                mgs.setFixedRoots(std::vector<std::vector<double>>(p.roots.begin(), p.roots.begin() + (m - 2)));
+                mgs.setFixedRoots(
+                    std::vector<std::vector<double>>(p.roots.begin(), p.roots.begin() + (m - 2)));
             else if (m == 1)
                 mgs.setRootSelection("none");
             mgs.setProblemDefinition(pdef);
@@ -203,9 +203,9 @@ int main(int argc, char** argv)
             bookkeeping += st.timeBookkeeping;
         }
         const double ratio = expand > 0.0 ? (connect + mergeTime + bookkeeping) / expand : 0.0;
-        std::printf("%4u %4d/%-2d %10zu %9.3f %10.0f %9.3f %9.3f %9.3f %9.3f %7.3f %7.1f\n", m, solved, problems,
-                    expansions, total, expansions / std::max(total, 1e-9), expand, connect, mergeTime, bookkeeping,
-                    ratio, double(merges) / problems);
+        std::printf("%4u %4d/%-2d %10zu %9.3f %10.0f %9.3f %9.3f %9.3f %9.3f %7.3f %7.1f\n", m, solved,
+                    problems, expansions, total, expansions / std::max(total, 1e-9), expand, connect,
+                    mergeTime, bookkeeping, ratio, double(merges) / problems);
     }
     return 0;
 }

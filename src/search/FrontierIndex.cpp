@@ -1,10 +1,8 @@
+#include <ompl_mgs/InputError.h>
 #include <ompl_mgs/search/FrontierIndex.h>
 
-#include <ompl_mgs/InputError.h>
-
-#include <nanoflann.hpp>
-
 #include <cmath>
+#include <nanoflann.hpp>
 
 namespace ompl_mgs
 {
@@ -29,8 +27,9 @@ namespace ompl_mgs
             }
         };
 
-        using Tree = nanoflann::KDTreeSingleIndexDynamicAdaptor<nanoflann::L2_Simple_Adaptor<double, EmbeddedPoints>,
-                                                                EmbeddedPoints, -1, std::size_t>;
+        using Tree =
+            nanoflann::KDTreeSingleIndexDynamicAdaptor<nanoflann::L2_Simple_Adaptor<double, EmbeddedPoints>,
+                                                       EmbeddedPoints, -1, std::size_t>;
 
         // Rebuild once dead slots in the tree outnumber live ones (and are more than a handful).
         constexpr std::size_t MIN_DEAD_FOR_REBUILD = 64;
@@ -59,10 +58,10 @@ namespace ompl_mgs
         mutable std::vector<double> queryEmbedded;
 
         explicit Impl(const MgsStateMetric& m)
-          : metric(&m)
-          , dimension(m.dimension())
-          , embeddedDimension(m.embeddedDimension())
-          , queryEmbedded(m.embeddedDimension())
+            : metric(&m),
+              dimension(m.dimension()),
+              embeddedDimension(m.embeddedDimension()),
+              queryEmbedded(m.embeddedDimension())
         {
             points.embedded = &embedded;
             points.order = &order;
@@ -100,12 +99,12 @@ namespace ompl_mgs
         // Receives candidates from the tree (embedded distance <= worstDist), ranks them by true distance.
         class ExactNearestResult
         {
-        public:
+          public:
             using DistanceType = double;
             using IndexType = std::size_t;
 
             ExactNearestResult(const FrontierIndex::Impl& impl, const double* query, double maxSquared)
-              : impl_(impl), query_(query), bestSquared_(maxSquared)
+                : impl_(impl), query_(query), bestSquared_(maxSquared)
             {
             }
 
@@ -129,7 +128,10 @@ namespace ompl_mgs
             }
 
             // Slightly above the best so that a candidate at an equal distance is still seen (tie-break).
-            double worstDist() const { return std::nextafter(bestSquared_, std::numeric_limits<double>::infinity()); }
+            double worstDist() const
+            {
+                return std::nextafter(bestSquared_, std::numeric_limits<double>::infinity());
+            }
 
             FrontierIndex::Nearest result() const
             {
@@ -139,7 +141,7 @@ namespace ompl_mgs
                 return n;
             }
 
-        private:
+          private:
             const FrontierIndex::Impl& impl_;
             const double* query_;
             double bestSquared_;
@@ -207,10 +209,22 @@ namespace ompl_mgs
         m.resetTree();
     }
 
-    std::size_t FrontierIndex::size() const { return impl_->live; }
-    FrontierIndex::Key FrontierIndex::key(Slot slot) const { return impl_->keys.at(slot); }
-    const double* FrontierIndex::values(Slot slot) const { return &impl_->values.at(slot * impl_->dimension); }
-    std::size_t FrontierIndex::rebuilds() const { return impl_->rebuilds; }
+    std::size_t FrontierIndex::size() const
+    {
+        return impl_->live;
+    }
+    FrontierIndex::Key FrontierIndex::key(Slot slot) const
+    {
+        return impl_->keys.at(slot);
+    }
+    const double* FrontierIndex::values(Slot slot) const
+    {
+        return &impl_->values.at(slot * impl_->dimension);
+    }
+    std::size_t FrontierIndex::rebuilds() const
+    {
+        return impl_->rebuilds;
+    }
 
     FrontierIndex::Nearest FrontierIndex::nearest(const double* query, double maxDistance) const
     {
@@ -247,7 +261,8 @@ namespace ompl_mgs
             const FrontierIndex::Nearest n = frontiers[i]->nearest(query, bound);
             if (!n.found())
                 continue;
-            if (!best.found() || n.distance < best.distance || (n.distance == best.distance && n.key < best.key))
+            if (!best.found() || n.distance < best.distance ||
+                (n.distance == best.distance && n.key < best.key))
             {
                 best = n;
                 which = i;

@@ -1,6 +1,5 @@
-#include <ompl_mgs/search/MgsSearch.h>
-
 #include <ompl_mgs/InputError.h>
+#include <ompl_mgs/search/MgsSearch.h>
 
 #include <algorithm>
 #include <chrono>
@@ -21,7 +20,10 @@ namespace ompl_mgs
             return std::chrono::duration<double>(Clock::now() - t0).count();
         }
 
-        std::uint64_t bit(unsigned int graph) { return std::uint64_t(1) << graph; }
+        std::uint64_t bit(unsigned int graph)
+        {
+            return std::uint64_t(1) << graph;
+        }
 
         constexpr unsigned int MAX_SUBGRAPHS = 64;  // closed-in masks are 64 bits wide
 
@@ -37,22 +39,24 @@ namespace ompl_mgs
     }  // namespace
 
     MgsSearch::MgsSearch(ob::SpaceInformationPtr si, const Lattice& lattice, const PrimitiveSet& primitives,
-                         const AdaptivePrimitiveRule* rule, const Heuristic& admissible, const Heuristic& focal,
-                         const MgsSettings& settings)
-      : si_(std::move(si))
-      , lattice_(lattice)
-      , primitives_(primitives)
-      , rule_(rule)
-      , admissible_(admissible)
-      , focalHeuristic_(focal)
-      , settings_(settings)
-      , metric_(latticeMetric(lattice))
-      , dimension_(lattice.dimension())
+                         const AdaptivePrimitiveRule* rule, const Heuristic& admissible,
+                         const Heuristic& focal, const MgsSettings& settings)
+        : si_(std::move(si)),
+          lattice_(lattice),
+          primitives_(primitives),
+          rule_(rule),
+          admissible_(admissible),
+          focalHeuristic_(focal),
+          settings_(settings),
+          metric_(latticeMetric(lattice)),
+          dimension_(lattice.dimension())
     {
         if (!(settings_.epsilon >= 1.0) || !std::isfinite(settings_.epsilon))
-            throw InputError("MGS: epsilon", "must be finite and >= 1, got " + std::to_string(settings_.epsilon));
+            throw InputError("MGS: epsilon",
+                             "must be finite and >= 1, got " + std::to_string(settings_.epsilon));
         if (settings_.maxSubgraphs < 1 || settings_.maxSubgraphs > MAX_SUBGRAPHS)
-            throw InputError("MGS: max_subgraphs", "must be in [1, 64], got " + std::to_string(settings_.maxSubgraphs));
+            throw InputError("MGS: max_subgraphs",
+                             "must be in [1, 64], got " + std::to_string(settings_.maxSubgraphs));
         if (!(settings_.connectRadius >= 0.0))
             throw InputError("MGS: connect_radius", "must be >= 0");
         if (primitives_.size() == 0)
@@ -174,7 +178,8 @@ namespace ompl_mgs
 
     // ---------------------------------------------------------------- query set-up
 
-    void MgsSearch::begin(const ob::State* start, const ob::Goal* goal, const std::vector<const ob::State*>& goalStates,
+    void MgsSearch::begin(const ob::State* start, const ob::Goal* goal,
+                          const std::vector<const ob::State*>& goalStates,
                           const std::vector<const ob::State*>& roots)
     {
         graphs_.clear();
@@ -244,8 +249,8 @@ namespace ompl_mgs
             if (g.get() != &graph && g->active() && g->tracksFrontier())
                 frontierScratch_.push_back(&g->frontier());
         std::size_t which = 0;
-        const FrontierIndex::Nearest n = nearestOverFrontiers(
-            frontierScratch_, nodes_->values(id), std::numeric_limits<double>::infinity(), which);
+        const FrontierIndex::Nearest n = nearestOverFrontiers(frontierScratch_, nodes_->values(id),
+                                                              std::numeric_limits<double>::infinity(), which);
         keySeconds_ += secondsSince(t0);
         return n.found() ? n.distance : std::numeric_limits<double>::infinity();
     }
@@ -398,7 +403,8 @@ namespace ompl_mgs
         const double* values = nodes_->values(id);
         for (const auto& other : graphs_)
         {
-            if (other.get() == &graph || !other->active() || !other->tracksFrontier() || other->frontier().empty())
+            if (other.get() == &graph || !other->active() || !other->tracksFrontier() ||
+                other->frontier().empty())
                 continue;
             const FrontierIndex::Nearest n = other->frontier().nearest(values, settings_.connectRadius);
             if (!n.found())
@@ -548,7 +554,8 @@ namespace ompl_mgs
                 // the receiver, which then walks the absorbed graph from there.
                 const NodeId inReceiver = receiver == holder ? id : c.node;
                 mergePoint = receiver == holder ? c.node : id;
-                addState(*receiver, *absorbed, mergePoint, receiver->g(inReceiver) + c.cost, inReceiver, c.cost);
+                addState(*receiver, *absorbed, mergePoint, receiver->g(inReceiver) + c.cost, inReceiver,
+                         c.cost);
                 if (!receiver->isAnchor())
                     receiver->edges().add(inReceiver, mergePoint, c.cost);
             }
@@ -659,5 +666,8 @@ namespace ompl_mgs
         return cost;
     }
 
-    const MgsStats& MgsSearch::stats() const { return stats_; }
+    const MgsStats& MgsSearch::stats() const
+    {
+        return stats_;
+    }
 }  // namespace ompl_mgs

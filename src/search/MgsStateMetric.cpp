@@ -1,9 +1,7 @@
-#include <ompl_mgs/search/MgsStateMetric.h>
-
 #include <ompl/base/StateSpace.h>
 #include <ompl/base/spaces/SO2StateSpace.h>
-
 #include <ompl_mgs/InputError.h>
+#include <ompl_mgs/search/MgsStateMetric.h>
 
 #include <cmath>
 #include <string>
@@ -33,7 +31,7 @@ namespace ompl_mgs
     }  // namespace
 
     MgsStateMetric::MgsStateMetric(std::vector<double> weights, std::vector<double> periods)
-      : weights_(std::move(weights)), periods_(std::move(periods))
+        : weights_(std::move(weights)), periods_(std::move(periods))
     {
         if (weights_.size() != periods_.size())
             throw InputError("MgsStateMetric", "weights (" + std::to_string(weights_.size()) +

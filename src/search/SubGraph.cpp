@@ -5,8 +5,9 @@
 
 namespace ompl_mgs
 {
-    SubGraph::SubGraph(unsigned int id, bool anchor, NodeId root, const MgsStateMetric& metric, double epsilon)
-      : id_(id), anchor_(anchor), root_(root), focal_(anchor ? epsilon : 1.0), frontier_(metric)
+    SubGraph::SubGraph(unsigned int id, bool anchor, NodeId root, const MgsStateMetric& metric,
+                       double epsilon)
+        : id_(id), anchor_(anchor), root_(root), focal_(anchor ? epsilon : 1.0), frontier_(metric)
     {
     }
 

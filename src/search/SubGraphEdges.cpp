@@ -1,20 +1,20 @@
-#include <ompl_mgs/search/SubGraphEdges.h>
-
 #include <ompl_mgs/InputError.h>
+#include <ompl_mgs/search/SubGraphEdges.h>
 
 #include <string>
 
 namespace ompl_mgs
 {
     SubGraphAdjacency::SubGraphAdjacency(const SubGraphEdges& edges, std::size_t nodeCount)
-      : offsets_(nodeCount + 1, 0)
+        : offsets_(nodeCount + 1, 0)
     {
         // Counting sort by endpoint: each edge appears in the rows of both its ends.
         for (const SubGraphEdge& e : edges.all())
         {
             if (e.a >= nodeCount || e.b >= nodeCount)
-                throw InputError("SubGraphAdjacency", "edge (" + std::to_string(e.a) + ", " + std::to_string(e.b) +
-                                                          ") outside the node table of " + std::to_string(nodeCount));
+                throw InputError("SubGraphAdjacency",
+                                 "edge (" + std::to_string(e.a) + ", " + std::to_string(e.b) +
+                                     ") outside the node table of " + std::to_string(nodeCount));
             ++offsets_[std::size_t(e.a) + 1];
             ++offsets_[std::size_t(e.b) + 1];
         }

@@ -2,18 +2,16 @@
 // Helpers shared by the MGS tests: run MGS on a GridProblem and check its answer independently
 // (path continuity and validity, exact start and goal, reported cost == sum of recomputed edge costs).
 
-#include <catch2/catch.hpp>
-
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/geometric/PathGeometric.h>
-
 #include <ompl_mgs/planners/MGS.h>
 
-#include "support/GridProblem.h"
-
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <memory>
 #include <vector>
+
+#include "support/GridProblem.h"
 
 namespace ompl_mgs
 {
@@ -29,8 +27,9 @@ namespace ompl_mgs
             unsigned int maxExpansionsPerState{0};
         };
 
-        inline std::shared_ptr<MGS> makeGridMgs(const GridProblem& problem, const std::vector<MotionPrimitive>& moves,
-                                                double epsilon, unsigned int m)
+        inline std::shared_ptr<MGS> makeGridMgs(const GridProblem& problem,
+                                                const std::vector<MotionPrimitive>& moves, double epsilon,
+                                                unsigned int m)
         {
             auto mgs = std::make_shared<MGS>(problem.si);
             mgs->setResolution("1");
@@ -43,7 +42,8 @@ namespace ompl_mgs
             return mgs;
         }
 
-        inline std::vector<double> valuesOf(const ompl::base::SpaceInformationPtr& si, const ompl::base::State* s)
+        inline std::vector<double> valuesOf(const ompl::base::SpaceInformationPtr& si,
+                                            const ompl::base::State* s)
         {
             std::vector<double> v;
             si->getStateSpace()->copyToReals(v, s);
@@ -88,8 +88,8 @@ namespace ompl_mgs
         }
 
         /// Solves and checks the answer; returns what was found.
-        inline MgsRun solveAndCheck(MGS& mgs, const GridProblem& problem, const std::vector<MotionPrimitive>& moves,
-                                    double seconds = 20.0)
+        inline MgsRun solveAndCheck(MGS& mgs, const GridProblem& problem,
+                                    const std::vector<MotionPrimitive>& moves, double seconds = 20.0)
         {
             MgsRun run;
             run.status = mgs.solve(seconds);
@@ -99,7 +99,8 @@ namespace ompl_mgs
                 run.expansions = search->stats().expansions;
                 run.merges = search->stats().merges;
                 for (NodeId id = 0; id < search->nodes().size(); ++id)
-                    run.maxExpansionsPerState = std::max(run.maxExpansionsPerState, search->expansionCount(id));
+                    run.maxExpansionsPerState =
+                        std::max(run.maxExpansionsPerState, search->expansionCount(id));
             }
             if (run.status != ompl::base::PlannerStatus::EXACT_SOLUTION)
                 return run;
@@ -112,8 +113,8 @@ namespace ompl_mgs
             ompl::base::State* s = cellState(problem.si, problem.start);
             ompl::base::State* g = cellState(problem.si, problem.goal);
             CHECK(problem.si->distance(path->getState(0), s) == 0.0);
-            CHECK(problem.si->distance(path->getStateCount() ? path->getState(path->getStateCount() - 1) : s, g) ==
-                  0.0);
+            CHECK(problem.si->distance(path->getStateCount() ? path->getState(path->getStateCount() - 1) : s,
+                                       g) == 0.0);
             problem.si->freeState(s);
             problem.si->freeState(g);
             // Every edge a valid motion; the reported cost is the sum of the edge costs.

@@ -1,15 +1,13 @@
 // FrontierIndex and MgsStateMetric: exact nearest frontier state under the wrapping metric, checked against
 // a brute-force scan on random insert/remove sequences, plus hand-made cases.
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/base/spaces/SO2StateSpace.h>
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/search/FrontierIndex.h>
 #include <ompl_mgs/search/MgsStateMetric.h>
 
-#include <ompl/base/spaces/RealVectorStateSpace.h>
-#include <ompl/base/spaces/SE2StateSpace.h>
-#include <ompl/base/spaces/SO2StateSpace.h>
-
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <map>
 #include <random>
@@ -19,7 +17,8 @@ using ompl_mgs::MgsStateMetric;
 
 namespace
 {
-    FrontierIndex::Nearest bruteForce(const MgsStateMetric& metric, const std::map<FrontierIndex::Key, std::vector<double>>& live,
+    FrontierIndex::Nearest bruteForce(const MgsStateMetric& metric,
+                                      const std::map<FrontierIndex::Key, std::vector<double>>& live,
                                       const double* q, double maxDistance)
     {
         FrontierIndex::Nearest best;
@@ -47,7 +46,8 @@ namespace
         std::map<FrontierIndex::Key, std::vector<double>> live;
         std::map<FrontierIndex::Key, FrontierIndex::Slot> slots;
         FrontierIndex::Key nextKey = 0;
-        auto draw = [&]() {
+        auto draw = [&]()
+        {
             std::vector<double> v(dim);
             for (double& x : v)
                 x = onLattice ? 0.5 * cell(rng) : value(rng);  // lattice values make many exact ties

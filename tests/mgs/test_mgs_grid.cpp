@@ -1,9 +1,8 @@
 // MGS on hand-made grids: exact answers, merges through roots, statuses, parameters, planner data.
-#include "MgsGridHarness.h"
-
 #include <ompl/base/PlannerData.h>
-
 #include <ompl_mgs/InputError.h>
+
+#include "MgsGridHarness.h"
 
 namespace ob = ompl::base;
 using namespace ompl_mgs;
@@ -13,14 +12,8 @@ namespace
 {
     // A wall with one gap; start left, goal right.
     const std::vector<std::string> WALL_MAP = {
-        "..........#.........",
-        "..........#.........",
-        "..........#.........",
-        "..S.......#.......G.",
-        "..........#.........",
-        "..........#.........",
-        "....................",
-        "..........#.........",
+        "..........#.........", "..........#.........", "..........#.........", "..S.......#.......G.",
+        "..........#.........", "..........#.........", "....................", "..........#.........",
     };
 }  // namespace
 
@@ -29,7 +22,8 @@ TEST_CASE("MGS with epsilon 1 finds the optimal cost on an open grid", "[mgs]")
     for (bool lengthCosts : {true, false})
     {
         Cell start, goal;
-        const auto grid = OccupancyGrid::fromAscii({"S.........", "..........", "..........", ".........G"}, &start, &goal);
+        const auto grid =
+            OccupancyGrid::fromAscii({"S.........", "..........", "..........", ".........G"}, &start, &goal);
         const auto moves = gridPrimitives(GridConnectivity::Eight, lengthCosts);
         const GridProblem problem = makeProblem(grid, start, goal);
         auto mgs = makeGridMgs(problem, moves, 1.0, 2);  // anchor + goal: bidirectional
@@ -67,7 +61,8 @@ TEST_CASE("MGS merges a root placed in the gap and reports a continuous path", "
 TEST_CASE("MGS reports no solution when the goal is walled off", "[mgs]")
 {
     Cell start, goal;
-    const auto grid = OccupancyGrid::fromAscii({"S...#...", "....#...", "....#..G", "....#..."}, &start, &goal);
+    const auto grid =
+        OccupancyGrid::fromAscii({"S...#...", "....#...", "....#..G", "....#..."}, &start, &goal);
     const auto moves = gridPrimitives(GridConnectivity::Eight, true);
     for (unsigned int m : {1u, 2u, 5u})
     {
@@ -145,10 +140,10 @@ TEST_CASE("MGS planner data: counters, vertices tagged by sub-graph", "[mgs]")
     CHECK(mgs->getName() == "MGS");
     ob::PlannerData data(problem.si);
     mgs->getPlannerData(data);
-    for (const char* key : {"expansions INTEGER", "anchor_expansions INTEGER", "connect_expansions INTEGER",
-                            "merges INTEGER", "subgraphs INTEGER", "connect_attempts INTEGER",
-                            "collision_checks INTEGER", "time_expand REAL", "time_connect REAL", "time_merge REAL",
-                            "time_bookkeeping REAL", "root_selection_time REAL"})
+    for (const char* key :
+         {"expansions INTEGER", "anchor_expansions INTEGER", "connect_expansions INTEGER", "merges INTEGER",
+          "subgraphs INTEGER", "connect_attempts INTEGER", "collision_checks INTEGER", "time_expand REAL",
+          "time_connect REAL", "time_merge REAL", "time_bookkeeping REAL", "root_selection_time REAL"})
     {
         INFO(key);
         REQUIRE(data.properties.count(key) == 1);
@@ -206,15 +201,9 @@ TEST_CASE("MGS with roots in pockets cut off from the start still returns a vali
 {
     // Two sealed pockets (top left, bottom right) hold roots that can never connect; one root is useful.
     const std::vector<std::string> map = {
-        "#####...............",
-        "#...#...............",
-        "#...#.......#.......",
-        "#####.......#.......",
-        "..S.........#.....G.",
-        "............#.......",
-        "............#..#####",
-        "...............#...#",
-        "...............#####",
+        "#####...............", "#...#...............", "#...#.......#.......",
+        "#####.......#.......", "..S.........#.....G.", "............#.......",
+        "............#..#####", "...............#...#", "...............#####",
     };
     Cell start, goal;
     const auto grid = OccupancyGrid::fromAscii(map, &start, &goal);

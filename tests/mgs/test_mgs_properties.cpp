@@ -2,9 +2,9 @@
 // Theorem 1 (cost <= epsilon * optimal), Theorem 2 (no state expanded more than twice), Theorem 3 (every
 // solvable problem solved, every unsolvable one reported as no solution), valid paths whose reported cost is
 // the sum of their edge costs, and determinism across runs and planner instances.
-#include "MgsGridHarness.h"
-
 #include <random>
+
+#include "MgsGridHarness.h"
 
 namespace ob = ompl::base;
 using namespace ompl_mgs;
@@ -37,8 +37,8 @@ namespace
         RandomProblem p;
         const int n = dims == 2 ? 28 : 10;
         // Densities around the percolation threshold, so that some problems have no solution.
-        const double density2 = 0.25 + 0.1 * (seed % 4);    // 0.25 .. 0.55
-        const double density3 = 0.3 + 0.1 * (seed % 4);     // 0.30 .. 0.60
+        const double density2 = 0.25 + 0.1 * (seed % 4);  // 0.25 .. 0.55
+        const double density3 = 0.3 + 0.1 * (seed % 4);   // 0.30 .. 0.60
         p.grid = OccupancyGrid::random(dims, n, n, dims == 2 ? 1 : n, dims == 2 ? density2 : density3, seed);
         std::mt19937 rng(seed * 7919u + 1u);
         p.start = randomFreeCell(p.grid, rng);
@@ -83,8 +83,9 @@ namespace
         unsigned int maxExpansions = 0;
     };
 
-    void checkProblems(int dims, GridConnectivity connectivity, bool lengthCosts, const std::vector<double>& epsilons,
-                       unsigned int m, bool reopen, int seeds, Tally& tally)
+    void checkProblems(int dims, GridConnectivity connectivity, bool lengthCosts,
+                       const std::vector<double>& epsilons, unsigned int m, bool reopen, int seeds,
+                       Tally& tally)
     {
         const auto moves = gridPrimitives(connectivity, lengthCosts);
         for (int seed = 1; seed <= seeds; ++seed)
@@ -93,7 +94,8 @@ namespace
             const auto optimal = gridDijkstra(rp.grid, rp.start, rp.goal, moves);
             for (double eps : epsilons)
             {
-                INFO("dims " << dims << " seed " << seed << " eps " << eps << " m " << m << " reopen " << reopen);
+                INFO("dims " << dims << " seed " << seed << " eps " << eps << " m " << m << " reopen "
+                             << reopen);
                 const GridProblem problem = makeProblem(rp.grid, rp.start, rp.goal);
                 auto mgs = makeGridMgs(problem, moves, eps, m);
                 mgs->setReopen(reopen);

@@ -1,14 +1,12 @@
 // MGS on spaces with wrapping values (SO2 inside a compound space) and with a region goal.
-#include <catch2/catch.hpp>
-
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/goals/GoalRegion.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SO2StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
-
 #include <ompl_mgs/planners/MGS.h>
 
+#include <catch2/catch.hpp>
 #include <cmath>
 
 namespace ob = ompl::base;
@@ -50,11 +48,15 @@ namespace
 
     class RightSide : public ob::GoalRegion
     {
-    public:
-        explicit RightSide(const ob::SpaceInformationPtr& si) : ob::GoalRegion(si) { setThreshold(1e-9); }  // OMPL tests d < threshold
+      public:
+        explicit RightSide(const ob::SpaceInformationPtr& si) : ob::GoalRegion(si)
+        {
+            setThreshold(1e-9);
+        }  // OMPL tests d < threshold
         double distanceGoal(const ob::State* s) const override
         {
-            const double xv = s->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(0)->values[0];
+            const double xv =
+                s->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(0)->values[0];
             return std::max(0.0, 0.9 - xv);
         }
     };
@@ -83,8 +85,10 @@ TEST_CASE("MGS crosses the SO2 wrap to an exact goal", "[mgs][spaces]")
         for (std::size_t i = 1; i < path->getStateCount(); ++i)
         {
             REQUIRE(si->checkMotion(path->getState(i - 1), path->getState(i)));
-            const double a = path->getState(i - 1)->as<ob::CompoundState>()->as<ob::SO2StateSpace::StateType>(1)->value;
-            const double b = path->getState(i)->as<ob::CompoundState>()->as<ob::SO2StateSpace::StateType>(1)->value;
+            const double a =
+                path->getState(i - 1)->as<ob::CompoundState>()->as<ob::SO2StateSpace::StateType>(1)->value;
+            const double b =
+                path->getState(i)->as<ob::CompoundState>()->as<ob::SO2StateSpace::StateType>(1)->value;
             crossed = crossed || std::fabs(a - b) > M_PI;  // a step across +-pi
         }
         CHECK(crossed);

@@ -24,7 +24,7 @@ namespace ompl_mgs
 {
     class MGS : public LatticePlannerBase
     {
-    public:
+      public:
         explicit MGS(const ompl::base::SpaceInformationPtr& si);
         ~MGS() override;
 
@@ -70,7 +70,7 @@ namespace ompl_mgs
         double rootSelectionTime() const { return rootSelectionTime_; }
         std::size_t rootsSelected() const { return rootsSelected_; }
 
-    protected:
+      protected:
         // MGS keeps its queues in MgsSearch; the base's single-queue hooks only see the start pushed by
         // beginSearch(), which MGS re-inserts into its own anchor.
         void pushOpen(NodeId) override {}
@@ -78,11 +78,11 @@ namespace ompl_mgs
         NodeId popBest() override { return INVALID_NODE; }
         void clearOpen() override {}
 
-    private:
+      private:
         bool startMgs(ompl::base::PlannerStatus& status);
         void publish();
-        std::vector<ompl::base::ScopedState<>> selectRoots(const ompl::base::State* start,
-                                                           const std::vector<const ompl::base::State*>& goals);
+        std::vector<ompl::base::ScopedState<>> selectRoots(
+            const ompl::base::State* start, const std::vector<const ompl::base::State*>& goals);
 
         MgsSettings settings_;
         double connectRadius_{DEFAULT_CONNECT_RADIUS};

@@ -22,7 +22,7 @@ namespace ompl_mgs
 {
     class FrontierIndex
     {
-    public:
+      public:
         using Key = std::uint32_t;
         using Slot = std::uint32_t;
         static constexpr Key NO_KEY = std::numeric_limits<Key>::max();
@@ -55,7 +55,8 @@ namespace ompl_mgs
         const double* values(Slot slot) const;
 
         /// The live state nearest to query within maxDistance (inclusive); not found() when there is none.
-        Nearest nearest(const double* query, double maxDistance = std::numeric_limits<double>::infinity()) const;
+        Nearest nearest(const double* query,
+                        double maxDistance = std::numeric_limits<double>::infinity()) const;
 
         /// Live slots in ascending slot order (deterministic), for moving a frontier into another graph.
         std::vector<Slot> liveSlots() const;
@@ -65,7 +66,7 @@ namespace ompl_mgs
 
         struct Impl;  // defined in the source file only
 
-    private:
+      private:
         std::unique_ptr<Impl> impl_;
     };
 

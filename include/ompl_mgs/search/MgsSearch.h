@@ -19,7 +19,6 @@
 #include <ompl/base/Goal.h>
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/SpaceInformation.h>
-
 #include <ompl_mgs/lattice/AdaptivePrimitiveRule.h>
 #include <ompl_mgs/lattice/Lattice.h>
 #include <ompl_mgs/lattice/PrimitiveSet.h>
@@ -47,7 +46,7 @@ namespace ompl_mgs
 
     class MgsSearch
     {
-    public:
+      public:
         /// lattice (origin set at the start), primitives, rule (may be null) and the heuristics must outlive
         /// the search. admissible orders OPEN (f = g + h); focal orders FOCAL.
         MgsSearch(ompl::base::SpaceInformationPtr si, const Lattice& lattice, const PrimitiveSet& primitives,
@@ -80,9 +79,15 @@ namespace ompl_mgs
         std::size_t activeSubgraphs() const;
         const SubGraph& subgraph(std::size_t i) const { return *graphs_[i]; }
         /// Cost of the edge from the anchor parent of id to id (as used for g).
-        double anchorEdgeCost(NodeId id) const { return id < anchorEdgeCost_.size() ? anchorEdgeCost_[id] : 0.0; }
+        double anchorEdgeCost(NodeId id) const
+        {
+            return id < anchorEdgeCost_.size() ? anchorEdgeCost_[id] : 0.0;
+        }
         /// Expansions of one state over all sub-graphs (Theorem 2 tests).
-        unsigned int expansionCount(NodeId id) const { return id < expansionCount_.size() ? expansionCount_[id] : 0; }
+        unsigned int expansionCount(NodeId id) const
+        {
+            return id < expansionCount_.size() ? expansionCount_[id] : 0;
+        }
         /// (node, sub-graph id) of every expansion, when MgsSettings::logExpansions.
         const std::vector<std::pair<NodeId, unsigned int>>& expansionLog() const { return expansionLog_; }
         /// Nodes known to be invalid states are kept in the table (validity cached), never in a sub-graph.
@@ -90,7 +95,7 @@ namespace ompl_mgs
         NodeId startNode() const { return start_; }
         const std::vector<NodeId>& goalNodes() const { return goalNodes_; }
 
-    private:
+      private:
         struct Connection
         {
             unsigned int graph;

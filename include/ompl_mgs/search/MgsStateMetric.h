@@ -23,7 +23,7 @@ namespace ompl_mgs
 {
     class MgsStateMetric
     {
-    public:
+      public:
         /// @param weights one weight per real value of a state (> 0)
         /// @param periods one period per real value: 0 for a plain value, else the period (2*pi for SO2)
         MgsStateMetric(std::vector<double> weights, std::vector<double> periods);
@@ -44,7 +44,7 @@ namespace ompl_mgs
         /// Writes the embedding of values (dimension()) into out (embeddedDimension()).
         void embed(const double* values, double* out) const;
 
-    private:
+      private:
         std::vector<double> weights_;
         std::vector<double> periods_;
         std::vector<double> radii_;  // circle radius of each periodic value, slightly shrunk (see embed)

@@ -17,7 +17,7 @@ namespace ompl_mgs
 {
     class SubGraph
     {
-    public:
+      public:
         SubGraph(unsigned int id, bool anchor, NodeId root, const MgsStateMetric& metric, double epsilon);
 
         unsigned int id() const { return id_; }
@@ -67,7 +67,7 @@ namespace ompl_mgs
         /// After a merge into another sub-graph: frees everything and marks the sub-graph inactive.
         void deactivate();
 
-    private:
+      private:
         void ensure(NodeId id);
 
         unsigned int id_;

@@ -19,9 +19,12 @@ namespace ompl_mgs
 
     class SubGraphEdges
     {
-    public:
+      public:
         void add(NodeId a, NodeId b, double cost) { edges_.push_back(SubGraphEdge{a, b, cost}); }
-        void append(const SubGraphEdges& other) { edges_.insert(edges_.end(), other.edges_.begin(), other.edges_.end()); }
+        void append(const SubGraphEdges& other)
+        {
+            edges_.insert(edges_.end(), other.edges_.begin(), other.edges_.end());
+        }
         const std::vector<SubGraphEdge>& all() const { return edges_; }
         std::size_t size() const { return edges_.size(); }
         void clear()
@@ -30,7 +33,7 @@ namespace ompl_mgs
             edges_.shrink_to_fit();
         }
 
-    private:
+      private:
         std::vector<SubGraphEdge> edges_;
     };
 
@@ -38,7 +41,7 @@ namespace ompl_mgs
     /// merge. Neighbours of a node keep the order in which their edges were stored (deterministic BFS).
     class SubGraphAdjacency
     {
-    public:
+      public:
         struct Neighbour
         {
             NodeId node;
@@ -49,7 +52,7 @@ namespace ompl_mgs
         const Neighbour* begin(NodeId id) const { return neighbours_.data() + offsets_[id]; }
         const Neighbour* end(NodeId id) const { return neighbours_.data() + offsets_[std::size_t(id) + 1]; }
 
-    private:
+      private:
         std::vector<std::uint32_t> offsets_;
         std::vector<Neighbour> neighbours_;
     };
