@@ -6,21 +6,42 @@
 #include <ompl_mgs/roots/ObstacleVoxelizer.h>
 #include <ompl_mgs/roots/TaskSpaceHeuristics.h>
 #include <ompl_mgs/roots/WorkspaceRootSelector.h>
+#include <ompl_mgs/scene/PoseGoal.h>
 
 namespace ompl_mgs
 {
     namespace
     {
-        /// A mobile manipulator's group moves its base along prismatic joints; its workspace is far larger.
-        bool movesPrismaticJoint(const RobotModel& model, const PlanningGroup& group)
+
+        /// The part of the workspace worth a grid: the obstacles within reach, the start and the goal
+        /// end-effector positions, all grown by a margin for detours, clipped to the reach box. Cells away from
+        /// every obstacle never hold an attractor (the BFS wavefront only branches at obstacles), so the grid need
+        /// not cover the whole reach sphere: on a Panda shelf scene this is about a tenth of its cells, which is
+        /// what makes the paper's 2 cm voxels affordable.
+        Eigen::AlignedBox3d taskBounds(const ProblemContext& context, const EndEffectorPositionProvider& ee,
+                                       const std::vector<WorkspaceObstacle>& obstacles, const std::string& tip)
         {
-            for (const std::string& name : group.jointNames)
+            constexpr double margin = 0.3;
+            const double reach = context.robot->reachRadius(tip);
+            const Eigen::AlignedBox3d reachBox(Eigen::Vector3d::Constant(-reach), Eigen::Vector3d::Constant(reach));
+            Eigen::AlignedBox3d box;  // empty
+            for (const WorkspaceObstacle& obstacle : obstacles)
             {
-                const int j = model.jointIndex(name);
-                if (j >= 0 && model.joint(static_cast<std::size_t>(j)).type == JointType::Prismatic)
-                    return true;
+                const Eigen::AlignedBox3d clipped = worldAabb(obstacle).intersection(reachBox);
+                if (!clipped.isEmpty())
+                    box.extend(clipped);
             }
-            return false;
+            box.extend(ee(context.start.get()));
+            for (const auto& goal : context.jointGoals)
+                box.extend(ee(goal.get()));
+            for (std::size_t i : context.poseGoalIndices)
+                box.extend(PoseGoal::regionFromConstraints(context.request.goals[i], *context.robot,
+                                                           context.startPositions,
+                                                           context.requestFile + ": goal_constraints")
+                               .regionPose.translation());
+            box.min().array() -= margin;
+            box.max().array() += margin;
+            return box.intersection(reachBox);
         }
     }  // namespace
 
@@ -36,18 +57,19 @@ namespace ompl_mgs
 
         GroupStateMapping mapping(context.robot, context.group, context.startPositions);
         // One provider per planner: it keeps FK scratch buffers (not shareable between threads).
-        lattice->setTaskSpaceProvider(
-            std::make_shared<EndEffectorPositionProvider>(context.robot, context.group, mapping, context.space, tip));
+        const auto ee =
+            std::make_shared<EndEffectorPositionProvider>(context.robot, context.group, mapping, context.space, tip);
+        lattice->setTaskSpaceProvider(ee);
 
         auto* mgs = dynamic_cast<MGS*>(&planner);
         if (mgs != nullptr && options.workspaceRoots)
         {
             WorkspaceRootSettings settings;
-            settings.voxelSize = options.voxelSize > 0.0 ? options.voxelSize
-                                 : movesPrismaticJoint(*context.robot, context.group) ? MOBILE_VOXEL_SIZE
-                                                                                       : ARM_VOXEL_SIZE;
-            mgs->setRootSelector(std::make_shared<WorkspaceRootSelector>(
-                context.robot, context.group, mapping, workspaceObstacles(*context.world), settings, tip));
+            settings.voxelSize = options.voxelSize > 0.0 ? options.voxelSize : DEFAULT_WORKSPACE_VOXEL_SIZE;
+            std::vector<WorkspaceObstacle> obstacles = workspaceObstacles(*context.world);
+            settings.bounds = taskBounds(context, *ee, obstacles, tip);
+            mgs->setRootSelector(std::make_shared<WorkspaceRootSelector>(context.robot, context.group, mapping,
+                                                                         std::move(obstacles), settings, tip));
         }
         return true;
     }

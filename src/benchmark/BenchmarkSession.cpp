@@ -8,6 +8,7 @@
 #include <ompl_mgs/benchmark/LogStore.h>
 #include <ompl_mgs/benchmark/ProgressReporter.h>
 #include <ompl_mgs/benchmark/QueryPerturbation.h>
+#include <ompl_mgs/planners/RobotPlannerSetup.h>
 #include <ompl_mgs/scene/RequestYaml.h>
 #include <ompl_mgs/scene/SceneYaml.h>
 
@@ -142,13 +143,22 @@ namespace ompl_mgs
             RobotModel::load(config_.robot.urdf, config_.robot.srdf, packages);
 
         ProgressReporter reporter(progress, summary.queries, terminal);
-        const PlannerFactory factory =
-            [this](const PlannerSpec& spec, const ompl::base::SpaceInformationPtr& si)
-        {
-            return makePlanner(spec, si);
-        };
         // Perturbed copies follow their query: keep the query's context for them.
         LoadedContext loaded;
+        // Our planners also get what the robot and scene make possible (end-effector heuristic, workspace roots
+        // for MGS), from the context of the query being run.
+        const PlannerFactory factory =
+            [this, &loaded](const PlannerSpec& spec, const ompl::base::SpaceInformationPtr& si)
+        {
+            ompl::base::PlannerPtr planner = makePlanner(spec, si);
+            if (loaded.context)
+            {
+                RobotPlannerOptions options;
+                options.endEffectorLink = config_.robot.endEffector;
+                configurePlannerForRobot(*planner, *loaded.context, options);
+            }
+            return planner;
+        };
         std::string contextOf;
         for (const QuerySpec& query : queries_)
         {

@@ -3,7 +3,8 @@
 //  - every lattice planner (WAStar, FocalSearch, MGS) gets the end-effector position of its states, so FOCAL's
 //    h-hat is the task-space distance and short primitives switch on near start and goal in task space;
 //  - MGS gets workspace-aware root selection (paper, Algorithm 2) installed and selected, so its default on a
-//    robot is the workspace attractors (root_selection "goal" / "none" / "fixed" still override it);
+//    robot is the workspace attractors (root_selection "goal" / "none" / "fixed" still override it), on a grid
+//    over the obstacles within reach and the start and goal end-effector positions (plus a 0.3 m margin);
 //  - OMPL's planners are left as they are.
 // mgs_plan and mgs_benchmark call this for every planner they make; library users with a ProblemContext may too.
 
@@ -14,12 +15,17 @@
 
 namespace ompl_mgs
 {
+    /// 5 cm for arms and mobile manipulators alike. The paper's appendix uses 2 cm for arms; on our 2-core machines
+    /// a 2 cm grid (voxelisation, backward BFS, attractor IK) costs about a second per query on a Panda shelf scene,
+    /// most of a 2-5 s budget, against about 20 ms at 5 cm (docs/roots.md). RobotPlannerOptions::voxelSize = 0.02
+    /// gives the paper's setting.
+    constexpr double DEFAULT_WORKSPACE_VOXEL_SIZE = 0.05;
+
     struct RobotPlannerOptions
     {
         /// The end-effector link; "" = the group's tip link.
         std::string endEffectorLink;
-        /// Workspace voxel size; <= 0 picks the paper's defaults: 5 cm when the group moves a prismatic joint
-        /// (a mobile base), else 2 cm.
+        /// Workspace voxel size; <= 0 picks DEFAULT_WORKSPACE_VOXEL_SIZE.
         double voxelSize{0.0};
         /// Install workspace root selection in MGS.
         bool workspaceRoots{true};
