@@ -20,6 +20,9 @@ planners:
   - {name: RRTstar}
 time_limit: 5
 runs: 5
+# Motions checked in 8-step segments of 8 x the resolution (the same states): BiTRRT only connects trees closer
+# than 10 segments, which at 1 degree per segment it almost never does (docs/benchmark.md).
+valid_segment_count_factor: 8
 time_parameterization:
   dt: 0.1
   # Velocities come from the URDF; UR publishes no per-joint acceleration limits, so every joint uses
