@@ -21,6 +21,11 @@ namespace
     thread_local long allocationCount = 0;
 }  // namespace
 
+// AddressSanitizer owns the allocator; there the replacement is left out and the tests only warn.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool allocationCounting = false;
+#else
+constexpr bool allocationCounting = true;
 void* operator new(std::size_t size)
 {
     if (countingAllocations)
@@ -37,6 +42,7 @@ void operator delete(void* p, std::size_t) noexcept
 {
     std::free(p);
 }
+#endif
 
 using namespace ompl_mgs;
 
@@ -46,6 +52,8 @@ namespace
     long allocationsOfChecks(const ProblemContext& ctx, const std::vector<ompl::base::ScopedState<>>& states,
                              long& validCount)
     {
+        if (!allocationCounting)
+            WARN("allocation counting is off under AddressSanitizer");
         ctx.checker->isValid(states.front().get());
         validCount = 0;
         countingAllocations = true;
