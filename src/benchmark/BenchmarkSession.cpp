@@ -113,9 +113,16 @@ namespace ompl_mgs
     }
 
     ompl::base::PlannerPtr BenchmarkSession::makePlanner(const PlannerSpec& spec,
-                                                         const ompl::base::SpaceInformationPtr& si) const
+                                                         const ompl::base::SpaceInformationPtr& si,
+                                                         const ProblemContext* context) const
     {
         ompl::base::PlannerPtr planner = registry_.create(spec.name, si);
+        if (context != nullptr)
+        {
+            RobotPlannerOptions options;
+            options.endEffectorLink = config_.robot.endEffector;
+            configurePlannerForRobot(*planner, *context, options);
+        }
         std::vector<std::string> settings;
         for (const auto& [key, value] : spec.params)
             settings.push_back(key + "=" + value);
@@ -150,14 +157,7 @@ namespace ompl_mgs
         const PlannerFactory factory =
             [this, &loaded](const PlannerSpec& spec, const ompl::base::SpaceInformationPtr& si)
         {
-            ompl::base::PlannerPtr planner = makePlanner(spec, si);
-            if (loaded.context)
-            {
-                RobotPlannerOptions options;
-                options.endEffectorLink = config_.robot.endEffector;
-                configurePlannerForRobot(*planner, *loaded.context, options);
-            }
-            return planner;
+            return makePlanner(spec, si, loaded.context.get());
         };
         std::string contextOf;
         for (const QuerySpec& query : queries_)

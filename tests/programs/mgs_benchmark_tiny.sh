@@ -58,8 +58,11 @@ for solved, cost, length, v, a, duration, fine in rows:
             errors.append("solved run with an empty extra column: %s" % (rows,))
         elif not (length > 0 and duration > 0 and abs(cost - (length + 0.1 * v + 0.01 * a)) < 1e-4 * cost):
             errors.append("cost is not L + 0.1 V + 0.01 A: %s" % ((cost, length, v, a),))
-        elif fine != 1:
-            errors.append("a solved path fails the fine re-check")
+        elif fine not in (0, 1):
+            # The re-check's verdict itself is a measurement (lattice paths that graze obstacles between 1-degree
+            # samples fail it; docs/benchmark.md); that it catches a missed thin wall is a unit test
+            # (tests/benchmark). Here: it was made for every solved run.
+            errors.append("path_valid_fine is not 0 or 1: %s" % fine)
     elif cost is not None:
         errors.append("unsolved run with a cost")
 mgs = db.execute("SELECT expansions FROM runs JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id "

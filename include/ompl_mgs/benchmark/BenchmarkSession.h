@@ -62,8 +62,10 @@ namespace ompl_mgs
         SessionSummary run(std::ostream& progress, bool terminal);
 
       private:
-        ompl::base::PlannerPtr makePlanner(const PlannerSpec& spec,
-                                           const ompl::base::SpaceInformationPtr& si) const;
+        /// The planner of spec, configured for context's robot and scene when given (RobotPlannerSetup.h), then
+        /// given spec's parameters (so that they override what the robot setup chose, e.g. root_selection).
+        ompl::base::PlannerPtr makePlanner(const PlannerSpec& spec, const ompl::base::SpaceInformationPtr& si,
+                                           const ProblemContext* context) const;
 
         BenchmarkConfig config_;
         SessionOptions options_;
