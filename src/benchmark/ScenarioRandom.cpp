@@ -1,3 +1,4 @@
+#include <ompl_mgs/PortableRandom.h>
 #include <ompl_mgs/benchmark/ScenarioRandom.h>
 
 namespace ompl_mgs
@@ -18,11 +19,7 @@ namespace ompl_mgs
 
     double ScenarioRandom::uniform01()
     {
-        // 27 + 26 bits from two draws, as in the reference mt19937 genrand_res53.
-        const std::uint32_t high = static_cast<std::uint32_t>(engine_()) >> 5;
-        const std::uint32_t low = static_cast<std::uint32_t>(engine_()) >> 6;
-        return (static_cast<double>(high) * 67108864.0 + static_cast<double>(low)) *
-               (1.0 / 9007199254740992.0);
+        return uniformUnit(engine_);  // 27 + 26 bits of two draws, as the reference genrand_res53
     }
 
     double ScenarioRandom::uniform(double lo, double hi)

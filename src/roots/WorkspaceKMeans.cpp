@@ -5,12 +5,6 @@
 #include <numeric>
 #include <random>
 
-double ompl_mgs::uniformUnit(std::uint32_t high, std::uint32_t low)
-{
-    // 27 + 26 bits, as a 53-bit integer divided by 2^53.
-    const std::uint64_t bits = (static_cast<std::uint64_t>(high >> 5) << 26) | (low >> 6);
-    return static_cast<double>(bits) * (1.0 / 9007199254740992.0);
-}
 
 namespace
 {
@@ -52,12 +46,7 @@ ompl_mgs::KMeansResult ompl_mgs::workspaceKMeans(const std::vector<Eigen::Vector
 
     // k-means++: the first centre uniformly, each next one with probability proportional to D(x)^2.
     std::mt19937 rng(seed);
-    auto draw = [&rng]()
-    {
-        const std::uint32_t high = static_cast<std::uint32_t>(rng());
-        const std::uint32_t low = static_cast<std::uint32_t>(rng());
-        return uniformUnit(high, low);
-    };
+    auto draw = [&rng]() { return uniformUnit(rng); };
     std::vector<Eigen::Vector3d>& centroids = result.centroids;
     centroids.push_back(points[std::min(n - 1, static_cast<std::size_t>(draw() * static_cast<double>(n)))]);
     std::vector<double> weight(n);

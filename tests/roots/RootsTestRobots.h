@@ -50,7 +50,7 @@ namespace roots_test
         for (int v : group.variables)
         {
             const std::size_t i = static_cast<std::size_t>(v);
-            const double u = ompl_mgs::uniformUnit(rng(), rng());
+            const double u = ompl_mgs::uniformUnit(rng);
             q[i] = model.variableLower(i) + u * (model.variableUpper(i) - model.variableLower(i));
         }
         return q;

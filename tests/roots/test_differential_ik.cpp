@@ -72,7 +72,7 @@ TEST_CASE("Panda: full-pose IK reaches FK of random configurations", "[roots][ik
         // Seed near the answer (as the root selector's chained seeds are): perturb each joint by 0.3 rad.
         std::vector<double> q = goal;
         for (int v : group.variables)
-            q[static_cast<std::size_t>(v)] += (ompl_mgs::uniformUnit(rng(), rng()) - 0.5) * 0.6;
+            q[static_cast<std::size_t>(v)] += (ompl_mgs::uniformUnit(rng) - 0.5) * 0.6;
         for (int v : group.variables)
         {
             const std::size_t i = static_cast<std::size_t>(v);

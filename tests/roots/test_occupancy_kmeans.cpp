@@ -114,7 +114,13 @@ TEST_CASE("k-means: deterministic, real representatives, k >= n returns all", "[
     std::vector<Eigen::Vector3d> points;
     std::mt19937 rng(3);
     for (int i = 0; i < 200; ++i)
-        points.emplace_back(uniformUnit(rng(), rng()), uniformUnit(rng(), rng()), uniformUnit(rng(), rng()));
+    {
+        // One draw per statement: the order of evaluation of function arguments is unspecified.
+        const double x = uniformUnit(rng);
+        const double y = uniformUnit(rng);
+        const double z = uniformUnit(rng);
+        points.emplace_back(x, y, z);
+    }
     const KMeansResult a = workspaceKMeans(points, 9, 42);
     const KMeansResult b = workspaceKMeans(points, 9, 42);
     CHECK(a.representatives == b.representatives);
@@ -145,9 +151,9 @@ TEST_CASE("k-means: deterministic, real representatives, k >= n returns all", "[
     CHECK(workspaceKMeans({}, 3, 1).representatives.empty());
     for (int i = 0; i < 1000; ++i)
     {
-        const double u = uniformUnit(rng(), rng());
+        const double u = uniformUnit(rng);
         CHECK((u >= 0.0 && u < 1.0));
     }
-    CHECK(uniformUnit(0xffffffffu, 0xffffffffu) < 1.0);
-    CHECK(uniformUnit(0, 0) == 0.0);
+    CHECK(unitFromBits(0xffffffffu, 0xffffffffu) < 1.0);
+    CHECK(unitFromBits(0, 0) == 0.0);
 }

@@ -8,6 +8,7 @@
 // with the point farthest from its centroid.
 
 #include <Eigen/Core>
+#include <ompl_mgs/PortableRandom.h>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -27,7 +28,4 @@ namespace ompl_mgs
     /// representative. Same input, same seed: same result, bit for bit.
     KMeansResult workspaceKMeans(const std::vector<Eigen::Vector3d>& points, std::size_t k,
                                  std::uint32_t seed, std::size_t maxIterations = 100);
-
-    /// A double in [0, 1) from two draws of a 32-bit Mersenne Twister (53 random bits), portable.
-    double uniformUnit(std::uint32_t high, std::uint32_t low);
 }  // namespace ompl_mgs
