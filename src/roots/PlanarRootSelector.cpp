@@ -139,13 +139,7 @@ std::vector<ompl::base::ScopedState<>> ompl_mgs::PlanarRootSelector::selectRoots
     stats.attractorsValid = candidates.size();
 
     const std::size_t budget = request.maxRoots > roots.size() ? request.maxRoots - roots.size() : 0;
-    std::vector<std::size_t> chosen;
-    if (candidates.size() <= budget)
-        for (std::size_t i = 0; i < candidates.size(); ++i)
-            chosen.push_back(i);
-    else
-        chosen = workspaceKMeans(candidatePositions, budget, settings_.kMeansSeed).representatives;
-    for (std::size_t i : chosen)
+    for (std::size_t i : pointsWithinBudget(candidatePositions, budget, settings_.kMeansSeed))
     {
         roots.push_back(candidates[i]);
         records_[candidateRecords[i]].root = true;

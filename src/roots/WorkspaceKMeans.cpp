@@ -149,3 +149,15 @@ ompl_mgs::KMeansResult ompl_mgs::workspaceKMeans(const std::vector<Eigen::Vector
     std::sort(result.representatives.begin(), result.representatives.end());
     return result;
 }
+
+std::vector<std::size_t> ompl_mgs::pointsWithinBudget(const std::vector<Eigen::Vector3d>& points,
+                                                      std::size_t budget, std::uint32_t seed)
+{
+    if (points.size() <= budget)
+    {
+        std::vector<std::size_t> all(points.size());
+        std::iota(all.begin(), all.end(), std::size_t{0});
+        return all;
+    }
+    return workspaceKMeans(points, budget, seed).representatives;
+}

@@ -28,4 +28,9 @@ namespace ompl_mgs
     /// representative. Same input, same seed: same result, bit for bit.
     KMeansResult workspaceKMeans(const std::vector<Eigen::Vector3d>& points, std::size_t k,
                                  std::uint32_t seed, std::size_t maxIterations = 100);
+
+    /// Indices of the points to keep under a budget (Algorithm 2, last step): all of them when they fit, else
+    /// the representative of each of `budget` k-means clusters.
+    std::vector<std::size_t> pointsWithinBudget(const std::vector<Eigen::Vector3d>& points, std::size_t budget,
+                                                std::uint32_t seed);
 }  // namespace ompl_mgs
