@@ -2,6 +2,10 @@
 """Tables and plots of an mgs_benchmark database (the SQLite file of ompl_benchmark_statistics).
 
     /usr/bin/python3 scripts/benchmark_report.py DIR/results.db [--out DIR] [--reference MGS]
+        [--scenarios REGEX] [--planners A,B,...] [--title TEXT]
+
+--scenarios keeps the queries whose scenario matches (e.g. '^panda_' for the manipulation half of a joint
+database), --planners sets the column order (default: the order planners first appear in the database).
 
 Writes DIR/report.md (Markdown: the paper's Table I for our runs, consistency, per-scenario success) and PNG
 plots beside it. Definitions (docs/benchmark.md has the long form):
@@ -102,7 +106,8 @@ def mean_or_none(values):
 class Stats:
     """Every number of the report, per planner."""
 
-    def __init__(self, runs, planners, reference):
+    def __init__(self, runs, planners, reference, title=None):
+        self.title = title
         self.planners = planners
         self.reference = reference
         self.base_runs = [r for r in runs if r.copy == 0]
@@ -176,7 +181,7 @@ def write_markdown(stats, path, database, images):
     ref = stats.reference
     queries = len({r.experiment for r in stats.base_runs})
     limit = sorted({r.limit for r in stats.base_runs})
-    out = ["# Benchmark report", "",
+    out = ["# " + (stats.title or "Benchmark report"), "",
            "Database `%s`: %d queries, %d scenarios, planners %s; time limit %s s." % (
                database, queries, len(stats.scenarios), ", ".join(p), "/".join(fmt(x, 3).rstrip("0").rstrip(".")
                                                                                 for x in limit)), "",
@@ -307,8 +312,29 @@ def main():
     parser.add_argument("database")
     parser.add_argument("--out", help="output folder (default: the database's folder)")
     parser.add_argument("--reference", default="MGS", help="planner label the relative cost divides by")
+    parser.add_argument("--scenarios", help="only scenarios matching this regular expression")
+    parser.add_argument("--planners", help="comma-separated planner labels: the columns, in this order")
+    parser.add_argument("--title", help="the report's heading")
     args = parser.parse_args()
     runs, planners = load_runs(args.database)
+    if args.scenarios:
+        try:
+            pattern = re.compile(args.scenarios)
+        except re.error as e:
+            sys.exit("benchmark_report.py: --scenarios '%s': %s" % (args.scenarios, e))
+        runs = [r for r in runs if pattern.search(r.scenario)]
+        if not runs:
+            sys.exit("benchmark_report.py: --scenarios '%s' matches no scenario of %s" % (args.scenarios,
+                                                                                       args.database))
+        planners = [p for p in planners if any(r.planner == p for r in runs)]
+    if args.planners:
+        wanted = [p.strip() for p in args.planners.split(",") if p.strip()]
+        unknown = [p for p in wanted if p not in planners]
+        if unknown:
+            sys.exit("benchmark_report.py: --planners: %s not in the database (it has %s)" % (
+                ", ".join(unknown), ", ".join(planners)))
+        planners = wanted
+        runs = [r for r in runs if r.planner in wanted]
     reference = args.reference
     if reference not in planners:
         candidates = [p for p in planners if reference.lower() in p.lower()]
@@ -317,7 +343,7 @@ def main():
               file=sys.stderr)
     out_dir = args.out or os.path.dirname(os.path.abspath(args.database))
     os.makedirs(out_dir, exist_ok=True)
-    stats = Stats(runs, planners, reference)
+    stats = Stats(runs, planners, reference, args.title)
     images = plot_all(stats, out_dir)
     report = os.path.join(out_dir, "report.md")
     write_markdown(stats, report, args.database, images)

@@ -82,6 +82,18 @@ grep -q "^| Pairwise relative cost \[MGS / planner\] | - |" "$WORK/report/report
 for png in success_rate planning_time cost relative_cost consistency; do
     [ -s "$WORK/report/$png.png" ] || fail "no $png.png"
 done
+# Column order, scenario filter and heading; a filter matching nothing and an unknown planner are errors.
+$PY "$SOURCE_DIR/scripts/benchmark_report.py" "$WORK/run/results.db" --out "$WORK/report2" \
+    --planners RRTConnect,MGS --scenarios '^shelf$' --title "Shelf only" >"$WORK/report2.out" 2>&1 \
+    || fail "benchmark_report.py --planners/--scenarios: $(cat "$WORK/report2.out")"
+grep -q "^# Shelf only$" "$WORK/report2/report.md" || fail "report2: heading"
+grep -q "^| Metric | RRTConnect | MGS |$" "$WORK/report2/report.md" || fail "report2: columns not in --planners order"
+if $PY "$SOURCE_DIR/scripts/benchmark_report.py" "$WORK/run/results.db" --out "$WORK/report3" --scenarios '^nothing$' \
+    >"$WORK/report3.out" 2>&1; then fail "--scenarios matching nothing: exit 0"; fi
+grep -q "matches no scenario" "$WORK/report3.out" || fail "--scenarios error: $(cat "$WORK/report3.out")"
+if $PY "$SOURCE_DIR/scripts/benchmark_report.py" "$WORK/run/results.db" --out "$WORK/report3" --planners Foo \
+    >"$WORK/report3.out" 2>&1; then fail "--planners Foo: exit 0"; fi
+grep -q "Foo not in the database" "$WORK/report3.out" || fail "--planners error: $(cat "$WORK/report3.out")"
 
 # 3. A bad configuration: exit 2 and one line naming the file and the field.
 # (a copy with absolute paths in the scratch folder, so the source tree stays untouched)
