@@ -30,7 +30,7 @@ shopt -s nullglob
 logs=("$out"/panda/logs/*.log "$out"/mobile/logs/*.log)
 [ ${#logs[@]} -gt 0 ] || { echo "$0: no logs under $out/{panda,mobile}/logs" >&2; exit 1; }
 rm -f "$out/results.db"
-$py /usr/bin/ompl_benchmark_statistics "${logs[@]}" -d "$out/results.db" >"$out/statistics.log" 2>&1 ||
+$py /usr/bin/ompl_benchmark_statistics "${logs[@]}" -d "$out/results.db" -p >"$out/statistics.log" 2>&1 ||
     { cat "$out/statistics.log" >&2; exit 1; }
 # Columns in the paper's order, whichever of the planners the logs hold (several calls may each add some).
 order="$($py - "$out/results.db" <<'PY'
@@ -47,4 +47,4 @@ report --out "$out" --title "Seven scenarios (Panda and Ridgeback + UR10e)"
     report --out "$out/panda" --scenarios '^panda_' --title "Manipulation: Panda shelf, bin, cage"
 [ -z "$(ls "$out"/mobile/logs/*.log 2>/dev/null)" ] ||
     report --out "$out/mobile" --scenarios '^mm_' --title "Mobile manipulation: Ridgeback + UR10e"
-echo "database: $out/results.db; reports: $out/report.md, $out/panda/report.md, $out/mobile/report.md" >&2
+echo "database: $out/results.db (OMPL plots: $out/results.pdf); reports: $out/report.md, $out/panda/report.md, $out/mobile/report.md" >&2
