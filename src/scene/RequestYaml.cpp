@@ -1,46 +1,30 @@
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/scene/RequestYaml.h>
 
-#include <fstream>
-
 #include "YamlField.h"
 #include "YamlGeometry.h"
+#include "YamlMessages.h"
 
 namespace ompl_mgs
 {
     namespace
     {
-        std::string frameOf(const YamlField& stamped)
+        /// The frame and link a position or orientation constraint is stated for (emitStampedLink's inverse).
+        void readStampedLink(const YamlField& field, std::string& frameId, std::string& linkName)
         {
-            if (!stamped.has("header"))
-                return "";
-            const YamlField header = stamped.required("header");
-            return header.has("frame_id") ? header.required("frame_id").text() : "";
-        }
-
-        double optionalNonNegative(const YamlField& field, const char* key, double fallback)
-        {
-            if (!field.has(key))
-                return fallback;
-            const YamlField value = field.required(key);
-            const double number = value.number();
-            if (number < 0.0)
-                value.fail("must not be negative");
-            return number;
+            frameId = readFrameId(field);
+            linkName = field.required("link_name").text();
         }
 
         JointConstraint readJointConstraint(const YamlField& field)
         {
             field.requireMap();
             JointConstraint constraint;
-            const YamlField name = field.required("joint_name");
-            constraint.jointName = name.text();
-            if (constraint.jointName.empty())
-                name.fail("empty joint name");
+            constraint.jointName = readNonEmptyText(field, "joint_name", "empty joint name");
             constraint.position = field.required("position").number();
-            constraint.toleranceAbove = optionalNonNegative(field, "tolerance_above", 0.0);
-            constraint.toleranceBelow = optionalNonNegative(field, "tolerance_below", 0.0);
-            constraint.weight = optionalNonNegative(field, "weight", 1.0);
+            constraint.toleranceAbove = readNonNegative(field, "tolerance_above", 0.0);
+            constraint.toleranceBelow = readNonNegative(field, "tolerance_below", 0.0);
+            constraint.weight = readNonNegative(field, "weight", 1.0);
             return constraint;
         }
 
@@ -48,19 +32,17 @@ namespace ompl_mgs
         {
             field.requireMap();
             PositionConstraint constraint;
-            constraint.frameId = frameOf(field);
-            constraint.linkName = field.required("link_name").text();
+            readStampedLink(field, constraint.frameId, constraint.linkName);
             if (field.has("target_point_offset"))
                 constraint.targetPointOffset = readVector3(field.required("target_point_offset"));
             const YamlField region = field.required("constraint_region");
             const YamlField primitives = region.required("primitives");
             if (primitives.size() == 0)
                 primitives.fail("a position constraint needs at least one region primitive");
-            for (std::size_t i = 0; i < primitives.size(); ++i)
-                constraint.regionPrimitives.push_back(readSolidPrimitive(primitives.element(i)));
+            constraint.regionPrimitives = readEach(primitives, readSolidPrimitive);
             constraint.regionPoses = readPoses(region.required("primitive_poses"),
                                                constraint.regionPrimitives.size(), "primitives");
-            constraint.weight = optionalNonNegative(field, "weight", 1.0);
+            constraint.weight = readNonNegative(field, "weight", 1.0);
             return constraint;
         }
 
@@ -68,13 +50,12 @@ namespace ompl_mgs
         {
             field.requireMap();
             OrientationConstraint constraint;
-            constraint.frameId = frameOf(field);
-            constraint.linkName = field.required("link_name").text();
+            readStampedLink(field, constraint.frameId, constraint.linkName);
             constraint.orientation = readQuaternion(field.required("orientation"));
-            constraint.absoluteXAxisTolerance = optionalNonNegative(field, "absolute_x_axis_tolerance", 0.0);
-            constraint.absoluteYAxisTolerance = optionalNonNegative(field, "absolute_y_axis_tolerance", 0.0);
-            constraint.absoluteZAxisTolerance = optionalNonNegative(field, "absolute_z_axis_tolerance", 0.0);
-            constraint.weight = optionalNonNegative(field, "weight", 1.0);
+            constraint.absoluteXAxisTolerance = readNonNegative(field, "absolute_x_axis_tolerance", 0.0);
+            constraint.absoluteYAxisTolerance = readNonNegative(field, "absolute_y_axis_tolerance", 0.0);
+            constraint.absoluteZAxisTolerance = readNonNegative(field, "absolute_z_axis_tolerance", 0.0);
+            constraint.weight = readNonNegative(field, "weight", 1.0);
             return constraint;
         }
 
@@ -84,24 +65,11 @@ namespace ompl_mgs
             GoalConstraints goal;
             if (field.has("name"))
                 goal.name = field.required("name").text();
-            if (field.has("joint_constraints"))
-            {
-                const YamlField list = field.required("joint_constraints");
-                for (std::size_t i = 0; i < list.size(); ++i)
-                    goal.jointConstraints.push_back(readJointConstraint(list.element(i)));
-            }
-            if (field.has("position_constraints"))
-            {
-                const YamlField list = field.required("position_constraints");
-                for (std::size_t i = 0; i < list.size(); ++i)
-                    goal.positionConstraints.push_back(readPositionConstraint(list.element(i)));
-            }
-            if (field.has("orientation_constraints"))
-            {
-                const YamlField list = field.required("orientation_constraints");
-                for (std::size_t i = 0; i < list.size(); ++i)
-                    goal.orientationConstraints.push_back(readOrientationConstraint(list.element(i)));
-            }
+            goal.jointConstraints = readOptionalList(field, "joint_constraints", readJointConstraint);
+            goal.positionConstraints =
+                readOptionalList(field, "position_constraints", readPositionConstraint);
+            goal.orientationConstraints =
+                readOptionalList(field, "orientation_constraints", readOrientationConstraint);
             if (goal.jointConstraints.empty() && goal.positionConstraints.empty() &&
                 goal.orientationConstraints.empty())
                 field.fail("a goal needs joint constraints or position/orientation constraints");
@@ -110,25 +78,13 @@ namespace ompl_mgs
 
         MotionPlanRequest readRequest(const YamlField& root)
         {
-            if (root.isNull())
-                root.fail("empty request file");
-            root.requireMap();
+            requireDocumentMap(root, "request");
             MotionPlanRequest request;
             if (root.has("group_name"))
                 request.groupName = root.required("group_name").text();
-            if (root.has("start_state"))
-            {
-                const YamlField start = root.required("start_state");
-                if (start.has("joint_state"))
-                    request.startState = readJointState(start.required("joint_state"));
-            }
-            if (root.has("goal_constraints"))
-            {
-                const YamlField goals = root.required("goal_constraints");
-                for (std::size_t i = 0; i < goals.size(); ++i)
-                    request.goals.push_back(readGoal(goals.element(i)));
-            }
-            request.allowedPlanningTime = optionalNonNegative(root, "allowed_planning_time", 0.0);
+            request.startState = readRobotState(root, "start_state");
+            request.goals = readOptionalList(root, "goal_constraints", readGoal);
+            request.allowedPlanningTime = readNonNegative(root, "allowed_planning_time", 0.0);
             if (root.has("planner_id"))
                 request.plannerId = root.required("planner_id").text();
             if (root.has("num_planning_attempts"))
@@ -142,76 +98,59 @@ namespace ompl_mgs
             return request;
         }
 
+        void emitStampedLink(YAML::Emitter& out, const std::string& frameId, const std::string& linkName)
+        {
+            emitKey(out, "header");
+            emitHeader(out, frameId);
+            emitTextField(out, "link_name", linkName);
+        }
+
+        void emitJointConstraint(YAML::Emitter& out, const JointConstraint& c)
+        {
+            out << YAML::BeginMap;
+            emitTextField(out, "joint_name", c.jointName);
+            emitNumberField(out, "position", c.position);
+            emitNumberField(out, "tolerance_above", c.toleranceAbove);
+            emitNumberField(out, "tolerance_below", c.toleranceBelow);
+            emitNumberField(out, "weight", c.weight);
+            out << YAML::EndMap;
+        }
+
         void emitPositionConstraint(YAML::Emitter& out, const PositionConstraint& c)
         {
             out << YAML::BeginMap;
-            out << YAML::Key << "header" << YAML::Value;
-            emitHeader(out, c.frameId);
-            out << YAML::Key << "link_name" << YAML::Value << c.linkName;
-            out << YAML::Key << "target_point_offset" << YAML::Value;
+            emitStampedLink(out, c.frameId, c.linkName);
+            emitKey(out, "target_point_offset");
             emitVector3(out, c.targetPointOffset);
-            out << YAML::Key << "constraint_region" << YAML::Value << YAML::BeginMap;
-            out << YAML::Key << "primitives" << YAML::Value << YAML::BeginSeq;
-            for (const SolidPrimitive& p : c.regionPrimitives)
-                emitSolidPrimitive(out, p);
-            out << YAML::EndSeq;
-            out << YAML::Key << "primitive_poses" << YAML::Value << YAML::BeginSeq;
-            for (const Pose& p : c.regionPoses)
-                emitPose(out, p);
-            out << YAML::EndSeq;
+            emitKey(out, "constraint_region");
+            out << YAML::BeginMap;
+            emitList(out, "primitives", c.regionPrimitives, emitSolidPrimitive);
+            emitList(out, "primitive_poses", c.regionPoses, emitPose);
             out << YAML::EndMap;
-            out << YAML::Key << "weight" << YAML::Value;
-            emitNumber(out, c.weight);
+            emitNumberField(out, "weight", c.weight);
             out << YAML::EndMap;
         }
 
         void emitOrientationConstraint(YAML::Emitter& out, const OrientationConstraint& c)
         {
             out << YAML::BeginMap;
-            out << YAML::Key << "header" << YAML::Value;
-            emitHeader(out, c.frameId);
-            out << YAML::Key << "link_name" << YAML::Value << c.linkName;
-            out << YAML::Key << "orientation" << YAML::Value;
+            emitStampedLink(out, c.frameId, c.linkName);
+            emitKey(out, "orientation");
             emitQuaternion(out, c.orientation);
-            out << YAML::Key << "absolute_x_axis_tolerance" << YAML::Value;
-            emitNumber(out, c.absoluteXAxisTolerance);
-            out << YAML::Key << "absolute_y_axis_tolerance" << YAML::Value;
-            emitNumber(out, c.absoluteYAxisTolerance);
-            out << YAML::Key << "absolute_z_axis_tolerance" << YAML::Value;
-            emitNumber(out, c.absoluteZAxisTolerance);
-            out << YAML::Key << "weight" << YAML::Value;
-            emitNumber(out, c.weight);
+            emitNumberField(out, "absolute_x_axis_tolerance", c.absoluteXAxisTolerance);
+            emitNumberField(out, "absolute_y_axis_tolerance", c.absoluteYAxisTolerance);
+            emitNumberField(out, "absolute_z_axis_tolerance", c.absoluteZAxisTolerance);
+            emitNumberField(out, "weight", c.weight);
             out << YAML::EndMap;
         }
 
         void emitGoal(YAML::Emitter& out, const GoalConstraints& goal)
         {
             out << YAML::BeginMap;
-            out << YAML::Key << "name" << YAML::Value << goal.name;
-            out << YAML::Key << "joint_constraints" << YAML::Value << YAML::BeginSeq;
-            for (const JointConstraint& c : goal.jointConstraints)
-            {
-                out << YAML::BeginMap;
-                out << YAML::Key << "joint_name" << YAML::Value << c.jointName;
-                out << YAML::Key << "position" << YAML::Value;
-                emitNumber(out, c.position);
-                out << YAML::Key << "tolerance_above" << YAML::Value;
-                emitNumber(out, c.toleranceAbove);
-                out << YAML::Key << "tolerance_below" << YAML::Value;
-                emitNumber(out, c.toleranceBelow);
-                out << YAML::Key << "weight" << YAML::Value;
-                emitNumber(out, c.weight);
-                out << YAML::EndMap;
-            }
-            out << YAML::EndSeq;
-            out << YAML::Key << "position_constraints" << YAML::Value << YAML::BeginSeq;
-            for (const PositionConstraint& c : goal.positionConstraints)
-                emitPositionConstraint(out, c);
-            out << YAML::EndSeq;
-            out << YAML::Key << "orientation_constraints" << YAML::Value << YAML::BeginSeq;
-            for (const OrientationConstraint& c : goal.orientationConstraints)
-                emitOrientationConstraint(out, c);
-            out << YAML::EndSeq;
+            emitTextField(out, "name", goal.name);
+            emitList(out, "joint_constraints", goal.jointConstraints, emitJointConstraint);
+            emitList(out, "position_constraints", goal.positionConstraints, emitPositionConstraint);
+            emitList(out, "orientation_constraints", goal.orientationConstraints, emitOrientationConstraint);
             out << YAML::EndMap;
         }
     }  // namespace
@@ -230,28 +169,19 @@ namespace ompl_mgs
     {
         YAML::Emitter out;
         out << YAML::BeginMap;
-        out << YAML::Key << "group_name" << YAML::Value << request.groupName;
-        out << YAML::Key << "start_state" << YAML::Value << YAML::BeginMap;
-        out << YAML::Key << "joint_state" << YAML::Value;
-        emitJointState(out, request.startState);
+        emitTextField(out, "group_name", request.groupName);
+        emitRobotState(out, "start_state", request.startState);
+        emitList(out, "goal_constraints", request.goals, emitGoal);
+        emitNumberField(out, "allowed_planning_time", request.allowedPlanningTime);
+        emitTextField(out, "planner_id", request.plannerId);
+        emitKey(out, "num_planning_attempts");
+        out << request.numPlanningAttempts;
         out << YAML::EndMap;
-        out << YAML::Key << "goal_constraints" << YAML::Value << YAML::BeginSeq;
-        for (const GoalConstraints& goal : request.goals)
-            emitGoal(out, goal);
-        out << YAML::EndSeq;
-        out << YAML::Key << "allowed_planning_time" << YAML::Value;
-        emitNumber(out, request.allowedPlanningTime);
-        out << YAML::Key << "planner_id" << YAML::Value << request.plannerId;
-        out << YAML::Key << "num_planning_attempts" << YAML::Value << request.numPlanningAttempts;
-        out << YAML::EndMap;
-        return std::string(out.c_str()) + "\n";
+        return documentText(out);
     }
 
     void writeMotionPlanRequest(const MotionPlanRequest& request, const std::string& path)
     {
-        const std::string text = motionPlanRequestToYaml(request);
-        std::ofstream file(path, std::ios::binary);
-        if (!file || !(file << text) || !file.flush())
-            throw InputError(path, "cannot write file");
+        writeTextFile(path, motionPlanRequestToYaml(request));
     }
 }  // namespace ompl_mgs

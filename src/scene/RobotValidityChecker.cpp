@@ -68,18 +68,14 @@ namespace ompl_mgs
         }
     }  // namespace
 
+    // OMPL's two base constructors both keep only the raw pointer, so one can serve for both.
     RobotValidityChecker::RobotValidityChecker(const ompl::base::SpaceInformationPtr& si,
                                                std::shared_ptr<const RobotModel> model,
                                                const PlanningGroup& group,
                                                std::shared_ptr<const CollisionWorld> world,
                                                std::vector<double> fixedPositions)
-        : ompl::base::StateValidityChecker(si),
-          model_(std::move(model)),
-          group_(group),
-          world_(std::move(world)),
-          mapping_(model_, group_, fixedPositions)
+        : RobotValidityChecker(si.get(), std::move(model), group, std::move(world), std::move(fixedPositions))
     {
-        initialise(std::move(fixedPositions));
     }
 
     RobotValidityChecker::RobotValidityChecker(ompl::base::SpaceInformation* si,

@@ -1,24 +1,17 @@
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/scene/SceneYaml.h>
 
-#include <fstream>
+#include <array>
 #include <set>
 
 #include "YamlField.h"
 #include "YamlGeometry.h"
+#include "YamlMessages.h"
 
 namespace ompl_mgs
 {
     namespace
     {
-        std::string frameOf(const YamlField& stamped)
-        {
-            if (!stamped.has("header"))
-                return "";
-            const YamlField header = stamped.required("header");
-            return header.has("frame_id") ? header.required("frame_id").text() : "";
-        }
-
         Eigen::Vector3d readScale(const YamlField& field)
         {
             // A single number scales uniformly (URDF-like files); otherwise three factors.
@@ -28,6 +21,26 @@ namespace ompl_mgs
                 if (!(scale[i] > 0.0))
                     field.fail("scale factors must be positive");
             return scale;
+        }
+
+        std::array<unsigned int, 3> readTriangle(YamlField triangle, std::size_t vertexCount)
+        {
+            // MoveIt writes {vertex_indices: [a, b, c]}; a plain [a, b, c] is accepted too.
+            if (triangle.isMap())
+                triangle = triangle.required("vertex_indices");
+            if (triangle.size() != 3)
+                triangle.fail("a triangle needs 3 vertex indices, got " + std::to_string(triangle.size()));
+            std::array<unsigned int, 3> indices{};
+            for (std::size_t k = 0; k < 3; ++k)
+            {
+                const YamlField index = triangle.element(k);
+                const long long value = index.integer();
+                if (value < 0 || static_cast<std::size_t>(value) >= vertexCount)
+                    index.fail("vertex index " + std::to_string(value) + " out of range (the mesh has " +
+                               std::to_string(vertexCount) + " vertices)");
+                indices[k] = static_cast<unsigned int>(value);
+            }
+            return indices;
         }
 
         MeshShape readMesh(const YamlField& field)
@@ -45,45 +58,19 @@ namespace ompl_mgs
                 const char* key = field.has("resource") ? "resource"
                                   : field.has("file")   ? "file"
                                                         : "filename";
-                const YamlField resource = field.required(key);
-                mesh.resource = resource.text();
-                if (mesh.resource.empty())
-                    resource.fail("empty mesh path");
+                mesh.resource = readNonEmptyText(field, key, "empty mesh path");
                 if (field.has("scale"))
                     mesh.scale = readScale(field.required("scale"));
                 return mesh;
             }
             const YamlField vertices = field.required("vertices");
             const YamlField triangles = field.required("triangles");
-            const std::size_t vertexCount = vertices.size();
-            mesh.vertices.reserve(vertexCount);
-            for (std::size_t i = 0; i < vertexCount; ++i)
-                mesh.vertices.push_back(readVector3(vertices.element(i)));
-            const std::size_t triangleCount = triangles.size();
-            if (triangleCount == 0)
+            mesh.vertices = readEach(vertices, readVector3);
+            if (triangles.size() == 0)
                 triangles.fail("an inline mesh needs at least one triangle");
-            mesh.triangles.reserve(triangleCount);
-            for (std::size_t i = 0; i < triangleCount; ++i)
-            {
-                // MoveIt writes {vertex_indices: [a, b, c]}; a plain [a, b, c] is accepted too.
-                YamlField triangle = triangles.element(i);
-                if (triangle.isMap())
-                    triangle = triangle.required("vertex_indices");
-                if (triangle.size() != 3)
-                    triangle.fail("a triangle needs 3 vertex indices, got " +
-                                  std::to_string(triangle.size()));
-                std::array<unsigned int, 3> indices{};
-                for (std::size_t k = 0; k < 3; ++k)
-                {
-                    const YamlField index = triangle.element(k);
-                    const long long value = index.integer();
-                    if (value < 0 || static_cast<std::size_t>(value) >= vertexCount)
-                        index.fail("vertex index " + std::to_string(value) + " out of range (the mesh has " +
-                                   std::to_string(vertexCount) + " vertices)");
-                    indices[k] = static_cast<unsigned int>(value);
-                }
-                mesh.triangles.push_back(indices);
-            }
+            const std::size_t vertexCount = mesh.vertices.size();
+            mesh.triangles = readEach(
+                triangles, [vertexCount](YamlField triangle) { return readTriangle(triangle, vertexCount); });
             if (field.has("scale"))
                 mesh.scale = readScale(field.required("scale"));
             return mesh;
@@ -93,29 +80,16 @@ namespace ompl_mgs
         {
             field.requireMap();
             SceneObject object;
-            const YamlField id = field.required("id");
-            object.id = id.text();
-            if (object.id.empty())
-                id.fail("empty object id");
-            object.frameId = frameOf(field);
+            object.id = readNonEmptyText(field, "id", "empty object id");
+            object.frameId = readFrameId(field);
             if (field.has("pose"))
                 object.pose = readPose(field.required("pose"));
 
-            if (field.has("primitives"))
-            {
-                const YamlField primitives = field.required("primitives");
-                for (std::size_t i = 0; i < primitives.size(); ++i)
-                    object.primitives.push_back(readSolidPrimitive(primitives.element(i)));
-            }
+            object.primitives = readOptionalList(field, "primitives", readSolidPrimitive);
             if (!object.primitives.empty() || field.has("primitive_poses"))
                 object.primitivePoses =
                     readPoses(field.required("primitive_poses"), object.primitives.size(), "primitives");
-            if (field.has("meshes"))
-            {
-                const YamlField meshes = field.required("meshes");
-                for (std::size_t i = 0; i < meshes.size(); ++i)
-                    object.meshes.push_back(readMesh(meshes.element(i)));
-            }
+            object.meshes = readOptionalList(field, "meshes", readMesh);
             if (!object.meshes.empty() || field.has("mesh_poses"))
                 object.meshPoses = readPoses(field.required("mesh_poses"), object.meshes.size(), "meshes");
             return object;
@@ -125,7 +99,7 @@ namespace ompl_mgs
         {
             field.requireMap();
             FixedFrame frame;
-            frame.parentFrame = frameOf(field);
+            frame.parentFrame = readFrameId(field);
             frame.childFrame = field.required("child_frame_id").text();
             const YamlField transform = field.required("transform");
             transform.requireMap();
@@ -136,41 +110,33 @@ namespace ompl_mgs
 
         PlanningScene readScene(const YamlField& root)
         {
-            if (root.isNull())
-                root.fail("empty scene file");
-            root.requireMap();
+            requireDocumentMap(root, "scene");
             PlanningScene scene;
             if (root.has("name"))
                 scene.name = root.required("name").text();
-            if (root.has("fixed_frame_transforms"))
-            {
-                const YamlField frames = root.required("fixed_frame_transforms");
-                for (std::size_t i = 0; i < frames.size(); ++i)
-                    scene.fixedFrames.push_back(readFixedFrame(frames.element(i)));
-            }
-            if (root.has("robot_state"))
-            {
-                const YamlField robotState = root.required("robot_state");
-                if (robotState.has("joint_state"))
-                    scene.robotState = readJointState(robotState.required("joint_state"));
-            }
+            scene.fixedFrames = readOptionalList(root, "fixed_frame_transforms", readFixedFrame);
+            scene.robotState = readRobotState(root, "robot_state");
             if (root.has("world"))
             {
-                const YamlField world = root.required("world");
-                if (world.has("collision_objects"))
-                {
-                    const YamlField objects = world.required("collision_objects");
-                    std::set<std::string> ids;
-                    for (std::size_t i = 0; i < objects.size(); ++i)
+                std::set<std::string> ids;
+                scene.objects = readOptionalList(
+                    root.required("world"), "collision_objects",
+                    [&ids](const YamlField& entry)
                     {
-                        scene.objects.push_back(readObject(objects.element(i)));
-                        if (!ids.insert(scene.objects.back().id).second)
-                            objects.element(i).required("id").fail("object id '" + scene.objects.back().id +
-                                                                   "' appears twice");
-                    }
-                }
+                        SceneObject object = readObject(entry);
+                        if (!ids.insert(object.id).second)
+                            entry.required("id").fail("object id '" + object.id + "' appears twice");
+                        return object;
+                    });
             }
             return scene;
+        }
+
+        void emitTriangle(YAML::Emitter& out, const std::array<unsigned int, 3>& t)
+        {
+            out << YAML::Flow << YAML::BeginMap;
+            emitKey(out, "vertex_indices");
+            out << YAML::Flow << YAML::BeginSeq << t[0] << t[1] << t[2] << YAML::EndSeq << YAML::EndMap;
         }
 
         void emitMesh(YAML::Emitter& out, const MeshShape& mesh)
@@ -178,22 +144,14 @@ namespace ompl_mgs
             out << YAML::BeginMap;
             if (!mesh.isInline())
             {
-                out << YAML::Key << "resource" << YAML::Value << mesh.resource;
+                emitTextField(out, "resource", mesh.resource);
             }
             else
             {
-                out << YAML::Key << "vertices" << YAML::Value << YAML::BeginSeq;
-                for (const Eigen::Vector3d& v : mesh.vertices)
-                    emitVector3(out, v);
-                out << YAML::EndSeq;
-                out << YAML::Key << "triangles" << YAML::Value << YAML::BeginSeq;
-                for (const auto& t : mesh.triangles)
-                    out << YAML::Flow << YAML::BeginMap << YAML::Key << "vertex_indices" << YAML::Value
-                        << YAML::Flow << YAML::BeginSeq << t[0] << t[1] << t[2] << YAML::EndSeq
-                        << YAML::EndMap;
-                out << YAML::EndSeq;
+                emitList(out, "vertices", mesh.vertices, emitVector3);
+                emitList(out, "triangles", mesh.triangles, emitTriangle);
             }
-            out << YAML::Key << "scale" << YAML::Value;
+            emitKey(out, "scale");
             emitVector3(out, mesh.scale);
             out << YAML::EndMap;
         }
@@ -201,27 +159,31 @@ namespace ompl_mgs
         void emitObject(YAML::Emitter& out, const SceneObject& object)
         {
             out << YAML::BeginMap;
-            out << YAML::Key << "id" << YAML::Value << object.id;
-            out << YAML::Key << "header" << YAML::Value;
+            emitTextField(out, "id", object.id);
+            emitKey(out, "header");
             emitHeader(out, object.frameId);
-            out << YAML::Key << "pose" << YAML::Value;
+            emitKey(out, "pose");
             emitPose(out, object.pose);
-            out << YAML::Key << "primitives" << YAML::Value << YAML::BeginSeq;
-            for (const SolidPrimitive& p : object.primitives)
-                emitSolidPrimitive(out, p);
-            out << YAML::EndSeq;
-            out << YAML::Key << "primitive_poses" << YAML::Value << YAML::BeginSeq;
-            for (const Pose& p : object.primitivePoses)
-                emitPose(out, p);
-            out << YAML::EndSeq;
-            out << YAML::Key << "meshes" << YAML::Value << YAML::BeginSeq;
-            for (const MeshShape& m : object.meshes)
-                emitMesh(out, m);
-            out << YAML::EndSeq;
-            out << YAML::Key << "mesh_poses" << YAML::Value << YAML::BeginSeq;
-            for (const Pose& p : object.meshPoses)
-                emitPose(out, p);
-            out << YAML::EndSeq;
+            emitList(out, "primitives", object.primitives, emitSolidPrimitive);
+            emitList(out, "primitive_poses", object.primitivePoses, emitPose);
+            emitList(out, "meshes", object.meshes, emitMesh);
+            emitList(out, "mesh_poses", object.meshPoses, emitPose);
+            out << YAML::EndMap;
+        }
+
+        void emitFixedFrame(YAML::Emitter& out, const FixedFrame& frame)
+        {
+            out << YAML::BeginMap;
+            emitKey(out, "header");
+            emitHeader(out, frame.parentFrame);
+            emitTextField(out, "child_frame_id", frame.childFrame);
+            emitKey(out, "transform");
+            out << YAML::BeginMap;
+            emitKey(out, "translation");
+            emitVector3(out, frame.transform.position);
+            emitKey(out, "rotation");
+            emitQuaternion(out, frame.transform.orientation);
+            out << YAML::EndMap;
             out << YAML::EndMap;
         }
     }  // namespace
@@ -240,43 +202,21 @@ namespace ompl_mgs
     {
         YAML::Emitter out;
         out << YAML::BeginMap;
-        out << YAML::Key << "name" << YAML::Value << scene.name;
-        out << YAML::Key << "fixed_frame_transforms" << YAML::Value << YAML::BeginSeq;
-        for (const FixedFrame& frame : scene.fixedFrames)
-        {
-            out << YAML::BeginMap;
-            out << YAML::Key << "header" << YAML::Value;
-            emitHeader(out, frame.parentFrame);
-            out << YAML::Key << "child_frame_id" << YAML::Value << frame.childFrame;
-            out << YAML::Key << "transform" << YAML::Value << YAML::BeginMap;
-            out << YAML::Key << "translation" << YAML::Value;
-            emitVector3(out, frame.transform.position);
-            out << YAML::Key << "rotation" << YAML::Value;
-            emitQuaternion(out, frame.transform.orientation);
-            out << YAML::EndMap;
-            out << YAML::EndMap;
-        }
-        out << YAML::EndSeq;
-        out << YAML::Key << "robot_state" << YAML::Value << YAML::BeginMap;
-        out << YAML::Key << "joint_state" << YAML::Value;
-        emitJointState(out, scene.robotState);
+        emitTextField(out, "name", scene.name);
+        emitList(out, "fixed_frame_transforms", scene.fixedFrames, emitFixedFrame);
+        emitRobotState(out, "robot_state", scene.robotState);
+        emitKey(out, "world");
+        out << YAML::BeginMap;
+        emitList(out, "collision_objects", scene.objects, emitObject);
         out << YAML::EndMap;
-        out << YAML::Key << "world" << YAML::Value << YAML::BeginMap;
-        out << YAML::Key << "collision_objects" << YAML::Value << YAML::BeginSeq;
-        for (const SceneObject& object : scene.objects)
-            emitObject(out, object);
-        out << YAML::EndSeq;
+        emitKey(out, "is_diff");
+        out << false;
         out << YAML::EndMap;
-        out << YAML::Key << "is_diff" << YAML::Value << false;
-        out << YAML::EndMap;
-        return std::string(out.c_str()) + "\n";
+        return documentText(out);
     }
 
     void writePlanningScene(const PlanningScene& scene, const std::string& path)
     {
-        const std::string text = planningSceneToYaml(scene);
-        std::ofstream file(path, std::ios::binary);
-        if (!file || !(file << text) || !file.flush())
-            throw InputError(path, "cannot write file");
+        writeTextFile(path, planningSceneToYaml(scene));
     }
 }  // namespace ompl_mgs
