@@ -82,6 +82,8 @@ namespace ompl_mgs
         declareParam<std::string>("heuristic", this, &LatticePlannerBase::setHeuristicName,
                                   &LatticePlannerBase::getHeuristicName);
         declareParam<bool>("reopen", this, &LatticePlannerBase::setReopen, &LatticePlannerBase::getReopen);
+        declareParam<bool>("lazy_edges", this, &LatticePlannerBase::setLazyEdges,
+                           &LatticePlannerBase::getLazyEdges);
         addPlannerProgressProperty("expansions INTEGER",
                                    [this] { return std::to_string(expansions_.load()); });
     }
@@ -162,6 +164,12 @@ namespace ompl_mgs
         invalidate();
     }
 
+    void LatticePlannerBase::setLazyEdges(bool lazy)
+    {
+        lazyEdges_ = lazy;
+        invalidate();
+    }
+
     void LatticePlannerBase::setPrimitives(std::vector<MotionPrimitive> primitives)
     {
         userPrimitives_ = std::move(primitives);
@@ -214,6 +222,8 @@ namespace ompl_mgs
         graph_ = std::make_unique<LatticeGraph>(std::move(lattice), std::move(set), std::move(options));
         records_.clear();
         clearOpen();
+        lazy_.clear();
+        lazyInvalid_ = 0;
         searchStarted_ = false;
         solutionNode_ = INVALID_NODE;
         expansions_ = 0;
@@ -225,6 +235,8 @@ namespace ompl_mgs
         ob::Planner::clear();
         records_.clear();
         clearOpen();
+        lazy_.clear();
+        lazyInvalid_ = 0;
         hCache_.clear();
         focalCache_.clear();
         heuristic_.reset();
@@ -256,6 +268,8 @@ namespace ompl_mgs
         startNode_ = graph_->reset(start);
         records_.clear();
         clearOpen();
+        lazy_.clear();
+        lazyInvalid_ = 0;
         hCache_.clear();
         focalCache_.clear();
         expansions_ = 0;
@@ -405,15 +419,34 @@ namespace ompl_mgs
 #endif
             }
             const NodeId u = popBest();
+            if (lazyEdges_ && !checkParentEdge(u))
+                continue;
             records_.setStatus(u, NodeStatus::Closed);
             if (isGoal(u))
             {
+                if (lazyEdges_ && !verifyPath(u))
+                    continue;
                 solutionNode_ = u;
                 OMPL_INFORM("%s: solution of cost %g after %llu expansions, %zu nodes", getName().c_str(),
                             records_.g(u), static_cast<unsigned long long>(expansions_.load()),
                             graph_->nodes().size());
                 publishSolution(u);
                 return ob::PlannerStatus::EXACT_SOLUTION;
+            }
+            if (lazyEdges_)
+            {
+                bool interrupted = false;
+                expandLazy(u, ptc, interrupted);
+                if (interrupted)
+                    break;
+                ++expansions_;
+                if (graph_->capReached())
+                {
+                    OMPL_WARN("%s: node cap reached (max_nodes = %u); stopping without a solution",
+                              getName().c_str(), maxNodes_);
+                    return ob::PlannerStatus::ABORT;
+                }
+                continue;
             }
             const double gu = records_.g(u);
             const bool reopen = reopen_;
@@ -449,12 +482,106 @@ namespace ompl_mgs
         return ob::PlannerStatus::TIMEOUT;
     }
 
+    bool LatticePlannerBase::checkParentEdge(NodeId u)
+    {
+        // A node dropped by a failed edge (no other offer) may still sit in OPEN with an infinite key.
+        if (!std::isfinite(records_.g(u)))
+            return false;
+        const NodeId p = records_.parent(u);
+        if (p == INVALID_NODE || lazy_.valid(p, u))
+            return true;
+        if (graph_->checkMotion(graph_->nodes().state(p), graph_->nodes().state(u)))
+        {
+            lazy_.setState(p, u, EdgeState::Valid);
+            return true;
+        }
+        lazy_.setState(p, u, EdgeState::Invalid);
+        ++lazyInvalid_;
+        reparent(u);
+        return false;
+    }
+
+    void LatticePlannerBase::reparent(NodeId u)
+    {
+        // The best remaining offer, its edge unchecked until u is popped again; none: u waits, out of OPEN in
+        // effect (infinite g), until an expansion offers it again.
+        LazyEdges::Offer offer;
+        records_.setStatus(u, NodeStatus::Open);
+        if (lazy_.best(u, offer))
+        {
+            records_.setG(u, offer.g);
+            records_.setParent(u, offer.from);
+            pushOpen(u);
+            return;
+        }
+        records_.setG(u, std::numeric_limits<double>::infinity());
+        records_.setParent(u, INVALID_NODE);
+    }
+
+    bool LatticePlannerBase::verifyPath(NodeId goal)
+    {
+        const std::vector<NodeId> path = reconstructPath(records_, goal);
+        for (std::size_t i = 1; i < path.size(); ++i)
+        {
+            const NodeId a = path[i - 1];
+            const NodeId b = path[i];
+            if (lazy_.valid(a, b))
+                continue;
+            if (graph_->checkMotion(graph_->nodes().state(a), graph_->nodes().state(b)))
+            {
+                lazy_.setState(a, b, EdgeState::Valid);
+                continue;
+            }
+            lazy_.setState(a, b, EdgeState::Invalid);
+            ++lazyInvalid_;
+            reparent(b);
+            if (b != goal)
+            {
+                records_.setStatus(goal, NodeStatus::Open);
+                pushOpen(goal);
+            }
+            return false;
+        }
+        return true;
+    }
+
+    void LatticePlannerBase::expandLazy(NodeId u, const ob::PlannerTerminationCondition& ptc, bool& interrupted)
+    {
+        const double gu = records_.g(u);
+        const bool reopen = reopen_;
+        auto offer = [&](NodeId v, double cost)
+        {
+            if (lazy_.invalid(u, v))
+                return;
+            records_.ensure(std::size_t(v) + 1);
+            const NodeStatus status = records_.status(v);
+            const double g = gu + cost;
+            const bool improves = g < records_.g(v);
+            if (status == NodeStatus::Closed && (!reopen || !improves))
+                return;  // a closed node never needs this offer (its own parent edge was checked)
+            lazy_.offer(v, u, g, cost);
+            if (improves)
+            {
+                records_.reach(v, g, u);
+                pushOpen(v);
+            }
+        };
+        interrupted = !graph_->expandLazy(u, ptc, offer);
+        if (interrupted)
+        {
+            // u goes back to OPEN so that the next solve() generates its remaining edges.
+            records_.setStatus(u, NodeStatus::Open);
+            pushOpen(u);
+        }
+    }
+
     void LatticePlannerBase::getPlannerData(ob::PlannerData& data) const
     {
         ob::Planner::getPlannerData(data);
         data.properties["expansions INTEGER"] = std::to_string(expansions_.load());
         data.properties["generated INTEGER"] = std::to_string(generated());
-        data.properties["collision_checks INTEGER"] = std::to_string(motionChecks());
+        data.properties["collision_checks INTEGER"] = std::to_string(collisionChecks());
+        data.properties["lazy_invalid_edges INTEGER"] = std::to_string(lazyInvalid_);
         data.properties["nodes INTEGER"] = std::to_string(graph_ ? graph_->nodes().size() : 0);
         if (!graph_ || !searchStarted_)
             return;

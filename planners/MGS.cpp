@@ -243,6 +243,7 @@ namespace ompl_mgs
 
         MgsSettings settings = settings_;
         settings.reopenInAnchor = getReopen();
+        settings.lazyEdges = getLazyEdges();
         settings.nodeCap = getMaxNodes();
         settings.goalConnectDistance = g.options().goalThreshold;
         settings.connectRadius = connectRadius_ < 0.0 ? std::numeric_limits<double>::infinity()
@@ -326,6 +327,7 @@ namespace ompl_mgs
         p["connect_attempts INTEGER"] = std::to_string(stats.connectAttempts);
         p["connections INTEGER"] = std::to_string(stats.connections);
         p["collision_checks INTEGER"] = std::to_string(stats.collisionChecks());
+        p["lazy_invalid_edges INTEGER"] = std::to_string(stats.lazyInvalid);
         p["key_refreshes INTEGER"] = std::to_string(stats.keyRefreshes);
         p["keys_raised INTEGER"] = std::to_string(stats.keysRaised);
         p["nodes INTEGER"] = std::to_string(search_ ? search_->nodes().size() : 0);

@@ -35,7 +35,9 @@ namespace ompl_mgs
         adaptive_.clearAnchors();
         motionChecks_ = 0;
         generated_ = 0;
+        stateChecks_ = 0;
         capReached_ = false;
+        valid_.clear();
         lattice_->setOrigin(start);
         std::fill(coords_.begin(), coords_.end(), 0);
         lattice_->readValues(start, values_.data());

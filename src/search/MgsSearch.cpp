@@ -194,6 +194,7 @@ namespace ompl_mgs
         rootStartDistance_.clear();
         goalNodes_.clear();
         expansionLog_.clear();
+        lazy_.clear();
         stats_ = MgsStats();
         keySeconds_ = 0.0;
         retiredFrontierSeconds_ = 0.0;
@@ -276,6 +277,9 @@ namespace ompl_mgs
             graph.edges().add(from, to, cost);
         const double g = graph.g(from) + cost;
         const NodeStatus status = graph.status(to);
+        // A closed anchor state only needs offers that reopen it (its own parent edge was checked).
+        if (lazyAnchor(graph) && (status != NodeStatus::Closed || (settings_.reopenInAnchor && g < graph.g(to))))
+            lazy_.offer(to, from, g, cost);
         if (status == NodeStatus::Unseen)
         {
             graph.setCost(to, g, from);
@@ -359,7 +363,11 @@ namespace ompl_mgs
             {
                 ++stats_.motionChecks;
                 if (si_->checkMotion(state, nodes_->state(p)))
+                {
+                    if (lazyAnchor(graph))
+                        lazy_.setState(id, p, EdgeState::Valid);
                     relax(graph, id, p, edgeCostOffLattice(id, p));
+                }
             }
         }
         for (std::size_t i = 0; i < primitives_.size(); ++i)
@@ -373,6 +381,13 @@ namespace ompl_mgs
                 continue;
             if (graph.status(next) == NodeStatus::Closed && !(graph.isAnchor() && settings_.reopenInAnchor))
                 continue;  // nothing could change: no motion check spent
+            if (lazyAnchor(graph))
+            {
+                // The motion is checked when next is popped (checkAnchorParent), if it ever is.
+                if (!lazy_.invalid(id, next))
+                    relax(graph, id, next, offLattice ? edgeCostOffLattice(id, next) : primitives_.cost(i));
+                continue;
+            }
 
             ++stats_.motionChecks;
             if (!si_->checkMotion(state, nodes_->state(next)))
@@ -390,7 +405,11 @@ namespace ompl_mgs
                     continue;
                 ++stats_.motionChecks;
                 if (si_->checkMotion(state, nodes_->state(goal)))
+                {
+                    if (lazyAnchor(graph))
+                        lazy_.setState(id, goal, EdgeState::Valid);
                     relax(graph, id, goal, edgeCostOffLattice(id, goal));
+                }
             }
         }
     }
@@ -445,6 +464,14 @@ namespace ompl_mgs
         const NodeStatus status = receiver.status(id);
         if (receiver.isAnchor())
         {
+            if (lazyAnchor(receiver) && parent != INVALID_NODE)
+            {
+                // Merged edges were checked by a connect search or TryToConnect (validity taken symmetric, as
+                // the merge walk itself does); the offer is the fallback if a cheaper lazy edge fails.
+                lazy_.setState(parent, id, EdgeState::Valid);
+                if (status != NodeStatus::Closed || (settings_.reopenInAnchor && g < receiver.g(id)))
+                    lazy_.offer(id, parent, g, edgeCost);
+            }
             // Into the anchor every state goes to OPEN (closed ones of the absorbed graph are re-expanded).
             if (status != NodeStatus::Unseen && !(g < receiver.g(id)))
                 return;
@@ -488,6 +515,9 @@ namespace ompl_mgs
         for (std::size_t head = 0; head < queue.size(); ++head)
         {
             const NodeId s = queue[head];
+            // Lazy anchor: hand on only a g reached through checked edges (a failing lazy edge could raise it).
+            if (lazyAnchor(receiver) && !settleAnchor(receiver, s))
+                continue;
             const double gs = receiver.g(s);
             for (const auto* n = adjacency.begin(s); n != adjacency.end(s); ++n)
             {
@@ -554,6 +584,8 @@ namespace ompl_mgs
                 // the receiver, which then walks the absorbed graph from there.
                 const NodeId inReceiver = receiver == holder ? id : c.node;
                 mergePoint = receiver == holder ? c.node : id;
+                if (lazyAnchor(*receiver) && !settleAnchor(*receiver, inReceiver))
+                    continue;  // its lazy edges failed and nothing else reaches it: no merge through it
                 addState(*receiver, *absorbed, mergePoint, receiver->g(inReceiver) + c.cost, inReceiver,
                          c.cost);
                 if (!receiver->isAnchor())
@@ -622,8 +654,12 @@ namespace ompl_mgs
 
             // Phase 1: one anchor expansion (FOCAL keeps exactly {f <= eps * f_min}).
             const NodeId a = anchor.pop();
+            if (settings_.lazyEdges && !checkAnchorParent(anchor, a))
+                continue;
             if (goalSatisfied(a))
             {
+                if (settings_.lazyEdges && !verifyAnchorPath(anchor, a))
+                    continue;
                 anchor.close(a);
                 solutionGoal_ = a;
                 return MgsOutcome::Solved;
@@ -648,6 +684,65 @@ namespace ompl_mgs
                 step(g, c);
             }
         }
+    }
+
+    // ---------------------------------------------------------------- lazy edges (anchor)
+
+    void MgsSearch::reparentAnchor(SubGraph& anchor, NodeId id)
+    {
+        LazyEdges::Offer offer;
+        if (lazy_.best(id, offer))
+        {
+            anchor.setCost(id, offer.g, offer.from);
+            anchorEdgeCost_[id] = offer.cost;
+            enqueue(anchor, id);
+            return;
+        }
+        // No offer left: out of the queue until an expansion or a merge reaches it again.
+        anchor.setCost(id, std::numeric_limits<double>::infinity(), INVALID_NODE);
+        anchor.dequeue(id);
+    }
+
+    bool MgsSearch::checkAnchorParent(SubGraph& anchor, NodeId id)
+    {
+        const NodeId p = anchor.parent(id);
+        if (p == INVALID_NODE)
+            return std::isfinite(anchor.g(id));
+        if (lazy_.valid(p, id))
+            return true;
+        ++stats_.motionChecks;
+        if (si_->checkMotion(nodes_->state(p), nodes_->state(id)))
+        {
+            lazy_.setState(p, id, EdgeState::Valid);
+            return true;
+        }
+        lazy_.setState(p, id, EdgeState::Invalid);
+        ++stats_.lazyInvalid;
+        reparentAnchor(anchor, id);
+        return false;
+    }
+
+    bool MgsSearch::settleAnchor(SubGraph& anchor, NodeId id)
+    {
+        // Each failure marks one offer's edge invalid, so this ends; a merge's own offer is already valid.
+        while (!checkAnchorParent(anchor, id))
+            if (anchor.parent(id) == INVALID_NODE)
+                return false;
+        return true;
+    }
+
+    bool MgsSearch::verifyAnchorPath(SubGraph& anchor, NodeId goal)
+    {
+        const std::vector<NodeId> path = reconstructPath(anchor.records(), goal);
+        for (std::size_t i = 1; i < path.size(); ++i)
+        {
+            if (checkAnchorParent(anchor, path[i]))
+                continue;
+            if (path[i] != goal && anchor.contains(goal))
+                enqueue(anchor, goal);  // popped: back to OPEN, its path is repaired first
+            return false;
+        }
+        return true;
     }
 
     std::vector<NodeId> MgsSearch::solutionPath() const

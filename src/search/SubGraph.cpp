@@ -68,6 +68,12 @@ namespace ompl_mgs
         }
     }
 
+    void SubGraph::dequeue(NodeId id)
+    {
+        close(id);
+        records_.setStatus(id, NodeStatus::Open);
+    }
+
     void SubGraph::setTracksFrontier(bool track, const double* allValues, unsigned int dimension)
     {
         if (track == tracksFrontier_)

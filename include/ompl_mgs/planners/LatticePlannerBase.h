@@ -8,7 +8,10 @@
 // every axis, or "r1,r2,..."), long_steps and short_steps (primitive sizes in lattice steps; short 0 = none),
 // adaptive_threshold (joint-space distance, metres with a TaskSpaceProvider), edge_cost ("uniform" |
 // "length"), max_nodes, goal_threshold (joint-space distance from which the straight motion to an exact goal
-// is tried; < 0 = twice the longest primitive), heuristic ("joint" | "task" | "user").
+// is tried; < 0 = twice the longest primitive), heuristic ("joint" | "task" | "user"), lazy_edges (bool:
+// successors are generated with a state check only and the edge parent -> node is checked when the node is
+// popped; an invalid edge re-parents the node from its best other offer; every edge of a returned path is
+// checked; see docs/search_core.md).
 
 #include <ompl/base/Planner.h>
 #include <ompl/base/goals/GoalRegion.h>
@@ -17,6 +20,7 @@
 #include <ompl_mgs/lattice/MotionPrimitive.h>
 #include <ompl_mgs/lattice/TaskSpaceProvider.h>
 #include <ompl_mgs/search/Heuristic.h>
+#include <ompl_mgs/search/LazyEdges.h>
 #include <ompl_mgs/search/LatticeGraph.h>
 #include <ompl_mgs/search/SearchRecords.h>
 
@@ -60,6 +64,9 @@ namespace ompl_mgs
         const std::string& getHeuristicName() const { return heuristicName_; }
         void setReopen(bool reopen);
         bool getReopen() const { return reopen_; }
+        /// Lazy edge evaluation (see the header comment); changing it restarts the search.
+        void setLazyEdges(bool lazy);
+        bool getLazyEdges() const { return lazyEdges_; }
 
         /// Replaces the single-joint primitives by a user set (e.g. the 8-connected moves of a grid);
         /// an empty set restores the single-joint ones.
@@ -73,6 +80,13 @@ namespace ompl_mgs
         std::uint64_t expansions() const { return expansions_; }
         std::uint64_t generated() const { return graph_ ? graph_->generated() : 0; }
         std::uint64_t motionChecks() const { return graph_ ? graph_->motionChecks() : 0; }
+        /// Motion checks plus the state checks of lazy expansion.
+        std::uint64_t collisionChecks() const
+        {
+            return graph_ ? graph_->motionChecks() + graph_->stateChecks() : 0;
+        }
+        /// Edges found invalid when checked lazily.
+        std::uint64_t lazyInvalidEdges() const { return lazyInvalid_; }
 
       protected:
         /// The queue of a derived planner: insert or re-key id (records_ holds its g, heuristic(id) its h).
@@ -114,6 +128,7 @@ namespace ompl_mgs
         double goalThreshold_ = -1.0;
         std::string heuristicName_ = "joint";
         bool reopen_ = false;
+        bool lazyEdges_ = false;
         std::vector<MotionPrimitive> userPrimitives_;
         std::shared_ptr<const TaskSpaceProvider> taskSpace_;
         std::function<double(const ompl::base::State*)> userHeuristic_;
@@ -129,5 +144,13 @@ namespace ompl_mgs
         std::unique_ptr<Heuristic> focalHeuristic_;
         std::vector<double> hCache_;
         std::vector<double> focalCache_;
+
+        // Lazy edges: known edge states and offers; the helpers return false when u must not be expanded.
+        LazyEdges lazy_;
+        std::uint64_t lazyInvalid_ = 0;
+        bool checkParentEdge(NodeId u);
+        void reparent(NodeId u);
+        bool verifyPath(NodeId goal);
+        void expandLazy(NodeId u, const ompl::base::PlannerTerminationCondition& ptc, bool& interrupted);
     };
 }  // namespace ompl_mgs

@@ -65,6 +65,16 @@ namespace ompl_mgs
         template <class Wants, class Take>
         bool expand(NodeId u, const ompl::base::PlannerTerminationCondition& ptc, Wants&& wants, Take&& take);
 
+        /// Lazy variant (lazy_edges): generates the successors of u checking only their states (each lattice
+        /// point once; invalid ones are kept as invalid nodes and skipped), never the motions. offer(v, cost)
+        /// is called for every valid successor, existing or new; the caller checks the edge later. Returns
+        /// false when ptc stopped it.
+        template <class Offer>
+        bool expandLazy(NodeId u, const ompl::base::PlannerTerminationCondition& ptc, Offer&& offer);
+
+        /// False for lattice points found invalid by expandLazy (eager expansion never stores those).
+        bool nodeValid(NodeId id) const { return id >= valid_.size() || valid_[id] != 0; }
+
         Lattice& lattice() { return *lattice_; }
         const Lattice& lattice() const { return *lattice_; }
         const std::shared_ptr<Lattice>& latticePtr() const { return lattice_; }
@@ -75,6 +85,8 @@ namespace ompl_mgs
 
         std::uint64_t motionChecks() const { return motionChecks_; }
         std::uint64_t generated() const { return generated_; }
+        /// State validity checks made by expandLazy (eager expansion checks states inside checkMotion).
+        std::uint64_t stateChecks() const { return stateChecks_; }
         bool capReached() const { return capReached_; }
 
       private:
@@ -90,7 +102,10 @@ namespace ompl_mgs
         std::vector<double> values_;
         std::uint64_t motionChecks_ = 0;
         std::uint64_t generated_ = 0;
+        std::uint64_t stateChecks_ = 0;
         bool capReached_ = false;
+        // Per node, 0 = invalid state (only expandLazy adds such nodes); shorter than the table = all valid.
+        std::vector<std::uint8_t> valid_;
     };
 
     template <class Wants, class Take>
@@ -144,6 +159,57 @@ namespace ompl_mgs
             const double cost = d * primitives_.costPerLength();
             if (wants(goal, cost) && checkMotion(nodes_.state(u), nodes_.state(goal)))
                 take(goal, cost);
+        }
+        return true;
+    }
+
+    template <class Offer>
+    bool LatticeGraph::expandLazy(NodeId u, const ompl::base::PlannerTerminationCondition& ptc, Offer&& offer)
+    {
+        const ompl::base::State* from = nodes_.state(u);
+        const bool useShort = primitives_.hasShort() && adaptive_.useShort(from, nodes_.values(u));
+        for (std::size_t p = 0; p < primitives_.size(); ++p)
+        {
+            if (primitives_.isShort(p) && !useShort)
+                continue;
+            if (ptc())
+                return false;
+            if (!lattice_->applyDelta(nodes_.coords(u), primitives_.delta(p), coords_.data()))
+                continue;
+            const double cost = primitives_.cost(p);
+            NodeId v = nodes_.find(coords_.data());
+            if (v == INVALID_NODE)
+            {
+                lattice_->coordsToValues(coords_.data(), values_.data());
+                lattice_->writeValues(values_.data(), scratch_);
+                if (nodes_.size() >= options_.maxNodes)
+                {
+                    capReached_ = true;
+                    continue;
+                }
+                ++stateChecks_;
+                const bool valid = si_->satisfiesBounds(scratch_) && si_->isValid(scratch_);
+                valid_.resize(nodes_.size(), 1);
+                v = nodes_.addLatticeNode(coords_.data(), values_.data(), scratch_);
+                valid_.push_back(valid ? 1 : 0);
+                if (!valid)
+                    continue;
+                ++generated_;
+            }
+            else if (!nodeValid(v))
+                continue;
+            offer(v, cost);
+        }
+        for (NodeId goal : goals_)
+        {
+            if (goal == u)
+                continue;
+            if (ptc())
+                return false;
+            const double d = lattice_->distance(nodes_.values(u), nodes_.values(goal));
+            if (d > options_.goalThreshold)
+                continue;
+            offer(goal, d * primitives_.costPerLength());
         }
         return true;
     }

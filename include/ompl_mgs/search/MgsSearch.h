@@ -15,6 +15,10 @@
 //  - MergeSubGraphs relaxes instead of overwriting: a state the receiver already holds keeps the smaller g.
 //  - The merge point of a connect-connect merge keeps its Closed status (no second connect expansion).
 //  - h_connect keys are computed on insertion and lazily re-evaluated when popped (settings).
+//  - Lazy edges (MgsSettings::lazyEdges): the anchor's successor motions are checked when the successor is
+//    popped; an invalid one re-parents it from its best other offer (expansions and merges record offers).
+//    A merge propagates g only from anchor states whose parent edge is checked, so every g-value the anchor
+//    hands on is a real, checked path cost; the solution path is checked edge by edge before it is returned.
 
 #include <ompl/base/Goal.h>
 #include <ompl/base/PlannerTerminationCondition.h>
@@ -23,6 +27,7 @@
 #include <ompl_mgs/lattice/Lattice.h>
 #include <ompl_mgs/lattice/PrimitiveSet.h>
 #include <ompl_mgs/search/Heuristic.h>
+#include <ompl_mgs/search/LazyEdges.h>
 #include <ompl_mgs/search/MgsSettings.h>
 #include <ompl_mgs/search/MgsStateMetric.h>
 #include <ompl_mgs/search/MgsStats.h>
@@ -124,6 +129,13 @@ namespace ompl_mgs
         void addState(SubGraph& receiver, const SubGraph& absorbed, NodeId id, double g, NodeId parent,
                       double edgeCost);
         void updateFrontierTracking();
+        bool lazyAnchor(const SubGraph& graph) const { return settings_.lazyEdges && graph.isAnchor(); }
+        /// Lazy anchor: checks id's parent edge once; on failure re-parents (requeued) or drops it, false.
+        bool checkAnchorParent(SubGraph& anchor, NodeId id);
+        /// Checks parent edges of id until one is valid (true) or no offer is left (false, id dropped).
+        bool settleAnchor(SubGraph& anchor, NodeId id);
+        void reparentAnchor(SubGraph& anchor, NodeId id);
+        bool verifyAnchorPath(SubGraph& anchor, NodeId goal);
         bool goalSatisfied(NodeId id) const;
         double edgeCostOffLattice(NodeId a, NodeId b) const;
         double connectionCost(NodeId a, NodeId b) const;
@@ -148,6 +160,7 @@ namespace ompl_mgs
         std::vector<std::uint8_t> anchorExpanded_;
         std::vector<double> anchorEdgeCost_;
         std::vector<std::unique_ptr<SubGraph>> graphs_;
+        LazyEdges lazy_;  // the anchor's edge states and offers
         std::vector<double> rootStartDistance_;  // per sub-graph: h(root, start) for ChooseMergingOrder
 
         const ompl::base::Goal* goal_{nullptr};

@@ -27,6 +27,9 @@ namespace ompl_mgs
         /// The anchor tries the straight motion to an off-lattice goal state from states this close to it
         /// (joint-space distance); <= 0 means twice the longest primitive.
         double goalConnectDistance = 0.0;
+        /// Lazy edges in the anchor: its successor motions are checked when the successor is popped, not when it
+        /// is generated (connect searches, connections, goal and off-lattice edges stay eager).
+        bool lazyEdges = false;
         /// Record (node, sub-graph) of every expansion (figures, tests).
         bool logExpansions = false;
     };

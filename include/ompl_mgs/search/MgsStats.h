@@ -17,6 +17,7 @@ namespace ompl_mgs
         std::size_t connections{0};      ///< of which collision-free
         std::size_t stateChecks{0};      ///< state validity checks made by the search
         std::size_t motionChecks{0};     ///< motion checks (successor edges, connections, goal connections)
+        std::size_t lazyInvalid{0};      ///< anchor edges found invalid when checked lazily
         std::size_t keyRefreshes{0};     ///< h_connect re-evaluations on pop
         std::size_t keysRaised{0};       ///< of which found stale (the key rose and the state was requeued)
         double timeExpand{0.0};          ///< successor generation and checks, queue updates

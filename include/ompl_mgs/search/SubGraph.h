@@ -41,6 +41,8 @@ namespace ompl_mgs
         void open(NodeId id, double key, double focalKey, const double* values);
         /// Makes id Closed and takes it out of the queue and the frontier.
         void close(NodeId id);
+        /// Takes id out of the queue and the frontier, leaving it Open (lazy edges: no parent left).
+        void dequeue(NodeId id);
 
         bool queueEmpty() const { return anchor_ ? focal_.empty() : open_.empty(); }
         bool queued(NodeId id) const { return anchor_ ? focal_.contains(id) : open_.contains(id); }
