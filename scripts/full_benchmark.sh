@@ -6,9 +6,9 @@
 #   scripts/full_benchmark.sh OUT [mgs_benchmark options...]      e.g. --problems 50 --runs 2 --shard 0/2
 #   scripts/full_benchmark.sh OUT --report-only                    only (re)make OUT/results.db and the report
 #
-# Several calls with the same OUT (different --planners, or --shard I/N on several cores or machines) fill the
-# same log folders; a rerun resumes, and the report always covers every log found. Needs a Release build in
-# build/release (scripts/demo.sh or scripts/build.sh build/release); BIN=... overrides its folder.
+# Calls with the same OUT and other --shard I/N fill the same log folders; a rerun resumes. Logs are per query:
+# planners run at another time go to a sub-folder (e.g. OUT/extra); the report covers every log under OUT.
+# Needs a Release build in build/release (scripts/demo.sh makes one); BIN=DIR overrides that path.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 [ $# -ge 1 ] || { echo "usage: $0 OUT [mgs_benchmark options...] | OUT --report-only" >&2; exit 2; }
@@ -26,25 +26,32 @@ if [ "${1:-}" != "--report-only" ]; then
     done
 fi
 
-shopt -s nullglob
-logs=("$out"/panda/logs/*.log "$out"/mobile/logs/*.log)
-[ ${#logs[@]} -gt 0 ] || { echo "$0: no logs under $out/{panda,mobile}/logs" >&2; exit 1; }
+# Every log under OUT: its own panda/ and mobile/ folders and those of runs made into sub-folders of OUT
+# (e.g. OUT/sampling with some planners, OUT/search with others, at different times).
+mapfile -t logs < <(find "$out" -path '*/logs/*.log' -type f | LC_ALL=C sort)
+[ ${#logs[@]} -gt 0 ] || { echo "$0: no logs under $out" >&2; exit 1; }
 rm -f "$out/results.db"
 $py /usr/bin/ompl_benchmark_statistics "${logs[@]}" -d "$out/results.db" -p >"$out/statistics.log" 2>&1 ||
     { cat "$out/statistics.log" >&2; exit 1; }
-# Columns in the paper's order, whichever of the planners the logs hold (several calls may each add some).
-order="$($py - "$out/results.db" <<'PY'
+# Columns in the paper's order, whichever of the planners the logs hold; which robots' scenarios are there.
+read -r order robots < <($py - "$out/results.db" <<'PY'
 import sqlite3, sys
+db = sqlite3.connect(sys.argv[1])
 have = {n[len("geometric_"):] if n.startswith("geometric_") else n
-        for (n,) in sqlite3.connect(sys.argv[1]).execute("SELECT DISTINCT name FROM plannerConfigs")}
+        for (n,) in db.execute("SELECT DISTINCT name FROM plannerConfigs")}
 paper = ["MGS", "WAStar", "RRTConnect", "BiTRRT", "PRM", "RRT", "BiEST", "RRTstar"]
-print(",".join([p for p in paper if p in have] + sorted(have - set(paper))))
+names = [n for (n,) in db.execute("SELECT DISTINCT name FROM experiments")]
+robots = [r for r, prefix in (("panda", "panda_"), ("mobile", "mm_")) if any(n.startswith(prefix) for n in names)]
+print(",".join([p for p in paper if p in have] + sorted(have - set(paper))), ",".join(robots) or "-")
 PY
-)"
+)
 report() { $py "$root/scripts/benchmark_report.py" "$out/results.db" --planners "$order" "$@" >/dev/null; }
 report --out "$out" --title "Seven scenarios (Panda and Ridgeback + UR10e)"
-[ -z "$(ls "$out"/panda/logs/*.log 2>/dev/null)" ] ||
+reports="$out/report.md"
+case ",$robots," in *,panda,*)
     report --out "$out/panda" --scenarios '^panda_' --title "Manipulation: Panda shelf, bin, cage"
-[ -z "$(ls "$out"/mobile/logs/*.log 2>/dev/null)" ] ||
+    reports="$reports, $out/panda/report.md";; esac
+case ",$robots," in *,mobile,*)
     report --out "$out/mobile" --scenarios '^mm_' --title "Mobile manipulation: Ridgeback + UR10e"
-echo "database: $out/results.db (OMPL plots: $out/results.pdf); reports: $out/report.md, $out/panda/report.md, $out/mobile/report.md" >&2
+    reports="$reports, $out/mobile/report.md";; esac
+echo "database: $out/results.db (OMPL plots: $out/results.pdf); reports: $reports" >&2
