@@ -2,10 +2,11 @@
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/roots/GoalRootSelector.h>
 #include <ompl_mgs/roots/PlanarRootSelector.h>
-#include <ompl_mgs/roots/WorkspaceKMeans.h>
 
 #include <algorithm>
 #include <chrono>
+
+#include "RootSelectionSteps.h"
 
 ompl_mgs::PlanarRootSelector::PlanarRootSelector(std::vector<WorkspaceObstacle> obstacles,
                                                  PlanarRootSettings settings)
@@ -69,8 +70,7 @@ std::vector<ompl::base::ScopedState<>> ompl_mgs::PlanarRootSelector::selectRoots
     if (goals.empty())
     {
         OMPL_WARN("PlanarRootSelector: the goal has no goal state; only goal roots are used");
-        stats.rootsReturned = roots.size();
-        stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+        finishStats(stats, roots.size(), begin);
         stats_ = stats;
         return roots;
     }
@@ -88,7 +88,7 @@ std::vector<ompl::base::ScopedState<>> ompl_mgs::PlanarRootSelector::selectRoots
     const auto gridBegin = std::chrono::steady_clock::now();
     const bool hadGrid = static_cast<bool>(grid_);
     buildGrid(startXy, goalXy);
-    stats.gridSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - gridBegin).count();
+    stats.gridSeconds = secondsSince(gridBegin);
     if (hadGrid && settings_.bounds)
         stats.gridSeconds = 0.0;
     const OccupancyGrid2D& grid = *grid_;
@@ -96,25 +96,17 @@ std::vector<ompl::base::ScopedState<>> ompl_mgs::PlanarRootSelector::selectRoots
     const auto bfsBegin = std::chrono::steady_clock::now();
     WorkspaceAttractors field(grid);
     field.computeBackward(grid.index(grid.clampedCellOf(goalXy)));
-    std::vector<std::size_t> order = field.backwardAttractors();
-    const std::size_t backwardCount = order.size();
-    if (settings_.forwardAttractors)
-        for (std::size_t a : field.forwardAttractors(grid.index(grid.clampedCellOf(startXy))))
-            if (std::find(order.begin(), order.end(), a) == order.end())
-                order.push_back(a);
-    if (!roots.empty())
-        order.erase(std::remove(order.begin(), order.end(), field.goalCell()), order.end());
-    stats.bfsSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - bfsBegin).count();
-    stats.attractorsFound = order.size();
-    stats.forwardAttractors = order.size() - std::min(order.size(), backwardCount);
+    const AttractorOrder order = orderAttractors(field, grid.index(grid.clampedCellOf(startXy)),
+                                                 settings_.forwardAttractors, !roots.empty());
+    stats.bfsSeconds = secondsSince(bfsBegin);
+    stats.attractorsFound = order.cells.size();
+    stats.forwardAttractors = order.forwardCount();
 
     const auto mapBegin = std::chrono::steady_clock::now();
-    std::vector<ompl::base::ScopedState<>> candidates;
-    std::vector<Eigen::Vector3d> candidatePositions;
-    std::vector<std::size_t> candidateRecords;
+    RootCandidates candidates;
     ompl::base::ScopedState<> state(space);
     std::vector<double> reals = startReals;
-    for (std::size_t cell : order)
+    for (std::size_t cell : order.cells)
     {
         const Eigen::Vector2d xy = grid.centre(cell);
         Record record{cell, xy, (xy - startXy).norm() <= (xy - goalXy).norm(), false, false};
@@ -126,26 +118,17 @@ std::vector<ompl::base::ScopedState<>> ompl_mgs::PlanarRootSelector::selectRoots
         space->copyFromReals(state.get(), reals);
         record.valid = si->satisfiesBounds(state.get()) && si->isValid(state.get());
         if (record.valid)
-        {
-            candidates.push_back(state);
-            candidatePositions.emplace_back(xy.x(), xy.y(), 0.0);
-            candidateRecords.push_back(records_.size());
-        }
+            candidates.add(state, Eigen::Vector3d(xy.x(), xy.y(), 0.0), records_.size());
         else
             ++stats.invalidConfigurations;
         records_.push_back(record);
     }
-    stats.ikSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - mapBegin).count();
+    stats.ikSeconds = secondsSince(mapBegin);
     stats.attractorsValid = candidates.size();
 
-    const std::size_t budget = request.maxRoots > roots.size() ? request.maxRoots - roots.size() : 0;
-    for (std::size_t i : pointsWithinBudget(candidatePositions, budget, settings_.kMeansSeed))
-    {
-        roots.push_back(candidates[i]);
-        records_[candidateRecords[i]].root = true;
-    }
-    stats.rootsReturned = roots.size();
-    stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    for (std::size_t record : candidates.appendWithinBudget(roots, request.maxRoots, settings_.kMeansSeed))
+        records_[record].root = true;
+    finishStats(stats, roots.size(), begin);
     stats_ = stats;
     return roots;
 }

@@ -1,20 +1,12 @@
 #include <ompl/util/Console.h>
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/roots/GoalRootSelector.h>
-#include <ompl_mgs/roots/WorkspaceKMeans.h>
 #include <ompl_mgs/roots/WorkspaceRootSelector.h>
 #include <ompl_mgs/scene/PoseGoal.h>
 
-#include <algorithm>
 #include <chrono>
 
-namespace
-{
-    double secondsSince(std::chrono::steady_clock::time_point begin)
-    {
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-    }
-}  // namespace
+#include "RootSelectionSteps.h"
 
 std::vector<ompl_mgs::WorkspaceObstacle> ompl_mgs::workspaceObstacles(const CollisionWorld& world)
 {
@@ -121,8 +113,7 @@ std::vector<ompl::base::ScopedState<>> ompl_mgs::WorkspaceRootSelector::selectRo
     if (!haveGoal)
     {
         OMPL_WARN("WorkspaceRootSelector: the goal gives no end-effector position; only goal roots are used");
-        stats.rootsReturned = roots.size();
-        stats.seconds = secondsSince(begin);
+        finishStats(stats, roots.size(), begin);
         stats_ = stats;
         return roots;
     }
@@ -140,29 +131,22 @@ std::vector<ompl::base::ScopedState<>> ompl_mgs::WorkspaceRootSelector::selectRo
     bfs_ = std::make_unique<WorkspaceAttractors>(cells);
     WorkspaceAttractors& field = *bfs_;
     field.computeBackward(cells.index(cells.clampedCellOf(goalPosition_)));
-    std::vector<std::size_t> order = field.backwardAttractors();
-    const std::size_t backwardCount = order.size();
-    if (settings_.forwardAttractors)
-        for (std::size_t a : field.forwardAttractors(cells.index(cells.clampedCellOf(startPosition))))
-            if (std::find(order.begin(), order.end(), a) == order.end())
-                order.push_back(a);
     // With a goal state among the roots, the goal cell's attractor would only duplicate it.
-    if (!roots.empty())
-        order.erase(std::remove(order.begin(), order.end(), field.goalCell()), order.end());
+    const AttractorOrder order = orderAttractors(field, cells.index(cells.clampedCellOf(startPosition)),
+                                                 settings_.forwardAttractors, !roots.empty());
     stats.bfsSeconds = secondsSince(bfsBegin);
-    stats.attractorsFound = order.size();
-    stats.forwardAttractors = order.size() - std::min(order.size(), backwardCount);
+    stats.attractorsFound = order.cells.size();
+    stats.forwardAttractors = order.forwardCount();
 
     // Attractors to configurations, each IK seeded with the previous success (the first with the start).
     const auto ikBegin = std::chrono::steady_clock::now();
     std::vector<double> seed = startPositions;
-    std::vector<ompl::base::ScopedState<>> candidates;
-    std::vector<Eigen::Vector3d> candidatePositions;
-    std::vector<std::size_t> candidateRecords;
+    RootCandidates candidates;
     ompl::base::ScopedState<> state(si->getStateSpace());
-    for (std::size_t k = 0; k < order.size(); ++k)
+    for (std::size_t k = 0; k < order.cells.size(); ++k)
     {
-        AttractorRecord record{order[k], cells.centre(order[k]), k >= backwardCount, false, false, false};
+        const std::size_t cell = order.cells[k];
+        AttractorRecord record{cell, cells.centre(cell), k >= order.backwardCount, false, false, false};
         positions = seed;
         record.ikSucceeded = ik_.solvePosition(record.position, positions.data()).success;
         if (!record.ikSucceeded)
@@ -177,9 +161,7 @@ std::vector<ompl::base::ScopedState<>> ompl_mgs::WorkspaceRootSelector::selectRo
             else
             {
                 seed = positions;
-                candidates.push_back(state);
-                candidatePositions.push_back(record.position);
-                candidateRecords.push_back(records_.size());
+                candidates.add(state, record.position, records_.size());
             }
         }
         records_.push_back(record);
@@ -188,14 +170,9 @@ std::vector<ompl::base::ScopedState<>> ompl_mgs::WorkspaceRootSelector::selectRo
     stats.attractorsValid = candidates.size();
 
     // Within the budget as they are, else one representative per k-means cluster.
-    const std::size_t budget = request.maxRoots > roots.size() ? request.maxRoots - roots.size() : 0;
-    for (std::size_t i : pointsWithinBudget(candidatePositions, budget, settings_.kMeansSeed))
-    {
-        roots.push_back(candidates[i]);
-        records_[candidateRecords[i]].root = true;
-    }
-    stats.rootsReturned = roots.size();
-    stats.seconds = secondsSince(begin);
+    for (std::size_t record : candidates.appendWithinBudget(roots, request.maxRoots, settings_.kMeansSeed))
+        records_[record].root = true;
+    finishStats(stats, roots.size(), begin);
     stats_ = stats;
     return roots;
 }
