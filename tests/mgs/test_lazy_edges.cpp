@@ -1,0 +1,194 @@
+// MGS with lazy edges (anchor successor motions checked when popped) against eager MGS on thin-wall grids:
+// every returned edge passes the validator, the cost stays within epsilon of the exact optimum with the walls'
+// edge validity, unsolvable problems stay unsolved, runs repeat bit for bit, and lazy needs fewer motion
+// checks on an open grid.
+
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl_mgs/PortableRandom.h>
+#include <ompl_mgs/planners/MGS.h>
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <random>
+#include <sstream>
+
+#include "MgsGridHarness.h"
+#include "support/ThinWallGrid.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+using namespace ompl_mgs;
+using namespace ompl_mgs::test;
+
+namespace
+{
+    struct LazyMgsRun
+    {
+        ob::PlannerStatus status;
+        std::vector<std::vector<double>> states;
+        double cost{0.0};
+        double reportedCost{0.0};
+        MgsStats stats;
+    };
+
+    LazyMgsRun solveMgs(const ThinWallGrid& grid, const Cell& start, const Cell& goal, bool lazy,
+                        const std::vector<MotionPrimitive>& moves, double epsilon, unsigned int m,
+                        const std::string& roots = "")
+    {
+        ThinWallProblem problem = makeThinWallProblem(grid, start, goal);
+        auto mgs = std::make_shared<MGS>(problem.si);
+        mgs->setResolution("1");
+        mgs->setPrimitives(moves);
+        mgs->setGoalThreshold(0.0);
+        mgs->setEpsilon(epsilon);
+        mgs->setMaxSubgraphs(m);
+        mgs->setLazyEdges(lazy);
+        if (!roots.empty())
+            mgs->setRoots(roots);
+        mgs->setProblemDefinition(problem.pdef);
+        mgs->setup();
+        LazyMgsRun run;
+        run.status = mgs->solve(20.0);
+        REQUIRE(mgs->search() != nullptr);
+        run.stats = mgs->search()->stats();
+        CHECK(problem.validator->calls() == run.stats.motionChecks);
+        if (run.status != ob::PlannerStatus::EXACT_SOLUTION)
+            return run;
+        run.reportedCost = mgs->search()->solutionCost();
+        auto* path = problem.pdef->getSolutionPath()->as<og::PathGeometric>();
+        for (std::size_t i = 0; i < path->getStateCount(); ++i)
+            run.states.push_back(valuesOf(problem.si, path->getState(i)));
+        REQUIRE(run.states.front() == std::vector<double>{double(start.x), double(start.y)});
+        REQUIRE(run.states.back() == std::vector<double>{double(goal.x), double(goal.y)});
+        for (std::size_t i = 1; i < run.states.size(); ++i)
+        {
+            const auto& a = run.states[i - 1];
+            const auto& b = run.states[i];
+            REQUIRE(grid.segmentFree(a[0], a[1], b[0], b[1]));
+            run.cost += edgeCost(a, b, moves);
+        }
+        CHECK(run.reportedCost == Approx(run.cost).epsilon(1e-12).margin(1e-9));
+        return run;
+    }
+
+    std::string randomRoots(const ThinWallGrid& grid, std::uint32_t seed, int count)
+    {
+        std::mt19937 rng(seed * 7919u + 3u);
+        std::ostringstream text;
+        for (int i = 0; i < count; ++i)
+        {
+            const double u = uniformUnit(rng);
+            const double v = uniformUnit(rng);
+            text << (i ? ";" : "") << std::floor(u * grid.nx()) << "," << std::floor(v * grid.ny());
+        }
+        return text.str();
+    }
+}  // namespace
+
+TEST_CASE("MGS lazy edges: a thin wall forces the exact detour", "[mgs][lazy]")
+{
+    quietOmplLogs();
+    const ThinWallGrid grid(7, 5, {ThinWall{2.5, -0.5, 2.5, 3.5}});
+    const auto moves = gridPrimitives(GridConnectivity::Eight, true);
+    const Cell start{0, 0, 0};
+    const Cell goal{5, 0, 0};
+    const auto optimum = thinWallDijkstra(grid, start, goal, moves);
+    REQUIRE(optimum);
+    CHECK(*optimum > 5.0 + 1e-9);
+    for (bool lazy : {false, true})
+    {
+        // m = 1, epsilon = 1: the anchor alone is A*, so the cost is the optimum exactly.
+        const LazyMgsRun run = solveMgs(grid, start, goal, lazy, moves, 1.0, 1);
+        REQUIRE(run.status == ob::PlannerStatus::EXACT_SOLUTION);
+        CHECK(run.cost == Approx(*optimum).epsilon(1e-12));
+        CHECK((run.stats.lazyInvalid > 0) == lazy);
+        // With a goal root too (bidirectional): never worse than the lattice optimum times epsilon = 1.
+        const LazyMgsRun two = solveMgs(grid, start, goal, lazy, moves, 1.0, 2);
+        REQUIRE(two.status == ob::PlannerStatus::EXACT_SOLUTION);
+        CHECK(two.cost <= *optimum + 1e-9);
+    }
+}
+
+TEST_CASE("MGS lazy edges: bound, validity, unsolvable and determinism on random thin walls", "[mgs][lazy]")
+{
+    quietOmplLogs();
+    const auto moves = gridPrimitives(GridConnectivity::Eight, true);
+    int solved = 0;
+    int unsolvable = 0;
+    int withInvalid = 0;
+    std::size_t merges = 0;
+    for (std::uint32_t seed = 1; seed <= 20; ++seed)
+    {
+        const ThinWallGrid grid = ThinWallGrid::random(24, 24, 520, seed);
+        const Cell start{1, 2, 0};
+        const Cell goal{21, 20, 0};
+        const auto optimum = thinWallDijkstra(grid, start, goal, moves);
+        const std::string roots = randomRoots(grid, seed, 4);
+        for (double epsilon : {1.0, 3.0})
+        {
+            for (unsigned int m : {1u, 2u, 6u})
+            {
+                for (bool lazy : {false, true})
+                {
+                    INFO("seed " << seed << " epsilon " << epsilon << " m " << m << " lazy " << lazy);
+                    const LazyMgsRun run = solveMgs(grid, start, goal, lazy, moves, epsilon, m, m > 2 ? roots : "");
+                    REQUIRE((run.status == ob::PlannerStatus::EXACT_SOLUTION) == optimum.has_value());
+                    merges += run.stats.merges;
+                    if (optimum)
+                    {
+                        CHECK(run.cost <= epsilon * *optimum + 1e-9);
+                        ++solved;
+                    }
+                    else
+                        ++unsolvable;
+                    if (lazy)
+                    {
+                        withInvalid += run.stats.lazyInvalid > 0 ? 1 : 0;
+                        const LazyMgsRun again =
+                            solveMgs(grid, start, goal, lazy, moves, epsilon, m, m > 2 ? roots : "");
+                        CHECK(again.states == run.states);
+                        CHECK(again.stats.motionChecks == run.stats.motionChecks);
+                        CHECK(again.stats.expansions == run.stats.expansions);
+                    }
+                }
+            }
+        }
+    }
+    CHECK(solved > 0);
+    CHECK(unsolvable > 0);
+    CHECK(withInvalid > 0);
+    CHECK(merges > 0);
+}
+
+TEST_CASE("MGS lazy edges: a goal boxed in by thin walls has no solution", "[mgs][lazy]")
+{
+    quietOmplLogs();
+    const ThinWallGrid grid(9, 9,
+                            {ThinWall{3.5, 3.5, 4.5, 3.5}, ThinWall{4.5, 3.5, 4.5, 4.5},
+                             ThinWall{4.5, 4.5, 3.5, 4.5}, ThinWall{3.5, 4.5, 3.5, 3.5}});
+    const auto moves = gridPrimitives(GridConnectivity::Eight, true);
+    for (bool lazy : {false, true})
+        for (unsigned int m : {1u, 2u, 4u})
+        {
+            const LazyMgsRun run = solveMgs(grid, {0, 0, 0}, {4, 4, 0}, lazy, moves, 2.0, m, m > 2 ? "7,1;1,7" : "");
+            CHECK(run.status != ob::PlannerStatus::EXACT_SOLUTION);
+            CHECK(run.status != ob::PlannerStatus::TIMEOUT);
+        }
+}
+
+TEST_CASE("MGS lazy edges: fewer motion checks than eager on an open grid", "[mgs][lazy]")
+{
+    quietOmplLogs();
+    const ThinWallGrid grid(40, 40, {});
+    const auto moves = gridPrimitives(GridConnectivity::Eight, true);
+    for (unsigned int m : {1u, 2u})
+    {
+        const LazyMgsRun eager = solveMgs(grid, {2, 3, 0}, {35, 30, 0}, false, moves, 2.0, m);
+        const LazyMgsRun lazy = solveMgs(grid, {2, 3, 0}, {35, 30, 0}, true, moves, 2.0, m);
+        REQUIRE(eager.status == ob::PlannerStatus::EXACT_SOLUTION);
+        REQUIRE(lazy.status == ob::PlannerStatus::EXACT_SOLUTION);
+        INFO("m " << m << ": eager " << eager.stats.motionChecks << ", lazy " << lazy.stats.motionChecks);
+        CHECK(lazy.stats.motionChecks < eager.stats.motionChecks);
+        CHECK(lazy.stats.lazyInvalid == 0);
+    }
+}
