@@ -4,8 +4,8 @@
 #include <ompl_mgs/scene/RequestYaml.h>
 
 #include <catch2/catch.hpp>
-#include <cstdio>
-#include <fstream>
+
+#include "YamlTestSupport.h"
 
 using namespace ompl_mgs;
 
@@ -13,15 +13,7 @@ namespace
 {
     std::string requestError(const std::string& text)
     {
-        try
-        {
-            parseMotionPlanRequest(text, "request0001.yaml");
-        }
-        catch (const InputError& e)
-        {
-            return e.what();
-        }
-        return "";
+        return test::inputErrorOf([&text] { parseMotionPlanRequest(text, "request0001.yaml"); });
     }
 
     const char* const jointRequest = R"(
@@ -159,18 +151,12 @@ TEST_CASE("Writing a request and reading it back gives the same request", "[scen
     request.goals.push_back(pose);
     request.allowedPlanningTime = 2.5;
 
-    const std::string text = motionPlanRequestToYaml(request);
-    const MotionPlanRequest back = parseMotionPlanRequest(text, "written.yaml");
-    CHECK(back == request);
-    CHECK(motionPlanRequestToYaml(back) == text);
+    const MotionPlanRequest back =
+        test::checkTextRoundTrip(request, motionPlanRequestToYaml, parseMotionPlanRequest);
     REQUIRE(back.goals.size() == 2);
     CHECK(back.goals[1].isPoseGoal());
-
-    // Through a file as well.
-    const std::string path = std::string(OMPL_MGS_BINARY_DIR) + "/test_scene_request_roundtrip.yaml";
-    writeMotionPlanRequest(request, path);
-    CHECK(readMotionPlanRequest(path) == request);
-    std::remove(path.c_str());
+    test::checkFileRoundTrip(request, writeMotionPlanRequest, readMotionPlanRequest,
+                             "test_scene_request_roundtrip.yaml");
 
     MotionPlanRequest changed = back;
     changed.goals[1].orientationConstraints[0].absoluteZAxisTolerance = 3.0;
@@ -179,33 +165,21 @@ TEST_CASE("Writing a request and reading it back gives the same request", "[scen
 
 TEST_CASE("Request errors name the file, the field and the problem", "[scene][yaml][errors]")
 {
-    CHECK(requestError(jointRequest) == "");
-
-    std::string text = jointRequest;
-    text.replace(text.find("position: 0.5"), 13, "position: .nan");
-    CHECK(requestError(text) ==
-          "request0001.yaml: goal_constraints[0].joint_constraints[0].position: expected a "
-          "finite number, got '.nan'");
-
-    text = jointRequest;
-    text.replace(text.find("position: [0.1, 0.2]"), 20, "position: [0.1]");
-    CHECK(requestError(text) ==
-          "request0001.yaml: start_state.joint_state: name has 2 entries but position has 1");
-
-    text = jointRequest;
-    text.replace(text.find("- {joint_name: panda_joint2, "), 29, "- {");
-    CHECK(requestError(text) ==
-          "request0001.yaml: goal_constraints[0].joint_constraints[1].joint_name: missing field");
-
-    text = jointRequest;
-    text.replace(text.find("tolerance_above: 0.001"), 22, "tolerance_above: -1");
-    CHECK(requestError(text) ==
-          "request0001.yaml: goal_constraints[0].joint_constraints[0].tolerance_above: must not be negative");
-
-    text = jointRequest;
-    text.replace(text.find("num_planning_attempts: 2"), 24, "num_planning_attempts: two");
-    CHECK(requestError(text) ==
-          "request0001.yaml: num_planning_attempts: expected a whole number, got 'two'");
+    test::checkBrokenFields(
+        jointRequest,
+        {{"position: 0.5", "position: .nan",
+          "request0001.yaml: goal_constraints[0].joint_constraints[0].position: expected a finite number, "
+          "got "
+          "'.nan'"},
+         {"position: [0.1, 0.2]", "position: [0.1]",
+          "request0001.yaml: start_state.joint_state: name has 2 entries but position has 1"},
+         {"- {joint_name: panda_joint2, ", "- {",
+          "request0001.yaml: goal_constraints[0].joint_constraints[1].joint_name: missing field"},
+         {"tolerance_above: 0.001", "tolerance_above: -1",
+          "request0001.yaml: goal_constraints[0].joint_constraints[0].tolerance_above: must not be negative"},
+         {"num_planning_attempts: 2", "num_planning_attempts: two",
+          "request0001.yaml: num_planning_attempts: expected a whole number, got 'two'"}},
+        requestError);
 
     CHECK(requestError("goal_constraints:\n  - name: nothing\n") ==
           "request0001.yaml: goal_constraints[0]: a goal needs joint constraints or position/orientation "
@@ -222,4 +196,74 @@ TEST_CASE("Request errors name the file, the field and the problem", "[scene][ya
     CHECK(requestError("group_name: [a]\n") == "request0001.yaml: group_name: expected text, got a list");
     CHECK(requestError("a: [1, 2\n").rfind("request0001.yaml: malformed YAML", 0) == 0);
     CHECK_THROWS_AS(readMotionPlanRequest("/nonexistent/request.yaml"), InputError);
+}
+
+TEST_CASE("The written request text is exactly MoveIt's layout", "[scene][yaml]")
+{
+    // Pins the writer byte for byte (field order, flow style, number text), not only its round trip.
+    MotionPlanRequest request;
+    request.groupName = "arm";
+    request.startState.names = {"j1"};
+    request.startState.positions = {0.25};
+    GoalConstraints goal;
+    goal.name = "g";
+    JointConstraint joint;
+    joint.jointName = "j1";
+    joint.position = 0.5;
+    joint.toleranceAbove = 0.01;
+    goal.jointConstraints.push_back(joint);
+    PositionConstraint position;
+    position.frameId = "base";
+    position.linkName = "tool";
+    position.regionPrimitives = {{SolidPrimitive::Type::Sphere, {0.01}}};
+    position.regionPoses = {Pose()};
+    goal.positionConstraints.push_back(position);
+    OrientationConstraint orientation;
+    orientation.linkName = "tool";
+    orientation.absoluteZAxisTolerance = 0.1;
+    goal.orientationConstraints.push_back(orientation);
+    request.goals.push_back(goal);
+    request.allowedPlanningTime = 2.5;
+    request.plannerId = "MGS";
+    request.numPlanningAttempts = 3;
+
+    const std::string expected = R"(group_name: arm
+start_state:
+  joint_state:
+    name: [j1]
+    position: [0.25]
+goal_constraints:
+  - name: g
+    joint_constraints:
+      - joint_name: j1
+        position: 0.5
+        tolerance_above: 0.01
+        tolerance_below: 0.0
+        weight: 1.0
+    position_constraints:
+      - header: {frame_id: base}
+        link_name: tool
+        target_point_offset: {x: 0.0, y: 0.0, z: 0.0}
+        constraint_region:
+          primitives:
+            - type: sphere
+              dimensions: [0.01]
+          primitive_poses:
+            - position: {x: 0.0, y: 0.0, z: 0.0}
+              orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+        weight: 1.0
+    orientation_constraints:
+      - header: {frame_id: ""}
+        link_name: tool
+        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+        absolute_x_axis_tolerance: 0.0
+        absolute_y_axis_tolerance: 0.0
+        absolute_z_axis_tolerance: 0.1
+        weight: 1.0
+allowed_planning_time: 2.5
+planner_id: MGS
+num_planning_attempts: 3
+)";
+    CHECK(motionPlanRequestToYaml(request) == expected);
+    CHECK(parseMotionPlanRequest(expected, "tiny.yaml") == request);
 }

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <string>
 
+#include "YamlTestSupport.h"
+
 using namespace ompl_mgs;
 
 namespace
@@ -14,15 +16,7 @@ namespace
     /// The InputError message of parsing text ("" when it parses).
     std::string sceneError(const std::string& text)
     {
-        try
-        {
-            parsePlanningScene(text, "scene0001.yaml");
-        }
-        catch (const InputError& e)
-        {
-            return e.what();
-        }
-        return "";
+        return test::inputErrorOf([&text] { parsePlanningScene(text, "scene0001.yaml"); });
     }
 
     const char* const boxObject = R"(
@@ -222,10 +216,8 @@ TEST_CASE("Writing a scene and reading it back gives the same scene, bit for bit
     empty.id = "nothing";
     scene.objects.push_back(empty);
 
-    const std::string text = planningSceneToYaml(scene);
-    const PlanningScene back = parsePlanningScene(text, "written.yaml");
-    CHECK(back == scene);
-    CHECK(planningSceneToYaml(back) == text);
+    const PlanningScene back = test::checkTextRoundTrip(scene, planningSceneToYaml, parsePlanningScene);
+    test::checkFileRoundTrip(scene, writePlanningScene, readPlanningScene, "test_scene_roundtrip.yaml");
 
     // Any change is seen by the comparison (so the round-trip check above can fail).
     PlanningScene changed = back;
@@ -235,61 +227,29 @@ TEST_CASE("Writing a scene and reading it back gives the same scene, bit for bit
 
 TEST_CASE("Scene errors name the file, the field and the problem", "[scene][yaml][errors]")
 {
-    CHECK(sceneError(boxObject) == "");
+    const std::string dimensions = "scene0001.yaml: world.collision_objects[0].primitives[0].dimensions";
+    test::checkBrokenFields(
+        boxObject,
+        {{"[1, 2, 3]", "[1, 2]", dimensions + ": box needs 3 dimensions, got 2"},
+         {"type: box", "type: torus",
+          "scene0001.yaml: world.collision_objects[0].primitives[0].type: unknown primitive type 'torus' "
+          "(expected box, sphere, cylinder or cone)"},
+         {"[1, 2, 3]", "[1, .nan, 3]", dimensions + "[1]: expected a finite number, got '.nan'"},
+         {"[1, 2, 3]", "[1, abc, 3]", dimensions + "[1]: expected a number, got 'abc'"},
+         {"[1, 2, 3]", "[1, -2, 3]", dimensions + "[1]: dimensions must be positive"},
+         {"w: 1", "w: 0",
+          "scene0001.yaml: world.collision_objects[0].primitive_poses[0].orientation: quaternion has zero "
+          "length"},
+         {"dimensions: [1, 2, 3]", "dimensions: {a: 1}", dimensions + ": expected a list, got a map"},
+         {"- id: shelf", "- name: shelf", "scene0001.yaml: world.collision_objects[0].id: missing field"}},
+        sceneError);
 
-    std::string text = boxObject;
-    text.replace(text.find("[1, 2, 3]"), 9, "[1, 2]");
-    CHECK(
-        sceneError(text) ==
-        "scene0001.yaml: world.collision_objects[0].primitives[0].dimensions: box needs 3 dimensions, got 2");
-
-    text = boxObject;
-    text.replace(text.find("type: box"), 9, "type: torus");
-    CHECK(sceneError(text) ==
-          "scene0001.yaml: world.collision_objects[0].primitives[0].type: unknown primitive "
-          "type 'torus' (expected box, sphere, cylinder or cone)");
-
-    text = boxObject;
-    text.replace(text.find("[1, 2, 3]"), 9, "[1, .nan, 3]");
-    CHECK(sceneError(text) ==
-          "scene0001.yaml: world.collision_objects[0].primitives[0].dimensions[1]: expected a finite number, "
-          "got "
-          "'.nan'");
-
-    text = boxObject;
-    text.replace(text.find("[1, 2, 3]"), 9, "[1, .inf, 3]");
-    CHECK(sceneError(text).find("dimensions[1]: expected a finite number") != std::string::npos);
-
-    text = boxObject;
-    text.replace(text.find("[1, 2, 3]"), 9, "[1, abc, 3]");
-    CHECK(sceneError(text) ==
-          "scene0001.yaml: world.collision_objects[0].primitives[0].dimensions[1]: expected a number, got "
-          "'abc'");
-
-    text = boxObject;
-    text.replace(text.find("[1, 2, 3]"), 9, "[1, -2, 3]");
-    CHECK(sceneError(text) ==
-          "scene0001.yaml: world.collision_objects[0].primitives[0].dimensions[1]: dimensions must be "
-          "positive");
-
-    text = boxObject;
-    text.replace(text.find("w: 1"), 4, "w: 0");
-    CHECK(sceneError(text) ==
-          "scene0001.yaml: world.collision_objects[0].primitive_poses[0].orientation: "
-          "quaternion has zero length");
-
-    text = boxObject;
-    text.replace(text.find("dimensions: [1, 2, 3]"), 21, "dimensions: {a: 1}");
-    CHECK(sceneError(text) ==
-          "scene0001.yaml: world.collision_objects[0].primitives[0].dimensions: expected a list, got a map");
-
-    text = boxObject;
-    text.replace(text.find("- id: shelf"), 11, "- name: shelf");
-    CHECK(sceneError(text) == "scene0001.yaml: world.collision_objects[0].id: missing field");
-
-    text = boxObject;
-    text.replace(text.find("      primitive_poses:"), std::string::npos, "\n");
-    CHECK(sceneError(text) == "scene0001.yaml: world.collision_objects[0].primitive_poses: missing field");
+    CHECK(sceneError(test::edited(boxObject, "[1, 2, 3]", "[1, .inf, 3]"))
+              .find("dimensions[1]: expected a finite number") != std::string::npos);
+    const std::string withoutPoses =
+        std::string(boxObject).substr(0, std::string(boxObject).find("      primitive_poses:"));
+    CHECK(sceneError(withoutPoses + "\n") ==
+          "scene0001.yaml: world.collision_objects[0].primitive_poses: missing field");
 
     CHECK(sceneError("robot_state:\n  joint_state:\n    name: [a, b]\n    position: [1]\n") ==
           "scene0001.yaml: robot_state.joint_state: name has 2 entries but position has 1");
@@ -323,4 +283,69 @@ TEST_CASE("A missing or unwritable scene file is an InputError naming it", "[sce
         CHECK(e.where() == "/nonexistent/scene0042.yaml");
     }
     CHECK_THROWS_AS(writePlanningScene(PlanningScene(), "/nonexistent/dir/out.yaml"), InputError);
+}
+
+TEST_CASE("The written scene text is exactly MoveIt's layout", "[scene][yaml]")
+{
+    // Pins the writer byte for byte (field order, flow style, number text), not only its round trip.
+    PlanningScene scene;
+    scene.name = "tiny";
+    scene.robotState.names = {"j1"};
+    scene.robotState.positions = {0.25};
+    FixedFrame frame;
+    frame.parentFrame = "world";
+    frame.childFrame = "table";
+    frame.transform.position = Eigen::Vector3d(1.0, 0.0, 0.5);
+    scene.fixedFrames.push_back(frame);
+    SceneObject box;
+    box.id = "box";
+    box.frameId = "table";
+    box.primitives = {{SolidPrimitive::Type::Box, {0.1, 0.2, 0.3}}};
+    box.primitivePoses = {Pose()};
+    MeshShape triangle;
+    triangle.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    triangle.triangles = {{0, 1, 2}};
+    box.meshes = {triangle};
+    box.meshPoses = {Pose()};
+    scene.objects.push_back(box);
+
+    const std::string expected = R"(name: tiny
+fixed_frame_transforms:
+  - header: {frame_id: world}
+    child_frame_id: table
+    transform:
+      translation: {x: 1.0, y: 0.0, z: 0.5}
+      rotation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+robot_state:
+  joint_state:
+    name: [j1]
+    position: [0.25]
+world:
+  collision_objects:
+    - id: box
+      header: {frame_id: table}
+      pose:
+        position: {x: 0.0, y: 0.0, z: 0.0}
+        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+      primitives:
+        - type: box
+          dimensions: [0.1, 0.2, 0.3]
+      primitive_poses:
+        - position: {x: 0.0, y: 0.0, z: 0.0}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+      meshes:
+        - vertices:
+            - {x: 0.0, y: 0.0, z: 0.0}
+            - {x: 1.0, y: 0.0, z: 0.0}
+            - {x: 0.0, y: 1.0, z: 0.0}
+          triangles:
+            - {vertex_indices: [0, 1, 2]}
+          scale: {x: 1.0, y: 1.0, z: 1.0}
+      mesh_poses:
+        - position: {x: 0.0, y: 0.0, z: 0.0}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+is_diff: false
+)";
+    CHECK(planningSceneToYaml(scene) == expected);
+    CHECK(parsePlanningScene(expected, "tiny.yaml") == scene);
 }
