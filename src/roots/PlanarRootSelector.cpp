@@ -20,9 +20,7 @@ ompl_mgs::PlanarRootSelector::PlanarRootSelector(std::vector<WorkspaceObstacle> 
         throw InputError("PlanarRootSelector: height band", "zMax must exceed zMin");
     if (!(settings_.padding >= 0.0))
         throw InputError("PlanarRootSelector: padding", "must be >= 0");
-    for (std::size_t i = 0; i < obstacles_.size(); ++i)
-        if (!obstacles_[i].geometry)
-            throw InputError("PlanarRootSelector: obstacle " + std::to_string(i), "geometry is null");
+    requireObstacleGeometry(obstacles_, "PlanarRootSelector");
 }
 
 void ompl_mgs::PlanarRootSelector::buildGrid(const Eigen::Vector2d& start, const Eigen::Vector2d& goal)
@@ -56,16 +54,12 @@ void ompl_mgs::PlanarRootSelector::buildGrid(const Eigen::Vector2d& start, const
 std::vector<ompl::base::ScopedState<>> ompl_mgs::PlanarRootSelector::selectRoots(const RootRequest& request)
 {
     const auto begin = std::chrono::steady_clock::now();
-    if (!request.si || request.start == nullptr)
-        throw InputError("PlanarRootSelector", "RootRequest needs si and start");
+    RootSelectionStats stats;
+    std::vector<ompl::base::ScopedState<>> roots = startWithGoalRoots(request, "PlanarRootSelector", stats);
     const ompl::base::SpaceInformationPtr& si = request.si;
     const ompl::base::StateSpacePtr& space = si->getStateSpace();
-    RootSelectionStats stats;
     records_.clear();
 
-    GoalRootSelector goalSelector;
-    std::vector<ompl::base::ScopedState<>> roots = goalSelector.selectRoots(request);
-    stats.goalRoots = roots.size();
     const std::vector<const ompl::base::State*> goals = goalStatesOf(request);
     if (goals.empty())
     {

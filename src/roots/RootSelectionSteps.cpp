@@ -1,14 +1,36 @@
 #include "RootSelectionSteps.h"
 
+#include <ompl_mgs/InputError.h>
+#include <ompl_mgs/roots/GoalRootSelector.h>
 #include <ompl_mgs/roots/WorkspaceKMeans.h>
 
 #include <algorithm>
+#include <string>
 
 namespace ompl_mgs
 {
     double secondsSince(std::chrono::steady_clock::time_point begin)
     {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    }
+
+    void requireObstacleGeometry(const std::vector<WorkspaceObstacle>& obstacles, const char* selector)
+    {
+        for (std::size_t i = 0; i < obstacles.size(); ++i)
+            if (!obstacles[i].geometry)
+                throw InputError(std::string(selector) + ": obstacle " + std::to_string(i),
+                                 "geometry is null");
+    }
+
+    std::vector<ompl::base::ScopedState<>> startWithGoalRoots(const RootRequest& request,
+                                                              const char* selector, RootSelectionStats& stats)
+    {
+        if (!request.si || request.start == nullptr)
+            throw InputError(selector, "RootRequest needs si and start");
+        GoalRootSelector goalSelector;
+        std::vector<ompl::base::ScopedState<>> roots = goalSelector.selectRoots(request);
+        stats.goalRoots = roots.size();
+        return roots;
     }
 
     AttractorOrder orderAttractors(const WorkspaceAttractors& field, std::size_t startCell, bool withForward,

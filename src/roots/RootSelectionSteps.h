@@ -5,6 +5,7 @@
 // and theta in 2D) and how the grid is bounded differ, and stay in each selector.
 
 #include <ompl/base/ScopedState.h>
+#include <ompl_mgs/roots/ObstacleVoxelizer.h>
 #include <ompl_mgs/roots/RootSelector.h>
 #include <ompl_mgs/roots/WorkspaceAttractors.h>
 
@@ -18,6 +19,15 @@
 namespace ompl_mgs
 {
     double secondsSince(std::chrono::steady_clock::time_point begin);
+
+    /// @throws InputError("<selector>: obstacle i", ...) for an obstacle without geometry
+    void requireObstacleGeometry(const std::vector<WorkspaceObstacle>& obstacles, const char* selector);
+
+    /// Algorithm 2, line 1: checks the request and starts the roots with its valid goal states (counted in
+    /// stats.goalRoots). @throws InputError(selector, ...) when the request has no si or start
+    std::vector<ompl::base::ScopedState<>> startWithGoalRoots(const RootRequest& request,
+                                                              const char* selector,
+                                                              RootSelectionStats& stats);
 
     /// The attractors to try, in order: the backward ones first, then the forward ones not among them.
     struct AttractorOrder

@@ -36,9 +36,7 @@ ompl_mgs::WorkspaceRootSelector::WorkspaceRootSelector(std::shared_ptr<const Rob
         throw InputError("WorkspaceRootSelector: voxel size", "must be positive");
     if (!(settings_.inflation >= 0.0))
         throw InputError("WorkspaceRootSelector: inflation", "must be >= 0");
-    for (std::size_t i = 0; i < obstacles_.size(); ++i)
-        if (!obstacles_[i].geometry)
-            throw InputError("WorkspaceRootSelector: obstacle " + std::to_string(i), "geometry is null");
+    requireObstacleGeometry(obstacles_, "WorkspaceRootSelector");
 }
 
 const ompl_mgs::OccupancyGrid3D& ompl_mgs::WorkspaceRootSelector::grid()
@@ -80,17 +78,13 @@ std::vector<ompl::base::ScopedState<>> ompl_mgs::WorkspaceRootSelector::selectRo
     const RootRequest& request)
 {
     const auto begin = std::chrono::steady_clock::now();
-    if (!request.si || request.start == nullptr)
-        throw InputError("WorkspaceRootSelector", "RootRequest needs si and start");
+    // Goal states first (Algorithm 2, line 1).
+    RootSelectionStats stats;
+    std::vector<ompl::base::ScopedState<>> roots =
+        startWithGoalRoots(request, "WorkspaceRootSelector", stats);
     const ompl::base::SpaceInformationPtr& si = request.si;
     const ompl::base::StateSpace& space = *si->getStateSpace();
-    RootSelectionStats stats;
     records_.clear();
-
-    // Goal states first (Algorithm 2, line 1).
-    GoalRootSelector goalSelector;
-    std::vector<ompl::base::ScopedState<>> roots = goalSelector.selectRoots(request);
-    stats.goalRoots = roots.size();
 
     // The goal end-effector position.
     const std::vector<const ompl::base::State*> goalStates = goalStatesOf(request);
