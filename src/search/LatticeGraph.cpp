@@ -12,7 +12,8 @@ namespace ompl_mgs
           primitives_(std::move(primitives)),
           options_(std::move(options)),
           adaptive_(lattice_.get(), options_.adaptiveThreshold, options_.taskSpace),
-          nodes_(si_, lattice_ ? lattice_->dimension() : 1)
+          nodes_(si_, lattice_ ? lattice_->dimension() : 1),
+          invalid_(si_, lattice_ ? lattice_->dimension() : 1)
     {
         if (!lattice_)
             throw InputError("LatticeGraph", "no lattice");
@@ -37,7 +38,7 @@ namespace ompl_mgs
         generated_ = 0;
         stateChecks_ = 0;
         capReached_ = false;
-        valid_.clear();
+        invalid_.clear();
         lattice_->setOrigin(start);
         std::fill(coords_.begin(), coords_.end(), 0);
         lattice_->readValues(start, values_.data());

@@ -80,11 +80,8 @@ namespace ompl_mgs
         std::uint64_t expansions() const { return expansions_; }
         std::uint64_t generated() const { return graph_ ? graph_->generated() : 0; }
         std::uint64_t motionChecks() const { return graph_ ? graph_->motionChecks() : 0; }
-        /// Motion checks plus the state checks of lazy expansion.
-        std::uint64_t collisionChecks() const
-        {
-            return graph_ ? graph_->motionChecks() + graph_->stateChecks() : 0;
-        }
+        /// State checks of lazy expansion (eager expansion checks states inside the motion checks).
+        std::uint64_t stateChecks() const { return graph_ ? graph_->stateChecks() : 0; }
         /// Edges found invalid when checked lazily.
         std::uint64_t lazyInvalidEdges() const { return lazyInvalid_; }
 
@@ -128,7 +125,7 @@ namespace ompl_mgs
         double goalThreshold_ = -1.0;
         std::string heuristicName_ = "joint";
         bool reopen_ = false;
-        bool lazyEdges_ = false;
+        bool lazyEdges_ = true;
         std::vector<MotionPrimitive> userPrimitives_;
         std::shared_ptr<const TaskSpaceProvider> taskSpace_;
         std::function<double(const ompl::base::State*)> userHeuristic_;

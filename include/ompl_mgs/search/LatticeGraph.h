@@ -66,14 +66,11 @@ namespace ompl_mgs
         bool expand(NodeId u, const ompl::base::PlannerTerminationCondition& ptc, Wants&& wants, Take&& take);
 
         /// Lazy variant (lazy_edges): generates the successors of u checking only their states (each lattice
-        /// point once; invalid ones are kept as invalid nodes and skipped), never the motions. offer(v, cost)
+        /// point once: invalid ones are remembered apart, not as nodes), never the motions. offer(v, cost)
         /// is called for every valid successor, existing or new; the caller checks the edge later. Returns
         /// false when ptc stopped it.
         template <class Offer>
         bool expandLazy(NodeId u, const ompl::base::PlannerTerminationCondition& ptc, Offer&& offer);
-
-        /// False for lattice points found invalid by expandLazy (eager expansion never stores those).
-        bool nodeValid(NodeId id) const { return id >= valid_.size() || valid_[id] != 0; }
 
         Lattice& lattice() { return *lattice_; }
         const Lattice& lattice() const { return *lattice_; }
@@ -104,8 +101,8 @@ namespace ompl_mgs
         std::uint64_t generated_ = 0;
         std::uint64_t stateChecks_ = 0;
         bool capReached_ = false;
-        // Per node, 0 = invalid state (only expandLazy adds such nodes); shorter than the table = all valid.
-        std::vector<std::uint8_t> valid_;
+        // Lattice points whose state expandLazy found invalid (looked up, never searched).
+        NodeTable invalid_;
     };
 
     template <class Wants, class Take>
@@ -182,22 +179,22 @@ namespace ompl_mgs
             {
                 lattice_->coordsToValues(coords_.data(), values_.data());
                 lattice_->writeValues(values_.data(), scratch_);
+                if (invalid_.find(coords_.data()) != INVALID_NODE)
+                    continue;
+                ++stateChecks_;
+                if (!si_->satisfiesBounds(scratch_) || !si_->isValid(scratch_))
+                {
+                    invalid_.addLatticeNode(coords_.data(), values_.data(), scratch_);
+                    continue;
+                }
                 if (nodes_.size() >= options_.maxNodes)
                 {
                     capReached_ = true;
                     continue;
                 }
-                ++stateChecks_;
-                const bool valid = si_->satisfiesBounds(scratch_) && si_->isValid(scratch_);
-                valid_.resize(nodes_.size(), 1);
                 v = nodes_.addLatticeNode(coords_.data(), values_.data(), scratch_);
-                valid_.push_back(valid ? 1 : 0);
-                if (!valid)
-                    continue;
                 ++generated_;
             }
-            else if (!nodeValid(v))
-                continue;
             offer(v, cost);
         }
         for (NodeId goal : goals_)
