@@ -581,6 +581,7 @@ namespace ompl_mgs
         data.properties["expansions INTEGER"] = std::to_string(expansions_.load());
         data.properties["generated INTEGER"] = std::to_string(generated());
         data.properties["collision_checks INTEGER"] = std::to_string(motionChecks());
+        data.properties["motion_checks INTEGER"] = std::to_string(motionChecks());
         data.properties["state_checks INTEGER"] = std::to_string(graph_ ? graph_->stateChecks() : 0);
         data.properties["lazy_invalid_edges INTEGER"] = std::to_string(lazyInvalid_);
         data.properties["nodes INTEGER"] = std::to_string(graph_ ? graph_->nodes().size() : 0);

@@ -327,6 +327,8 @@ namespace ompl_mgs
         p["connect_attempts INTEGER"] = std::to_string(stats.connectAttempts);
         p["connections INTEGER"] = std::to_string(stats.connections);
         p["collision_checks INTEGER"] = std::to_string(stats.collisionChecks());
+        p["motion_checks INTEGER"] = std::to_string(stats.motionChecks);
+        p["state_checks INTEGER"] = std::to_string(stats.stateChecks);
         p["lazy_invalid_edges INTEGER"] = std::to_string(stats.lazyInvalid);
         p["key_refreshes INTEGER"] = std::to_string(stats.keyRefreshes);
         p["keys_raised INTEGER"] = std::to_string(stats.keysRaised);
