@@ -61,13 +61,13 @@ namespace ompl_mgs
         MotionPlanRequest request =
             files.request.empty() ? MotionPlanRequest() : readMotionPlanRequest(files.request);
         return build(std::move(robot), std::move(scene), files.scene, std::move(request), files.request,
-                     files.group, packages, files.motionResolution);
+                     files.group, packages, files.motionResolution, files.padding);
     }
 
     std::shared_ptr<ProblemContext> ProblemContext::build(
         std::shared_ptr<const RobotModel> robot, PlanningScene scene, const std::string& sceneFile,
         MotionPlanRequest request, const std::string& requestFile, const std::string& groupOverride,
-        const PackageResolver& packages, double motionResolution)
+        const PackageResolver& packages, double motionResolution, double padding)
     {
         if (!robot)
             throw std::invalid_argument("ProblemContext::build: no robot");
@@ -113,13 +113,14 @@ namespace ompl_mgs
         context->space = space;
         context->si = std::make_shared<ompl::base::SpaceInformation>(space);
         context->checker =
-            std::make_shared<RobotValidityChecker>(context->si, robot, group, world, startPositions);
+            std::make_shared<RobotValidityChecker>(context->si, robot, group, world, startPositions, padding);
         context->si->setStateValidityChecker(context->checker);
         // OMPL sets the motion check step as a fraction of the space's extent; make it motionResolution.
         context->si->setStateValidityCheckingResolution(
             std::min(1.0, motionResolution / space->getMaximumExtent()));
         context->si->setup();
         context->motionResolution = motionResolution;
+        context->padding = padding;
 
         const GroupStateMapping& mapping = context->checker->mapping();
         mapping.fromFull(*space, startPositions.data(), context->start.get());

@@ -1,3 +1,7 @@
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 #include <ompl/base/SpaceInformation.h>
@@ -5,8 +9,10 @@
 #include <ompl_mgs/scene/RobotValidityChecker.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
+#include <sstream>
 
 namespace ompl_mgs
 {
@@ -16,6 +22,9 @@ namespace ompl_mgs
         std::vector<double> positions;
         std::vector<Eigen::Isometry3d> linkPoses;
         std::vector<std::unique_ptr<fcl::CollisionObjectd>> bodies;  ///< one per RobotBody
+        std::vector<std::unique_ptr<fcl::CollisionObjectd>> padded;  ///< per RobotBody, null when not padded
+        std::vector<fcl::CollisionObjectd*>
+            worldSide;  ///< per RobotBody: what meets the world (padded or real)
         fcl::CollisionRequestd collisionRequest;
         fcl::CollisionResultd collisionResult;
         fcl::DistanceRequestd distanceRequest;
@@ -56,11 +65,56 @@ namespace ompl_mgs
             return true;  // one contact is enough
         }
 
+        /// The shape grown by p in every direction (contains every point within p of the shape), or null
+        /// when the shape is not a primitive we can grow exactly.
+        std::shared_ptr<fcl::CollisionGeometryd> grownShape(const fcl::CollisionGeometryd& shape, double p)
+        {
+            switch (shape.getNodeType())
+            {
+                case fcl::GEOM_BOX:
+                {
+                    const auto& box = static_cast<const fcl::Boxd&>(shape);
+                    return std::make_shared<fcl::Boxd>(box.side + fcl::Vector3d::Constant(2.0 * p));
+                }
+                case fcl::GEOM_SPHERE:
+                    return std::make_shared<fcl::Sphered>(static_cast<const fcl::Sphered&>(shape).radius + p);
+                case fcl::GEOM_CAPSULE:
+                {
+                    // The round caps grow with the radius; the length of the straight part stays.
+                    const auto& capsule = static_cast<const fcl::Capsuled&>(shape);
+                    return std::make_shared<fcl::Capsuled>(capsule.radius + p, capsule.lz);
+                }
+                case fcl::GEOM_CYLINDER:
+                {
+                    const auto& cylinder = static_cast<const fcl::Cylinderd&>(shape);
+                    return std::make_shared<fcl::Cylinderd>(cylinder.radius + p, cylinder.lz + 2.0 * p);
+                }
+                default:
+                    return nullptr;
+            }
+        }
+
         bool distanceCallback(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data, double& bound)
         {
             auto& query = *static_cast<WorldQuery*>(data);
-            query.distanceResult->clear();
-            const double d = fcl::distance(a, b, *query.distanceRequest, *query.distanceResult);
+            // FCL 0.7's GJK distance (libccd) can stop early and overstate a distance, and the answer depends
+            // on the argument order (box-box pairs off by 0.1 m seen); the smaller of both orders is kept.
+            double d = std::numeric_limits<double>::infinity();
+            for (const auto& [first, second] : {std::make_pair(a, b), std::make_pair(b, a)})
+            {
+                query.distanceResult->clear();
+                try
+                {
+                    d = std::min(d,
+                                 fcl::distance(first, second, *query.distanceRequest, *query.distanceResult));
+                }
+                catch (const std::exception&)
+                {
+                    // The signed distance (EPA) throws on some penetrating pairs (degenerate face); only
+                    // penetrating pairs get there, so the distance is at most zero.
+                    d = std::min(d, 0.0);
+                }
+            }
             if (d < query.minDistance)
                 query.minDistance = d;
             bound = query.minDistance;  // lets the tree prune bodies farther than the best so far
@@ -73,8 +127,9 @@ namespace ompl_mgs
                                                std::shared_ptr<const RobotModel> model,
                                                const PlanningGroup& group,
                                                std::shared_ptr<const CollisionWorld> world,
-                                               std::vector<double> fixedPositions)
-        : RobotValidityChecker(si.get(), std::move(model), group, std::move(world), std::move(fixedPositions))
+                                               std::vector<double> fixedPositions, double padding)
+        : RobotValidityChecker(si.get(), std::move(model), group, std::move(world), std::move(fixedPositions),
+                               padding)
     {
     }
 
@@ -82,12 +137,13 @@ namespace ompl_mgs
                                                std::shared_ptr<const RobotModel> model,
                                                const PlanningGroup& group,
                                                std::shared_ptr<const CollisionWorld> world,
-                                               std::vector<double> fixedPositions)
+                                               std::vector<double> fixedPositions, double padding)
         : ompl::base::StateValidityChecker(si),
           model_(std::move(model)),
           group_(group),
           world_(std::move(world)),
-          mapping_(model_, group_, fixedPositions)
+          mapping_(model_, group_, fixedPositions),
+          padding_(padding)
     {
         initialise(std::move(fixedPositions));
     }
@@ -101,6 +157,12 @@ namespace ompl_mgs
         if (fixedPositions.size() != model_->variableCount())
             throw std::invalid_argument(
                 "RobotValidityChecker: fixedPositions needs one value per robot variable");
+        if (!(padding_ >= 0.0) || !std::isfinite(padding_))
+        {
+            std::ostringstream text;
+            text << "must be a finite number of metres >= 0, got " << padding_;
+            throw InputError("padding", text.str());
+        }
         specs_.clearanceComputationType = ompl::base::StateValidityCheckerSpecs::APPROXIMATE;
 
         for (const int v : group_.variables)
@@ -136,12 +198,33 @@ namespace ompl_mgs
                                        !linkMoves[static_cast<std::size_t>(linkB)];
                     (fixed ? staticPairs : selfPairs_).emplace_back(a, b);
                 }
+        makePaddedGeometry();
         pool_.reserve(16);
 
         std::unique_ptr<Scratch> scratch = acquire();
         placeRobot(*scratch);
         staticFinding_ = findCollision(*scratch, staticPairs, staticBodies_);
         release(std::move(scratch));
+    }
+
+    void RobotValidityChecker::makePaddedGeometry()
+    {
+        paddedGeometry_.assign(robotBodies_.size(), nullptr);
+        if (padding_ == 0.0)
+            return;
+        for (const int i : movingBodies_)
+        {
+            const RobotBody& body = robotBodies_[static_cast<std::size_t>(i)];
+            const LinkGeometry& shape =
+                model_->collisionGeometry(static_cast<std::size_t>(body.link))[body.geometry];
+            paddedGeometry_[static_cast<std::size_t>(i)] = grownShape(*shape.geometry, padding_);
+            if (!paddedGeometry_[static_cast<std::size_t>(i)])
+                throw InputError("padding",
+                                 "link " + model_->linkName(static_cast<std::size_t>(body.link)) +
+                                     " moves with group '" + group_.name + "' and has " + shape.description +
+                                     " collision geometry; padding supports primitive link geometry "
+                                     "(box, sphere, cylinder, capsule) only");
+        }
     }
 
     bool RobotValidityChecker::linkMovesWithGroup(int link) const
@@ -181,13 +264,22 @@ namespace ompl_mgs
         scratch->positions.assign(mapping_.fixedPositions().begin(), mapping_.fixedPositions().end());
         scratch->linkPoses.assign(model_->linkCount(), Eigen::Isometry3d::Identity());
         scratch->bodies.reserve(robotBodies_.size());
+        scratch->padded.resize(robotBodies_.size());
+        scratch->worldSide.resize(robotBodies_.size());
         for (std::size_t i = 0; i < robotBodies_.size(); ++i)
         {
             const LinkGeometry& shape = model_->collisionGeometry(
                 static_cast<std::size_t>(robotBodies_[i].link))[robotBodies_[i].geometry];
             auto object = std::make_unique<fcl::CollisionObjectd>(shape.geometry);
             object->setUserData(reinterpret_cast<void*>(static_cast<std::intptr_t>(i)));
+            scratch->worldSide[i] = object.get();
             scratch->bodies.push_back(std::move(object));
+            if (paddedGeometry_[i])
+            {
+                scratch->padded[i] = std::make_unique<fcl::CollisionObjectd>(paddedGeometry_[i]);
+                scratch->padded[i]->setUserData(reinterpret_cast<void*>(static_cast<std::intptr_t>(i)));
+                scratch->worldSide[i] = scratch->padded[i].get();
+            }
         }
         scratch->collisionRequest.num_max_contacts = 1;
         scratch->collisionRequest.enable_contact = false;
@@ -213,6 +305,11 @@ namespace ompl_mgs
             fcl::CollisionObjectd& object = *scratch.bodies[i];
             object.setTransform(scratch.linkPoses[static_cast<std::size_t>(body.link)] * shape.origin);
             object.computeAABB();
+            if (fcl::CollisionObjectd* padded = scratch.padded[i].get())
+            {
+                padded->setTransform(object.getTransform());
+                padded->computeAABB();
+            }
         }
     }
 
@@ -264,7 +361,7 @@ namespace ompl_mgs
             return finding;
         for (const int i : worldBodies)
         {
-            fcl::CollisionObjectd* body = scratch.bodies[static_cast<std::size_t>(i)].get();
+            fcl::CollisionObjectd* body = scratch.worldSide[static_cast<std::size_t>(i)];
             WorldQuery query{body,
                              &scratch.collisionRequest,
                              &scratch.collisionResult,
@@ -352,12 +449,12 @@ namespace ompl_mgs
     {
         placeRobot(scratch);
         double best = std::numeric_limits<double>::infinity();
-        for (std::size_t i = 0; i < scratch.bodies.size() && best > 0.0; ++i)
+        for (std::size_t i = 0; i < scratch.worldSide.size() && best > 0.0; ++i)
         {
-            WorldQuery query{scratch.bodies[i].get(),  &scratch.collisionRequest, &scratch.collisionResult,
+            WorldQuery query{scratch.worldSide[i],     &scratch.collisionRequest, &scratch.collisionResult,
                              &scratch.distanceRequest, &scratch.distanceResult,   world_.get()};
             query.minDistance = best;
-            world_->manager().distance(scratch.bodies[i].get(), &query, distanceCallback);
+            world_->manager().distance(scratch.worldSide[i], &query, distanceCallback);
             best = std::min(best, query.minDistance);
         }
         return best;

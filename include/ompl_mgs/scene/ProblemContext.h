@@ -44,6 +44,11 @@ namespace ompl_mgs
         /// Longest joint-space motion (radians, Euclidean over the group's joints) checked as one step; the
         /// default of 1 degree moves a Panda's hand by at most about 2 cm per step for a single joint.
         double motionResolution{0.017453292519943295};
+        /// Metres the links the group moves grow by against the world (RobotValidityChecker padding; static
+        /// links and self-collision keep the real shapes). A motion step of 1 degree moves a point r metres
+        /// from a joint axis by about r * 0.0175 m, so halfway between two checked states it is at most
+        /// r * 0.0087 m from a checked pose: 0.01 covers points within about 1.1 m of the axis.
+        double padding{0.0};
     };
 
     class ProblemContext
@@ -57,11 +62,13 @@ namespace ompl_mgs
         static std::shared_ptr<ProblemContext> load(const ProblemFiles& files);
 
         /// Builds a context from data already in memory (tests, generators). sceneFile and requestFile name
-        /// the sources in errors and anchor relative mesh paths. @throws InputError
+        /// the sources in errors and anchor relative mesh paths; padding as ProblemFiles::padding.
+        /// @throws InputError
         static std::shared_ptr<ProblemContext> build(
             std::shared_ptr<const RobotModel> robot, PlanningScene scene, const std::string& sceneFile,
             MotionPlanRequest request, const std::string& requestFile, const std::string& groupOverride,
-            const PackageResolver& packages, double motionResolution = ProblemFiles().motionResolution);
+            const PackageResolver& packages, double motionResolution = ProblemFiles().motionResolution,
+            double padding = 0.0);
 
         /// A problem definition with the start state and the goals: the joint goals as one GoalState (one
         /// goal) or GoalStates (several); pose goals through poseGoalFactory. A request whose goals are all
@@ -85,6 +92,7 @@ namespace ompl_mgs
         ompl::base::SpaceInformationPtr si;  ///< set up, with checker and motion resolution
         std::shared_ptr<RobotValidityChecker> checker;
         double motionResolution{0.0};
+        double padding{0.0};  ///< of the checker's moving links (metres)
         ompl::base::ScopedState<> start;
         /// The joint goals, in request order, and the index of each in request.goals.
         std::vector<ompl::base::ScopedState<>> jointGoals;

@@ -8,6 +8,12 @@
 // link poses, the robot's FCL objects) from a small pool guarded by a mutex and returns it at the end, so a
 // check allocates nothing once the pool holds one scratch set per concurrent thread. Robot geometry and the
 // world are shared read-only. Counters are atomics.
+//
+// Padding (MoveIt's link padding): with padding p > 0 the links the group moves are checked against the world
+// with grown copies of their shapes (box sides + p, sphere and capsule radius + p, cylinder radius + p and
+// length + 2p), so a state is valid only when every moving link keeps about p from every obstacle. That
+// covers the space a motion sweeps between two checked states. Links the group does not move (a base
+// standing on its table) and self-collision keep the real shapes. p is fixed at construction.
 
 #include <ompl/base/StateValidityChecker.h>
 #include <ompl_mgs/robot/GroupStateSpace.h>
@@ -28,23 +34,32 @@ namespace ompl_mgs
     {
       public:
         /// si's state space must be makeGroupStateSpace(*model, group). fixedPositions: full robot positions
-        /// (model->variableCount() values) giving the joints outside the group.
+        /// (model->variableCount() values) giving the joints outside the group. padding: metres the moving
+        /// links grow by against the world (0 = the real shapes).
+        /// @throws InputError("padding", ...) when padding is negative or not finite, or when it is positive
+        /// and a link the group moves has mesh collision geometry (only primitives can be grown exactly)
         RobotValidityChecker(const ompl::base::SpaceInformationPtr& si,
                              std::shared_ptr<const RobotModel> model, const PlanningGroup& group,
-                             std::shared_ptr<const CollisionWorld> world, std::vector<double> fixedPositions);
+                             std::shared_ptr<const CollisionWorld> world, std::vector<double> fixedPositions,
+                             double padding = 0.0);
         /// Same with a raw SpaceInformation (OMPL's own constructor style; si must outlive the checker).
         RobotValidityChecker(ompl::base::SpaceInformation* si, std::shared_ptr<const RobotModel> model,
                              const PlanningGroup& group, std::shared_ptr<const CollisionWorld> world,
-                             std::vector<double> fixedPositions);
+                             std::vector<double> fixedPositions, double padding = 0.0);
         ~RobotValidityChecker() override;
 
+        /// Joint limits, self-collision (real shapes), static links against the world (real shapes), moving
+        /// links against the world (padded shapes).
         bool isValid(const ompl::base::State* state) const override;
-        /// Smallest distance between the robot and the world (fcl::distance; self-distance is not included);
-        /// zero or negative in collision, +infinity for an empty world.
+        /// Smallest distance between the robot and the world (fcl::distance; self-distance is not included),
+        /// measured with the shapes isValid uses: padded moving links, real static links. So with padding p a
+        /// moving link at real distance d counts about d - p (less near box corners). Zero or negative in
+        /// collision, +infinity for an empty world.
         double clearance(const ompl::base::State* state) const override;
 
         /// Why a state is invalid: "joint panda_joint4 out of limits", "panda_link5 <-> shelf_top" (robot
-        /// link and world object) or "panda_link3 <-> panda_link7" (self); nullopt when valid.
+        /// link and world object; with padding also when the link only comes closer than the padding) or
+        /// "panda_link3 <-> panda_link7" (self); nullopt when valid.
         /// Limits are reported first, then collisions of links the group cannot move (decided once, at
         /// construction), then self-collision, then the world, each in a fixed order.
         std::optional<std::string> explainInvalid(const ompl::base::State* state) const;
@@ -63,6 +78,8 @@ namespace ompl_mgs
         const RobotModel& model() const { return *model_; }
         const CollisionWorld& world() const { return *world_; }
         const PlanningGroup& group() const { return group_; }
+        /// Metres the moving links grow by against the world.
+        double padding() const { return padding_; }
 
       private:
         struct Scratch;
@@ -87,6 +104,8 @@ namespace ompl_mgs
         };
 
         void initialise(std::vector<double> fixedPositions);
+        /// Grown copies of the moving links' shapes (paddedGeometry_), when padding_ > 0.
+        void makePaddedGeometry();
         std::unique_ptr<Scratch> acquire() const;
         void release(std::unique_ptr<Scratch> scratch) const;
         /// Runs the checks on scratch.positions and stops at the first finding.
@@ -113,6 +132,10 @@ namespace ompl_mgs
         std::vector<std::pair<int, int>> selfPairs_;  ///< pairs from model.selfCollisionPairs(), one moving
         std::vector<int> movingBodies_;               ///< bodies a group variable moves
         std::vector<int> staticBodies_;               ///< bodies that keep their pose (joints held fixed)
+        double padding_{0.0};
+        /// Per robot body: the grown shape used against the world, null = the real shape (static bodies, or
+        /// no padding).
+        std::vector<std::shared_ptr<fcl::CollisionGeometryd>> paddedGeometry_;
         Finding staticFinding_;  ///< collision among static bodies, decided at construction
 
         mutable std::mutex poolMutex_;
