@@ -91,7 +91,16 @@ namespace ompl_mgs
         head_[to] = static_cast<std::uint32_t>(offers_.size() - 1);
     }
 
-    bool LazyEdges::best(NodeId to, Offer& out) const
+    EdgeState LazyEdges::stateEither(NodeId a, NodeId b) const
+    {
+        const EdgeState ab = state(a, b);
+        const EdgeState ba = state(b, a);
+        if (ab == EdgeState::Invalid || ba == EdgeState::Invalid)
+            return EdgeState::Invalid;
+        return ab == EdgeState::Valid || ba == EdgeState::Valid ? EdgeState::Valid : EdgeState::Unknown;
+    }
+
+    bool LazyEdges::best(NodeId to, Offer& out, const LazyEdges& states, bool either) const
     {
         if (to >= head_.size())
             return false;
@@ -99,7 +108,9 @@ namespace ompl_mgs
         for (std::uint32_t e = head_[to]; e != NO_ENTRY; e = offers_[e].next)
         {
             const Entry& entry = offers_[e];
-            if ((found && !(entry.g < out.g)) || invalid(entry.from, to))
+            if (found && !(entry.g < out.g))
+                continue;
+            if ((either ? states.stateEither(entry.from, to) : states.state(entry.from, to)) == EdgeState::Invalid)
                 continue;
             out = Offer{entry.from, entry.g, entry.cost};
             found = true;

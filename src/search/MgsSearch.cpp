@@ -195,6 +195,7 @@ namespace ompl_mgs
         goalNodes_.clear();
         expansionLog_.clear();
         lazy_.clear();
+        offers_.clear();
         stats_ = MgsStats();
         keySeconds_ = 0.0;
         retiredFrontierSeconds_ = 0.0;
@@ -232,6 +233,10 @@ namespace ompl_mgs
             rootStartDistance_.push_back(edgeCostOffLattice(id, start_));
         }
         stats_.subgraphs = graphs_.size();
+        offers_.resize(graphs_.size());
+        if (settings_.lazyEdges && settings_.lazyConnect)
+            for (std::size_t i = 1; i < graphs_.size(); ++i)
+                offers_[i] = std::make_unique<LazyEdges>();
         updateFrontierTracking();
         for (auto& g : graphs_)
         {
@@ -277,9 +282,10 @@ namespace ompl_mgs
             graph.edges().add(from, to, cost);
         const double g = graph.g(from) + cost;
         const NodeStatus status = graph.status(to);
-        // A closed anchor state only needs offers that reopen it (its own parent edge was checked).
-        if (lazyAnchor(graph) && (status != NodeStatus::Closed || (settings_.reopenInAnchor && g < graph.g(to))))
-            lazy_.offer(to, from, g, cost);
+        // A closed state only needs offers that reopen it (its own parent edge was checked).
+        if (lazyIn(graph) && (status != NodeStatus::Closed ||
+                              (graph.isAnchor() && settings_.reopenInAnchor && g < graph.g(to))))
+            offersOf(graph).offer(to, from, g, cost);
         if (status == NodeStatus::Unseen)
         {
             graph.setCost(to, g, from);
@@ -288,9 +294,16 @@ namespace ompl_mgs
         {
             if (status == NodeStatus::Closed && !(graph.isAnchor() && settings_.reopenInAnchor))
                 return;  // connect searches never reopen (their order is not by g anyway)
+            const bool dropped = !std::isfinite(graph.g(to));
             graph.setCost(to, g, from);
             if (!graph.isAnchor())
-                return;  // an Open connect state keeps its key: h_connect does not depend on g
+            {
+                // An Open connect state keeps its key (h_connect does not depend on g), unless a failed lazy
+                // edge had taken it out of the queue.
+                if (dropped && lazyIn(graph) && !graph.queued(to))
+                    enqueue(graph, to);
+                return;
+            }
         }
         else
             return;
@@ -364,7 +377,7 @@ namespace ompl_mgs
                 ++stats_.motionChecks;
                 if (si_->checkMotion(state, nodes_->state(p)))
                 {
-                    if (lazyAnchor(graph))
+                    if (lazyIn(graph))
                         lazy_.setState(id, p, EdgeState::Valid);
                     relax(graph, id, p, edgeCostOffLattice(id, p));
                 }
@@ -381,10 +394,10 @@ namespace ompl_mgs
                 continue;
             if (graph.status(next) == NodeStatus::Closed && !(graph.isAnchor() && settings_.reopenInAnchor))
                 continue;  // nothing could change: no motion check spent
-            if (lazyAnchor(graph))
+            if (lazyIn(graph))
             {
-                // The motion is checked when next is popped (checkAnchorParent), if it ever is.
-                if (!lazy_.invalid(id, next))
+                // The motion is checked when next is popped (checkParent), if it ever is.
+                if (lazy_.stateEither(id, next) != EdgeState::Invalid)
                     relax(graph, id, next, offLattice ? edgeCostOffLattice(id, next) : primitives_.cost(i));
                 continue;
             }
@@ -406,7 +419,7 @@ namespace ompl_mgs
                 ++stats_.motionChecks;
                 if (si_->checkMotion(state, nodes_->state(goal)))
                 {
-                    if (lazyAnchor(graph))
+                    if (lazyIn(graph))
                         lazy_.setState(id, goal, EdgeState::Valid);
                     relax(graph, id, goal, edgeCostOffLattice(id, goal));
                 }
@@ -437,6 +450,8 @@ namespace ompl_mgs
             ++stats_.motionChecks;
             if (si_->checkMotion(nodes_->state(id), nodes_->state(n.key)))
             {
+                if (settings_.lazyEdges)
+                    lazy_.setState(id, n.key, EdgeState::Valid);
                 ++stats_.connections;
                 out.push_back(Connection{other->id(), n.key, connectionCost(id, n.key)});
             }
@@ -464,11 +479,13 @@ namespace ompl_mgs
         const NodeStatus status = receiver.status(id);
         if (receiver.isAnchor())
         {
-            if (lazyAnchor(receiver) && parent != INVALID_NODE)
+            if (settings_.lazyEdges && parent != INVALID_NODE)
             {
-                // Merged edges were checked by a connect search or TryToConnect (validity taken symmetric, as
-                // the merge walk itself does); the offer is the fallback if a cheaper lazy edge fails.
-                lazy_.setState(parent, id, EdgeState::Valid);
+                // A merged edge is checked when TryToConnect or an eager connect search made it (validity taken
+                // symmetric, as the merge walk itself does), else the anchor checks it when it pops id. The
+                // offer is the fallback if a cheaper lazy edge fails.
+                if (!settings_.lazyConnect || lazy_.stateEither(parent, id) == EdgeState::Valid)
+                    lazy_.setState(parent, id, EdgeState::Valid);
                 if (status != NodeStatus::Closed || (settings_.reopenInAnchor && g < receiver.g(id)))
                     lazy_.offer(id, parent, g, edgeCost);
             }
@@ -483,6 +500,8 @@ namespace ompl_mgs
             return;
         }
         // Connect receiver: closed stays closed, open joins the receiver's OPEN.
+        if (lazyIn(receiver) && parent != INVALID_NODE && status != NodeStatus::Closed)
+            offersOf(receiver).offer(id, parent, g, edgeCost);
         if (status == NodeStatus::Unseen)
         {
             receiver.setCost(id, g, parent);
@@ -493,8 +512,11 @@ namespace ompl_mgs
         }
         else if (status == NodeStatus::Open)
         {
+            const bool dropped = !std::isfinite(receiver.g(id));
             if (g < receiver.g(id))
                 receiver.setCost(id, g, parent);
+            if (dropped && lazyIn(receiver) && absorbed.status(id) != NodeStatus::Closed && !receiver.queued(id))
+                enqueue(receiver, id);  // a failed lazy edge had taken it out of the queue
             // Expanded by the absorbed graph: its successors arrive with this merge, so expanding it again in
             // a connect search would be wasted (and break the at-most-twice bound).
             if (absorbed.status(id) == NodeStatus::Closed && receiver.queued(id))
@@ -515,13 +537,30 @@ namespace ompl_mgs
         for (std::size_t head = 0; head < queue.size(); ++head)
         {
             const NodeId s = queue[head];
-            // Lazy anchor: hand on only a g reached through checked edges (a failing lazy edge could raise it).
-            if (lazyAnchor(receiver) && !settleAnchor(receiver, s))
-                continue;
+            if (settings_.lazyEdges)
+            {
+                if (receiver.isAnchor())
+                {
+                    // Hand on only a g reached through checked edges (a failing lazy edge could raise it). A
+                    // frontier state of the absorbed graph has no successors to hand on: the anchor checks it
+                    // when it pops it; an expanded one is checked now.
+                    const NodeId p = receiver.parent(s);
+                    const bool checked = p == INVALID_NODE ? std::isfinite(receiver.g(s))
+                                                           : lazy_.stateEither(p, s) == EdgeState::Valid;
+                    if (!checked && absorbed.status(s) != NodeStatus::Closed && s != mergePoint)
+                        continue;
+                    if (!checked && !settle(receiver, s))
+                        continue;
+                }
+                else if (!std::isfinite(receiver.g(s)))
+                    continue;
+            }
             const double gs = receiver.g(s);
             for (const auto* n = adjacency.begin(s); n != adjacency.end(s); ++n)
             {
                 if (visited[n->node])
+                    continue;
+                if (settings_.lazyEdges && lazy_.stateEither(s, n->node) == EdgeState::Invalid)
                     continue;
                 visited[n->node] = 1;
                 addState(receiver, absorbed, n->node, gs + n->cost, s, n->cost);
@@ -584,8 +623,10 @@ namespace ompl_mgs
                 // the receiver, which then walks the absorbed graph from there.
                 const NodeId inReceiver = receiver == holder ? id : c.node;
                 mergePoint = receiver == holder ? c.node : id;
-                if (lazyAnchor(*receiver) && !settleAnchor(*receiver, inReceiver))
+                if (settings_.lazyEdges && receiver->isAnchor() && !settle(*receiver, inReceiver))
                     continue;  // its lazy edges failed and nothing else reaches it: no merge through it
+                if (settings_.lazyEdges && !std::isfinite(receiver->g(inReceiver)))
+                    continue;
                 addState(*receiver, *absorbed, mergePoint, receiver->g(inReceiver) + c.cost, inReceiver,
                          c.cost);
                 if (!receiver->isAnchor())
@@ -654,7 +695,7 @@ namespace ompl_mgs
 
             // Phase 1: one anchor expansion (FOCAL keeps exactly {f <= eps * f_min}).
             const NodeId a = anchor.pop();
-            if (settings_.lazyEdges && !checkAnchorParent(anchor, a))
+            if (settings_.lazyEdges && !checkParent(anchor, a))
                 continue;
             if (goalSatisfied(a))
             {
@@ -681,6 +722,8 @@ namespace ompl_mgs
                 const double kept = bookkeepingClock() - b0;
                 stats_.timeExpand += spent - kept;
                 stats_.timeBookkeeping += kept;
+                if (lazyIn(g) && !checkParent(g, c))
+                    continue;
                 step(g, c);
             }
         }
@@ -688,45 +731,52 @@ namespace ompl_mgs
 
     // ---------------------------------------------------------------- lazy edges (anchor)
 
-    void MgsSearch::reparentAnchor(SubGraph& anchor, NodeId id)
+    void MgsSearch::reparent(SubGraph& graph, NodeId id)
     {
         LazyEdges::Offer offer;
-        if (lazy_.best(id, offer))
+        if (offersOf(graph).best(id, offer, lazy_, true))
         {
-            anchor.setCost(id, offer.g, offer.from);
-            anchorEdgeCost_[id] = offer.cost;
-            enqueue(anchor, id);
+            graph.setCost(id, offer.g, offer.from);
+            if (graph.isAnchor())
+                anchorEdgeCost_[id] = offer.cost;
+            enqueue(graph, id);
             return;
         }
         // No offer left: out of the queue until an expansion or a merge reaches it again.
-        anchor.setCost(id, std::numeric_limits<double>::infinity(), INVALID_NODE);
-        anchor.dequeue(id);
+        graph.setCost(id, std::numeric_limits<double>::infinity(), INVALID_NODE);
+        graph.dequeue(id);
     }
 
-    bool MgsSearch::checkAnchorParent(SubGraph& anchor, NodeId id)
+    bool MgsSearch::checkParent(SubGraph& graph, NodeId id)
     {
-        const NodeId p = anchor.parent(id);
+        const NodeId p = graph.parent(id);
         if (p == INVALID_NODE)
-            return std::isfinite(anchor.g(id));
-        if (lazy_.valid(p, id))
+            return std::isfinite(graph.g(id));
+        const EdgeState known = lazy_.stateEither(p, id);
+        if (known == EdgeState::Valid)
             return true;
-        ++stats_.motionChecks;
-        if (si_->checkMotion(nodes_->state(p), nodes_->state(id)))
+        bool valid = false;
+        if (known != EdgeState::Invalid)
+        {
+            ++stats_.motionChecks;
+            valid = si_->checkMotion(nodes_->state(p), nodes_->state(id));
+        }
+        if (valid)
         {
             lazy_.setState(p, id, EdgeState::Valid);
             return true;
         }
         lazy_.setState(p, id, EdgeState::Invalid);
         ++stats_.lazyInvalid;
-        reparentAnchor(anchor, id);
+        reparent(graph, id);
         return false;
     }
 
-    bool MgsSearch::settleAnchor(SubGraph& anchor, NodeId id)
+    bool MgsSearch::settle(SubGraph& graph, NodeId id)
     {
-        // Each failure marks one offer's edge invalid, so this ends; a merge's own offer is already valid.
-        while (!checkAnchorParent(anchor, id))
-            if (anchor.parent(id) == INVALID_NODE)
+        // Each failure marks one offer's edge invalid, so this ends.
+        while (!checkParent(graph, id))
+            if (graph.parent(id) == INVALID_NODE)
                 return false;
         return true;
     }
@@ -736,7 +786,7 @@ namespace ompl_mgs
         const std::vector<NodeId> path = reconstructPath(anchor.records(), goal);
         for (std::size_t i = 1; i < path.size(); ++i)
         {
-            if (checkAnchorParent(anchor, path[i]))
+            if (checkParent(anchor, path[i]))
                 continue;
             if (path[i] != goal && anchor.contains(goal))
                 enqueue(anchor, goal);  // popped: back to OPEN, its path is repaired first

@@ -30,6 +30,8 @@ namespace ompl_mgs
         void setState(NodeId from, NodeId to, EdgeState state);
         bool invalid(NodeId from, NodeId to) const { return state(from, to) == EdgeState::Invalid; }
         bool valid(NodeId from, NodeId to) const { return state(from, to) == EdgeState::Valid; }
+        /// Either direction (MGS walks merged edges both ways): Invalid wins, then Valid, else Unknown.
+        EdgeState stateEither(NodeId a, NodeId b) const;
 
         /// Records that from offered to reach `to` with g (edge cost `cost`).
         void offer(NodeId to, NodeId from, double g, double cost);
@@ -41,7 +43,9 @@ namespace ompl_mgs
             double cost{0.0};
         };
         /// The smallest-g offer to `to` whose edge is not known invalid (ties: the latest offer); false if none.
-        bool best(NodeId to, Offer& out) const;
+        bool best(NodeId to, Offer& out) const { return best(to, out, *this, false); }
+        /// As best(), edge states taken from `states` (in one direction or, with either, both).
+        bool best(NodeId to, Offer& out, const LazyEdges& states, bool either) const;
 
         std::size_t knownEdges() const { return used_; }
         std::size_t offers() const { return offers_.size(); }

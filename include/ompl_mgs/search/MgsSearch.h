@@ -129,12 +129,16 @@ namespace ompl_mgs
         void addState(SubGraph& receiver, const SubGraph& absorbed, NodeId id, double g, NodeId parent,
                       double edgeCost);
         void updateFrontierTracking();
-        bool lazyAnchor(const SubGraph& graph) const { return settings_.lazyEdges && graph.isAnchor(); }
-        /// Lazy anchor: checks id's parent edge once; on failure re-parents (requeued) or drops it, false.
-        bool checkAnchorParent(SubGraph& anchor, NodeId id);
+        bool lazyIn(const SubGraph& graph) const
+        {
+            return settings_.lazyEdges && (graph.isAnchor() || settings_.lazyConnect);
+        }
+        LazyEdges& offersOf(const SubGraph& graph) { return graph.isAnchor() ? lazy_ : *offers_[graph.id()]; }
+        /// Lazy: checks id's parent edge once; on failure re-parents (requeued) or drops it, false.
+        bool checkParent(SubGraph& graph, NodeId id);
         /// Checks parent edges of id until one is valid (true) or no offer is left (false, id dropped).
-        bool settleAnchor(SubGraph& anchor, NodeId id);
-        void reparentAnchor(SubGraph& anchor, NodeId id);
+        bool settle(SubGraph& graph, NodeId id);
+        void reparent(SubGraph& graph, NodeId id);
         bool verifyAnchorPath(SubGraph& anchor, NodeId goal);
         bool goalSatisfied(NodeId id) const;
         double edgeCostOffLattice(NodeId a, NodeId b) const;
@@ -160,7 +164,8 @@ namespace ompl_mgs
         std::vector<std::uint8_t> anchorExpanded_;
         std::vector<double> anchorEdgeCost_;
         std::vector<std::unique_ptr<SubGraph>> graphs_;
-        LazyEdges lazy_;  // the anchor's edge states and offers
+        LazyEdges lazy_;  // edge states (all sub-graphs) and the anchor's offers
+        std::vector<std::unique_ptr<LazyEdges>> offers_;  // per sub-graph (the anchor's is lazy_)
         std::vector<double> rootStartDistance_;  // per sub-graph: h(root, start) for ChooseMergingOrder
 
         const ompl::base::Goal* goal_{nullptr};

@@ -27,9 +27,11 @@ namespace ompl_mgs
         /// The anchor tries the straight motion to an off-lattice goal state from states this close to it
         /// (joint-space distance); <= 0 means twice the longest primitive.
         double goalConnectDistance = 0.0;
-        /// Lazy edges in the anchor: its successor motions are checked when the successor is popped, not when it
-        /// is generated (connect searches, connections, goal and off-lattice edges stay eager).
+        /// Lazy edges: successor motions are checked when the successor is popped, not when it is generated
+        /// (TryToConnect, goal and off-lattice edges stay eager).
         bool lazyEdges = false;
+        /// With lazyEdges, connect searches are lazy too (false: the anchor only).
+        bool lazyConnect = true;
         /// Record (node, sub-graph) of every expansion (figures, tests).
         bool logExpansions = false;
     };
