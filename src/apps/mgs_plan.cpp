@@ -258,6 +258,8 @@ int main(int argc, char** argv)
     app.add_option("--request", options.files.request, "MoveIt MotionPlanRequest YAML");
     app.add_option("--resolution", options.files.motionResolution,
                    "longest joint-space step checked as one (radians; default 1 degree)");
+    app.add_option("--padding", options.files.padding,
+                   "metres the moving links grow by against the world (planning and --check; default 0)");
     app.add_flag("--check", options.check, "check the start and goal states and exit");
     app.add_option("--planner", options.planner, "planner name (MGS, WAStar, FocalSearch, RRTConnect, ...)");
     app.add_option("--time", options.time, "time limit in seconds (default: the request's, else 5)");

@@ -21,6 +21,7 @@ int main(int argc, char** argv)
     std::uint32_t seed = 1;
     std::string sourceDir = OMPL_MGS_SOURCE_DIR;
     ompl_mgs::GridSetSettings grid;
+    ompl_mgs::ScenarioQuerySettings querySettings;
     bool quiet = false;
     app.add_option("--out", out, "output folder (one sub-folder per scenario)")->required();
     app.add_option("--scenario", scenarios,
@@ -29,6 +30,10 @@ int main(int argc, char** argv)
     app.add_option("--seed", seed, "seed of every generator");
     app.add_option("--source-dir", sourceDir, "the ompl_mgs tree the robots/ folder is read from");
     app.add_option("--grid-maps", grid.maps, "number of 2D grid maps")->check(CLI::Range(1u, 10000u));
+    app.add_option(
+        "--clearance", querySettings.clearance,
+        "metres every link the group moves keeps from the world at each start and goal (checked as "
+        "link padding; default 0, the committed sets)");
     app.add_flag("--quiet", quiet, "no progress output");
     CLI11_PARSE(app, argc, argv);
 
@@ -55,16 +60,25 @@ int main(int argc, char** argv)
             auto& model = robots[info.name];
             if (!model)
                 model = ompl_mgs::RobotModel::load(sourceDir + "/" + info.urdf, sourceDir + "/" + info.srdf);
-            const ompl_mgs::ScenarioQueryGenerator generator(name, model);
+            const ompl_mgs::ScenarioQueryGenerator generator(name, model, querySettings);
             std::size_t draws = 0;
+            std::size_t rejected = 0;
             ompl_mgs::writeScenarioFolders(generator, seed, queries, out,
                                            [&](const ompl_mgs::ScenarioProblem& p)
-                                           { draws += p.environmentsDrawn; });
+                                           {
+                                               draws += p.environmentsDrawn;
+                                               rejected += p.clearanceRejections;
+                                           });
             const double seconds =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
             if (!quiet)
-                std::cout << name << ": " << queries << " problems, " << draws << " environments drawn, "
-                          << seconds << " s" << std::endl;
+            {
+                std::cout << name << ": " << queries << " problems, " << draws << " environments drawn, ";
+                if (querySettings.clearance > 0.0)
+                    std::cout << rejected << " endpoints rejected for clearance " << querySettings.clearance
+                              << " m, ";
+                std::cout << seconds << " s" << std::endl;
+            }
         }
     }
     catch (const ompl_mgs::InputError& e)

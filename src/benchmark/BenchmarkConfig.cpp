@@ -390,9 +390,10 @@ namespace ompl_mgs
         const FieldReader r(file, baseDir);
         if (!root.IsMap())
             throw InputError(file, "expected a mapping with robot, problems and planners");
-        r.allowOnly(root, "",
-                    {"robot", "problems", "planners", "time_limit", "runs", "max_memory", "simplify", "seed",
-                     "valid_segment_count_factor", "perturbation", "time_parameterization", "output"});
+        r.allowOnly(
+            root, "",
+            {"robot", "problems", "planners", "time_limit", "runs", "max_memory", "simplify", "seed",
+             "valid_segment_count_factor", "padding", "perturbation", "time_parameterization", "output"});
         BenchmarkConfig config;
         config.file = file;
         for (const char* required : {"robot", "problems", "planners"})
@@ -419,6 +420,8 @@ namespace ompl_mgs
                 r.fail("valid_segment_count_factor", "at most 1000", root["valid_segment_count_factor"]);
             config.validSegmentCountFactor = static_cast<unsigned int>(factor);
         }
+        if (root["padding"])
+            config.padding = r.nonNegative(root["padding"], "padding");  // finite (number() checks)
         if (root["perturbation"])
             config.perturbation = readPerturbation(r, root["perturbation"]);
         if (root["time_parameterization"])

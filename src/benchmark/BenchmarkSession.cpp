@@ -29,16 +29,26 @@ namespace ompl_mgs
         {
             std::vector<ompl::base::ProjectionEvaluatorPtr> replacedProjections;
             std::shared_ptr<ProblemContext> context;
+            /// The same query with the real obstacles, for the fine re-check (only with padding).
+            std::shared_ptr<ProblemContext> unpadded;
+
+            void reset()
+            {
+                unpadded.reset();
+                context.reset();  // the spaces first, then the projections they may refer to
+                replacedProjections.clear();
+            }
         };
 
         /// Same motion-check density in `factor` times longer segments (see BenchmarkConfig).
-        void applySegmentFactor(LoadedContext& loaded, unsigned int factor)
+        void applySegmentFactor(const ProblemContext& context, unsigned int factor,
+                                std::vector<ompl::base::ProjectionEvaluatorPtr>& replacedProjections)
         {
             if (factor <= 1)
                 return;
-            ompl::base::StateSpace& space = *loaded.context->si->getStateSpace();
+            ompl::base::StateSpace& space = *context.si->getStateSpace();
             for (const auto& entry : space.getRegisteredProjections())
-                loaded.replacedProjections.push_back(entry.second);
+                replacedProjections.push_back(entry.second);
             const double segment = space.getLongestValidSegmentLength() * factor;
             space.setLongestValidSegmentFraction(std::min(1.0, segment / space.getMaximumExtent()));
             space.setValidSegmentCountFactor(space.getValidSegmentCountFactor() * factor);
@@ -172,13 +182,21 @@ namespace ompl_mgs
             const auto started = std::chrono::steady_clock::now();
             if (!loaded.context || contextOf != query.baseName())
             {
-                loaded.context.reset();  // the space first, then the projections it may refer to
-                loaded.replacedProjections.clear();
-                loaded.context = ProblemContext::build(robot, readPlanningScene(query.scene), query.scene,
-                                                       readMotionPlanRequest(query.request), query.request,
-                                                       config_.robot.group, packages);
+                loaded.reset();
+                const PlanningScene scene = readPlanningScene(query.scene);
+                const MotionPlanRequest request = readMotionPlanRequest(query.request);
+                const auto build = [&](double padding)
+                {
+                    auto context = ProblemContext::build(robot, scene, query.scene, request, query.request,
+                                                         config_.robot.group, packages,
+                                                         ProblemFiles().motionResolution, padding);
+                    applySegmentFactor(*context, config_.validSegmentCountFactor, loaded.replacedProjections);
+                    return context;
+                };
+                loaded.context = build(config_.padding);
+                if (config_.padding > 0.0)
+                    loaded.unpadded = build(0.0);
                 contextOf = query.baseName();
-                applySegmentFactor(loaded, config_.validSegmentCountFactor);
             }
             const ProblemContext* context = loaded.context.get();
             ompl::base::ProblemDefinitionPtr problem = context->makeProblemDefinition(poseGoals_);
@@ -202,7 +220,8 @@ namespace ompl_mgs
                                {"perturbation", "INTEGER", std::to_string(query.perturbation)},
                                {"cost_dt", "REAL", ompl::toString(config_.timing.dt)},
                                {"valid_segment_count_factor", "INTEGER",
-                                std::to_string(context->si->getStateSpace()->getValidSegmentCountFactor())}};
+                                std::to_string(context->si->getStateSpace()->getValidSegmentCountFactor())},
+                               {"padding", "REAL", ompl::toString(config_.padding)}};
             spec.si = context->si;
             spec.problem = problem;
             spec.planners = config_.planners;
@@ -213,6 +232,8 @@ namespace ompl_mgs
             spec.measurement.limits =
                 groupJointLimits(*robot, context->group, *context->space, config_.timing, config_.file);
             spec.measurement.dt = config_.timing.dt;
+            if (loaded.unpadded)
+                spec.measurement.recheckSpace = loaded.unpadded->si;
             const bool jointGoal = std::dynamic_pointer_cast<ompl::base::GoalState>(problem->getGoal()) ||
                                    std::dynamic_pointer_cast<ompl::base::GoalStates>(problem->getGoal());
             if (!jointGoal)

@@ -25,7 +25,9 @@ namespace ompl_mgs
         run[runprop::VELOCITY_SUM] = ompl::toString(cost.velocity);
         run[runprop::ACCELERATION_SUM] = ompl::toString(cost.acceleration);
         run[runprop::DURATION] = ompl::toString(trajectory.duration());
-        run[runprop::VALID_FINE] =
-            isPathValidFine(*setup.getSpaceInformation(), *path, measurement.recheckFactor) ? "1" : "0";
+        // With padding, the re-check runs against the real obstacles (an unpadded context of the query).
+        const ompl::base::SpaceInformation& recheck =
+            measurement.recheckSpace ? *measurement.recheckSpace : *setup.getSpaceInformation();
+        run[runprop::VALID_FINE] = isPathValidFine(recheck, *path, measurement.recheckFactor) ? "1" : "0";
     }
 }  // namespace ompl_mgs

@@ -88,6 +88,20 @@ namespace ompl_mgs
         std::vector<double> tucked;
         std::vector<int> armVariables;  ///< group variables that are not base variables
         std::vector<int> baseVariables;
+        /// The checker with the clearance as padding; null without a clearance requirement.
+        const RobotValidityChecker* clearanceChecker;
+        int& clearanceRejections;
+
+        /// Valid, and clear by the required clearance.
+        bool accept(const RobotValidityChecker& checker, const std::vector<double>& q) const
+        {
+            if (!checker.isValidFull(q.data()))
+                return false;
+            if (clearanceChecker == nullptr || clearanceChecker->isValidFull(q.data()))
+                return true;
+            ++clearanceRejections;
+            return false;
+        }
 
         /// Clamps into the limits and rounds to the written precision.
         void finish(std::vector<double>& q) const
@@ -143,7 +157,7 @@ namespace ompl_mgs
                     q[static_cast<std::size_t>(baseVariables[2])] =
                         endpoint.baseYaw + random.uniform(-endpoint.baseYawJitter, endpoint.baseYawJitter);
                     finish(q);
-                    if (checker.isValidFull(q.data()))
+                    if (accept(checker, q))
                         return q;
                     continue;
                 }
@@ -158,7 +172,7 @@ namespace ompl_mgs
                     if (!ik->solve(target, q))
                         continue;
                     finish(q);
-                    if (checker.isValidFull(q.data()))
+                    if (accept(checker, q))
                         return q;
                 }
             }
@@ -171,6 +185,9 @@ namespace ompl_mgs
                                                    ScenarioQuerySettings settings)
         : scenario_(scenario), model_(std::move(model)), settings_(settings)
     {
+        if (!(settings_.clearance >= 0.0) || !std::isfinite(settings_.clearance))
+            throw InputError("clearance", "must be a finite number of metres >= 0, got " +
+                                              std::to_string(settings_.clearance));
         // Validates the name and tells the robot.
         ScenarioRandom probe(0, scenarioStream(scenario), 0);
         const ScenarioEnvironment env = makeScenarioEnvironment(scenario, probe);
@@ -196,6 +213,7 @@ namespace ompl_mgs
         for (const std::string& name : info_.baseVariables)
             baseVariables.push_back(model.variableIndex(name));
 
+        int clearanceRejections = 0;
         for (int draw = 1; draw <= settings_.environmentAttempts; ++draw)
         {
             ScenarioEnvironment env = makeScenarioEnvironment(scenario_, random);
@@ -218,8 +236,22 @@ namespace ompl_mgs
                 ProblemContext::build(model_, env.scene, env.scene.name + ".yaml", request,
                                       env.scene.name + ".request.yaml", "", PackageResolver());
 
-            const Impl impl{*this, model,  group, random,       ik ? &*ik : nullptr,
-                            ready, tucked, arm,   baseVariables};
+            // The same query with the clearance as link padding (the padded links are the group's).
+            std::optional<RobotValidityChecker> clearanceChecker;
+            if (settings_.clearance > 0.0)
+                clearanceChecker.emplace(context->si, model_, group, context->world, context->startPositions,
+                                         settings_.clearance);
+            const Impl impl{*this,
+                            model,
+                            group,
+                            random,
+                            ik ? &*ik : nullptr,
+                            ready,
+                            tucked,
+                            arm,
+                            baseVariables,
+                            clearanceChecker ? &*clearanceChecker : nullptr,
+                            clearanceRejections};
             const std::optional<std::vector<double>> start = impl.drawEndpoint(env.start, *context->checker);
             if (!start)
                 continue;
@@ -239,6 +271,7 @@ namespace ompl_mgs
             problem.start = *start;
             problem.goal = *goal;
             problem.environmentsDrawn = draw;
+            problem.clearanceRejections = clearanceRejections;
 
             MotionPlanRequest jointRequest = request;
             jointRequest.startState = fullJointState(model, *start);

@@ -81,6 +81,7 @@ max_memory: 1024
 simplify: false
 seed: 42
 valid_segment_count_factor: 8
+padding: 0.01
 perturbation: {count: 4, size: 0.05, seed: 7}
 time_parameterization: {dt: 0.05, velocity_scale: 0.5, default_acceleration: 3, acceleration_limits: {j1: 15}}
 output: out/run1
@@ -106,6 +107,7 @@ output: out/run1
     CHECK_FALSE(c.simplify);
     CHECK(c.seed == 42);
     CHECK(c.validSegmentCountFactor == 8);
+    CHECK(c.padding == 0.01);
     CHECK(c.perturbation.count == 4);
     CHECK(c.perturbation.size == 0.05);
     CHECK(c.perturbation.seed == 7);
@@ -128,6 +130,7 @@ TEST_CASE("defaults: 5 s, 5 runs, simplification on, no perturbation")
     CHECK(c.planners[1].name == "RRTConnect");
     CHECK(c.output.empty());
     CHECK(c.validSegmentCountFactor == 1);
+    CHECK(c.padding == 0.0);
 }
 
 TEST_CASE("faults name the file and the field")
@@ -157,6 +160,9 @@ TEST_CASE("faults name the file and the field")
               .rfind("cfg.yaml: time_parameterization.dt", 0) == 0);
     CHECK(whereOf(s, MINIMAL + "valid_segment_count_factor: 0\n")
               .rfind("cfg.yaml: valid_segment_count_factor", 0) == 0);
+    CHECK(whereOf(s, MINIMAL + "padding: -0.01\n") == "cfg.yaml: padding (line 4)");
+    CHECK(whereOf(s, MINIMAL + "padding: .inf\n") == "cfg.yaml: padding (line 4)");
+    CHECK(whereOf(s, MINIMAL + "padding: 1cm\n").rfind("cfg.yaml: padding", 0) == 0);
     CHECK(whereOf(s, MINIMAL + "simplify: maybe\n").rfind("cfg.yaml: simplify", 0) == 0);
     CHECK(whereOf(s, "robot: [\n").rfind("cfg.yaml", 0) == 0);
     CHECK_THROWS_AS(loadBenchmarkConfig((s.dir / "missing.yaml").string()), InputError);

@@ -75,6 +75,9 @@ namespace ompl_mgs
         /// but planners that scale a distance with the segment length (BiTRRT connects trees only closer
         /// than 10 segments) see OMPL-like segments. 1 leaves the problem's setting.
         unsigned int validSegmentCountFactor{1};
+        /// Metres the links the group moves grow by against the world while planning (ProblemFiles::padding);
+        /// the fine re-check of the paths uses an unpadded context of the same query. 0 = none.
+        double padding{0.0};
         PerturbationSpec perturbation;
         TimingSpec timing;
         std::string output;  ///< output folder ("" when not given)

@@ -7,7 +7,8 @@
 //   velocity_sum REAL          V
 //   acceleration_sum REAL      A
 //   trajectory_duration REAL   seconds, of the time-parameterised trajectory
-//   path_valid_fine BOOLEAN    every motion valid at 4x the space's resolution (PathRecheck.h)
+//   path_valid_fine BOOLEAN    every motion valid at 4x the space's resolution (PathRecheck.h), against
+//                              the real obstacles when planning used padding (recheckSpace)
 // The planner's own counters (expansions, sub-graphs, ...) need nothing here: OMPL's Benchmark copies every
 // PlannerData property the planner reports into the run before this event.
 
@@ -32,6 +33,9 @@ namespace ompl_mgs
         JointLimits limits;
         double dt{0.1};                 ///< sampling step of V and A
         unsigned int recheckFactor{4};  ///< resolution factor of the fine re-check
+        /// The space the re-check runs in: the same query and segment settings without padding (the real
+        /// link shapes); null = the planning space.
+        ompl::base::SpaceInformationPtr recheckSpace;
     };
 
     /// Adds the properties above to `run` when `setup` holds an exact solution path.

@@ -5,7 +5,9 @@
 // validity checker accepts it, and writes them as MoveIt requests: a joint goal (joint_constraints with small
 // tolerances) and a pose goal (position + orientation constraints on the end-effector link) of the same
 // configuration. Everything is drawn from ScenarioRandom(seed, scenarioStream(name), index): same arguments,
-// same problem, bit for bit.
+// same problem, bit for bit. With a clearance c > 0 an endpoint must also pass the checker with c of link
+// padding (every link the group moves at least c from every obstacle), so the problems can be planned with
+// any padding up to c.
 
 #include <ompl_mgs/benchmark/ScenarioCatalog.h>
 #include <ompl_mgs/robot/RobotModel.h>
@@ -29,6 +31,10 @@ namespace ompl_mgs
         double positionTolerance{0.01};  ///< pose goal: radius of the sphere around the goal position
         double orientationTolerance{0.05};  ///< pose goal: absolute tolerance about each axis (radians)
         double allowedPlanningTime{5.0};
+        /// Metres every link the group moves keeps from the world at the start and the goal (checked as
+        /// RobotValidityChecker padding; static links and self-collision as without it). 0 = no requirement,
+        /// the problems of earlier versions bit for bit.
+        double clearance{0.0};
     };
 
     struct ScenarioProblem
@@ -42,13 +48,16 @@ namespace ompl_mgs
         std::vector<double> start;  ///< full robot positions (model variable order)
         std::vector<double> goal;
         int environmentsDrawn{0};  ///< how many environments were drawn until one gave a valid pair
+        /// Endpoint candidates valid without padding but rejected for coming closer than the clearance.
+        int clearanceRejections{0};
     };
 
     class ScenarioQueryGenerator
     {
       public:
         /// model: the scenario's robot (scenarioRobotInfo(...).urdf + srdf). @throws InputError for an
-        /// unknown scenario or a model without the scenario's group or end-effector link
+        /// unknown scenario, a model without the scenario's group or end-effector link, or a negative or
+        /// non-finite clearance
         ScenarioQueryGenerator(const std::string& scenario, std::shared_ptr<const RobotModel> model,
                                ScenarioQuerySettings settings = ScenarioQuerySettings());
 
