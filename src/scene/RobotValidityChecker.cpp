@@ -23,8 +23,8 @@ namespace ompl_mgs
         std::vector<Eigen::Isometry3d> linkPoses;
         std::vector<std::unique_ptr<fcl::CollisionObjectd>> bodies;  ///< one per RobotBody
         std::vector<std::unique_ptr<fcl::CollisionObjectd>> padded;  ///< per RobotBody, null when not padded
-        std::vector<fcl::CollisionObjectd*>
-            worldSide;  ///< per RobotBody: what meets the world (padded or real)
+        /// Per RobotBody: the object checked against the world (the padded one, else the real one).
+        std::vector<fcl::CollisionObjectd*> worldSide;
         fcl::CollisionRequestd collisionRequest;
         fcl::CollisionResultd collisionResult;
         fcl::DistanceRequestd distanceRequest;
