@@ -11,8 +11,8 @@
 // root_selection ("goal" | "none" | "fixed" | "workspace" once a workspace selector is installed), roots
 // ("q1;q2;..." with comma-separated values, used by "fixed" after the goal roots), refresh_keys and
 // key_refresh_budget (lazy h_connect re-evaluation). reopen defaults to on (the epsilon bound needs it).
-// lazy_edges (from the base): the anchor's successor motions are checked when a successor is popped; connect
-// searches, TryToConnect, goal and off-lattice edges stay eager (docs/mgs.md, "Lazy edges").
+// lazy_edges (from the base, default on): successor motions (anchor and connect searches) are checked when a
+// successor is popped; TryToConnect, goal and off-lattice edges stay eager (docs/mgs.md, "Lazy edges").
 
 #include <ompl_mgs/planners/LatticePlannerBase.h>
 #include <ompl_mgs/roots/RootSelector.h>
