@@ -70,6 +70,7 @@ namespace ompl_mgs
         declareParam<std::string>("root_selection", this, &MGS::setRootSelection, &MGS::getRootSelection);
         declareParam<std::string>("roots", this, &MGS::setRoots, &MGS::getRoots);
         declareParam<bool>("refresh_keys", this, &MGS::setRefreshKeys, &MGS::getRefreshKeys);
+        declareParam<bool>("lazy_connect", this, &MGS::setLazyConnect, &MGS::getLazyConnect);
         declareParam<unsigned int>("key_refresh_budget", this, &MGS::setKeyRefreshBudget,
                                    &MGS::getKeyRefreshBudget, "0:1:1000");
         addPlannerProgressProperty(

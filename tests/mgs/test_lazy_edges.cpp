@@ -33,7 +33,7 @@ namespace
 
     LazyMgsRun solveMgs(const ThinWallGrid& grid, const Cell& start, const Cell& goal, bool lazy,
                         const std::vector<MotionPrimitive>& moves, double epsilon, unsigned int m,
-                        const std::string& roots = "")
+                        const std::string& roots = "", bool lazyConnect = false)
     {
         ThinWallProblem problem = makeThinWallProblem(grid, start, goal);
         auto mgs = std::make_shared<MGS>(problem.si);
@@ -43,6 +43,7 @@ namespace
         mgs->setEpsilon(epsilon);
         mgs->setMaxSubgraphs(m);
         mgs->setLazyEdges(lazy);
+        mgs->setLazyConnect(lazyConnect);
         if (!roots.empty())
             mgs->setRoots(roots);
         mgs->setProblemDefinition(problem.pdef);
@@ -143,6 +144,12 @@ TEST_CASE("MGS lazy edges: bound, validity, unsolvable and determinism on random
                         ++unsolvable;
                     if (lazy)
                     {
+                        // Connect searches lazy too: the same guarantees.
+                        const LazyMgsRun all =
+                            solveMgs(grid, start, goal, lazy, moves, epsilon, m, m > 2 ? roots : "", true);
+                        REQUIRE((all.status == ob::PlannerStatus::EXACT_SOLUTION) == optimum.has_value());
+                        if (optimum)
+                            CHECK(all.cost <= epsilon * *optimum + 1e-9);
                         withInvalid += run.stats.lazyInvalid > 0 ? 1 : 0;
                         const LazyMgsRun again =
                             solveMgs(grid, start, goal, lazy, moves, epsilon, m, m > 2 ? roots : "");

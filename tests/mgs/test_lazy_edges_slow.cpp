@@ -95,6 +95,7 @@ TEST_CASE("lazy edges, randomised: MGS, WAStar and FocalSearch against the exact
             mgs.setEpsilon(epsilon);
             mgs.setMaxSubgraphs(m);
             mgs.setLazyEdges(lazy);
+            mgs.setLazyConnect(lazy && trial % 2 == 1);
             if (m > 2)
                 mgs.setRoots(roots.str());
             const double c1 = solveChecked(mgs, p1, moves);
