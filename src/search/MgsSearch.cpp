@@ -549,23 +549,36 @@ namespace ompl_mgs
                                                            : lazy_.stateEither(p, s) == EdgeState::Valid;
                     if (!checked && absorbed.status(s) != NodeStatus::Closed && s != mergePoint)
                         continue;
+                    const std::size_t failedBefore = stats_.lazyInvalid;
                     if (!checked && !settle(receiver, s))
+                    {
+                        // Reached through a failing edge only: another state may still reach it validly.
+                        if (stats_.lazyInvalid > failedBefore)
+                            visited[s] = 0;
                         continue;
+                    }
                 }
                 else if (!std::isfinite(receiver.g(s)))
                     continue;
             }
             const double gs = receiver.g(s);
-            for (const auto* n = adjacency.begin(s); n != adjacency.end(s); ++n)
-            {
-                if (visited[n->node])
-                    continue;
-                if (settings_.lazyEdges && lazy_.stateEither(s, n->node) == EdgeState::Invalid)
-                    continue;
-                visited[n->node] = 1;
-                addState(receiver, absorbed, n->node, gs + n->cost, s, n->cost);
-                queue.push_back(n->node);
-            }
+            // With lazy connect searches, checked edges first: the walk then follows them where it can.
+            const bool checkedFirst = settings_.lazyEdges && settings_.lazyConnect;
+            for (int pass = checkedFirst ? 0 : 1; pass < 2; ++pass)
+                for (const auto* n = adjacency.begin(s); n != adjacency.end(s); ++n)
+                {
+                    if (visited[n->node])
+                        continue;
+                    if (settings_.lazyEdges)
+                    {
+                        const EdgeState known = lazy_.stateEither(s, n->node);
+                        if (known == EdgeState::Invalid || (pass == 0 && known != EdgeState::Valid))
+                            continue;
+                    }
+                    visited[n->node] = 1;
+                    addState(receiver, absorbed, n->node, gs + n->cost, s, n->cost);
+                    queue.push_back(n->node);
+                }
         }
         if (!receiver.isAnchor())
             receiver.edges().append(absorbed.edges());
@@ -612,6 +625,10 @@ namespace ompl_mgs
             SubGraph& other = *graphs_[c.graph];
             // Earlier merges of this step may have absorbed the target or moved its state elsewhere.
             if (!other.active() || &other == holder || !other.contains(c.node))
+                continue;
+            // A lazy connect search's frontier state may hang on an unchecked edge: check its way into that
+            // graph first, or the merge walk would reach the graph's body through an edge that may fail.
+            if (c.node != id && !other.isAnchor() && lazyIn(other) && !settle(other, c.node))
                 continue;
             b0 = bookkeepingClock();
             t0 = Clock::now();
