@@ -11,7 +11,8 @@ problems:
   - {name: panda_bin, folder: ../scenarios/panda_bin}
   - {name: panda_cage, folder: ../scenarios/panda_cage}
 planners:
-  - {name: MGS, label: MGS_lazy, params: {lazy_edges: 1}}
+  - {name: MGS, label: MGS_lazy, params: {lazy_edges: 1, lazy_connect: 1}}
+  - {name: MGS, label: MGS_lazy_anchor, params: {lazy_edges: 1, lazy_connect: 0}}
   - {name: MGS, label: MGS_eager, params: {lazy_edges: 0}}
   - {name: WAStar, label: WAStar_lazy, params: {lazy_edges: 1}}
   - {name: WAStar, label: WAStar_eager, params: {lazy_edges: 0}}

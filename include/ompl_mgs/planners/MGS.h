@@ -11,9 +11,9 @@
 // root_selection ("goal" | "none" | "fixed" | "workspace" once a workspace selector is installed), roots
 // ("q1;q2;..." with comma-separated values, used by "fixed" after the goal roots), refresh_keys and
 // key_refresh_budget (lazy h_connect re-evaluation). reopen defaults to on (the epsilon bound needs it).
-// lazy_edges (from the base, default on): the anchor's successor motions are checked when a
-// successor is popped; TryToConnect, goal and off-lattice edges stay eager (docs/mgs.md, "Lazy edges");
-// lazy_connect (default off) makes connect searches lazy as well.
+// lazy_edges (from the base, default on): successor motions are checked when a successor is popped, in the
+// anchor and (lazy_connect, default on) in the connect searches; TryToConnect, goal and off-lattice edges
+// stay eager (docs/mgs.md, "Lazy edges").
 
 #include <ompl_mgs/planners/LatticePlannerBase.h>
 #include <ompl_mgs/roots/RootSelector.h>
@@ -49,7 +49,7 @@ namespace ompl_mgs
         double getConnectRadius() const { return connectRadius_; }
         void setRefreshKeys(bool refresh) { settings_.refreshConnectKeys = refresh; }
         bool getRefreshKeys() const { return settings_.refreshConnectKeys; }
-        /// With lazy_edges, connect searches lazy too (default off, see docs/mgs.md).
+        /// With lazy_edges, connect searches lazy too (default on; off = the anchor only, see docs/mgs.md).
         void setLazyConnect(bool lazy) { settings_.lazyConnect = lazy; }
         bool getLazyConnect() const { return settings_.lazyConnect; }
         void setKeyRefreshBudget(unsigned int budget) { settings_.keyRefreshBudget = budget; }

@@ -30,9 +30,8 @@ namespace ompl_mgs
         /// Lazy edges: successor motions are checked when the successor is popped, not when it is generated
         /// (TryToConnect, goal and off-lattice edges stay eager).
         bool lazyEdges = false;
-        /// With lazyEdges, connect searches are lazy too. Off by default: on the Panda it cut motion checks to
-        /// 0.7 per expansion but set off anchor re-expansion storms on one query (docs/mgs.md).
-        bool lazyConnect = false;
+        /// With lazyEdges, connect searches are lazy too (false: the anchor only; docs/mgs.md).
+        bool lazyConnect = true;
         /// Record (node, sub-graph) of every expansion (figures, tests).
         bool logExpansions = false;
     };
