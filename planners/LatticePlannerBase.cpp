@@ -545,7 +545,8 @@ namespace ompl_mgs
         return true;
     }
 
-    void LatticePlannerBase::expandLazy(NodeId u, const ob::PlannerTerminationCondition& ptc, bool& interrupted)
+    void LatticePlannerBase::expandLazy(NodeId u, const ob::PlannerTerminationCondition& ptc,
+                                        bool& interrupted)
     {
         const double gu = records_.g(u);
         const bool reopen = reopen_;

@@ -110,7 +110,8 @@ namespace ompl_mgs
             const Entry& entry = offers_[e];
             if (found && !(entry.g < out.g))
                 continue;
-            if ((either ? states.stateEither(entry.from, to) : states.state(entry.from, to)) == EdgeState::Invalid)
+            if ((either ? states.stateEither(entry.from, to) : states.state(entry.from, to)) ==
+                EdgeState::Invalid)
                 continue;
             out = Offer{entry.from, entry.g, entry.cost};
             found = true;

@@ -481,9 +481,9 @@ namespace ompl_mgs
         {
             if (settings_.lazyEdges && parent != INVALID_NODE)
             {
-                // A merged edge is checked when TryToConnect or an eager connect search made it (validity taken
-                // symmetric, as the merge walk itself does), else the anchor checks it when it pops id. The
-                // offer is the fallback if a cheaper lazy edge fails.
+                // A merged edge is checked when TryToConnect or an eager connect search made it (validity
+                // taken symmetric, as the merge walk itself does), else the anchor checks it when it pops id.
+                // The offer is the fallback if a cheaper lazy edge fails.
                 if (!settings_.lazyConnect || lazy_.stateEither(parent, id) == EdgeState::Valid)
                     lazy_.setState(parent, id, EdgeState::Valid);
                 if (status != NodeStatus::Closed || (settings_.reopenInAnchor && g < receiver.g(id)))
@@ -515,7 +515,8 @@ namespace ompl_mgs
             const bool dropped = !std::isfinite(receiver.g(id));
             if (g < receiver.g(id))
                 receiver.setCost(id, g, parent);
-            if (dropped && lazyIn(receiver) && absorbed.status(id) != NodeStatus::Closed && !receiver.queued(id))
+            if (dropped && lazyIn(receiver) && absorbed.status(id) != NodeStatus::Closed &&
+                !receiver.queued(id))
                 enqueue(receiver, id);  // a failed lazy edge had taken it out of the queue
             // Expanded by the absorbed graph: its successors arrive with this merge, so expanding it again in
             // a connect search would be wasted (and break the at-most-twice bound).

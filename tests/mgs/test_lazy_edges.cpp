@@ -1,7 +1,7 @@
-// MGS with lazy edges (anchor successor motions checked when popped) against eager MGS on thin-wall grids:
-// every returned edge passes the validator, the cost stays within epsilon of the exact optimum with the walls'
-// edge validity, unsolvable problems stay unsolved, runs repeat bit for bit, and lazy needs fewer motion
-// checks on an open grid.
+// MGS with lazy edges (successor motions checked when popped; lazy_connect on and off) against eager MGS on
+// thin-wall grids: every returned edge passes the validator, the cost stays within epsilon of the exact
+// optimum with the walls' edge validity, unsolvable problems stay unsolved, runs repeat bit for bit, and lazy
+// needs fewer motion checks on an open grid.
 
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl_mgs/PortableRandom.h>
@@ -132,7 +132,8 @@ TEST_CASE("MGS lazy edges: bound, validity, unsolvable and determinism on random
                 for (bool lazy : {false, true})
                 {
                     INFO("seed " << seed << " epsilon " << epsilon << " m " << m << " lazy " << lazy);
-                    const LazyMgsRun run = solveMgs(grid, start, goal, lazy, moves, epsilon, m, m > 2 ? roots : "");
+                    const LazyMgsRun run =
+                        solveMgs(grid, start, goal, lazy, moves, epsilon, m, m > 2 ? roots : "");
                     REQUIRE((run.status == ob::PlannerStatus::EXACT_SOLUTION) == optimum.has_value());
                     merges += run.stats.merges;
                     if (optimum)
@@ -177,7 +178,8 @@ TEST_CASE("MGS lazy edges: a goal boxed in by thin walls has no solution", "[mgs
     for (bool lazy : {false, true})
         for (unsigned int m : {1u, 2u, 4u})
         {
-            const LazyMgsRun run = solveMgs(grid, {0, 0, 0}, {4, 4, 0}, lazy, moves, 2.0, m, m > 2 ? "7,1;1,7" : "");
+            const LazyMgsRun run =
+                solveMgs(grid, {0, 0, 0}, {4, 4, 0}, lazy, moves, 2.0, m, m > 2 ? "7,1;1,7" : "");
             CHECK(run.status != ob::PlannerStatus::EXACT_SOLUTION);
             CHECK(run.status != ob::PlannerStatus::TIMEOUT);
         }

@@ -49,7 +49,8 @@ namespace
     }
 }  // namespace
 
-TEST_CASE("lazy edges, randomised: MGS, WAStar and FocalSearch against the exact optimum", "[mgs][lazy][slow]")
+TEST_CASE("lazy edges, randomised: MGS, WAStar and FocalSearch against the exact optimum",
+          "[mgs][lazy][slow]")
 {
     quietOmplLogs();
     std::mt19937 rng(20261213);

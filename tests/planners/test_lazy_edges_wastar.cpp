@@ -184,7 +184,8 @@ TEST_CASE("WAStar lazy edges: fewer motion checks than eager on an open grid", "
     const auto moves = gridPrimitives(GridConnectivity::Eight, true);
     for (double weight : {1.0, 3.0})
     {
-        const LazyRun eager = solveThinWall<WAStar>(grid, {2, 3, 0}, {35, 30, 0}, false, moves, weight, false);
+        const LazyRun eager =
+            solveThinWall<WAStar>(grid, {2, 3, 0}, {35, 30, 0}, false, moves, weight, false);
         const LazyRun lazy = solveThinWall<WAStar>(grid, {2, 3, 0}, {35, 30, 0}, true, moves, weight, false);
         REQUIRE(eager.status == ob::PlannerStatus::EXACT_SOLUTION);
         REQUIRE(lazy.status == ob::PlannerStatus::EXACT_SOLUTION);

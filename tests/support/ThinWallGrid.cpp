@@ -157,8 +157,12 @@ namespace ompl_mgs
         {
             if (!grid.inside(start) || !grid.inside(goal))
                 return std::nullopt;
-            const auto index = [&grid](const Cell& c) { return std::size_t(c.y) * grid.nx() + c.x; };
-            std::vector<double> dist(std::size_t(grid.nx()) * grid.ny(), std::numeric_limits<double>::infinity());
+            const auto index = [&grid](const Cell& c)
+            {
+                return std::size_t(c.y) * grid.nx() + c.x;
+            };
+            std::vector<double> dist(std::size_t(grid.nx()) * grid.ny(),
+                                     std::numeric_limits<double>::infinity());
             using Item = std::pair<double, std::size_t>;
             std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
             dist[index(start)] = 0.0;

@@ -20,8 +20,8 @@
 #include <ompl_mgs/lattice/MotionPrimitive.h>
 #include <ompl_mgs/lattice/TaskSpaceProvider.h>
 #include <ompl_mgs/search/Heuristic.h>
-#include <ompl_mgs/search/LazyEdges.h>
 #include <ompl_mgs/search/LatticeGraph.h>
+#include <ompl_mgs/search/LazyEdges.h>
 #include <ompl_mgs/search/SearchRecords.h>
 
 #include <atomic>

@@ -42,7 +42,8 @@ namespace ompl_mgs
             double g{0.0};
             double cost{0.0};
         };
-        /// The smallest-g offer to `to` whose edge is not known invalid (ties: the latest offer); false if none.
+        /// The smallest-g offer to `to` whose edge is not known invalid (ties: the latest offer); false if
+        /// none.
         bool best(NodeId to, Offer& out) const { return best(to, out, *this, false); }
         /// As best(), edge states taken from `states` (in one direction or, with either, both).
         bool best(NodeId to, Offer& out, const LazyEdges& states, bool either) const;

@@ -17,9 +17,9 @@
 //  - h_connect keys are computed on insertion and lazily re-evaluated when popped (settings).
 //  - Lazy edges (MgsSettings::lazyEdges): successor motions are checked when the successor is popped in that
 //    sub-graph; an invalid one re-parents it from its best other offer (expansions and merges record offers,
-//    per sub-graph; edge states are shared). Merges skip edges known invalid and walk unchecked ones; into the
-//    anchor they hand on g only from states whose parent edge is checked, so every g the anchor propagates is a
-//    checked path cost. The solution path is checked edge by edge before it is returned.
+//    per sub-graph; edge states are shared). Merges skip edges known invalid and walk unchecked ones; into
+//    the anchor they hand on g only from states whose parent edge is checked, so every g the anchor
+//    propagates is a checked path cost. The solution path is checked edge by edge before it is returned.
 
 #include <ompl/base/Goal.h>
 #include <ompl/base/PlannerTerminationCondition.h>
