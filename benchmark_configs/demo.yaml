@@ -1,13 +1,14 @@
-# The default demo benchmark (scripts/run_demo.sh): Panda in a shelf, the five hand-made queries of
-# tiny/shelf, MGS against RRTConnect, BiTRRT and PRM, 2 s per run, 2 runs per query and 2 perturbed copies
-# of every query: a few minutes on two cores. Paths are relative to this file (docs/benchmark.md).
+# The default demo benchmark (scripts/run_demo.sh): Panda in a shelf, the first five queries of the generated
+# panda_shelf set (run_demo.sh passes --problems 5), MGS against RRTConnect, BiTRRT and PRM, 2 s per run,
+# 2 runs per query and 2 perturbed copies of every query: a few minutes on two cores. Paths are relative to
+# this file (docs/benchmark.md).
 robot:
   urdf: ../robots/panda/panda.urdf
   srdf: ../robots/panda/panda.srdf
   group: panda_arm
   end_effector: panda_hand
 problems:
-  - {name: shelf, folder: tiny/shelf}
+  - {name: panda_shelf, folder: scenarios/panda_shelf}
 planners:
   - {name: MGS}
   - {name: RRTConnect}
@@ -17,6 +18,8 @@ time_limit: 2
 runs: 2
 # See tiny/tiny.yaml: same motion-check density, OMPL-like segment lengths for BiTRRT's connection range.
 valid_segment_count_factor: 8
+# As in the scenario configurations: 1 cm link padding while planning, paths re-checked against the real shapes.
+padding: 0.01
 perturbation: {count: 2, size: 0.03, seed: 1}
 time_parameterization:
   dt: 0.1

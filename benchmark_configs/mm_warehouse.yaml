@@ -23,6 +23,9 @@ runs: 5
 # Motions checked in 8-step segments of 8 x the resolution (the same states): BiTRRT only connects trees closer
 # than 10 segments, which at 1 degree per segment it almost never does (docs/benchmark.md).
 valid_segment_count_factor: 8
+# The links the group moves keep 1 cm from the obstacles while planning (the problem sets keep 1.2 cm at
+# start and goal); paths are re-checked against the real geometry at 4x finer resolution (docs/benchmark.md).
+padding: 0.01
 time_parameterization:
   dt: 0.1
   # Velocities come from the URDF; UR publishes no per-joint acceleration limits, so every joint uses

@@ -7,7 +7,7 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="$(cd "${1:?usage: run_demo.sh BUILD_DIR}" && pwd)"
 out="$build/demo_results"
 rm -rf "$out"
-"$build/bin/mgs_benchmark" "$root/benchmark_configs/demo.yaml" --out "$out"
+"$build/bin/mgs_benchmark" "$root/benchmark_configs/demo.yaml" --out "$out" --problems 5
 /usr/bin/python3 "$root/scripts/benchmark_report.py" "$out/results.db" --out "$out" >/dev/null
 echo
 echo "Table (Markdown):       $out/report.md"

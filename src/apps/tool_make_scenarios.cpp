@@ -33,7 +33,7 @@ int main(int argc, char** argv)
     app.add_option(
         "--clearance", querySettings.clearance,
         "metres every link the group moves keeps from the world at each start and goal (checked as "
-        "link padding; default 0, the committed sets)");
+        "link padding; default 0.012, the committed sets; 0 = none)");
     app.add_flag("--quiet", quiet, "no progress output");
     CLI11_PARSE(app, argc, argv);
 

@@ -80,10 +80,12 @@ TEST_CASE("Without a clearance the generator draws the unconstrained problems",
           "[benchmark][scenarios][padding]")
 {
     const auto model = pandaModel();
-    const ScenarioQueryGenerator plain("panda_shelf", model);
     ScenarioQuerySettings zero;
     zero.clearance = 0.0;
-    const ScenarioQueryGenerator explicitZero("panda_shelf", model, zero);
+    const ScenarioQueryGenerator plain("panda_shelf", model, zero);
+    // The default settings are the committed sets' clearance.
+    CHECK(ScenarioQuerySettings().clearance == DEFAULT_SCENARIO_CLEARANCE);
+    const ScenarioQueryGenerator byDefault("panda_shelf", model);
     ScenarioQuerySettings some;
     some.clearance = 0.012;
     const ScenarioQueryGenerator padded("panda_shelf", model, some);
@@ -91,11 +93,11 @@ TEST_CASE("Without a clearance the generator draws the unconstrained problems",
     for (std::uint32_t i = 1; i <= 6; ++i)
     {
         const ScenarioProblem a = plain.generate(1, i);
-        const ScenarioProblem b = explicitZero.generate(1, i);
         CHECK(a.clearanceRejections == 0);
-        CHECK(motionPlanRequestToYaml(a.jointRequest) == motionPlanRequestToYaml(b.jointRequest));
-        CHECK(planningSceneToYaml(a.scene) == planningSceneToYaml(b.scene));
         const ScenarioProblem c = padded.generate(1, i);
+        const ScenarioProblem b = byDefault.generate(1, i);
+        CHECK(motionPlanRequestToYaml(b.jointRequest) == motionPlanRequestToYaml(c.jointRequest));
+        CHECK(planningSceneToYaml(b.scene) == planningSceneToYaml(c.scene));
         differing += (c.start != a.start || c.goal != a.goal) ? 1 : 0;
         // Each problem is a function of (seed, index) with the clearance too.
         CHECK(padded.generate(1, i).start == c.start);

@@ -7,47 +7,47 @@ goal_constraints:
   - name: ""
     joint_constraints:
       - joint_name: base_x
-        position: 1.753266
+        position: 1.580396
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_y
-        position: -0.998132
+        position: -0.918277
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_theta
-        position: 0.177183
+        position: 0.528712
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: shoulder_pan_joint
-        position: 3.388805
+        position: 2.898503
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: shoulder_lift_joint
-        position: -0.931604
+        position: -0.721453
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: elbow_joint
-        position: 1.18982
+        position: 0.824646
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_1_joint
-        position: -3.39982
+        position: -3.244793
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_2_joint
-        position: -1.823267
+        position: -1.68449
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_3_joint
-        position: -1.137449
+        position: -1.137444
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0

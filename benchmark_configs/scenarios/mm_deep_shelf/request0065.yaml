@@ -7,47 +7,47 @@ goal_constraints:
   - name: ""
     joint_constraints:
       - joint_name: base_x
-        position: 1.578263
+        position: 1.495115
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_y
-        position: -0.335212
+        position: 0.370177
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_theta
-        position: 0.331207
+        position: 0.157763
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: shoulder_pan_joint
-        position: 3.151494
+        position: 2.732479
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: shoulder_lift_joint
-        position: -0.458478
+        position: -0.889767
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: elbow_joint
-        position: 1.087891
+        position: 1.014272
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_1_joint
-        position: -3.77101
+        position: -3.266122
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_2_joint
-        position: -1.982937
+        position: -1.335191
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_3_joint
-        position: -1.328274
+        position: -1.454051
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0

@@ -7,47 +7,47 @@ goal_constraints:
   - name: ""
     joint_constraints:
       - joint_name: base_x
-        position: 1.119426
+        position: 1.096656
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_y
-        position: -1.31424
+        position: -0.945534
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_theta
-        position: 0.104667
+        position: 0.303949
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: shoulder_pan_joint
-        position: 3.145345
+        position: 2.95233
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: shoulder_lift_joint
-        position: -1.135499
+        position: -0.991798
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: elbow_joint
-        position: 1.237461
+        position: 0.93022
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_1_joint
-        position: -3.243555
+        position: -3.080028
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_2_joint
-        position: -1.852518
+        position: -1.867024
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_3_joint
-        position: -0.996524
+        position: -0.78772
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0

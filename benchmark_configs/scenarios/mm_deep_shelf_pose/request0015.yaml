@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 2.433506, y: 0.897416, z: 0.569986}
+            - position: {x: 2.380289, y: 0.714129, z: 0.651691}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: 0.7042992341681488, y: 0.06287175501501038, z: 0.6929802501654463, w: 0.14067019603358447}
+        orientation: {x: -0.6884772749774343, y: 0.1612389699947152, z: -0.6837357289775897, w: 0.18029556099409058}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 2.602891, y: 0.072776, z: 0.671697}
+            - position: {x: 2.738509, y: 0.005413, z: 0.845579}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: 0.6903577579055478, y: 0.15297461697907058, z: 0.6764433529074515, w: 0.20598379297181804}
+        orientation: {x: -0.7061369900766017, y: 0.037011935004015055, z: -0.6839631170741963, w: 0.17942999301946458}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

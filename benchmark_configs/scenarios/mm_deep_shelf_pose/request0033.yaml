@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 2.766781, y: -1.191893, z: 0.78986}
+            - position: {x: 2.631478, y: -0.551966, z: 0.756741}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: -0.6971219097172773, y: 0.11838761595198706, z: -0.6940196447185354, w: 0.1354331869450741}
+        orientation: {x: -0.6824448479246805, y: 0.18511075097956983, z: -0.6965521919231233, w: 0.12172954998656504}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

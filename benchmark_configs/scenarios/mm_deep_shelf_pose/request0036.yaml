@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 2.249205, y: -0.245019, z: 1.126294}
+            - position: {x: 2.193967, y: -0.483134, z: 1.089504}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: -0.7030694562098527, y: 0.07540044302250558, z: -0.6660686061988086, w: 0.23740413807086055}
+        orientation: {x: -0.7030578511915173, y: -0.07555462502058155, z: -0.705578701192204, w: 0.046474218012659864}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

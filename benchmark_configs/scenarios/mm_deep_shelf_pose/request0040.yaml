@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 2.368807, y: -0.929965, z: 1.075118}
+            - position: {x: 2.253267, y: -0.06562, z: 0.757164}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: 0.6549392581361987, y: 0.2665574910554323, z: 0.7002154511456142, w: 0.0984885480204813}
+        orientation: {x: -0.7065911628276659, y: -0.027004706993413684, z: -0.7065898038276662, w: 0.027028198993407953}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

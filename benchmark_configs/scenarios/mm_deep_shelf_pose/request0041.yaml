@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 2.718808, y: 0.001519, z: 1.110739}
+            - position: {x: 2.718808, y: 0.001515, z: 1.110744}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: -0.706221377298212, y: -0.035287474014900636, z: -0.6988418752950959, w: 0.10782482904553056}
+        orientation: {x: -0.706220970976511, y: -0.035288384998826305, z: -0.6988419419767565, w: 0.10782675999641367}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 2.068105, y: 0.035925, z: 0.647922}
+            - position: {x: 2.168659, y: 0.903895, z: 1.094973}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: -0.7039088690842432, y: 0.06715798300803741, z: -0.6959993250832965, w: 0.12484810301494172}
+        orientation: {x: -0.6720580812563811, y: 0.21984962708386965, z: -0.6400457172441688, w: 0.30057537611466545}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

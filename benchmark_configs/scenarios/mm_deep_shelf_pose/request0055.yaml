@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 2.559112, y: 0.697778, z: 0.678891}
+            - position: {x: 2.577231, y: 0.997979, z: 0.570669}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: -0.7014135749003798, y: -0.08952849898728447, z: -0.7051027958998559, w: 0.05323243399243952}
+        orientation: {x: -0.6690847197881323, y: 0.2287428619275679, z: -0.6931009697805276, w: 0.14004780095565345}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

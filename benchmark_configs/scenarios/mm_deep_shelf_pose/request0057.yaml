@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 2.491587, y: 0.83483, z: 1.071382}
+            - position: {x: 2.491587, y: 0.83483, z: 1.071381}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: -0.6447459029251189, y: 0.2903482229662788, z: -0.6683025449223831, w: 0.2310245409731687}
+        orientation: {x: -0.6447456207251241, y: 0.2903488038762149, z: -0.6683028137150809, w: 0.23102382090150708}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

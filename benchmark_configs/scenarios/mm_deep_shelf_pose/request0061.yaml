@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 2.633046, y: -0.441444, z: 0.942342}
+            - position: {x: 2.633042, y: -0.441443, z: 0.942349}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: -0.7010707757678003, y: 0.09216438496947449, z: -0.6749751427764433, w: 0.21074641193019925}
+        orientation: {x: -0.7010721147265935, y: 0.09216420396405749, z: -0.6749731607367717, w: 0.21074838491781164}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 2.265774, y: 0.330775, z: 0.826032}
+            - position: {x: 2.26577, y: 0.330774, z: 0.826019}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: -0.7068388358334055, y: 0.019385025995431154, z: -0.6921459528368685, w: 0.1446964439658966}
+        orientation: {x: -0.7068354167711441, y: 0.019387882993722686, z: -0.6921496307758991, w: 0.1446951699531513}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

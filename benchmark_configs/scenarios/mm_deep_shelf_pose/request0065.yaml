@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 2.589435, y: 0.158995, z: 0.531267}
+            - position: {x: 2.577897, y: 0.300028, z: 1.001598}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: -0.6984330439825638, y: 0.11040512299724377, z: -0.7045103269824121, w: 0.060557336998488205}
+        orientation: {x: -0.7055475809079171, y: 0.04680570699389126, z: -0.7062137839078302, w: 0.03569213199534173}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 2.440915, y: -1.235102, z: 0.646867}
+            - position: {x: 2.4409, y: -1.235104, z: 0.646834}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: -0.7066709209424625, y: 0.02483014099797832, z: -0.6796798699446601, w: 0.19502550598412094}
+        orientation: {x: -0.7066620160086164, y: 0.024832202000302783, z: -0.6796878950082875, w: 0.19502954200237801}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

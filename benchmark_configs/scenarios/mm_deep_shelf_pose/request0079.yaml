@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 2.389807, y: -1.432962, z: 1.011919}
+            - position: {x: 2.389799, y: -1.432956, z: 1.011903}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: -0.705998868167034, y: 0.0395591360093594, z: -0.6983904871652339, w: 0.1106860440261875}
+        orientation: {x: -0.7059951556879688, y: 0.039563479982513985, z: -0.6983943036913282, w: 0.11068408995108056}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 2.403382, y: 1.406332, z: 0.961477}
+            - position: {x: 2.379189, y: 1.346644, z: 1.009304}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: 0.6663845817456169, y: 0.23649336290972192, z: 0.6739745947427195, w: 0.21391756391833994}
+        orientation: {x: 0.7052493776918926, y: -0.05101630097771214, z: 0.7043703566922765, w: 0.06231414697277637}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

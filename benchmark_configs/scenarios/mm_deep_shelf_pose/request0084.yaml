@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 2.359589, y: 0.175334, z: 1.058925}
+            - position: {x: 2.471257, y: 0.447146, z: 1.056678}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: 0.7054985030373385, y: 0.046963757002485555, z: 0.6942775240367446, w: 0.1343316320071095}
+        orientation: {x: -0.6997333946095292, y: 0.10181493294318443, z: -0.6921411816137659, w: 0.14473244491923526}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

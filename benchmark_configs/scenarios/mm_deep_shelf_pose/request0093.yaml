@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 2.085201, y: 0.295666, z: 0.649336}
+            - position: {x: 2.085199, y: 0.295668, z: 0.649333}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: -0.7071029362554376, y: 0.002197410000793804, z: -0.692734013250247, w: 0.1418456760512411}
+        orientation: {x: -0.7071018639940722, y: 0.0021978859999815747, z: -0.6927352499941927, w: 0.14184497399881088}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 2.037475, y: -1.071729, z: 1.093937}
+            - position: {x: 2.091138, y: -0.689924, z: 1.144561}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: -0.6582817182812052, y: 0.2581956871102962, z: -0.6929436172960121, w: 0.1408165820601541}
+        orientation: {x: -0.6264399219864265, y: 0.32797353799289364, z: -0.6753682329853664, w: 0.20948539899546095}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

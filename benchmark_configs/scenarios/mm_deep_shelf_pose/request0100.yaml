@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 2.335718, y: -0.326097, z: 0.745077}
+            - position: {x: 2.335717, y: -0.326094, z: 0.745084}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: -0.7070550289264762, y: 0.008196376999147692, z: -0.6929576059279422, w: 0.14076846898536208}
+        orientation: {x: -0.7070560333739165, y: 0.008194837004333724, z: -0.6929561033664601, w: 0.1407709100744447}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

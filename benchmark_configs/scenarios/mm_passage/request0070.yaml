@@ -7,47 +7,47 @@ goal_constraints:
   - name: ""
     joint_constraints:
       - joint_name: base_x
-        position: 1.022997
+        position: 0.945543
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_y
-        position: -0.49279
+        position: -0.411073
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_theta
-        position: -0.29349
+        position: -0.057701
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: shoulder_pan_joint
-        position: 3.508927
+        position: 3.167137
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: shoulder_lift_joint
-        position: -1.438051
+        position: -1.338331
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: elbow_joint
-        position: 1.209573
+        position: 1.089892
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_1_joint
-        position: -1.342319
+        position: -1.322359
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_2_joint
-        position: -1.570795
+        position: -1.570796
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_3_joint
-        position: -0.337156
+        position: -0.443156
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0

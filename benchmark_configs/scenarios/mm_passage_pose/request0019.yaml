@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 1.870676, y: -1.125182, z: 0.920306}
+            - position: {x: 1.870676, y: -1.125181, z: 0.920309}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: -0.9971766281490894, y: -0.07509175901122708, z: -9.570000001430824e-07, w: 9.470000001415874e-07}
+        orientation: {x: 0.9971765905761271, y: 0.07509225796808029, z: 4.579999998053165e-07, w: 1.299999999447405e-07}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

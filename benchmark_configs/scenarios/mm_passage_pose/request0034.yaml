@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 1.978887, y: 0.654152, z: 1.017839}
+            - position: {x: 1.97889, y: 0.654155, z: 1.017844}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: 0.8805175001492245, y: -0.47401364108033284, z: 1.5400000002609894e-07, w: 8.380000001420189e-07}
+        orientation: {x: -0.8805172628314863, y: 0.47401408190928307, z: 2.708999999481551e-06, w: 3.289999999370359e-07}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

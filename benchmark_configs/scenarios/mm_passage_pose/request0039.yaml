@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 2.424243, y: 0.616537, z: 0.97588}
+            - position: {x: 2.424245, y: 0.616541, z: 0.975884}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: -0.9638028997752975, y: 0.2666157729378408, z: -1.716999999599696e-06, w: 1.5929999996286055e-06}
+        orientation: {x: -0.9638031663991926, y: 0.2666148091104278, z: -1.370000000567433e-06, w: 1.5300000006337027e-07}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 2.016384, y: -0.295419, z: 0.899969}
+            - position: {x: 1.971515, y: -0.444888, z: 0.898353}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: -0.8120426961661114, y: -0.5835980291193807, z: -3.0020000006140885e-06, w: 1.495000000305817e-06}
+        orientation: {x: -0.880508730624504, y: 0.4740299307978483, z: -1.0159999995667233e-06, w: 8.829999996234415e-07}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 1.899349, y: -0.561506, z: 0.936642}
+            - position: {x: 1.89935, y: -0.561507, z: 0.936646}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: -0.8884407680933987, y: 0.45899128704825215, z: -1.2980000001364542e-06, w: 1.3100000001377157e-06}
+        orientation: {x: -0.8884407680948857, y: 0.4589912870490204, z: 2.3000000002456406e-07, w: 2.1000000002242804e-08}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

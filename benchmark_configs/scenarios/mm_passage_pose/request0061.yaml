@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 1.724635, y: -0.250174, z: 0.965771}
+            - position: {x: 1.724634, y: -0.250174, z: 0.965772}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: -0.9421257055954483, y: -0.33525983185603836, z: -1.4199999993902475e-07, w: 3.459999998514265e-07}
+        orientation: {x: -0.9421257055951723, y: -0.33525983185594016, z: -7.049999996970643e-07, w: 4.779999997946053e-07}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

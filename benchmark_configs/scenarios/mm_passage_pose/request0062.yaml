@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 2.51672, y: 0.101378, z: 0.906192}
+            - position: {x: 2.516721, y: 0.101379, z: 0.9062}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: -0.8100027688972157, y: 0.5864260519255862, z: -9.129999998841459e-07, w: 9.899999998743751e-07}
+        orientation: {x: 0.8100027688977613, y: -0.5864260519259812, z: -6.099999999230057e-07, w: 3.069999999612504e-07}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 1.765725, y: -0.263218, z: 1.096913}
+            - position: {x: 1.765725, y: -0.263216, z: 1.096909}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: -0.8365185490574192, y: 0.5479386070376109, z: 1.3600000000933512e-07, w: 7.310000000501763e-07}
+        orientation: {x: -0.8365182751975636, y: 0.5479390251294088, z: -6.290000001485533e-07, w: 5.750000001357999e-07}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

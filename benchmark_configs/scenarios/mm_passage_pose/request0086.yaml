@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 1.815372, y: 0.299413, z: 0.95199}
+            - position: {x: 1.815376, y: 0.299419, z: 0.951994}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: 0.9986824434609713, y: -0.05131644102368662, z: 1.5600000007200643e-06, w: 1.0260000004735806e-06}
+        orientation: {x: -0.9986824947967015, y: 0.05131544198955389, z: 2.2999999995317964e-07, w: 1.7999999996335797e-08}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

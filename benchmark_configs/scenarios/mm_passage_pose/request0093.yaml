@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 2.165106, y: -0.727598, z: 1.053264}
+            - position: {x: 2.165103, y: -0.727597, z: 1.053256}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: -0.9488103651670823, y: 0.31584630905561945, z: 2.7180000004786304e-06, w: 2.5000000004402416e-07}
+        orientation: {x: -0.9488102073607576, y: 0.3158467831200916, z: -7.020000002669152e-07, w: 4.830000001836468e-07}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,42 +2,42 @@ group_name: mobile_manipulator
 start_state:
   joint_state:
     name: [base_x, base_y, base_theta, shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint]
-    position: [1.026605, -0.661459, 2.611174, 2.675007, -1.438355, 1.398329, -1.530772, -1.570796, 1.164054]
+    position: [1.270012, -0.359749, 2.811652, 2.87281, -1.196357, 0.848546, -1.222987, -1.570797, 1.425163]
 goal_constraints:
   - name: ""
     joint_constraints:
       - joint_name: base_x
-        position: -0.356084
+        position: -1.151245
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_y
-        position: -0.617631
+        position: 0.170254
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_theta
-        position: 0.747935
+        position: 0.234019
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: shoulder_pan_joint
-        position: 3.762949
+        position: 2.986913
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: shoulder_lift_joint
-        position: -1.308052
+        position: -1.392626
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: elbow_joint
-        position: 1.347007
+        position: 1.149308
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_1_joint
-        position: -1.609752
+        position: -1.327477
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
@@ -47,7 +47,7 @@ goal_constraints:
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_3_joint
-        position: -1.664875
+        position: -0.111911
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0

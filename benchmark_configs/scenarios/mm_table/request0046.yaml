@@ -2,52 +2,52 @@ group_name: mobile_manipulator
 start_state:
   joint_state:
     name: [base_x, base_y, base_theta, shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint]
-    position: [-1.317439, -0.420617, 0.01045, 3.217348, -1.406376, 1.424308, -1.588731, -1.570796, -0.185454]
+    position: [-1.270377, -0.404562, 0.087628, 3.513837, -1.334739, 1.381087, -1.617145, -1.570796, -0.733025]
 goal_constraints:
   - name: ""
     joint_constraints:
       - joint_name: base_x
-        position: 1.518599
+        position: 0.683139
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_y
-        position: 0.457002
+        position: 0.96652
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_theta
-        position: -3.044534
+        position: -2.658897
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: shoulder_pan_joint
-        position: 2.949742
+        position: 4.117957
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: shoulder_lift_joint
-        position: -1.397047
+        position: -1.303947
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: elbow_joint
-        position: 1.418658
+        position: 1.132024
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_1_joint
-        position: -1.592412
+        position: -1.39888
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_2_joint
-        position: -1.570796
+        position: -1.570794
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_3_joint
-        position: 0.105896
+        position: -2.054459
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0

@@ -2,42 +2,42 @@ group_name: mobile_manipulator
 start_state:
   joint_state:
     name: [base_x, base_y, base_theta, shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint]
-    position: [0.507001, 0.492905, -2.238179, 2.473812, -1.435159, 1.36517, -1.500813, -1.570795, 2.218918]
+    position: [0.574879, 0.706111, -2.151098, 2.814272, -1.429562, 1.401786, -1.543023, -1.570796, 0.90911]
 goal_constraints:
   - name: ""
     joint_constraints:
       - joint_name: base_x
-        position: 0.029703
+        position: 0.681454
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_y
-        position: -1.089634
+        position: -1.095451
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_theta
-        position: 1.265197
+        position: 1.616985
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: shoulder_pan_joint
-        position: 2.654086
+        position: 2.937202
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: shoulder_lift_joint
-        position: -1.363108
+        position: -1.312001
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: elbow_joint
-        position: 1.379011
+        position: 1.460687
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_1_joint
-        position: -1.586704
+        position: -1.719484
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
@@ -47,7 +47,7 @@ goal_constraints:
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_3_joint
-        position: 0.737636
+        position: 0.261564
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0

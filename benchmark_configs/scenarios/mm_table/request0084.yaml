@@ -2,52 +2,52 @@ group_name: mobile_manipulator
 start_state:
   joint_state:
     name: [base_x, base_y, base_theta, shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint]
-    position: [0.397548, 0.779216, -1.980522, 2.764058, -1.04337, 0.954867, -1.482296, -1.570796, 1.435539]
+    position: [-0.114335, 0.417596, -0.935546, 3.200654, -1.345916, 1.213618, -1.438501, -1.570795, -1.655634]
 goal_constraints:
   - name: ""
     joint_constraints:
       - joint_name: base_x
-        position: 0.433681
+        position: -0.280379
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_y
-        position: -1.402776
+        position: -1.427528
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_theta
-        position: 1.508742
+        position: 1.781539
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: shoulder_pan_joint
-        position: 2.833335
+        position: 3.113338
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: shoulder_lift_joint
-        position: -1.453827
+        position: -1.338737
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: elbow_joint
-        position: 1.341337
+        position: 1.412208
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_1_joint
-        position: -1.458308
+        position: -1.64428
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_2_joint
-        position: -1.570796
+        position: -1.570795
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_3_joint
-        position: 0.421337
+        position: -0.330659
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0

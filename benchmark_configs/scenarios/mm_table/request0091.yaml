@@ -2,52 +2,52 @@ group_name: mobile_manipulator
 start_state:
   joint_state:
     name: [base_x, base_y, base_theta, shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint]
-    position: [1.018191, -0.562636, 2.893887, 2.760585, -1.323384, 1.443567, -1.69098, -1.570796, 0.903095]
+    position: [0.188448, -0.991638, 1.97079, 2.843238, -1.600529, 1.652448, -1.622712, -1.570798, -0.347373]
 goal_constraints:
   - name: ""
     joint_constraints:
       - joint_name: base_x
-        position: -0.927846
+        position: 1.003365
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_y
-        position: -0.794964
+        position: 0.420609
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_theta
-        position: 0.386497
+        position: -2.261846
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: shoulder_pan_joint
-        position: 3.916671
+        position: 2.562047
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: shoulder_lift_joint
-        position: -1.346461
+        position: -1.473521
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: elbow_joint
-        position: 1.567002
+        position: 1.30937
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_1_joint
-        position: -1.791345
+        position: -1.406649
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_2_joint
-        position: -1.570797
+        position: -1.570796
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_3_joint
-        position: -1.466993
+        position: 1.151325
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0

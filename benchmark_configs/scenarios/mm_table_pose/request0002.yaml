@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: -0.65197, y: -0.044821, z: 0.945178}
+            - position: {x: 0.641841, y: -0.061382, z: 1.034215}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: -0.9999332765063321, y: 0.011551732994296899, z: -3.649999998197992e-07, w: 8.099999996001022e-08}
+        orientation: {x: -0.7855776699901442, y: -0.618763059992237, z: 1.3109999999835523e-06, w: 4.24999999994668e-07}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.240389, y: 0.399595, z: 0.87761}
+            - position: {x: 0.102587, y: 0.383517, z: 0.989139}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: -0.9426301548874713, y: -0.3338388699601472, z: -4.7499999994329575e-07, w: 5.729999999315968e-07}
+        orientation: {x: 0.8059782185893762, y: 0.5919451926984203, z: -8.459999995689864e-07, w: 1.0099999994854328e-07}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

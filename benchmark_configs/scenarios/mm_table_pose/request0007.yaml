@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.287042, y: -0.280973, z: 0.989904}
+            - position: {x: 0.499125, y: -0.282173, z: 1.069706}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: -0.9408926858540302, y: -0.33870481794745344, z: 1.810999999719042e-06, w: 1.5139999997651186e-06}
+        orientation: {x: -0.7207566960763103, y: -0.6931881310733915, z: 3.520000000372681e-07, w: 1.2600000001334028e-07}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: mobile_manipulator
 start_state:
   joint_state:
     name: [base_x, base_y, base_theta, shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint]
-    position: [0.548284, 0.987304, -2.275799, 3.04416, -1.401566, 1.341589, -1.510823, -1.570799, 1.237367]
+    position: [-0.109154, 0.725278, -0.918783, 3.412169, -1.554056, 1.627824, -1.644565, -1.570798, -1.931431]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: -0.136682, y: -0.127732, z: 0.939584}
+            - position: {x: 0.329082, y: -0.094904, z: 1.020742}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: -0.9771563218317434, y: -0.21252181696340586, z: -3.009999999481708e-07, w: 4.328999999254589e-06}
+        orientation: {x: -0.9037420050922604, y: 0.4280775490437012, z: 8.670000000885096e-07, w: 1.535600000156765e-05}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.215579, y: 0.333948, z: 0.948777}
+            - position: {x: 0.304653, y: 0.343732, z: 1.130791}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: -0.840799462723778, y: 0.5413467128221552, z: 1.999999999342954e-09, w: 2.3099999992411119e-07}
+        orientation: {x: 0.8320886297318231, y: -0.5546426888212421, z: 1.6079999994817517e-06, w: 2.3609999992390645e-06}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: mobile_manipulator
 start_state:
   joint_state:
     name: [base_x, base_y, base_theta, shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint]
-    position: [1.026605, -0.661459, 2.611174, 2.675007, -1.438355, 1.398329, -1.530772, -1.570796, 1.164054]
+    position: [1.270012, -0.359749, 2.811652, 2.87281, -1.196357, 0.848546, -1.222987, -1.570797, 1.425163]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: -0.356567, y: 0.250128, z: 0.929564}
+            - position: {x: -0.384358, y: 0.405926, z: 1.100851}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: -0.7440496630117097, y: -0.6681243140105149, z: -1.7300000000272266e-07, w: 3.32000000005225e-07}
+        orientation: {x: 0.7713904953847855, y: -0.6363620853174305, z: -5.900000002943041e-07, w: 3.4400000017159433e-07}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: -0.670889, y: 0.372834, z: 1.04735}
+            - position: {x: -0.670924, y: 0.372829, z: 1.04735}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: -0.7769425989048968, y: 0.6295714399229361, z: -5.836999999285511e-06, w: 2.488999999695329e-06}
+        orientation: {x: 0.7769457469538025, y: -0.6295675549625656, z: 5.350999999681827e-06, w: 4.7099999997199415e-07}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

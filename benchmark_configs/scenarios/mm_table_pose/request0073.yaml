@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: -0.340013, y: -0.266314, z: 0.903691}
+            - position: {x: -0.335453, y: -0.480496, z: 0.936733}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: -0.9304495596102534, y: 0.36642000084651405, z: -5.959999997503476e-07, w: 6.089999997449022e-07}
+        orientation: {x: 0.7300057177311345, y: 0.6834410377482846, z: 1.15699999957387e-06, w: 2.459999999093967e-07}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

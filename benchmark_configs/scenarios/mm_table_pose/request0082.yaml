@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.354659, y: 0.367652, z: 1.003214}
+            - position: {x: 0.35466, y: 0.367651, z: 1.00321}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: -0.9985400319288982, y: -0.0540167069961537, z: 6.729999999520785e-07, w: 5.229999999627595e-07}
+        orientation: {x: -0.9985400589201635, y: -0.054016207995681235, z: 1.9589999998433715e-06, w: 1.2829999998974201e-06}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: mobile_manipulator
 start_state:
   joint_state:
     name: [base_x, base_y, base_theta, shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint]
-    position: [0.507001, 0.492905, -2.238179, 2.473812, -1.435159, 1.36517, -1.500813, -1.570795, 2.218918]
+    position: [0.574879, 0.706111, -2.151098, 2.814272, -1.429562, 1.401786, -1.543023, -1.570796, 0.90911]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.49013, y: -0.391842, z: 0.950595}
+            - position: {x: 0.642113, y: -0.236634, z: 0.867778}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: -0.7211253830272113, y: 0.6928045770261426, z: 9.900000000373572e-08, w: 2.340000000088299e-06}
+        orientation: {x: -0.9780552999292197, y: 0.2083454589849224, z: 2.059999999850921e-07, w: 8.269999999401514e-07}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: mobile_manipulator
 start_state:
   joint_state:
     name: [base_x, base_y, base_theta, shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint]
-    position: [0.397548, 0.779216, -1.980522, 2.764058, -1.04337, 0.954867, -1.482296, -1.570796, 1.435539]
+    position: [-0.114335, 0.417596, -0.935546, 3.200654, -1.345916, 1.213618, -1.438501, -1.570795, -1.655634]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.546128, y: -0.631927, z: 1.032822}
+            - position: {x: -0.602403, y: -0.642157, z: 0.914473}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: -0.9226789799244094, y: 0.38556905996841223, z: 1.8499999998484386e-07, w: 8.319999999318383e-07}
+        orientation: {x: -0.9672651873582081, y: -0.25376772309397805, z: 1.9300000007147385e-07, w: 6.368000002358267e-06}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

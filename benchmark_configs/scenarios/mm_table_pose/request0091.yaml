@@ -2,7 +2,7 @@ group_name: mobile_manipulator
 start_state:
   joint_state:
     name: [base_x, base_y, base_theta, shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint]
-    position: [1.018191, -0.562636, 2.893887, 2.760585, -1.323384, 1.443567, -1.69098, -1.570796, 0.903095]
+    position: [0.188448, -0.991638, 1.97079, 2.843238, -1.600529, 1.652448, -1.622712, -1.570798, -0.347373]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: -0.763787, y: 0.020988, z: 0.832467}
+            - position: {x: 0.344878, y: 0.034467, z: 1.063354}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: -0.8633696942077964, y: -0.5045718691214407, z: -3.2930000007925616e-06, w: 1.9970000004806396e-06}
+        orientation: {x: 0.9359545267161472, y: 0.3521208938932101, z: -1.8429999994410618e-06, w: 5.399999998362308e-08}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.096178, y: 0.052346, z: 0.882233}
+            - position: {x: 0.096165, y: 0.052346, z: 0.88224}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: 0.7150335969377821, y: 0.6990900909391694, z: 8.089999999296057e-07, w: 4.7599999995858133e-07}
+        orientation: {x: -0.7150297517700914, y: -0.6990940237752153, z: -1.9229999993816842e-06, w: 1.2969999995829665e-06}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -14,25 +14,25 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [1.469, 0.96, 0.04]
+          dimensions: [1.267, 0.796, 0.04]
         - type: box
-          dimensions: [0.05, 0.05, 0.664]
+          dimensions: [0.05, 0.05, 0.757]
         - type: box
-          dimensions: [0.05, 0.05, 0.664]
+          dimensions: [0.05, 0.05, 0.757]
         - type: box
-          dimensions: [0.05, 0.05, 0.664]
+          dimensions: [0.05, 0.05, 0.757]
         - type: box
-          dimensions: [0.05, 0.05, 0.664]
+          dimensions: [0.05, 0.05, 0.757]
       primitive_poses:
-        - position: {x: -0.203, y: 0.128, z: 0.684}
+        - position: {x: -0.01, y: -0.261, z: 0.777}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: -0.888, y: -0.302, z: 0.332}
+        - position: {x: -0.594, y: -0.609, z: 0.379}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.481, y: -0.302, z: 0.332}
+        - position: {x: 0.574, y: -0.609, z: 0.379}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: -0.888, y: 0.558, z: 0.332}
+        - position: {x: -0.594, y: 0.086, z: 0.379}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.481, y: 0.558, z: 0.332}
+        - position: {x: 0.574, y: 0.086, z: 0.379}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,11 +44,11 @@ world:
         position: {x: 0.0, y: 0.0, z: 0.0}
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
-        - type: cylinder
-          dimensions: [0.138, 0.035]
+        - type: box
+          dimensions: [0.091, 0.07, 0.17]
       primitive_poses:
-        - position: {x: -0.492, y: 0.022, z: 0.773}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+        - position: {x: -0.37, y: -0.005, z: 0.882}
+          orientation: {x: 0.0, y: 0.0, z: -0.45199449079634385, w: 0.89202072862112}
       meshes:
         []
       mesh_poses:
@@ -59,11 +59,11 @@ world:
         position: {x: 0.0, y: 0.0, z: 0.0}
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
-        - type: box
-          dimensions: [0.114, 0.109, 0.111]
+        - type: cylinder
+          dimensions: [0.238, 0.039]
       primitive_poses:
-        - position: {x: -0.042, y: -0.216, z: 0.76}
-          orientation: {x: 0.0, y: 0.0, z: -0.45733844717895544, w: 0.8892927216231682}
+        - position: {x: -0.548, y: -0.479, z: 0.916}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
       mesh_poses:
@@ -74,11 +74,11 @@ world:
         position: {x: 0.0, y: 0.0, z: 0.0}
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
-        - type: cylinder
-          dimensions: [0.128, 0.048]
+        - type: box
+          dimensions: [0.114, 0.115, 0.05]
       primitive_poses:
-        - position: {x: -0.186, y: -0.042, z: 0.768}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+        - position: {x: 0.433, y: -0.562, z: 0.822}
+          orientation: {x: 0.0, y: 0.0, z: 0.4004427711888383, w: 0.9163217704510811}
       meshes:
         []
       mesh_poses:
@@ -89,11 +89,11 @@ world:
         position: {x: 0.0, y: 0.0, z: 0.0}
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
-        - type: box
-          dimensions: [0.092, 0.059, 0.145]
+        - type: cylinder
+          dimensions: [0.136, 0.036]
       primitive_poses:
-        - position: {x: -0.379, y: -0.206, z: 0.777}
-          orientation: {x: 0.0, y: 0.0, z: 0.6059821868087304, w: 0.795478214202318}
+        - position: {x: 0.091, y: -0.126, z: 0.865}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
       mesh_poses:
@@ -105,9 +105,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.088, 0.039]
+          dimensions: [0.089, 0.05]
       primitive_poses:
-        - position: {x: -0.075, y: 0.295, z: 0.748}
+        - position: {x: -0.328, y: 0.045, z: 0.842}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -120,9 +120,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.232, 0.044]
+          dimensions: [0.134, 0.034]
       primitive_poses:
-        - position: {x: 0.401, y: 0.069, z: 0.82}
+        - position: {x: -0.066, y: -0.435, z: 0.864}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -134,11 +134,11 @@ world:
         position: {x: 0.0, y: 0.0, z: 0.0}
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
-        - type: cylinder
-          dimensions: [0.145, 0.026]
+        - type: box
+          dimensions: [0.072, 0.085, 0.108]
       primitive_poses:
-        - position: {x: -0.356, y: 0.422, z: 0.777}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+        - position: {x: 0.058, y: -0.41, z: 0.851}
+          orientation: {x: 0.0, y: 0.0, z: -0.33631385120421625, w: 0.941749963359802}
       meshes:
         []
       mesh_poses:
@@ -149,10 +149,25 @@ world:
         position: {x: 0.0, y: 0.0, z: 0.0}
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
-        - type: cylinder
-          dimensions: [0.061, 0.029]
+        - type: box
+          dimensions: [0.092, 0.096, 0.13]
       primitive_poses:
-        - position: {x: 0.278, y: -0.178, z: 0.734}
+        - position: {x: -0.272, y: -0.039, z: 0.862}
+          orientation: {x: 0.0, y: 0.0, z: 0.45644892593634323, w: 0.8897496153478004}
+      meshes:
+        []
+      mesh_poses:
+        []
+    - id: clutter_8
+      header: {frame_id: odom}
+      pose:
+        position: {x: 0.0, y: 0.0, z: 0.0}
+        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+      primitives:
+        - type: cylinder
+          dimensions: [0.249, 0.047]
+      primitive_poses:
+        - position: {x: -0.399, y: -0.474, z: 0.922}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

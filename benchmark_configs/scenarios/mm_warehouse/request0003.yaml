@@ -2,42 +2,42 @@ group_name: mobile_manipulator
 start_state:
   joint_state:
     name: [base_x, base_y, base_theta, shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint]
-    position: [-1.391087, 0.019196, -1.199522, 3.166821, -0.472299, 0.462108, -3.131406, -1.832761, -1.904018]
+    position: [-0.627009, -0.046526, -1.442339, 3.243944, -0.870913, 1.055938, -3.326636, -1.800995, -1.947836]
 goal_constraints:
   - name: ""
     joint_constraints:
       - joint_name: base_x
-        position: 2.720387
+        position: 2.236419
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_y
-        position: -0.524946
+        position: -0.729169
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_theta
-        position: 0.602964
+        position: 0.385325
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: shoulder_pan_joint
-        position: 3.887213
+        position: 3.555424
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: shoulder_lift_joint
-        position: -1.316502
+        position: -1.284684
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: elbow_joint
-        position: 1.304794
+        position: 1.362055
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_1_joint
-        position: -1.55909
+        position: -1.648169
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
@@ -47,7 +47,7 @@ goal_constraints:
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_3_joint
-        position: -1.546798
+        position: -1.247436
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0

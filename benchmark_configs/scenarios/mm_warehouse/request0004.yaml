@@ -2,52 +2,52 @@ group_name: mobile_manipulator
 start_state:
   joint_state:
     name: [base_x, base_y, base_theta, shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint]
-    position: [0.035965, 0.382708, 1.709986, 3.298286, -1.364677, 1.109152, -2.88607, -1.779095, -0.892283]
+    position: [-0.128518, 0.466761, 1.794071, 2.967972, -1.624212, 1.390562, -2.907964, -1.532904, -0.892283]
 goal_constraints:
   - name: ""
     joint_constraints:
       - joint_name: base_x
-        position: 1.765096
+        position: 1.698048
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_y
-        position: -0.391585
+        position: -0.000175
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_theta
-        position: -0.107601
+        position: -0.159543
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: shoulder_pan_joint
-        position: 3.040836
+        position: 3.255699
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: shoulder_lift_joint
-        position: -1.102226
+        position: -1.388494
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: elbow_joint
-        position: 0.828338
+        position: 1.38765
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_1_joint
-        position: -1.296917
+        position: -1.569955
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_2_joint
-        position: -1.570791
+        position: -1.570796
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_3_joint
-        position: -0.562916
+        position: -0.047676
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0

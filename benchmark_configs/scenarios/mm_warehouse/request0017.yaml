@@ -2,52 +2,52 @@ group_name: mobile_manipulator
 start_state:
   joint_state:
     name: [base_x, base_y, base_theta, shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint]
-    position: [-0.521422, 0.308457, 2.005937, 3.298968, -0.976353, 1.180968, -3.346291, -2.288723, -0.855638]
+    position: [-0.759218, 0.03735, 1.932745, 3.025212, -0.803026, 0.889554, -3.228125, -1.941604, -0.855599]
 goal_constraints:
   - name: ""
     joint_constraints:
       - joint_name: base_x
-        position: -1.470874
+        position: 0.049477
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_y
-        position: -0.045805
+        position: -0.190017
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_theta
-        position: -1.51713
+        position: -1.090207
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: shoulder_pan_joint
-        position: 2.977372
+        position: 3.158186
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: shoulder_lift_joint
-        position: -1.12083
+        position: -0.919624
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: elbow_joint
-        position: 0.799786
+        position: 1.096768
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_1_joint
-        position: -2.82055
+        position: -3.318837
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_2_joint
-        position: -1.614139
+        position: -1.931333
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_3_joint
-        position: -1.59533
+        position: -1.843813
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0

@@ -2,52 +2,52 @@ group_name: mobile_manipulator
 start_state:
   joint_state:
     name: [base_x, base_y, base_theta, shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint]
-    position: [0.582057, -0.236902, -1.499852, 3.414479, -0.948914, 1.193353, -3.386043, -1.696233, -0.91687]
+    position: [-1.469546, -0.398361, -1.10888, 3.398864, -0.582688, 1.196279, -3.755196, -2.327503, -1.042333]
 goal_constraints:
   - name: ""
     joint_constraints:
       - joint_name: base_x
-        position: 2.888691
+        position: 3.278923
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_y
-        position: -0.706659
+        position: -0.727032
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_theta
-        position: 0.59035
+        position: 0.356817
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: shoulder_pan_joint
-        position: 3.658428
+        position: 3.990604
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: shoulder_lift_joint
-        position: -1.429894
+        position: -1.356294
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: elbow_joint
-        position: 1.282516
+        position: 1.114221
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_1_joint
-        position: -1.423422
+        position: -1.328724
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_2_joint
-        position: -1.570796
+        position: -1.570797
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_3_joint
-        position: -1.514736
+        position: -1.580629
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0

@@ -2,52 +2,52 @@ group_name: mobile_manipulator
 start_state:
   joint_state:
     name: [base_x, base_y, base_theta, shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint]
-    position: [1.26292, 0.158753, 1.890433, 3.312927, -0.433762, 1.169432, -3.877264, -1.830068, -0.822509]
+    position: [1.435894, 0.08732, 1.732559, 3.47001, -0.466503, 1.123343, -3.798443, -2.034037, -1.095615]
 goal_constraints:
   - name: ""
     joint_constraints:
       - joint_name: base_x
-        position: -1.343735
+        position: 0.160051
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_y
-        position: -0.032168
+        position: -0.33339
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_theta
-        position: -1.263497
+        position: -1.416484
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: shoulder_pan_joint
-        position: 2.990358
+        position: 3.643468
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: shoulder_lift_joint
-        position: -1.078476
+        position: -0.934199
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: elbow_joint
-        position: 0.868972
+        position: 1.266073
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_1_joint
-        position: -2.93209
+        position: -3.473475
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_2_joint
-        position: -1.867283
+        position: -2.219238
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_3_joint
-        position: -1.836819
+        position: -2.255354
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0

@@ -2,52 +2,52 @@ group_name: mobile_manipulator
 start_state:
   joint_state:
     name: [base_x, base_y, base_theta, shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint]
-    position: [-0.020656, -0.35119, -1.346871, 3.375981, -1.386434, 1.118611, -2.873795, -2.215515, -1.007653]
+    position: [0.062724, -0.13668, -1.100132, 3.046387, -1.033023, 1.237739, -3.346331, -2.067075, -2.289761]
 goal_constraints:
   - name: ""
     joint_constraints:
       - joint_name: base_x
-        position: 1.663977
+        position: 1.462572
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_y
-        position: -0.232437
+        position: -0.203556
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_theta
-        position: -0.309888
+        position: 0.249052
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: shoulder_pan_joint
-        position: 3.523449
+        position: 2.793963
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: shoulder_lift_joint
-        position: -1.444451
+        position: -1.055713
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: elbow_joint
-        position: 1.253018
+        position: 1.028508
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_1_joint
-        position: -1.379362
+        position: -1.543633
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_2_joint
-        position: -1.570797
+        position: -1.570796
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_3_joint
-        position: -0.280804
+        position: -0.184427
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0

@@ -7,47 +7,47 @@ goal_constraints:
   - name: ""
     joint_constraints:
       - joint_name: base_x
-        position: 1.757448
+        position: 1.705535
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_y
-        position: -0.181308
+        position: -0.299906
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_theta
-        position: 0.076543
+        position: -0.001307
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: shoulder_pan_joint
-        position: 3.030995
+        position: 3.242794
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: shoulder_lift_joint
-        position: -1.33682
+        position: -1.20166
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: elbow_joint
-        position: 1.369093
+        position: 1.190906
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_1_joint
-        position: -1.603073
+        position: -1.56004
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_2_joint
-        position: -1.570796
+        position: -1.570794
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_3_joint
-        position: -0.107948
+        position: 0.025999
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0

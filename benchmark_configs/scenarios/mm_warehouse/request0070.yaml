@@ -2,52 +2,52 @@ group_name: mobile_manipulator
 start_state:
   joint_state:
     name: [base_x, base_y, base_theta, shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint]
-    position: [0.17474, -0.07298, 1.706069, 3.049153, -0.422369, 0.958526, -3.677753, -1.704234, -2.225068]
+    position: [-0.854261, 0.152782, 1.807848, 3.307414, -0.600941, 1.197056, -3.737709, -1.778456, -0.803279]
 goal_constraints:
   - name: ""
     joint_constraints:
       - joint_name: base_x
-        position: 2.407702
+        position: 2.066168
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_y
-        position: -1.086994
+        position: -1.077239
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_theta
-        position: 0.444094
+        position: 0.216423
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: shoulder_pan_joint
-        position: 3.613453
+        position: 3.711171
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: shoulder_lift_joint
-        position: -1.098363
+        position: -1.404134
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: elbow_joint
-        position: 1.177045
+        position: 1.475115
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_1_joint
-        position: -1.649489
+        position: -1.641791
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_2_joint
-        position: -1.570763
+        position: -1.570795
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_3_joint
-        position: -1.116697
+        position: -0.908617
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0

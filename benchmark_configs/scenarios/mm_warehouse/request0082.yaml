@@ -2,52 +2,52 @@ group_name: mobile_manipulator
 start_state:
   joint_state:
     name: [base_x, base_y, base_theta, shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint]
-    position: [-1.32351, -0.299403, -1.542473, 3.016322, -1.534175, 1.412655, -3.02009, -1.510222, -1.302815]
+    position: [0.262235, -0.2253, -1.651372, 3.23896, -1.385548, 1.241336, -2.997382, -1.807378, -1.301484]
 goal_constraints:
   - name: ""
     joint_constraints:
       - joint_name: base_x
-        position: 2.595211
+        position: 1.609373
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_y
-        position: 1.178479
+        position: -0.220954
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_theta
-        position: -0.877454
+        position: -0.169885
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: shoulder_pan_joint
-        position: 2.541342
+        position: 3.769687
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: shoulder_lift_joint
-        position: -1.165358
+        position: -1.327147
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: elbow_joint
-        position: 1.082819
+        position: 1.234963
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_1_joint
-        position: -1.488258
+        position: -1.478615
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_2_joint
-        position: -1.570796
+        position: -1.570795
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: wrist_3_joint
-        position: 2.179489
+        position: -1.009313
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0

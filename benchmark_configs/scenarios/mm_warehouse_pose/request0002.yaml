@@ -2,7 +2,7 @@ group_name: mobile_manipulator
 start_state:
   joint_state:
     name: [base_x, base_y, base_theta, shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint]
-    position: [-1.35344, -0.330811, -1.660782, 2.989789, -1.47689, 1.215633, -2.880336, -1.294812, -2.153844]
+    position: [-0.064928, -0.330566, -1.503188, 2.85007, -1.19111, 0.631176, -2.581692, -1.234215, -1.064272]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 2.896214, y: -0.101133, z: 1.037623}
+            - position: {x: 2.813332, y: 0.124584, z: 0.983311}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: -0.9771496311081663, y: 0.21255257802352867, z: -5.890000000651998e-07, w: 6.160000000681886e-07}
+        orientation: {x: -0.740054114912225, y: -0.6725473269202317, z: -6.464999999233211e-06, w: 3.483999999586776e-06}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

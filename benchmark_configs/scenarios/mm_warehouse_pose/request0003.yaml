@@ -2,7 +2,7 @@ group_name: mobile_manipulator
 start_state:
   joint_state:
     name: [base_x, base_y, base_theta, shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint]
-    position: [-1.391087, 0.019196, -1.199522, 3.166821, -0.472299, 0.462108, -3.131406, -1.832761, -1.904018]
+    position: [-0.627009, -0.046526, -1.442339, 3.243944, -0.870913, 1.055938, -3.326636, -1.800995, -1.947836]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 2.736855, y: 0.338139, z: 0.959838}
+            - position: {x: 2.713101, y: 0.010559, z: 0.903766}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: -0.7885842731826167, y: -0.6149266981424019, z: -5.44000000125977e-07, w: 6.57000000152145e-07}
+        orientation: {x: -0.971835477178879, y: -0.2356603600433764, z: -6.210000001143031e-07, w: 5.840000001074929e-07}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

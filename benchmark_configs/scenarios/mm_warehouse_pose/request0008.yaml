@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 2.570133, y: -0.461268, z: 1.088281}
+            - position: {x: 2.72884, y: -0.456975, z: 1.00876}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: 0.9420480677181929, y: 0.3354779248996442, z: -3.047999999088212e-06, w: 2.0389999993900476e-06}
+        orientation: {x: -0.911782920740302, y: -0.41067250388303045, z: -6.399999998177124e-07, w: 5.629999998396439e-07}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: -0.126725, y: -1.102431, z: 0.827898}
+            - position: {x: -1.259265, y: -1.01307, z: 0.908985}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: 0.4802577620295845, y: -0.5189877830319704, z: 0.5295364010326201, w: 0.46861003302886695}
+        orientation: {x: 0.6467316361450843, y: -0.2858959930641364, z: 0.4235894210950258, w: 0.5661922591270165}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

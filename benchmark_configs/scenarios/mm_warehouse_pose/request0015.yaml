@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 2.408698, y: -0.387528, z: 1.074686}
+            - position: {x: 2.334066, y: -0.234952, z: 0.979802}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: -0.9883890011307452, y: 0.1519446690200994, z: -2.7700000003664186e-07, w: 2.520000000333348e-07}
+        orientation: {x: 0.7150927750653944, y: 0.6990295580639254, z: 8.00000000073159e-08, w: 1.4900000001362585e-06}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

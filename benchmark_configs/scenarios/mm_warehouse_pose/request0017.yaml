@@ -2,7 +2,7 @@ group_name: mobile_manipulator
 start_state:
   joint_state:
     name: [base_x, base_y, base_theta, shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint]
-    position: [-0.521422, 0.308457, 2.005937, 3.298968, -0.976353, 1.180968, -3.346291, -2.288723, -0.855638]
+    position: [-0.759218, 0.03735, 1.932745, 3.025212, -0.803026, 0.889554, -3.228125, -1.941604, -0.855599]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: -1.404891, y: -0.984086, z: 1.32862}
+            - position: {x: 0.663874, y: -1.043307, z: 0.983168}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: 0.46663582015092575, y: -0.5312723771718314, z: 0.4534632791466653, w: 0.5425603441754823}
+        orientation: {x: 0.5912140417932292, y: -0.3878388958643575, z: 0.46480313483744, w: 0.5329211888136165}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: -0.597806, y: 1.105121, z: 1.339049}
+            - position: {x: -1.39496, y: 1.092732, z: 1.068759}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: -0.6464627931040142, y: -0.2865068600460982, z: -0.39128184906295627, w: 0.5889806370947656}
+        orientation: {x: -0.21773545108182404, y: -0.672740441252813, z: -0.6198582872329401, w: 0.340275294127874}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: -1.411677, y: -1.13662, z: 0.569858}
+            - position: {x: -1.375738, y: -1.103369, z: 0.640441}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: 0.3856098339604992, y: -0.5927074869392847, z: 0.6211865979363674, w: 0.3378314689653935}
+        orientation: {x: 0.357048138889016, y: -0.6103404038102833, z: 0.5334164258341941, w: 0.4641854528557137}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

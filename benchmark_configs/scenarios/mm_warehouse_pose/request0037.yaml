@@ -2,7 +2,7 @@ group_name: mobile_manipulator
 start_state:
   joint_state:
     name: [base_x, base_y, base_theta, shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint]
-    position: [0.008363, 0.144818, 1.670105, 3.119934, -1.323078, 1.105034, -2.923607, -1.484565, -2.00551]
+    position: [0.044198, 0.03806, 1.915645, 2.923308, -1.011652, 1.244066, -3.374013, -1.575036, -2.05295]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 2.817522, y: -0.295668, z: 0.896961}
+            - position: {x: 2.558818, y: -0.078741, z: 0.944251}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: -0.7282276901927229, y: 0.6853352691813716, z: 5.215000001380132e-06, w: 5.047000001335671e-06}
+        orientation: {x: -0.947076364920157, y: 0.3210083469729375, z: -1.348499999886315e-05, w: 1.2159999998974854e-06}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: -0.329545, y: -1.216169, z: 0.825308}
+            - position: {x: -0.930499, y: -1.219892, z: 1.240373}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: 0.3291150729258407, y: -0.6258125938589861, z: 0.542814482877688, w: 0.45320448289787973}
+        orientation: {x: 0.4685559371786835, y: -0.5295825242019561, z: 0.5095768621943267, w: 0.49023372518695035}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

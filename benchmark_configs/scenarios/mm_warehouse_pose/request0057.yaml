@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 2.732402, y: 0.273348, z: 0.982931}
+            - position: {x: 2.958897, y: 0.065776, z: 0.870021}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: -0.8537015291211179, y: -0.5207626130738826, z: -4.580000000649782e-07, w: 7.190000001020074e-07}
+        orientation: {x: 0.9909342747578633, y: 0.13434754596717194, z: -1.6369999995999958e-06, w: 1.6299999996017065e-07}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -22,7 +22,7 @@ goal_constraints:
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: 0.369662118127219, y: -0.6027836142074477, z: 0.6138297182112491, w: 0.3510198141208033}
+        orientation: {x: 0.3696614669402886, y: -0.6027837319026325, z: 0.613830583900848, w: 0.35101878394329994}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 2.59605, y: -0.035626, z: 0.937713}
+            - position: {x: 2.596054, y: -0.035628, z: 0.937724}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: -0.7327435156542885, y: 0.6805049156789349, z: -1.2799999993960907e-06, w: 1.3269999993739158e-06}
+        orientation: {x: 0.7327441960531639, y: -0.6805041830493737, z: -1.6420000001191345e-06, w: 1.0400000000754568e-07}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.348044, y: -1.211107, z: 1.442683}
+            - position: {x: 0.595829, y: -1.097253, z: 1.408411}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: 0.3229616339588875, y: -0.6290353749199248, z: 0.5369304819316496, w: 0.46012600194142667}
+        orientation: {x: 0.6546191888103273, y: -0.26730620992254933, z: 0.36569843489404064, w: 0.6052154678246419}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: mobile_manipulator
 start_state:
   joint_state:
     name: [base_x, base_y, base_theta, shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint]
-    position: [0.735275, 0.343682, 1.52315, 3.473822, -1.216634, 1.577069, -3.502058, -1.923344, -2.182304]
+    position: [-0.862929, 0.423556, 1.891454, 3.256642, -1.332124, 1.561857, -3.371329, -2.018416, -0.954211]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: -0.795735, y: -1.153092, z: 1.052162}
+            - position: {x: -1.476827, y: -1.046279, z: 1.404798}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: 0.32352708597513735, y: -0.6287516689516812, z: 0.6445176409504696, w: 0.2908583399776479}
+        orientation: {x: 0.3769100772353506, y: -0.5982801263735786, z: 0.5715580813568929, w: 0.41631844025995796}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 2.928226, y: -0.045525, z: 0.963022}
+            - position: {x: 2.751357, y: -0.212925, z: 1.074175}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: -0.999373627321552, y: 0.035388600011386405, z: -1.7320000005572773e-06, w: 6.310000002030265e-07}
+        orientation: {x: 0.9809520253712563, y: -0.19425015807351695, z: -2.771000001048727e-06, w: 8.75000000331157e-07}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: mobile_manipulator
 start_state:
   joint_state:
     name: [base_x, base_y, base_theta, shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint]
-    position: [-1.32351, -0.299403, -1.542473, 3.016322, -1.534175, 1.412655, -3.02009, -1.510222, -1.302815]
+    position: [0.262235, -0.2253, -1.651372, 3.23896, -1.385548, 1.241336, -2.997382, -1.807378, -1.301484]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 2.855161, y: 0.267583, z: 0.9703}
+            - position: {x: 2.282806, y: 0.305378, z: 1.007367}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: 0.8640190410872769, y: 0.5034591310508557, z: 7.000000000707089e-09, w: 3.740000000377787e-07}
+        orientation: {x: -0.9986671068250009, y: 0.05161404599095553, z: -8.429999998522788e-07, w: 1.2309999997842884e-06}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: -0.244737, y: -1.028125, z: 0.587209}
+            - position: {x: -0.244738, y: -1.028125, z: 0.58721}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: 0.4943746428142469, y: -0.5055612718100437, z: 0.6036033417732061, w: 0.3683266468616074}
+        orientation: {x: 0.49437479596089096, y: -0.5055609869600061, z: 0.6036043689522501, w: 0.36832514897086255}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

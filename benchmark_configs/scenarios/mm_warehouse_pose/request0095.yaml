@@ -2,7 +2,7 @@ group_name: mobile_manipulator
 start_state:
   joint_state:
     name: [base_x, base_y, base_theta, shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint]
-    position: [0.968057, -0.028147, -1.597511, 3.096063, -1.084332, 0.687084, -2.744358, -1.38407, -0.887622]
+    position: [-0.872514, -0.217911, -1.284233, 3.366674, -0.644551, 1.233232, -3.730307, -1.879164, -2.260259]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 2.631868, y: 0.211605, z: 1.029092}
+            - position: {x: 2.764517, y: 0.460547, z: 0.880662}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: -0.9559786022250246, y: 0.29343638506907105, z: -1.924000000452884e-06, w: 1.335000000314241e-06}
+        orientation: {x: 0.9114760367229361, y: 0.4113531748749598, z: 2.399999999270465e-08, w: 3.7299999988661815e-07}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 2.146556, y: -0.411148, z: 1.010018}
+            - position: {x: 2.146555, y: -0.411154, z: 1.010012}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: odom}
         link_name: tool0
-        orientation: {x: -0.998173032745612, y: 0.0604201679846017, z: -1.5499999996049766e-07, w: 3.409999999130949e-07}
+        orientation: {x: -0.9981730025378416, y: 0.060420666972024965, z: -2.3509999989114767e-06, w: 1.3109999993930014e-06}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

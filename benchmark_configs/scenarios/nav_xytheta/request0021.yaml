@@ -7,17 +7,17 @@ goal_constraints:
   - name: ""
     joint_constraints:
       - joint_name: base_x
-        position: 2.727051
+        position: 1.651997
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_y
-        position: -2.250365
+        position: -1.788949
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_theta
-        position: 2.64338
+        position: -0.913641
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0

@@ -7,17 +7,17 @@ goal_constraints:
   - name: ""
     joint_constraints:
       - joint_name: base_x
-        position: 0.395776
+        position: 2.995141
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_y
-        position: -1.516956
+        position: -1.652323
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_theta
-        position: -0.096244
+        position: 1.873543
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0

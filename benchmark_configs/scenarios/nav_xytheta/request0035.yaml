@@ -7,17 +7,17 @@ goal_constraints:
   - name: ""
     joint_constraints:
       - joint_name: base_x
-        position: 1.032806
+        position: 1.372932
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_y
-        position: 1.235877
+        position: 1.950882
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_theta
-        position: -1.01306
+        position: 1.613841
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0

@@ -7,17 +7,17 @@ goal_constraints:
   - name: ""
     joint_constraints:
       - joint_name: base_x
-        position: 2.702568
+        position: 2.183052
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_y
-        position: -2.122401
+        position: -1.856604
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_theta
-        position: -2.250379
+        position: 1.752264
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0

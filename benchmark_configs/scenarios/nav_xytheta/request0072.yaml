@@ -2,22 +2,22 @@ group_name: base
 start_state:
   joint_state:
     name: [base_x, base_y, base_theta, shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint]
-    position: [1.685438, -1.471123, 1.260415, 3.1416, -1.3, 2.8, -1.5, -1.5708, 0.0]
+    position: [0.456397, -1.343707, 1.693307, 3.1416, -1.3, 2.8, -1.5, -1.5708, 0.0]
 goal_constraints:
   - name: ""
     joint_constraints:
       - joint_name: base_x
-        position: -2.883997
+        position: -2.447521
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_y
-        position: -0.391646
+        position: 0.248831
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_theta
-        position: 1.693307
+        position: -3.124471
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0

@@ -7,17 +7,17 @@ goal_constraints:
   - name: ""
     joint_constraints:
       - joint_name: base_x
-        position: 2.538551
+        position: 2.907205
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_y
-        position: 0.610395
+        position: 0.769829
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_theta
-        position: 1.499971
+        position: -0.95644
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0

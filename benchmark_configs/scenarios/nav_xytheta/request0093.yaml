@@ -2,22 +2,22 @@ group_name: base
 start_state:
   joint_state:
     name: [base_x, base_y, base_theta, shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint]
-    position: [1.196386, -1.463481, -2.767878, 3.1416, -1.3, 2.8, -1.5, -1.5708, 0.0]
+    position: [3.059558, -0.975076, -0.109023, 3.1416, -1.3, 2.8, -1.5, -1.5708, 0.0]
 goal_constraints:
   - name: ""
     joint_constraints:
       - joint_name: base_x
-        position: 2.001237
+        position: 2.889
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_y
-        position: 0.3973
+        position: 1.012589
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: base_theta
-        position: 1.651749
+        position: -1.721001
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.483622, y: 0.238, z: 0.162847}
+            - position: {x: 0.499186, y: 0.212414, z: 0.281122}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.7996438809985592, y: 0.6004745319989181, z: 4.899999999991171e-07, w: 1.4149999999974506e-06}
+        orientation: {x: -0.9660452424353639, y: -0.2583729658489856, z: -8.855999994823827e-06, w: 2.8229999983500073e-06}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.4973, y: -0.022752, z: 0.15231}
+            - position: {x: 0.459498, y: 0.072588, z: 0.270328}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.8921522275115279, y: 0.45173488125900846, z: 3.550000002035442e-07, w: 5.000000002866819e-08}
+        orientation: {x: -0.9953256251954333, y: -0.0965758760189628, z: -6.610000001297881e-07, w: 2.3000000004516077e-07}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

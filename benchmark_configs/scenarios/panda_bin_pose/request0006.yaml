@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.663507, y: -0.416173, z: 0.178854}
+            - position: {x: 0.493434, y: -0.36906, z: 0.17996}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.9996545197747048, y: 0.02628385599407633, z: 2.2129999995012495e-06, w: 1.7859999995974837e-06}
+        orientation: {x: -0.800991947133193, y: 0.5986751210995507, z: -2.0510000003410505e-06, w: 8.800000001463308e-08}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.444724, y: 0.283135, z: 0.096885}
+            - position: {x: 0.516317, y: 0.2541, z: 0.107562}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.8334051741062168, y: 0.5526624790704363, z: 7.050000000898517e-07, w: 4.5700000005824424e-07}
+        orientation: {x: -0.999499515981967, y: -0.03163411999942926, z: -1.7179999999690038e-06, w: 8.509999999846462e-07}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.39516, y: -0.056241, z: 0.162663}
+            - position: {x: 0.504171, y: -0.067533, z: 0.172166}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.8951911513735046, y: 0.445682400185954, z: 9.154000003819364e-06, w: 2.4151000010076625e-05}
+        orientation: {x: 0.7384705985760442, y: 0.6742856776128929, z: -1.2159999993018948e-06, w: 1.838999998944231e-06}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

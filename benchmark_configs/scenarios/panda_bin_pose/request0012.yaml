@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.483802, y: 0.243212, z: 0.229507}
+            - position: {x: 0.54111, y: 0.236397, z: 0.32761}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.9675323189414751, y: 0.25274732798471156, z: 2.479999999849987e-07, w: 5.089999999692111e-07}
+        orientation: {x: -0.7238440231060208, y: 0.6899636441010585, z: 3.3700000004936017e-07, w: 5.689000000833264e-06}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

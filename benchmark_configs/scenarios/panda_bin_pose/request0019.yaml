@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.637675, y: 0.148002, z: 0.027701}
+            - position: {x: 0.585607, y: 0.172407, z: 0.013003}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.7978314738397748, y: 0.6028805348789261, z: -2.3719999995236413e-06, w: 3.0209999993933054e-06}
+        orientation: {x: 0.7888592268502227, y: 0.6145739338833135, z: 1.8269999996531155e-06, w: 1.0579999997991222e-06}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

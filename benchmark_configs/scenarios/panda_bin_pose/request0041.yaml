@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.587185, y: -0.28778, z: 0.039741}
+            - position: {x: 0.489769, y: -0.283263, z: 0.03659}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.9937609239774855, y: -0.11153127799747316, z: 1.8579999999579055e-06, w: 4.6099999998955567e-07}
+        orientation: {x: 0.9077429818939304, y: 0.4195267319509784, z: 6.149999999281373e-07, w: 6.849999999199578e-07}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

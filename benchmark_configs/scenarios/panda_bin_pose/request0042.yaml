@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.471332, y: 0.452358, z: 0.215778}
+            - position: {x: 0.573138, y: 0.297158, z: 0.237079}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.8716657643173056, y: 0.49010080117840754, z: -1.9200000006989226e-07, w: 1.172000000426634e-06}
+        orientation: {x: 0.7931596499814343, y: 0.6090137679857446, z: 6.568999999846237e-06, w: 1.4079999999670425e-06}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.535346, y: -0.298858, z: 0.098337}
+            - position: {x: 0.53167, y: -0.25043, z: 0.106178}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.7733252433232867, y: 0.6340095172650461, z: -7.145000002986949e-06, w: 2.296000000959837e-06}
+        orientation: {x: -0.7870251492793038, y: 0.6169209142189364, z: -1.066000000378308e-06, w: 1.590000000564268e-07}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

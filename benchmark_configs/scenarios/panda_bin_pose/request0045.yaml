@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.586374, y: 0.059913, z: 0.06471}
+            - position: {x: 0.583742, y: 0.211169, z: 0.135908}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.9674494455026597, y: 0.25306436013148514, z: -4.8600000025251205e-06, w: 2.054000001067201e-06}
+        orientation: {x: -0.9768853440279374, y: 0.21376394600611331, z: -2.7400000000783595e-06, w: 1.9510000000557954e-06}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

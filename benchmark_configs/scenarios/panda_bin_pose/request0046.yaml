@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.524833, y: -0.147427, z: -0.030599}
+            - position: {x: 0.524822, y: -0.14742, z: -0.030599}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.8159595977898417, y: 0.5781089298511025, z: 2.1599999994436714e-07, w: 1.0029999997416678e-06}
+        orientation: {x: 0.8159597450320758, y: 0.5781087220227258, z: 7.530000000296009e-07, w: 2.806000000110305e-06}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

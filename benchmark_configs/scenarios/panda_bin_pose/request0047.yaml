@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.37874, y: 0.286923, z: -0.011693}
+            - position: {x: 0.388769, y: 0.286292, z: -0.033521}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.9995570782503448, y: -0.029759827007453516, z: -3.829000000958995e-06, w: 1.2080000003025503e-06}
+        orientation: {x: 0.949438141957703, y: 0.3139541599860135, z: 4.779999999787053e-06, w: 7.299999999674789e-07}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.664668, y: -0.193664, z: -0.003032}
+            - position: {x: 0.427845, y: -0.122171, z: 0.048847}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.9264442374683248, y: 0.37643203219028937, z: 1.508000000762306e-06, w: 7.410000003745813e-07}
+        orientation: {x: 0.8719680694380613, y: 0.4895627496845019, z: 1.3429999991345054e-06, w: 8.099999994779965e-08}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

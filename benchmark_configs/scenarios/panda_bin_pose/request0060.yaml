@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.461243, y: 0.226911, z: 0.092125}
+            - position: {x: 0.518511, y: 0.338328, z: 0.132095}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.8662484524289569, y: 0.4996134692474032, z: -6.300000003119692e-07, w: 3.2580000016133263e-06}
+        orientation: {x: -0.7612921288081451, y: 0.648409048836593, z: 1.14299999971195e-06, w: 5.299999998664335e-07}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

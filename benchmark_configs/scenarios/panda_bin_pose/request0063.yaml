@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.674055, y: 0.386663, z: 0.14997}
+            - position: {x: 0.602401, y: 0.39872, z: 0.106839}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.7945960947371249, y: 0.6071384077991413, z: -8.739999997108559e-07, w: 1.6939999994395765e-06}
+        orientation: {x: -0.8486875429144866, y: 0.5288945589467088, z: -1.8119999998174235e-06, w: 3.879999999609053e-06}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

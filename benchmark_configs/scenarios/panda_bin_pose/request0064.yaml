@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.522928, y: -0.146706, z: 0.238198}
+            - position: {x: 0.506676, y: -0.248142, z: 0.269966}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.8339956959984778, y: 0.551770947998993, z: 1.7999999999967147e-08, w: 5.539999999989889e-07}
+        orientation: {x: 0.9640453495860637, y: -0.26573777288589906, z: 1.5249999993452042e-06, w: 8.949999996157099e-07}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.375279, y: -0.215227, z: 0.213428}
+            - position: {x: 0.507267, y: -0.17384, z: 0.26146}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.8366986613512739, y: 0.5476635372299274, z: -8.892000003733158e-06, w: 1.650000000692725e-06}
+        orientation: {x: 0.8535554106629868, y: 0.5210020737942903, z: -7.399999997078223e-07, w: 5.425999997857628e-06}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

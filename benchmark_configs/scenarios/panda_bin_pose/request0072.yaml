@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.541175, y: -0.000424, z: 0.094884}
+            - position: {x: 0.524111, y: -0.046697, z: 0.062603}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.9132014799888236, y: 0.4075083519950127, z: -7.149999999912494e-07, w: 1.399999999982866e-07}
+        orientation: {x: 0.8577876068883522, y: 0.5140043009330983, z: 8.580999998883116e-06, w: 4.1709999994571116e-06}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.428886, y: 0.073749, z: 0.087339}
+            - position: {x: 0.428871, y: 0.073765, z: 0.087399}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.9885780076589853, y: 0.15071006194801187, z: -1.9999999993100905e-09, w: 7.859999997288656e-07}
+        orientation: {x: 0.9885776301308365, y: -0.15071253801994655, z: -4.499000000595434e-06, w: 8.261000001093327e-06}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.569797, y: -0.256594, z: -0.043946}
+            - position: {x: 0.474497, y: -0.24315, z: -0.020693}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.9178708401159151, y: 0.3968792270501207, z: 8.700000001098697e-07, w: 4.960000000626383e-07}
+        orientation: {x: 0.9433650252679192, y: 0.3317565810942201, z: 1.3640000003873812e-06, w: 2.68000000076113e-07}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.608981, y: 0.458104, z: 0.140704}
+            - position: {x: 0.515502, y: 0.400662, z: 0.19905}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.9321370058178581, y: -0.3621057889292436, z: -2.747999999463034e-06, w: 1.1389999997774364e-06}
+        orientation: {x: -0.9948087792913084, y: 0.1017619410297988, z: -1.237000000362229e-06, w: 1.120000000327968e-06}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.56015, y: 0.154618, z: 0.085373}
+            - position: {x: 0.424336, y: 0.075474, z: 0.123393}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7188069278535301, y: 0.6952097528583384, z: 5.759999998826296e-07, w: 2.939999999400922e-07}
+        orientation: {x: -0.9471096573910417, y: 0.320910107132497, z: 3.66100000151155e-06, w: 1.8520000007646518e-06}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

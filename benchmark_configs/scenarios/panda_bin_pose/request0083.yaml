@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.46072, y: 0.224403, z: 0.128422}
+            - position: {x: 0.460711, y: 0.224404, z: 0.128419}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.7540783269749012, y: 0.6567844979781396, z: 1.5189999999494414e-06, w: 1.7199999999427515e-07}
+        orientation: {x: -0.7537881729386127, y: 0.6571174859464853, z: -1.4899999998786567e-07, w: 1.1029999999101735e-06}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

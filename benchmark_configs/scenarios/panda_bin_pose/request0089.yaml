@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.445976, y: 0.182296, z: 0.058174}
+            - position: {x: 0.455535, y: 0.169325, z: 0.049331}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7925362176590385, y: 0.6098248467376438, z: 5.999999997418706e-08, w: 3.3299999985673817e-07}
+        orientation: {x: -0.9999999148447961, y: 0.00041268399993594986, z: -1.514999999764866e-06, w: 1.4699999997718504e-07}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.484877, y: 0.183148, z: -0.005386}
+            - position: {x: 0.43992, y: 0.292913, z: -0.028974}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.9437724150399247, y: 0.3305958690139853, z: 7.720000000326582e-07, w: 1.1000000000465336e-08}
+        orientation: {x: -0.9822827354077427, y: 0.18740498307779124, z: -5.228000002170127e-06, w: 3.188000001323329e-06}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -7,27 +7,27 @@ goal_constraints:
   - name: ""
     joint_constraints:
       - joint_name: panda_joint1
-        position: 1.239509
+        position: 1.268102
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint2
-        position: 0.753521
+        position: 0.861938
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint3
-        position: -1.009269
+        position: -1.079661
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint4
-        position: -1.886116
+        position: -1.915478
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint5
-        position: 0.691505
+        position: 0.639634
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
@@ -37,7 +37,7 @@ goal_constraints:
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint7
-        position: 0.630988
+        position: 0.882371
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0

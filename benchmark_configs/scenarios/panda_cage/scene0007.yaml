@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.209]
+          dimensions: [0.1, 0.1, 0.246]
       primitive_poses:
-        - position: {x: 0.564, y: 0.141, z: 0.104}
+        - position: {x: 0.6, y: -0.196, z: 0.123}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.387, 0.391, 0.02]
+          dimensions: [0.369, 0.425, 0.02]
         - type: box
-          dimensions: [0.387, 0.391, 0.02]
+          dimensions: [0.369, 0.425, 0.02]
         - type: box
-          dimensions: [0.02, 0.391, 0.295]
+          dimensions: [0.02, 0.425, 0.298]
         - type: box
-          dimensions: [0.367, 0.02, 0.295]
+          dimensions: [0.349, 0.02, 0.298]
         - type: box
-          dimensions: [0.367, 0.02, 0.295]
+          dimensions: [0.349, 0.02, 0.298]
         - type: box
-          dimensions: [0.02, 0.071, 0.295]
+          dimensions: [0.02, 0.023, 0.298]
         - type: box
-          dimensions: [0.02, 0.021, 0.295]
+          dimensions: [0.02, 0.109, 0.298]
         - type: box
-          dimensions: [0.02, 0.259, 0.036]
+          dimensions: [0.02, 0.253, 0.04]
         - type: box
-          dimensions: [0.02, 0.259, 0.048]
+          dimensions: [0.02, 0.253, 0.022]
       primitive_poses:
-        - position: {x: 0.564, y: 0.141, z: 0.219}
+        - position: {x: 0.6, y: -0.196, z: 0.256}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.564, y: 0.141, z: 0.534}
+        - position: {x: 0.6, y: -0.196, z: 0.573}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.748, y: 0.141, z: 0.376}
+        - position: {x: 0.775, y: -0.196, z: 0.414}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.554, y: -0.044, z: 0.376}
+        - position: {x: 0.59, y: -0.398, z: 0.414}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.554, y: 0.327, z: 0.376}
+        - position: {x: 0.59, y: 0.007, z: 0.414}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.381, y: 0.001, z: 0.376}
+        - position: {x: 0.426, y: -0.377, z: 0.414}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.381, y: 0.307, z: 0.376}
+        - position: {x: 0.426, y: -0.058, z: 0.414}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.381, y: 0.167, z: 0.247}
+        - position: {x: 0.426, y: -0.239, z: 0.286}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.381, y: 0.167, z: 0.499}
+        - position: {x: 0.426, y: -0.239, z: 0.552}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

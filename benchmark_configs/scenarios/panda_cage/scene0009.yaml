@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.13]
+          dimensions: [0.1, 0.1, 0.182]
       primitive_poses:
-        - position: {x: 0.572, y: -0.236, z: 0.065}
+        - position: {x: 0.605, y: 0.224, z: 0.091}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.4, 0.35, 0.02]
+          dimensions: [0.387, 0.355, 0.02]
         - type: box
-          dimensions: [0.4, 0.35, 0.02]
+          dimensions: [0.387, 0.355, 0.02]
         - type: box
-          dimensions: [0.02, 0.35, 0.268]
+          dimensions: [0.02, 0.355, 0.337]
         - type: box
-          dimensions: [0.38, 0.02, 0.268]
+          dimensions: [0.367, 0.02, 0.337]
         - type: box
-          dimensions: [0.38, 0.02, 0.268]
+          dimensions: [0.367, 0.02, 0.337]
         - type: box
-          dimensions: [0.02, 0.023, 0.268]
+          dimensions: [0.02, 0.024, 0.337]
         - type: box
-          dimensions: [0.02, 0.045, 0.268]
+          dimensions: [0.02, 0.039, 0.337]
         - type: box
-          dimensions: [0.02, 0.242, 0.023]
+          dimensions: [0.02, 0.252, 0.076]
         - type: box
-          dimensions: [0.02, 0.242, 0.031]
+          dimensions: [0.02, 0.252, 0.056]
       primitive_poses:
-        - position: {x: 0.572, y: -0.236, z: 0.14}
+        - position: {x: 0.605, y: 0.224, z: 0.192}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.572, y: -0.236, z: 0.428}
+        - position: {x: 0.605, y: 0.224, z: 0.549}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.762, y: -0.236, z: 0.284}
+        - position: {x: 0.789, y: 0.224, z: 0.371}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.562, y: -0.401, z: 0.284}
+        - position: {x: 0.595, y: 0.057, z: 0.371}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.562, y: -0.071, z: 0.284}
+        - position: {x: 0.595, y: 0.391, z: 0.371}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.382, y: -0.38, z: 0.284}
+        - position: {x: 0.422, y: 0.079, z: 0.371}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.382, y: -0.103, z: 0.284}
+        - position: {x: 0.422, y: 0.362, z: 0.371}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.382, y: -0.247, z: 0.162}
+        - position: {x: 0.422, y: 0.217, z: 0.24}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.382, y: -0.247, z: 0.402}
+        - position: {x: 0.422, y: 0.217, z: 0.511}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.249]
+          dimensions: [0.1, 0.1, 0.237]
       primitive_poses:
-        - position: {x: 0.508, y: 0.218, z: 0.124}
+        - position: {x: 0.547, y: -0.115, z: 0.118}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.375, 0.409, 0.02]
+          dimensions: [0.345, 0.384, 0.02]
         - type: box
-          dimensions: [0.375, 0.409, 0.02]
+          dimensions: [0.345, 0.384, 0.02]
         - type: box
-          dimensions: [0.02, 0.409, 0.263]
+          dimensions: [0.02, 0.384, 0.263]
         - type: box
-          dimensions: [0.355, 0.02, 0.263]
+          dimensions: [0.325, 0.02, 0.263]
         - type: box
-          dimensions: [0.355, 0.02, 0.263]
+          dimensions: [0.325, 0.02, 0.263]
         - type: box
-          dimensions: [0.02, 0.075, 0.263]
+          dimensions: [0.02, 0.027, 0.263]
         - type: box
-          dimensions: [0.02, 0.067, 0.263]
+          dimensions: [0.02, 0.051, 0.263]
         - type: box
-          dimensions: [0.02, 0.228, 0.023]
+          dimensions: [0.02, 0.266, 0.038]
         - type: box
-          dimensions: [0.02, 0.228, 0.021]
+          dimensions: [0.02, 0.266, 0.027]
       primitive_poses:
-        - position: {x: 0.508, y: 0.218, z: 0.259}
+        - position: {x: 0.547, y: -0.115, z: 0.247}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.508, y: 0.218, z: 0.542}
+        - position: {x: 0.547, y: -0.115, z: 0.53}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.685, y: 0.218, z: 0.401}
+        - position: {x: 0.71, y: -0.115, z: 0.388}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.498, y: 0.023, z: 0.401}
+        - position: {x: 0.537, y: -0.297, z: 0.388}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.498, y: 0.412, z: 0.401}
+        - position: {x: 0.537, y: 0.067, z: 0.388}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.331, y: 0.07, z: 0.401}
+        - position: {x: 0.385, y: -0.273, z: 0.388}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.331, y: 0.369, z: 0.401}
+        - position: {x: 0.385, y: 0.032, z: 0.388}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.331, y: 0.222, z: 0.28}
+        - position: {x: 0.385, y: -0.127, z: 0.276}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.331, y: 0.222, z: 0.522}
+        - position: {x: 0.385, y: -0.127, z: 0.507}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.255]
+          dimensions: [0.1, 0.1, 0.137]
       primitive_poses:
-        - position: {x: 0.518, y: -0.118, z: 0.128}
+        - position: {x: 0.559, y: 0.175, z: 0.069}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.393, 0.447, 0.02]
+          dimensions: [0.405, 0.359, 0.02]
         - type: box
-          dimensions: [0.393, 0.447, 0.02]
+          dimensions: [0.405, 0.359, 0.02]
         - type: box
-          dimensions: [0.02, 0.447, 0.309]
+          dimensions: [0.02, 0.359, 0.298]
         - type: box
-          dimensions: [0.373, 0.02, 0.309]
+          dimensions: [0.385, 0.02, 0.298]
         - type: box
-          dimensions: [0.373, 0.02, 0.309]
+          dimensions: [0.385, 0.02, 0.298]
         - type: box
-          dimensions: [0.02, 0.073, 0.309]
+          dimensions: [0.02, 0.038, 0.298]
         - type: box
-          dimensions: [0.02, 0.058, 0.309]
+          dimensions: [0.02, 0.023, 0.298]
         - type: box
-          dimensions: [0.02, 0.276, 0.031]
+          dimensions: [0.02, 0.258, 0.034]
         - type: box
-          dimensions: [0.02, 0.276, 0.059]
+          dimensions: [0.02, 0.258, 0.03]
       primitive_poses:
-        - position: {x: 0.518, y: -0.118, z: 0.265}
+        - position: {x: 0.559, y: 0.175, z: 0.147}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.518, y: -0.118, z: 0.594}
+        - position: {x: 0.559, y: 0.175, z: 0.465}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.704, y: -0.118, z: 0.43}
+        - position: {x: 0.752, y: 0.175, z: 0.306}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.508, y: -0.331, z: 0.43}
+        - position: {x: 0.549, y: 0.006, z: 0.306}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.508, y: 0.096, z: 0.43}
+        - position: {x: 0.549, y: 0.345, z: 0.306}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.332, y: -0.284, z: 0.43}
+        - position: {x: 0.367, y: 0.035, z: 0.306}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.332, y: 0.057, z: 0.43}
+        - position: {x: 0.367, y: 0.323, z: 0.306}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.332, y: -0.11, z: 0.291}
+        - position: {x: 0.367, y: 0.183, z: 0.174}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.332, y: -0.11, z: 0.555}
+        - position: {x: 0.367, y: 0.183, z: 0.44}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.25]
+          dimensions: [0.1, 0.1, 0.219]
       primitive_poses:
-        - position: {x: 0.559, y: 0.213, z: 0.125}
+        - position: {x: 0.597, y: -0.224, z: 0.11}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.344, 0.392, 0.02]
+          dimensions: [0.41, 0.384, 0.02]
         - type: box
-          dimensions: [0.344, 0.392, 0.02]
+          dimensions: [0.41, 0.384, 0.02]
         - type: box
-          dimensions: [0.02, 0.392, 0.28]
+          dimensions: [0.02, 0.384, 0.269]
         - type: box
-          dimensions: [0.324, 0.02, 0.28]
+          dimensions: [0.39, 0.02, 0.269]
         - type: box
-          dimensions: [0.324, 0.02, 0.28]
+          dimensions: [0.39, 0.02, 0.269]
         - type: box
-          dimensions: [0.02, 0.059, 0.28]
+          dimensions: [0.02, 0.043, 0.269]
         - type: box
-          dimensions: [0.02, 0.033, 0.28]
+          dimensions: [0.02, 0.047, 0.269]
         - type: box
-          dimensions: [0.02, 0.26, 0.032]
+          dimensions: [0.02, 0.254, 0.024]
         - type: box
-          dimensions: [0.02, 0.26, 0.034]
+          dimensions: [0.02, 0.254, 0.023]
       primitive_poses:
-        - position: {x: 0.559, y: 0.213, z: 0.26}
+        - position: {x: 0.597, y: -0.224, z: 0.229}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.559, y: 0.213, z: 0.559}
+        - position: {x: 0.597, y: -0.224, z: 0.518}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.721, y: 0.213, z: 0.41}
+        - position: {x: 0.792, y: -0.224, z: 0.374}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.549, y: 0.027, z: 0.41}
+        - position: {x: 0.587, y: -0.406, z: 0.374}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.549, y: 0.399, z: 0.41}
+        - position: {x: 0.587, y: -0.042, z: 0.374}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.397, y: 0.066, z: 0.41}
+        - position: {x: 0.402, y: -0.374, z: 0.374}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.397, y: 0.372, z: 0.41}
+        - position: {x: 0.402, y: -0.076, z: 0.374}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.397, y: 0.226, z: 0.286}
+        - position: {x: 0.402, y: -0.226, z: 0.251}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.397, y: 0.226, z: 0.533}
+        - position: {x: 0.402, y: -0.226, z: 0.497}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

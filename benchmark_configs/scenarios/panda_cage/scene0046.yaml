@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.286]
+          dimensions: [0.1, 0.1, 0.238]
       primitive_poses:
-        - position: {x: 0.588, y: -0.225, z: 0.143}
+        - position: {x: 0.578, y: -0.159, z: 0.119}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.349, 0.378, 0.02]
+          dimensions: [0.4, 0.457, 0.02]
         - type: box
-          dimensions: [0.349, 0.378, 0.02]
+          dimensions: [0.4, 0.457, 0.02]
         - type: box
-          dimensions: [0.02, 0.378, 0.264]
+          dimensions: [0.02, 0.457, 0.303]
         - type: box
-          dimensions: [0.329, 0.02, 0.264]
+          dimensions: [0.38, 0.02, 0.303]
         - type: box
-          dimensions: [0.329, 0.02, 0.264]
+          dimensions: [0.38, 0.02, 0.303]
         - type: box
-          dimensions: [0.02, 0.054, 0.264]
+          dimensions: [0.02, 0.085, 0.303]
         - type: box
-          dimensions: [0.02, 0.021, 0.264]
+          dimensions: [0.02, 0.105, 0.303]
         - type: box
-          dimensions: [0.02, 0.263, 0.02]
+          dimensions: [0.02, 0.228, 0.024]
         - type: box
-          dimensions: [0.02, 0.263, 0.02]
+          dimensions: [0.02, 0.228, 0.089]
       primitive_poses:
-        - position: {x: 0.588, y: -0.225, z: 0.296}
+        - position: {x: 0.578, y: -0.159, z: 0.248}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.588, y: -0.225, z: 0.581}
+        - position: {x: 0.578, y: -0.159, z: 0.571}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.753, y: -0.225, z: 0.439}
+        - position: {x: 0.768, y: -0.159, z: 0.41}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.578, y: -0.403, z: 0.439}
+        - position: {x: 0.568, y: -0.378, z: 0.41}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.578, y: -0.046, z: 0.439}
+        - position: {x: 0.568, y: 0.059, z: 0.41}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.423, y: -0.366, z: 0.439}
+        - position: {x: 0.388, y: -0.326, z: 0.41}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.423, y: -0.066, z: 0.439}
+        - position: {x: 0.388, y: -0.003, z: 0.41}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.423, y: -0.208, z: 0.316}
+        - position: {x: 0.388, y: -0.169, z: 0.27}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.423, y: -0.208, z: 0.561}
+        - position: {x: 0.388, y: -0.169, z: 0.517}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.192]
+          dimensions: [0.1, 0.1, 0.141]
       primitive_poses:
-        - position: {x: 0.603, y: -0.113, z: 0.096}
+        - position: {x: 0.616, y: 0.125, z: 0.07}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.404, 0.457, 0.02]
+          dimensions: [0.395, 0.425, 0.02]
         - type: box
-          dimensions: [0.404, 0.457, 0.02]
+          dimensions: [0.395, 0.425, 0.02]
         - type: box
-          dimensions: [0.02, 0.457, 0.331]
+          dimensions: [0.02, 0.425, 0.329]
         - type: box
-          dimensions: [0.384, 0.02, 0.331]
+          dimensions: [0.375, 0.02, 0.329]
         - type: box
-          dimensions: [0.384, 0.02, 0.331]
+          dimensions: [0.375, 0.02, 0.329]
         - type: box
-          dimensions: [0.02, 0.089, 0.331]
+          dimensions: [0.02, 0.088, 0.329]
         - type: box
-          dimensions: [0.02, 0.055, 0.331]
+          dimensions: [0.02, 0.032, 0.329]
         - type: box
-          dimensions: [0.02, 0.272, 0.03]
+          dimensions: [0.02, 0.266, 0.089]
         - type: box
-          dimensions: [0.02, 0.272, 0.093]
+          dimensions: [0.02, 0.266, 0.031]
       primitive_poses:
-        - position: {x: 0.603, y: -0.113, z: 0.202}
+        - position: {x: 0.616, y: 0.125, z: 0.151}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.603, y: -0.113, z: 0.554}
+        - position: {x: 0.616, y: 0.125, z: 0.5}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.795, y: -0.113, z: 0.378}
+        - position: {x: 0.803, y: 0.125, z: 0.325}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.593, y: -0.331, z: 0.378}
+        - position: {x: 0.606, y: -0.077, z: 0.325}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.593, y: 0.106, z: 0.378}
+        - position: {x: 0.606, y: 0.328, z: 0.325}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.411, y: -0.276, z: 0.378}
+        - position: {x: 0.428, y: -0.023, z: 0.325}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.411, y: 0.068, z: 0.378}
+        - position: {x: 0.428, y: 0.302, z: 0.325}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.411, y: -0.096, z: 0.227}
+        - position: {x: 0.428, y: 0.154, z: 0.206}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.411, y: -0.096, z: 0.497}
+        - position: {x: 0.428, y: 0.154, z: 0.474}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

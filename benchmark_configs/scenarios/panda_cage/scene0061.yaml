@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.248]
+          dimensions: [0.1, 0.1, 0.241]
       primitive_poses:
-        - position: {x: 0.53, y: 0.204, z: 0.124}
+        - position: {x: 0.615, y: -0.108, z: 0.121}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.393, 0.451, 0.02]
+          dimensions: [0.348, 0.439, 0.02]
         - type: box
-          dimensions: [0.393, 0.451, 0.02]
+          dimensions: [0.348, 0.439, 0.02]
         - type: box
-          dimensions: [0.02, 0.451, 0.3]
+          dimensions: [0.02, 0.439, 0.332]
         - type: box
-          dimensions: [0.373, 0.02, 0.3]
+          dimensions: [0.328, 0.02, 0.332]
         - type: box
-          dimensions: [0.373, 0.02, 0.3]
+          dimensions: [0.328, 0.02, 0.332]
         - type: box
-          dimensions: [0.02, 0.115, 0.3]
+          dimensions: [0.02, 0.086, 0.332]
         - type: box
-          dimensions: [0.02, 0.031, 0.3]
+          dimensions: [0.02, 0.061, 0.332]
         - type: box
-          dimensions: [0.02, 0.266, 0.026]
+          dimensions: [0.02, 0.252, 0.078]
         - type: box
-          dimensions: [0.02, 0.266, 0.062]
+          dimensions: [0.02, 0.252, 0.021]
       primitive_poses:
-        - position: {x: 0.53, y: 0.204, z: 0.258}
+        - position: {x: 0.615, y: -0.108, z: 0.251}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.53, y: 0.204, z: 0.578}
+        - position: {x: 0.615, y: -0.108, z: 0.603}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.717, y: 0.204, z: 0.418}
+        - position: {x: 0.779, y: -0.108, z: 0.427}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.52, y: -0.011, z: 0.418}
+        - position: {x: 0.605, y: -0.317, z: 0.427}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.52, y: 0.42, z: 0.418}
+        - position: {x: 0.605, y: 0.102, z: 0.427}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.344, y: 0.056, z: 0.418}
+        - position: {x: 0.451, y: -0.264, z: 0.427}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.344, y: 0.394, z: 0.418}
+        - position: {x: 0.451, y: 0.062, z: 0.427}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.344, y: 0.246, z: 0.281}
+        - position: {x: 0.451, y: -0.095, z: 0.3}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.344, y: 0.246, z: 0.537}
+        - position: {x: 0.451, y: -0.095, z: 0.583}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.263]
+          dimensions: [0.1, 0.1, 0.175]
       primitive_poses:
-        - position: {x: 0.616, y: 0.045, z: 0.132}
+        - position: {x: 0.616, y: 0.202, z: 0.088}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.347, 0.362, 0.02]
+          dimensions: [0.407, 0.423, 0.02]
         - type: box
-          dimensions: [0.347, 0.362, 0.02]
+          dimensions: [0.407, 0.423, 0.02]
         - type: box
-          dimensions: [0.02, 0.362, 0.271]
+          dimensions: [0.02, 0.423, 0.284]
         - type: box
-          dimensions: [0.327, 0.02, 0.271]
+          dimensions: [0.387, 0.02, 0.284]
         - type: box
-          dimensions: [0.327, 0.02, 0.271]
+          dimensions: [0.387, 0.02, 0.284]
         - type: box
-          dimensions: [0.02, 0.053, 0.271]
+          dimensions: [0.02, 0.04, 0.284]
         - type: box
-          dimensions: [0.02, 0.043, 0.271]
+          dimensions: [0.02, 0.079, 0.284]
         - type: box
-          dimensions: [0.02, 0.225, 0.021]
+          dimensions: [0.02, 0.264, 0.073]
         - type: box
-          dimensions: [0.02, 0.225, 0.02]
+          dimensions: [0.02, 0.264, 0.021]
       primitive_poses:
-        - position: {x: 0.616, y: 0.045, z: 0.273}
+        - position: {x: 0.616, y: 0.202, z: 0.185}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.616, y: 0.045, z: 0.564}
+        - position: {x: 0.616, y: 0.202, z: 0.49}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.78, y: 0.045, z: 0.419}
+        - position: {x: 0.809, y: 0.202, z: 0.338}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.606, y: -0.125, z: 0.419}
+        - position: {x: 0.606, y: 0.001, z: 0.338}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.606, y: 0.216, z: 0.419}
+        - position: {x: 0.606, y: 0.404, z: 0.338}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.453, y: -0.089, z: 0.419}
+        - position: {x: 0.422, y: 0.031, z: 0.338}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.453, y: 0.185, z: 0.419}
+        - position: {x: 0.422, y: 0.354, z: 0.338}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.453, y: 0.05, z: 0.294}
+        - position: {x: 0.422, y: 0.183, z: 0.232}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.453, y: 0.05, z: 0.544}
+        - position: {x: 0.422, y: 0.183, z: 0.469}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.214]
+          dimensions: [0.1, 0.1, 0.164]
       primitive_poses:
-        - position: {x: 0.566, y: -0.228, z: 0.107}
+        - position: {x: 0.534, y: 0.219, z: 0.082}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.349, 0.454, 0.02]
+          dimensions: [0.405, 0.451, 0.02]
         - type: box
-          dimensions: [0.349, 0.454, 0.02]
+          dimensions: [0.405, 0.451, 0.02]
         - type: box
-          dimensions: [0.02, 0.454, 0.272]
+          dimensions: [0.02, 0.451, 0.301]
         - type: box
-          dimensions: [0.329, 0.02, 0.272]
+          dimensions: [0.385, 0.02, 0.301]
         - type: box
-          dimensions: [0.329, 0.02, 0.272]
+          dimensions: [0.385, 0.02, 0.301]
         - type: box
-          dimensions: [0.02, 0.042, 0.272]
+          dimensions: [0.02, 0.12, 0.301]
         - type: box
-          dimensions: [0.02, 0.137, 0.272]
+          dimensions: [0.02, 0.035, 0.301]
         - type: box
-          dimensions: [0.02, 0.235, 0.043]
+          dimensions: [0.02, 0.256, 0.054]
         - type: box
-          dimensions: [0.02, 0.235, 0.026]
+          dimensions: [0.02, 0.256, 0.045]
       primitive_poses:
-        - position: {x: 0.566, y: -0.228, z: 0.224}
+        - position: {x: 0.534, y: 0.219, z: 0.174}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.566, y: -0.228, z: 0.516}
+        - position: {x: 0.534, y: 0.219, z: 0.495}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.731, y: -0.228, z: 0.37}
+        - position: {x: 0.726, y: 0.219, z: 0.334}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.556, y: -0.445, z: 0.37}
+        - position: {x: 0.524, y: 0.004, z: 0.334}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.556, y: -0.01, z: 0.37}
+        - position: {x: 0.524, y: 0.435, z: 0.334}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.402, y: -0.414, z: 0.37}
+        - position: {x: 0.341, y: 0.074, z: 0.334}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.402, y: -0.089, z: 0.37}
+        - position: {x: 0.341, y: 0.407, z: 0.334}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.402, y: -0.275, z: 0.255}
+        - position: {x: 0.341, y: 0.262, z: 0.211}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.402, y: -0.275, z: 0.493}
+        - position: {x: 0.341, y: 0.262, z: 0.462}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.242]
+          dimensions: [0.1, 0.1, 0.24]
       primitive_poses:
-        - position: {x: 0.611, y: -0.041, z: 0.121}
+        - position: {x: 0.52, y: -0.184, z: 0.12}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.382, 0.384, 0.02]
+          dimensions: [0.389, 0.453, 0.02]
         - type: box
-          dimensions: [0.382, 0.384, 0.02]
+          dimensions: [0.389, 0.453, 0.02]
         - type: box
-          dimensions: [0.02, 0.384, 0.322]
+          dimensions: [0.02, 0.453, 0.296]
         - type: box
-          dimensions: [0.362, 0.02, 0.322]
+          dimensions: [0.369, 0.02, 0.296]
         - type: box
-          dimensions: [0.362, 0.02, 0.322]
+          dimensions: [0.369, 0.02, 0.296]
         - type: box
-          dimensions: [0.02, 0.034, 0.322]
+          dimensions: [0.02, 0.023, 0.296]
         - type: box
-          dimensions: [0.02, 0.043, 0.322]
+          dimensions: [0.02, 0.141, 0.296]
         - type: box
-          dimensions: [0.02, 0.267, 0.097]
+          dimensions: [0.02, 0.249, 0.04]
         - type: box
-          dimensions: [0.02, 0.267, 0.035]
+          dimensions: [0.02, 0.249, 0.021]
       primitive_poses:
-        - position: {x: 0.611, y: -0.041, z: 0.252}
+        - position: {x: 0.52, y: -0.184, z: 0.25}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.611, y: -0.041, z: 0.594}
+        - position: {x: 0.52, y: -0.184, z: 0.566}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.792, y: -0.041, z: 0.423}
+        - position: {x: 0.705, y: -0.184, z: 0.408}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.601, y: -0.222, z: 0.423}
+        - position: {x: 0.51, y: -0.401, z: 0.408}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.601, y: 0.141, z: 0.423}
+        - position: {x: 0.51, y: 0.033, z: 0.408}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.43, y: -0.195, z: 0.423}
+        - position: {x: 0.335, y: -0.379, z: 0.408}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.43, y: 0.11, z: 0.423}
+        - position: {x: 0.335, y: -0.048, z: 0.408}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.43, y: -0.045, z: 0.31}
+        - position: {x: 0.335, y: -0.243, z: 0.28}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.43, y: -0.045, z: 0.567}
+        - position: {x: 0.335, y: -0.243, z: 0.546}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.162]
+          dimensions: [0.1, 0.1, 0.203]
       primitive_poses:
-        - position: {x: 0.54, y: 0.111, z: 0.081}
+        - position: {x: 0.585, y: -0.229, z: 0.101}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.354, 0.373, 0.02]
+          dimensions: [0.376, 0.448, 0.02]
         - type: box
-          dimensions: [0.354, 0.373, 0.02]
+          dimensions: [0.376, 0.448, 0.02]
         - type: box
-          dimensions: [0.02, 0.373, 0.34]
+          dimensions: [0.02, 0.448, 0.279]
         - type: box
-          dimensions: [0.334, 0.02, 0.34]
+          dimensions: [0.356, 0.02, 0.279]
         - type: box
-          dimensions: [0.334, 0.02, 0.34]
+          dimensions: [0.356, 0.02, 0.279]
         - type: box
-          dimensions: [0.02, 0.047, 0.34]
+          dimensions: [0.02, 0.023, 0.279]
         - type: box
-          dimensions: [0.02, 0.037, 0.34]
+          dimensions: [0.02, 0.154, 0.279]
         - type: box
-          dimensions: [0.02, 0.249, 0.036]
+          dimensions: [0.02, 0.23, 0.02]
         - type: box
-          dimensions: [0.02, 0.249, 0.098]
+          dimensions: [0.02, 0.23, 0.023]
       primitive_poses:
-        - position: {x: 0.54, y: 0.111, z: 0.172}
+        - position: {x: 0.585, y: -0.229, z: 0.213}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.54, y: 0.111, z: 0.531}
+        - position: {x: 0.585, y: -0.229, z: 0.512}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.706, y: 0.111, z: 0.351}
+        - position: {x: 0.763, y: -0.229, z: 0.362}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.53, y: -0.066, z: 0.351}
+        - position: {x: 0.575, y: -0.443, z: 0.362}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.53, y: 0.287, z: 0.351}
+        - position: {x: 0.575, y: -0.015, z: 0.362}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.373, y: -0.032, z: 0.351}
+        - position: {x: 0.407, y: -0.421, z: 0.362}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.373, y: 0.259, z: 0.351}
+        - position: {x: 0.407, y: -0.102, z: 0.362}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.373, y: 0.116, z: 0.2}
+        - position: {x: 0.407, y: -0.295, z: 0.233}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.373, y: 0.116, z: 0.472}
+        - position: {x: 0.407, y: -0.295, z: 0.49}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

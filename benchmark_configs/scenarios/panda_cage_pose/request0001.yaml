@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.430654, y: 0.245849, z: 0.290192}
+            - position: {x: 0.586164, y: 0.2817, z: 0.351646}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7001992820732319, y: -0.09860564101031287, z: 0.7067462280739165, w: 0.02253135700235649}
+        orientation: {x: 0.7030239380484667, y: 0.07597058200523744, z: 0.7039366360485297, w: 0.06677593600460356}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

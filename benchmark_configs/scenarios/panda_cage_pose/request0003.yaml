@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.406427, y: 0.234599, z: 0.344029}
+            - position: {x: 0.406426, y: 0.234562, z: 0.344053}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.6965223896238544, y: 0.12189464493417276, z: -0.7070110376181902, w: 0.01156066499375685}
+        orientation: {x: -0.6965290420477681, y: 0.12189050800835928, z: -0.7070050500484866, w: 0.01156965200079345}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

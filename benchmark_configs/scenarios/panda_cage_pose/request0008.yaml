@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.484297, y: -0.255174, z: 0.426772}
+            - position: {x: 0.55164, y: -0.250539, z: 0.374839}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.7043393770550858, y: -0.06250481200488844, z: -0.7066085310552631, w: 0.02652497400207449}
+        orientation: {x: -0.7067176611918111, y: -0.02379581900645845, z: -0.7042112421911308, w: 0.06379994301731602}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

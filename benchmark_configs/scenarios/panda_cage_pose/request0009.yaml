@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.068437, 0.196284, -0.308104, -0.956228, 0.065007, 1.144294, 0.145023, 0.035]
+    position: [-0.08309, -0.098937, 0.318079, -1.383955, 0.032158, 1.2901, 1.658204, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.57937, y: -0.182012, z: 0.215548}
+            - position: {x: 0.468206, y: 0.254926, z: 0.417877}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7037683877663212, y: -0.06863657097720996, z: 0.7041255057662027, w: 0.06485637697846514}
+        orientation: {x: 0.7065641509604744, y: 0.027742731998448053, z: 0.6904673919613749, w: 0.1524867929914698}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

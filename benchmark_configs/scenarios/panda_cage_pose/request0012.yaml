@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.607003, y: 0.219167, z: 0.449092}
+            - position: {x: 0.60861, y: 0.216688, z: 0.421153}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7054965239893636, y: 0.05127771299922692, z: 0.6980564619894759, w: 0.11118644999832372}
+        orientation: {x: 0.7070946170115503, y: 0.01925570300031454, z: 0.7016177290114608, w: 0.08590100600140319}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.024247, 0.085524, 0.42943, -1.010832, -0.040144, 1.088966, 1.848925, 0.035]
+    position: [-0.03826, 0.027619, -0.345286, -1.092571, 0.01039, 1.118592, 0.149496, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.50206, y: 0.237203, z: 0.362647}
+            - position: {x: 0.53334, y: -0.121176, z: 0.466006}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.705367538993068, y: 0.04957680299951279, z: 0.6950576679931694, w: 0.12997543499872266}
+        orientation: {x: 0.6952444499819415, y: 0.12901637399664886, z: 0.704388616981704, w: 0.06185956899839324}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.432971, y: 0.23898, z: 0.420055}
+            - position: {x: 0.482533, y: 0.249279, z: 0.391147}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7070043092055209, y: 0.012132457003526815, z: 0.7053775802050479, w: 0.04939817401435968}
+        orientation: {x: 0.7058954532324937, y: 0.04139499101363385, z: 0.6868836882262319, w: 0.16789539205529802}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

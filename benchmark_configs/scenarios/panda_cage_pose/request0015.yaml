@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.438678, y: 0.273638, z: 0.508234}
+            - position: {x: 0.411096, y: 0.315959, z: 0.487259}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7043280549901186, y: -0.0626189019991215, z: 0.7069285669900821, w: 0.015901736999776907}
+        orientation: {x: 0.7041591465402415, y: -0.06452851295786813, z: 0.704331244540129, w: 0.06255769595915492}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.536803, y: -0.206609, z: 0.417636}
+            - position: {x: 0.630103, y: -0.18727, z: 0.465737}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.6967875907295984, y: 0.1203675539532891, z: 0.7063073007259042, w: 0.03359616498696237}
+        orientation: {x: 0.6980749358862465, y: 0.1126593249816418, z: 0.7068810608848115, w: 0.01784449899709218}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.496055, y: -0.132391, z: 0.393731}
+            - position: {x: 0.487446, y: -0.201089, z: 0.409875}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.6978483513534264, y: 0.11420350605783854, z: 0.7063806673577476, w: 0.031489530015947925}
+        orientation: {x: -0.7071071412369564, y: -0.0021582300007232376, z: -0.7002133912346462, w: 0.09846847003299745}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

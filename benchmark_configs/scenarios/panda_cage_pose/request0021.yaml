@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.501413, y: 0.153157, z: 0.452327}
+            - position: {x: 0.601813, y: 0.164331, z: 0.46688}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7060324178051457, y: 0.03909299698921092, z: 0.6885286988099765, w: 0.16099128395556883}
+        orientation: {x: 0.7070653420342705, y: -0.008257599000400233, z: 0.7028747550340673, w: 0.07718479700374103}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.530199, y: -0.260517, z: 0.410074}
+            - position: {x: 0.530204, y: -0.260529, z: 0.410071}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.6988890591170847, y: 0.1074997860180094, z: 0.7036161731178766, w: 0.07015810701175357}
+        orientation: {x: 0.6988880559549541, y: 0.1075018419930711, z: 0.7036170159546493, w: 0.07015649699547814}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.222871, 0.134116, 0.199027, -0.728781, -0.034874, 0.860594, 1.946863, 0.035]
+    position: [0.264254, -0.173526, -0.375318, -1.314325, -0.069289, 1.153567, -0.597163, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.42231, y: 0.10316, z: 0.435089}
+            - position: {x: 0.555322, y: -0.21652, z: 0.475147}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7025912807086054, y: -0.07978964196690783, z: 0.7053052487074798, w: 0.05043422897908277}
+        orientation: {x: -0.7069301206990213, y: 0.01583747199325712, z: -0.692009007705374, w: 0.14533585993812262}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

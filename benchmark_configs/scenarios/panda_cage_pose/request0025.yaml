@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.631175, y: -0.249076, z: 0.487792}
+            - position: {x: 0.631247, y: -0.249115, z: 0.487792}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7012166682783819, y: 0.09113246003617945, z: 0.7069317662806508, w: 0.01541222500611863}
+        orientation: {x: 0.7012087780283647, y: 0.09114164600368678, z: 0.7069386030285965, w: 0.01540329600062308}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

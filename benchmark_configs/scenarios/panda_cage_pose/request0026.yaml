@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.551118, y: -0.221487, z: 0.404357}
+            - position: {x: 0.443006, y: -0.2248, z: 0.341643}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.706072739558864, y: 0.03823674397611067, z: -0.6967677175646775, w: 0.12047400392473094}
+        orientation: {x: -0.698429878112101, y: -0.11044861901772747, z: -0.7069045271134612, w: 0.016816583002699132}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

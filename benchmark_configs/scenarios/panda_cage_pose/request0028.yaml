@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.544991, y: 0.285742, z: 0.438891}
+            - position: {x: 0.544994, y: 0.28576, z: 0.438885}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.6972219469645541, y: 0.11785443399400843, z: 0.7015014389643366, w: 0.0888122749954849}
+        orientation: {x: 0.6972220292349935, y: 0.11784969203972037, z: 0.7015015252364358, w: 0.0888172400299352}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

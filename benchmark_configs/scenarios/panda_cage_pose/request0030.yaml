@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.352056, y: -0.149262, z: 0.391604}
+            - position: {x: 0.548443, y: -0.174898, z: 0.421717}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.7066564262105346, y: 0.025246863007521818, z: -0.6998549392085082, w: 0.101006709030093}
+        orientation: {x: -0.7070509421883912, y: -0.00931714700248252, z: -0.6959862821854431, w: 0.12488094703327408}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

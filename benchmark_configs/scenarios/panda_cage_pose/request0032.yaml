@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.451109, y: -0.12817, z: 0.515344}
+            - position: {x: 0.458724, y: -0.172971, z: 0.421374}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.7061275467864365, y: -0.0417165929873831, z: -0.7028632107874239, w: 0.07501280197731289}
+        orientation: {x: -0.7051853368861538, y: 0.052098763991589095, z: -0.6945246948878749, w: 0.1327961129785612}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.494046, y: 0.320401, z: 0.518123}
+            - position: {x: 0.57715, y: 0.317556, z: 0.519336}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7057035217670609, y: 0.04459102998528136, z: 0.7060412887669494, w: 0.038728257987216554}
+        orientation: {x: 0.7048493370925768, y: -0.05645222400741459, z: 0.7069436990928519, w: 0.015204102001996948}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.534752, y: -0.239201, z: 0.381302}
+            - position: {x: 0.611603, y: -0.232941, z: 0.424816}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7030193991844621, y: 0.0759219130199208, z: 0.7032011361845097, w: 0.07421421401947273}
+        orientation: {x: -0.702531354830458, y: 0.08031248698061819, z: -0.7009574018308379, w: 0.09305009797754421}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.24302, -0.045995, 0.317338, -1.101409, 0.016469, 1.057771, 2.121894, 0.035]
+    position: [-0.092132, 0.111666, -0.159011, -1.360885, 0.017732, 1.471185, 0.690742, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.392421, y: 0.068938, z: 0.455355}
+            - position: {x: 0.54413, y: -0.205558, z: 0.305554}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7070870770956792, y: -0.005355652000724698, z: 0.6966905860942725, w: 0.12091902101636212}
+        orientation: {x: -0.7066640008418857, y: -0.02504904799439534, z: -0.6978788908438514, w: 0.11385775697452462}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

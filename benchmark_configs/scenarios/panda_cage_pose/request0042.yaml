@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.496211, y: 0.220746, z: 0.546294}
+            - position: {x: 0.423952, y: 0.239936, z: 0.506417}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.7065433818458806, y: 0.028266973993834082, z: -0.7013821878470065, w: 0.08978003298041615}
+        orientation: {x: 0.707037234394381, y: 0.010297721005744005, z: 0.704460829392944, w: 0.061051175034053974}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.596363, y: -0.223229, z: 0.303537}
+            - position: {x: 0.596329, y: -0.223233, z: 0.30354}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.7068710890926577, y: 0.018496835002424595, z: -0.6940360240909753, w: 0.13529644401773486}
+        orientation: {x: -0.7068755337730553, y: 0.018499006994060836, z: -0.6940317217771789, w: 0.1352949949565631}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.584159, y: 0.18592, z: 0.366163}
+            - position: {x: 0.584179, y: 0.185959, z: 0.366147}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7061917480300093, y: 0.0361906180015379, z: 0.6896004920293042, w: 0.15631575600664258}
+        orientation: {x: 0.7061860942494459, y: 0.036181338012780326, z: 0.6896030202435882, w: 0.15633229205522123}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

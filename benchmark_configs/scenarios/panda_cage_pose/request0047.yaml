@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.380157, y: 0.290246, z: 0.417465}
+            - position: {x: 0.419697, y: 0.223222, z: 0.49006}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.7040952873177461, y: 0.06524248402944281, z: -0.7045777933179638, w: 0.05969403502693888}
+        orientation: {x: -0.7064580469623782, y: 0.030428772998379542, z: -0.7070357509623475, w: 0.009568934999490415}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

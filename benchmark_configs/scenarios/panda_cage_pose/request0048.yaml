@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.478345, y: 0.268264, z: 0.485306}
+            - position: {x: 0.46059, y: 0.287356, z: 0.471319}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.706230229255571, y: 0.03522490501274721, z: 0.6900816112497271, w: 0.15422528705581112}
+        orientation: {x: -0.7067471821272892, y: 0.022704074004089133, z: -0.7070982391273525, w: 0.0022418300004037666}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

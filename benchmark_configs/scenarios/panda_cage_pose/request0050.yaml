@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.578935, y: 0.098587, z: 0.502486}
+            - position: {x: 0.594536, y: 0.113943, z: 0.505292}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7042070918500922, y: -0.0640222159863713, z: 0.7053056288498584, w: 0.050373579989276746}
+        orientation: {x: 0.7067650417841261, y: 0.021991253993283003, z: 0.6905520877890782, w: 0.15210974495353968}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

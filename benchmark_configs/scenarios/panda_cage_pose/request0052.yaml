@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.101328, -0.065639, -0.137443, -1.187766, -0.009972, 1.122771, 0.787609, 0.035]
+    position: [0.051003, 0.372949, 0.477868, -0.740948, -0.19085, 1.082967, 2.426179, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.489851, y: -0.180635, z: 0.449284}
+            - position: {x: 0.451981, y: 0.278085, z: 0.339781}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.70463502186178, y: 0.05910691198840568, z: 0.6922092048642173, w: 0.1443685409716809}
+        orientation: {x: 0.7053106521657799, y: -0.05037911001184137, z: 0.7027445881651768, w: 0.07841475001843103}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

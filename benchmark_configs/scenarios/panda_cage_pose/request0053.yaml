@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.627142, y: -0.18159, z: 0.337043}
+            - position: {x: 0.628769, y: -0.203178, z: 0.389332}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.6998230193674364, y: 0.10123365405315192, z: 0.7071062753712605, w: 0.00045186400023724757}
+        orientation: {x: -0.7048249055270568, y: 0.05677284496190496, z: -0.7017075525291485, w: 0.08720783994148282}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

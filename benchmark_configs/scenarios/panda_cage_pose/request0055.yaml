@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.168609, 0.150362, 0.384153, -0.802931, -0.069389, 0.943637, 1.21109, 0.035]
+    position: [0.196971, -0.108592, -0.358994, -1.239957, -0.041949, 1.138587, -0.447094, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.595163, y: 0.199414, z: 0.48849}
+            - position: {x: 0.658583, y: -0.1305, z: 0.486716}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7003444672973548, y: -0.09756011904142244, z: 0.7068584243001206, w: 0.018730144007952514}
+        orientation: {x: -0.6992238082388165, y: -0.10529158703596185, z: -0.7071052592415085, w: 0.001378421000470793}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.184809, -0.036446, 0.014175, -1.071501, 0.000601, 1.035064, 1.332856, 0.035]
+    position: [-0.110478, 0.065382, -0.22852, -0.940712, 0.017539, 1.00448, 0.593181, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.405282, y: -0.001735, z: 0.4608}
+            - position: {x: 0.655217, y: -0.219757, z: 0.3175}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7068287113621887, y: -0.019858537010175786, z: 0.70142526535942, w: 0.0894505920458357}
+        orientation: {x: -0.7058530681980573, y: 0.04178985601172593, z: -0.69948334419627, w: 0.10367306902908992}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.489341, y: 0.20342, z: 0.415319}
+            - position: {x: 0.43953, y: 0.210006, z: 0.377005}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.6943370265954535, y: 0.13378281092205319, z: -0.706766022588212, w: 0.0219098679872345}
+        orientation: {x: -0.6950613451692164, y: 0.13000307503164993, z: -0.7070107431721255, w: 0.011168526002719037}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

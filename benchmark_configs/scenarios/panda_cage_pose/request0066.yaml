@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.450505, y: 0.253027, z: 0.529387}
+            - position: {x: 0.598323, y: 0.240782, z: 0.454157}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.6995450249886055, y: 0.10314268499831995, z: -0.706695403988489, w: 0.024082161999607738}
+        orientation: {x: 0.7049029478039587, y: -0.05584057798447012, z: 0.7044958278040719, w: 0.06065717298313057}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.476543, y: -0.18744, z: 0.26874}
+            - position: {x: 0.516143, y: -0.22697, z: 0.299894}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.7045642031333167, y: -0.059898118011333844, z: -0.7064777891336788, w: 0.029843468005646943}
+        orientation: {x: -0.7071186487089697, y: -0.005342011997801377, z: -0.7054891607096404, w: 0.047325718980522055}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.412269, y: 0.182103, z: 0.319901}
+            - position: {x: 0.546726, y: 0.183336, z: 0.391272}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7009928549264075, y: 0.09279060599025855, z: 0.7045895749260299, w: 0.05960244699374275}
+        orientation: {x: 0.7060223545506039, y: -0.03918578997505753, z: 0.7040001855518911, w: 0.06618645995787112}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.385345, y: 0.218883, z: 0.529644}
+            - position: {x: 0.516507, y: 0.209264, z: 0.564}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.706016931014388, y: 0.039362506000802176, z: -0.7018080720143023, w: 0.08634880600175972}
+        orientation: {x: -0.706064964914721, y: -0.0383877599953635, z: -0.7054706849147927, w: 0.04805994099419529}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.525201, y: 0.214806, z: 0.449665}
+            - position: {x: 0.58535, y: 0.193428, z: 0.394995}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7063745792387194, y: 0.03220794901088468, z: 0.6910167372335292, w: 0.14997823405068514}
+        orientation: {x: 0.7033769241556845, y: -0.07255908801606013, z: 0.704657319155968, w: 0.05877196501300852}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.501381, y: 0.217698, z: 0.395654}
+            - position: {x: 0.501366, y: 0.217676, z: 0.395661}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.6977573651694822, y: -0.11462625802784221, z: 0.7070906041717492, w: 0.004284602001040711}
+        orientation: {x: 0.6977612849761015, y: -0.1146234969960741, z: 0.707087227975782, w: 0.004277283999853502}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.4137, y: -0.219865, z: 0.334358}
+            - position: {x: 0.511607, y: -0.236988, z: 0.333758}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.7019340879451503, y: -0.08539804599332693, z: -0.705943167944837, w: 0.04049633999683558}
+        orientation: {x: 0.7008720693650973, y: 0.09372106604882105, z: 0.7061265673678345, w: 0.03714801501935109}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.331046, -0.192038, 0.088979, -1.562907, 0.017303, 1.371643, 1.8505, 0.035]
+    position: [0.396771, 0.067648, 0.14073, -1.093078, -0.010342, 1.160085, -0.110952, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.408074, y: -0.223867, z: 0.272038}
+            - position: {x: 0.598666, y: 0.210164, z: 0.481598}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7049443510220602, y: 0.05528402800173004, z: 0.70142066902195, w: 0.08947727800280006}
+        orientation: {x: -0.7015179683791258, y: 0.0887316170479538, z: -0.7028798453798619, w: 0.07719561604171932}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.428489, y: -0.265777, z: 0.495688}
+            - position: {x: 0.518632, y: -0.220701, z: 0.5068}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.70014419220643, y: 0.09900595802919085, z: 0.7047132232077772, w: 0.05809650101712913}
+        orientation: {x: -0.7072121546219896, y: -0.014643946992172696, z: -0.706811010622204, w: 0.007397190996046144}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.402895, y: 0.180872, z: 0.523741}
+            - position: {x: 0.349592, y: 0.206452, z: 0.412149}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7002880470044436, y: -0.09796122200062159, z: 0.7065413920044832, w: 0.028275636000179415}
+        orientation: {x: 0.707045249010449, y: 0.009777423000144494, z: 0.6954452560102774, w: 0.1278566140018895}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.448326, y: 0.21952, z: 0.520909}
+            - position: {x: 0.448344, y: 0.21954, z: 0.520899}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.699758316127943, y: 0.10170198401859507, z: -0.7051605791289307, w: 0.05237903300957692}
+        orientation: {x: -0.6997539121855556, y: 0.10170591802696963, z: -0.7051645901869903, w: 0.05237622901388874}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

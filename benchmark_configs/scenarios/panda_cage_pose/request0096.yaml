@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.5471, y: 0.22435, z: 0.349332}
+            - position: {x: 0.569197, y: 0.192603, z: 0.390573}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7016082394306039, y: -0.08802729805402573, z: 0.7060396164333235, w: 0.03879604602381062}
+        orientation: {x: 0.7027038002892503, y: -0.078802354032437, z: 0.7068778092909683, w: 0.01792542300737855}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.106129, 0.205826, -0.33925, -0.624688, 0.093047, 0.821259, -0.467148, 0.035]
+    position: [0.226765, -0.351168, -0.245697, -1.45609, -0.093257, 1.11638, -0.149319, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.496753, y: -0.016345, z: 0.427088}
+            - position: {x: 0.550849, y: -0.230675, z: 0.423742}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.6918071193240608, y: 0.1463010630685313, z: -0.7049157383302012, w: 0.0556121430260502}
+        orientation: {x: 0.7032619007684126, y: 0.07364355997574884, z: 0.706947316767199, w: 0.014993875995062448}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.057234, 0.000272, 0.19798, -1.142437, -5.8e-05, 1.14271, 1.048124, 0.035]
+    position: [-0.236676, 0.159838, -0.467939, -1.09739, 0.075943, 1.241191, 0.404672, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.501657, y: 0.170739, z: 0.334735}
+            - position: {x: 0.604653, y: -0.306995, z: 0.348851}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7061442492183184, y: 0.03693744701141994, z: 0.685904252212061, w: 0.1718466790531298}
+        orientation: {x: -0.7018133270649769, y: 0.08636114000799569, z: -0.696078659064446, w: 0.12439577101151711}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

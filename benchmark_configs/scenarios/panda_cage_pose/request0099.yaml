@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.431726, y: -0.255645, z: 0.527941}
+            - position: {x: 0.543391, y: -0.272711, z: 0.451108}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.6990087303870846, y: 0.10671680805909572, z: 0.7062066573910705, w: 0.03564372001973814}
+        orientation: {x: 0.7043795057628808, y: 0.06205288697911079, z: 0.7069830077620044, w: 0.013190064995559756}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

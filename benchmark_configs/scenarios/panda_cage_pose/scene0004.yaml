@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.186]
+          dimensions: [0.1, 0.1, 0.202]
       primitive_poses:
-        - position: {x: 0.598, y: -0.149, z: 0.093}
+        - position: {x: 0.595, y: -0.199, z: 0.101}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.377, 0.404, 0.02]
+          dimensions: [0.393, 0.399, 0.02]
         - type: box
-          dimensions: [0.377, 0.404, 0.02]
+          dimensions: [0.393, 0.399, 0.02]
         - type: box
-          dimensions: [0.02, 0.404, 0.261]
+          dimensions: [0.02, 0.399, 0.318]
         - type: box
-          dimensions: [0.357, 0.02, 0.261]
+          dimensions: [0.373, 0.02, 0.318]
         - type: box
-          dimensions: [0.357, 0.02, 0.261]
+          dimensions: [0.373, 0.02, 0.318]
         - type: box
-          dimensions: [0.02, 0.044, 0.261]
+          dimensions: [0.02, 0.071, 0.318]
         - type: box
-          dimensions: [0.02, 0.076, 0.261]
+          dimensions: [0.02, 0.058, 0.318]
         - type: box
-          dimensions: [0.02, 0.244, 0.02]
+          dimensions: [0.02, 0.229, 0.062]
         - type: box
-          dimensions: [0.02, 0.244, 0.003]
+          dimensions: [0.02, 0.229, 0.027]
       primitive_poses:
-        - position: {x: 0.598, y: -0.149, z: 0.196}
+        - position: {x: 0.595, y: -0.199, z: 0.212}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.598, y: -0.149, z: 0.477}
+        - position: {x: 0.595, y: -0.199, z: 0.55}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.777, y: -0.149, z: 0.336}
+        - position: {x: 0.781, y: -0.199, z: 0.381}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.588, y: -0.341, z: 0.336}
+        - position: {x: 0.585, y: -0.388, z: 0.381}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.588, y: 0.042, z: 0.336}
+        - position: {x: 0.585, y: -0.009, z: 0.381}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.419, y: -0.309, z: 0.336}
+        - position: {x: 0.409, y: -0.342, z: 0.381}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.419, y: -0.005, z: 0.336}
+        - position: {x: 0.409, y: -0.048, z: 0.381}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.419, y: -0.165, z: 0.216}
+        - position: {x: 0.409, y: -0.192, z: 0.253}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.419, y: -0.165, z: 0.465}
+        - position: {x: 0.409, y: -0.192, z: 0.527}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

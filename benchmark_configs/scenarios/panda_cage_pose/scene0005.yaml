@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.267]
+          dimensions: [0.1, 0.1, 0.228]
       primitive_poses:
-        - position: {x: 0.523, y: -0.125, z: 0.134}
+        - position: {x: 0.591, y: -0.161, z: 0.114}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.349, 0.42, 0.02]
+          dimensions: [0.405, 0.44, 0.02]
         - type: box
-          dimensions: [0.349, 0.42, 0.02]
+          dimensions: [0.405, 0.44, 0.02]
         - type: box
-          dimensions: [0.02, 0.42, 0.299]
+          dimensions: [0.02, 0.44, 0.288]
         - type: box
-          dimensions: [0.329, 0.02, 0.299]
+          dimensions: [0.385, 0.02, 0.288]
         - type: box
-          dimensions: [0.329, 0.02, 0.299]
+          dimensions: [0.385, 0.02, 0.288]
         - type: box
-          dimensions: [0.02, 0.048, 0.299]
+          dimensions: [0.02, 0.064, 0.288]
         - type: box
-          dimensions: [0.02, 0.078, 0.299]
+          dimensions: [0.02, 0.098, 0.288]
         - type: box
-          dimensions: [0.02, 0.254, 0.026]
+          dimensions: [0.02, 0.238, 0.054]
         - type: box
-          dimensions: [0.02, 0.254, 0.054]
+          dimensions: [0.02, 0.238, 0.02]
       primitive_poses:
-        - position: {x: 0.523, y: -0.125, z: 0.277}
+        - position: {x: 0.591, y: -0.161, z: 0.238}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.523, y: -0.125, z: 0.596}
+        - position: {x: 0.591, y: -0.161, z: 0.547}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.687, y: -0.125, z: 0.437}
+        - position: {x: 0.783, y: -0.161, z: 0.393}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.513, y: -0.325, z: 0.437}
+        - position: {x: 0.581, y: -0.371, z: 0.393}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.513, y: 0.075, z: 0.437}
+        - position: {x: 0.581, y: 0.049, z: 0.393}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.358, y: -0.291, z: 0.437}
+        - position: {x: 0.398, y: -0.329, z: 0.393}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.358, y: 0.026, z: 0.437}
+        - position: {x: 0.398, y: -0.01, z: 0.393}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.358, y: -0.14, z: 0.3}
+        - position: {x: 0.398, y: -0.178, z: 0.275}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.358, y: -0.14, z: 0.559}
+        - position: {x: 0.398, y: -0.178, z: 0.527}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.29]
+          dimensions: [0.1, 0.1, 0.297]
       primitive_poses:
-        - position: {x: 0.599, y: 0.183, z: 0.145}
+        - position: {x: 0.518, y: 0.19, z: 0.149}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.356, 0.396, 0.02]
+          dimensions: [0.415, 0.451, 0.02]
         - type: box
-          dimensions: [0.356, 0.396, 0.02]
+          dimensions: [0.415, 0.451, 0.02]
         - type: box
-          dimensions: [0.02, 0.396, 0.28]
+          dimensions: [0.02, 0.451, 0.269]
         - type: box
-          dimensions: [0.336, 0.02, 0.28]
+          dimensions: [0.395, 0.02, 0.269]
         - type: box
-          dimensions: [0.336, 0.02, 0.28]
+          dimensions: [0.395, 0.02, 0.269]
         - type: box
-          dimensions: [0.02, 0.095, 0.28]
+          dimensions: [0.02, 0.072, 0.269]
         - type: box
-          dimensions: [0.02, 0.026, 0.28]
+          dimensions: [0.02, 0.089, 0.269]
         - type: box
-          dimensions: [0.02, 0.236, 0.062]
+          dimensions: [0.02, 0.25, 0.025]
         - type: box
-          dimensions: [0.02, 0.236, 0.025]
+          dimensions: [0.02, 0.25, 0.027]
       primitive_poses:
-        - position: {x: 0.599, y: 0.183, z: 0.3}
+        - position: {x: 0.518, y: 0.19, z: 0.307}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.599, y: 0.183, z: 0.599}
+        - position: {x: 0.518, y: 0.19, z: 0.596}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.767, y: 0.183, z: 0.449}
+        - position: {x: 0.715, y: 0.19, z: 0.452}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.589, y: -0.006, z: 0.449}
+        - position: {x: 0.508, y: -0.026, z: 0.452}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.589, y: 0.371, z: 0.449}
+        - position: {x: 0.508, y: 0.406, z: 0.452}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.431, y: 0.052, z: 0.449}
+        - position: {x: 0.32, y: 0.02, z: 0.452}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.431, y: 0.348, z: 0.449}
+        - position: {x: 0.32, y: 0.351, z: 0.452}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.431, y: 0.217, z: 0.341}
+        - position: {x: 0.32, y: 0.182, z: 0.33}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.431, y: 0.217, z: 0.577}
+        - position: {x: 0.32, y: 0.182, z: 0.573}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.212]
+          dimensions: [0.1, 0.1, 0.284]
       primitive_poses:
-        - position: {x: 0.586, y: 0.206, z: 0.106}
+        - position: {x: 0.587, y: -0.159, z: 0.142}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.346, 0.407, 0.02]
+          dimensions: [0.341, 0.393, 0.02]
         - type: box
-          dimensions: [0.346, 0.407, 0.02]
+          dimensions: [0.341, 0.393, 0.02]
         - type: box
-          dimensions: [0.02, 0.407, 0.321]
+          dimensions: [0.02, 0.393, 0.285]
         - type: box
-          dimensions: [0.326, 0.02, 0.321]
+          dimensions: [0.321, 0.02, 0.285]
         - type: box
-          dimensions: [0.326, 0.02, 0.321]
+          dimensions: [0.321, 0.02, 0.285]
         - type: box
-          dimensions: [0.02, 0.028, 0.321]
+          dimensions: [0.02, 0.031, 0.285]
         - type: box
-          dimensions: [0.02, 0.087, 0.321]
+          dimensions: [0.02, 0.048, 0.285]
         - type: box
-          dimensions: [0.02, 0.252, 0.025]
+          dimensions: [0.02, 0.274, 0.044]
         - type: box
-          dimensions: [0.02, 0.252, 0.061]
+          dimensions: [0.02, 0.274, 0.032]
       primitive_poses:
-        - position: {x: 0.586, y: 0.206, z: 0.222}
+        - position: {x: 0.587, y: -0.159, z: 0.294}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.586, y: 0.206, z: 0.563}
+        - position: {x: 0.587, y: -0.159, z: 0.599}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.749, y: 0.206, z: 0.392}
+        - position: {x: 0.748, y: -0.159, z: 0.447}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.576, y: 0.012, z: 0.392}
+        - position: {x: 0.577, y: -0.346, z: 0.447}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.576, y: 0.399, z: 0.392}
+        - position: {x: 0.577, y: 0.027, z: 0.447}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.423, y: 0.036, z: 0.392}
+        - position: {x: 0.427, y: -0.32, z: 0.447}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.423, y: 0.346, z: 0.392}
+        - position: {x: 0.427, y: -0.007, z: 0.447}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.423, y: 0.177, z: 0.245}
+        - position: {x: 0.427, y: -0.167, z: 0.327}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.423, y: 0.177, z: 0.523}
+        - position: {x: 0.427, y: -0.167, z: 0.574}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.199]
+          dimensions: [0.1, 0.1, 0.273]
       primitive_poses:
-        - position: {x: 0.524, y: -0.104, z: 0.099}
+        - position: {x: 0.574, y: -0.169, z: 0.136}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.387, 0.401, 0.02]
+          dimensions: [0.38, 0.437, 0.02]
         - type: box
-          dimensions: [0.387, 0.401, 0.02]
+          dimensions: [0.38, 0.437, 0.02]
         - type: box
-          dimensions: [0.02, 0.401, 0.302]
+          dimensions: [0.02, 0.437, 0.285]
         - type: box
-          dimensions: [0.367, 0.02, 0.302]
+          dimensions: [0.36, 0.02, 0.285]
         - type: box
-          dimensions: [0.367, 0.02, 0.302]
+          dimensions: [0.36, 0.02, 0.285]
         - type: box
-          dimensions: [0.02, 0.037, 0.302]
+          dimensions: [0.02, 0.071, 0.285]
         - type: box
-          dimensions: [0.02, 0.056, 0.302]
+          dimensions: [0.02, 0.096, 0.285]
         - type: box
-          dimensions: [0.02, 0.268, 0.022]
+          dimensions: [0.02, 0.229, 0.023]
         - type: box
-          dimensions: [0.02, 0.268, 0.044]
+          dimensions: [0.02, 0.229, 0.022]
       primitive_poses:
-        - position: {x: 0.524, y: -0.104, z: 0.209}
+        - position: {x: 0.574, y: -0.169, z: 0.283}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.524, y: -0.104, z: 0.531}
+        - position: {x: 0.574, y: -0.169, z: 0.587}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.707, y: -0.104, z: 0.37}
+        - position: {x: 0.754, y: -0.169, z: 0.435}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.514, y: -0.295, z: 0.37}
+        - position: {x: 0.564, y: -0.378, z: 0.435}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.514, y: 0.086, z: 0.37}
+        - position: {x: 0.564, y: 0.039, z: 0.435}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.34, y: -0.267, z: 0.37}
+        - position: {x: 0.394, y: -0.332, z: 0.435}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.34, y: 0.048, z: 0.37}
+        - position: {x: 0.394, y: -0.019, z: 0.435}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.34, y: -0.114, z: 0.23}
+        - position: {x: 0.394, y: -0.182, z: 0.304}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.34, y: -0.114, z: 0.499}
+        - position: {x: 0.394, y: -0.182, z: 0.566}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

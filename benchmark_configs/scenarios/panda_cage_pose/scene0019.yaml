@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.205]
+          dimensions: [0.1, 0.1, 0.254]
       primitive_poses:
-        - position: {x: 0.502, y: -0.221, z: 0.102}
+        - position: {x: 0.539, y: -0.179, z: 0.127}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.346, 0.359, 0.02]
+          dimensions: [0.409, 0.354, 0.02]
         - type: box
-          dimensions: [0.346, 0.359, 0.02]
+          dimensions: [0.409, 0.354, 0.02]
         - type: box
-          dimensions: [0.02, 0.359, 0.31]
+          dimensions: [0.02, 0.354, 0.279]
         - type: box
-          dimensions: [0.326, 0.02, 0.31]
+          dimensions: [0.389, 0.02, 0.279]
         - type: box
-          dimensions: [0.326, 0.02, 0.31]
+          dimensions: [0.389, 0.02, 0.279]
         - type: box
-          dimensions: [0.02, 0.022, 0.31]
+          dimensions: [0.02, 0.04, 0.279]
         - type: box
-          dimensions: [0.02, 0.03, 0.31]
+          dimensions: [0.02, 0.03, 0.279]
         - type: box
-          dimensions: [0.02, 0.267, 0.023]
+          dimensions: [0.02, 0.245, 0.02]
         - type: box
-          dimensions: [0.02, 0.267, 0.087]
+          dimensions: [0.02, 0.245, 0.02]
       primitive_poses:
-        - position: {x: 0.502, y: -0.221, z: 0.215}
+        - position: {x: 0.539, y: -0.179, z: 0.264}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.502, y: -0.221, z: 0.544}
+        - position: {x: 0.539, y: -0.179, z: 0.563}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.665, y: -0.221, z: 0.379}
+        - position: {x: 0.733, y: -0.179, z: 0.414}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.492, y: -0.39, z: 0.379}
+        - position: {x: 0.529, y: -0.346, z: 0.414}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.492, y: -0.051, z: 0.379}
+        - position: {x: 0.529, y: -0.012, z: 0.414}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.34, y: -0.369, z: 0.379}
+        - position: {x: 0.345, y: -0.316, z: 0.414}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.34, y: -0.076, z: 0.379}
+        - position: {x: 0.345, y: -0.037, z: 0.414}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.34, y: -0.224, z: 0.236}
+        - position: {x: 0.345, y: -0.174, z: 0.284}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.34, y: -0.224, z: 0.491}
+        - position: {x: 0.345, y: -0.174, z: 0.543}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

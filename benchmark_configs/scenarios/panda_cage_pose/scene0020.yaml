@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.274]
+          dimensions: [0.1, 0.1, 0.26]
       primitive_poses:
-        - position: {x: 0.557, y: 0.026, z: 0.137}
+        - position: {x: 0.603, y: 0.24, z: 0.13}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.382, 0.385, 0.02]
+          dimensions: [0.4, 0.364, 0.02]
         - type: box
-          dimensions: [0.382, 0.385, 0.02]
+          dimensions: [0.4, 0.364, 0.02]
         - type: box
-          dimensions: [0.02, 0.385, 0.325]
+          dimensions: [0.02, 0.364, 0.277]
         - type: box
-          dimensions: [0.362, 0.02, 0.325]
+          dimensions: [0.38, 0.02, 0.277]
         - type: box
-          dimensions: [0.362, 0.02, 0.325]
+          dimensions: [0.38, 0.02, 0.277]
         - type: box
-          dimensions: [0.02, 0.065, 0.325]
+          dimensions: [0.02, 0.029, 0.277]
         - type: box
-          dimensions: [0.02, 0.032, 0.325]
+          dimensions: [0.02, 0.066, 0.277]
         - type: box
-          dimensions: [0.02, 0.248, 0.037]
+          dimensions: [0.02, 0.228, 0.022]
         - type: box
-          dimensions: [0.02, 0.248, 0.097]
+          dimensions: [0.02, 0.228, 0.02]
       primitive_poses:
-        - position: {x: 0.557, y: 0.026, z: 0.284}
+        - position: {x: 0.603, y: 0.24, z: 0.27}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.557, y: 0.026, z: 0.629}
+        - position: {x: 0.603, y: 0.24, z: 0.567}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.738, y: 0.026, z: 0.457}
+        - position: {x: 0.793, y: 0.24, z: 0.418}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.547, y: -0.156, z: 0.457}
+        - position: {x: 0.593, y: 0.068, z: 0.418}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.547, y: 0.209, z: 0.457}
+        - position: {x: 0.593, y: 0.412, z: 0.418}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.376, y: -0.114, z: 0.457}
+        - position: {x: 0.413, y: 0.093, z: 0.418}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.376, y: 0.183, z: 0.457}
+        - position: {x: 0.413, y: 0.369, z: 0.418}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.376, y: 0.043, z: 0.313}
+        - position: {x: 0.413, y: 0.222, z: 0.291}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.376, y: 0.043, z: 0.571}
+        - position: {x: 0.413, y: 0.222, z: 0.547}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

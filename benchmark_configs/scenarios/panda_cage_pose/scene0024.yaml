@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.275]
+          dimensions: [0.1, 0.1, 0.244]
       primitive_poses:
-        - position: {x: 0.556, y: 0.081, z: 0.138}
+        - position: {x: 0.554, y: -0.225, z: 0.122}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.417, 0.359, 0.02]
+          dimensions: [0.368, 0.381, 0.02]
         - type: box
-          dimensions: [0.417, 0.359, 0.02]
+          dimensions: [0.368, 0.381, 0.02]
         - type: box
-          dimensions: [0.02, 0.359, 0.307]
+          dimensions: [0.02, 0.381, 0.335]
         - type: box
-          dimensions: [0.397, 0.02, 0.307]
+          dimensions: [0.348, 0.02, 0.335]
         - type: box
-          dimensions: [0.397, 0.02, 0.307]
+          dimensions: [0.348, 0.02, 0.335]
         - type: box
-          dimensions: [0.02, 0.026, 0.307]
+          dimensions: [0.02, 0.057, 0.335]
         - type: box
-          dimensions: [0.02, 0.032, 0.307]
+          dimensions: [0.02, 0.037, 0.335]
         - type: box
-          dimensions: [0.02, 0.261, 0.039]
+          dimensions: [0.02, 0.247, 0.097]
         - type: box
-          dimensions: [0.02, 0.261, 0.069]
+          dimensions: [0.02, 0.247, 0.031]
       primitive_poses:
-        - position: {x: 0.556, y: 0.081, z: 0.285}
+        - position: {x: 0.554, y: -0.225, z: 0.254}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.556, y: 0.081, z: 0.613}
+        - position: {x: 0.554, y: -0.225, z: 0.609}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.754, y: 0.081, z: 0.449}
+        - position: {x: 0.728, y: -0.225, z: 0.432}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.546, y: -0.089, z: 0.449}
+        - position: {x: 0.544, y: -0.405, z: 0.432}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.546, y: 0.25, z: 0.449}
+        - position: {x: 0.544, y: -0.044, z: 0.432}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.358, y: -0.066, z: 0.449}
+        - position: {x: 0.38, y: -0.367, z: 0.432}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.358, y: 0.224, z: 0.449}
+        - position: {x: 0.38, y: -0.073, z: 0.432}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.358, y: 0.078, z: 0.315}
+        - position: {x: 0.38, y: -0.214, z: 0.313}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.358, y: 0.078, z: 0.568}
+        - position: {x: 0.38, y: -0.214, z: 0.584}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.267]
+          dimensions: [0.1, 0.1, 0.271]
       primitive_poses:
-        - position: {x: 0.598, y: -0.079, z: 0.133}
+        - position: {x: 0.54, y: 0.228, z: 0.135}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.396, 0.368, 0.02]
+          dimensions: [0.344, 0.445, 0.02]
         - type: box
-          dimensions: [0.396, 0.368, 0.02]
+          dimensions: [0.344, 0.445, 0.02]
         - type: box
-          dimensions: [0.02, 0.368, 0.322]
+          dimensions: [0.02, 0.445, 0.268]
         - type: box
-          dimensions: [0.376, 0.02, 0.322]
+          dimensions: [0.324, 0.02, 0.268]
         - type: box
-          dimensions: [0.376, 0.02, 0.322]
+          dimensions: [0.324, 0.02, 0.268]
         - type: box
-          dimensions: [0.02, 0.021, 0.322]
+          dimensions: [0.02, 0.033, 0.268]
         - type: box
-          dimensions: [0.02, 0.052, 0.322]
+          dimensions: [0.02, 0.128, 0.268]
         - type: box
-          dimensions: [0.02, 0.255, 0.054]
+          dimensions: [0.02, 0.244, 0.034]
         - type: box
-          dimensions: [0.02, 0.255, 0.029]
+          dimensions: [0.02, 0.244, 0.04]
       primitive_poses:
-        - position: {x: 0.598, y: -0.079, z: 0.277}
+        - position: {x: 0.54, y: 0.228, z: 0.281}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.598, y: -0.079, z: 0.618}
+        - position: {x: 0.54, y: 0.228, z: 0.569}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.786, y: -0.079, z: 0.448}
+        - position: {x: 0.702, y: 0.228, z: 0.425}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.588, y: -0.253, z: 0.448}
+        - position: {x: 0.53, y: 0.015, z: 0.425}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.588, y: 0.095, z: 0.448}
+        - position: {x: 0.53, y: 0.44, z: 0.425}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.41, y: -0.232, z: 0.448}
+        - position: {x: 0.377, y: 0.042, z: 0.425}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.41, y: 0.059, z: 0.448}
+        - position: {x: 0.377, y: 0.366, z: 0.425}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.41, y: -0.094, z: 0.314}
+        - position: {x: 0.377, y: 0.18, z: 0.308}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.41, y: -0.094, z: 0.594}
+        - position: {x: 0.377, y: 0.18, z: 0.539}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

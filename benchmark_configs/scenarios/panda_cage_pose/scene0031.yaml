@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.281]
+          dimensions: [0.1, 0.1, 0.232]
       primitive_poses:
-        - position: {x: 0.557, y: -0.002, z: 0.14}
+        - position: {x: 0.527, y: 0.084, z: 0.116}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.365, 0.367, 0.02]
+          dimensions: [0.355, 0.452, 0.02]
         - type: box
-          dimensions: [0.365, 0.367, 0.02]
+          dimensions: [0.355, 0.452, 0.02]
         - type: box
-          dimensions: [0.02, 0.367, 0.298]
+          dimensions: [0.02, 0.452, 0.328]
         - type: box
-          dimensions: [0.345, 0.02, 0.298]
+          dimensions: [0.335, 0.02, 0.328]
         - type: box
-          dimensions: [0.345, 0.02, 0.298]
+          dimensions: [0.335, 0.02, 0.328]
         - type: box
-          dimensions: [0.02, 0.027, 0.298]
+          dimensions: [0.02, 0.093, 0.328]
         - type: box
-          dimensions: [0.02, 0.036, 0.298]
+          dimensions: [0.02, 0.047, 0.328]
         - type: box
-          dimensions: [0.02, 0.264, 0.031]
+          dimensions: [0.02, 0.272, 0.049]
         - type: box
-          dimensions: [0.02, 0.264, 0.038]
+          dimensions: [0.02, 0.272, 0.06]
       primitive_poses:
-        - position: {x: 0.557, y: -0.002, z: 0.291}
+        - position: {x: 0.527, y: 0.084, z: 0.242}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.557, y: -0.002, z: 0.609}
+        - position: {x: 0.527, y: 0.084, z: 0.589}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.73, y: -0.002, z: 0.45}
+        - position: {x: 0.695, y: 0.084, z: 0.416}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.547, y: -0.175, z: 0.45}
+        - position: {x: 0.517, y: -0.132, z: 0.416}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.547, y: 0.171, z: 0.45}
+        - position: {x: 0.517, y: 0.3, z: 0.416}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.385, y: -0.152, z: 0.45}
+        - position: {x: 0.36, y: -0.075, z: 0.416}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.385, y: 0.143, z: 0.45}
+        - position: {x: 0.36, y: 0.266, z: 0.416}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.385, y: -0.007, z: 0.316}
+        - position: {x: 0.36, y: 0.107, z: 0.276}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.385, y: -0.007, z: 0.58}
+        - position: {x: 0.36, y: 0.107, z: 0.549}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

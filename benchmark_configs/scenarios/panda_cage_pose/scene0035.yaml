@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.237]
+          dimensions: [0.1, 0.1, 0.309]
       primitive_poses:
-        - position: {x: 0.55, y: -0.217, z: 0.118}
+        - position: {x: 0.575, y: 0.106, z: 0.155}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.341, 0.343, 0.02]
+          dimensions: [0.368, 0.407, 0.02]
         - type: box
-          dimensions: [0.341, 0.343, 0.02]
+          dimensions: [0.368, 0.407, 0.02]
         - type: box
-          dimensions: [0.02, 0.343, 0.337]
+          dimensions: [0.02, 0.407, 0.26]
         - type: box
-          dimensions: [0.321, 0.02, 0.337]
+          dimensions: [0.348, 0.02, 0.26]
         - type: box
-          dimensions: [0.321, 0.02, 0.337]
+          dimensions: [0.348, 0.02, 0.26]
         - type: box
-          dimensions: [0.02, 0.02, 0.337]
+          dimensions: [0.02, 0.048, 0.26]
         - type: box
-          dimensions: [0.02, 0.008, 0.337]
+          dimensions: [0.02, 0.059, 0.26]
         - type: box
-          dimensions: [0.02, 0.275, 0.028]
+          dimensions: [0.02, 0.261, 0.025]
         - type: box
-          dimensions: [0.02, 0.275, 0.094]
+          dimensions: [0.02, 0.261, 0.021]
       primitive_poses:
-        - position: {x: 0.55, y: -0.217, z: 0.247}
+        - position: {x: 0.575, y: 0.106, z: 0.319}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.55, y: -0.217, z: 0.604}
+        - position: {x: 0.575, y: 0.106, z: 0.599}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.71, y: -0.217, z: 0.426}
+        - position: {x: 0.749, y: 0.106, z: 0.459}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.54, y: -0.379, z: 0.426}
+        - position: {x: 0.565, y: -0.087, z: 0.459}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.54, y: -0.056, z: 0.426}
+        - position: {x: 0.565, y: 0.3, z: 0.459}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.389, y: -0.359, z: 0.426}
+        - position: {x: 0.401, y: -0.053, z: 0.459}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.389, y: -0.07, z: 0.426}
+        - position: {x: 0.401, y: 0.261, z: 0.459}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.389, y: -0.211, z: 0.271}
+        - position: {x: 0.401, y: 0.101, z: 0.342}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.389, y: -0.211, z: 0.547}
+        - position: {x: 0.401, y: 0.101, z: 0.579}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.314]
+          dimensions: [0.1, 0.1, 0.136]
       primitive_poses:
-        - position: {x: 0.537, y: 0.077, z: 0.157}
+        - position: {x: 0.529, y: -0.182, z: 0.068}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.414, 0.411, 0.02]
+          dimensions: [0.378, 0.355, 0.02]
         - type: box
-          dimensions: [0.414, 0.411, 0.02]
+          dimensions: [0.378, 0.355, 0.02]
         - type: box
-          dimensions: [0.02, 0.411, 0.276]
+          dimensions: [0.02, 0.355, 0.273]
         - type: box
-          dimensions: [0.394, 0.02, 0.276]
+          dimensions: [0.358, 0.02, 0.273]
         - type: box
-          dimensions: [0.394, 0.02, 0.276]
+          dimensions: [0.358, 0.02, 0.273]
         - type: box
-          dimensions: [0.02, 0.055, 0.276]
+          dimensions: [0.02, 0.058, 0.273]
         - type: box
-          dimensions: [0.02, 0.073, 0.276]
+          dimensions: [0.02, 0.029, 0.273]
         - type: box
-          dimensions: [0.02, 0.243, 0.021]
+          dimensions: [0.02, 0.228, 0.036]
         - type: box
-          dimensions: [0.02, 0.243, 0.063]
+          dimensions: [0.02, 0.228, 0.023]
       primitive_poses:
-        - position: {x: 0.537, y: 0.077, z: 0.324}
+        - position: {x: 0.529, y: -0.182, z: 0.146}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.537, y: 0.077, z: 0.62}
+        - position: {x: 0.529, y: -0.182, z: 0.44}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.734, y: 0.077, z: 0.472}
+        - position: {x: 0.709, y: -0.182, z: 0.293}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.527, y: -0.119, z: 0.472}
+        - position: {x: 0.519, y: -0.349, z: 0.293}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.527, y: 0.273, z: 0.472}
+        - position: {x: 0.519, y: -0.014, z: 0.293}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.34, y: -0.081, z: 0.472}
+        - position: {x: 0.35, y: -0.31, z: 0.293}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.34, y: 0.226, z: 0.472}
+        - position: {x: 0.35, y: -0.038, z: 0.293}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.34, y: 0.068, z: 0.344}
+        - position: {x: 0.35, y: -0.167, z: 0.174}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.34, y: 0.068, z: 0.579}
+        - position: {x: 0.35, y: -0.167, z: 0.418}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.245]
+          dimensions: [0.1, 0.1, 0.137]
       primitive_poses:
-        - position: {x: 0.508, y: -0.204, z: 0.123}
+        - position: {x: 0.502, y: -0.173, z: 0.069}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.368, 0.376, 0.02]
+          dimensions: [0.372, 0.458, 0.02]
         - type: box
-          dimensions: [0.368, 0.376, 0.02]
+          dimensions: [0.372, 0.458, 0.02]
         - type: box
-          dimensions: [0.02, 0.376, 0.264]
+          dimensions: [0.02, 0.458, 0.287]
         - type: box
-          dimensions: [0.348, 0.02, 0.264]
+          dimensions: [0.352, 0.02, 0.287]
         - type: box
-          dimensions: [0.348, 0.02, 0.264]
+          dimensions: [0.352, 0.02, 0.287]
         - type: box
-          dimensions: [0.02, 0.02, 0.264]
+          dimensions: [0.02, 0.054, 0.287]
         - type: box
-          dimensions: [0.02, 0.047, 0.264]
+          dimensions: [0.02, 0.089, 0.287]
         - type: box
-          dimensions: [0.02, 0.269, 0.032]
+          dimensions: [0.02, 0.275, 0.035]
         - type: box
-          dimensions: [0.02, 0.269, 0.025]
+          dimensions: [0.02, 0.275, 0.037]
       primitive_poses:
-        - position: {x: 0.508, y: -0.204, z: 0.255}
+        - position: {x: 0.502, y: -0.173, z: 0.147}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.508, y: -0.204, z: 0.539}
+        - position: {x: 0.502, y: -0.173, z: 0.455}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.681, y: -0.204, z: 0.397}
+        - position: {x: 0.678, y: -0.173, z: 0.301}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.498, y: -0.382, z: 0.397}
+        - position: {x: 0.492, y: -0.392, z: 0.301}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.498, y: -0.026, z: 0.397}
+        - position: {x: 0.492, y: 0.046, z: 0.301}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.334, y: -0.362, z: 0.397}
+        - position: {x: 0.326, y: -0.355, z: 0.301}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.334, y: -0.059, z: 0.397}
+        - position: {x: 0.326, y: -0.008, z: 0.301}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.334, y: -0.217, z: 0.281}
+        - position: {x: 0.326, y: -0.19, z: 0.175}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.334, y: -0.217, z: 0.517}
+        - position: {x: 0.326, y: -0.19, z: 0.426}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.286]
+          dimensions: [0.1, 0.1, 0.168]
       primitive_poses:
-        - position: {x: 0.525, y: -0.216, z: 0.143}
+        - position: {x: 0.57, y: 0.221, z: 0.084}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.344, 0.348, 0.02]
+          dimensions: [0.348, 0.388, 0.02]
         - type: box
-          dimensions: [0.344, 0.348, 0.02]
+          dimensions: [0.348, 0.388, 0.02]
         - type: box
-          dimensions: [0.02, 0.348, 0.277]
+          dimensions: [0.02, 0.388, 0.311]
         - type: box
-          dimensions: [0.324, 0.02, 0.277]
+          dimensions: [0.328, 0.02, 0.311]
         - type: box
-          dimensions: [0.324, 0.02, 0.277]
+          dimensions: [0.328, 0.02, 0.311]
         - type: box
-          dimensions: [0.02, 0.02, 0.277]
+          dimensions: [0.02, 0.09, 0.311]
         - type: box
-          dimensions: [0.02, 0.05, 0.277]
+          dimensions: [0.02, 0.026, 0.311]
         - type: box
-          dimensions: [0.02, 0.238, 0.021]
+          dimensions: [0.02, 0.232, 0.026]
         - type: box
-          dimensions: [0.02, 0.238, 0.02]
+          dimensions: [0.02, 0.232, 0.086]
       primitive_poses:
-        - position: {x: 0.525, y: -0.216, z: 0.296}
+        - position: {x: 0.57, y: 0.221, z: 0.178}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.525, y: -0.216, z: 0.592}
+        - position: {x: 0.57, y: 0.221, z: 0.509}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.687, y: -0.216, z: 0.444}
+        - position: {x: 0.734, y: 0.221, z: 0.344}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.515, y: -0.381, z: 0.444}
+        - position: {x: 0.56, y: 0.037, z: 0.344}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.515, y: -0.052, z: 0.444}
+        - position: {x: 0.56, y: 0.405, z: 0.344}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.363, y: -0.36, z: 0.444}
+        - position: {x: 0.406, y: 0.092, z: 0.344}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.363, y: -0.087, z: 0.444}
+        - position: {x: 0.406, y: 0.382, z: 0.344}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.363, y: -0.231, z: 0.316}
+        - position: {x: 0.406, y: 0.253, z: 0.201}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.363, y: -0.231, z: 0.572}
+        - position: {x: 0.406, y: 0.253, z: 0.456}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.275]
+          dimensions: [0.1, 0.1, 0.279]
       primitive_poses:
-        - position: {x: 0.584, y: 0.217, z: 0.137}
+        - position: {x: 0.62, y: -0.134, z: 0.139}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.396, 0.342, 0.02]
+          dimensions: [0.404, 0.369, 0.02]
         - type: box
-          dimensions: [0.396, 0.342, 0.02]
+          dimensions: [0.404, 0.369, 0.02]
         - type: box
-          dimensions: [0.02, 0.342, 0.312]
+          dimensions: [0.02, 0.369, 0.283]
         - type: box
-          dimensions: [0.376, 0.02, 0.312]
+          dimensions: [0.384, 0.02, 0.283]
         - type: box
-          dimensions: [0.376, 0.02, 0.312]
+          dimensions: [0.384, 0.02, 0.283]
         - type: box
-          dimensions: [0.02, 0.024, 0.312]
+          dimensions: [0.02, 0.038, 0.283]
         - type: box
-          dimensions: [0.02, 0.034, 0.312]
+          dimensions: [0.02, 0.032, 0.283]
         - type: box
-          dimensions: [0.02, 0.244, 0.093]
+          dimensions: [0.02, 0.258, 0.025]
         - type: box
-          dimensions: [0.02, 0.244, 0.025]
+          dimensions: [0.02, 0.258, 0.044]
       primitive_poses:
-        - position: {x: 0.584, y: 0.217, z: 0.285}
+        - position: {x: 0.62, y: -0.134, z: 0.289}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.584, y: 0.217, z: 0.617}
+        - position: {x: 0.62, y: -0.134, z: 0.592}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.772, y: 0.217, z: 0.451}
+        - position: {x: 0.812, y: -0.134, z: 0.44}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.574, y: 0.056, z: 0.451}
+        - position: {x: 0.61, y: -0.308, z: 0.44}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.574, y: 0.378, z: 0.451}
+        - position: {x: 0.61, y: 0.041, z: 0.44}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.396, y: 0.078, z: 0.451}
+        - position: {x: 0.428, y: -0.279, z: 0.44}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.396, y: 0.352, z: 0.451}
+        - position: {x: 0.428, y: 0.014, z: 0.44}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.396, y: 0.213, z: 0.341}
+        - position: {x: 0.428, y: -0.131, z: 0.311}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.396, y: 0.213, z: 0.594}
+        - position: {x: 0.428, y: -0.131, z: 0.56}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.303]
+          dimensions: [0.1, 0.1, 0.307]
       primitive_poses:
-        - position: {x: 0.56, y: -0.101, z: 0.151}
+        - position: {x: 0.546, y: -0.168, z: 0.153}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.4, 0.388, 0.02]
+          dimensions: [0.412, 0.418, 0.02]
         - type: box
-          dimensions: [0.4, 0.388, 0.02]
+          dimensions: [0.412, 0.418, 0.02]
         - type: box
-          dimensions: [0.02, 0.388, 0.303]
+          dimensions: [0.02, 0.418, 0.284]
         - type: box
-          dimensions: [0.38, 0.02, 0.303]
+          dimensions: [0.392, 0.02, 0.284]
         - type: box
-          dimensions: [0.38, 0.02, 0.303]
+          dimensions: [0.392, 0.02, 0.284]
         - type: box
-          dimensions: [0.02, 0.071, 0.303]
+          dimensions: [0.02, 0.082, 0.284]
         - type: box
-          dimensions: [0.02, 0.024, 0.303]
+          dimensions: [0.02, 0.064, 0.284]
         - type: box
-          dimensions: [0.02, 0.253, 0.021]
+          dimensions: [0.02, 0.232, 0.038]
         - type: box
-          dimensions: [0.02, 0.253, 0.051]
+          dimensions: [0.02, 0.232, 0.047]
       primitive_poses:
-        - position: {x: 0.56, y: -0.101, z: 0.313}
+        - position: {x: 0.546, y: -0.168, z: 0.317}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.56, y: -0.101, z: 0.636}
+        - position: {x: 0.546, y: -0.168, z: 0.62}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.75, y: -0.101, z: 0.474}
+        - position: {x: 0.742, y: -0.168, z: 0.468}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.55, y: -0.284, z: 0.474}
+        - position: {x: 0.536, y: -0.367, z: 0.468}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.55, y: 0.083, z: 0.474}
+        - position: {x: 0.536, y: 0.03, z: 0.468}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.37, y: -0.239, z: 0.474}
+        - position: {x: 0.35, y: -0.316, z: 0.468}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.37, y: 0.061, z: 0.474}
+        - position: {x: 0.35, y: -0.012, z: 0.468}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.37, y: -0.077, z: 0.334}
+        - position: {x: 0.35, y: -0.159, z: 0.345}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.37, y: -0.077, z: 0.6}
+        - position: {x: 0.35, y: -0.159, z: 0.587}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

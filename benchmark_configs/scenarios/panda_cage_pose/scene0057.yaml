@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.218]
+          dimensions: [0.1, 0.1, 0.212]
       primitive_poses:
-        - position: {x: 0.517, y: -0.004, z: 0.109}
+        - position: {x: 0.612, y: -0.22, z: 0.106}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.343, 0.357, 0.02]
+          dimensions: [0.416, 0.363, 0.02]
         - type: box
-          dimensions: [0.343, 0.357, 0.02]
+          dimensions: [0.416, 0.363, 0.02]
         - type: box
-          dimensions: [0.02, 0.357, 0.33]
+          dimensions: [0.02, 0.363, 0.31]
         - type: box
-          dimensions: [0.323, 0.02, 0.33]
+          dimensions: [0.396, 0.02, 0.31]
         - type: box
-          dimensions: [0.323, 0.02, 0.33]
+          dimensions: [0.396, 0.02, 0.31]
         - type: box
-          dimensions: [0.02, 0.039, 0.33]
+          dimensions: [0.02, 0.034, 0.31]
         - type: box
-          dimensions: [0.02, 0.034, 0.33]
+          dimensions: [0.02, 0.026, 0.31]
         - type: box
-          dimensions: [0.02, 0.245, 0.058]
+          dimensions: [0.02, 0.263, 0.024]
         - type: box
-          dimensions: [0.02, 0.245, 0.041]
+          dimensions: [0.02, 0.263, 0.063]
       primitive_poses:
-        - position: {x: 0.517, y: -0.004, z: 0.228}
+        - position: {x: 0.612, y: -0.22, z: 0.222}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.517, y: -0.004, z: 0.578}
+        - position: {x: 0.612, y: -0.22, z: 0.553}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.678, y: -0.004, z: 0.403}
+        - position: {x: 0.81, y: -0.22, z: 0.388}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.507, y: -0.173, z: 0.403}
+        - position: {x: 0.602, y: -0.391, z: 0.388}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.507, y: 0.164, z: 0.403}
+        - position: {x: 0.602, y: -0.048, z: 0.388}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.356, y: -0.144, z: 0.403}
+        - position: {x: 0.414, y: -0.364, z: 0.388}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.356, y: 0.137, z: 0.403}
+        - position: {x: 0.414, y: -0.071, z: 0.388}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.356, y: -0.002, z: 0.267}
+        - position: {x: 0.414, y: -0.216, z: 0.245}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.356, y: -0.002, z: 0.547}
+        - position: {x: 0.414, y: -0.216, z: 0.511}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.147]
+          dimensions: [0.1, 0.1, 0.243]
       primitive_poses:
-        - position: {x: 0.57, y: 0.151, z: 0.073}
+        - position: {x: 0.536, y: -0.224, z: 0.121}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.362, 0.4, 0.02]
+          dimensions: [0.41, 0.356, 0.02]
         - type: box
-          dimensions: [0.362, 0.4, 0.02]
+          dimensions: [0.41, 0.356, 0.02]
         - type: box
-          dimensions: [0.02, 0.4, 0.278]
+          dimensions: [0.02, 0.356, 0.302]
         - type: box
-          dimensions: [0.342, 0.02, 0.278]
+          dimensions: [0.39, 0.02, 0.302]
         - type: box
-          dimensions: [0.342, 0.02, 0.278]
+          dimensions: [0.39, 0.02, 0.302]
         - type: box
-          dimensions: [0.02, 0.035, 0.278]
+          dimensions: [0.02, 0.053, 0.302]
         - type: box
-          dimensions: [0.02, 0.064, 0.278]
+          dimensions: [0.02, 0.022, 0.302]
         - type: box
-          dimensions: [0.02, 0.26, 0.037]
+          dimensions: [0.02, 0.242, 0.059]
         - type: box
-          dimensions: [0.02, 0.26, 0.049]
+          dimensions: [0.02, 0.242, 0.026]
       primitive_poses:
-        - position: {x: 0.57, y: 0.151, z: 0.157}
+        - position: {x: 0.536, y: -0.224, z: 0.253}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.57, y: 0.151, z: 0.455}
+        - position: {x: 0.536, y: -0.224, z: 0.575}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.741, y: 0.151, z: 0.306}
+        - position: {x: 0.731, y: -0.224, z: 0.414}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.56, y: -0.039, z: 0.306}
+        - position: {x: 0.526, y: -0.392, z: 0.414}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.56, y: 0.341, z: 0.306}
+        - position: {x: 0.526, y: -0.056, z: 0.414}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.399, y: -0.012, z: 0.306}
+        - position: {x: 0.341, y: -0.356, z: 0.414}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.399, y: 0.298, z: 0.306}
+        - position: {x: 0.341, y: -0.077, z: 0.414}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.399, y: 0.136, z: 0.185}
+        - position: {x: 0.341, y: -0.209, z: 0.292}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.399, y: 0.136, z: 0.421}
+        - position: {x: 0.341, y: -0.209, z: 0.552}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.302]
+          dimensions: [0.1, 0.1, 0.172]
       primitive_poses:
-        - position: {x: 0.547, y: 0.102, z: 0.151}
+        - position: {x: 0.551, y: -0.195, z: 0.086}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.346, 0.371, 0.02]
+          dimensions: [0.4, 0.367, 0.02]
         - type: box
-          dimensions: [0.346, 0.371, 0.02]
+          dimensions: [0.4, 0.367, 0.02]
         - type: box
-          dimensions: [0.02, 0.371, 0.302]
+          dimensions: [0.02, 0.367, 0.313]
         - type: box
-          dimensions: [0.326, 0.02, 0.302]
+          dimensions: [0.38, 0.02, 0.313]
         - type: box
-          dimensions: [0.326, 0.02, 0.302]
+          dimensions: [0.38, 0.02, 0.313]
         - type: box
-          dimensions: [0.02, 0.052, 0.302]
+          dimensions: [0.02, 0.053, 0.313]
         - type: box
-          dimensions: [0.02, 0.056, 0.302]
+          dimensions: [0.02, 0.03, 0.313]
         - type: box
-          dimensions: [0.02, 0.223, 0.032]
+          dimensions: [0.02, 0.244, 0.059]
         - type: box
-          dimensions: [0.02, 0.223, 0.033]
+          dimensions: [0.02, 0.244, 0.023]
       primitive_poses:
-        - position: {x: 0.547, y: 0.102, z: 0.312}
+        - position: {x: 0.551, y: -0.195, z: 0.182}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.547, y: 0.102, z: 0.634}
+        - position: {x: 0.551, y: -0.195, z: 0.515}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.71, y: 0.102, z: 0.473}
+        - position: {x: 0.74, y: -0.195, z: 0.349}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.537, y: -0.074, z: 0.473}
+        - position: {x: 0.541, y: -0.368, z: 0.349}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.537, y: 0.277, z: 0.473}
+        - position: {x: 0.541, y: -0.021, z: 0.349}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.384, y: -0.038, z: 0.473}
+        - position: {x: 0.361, y: -0.332, z: 0.349}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.384, y: 0.239, z: 0.473}
+        - position: {x: 0.361, y: -0.046, z: 0.349}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.384, y: 0.1, z: 0.339}
+        - position: {x: 0.361, y: -0.183, z: 0.222}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.384, y: 0.1, z: 0.608}
+        - position: {x: 0.361, y: -0.183, z: 0.494}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

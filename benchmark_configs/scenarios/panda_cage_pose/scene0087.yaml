@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.147]
+          dimensions: [0.1, 0.1, 0.19]
       primitive_poses:
-        - position: {x: 0.529, y: -0.234, z: 0.074}
+        - position: {x: 0.59, y: 0.183, z: 0.095}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.367, 0.455, 0.02]
+          dimensions: [0.399, 0.341, 0.02]
         - type: box
-          dimensions: [0.367, 0.455, 0.02]
+          dimensions: [0.399, 0.341, 0.02]
         - type: box
-          dimensions: [0.02, 0.455, 0.265]
+          dimensions: [0.02, 0.341, 0.338]
         - type: box
-          dimensions: [0.347, 0.02, 0.265]
+          dimensions: [0.379, 0.02, 0.338]
         - type: box
-          dimensions: [0.347, 0.02, 0.265]
+          dimensions: [0.379, 0.02, 0.338]
         - type: box
-          dimensions: [0.02, 0.085, 0.265]
+          dimensions: [0.02, 0.02, 0.338]
         - type: box
-          dimensions: [0.02, 0.061, 0.265]
+          dimensions: [0.02, 0.009, 0.338]
         - type: box
-          dimensions: [0.02, 0.269, 0.02]
+          dimensions: [0.02, 0.271, 0.104]
         - type: box
-          dimensions: [0.02, 0.269, 0.013]
+          dimensions: [0.02, 0.271, 0.022]
       primitive_poses:
-        - position: {x: 0.529, y: -0.234, z: 0.157}
+        - position: {x: 0.59, y: 0.183, z: 0.2}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.529, y: -0.234, z: 0.442}
+        - position: {x: 0.59, y: 0.183, z: 0.558}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.702, y: -0.234, z: 0.3}
+        - position: {x: 0.779, y: 0.183, z: 0.379}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.519, y: -0.451, z: 0.3}
+        - position: {x: 0.58, y: 0.023, z: 0.379}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.519, y: -0.016, z: 0.3}
+        - position: {x: 0.58, y: 0.344, z: 0.379}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.355, y: -0.399, z: 0.3}
+        - position: {x: 0.4, y: 0.043, z: 0.379}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.355, y: -0.057, z: 0.3}
+        - position: {x: 0.4, y: 0.329, z: 0.379}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.355, y: -0.222, z: 0.177}
+        - position: {x: 0.4, y: 0.189, z: 0.262}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.355, y: -0.222, z: 0.426}
+        - position: {x: 0.4, y: 0.189, z: 0.537}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.2]
+          dimensions: [0.1, 0.1, 0.299]
       primitive_poses:
-        - position: {x: 0.549, y: 0.061, z: 0.1}
+        - position: {x: 0.595, y: 0.118, z: 0.15}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.355, 0.414, 0.02]
+          dimensions: [0.385, 0.375, 0.02]
         - type: box
-          dimensions: [0.355, 0.414, 0.02]
+          dimensions: [0.385, 0.375, 0.02]
         - type: box
-          dimensions: [0.02, 0.414, 0.302]
+          dimensions: [0.02, 0.375, 0.322]
         - type: box
-          dimensions: [0.335, 0.02, 0.302]
+          dimensions: [0.365, 0.02, 0.322]
         - type: box
-          dimensions: [0.335, 0.02, 0.302]
+          dimensions: [0.365, 0.02, 0.322]
         - type: box
-          dimensions: [0.02, 0.065, 0.302]
+          dimensions: [0.02, 0.041, 0.322]
         - type: box
-          dimensions: [0.02, 0.037, 0.302]
+          dimensions: [0.02, 0.042, 0.322]
         - type: box
-          dimensions: [0.02, 0.271, 0.032]
+          dimensions: [0.02, 0.252, 0.053]
         - type: box
-          dimensions: [0.02, 0.271, 0.031]
+          dimensions: [0.02, 0.252, 0.059]
       primitive_poses:
-        - position: {x: 0.549, y: 0.061, z: 0.21}
+        - position: {x: 0.595, y: 0.118, z: 0.309}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.549, y: 0.061, z: 0.532}
+        - position: {x: 0.595, y: 0.118, z: 0.652}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.716, y: 0.061, z: 0.371}
+        - position: {x: 0.777, y: 0.118, z: 0.48}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.539, y: -0.136, z: 0.371}
+        - position: {x: 0.585, y: -0.06, z: 0.48}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.539, y: 0.258, z: 0.371}
+        - position: {x: 0.585, y: 0.295, z: 0.48}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.381, y: -0.094, z: 0.371}
+        - position: {x: 0.412, y: -0.029, z: 0.48}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.381, y: 0.229, z: 0.371}
+        - position: {x: 0.412, y: 0.264, z: 0.48}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.381, y: 0.075, z: 0.236}
+        - position: {x: 0.412, y: 0.117, z: 0.346}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.381, y: 0.075, z: 0.507}
+        - position: {x: 0.412, y: 0.117, z: 0.612}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

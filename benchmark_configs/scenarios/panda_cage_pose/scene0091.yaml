@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.212]
+          dimensions: [0.1, 0.1, 0.29]
       primitive_poses:
-        - position: {x: 0.541, y: -0.185, z: 0.106}
+        - position: {x: 0.589, y: -0.188, z: 0.145}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.379, 0.358, 0.02]
+          dimensions: [0.4, 0.344, 0.02]
         - type: box
-          dimensions: [0.379, 0.358, 0.02]
+          dimensions: [0.4, 0.344, 0.02]
         - type: box
-          dimensions: [0.02, 0.358, 0.283]
+          dimensions: [0.02, 0.344, 0.317]
         - type: box
-          dimensions: [0.359, 0.02, 0.283]
+          dimensions: [0.38, 0.02, 0.317]
         - type: box
-          dimensions: [0.359, 0.02, 0.283]
+          dimensions: [0.38, 0.02, 0.317]
         - type: box
-          dimensions: [0.02, 0.034, 0.283]
+          dimensions: [0.02, 0.063, 0.317]
         - type: box
-          dimensions: [0.02, 0.044, 0.283]
+          dimensions: [0.02, 0.02, 0.317]
         - type: box
-          dimensions: [0.02, 0.24, 0.038]
+          dimensions: [0.02, 0.221, 0.051]
         - type: box
-          dimensions: [0.02, 0.24, 0.025]
+          dimensions: [0.02, 0.221, 0.061]
       primitive_poses:
-        - position: {x: 0.541, y: -0.185, z: 0.222}
+        - position: {x: 0.589, y: -0.188, z: 0.3}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.541, y: -0.185, z: 0.525}
+        - position: {x: 0.589, y: -0.188, z: 0.637}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.721, y: -0.185, z: 0.373}
+        - position: {x: 0.779, y: -0.188, z: 0.469}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.531, y: -0.354, z: 0.373}
+        - position: {x: 0.579, y: -0.35, z: 0.469}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.531, y: -0.016, z: 0.373}
+        - position: {x: 0.579, y: -0.026, z: 0.469}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.362, y: -0.327, z: 0.373}
+        - position: {x: 0.399, y: -0.309, z: 0.469}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.362, y: -0.048, z: 0.373}
+        - position: {x: 0.399, y: -0.046, z: 0.469}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.362, y: -0.19, z: 0.251}
+        - position: {x: 0.399, y: -0.167, z: 0.336}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.362, y: -0.19, z: 0.502}
+        - position: {x: 0.399, y: -0.167, z: 0.597}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

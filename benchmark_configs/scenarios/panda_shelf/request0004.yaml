@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.060164, 0.368581, 0.702455, -0.711242, -1.356666, 2.221257, 1.149238, 0.035]
+    position: [0.304192, -1.105875, -0.248388, -2.783463, -0.152352, 3.258349, 0.310442, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [1.561694, -1.549923, -1.674374, -2.000149, -0.693069, 3.306532, -0.781117, 0.035]
+    position: [0.632783, -1.275424, -1.65649, -2.74109, -0.681433, 3.58599, -0.248992, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:

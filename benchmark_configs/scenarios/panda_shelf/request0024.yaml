@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.020827, 0.554975, 0.722002, -0.890759, -1.676918, 2.404334, 2.547989, 0.035]
+    position: [0.042255, -0.909924, -0.610101, -2.529218, -0.546919, 3.272655, 0.28022, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:

@@ -7,7 +7,7 @@ goal_constraints:
   - name: ""
     joint_constraints:
       - joint_name: panda_joint1
-        position: 1.887963
+        position: -1.682221
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
@@ -17,27 +17,27 @@ goal_constraints:
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint3
-        position: -1.855735
+        position: 1.712806
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint4
-        position: -1.860899
+        position: -1.984491
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint5
-        position: -0.719671
+        position: 0.352812
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint6
-        position: 3.601081
+        position: 3.541641
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint7
-        position: -0.200425
+        position: 1.516105
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0

@@ -29,37 +29,33 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.374, 0.756, 0.02]
+          dimensions: [0.347, 0.717, 0.02]
         - type: box
-          dimensions: [0.374, 0.756, 0.02]
+          dimensions: [0.347, 0.717, 0.02]
         - type: box
-          dimensions: [0.374, 0.756, 0.02]
+          dimensions: [0.347, 0.717, 0.02]
         - type: box
-          dimensions: [0.374, 0.756, 0.02]
+          dimensions: [0.347, 0.717, 0.02]
         - type: box
-          dimensions: [0.374, 0.02, 1.009]
+          dimensions: [0.347, 0.02, 1.1]
         - type: box
-          dimensions: [0.374, 0.02, 1.009]
+          dimensions: [0.347, 0.02, 1.1]
         - type: box
-          dimensions: [0.02, 0.796, 1.009]
-        - type: box
-          dimensions: [0.374, 0.02, 0.797]
+          dimensions: [0.02, 0.757, 1.1]
       primitive_poses:
-        - position: {x: 0.74, y: -0.001, z: 0.182}
+        - position: {x: 0.642, y: 0.082, z: 0.235}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.74, y: -0.001, z: 0.454}
+        - position: {x: 0.642, y: 0.082, z: 0.52}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.74, y: -0.001, z: 0.727}
+        - position: {x: 0.642, y: 0.082, z: 0.805}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.74, y: -0.001, z: 0.999}
+        - position: {x: 0.642, y: 0.082, z: 1.09}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.74, y: -0.389, z: 0.505}
+        - position: {x: 0.642, y: -0.286, z: 0.55}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.74, y: 0.387, z: 0.505}
+        - position: {x: 0.642, y: 0.451, z: 0.55}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.937, y: -0.001, z: 0.505}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.74, y: -0.001, z: 0.591}
+        - position: {x: 0.826, y: 0.082, z: 0.55}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -72,54 +68,24 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.106, 0.033]
+          dimensions: [0.144, 0.035]
       primitive_poses:
-        - position: {x: 0.826, y: -0.12, z: 0.245}
+        - position: {x: 0.53, y: -0.042, z: 0.317}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
       mesh_poses:
         []
-    - id: object_1_0
+    - id: object_0_1
       header: {frame_id: panda_link0}
       pose:
         position: {x: 0.0, y: 0.0, z: 0.0}
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.136, 0.032]
+          dimensions: [0.147, 0.027]
       primitive_poses:
-        - position: {x: 0.782, y: -0.289, z: 0.532}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      meshes:
-        []
-      mesh_poses:
-        []
-    - id: object_1_1
-      header: {frame_id: panda_link0}
-      pose:
-        position: {x: 0.0, y: 0.0, z: 0.0}
-        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      primitives:
-        - type: cylinder
-          dimensions: [0.135, 0.033]
-      primitive_poses:
-        - position: {x: 0.814, y: 0.311, z: 0.532}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      meshes:
-        []
-      mesh_poses:
-        []
-    - id: object_2_0
-      header: {frame_id: panda_link0}
-      pose:
-        position: {x: 0.0, y: 0.0, z: 0.0}
-        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      primitives:
-        - type: cylinder
-          dimensions: [0.11, 0.028]
-      primitive_poses:
-        - position: {x: 0.633, y: -0.158, z: 0.792}
+        - position: {x: 0.576, y: 0.321, z: 0.319}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

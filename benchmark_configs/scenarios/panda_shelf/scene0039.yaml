@@ -29,37 +29,29 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.306, 0.962, 0.02]
+          dimensions: [0.344, 0.95, 0.02]
         - type: box
-          dimensions: [0.306, 0.962, 0.02]
+          dimensions: [0.344, 0.95, 0.02]
         - type: box
-          dimensions: [0.306, 0.962, 0.02]
+          dimensions: [0.344, 0.95, 0.02]
         - type: box
-          dimensions: [0.306, 0.962, 0.02]
+          dimensions: [0.344, 0.02, 0.634]
         - type: box
-          dimensions: [0.306, 0.962, 0.02]
+          dimensions: [0.344, 0.02, 0.634]
         - type: box
-          dimensions: [0.306, 0.02, 1.1]
-        - type: box
-          dimensions: [0.306, 0.02, 1.1]
-        - type: box
-          dimensions: [0.02, 1.002, 1.1]
+          dimensions: [0.02, 0.99, 0.634]
       primitive_poses:
-        - position: {x: 0.662, y: 0.138, z: 0.202}
+        - position: {x: 0.75, y: -0.047, z: 0.093}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.662, y: 0.138, z: 0.424}
+        - position: {x: 0.75, y: -0.047, z: 0.359}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.662, y: 0.138, z: 0.646}
+        - position: {x: 0.75, y: -0.047, z: 0.624}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.662, y: 0.138, z: 0.868}
+        - position: {x: 0.75, y: -0.532, z: 0.317}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.662, y: 0.138, z: 1.09}
+        - position: {x: 0.75, y: 0.438, z: 0.317}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.662, y: -0.353, z: 0.55}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.662, y: 0.63, z: 0.55}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.825, y: 0.138, z: 0.55}
+        - position: {x: 0.932, y: -0.047, z: 0.317}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -72,24 +64,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.155, 0.04]
+          dimensions: [0.101, 0.035]
       primitive_poses:
-        - position: {x: 0.67, y: 0.381, z: 0.29}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      meshes:
-        []
-      mesh_poses:
-        []
-    - id: object_0_1
-      header: {frame_id: panda_link0}
-      pose:
-        position: {x: 0.0, y: 0.0, z: 0.0}
-        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      primitives:
-        - type: cylinder
-          dimensions: [0.151, 0.035]
-      primitive_poses:
-        - position: {x: 0.729, y: 0.323, z: 0.288}
+        - position: {x: 0.76, y: 0.255, z: 0.154}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -102,39 +79,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.151, 0.027]
+          dimensions: [0.122, 0.03]
       primitive_poses:
-        - position: {x: 0.694, y: 0.065, z: 0.509}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      meshes:
-        []
-      mesh_poses:
-        []
-    - id: object_2_0
-      header: {frame_id: panda_link0}
-      pose:
-        position: {x: 0.0, y: 0.0, z: 0.0}
-        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      primitives:
-        - type: cylinder
-          dimensions: [0.144, 0.039]
-      primitive_poses:
-        - position: {x: 0.639, y: 0.395, z: 0.728}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      meshes:
-        []
-      mesh_poses:
-        []
-    - id: object_3_0
-      header: {frame_id: panda_link0}
-      pose:
-        position: {x: 0.0, y: 0.0, z: 0.0}
-        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      primitives:
-        - type: cylinder
-          dimensions: [0.141, 0.034]
-      primitive_poses:
-        - position: {x: 0.667, y: 0.116, z: 0.949}
+        - position: {x: 0.769, y: -0.032, z: 0.43}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

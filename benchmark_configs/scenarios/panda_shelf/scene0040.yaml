@@ -29,67 +29,67 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.377, 0.987, 0.02]
+          dimensions: [0.33, 0.966, 0.02]
         - type: box
-          dimensions: [0.377, 0.987, 0.02]
+          dimensions: [0.33, 0.966, 0.02]
         - type: box
-          dimensions: [0.377, 0.987, 0.02]
+          dimensions: [0.33, 0.966, 0.02]
         - type: box
-          dimensions: [0.377, 0.987, 0.02]
+          dimensions: [0.33, 0.966, 0.02]
         - type: box
-          dimensions: [0.377, 0.02, 1.036]
+          dimensions: [0.33, 0.966, 0.02]
         - type: box
-          dimensions: [0.377, 0.02, 1.036]
+          dimensions: [0.33, 0.02, 1.1]
         - type: box
-          dimensions: [0.02, 1.027, 1.036]
+          dimensions: [0.33, 0.02, 1.1]
         - type: box
-          dimensions: [0.377, 0.02, 0.917]
+          dimensions: [0.02, 1.006, 1.1]
       primitive_poses:
-        - position: {x: 0.669, y: -0.035, z: 0.088}
+        - position: {x: 0.648, y: -0.017, z: 0.207}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.669, y: -0.035, z: 0.401}
+        - position: {x: 0.648, y: -0.017, z: 0.428}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.669, y: -0.035, z: 0.713}
+        - position: {x: 0.648, y: -0.017, z: 0.649}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.669, y: -0.035, z: 1.026}
+        - position: {x: 0.648, y: -0.017, z: 0.869}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.669, y: -0.539, z: 0.518}
+        - position: {x: 0.648, y: -0.017, z: 1.09}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.669, y: 0.468, z: 0.518}
+        - position: {x: 0.648, y: -0.51, z: 0.55}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.867, y: -0.035, z: 0.518}
+        - position: {x: 0.648, y: 0.475, z: 0.55}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.669, y: 0.06, z: 0.557}
+        - position: {x: 0.823, y: -0.017, z: 0.55}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
       mesh_poses:
         []
-    - id: object_0_0
+    - id: object_1_0
       header: {frame_id: panda_link0}
       pose:
         position: {x: 0.0, y: 0.0, z: 0.0}
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.106, 0.038]
+          dimensions: [0.124, 0.03]
       primitive_poses:
-        - position: {x: 0.676, y: 0.303, z: 0.151}
+        - position: {x: 0.606, y: 0.358, z: 0.5}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
       mesh_poses:
         []
-    - id: object_0_1
+    - id: object_1_1
       header: {frame_id: panda_link0}
       pose:
         position: {x: 0.0, y: 0.0, z: 0.0}
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.121, 0.04]
+          dimensions: [0.148, 0.031]
       primitive_poses:
-        - position: {x: 0.738, y: -0.169, z: 0.159}
+        - position: {x: 0.612, y: 0.179, z: 0.512}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,82 +29,48 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.348, 0.819, 0.02]
+          dimensions: [0.346, 0.924, 0.02]
         - type: box
-          dimensions: [0.348, 0.819, 0.02]
+          dimensions: [0.346, 0.924, 0.02]
         - type: box
-          dimensions: [0.348, 0.819, 0.02]
+          dimensions: [0.346, 0.924, 0.02]
         - type: box
-          dimensions: [0.348, 0.819, 0.02]
+          dimensions: [0.346, 0.02, 0.819]
         - type: box
-          dimensions: [0.348, 0.02, 1.054]
+          dimensions: [0.346, 0.02, 0.819]
         - type: box
-          dimensions: [0.348, 0.02, 1.054]
+          dimensions: [0.02, 0.964, 0.819]
         - type: box
-          dimensions: [0.02, 0.859, 1.054]
-        - type: box
-          dimensions: [0.348, 0.02, 0.873]
+          dimensions: [0.346, 0.02, 0.557]
       primitive_poses:
-        - position: {x: 0.697, y: 0.075, z: 0.151}
+        - position: {x: 0.726, y: 0.087, z: 0.232}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.697, y: 0.075, z: 0.449}
+        - position: {x: 0.726, y: 0.087, z: 0.52}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.697, y: 0.075, z: 0.746}
+        - position: {x: 0.726, y: 0.087, z: 0.809}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.697, y: 0.075, z: 1.044}
+        - position: {x: 0.726, y: -0.385, z: 0.409}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.697, y: -0.345, z: 0.527}
+        - position: {x: 0.726, y: 0.559, z: 0.409}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.697, y: 0.494, z: 0.527}
+        - position: {x: 0.909, y: 0.087, z: 0.409}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.881, y: 0.075, z: 0.527}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.697, y: -0.035, z: 0.598}
+        - position: {x: 0.726, y: 0.152, z: 0.52}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
       mesh_poses:
         []
-    - id: object_0_0
+    - id: object_1_0
       header: {frame_id: panda_link0}
       pose:
         position: {x: 0.0, y: 0.0, z: 0.0}
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.134, 0.039]
+          dimensions: [0.153, 0.029]
       primitive_poses:
-        - position: {x: 0.65, y: -0.167, z: 0.228}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      meshes:
-        []
-      mesh_poses:
-        []
-    - id: object_0_1
-      header: {frame_id: panda_link0}
-      pose:
-        position: {x: 0.0, y: 0.0, z: 0.0}
-        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      primitives:
-        - type: cylinder
-          dimensions: [0.144, 0.031]
-      primitive_poses:
-        - position: {x: 0.76, y: 0.324, z: 0.233}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      meshes:
-        []
-      mesh_poses:
-        []
-    - id: object_2_0
-      header: {frame_id: panda_link0}
-      pose:
-        position: {x: 0.0, y: 0.0, z: 0.0}
-        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      primitives:
-        - type: cylinder
-          dimensions: [0.133, 0.035]
-      primitive_poses:
-        - position: {x: 0.816, y: -0.273, z: 0.823}
+        - position: {x: 0.722, y: -0.113, z: 0.607}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,41 +29,37 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.302, 0.726, 0.02]
+          dimensions: [0.358, 0.845, 0.02]
         - type: box
-          dimensions: [0.302, 0.726, 0.02]
+          dimensions: [0.358, 0.845, 0.02]
         - type: box
-          dimensions: [0.302, 0.726, 0.02]
+          dimensions: [0.358, 0.845, 0.02]
         - type: box
-          dimensions: [0.302, 0.726, 0.02]
+          dimensions: [0.358, 0.845, 0.02]
         - type: box
-          dimensions: [0.302, 0.726, 0.02]
+          dimensions: [0.358, 0.845, 0.02]
         - type: box
-          dimensions: [0.302, 0.02, 1.1]
+          dimensions: [0.358, 0.02, 1.1]
         - type: box
-          dimensions: [0.302, 0.02, 1.1]
+          dimensions: [0.358, 0.02, 1.1]
         - type: box
-          dimensions: [0.02, 0.766, 1.1]
-        - type: box
-          dimensions: [0.302, 0.02, 0.949]
+          dimensions: [0.02, 0.885, 1.1]
       primitive_poses:
-        - position: {x: 0.679, y: 0.007, z: 0.121}
+        - position: {x: 0.701, y: 0.031, z: 0.193}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.679, y: 0.007, z: 0.363}
+        - position: {x: 0.701, y: 0.031, z: 0.418}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.679, y: 0.007, z: 0.605}
+        - position: {x: 0.701, y: 0.031, z: 0.642}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.679, y: 0.007, z: 0.848}
+        - position: {x: 0.701, y: 0.031, z: 0.866}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.679, y: 0.007, z: 1.09}
+        - position: {x: 0.701, y: 0.031, z: 1.09}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.679, y: -0.366, z: 0.55}
+        - position: {x: 0.701, y: -0.401, z: 0.55}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.679, y: 0.38, z: 0.55}
+        - position: {x: 0.701, y: 0.464, z: 0.55}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.84, y: 0.007, z: 0.55}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.679, y: -0.028, z: 0.605}
+        - position: {x: 0.89, y: 0.031, z: 0.55}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -76,24 +72,54 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.094, 0.039]
+          dimensions: [0.133, 0.04]
       primitive_poses:
-        - position: {x: 0.643, y: 0.109, z: 0.178}
+        - position: {x: 0.605, y: -0.262, z: 0.27}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
       mesh_poses:
         []
-    - id: object_1_0
+    - id: object_0_1
       header: {frame_id: panda_link0}
       pose:
         position: {x: 0.0, y: 0.0, z: 0.0}
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.167, 0.04]
+          dimensions: [0.101, 0.026]
       primitive_poses:
-        - position: {x: 0.617, y: 0.067, z: 0.457}
+        - position: {x: 0.764, y: 0.246, z: 0.254}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+      meshes:
+        []
+      mesh_poses:
+        []
+    - id: object_3_0
+      header: {frame_id: panda_link0}
+      pose:
+        position: {x: 0.0, y: 0.0, z: 0.0}
+        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+      primitives:
+        - type: cylinder
+          dimensions: [0.1, 0.025]
+      primitive_poses:
+        - position: {x: 0.797, y: -0.269, z: 0.926}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+      meshes:
+        []
+      mesh_poses:
+        []
+    - id: object_3_1
+      header: {frame_id: panda_link0}
+      pose:
+        position: {x: 0.0, y: 0.0, z: 0.0}
+        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+      primitives:
+        - type: cylinder
+          dimensions: [0.151, 0.027]
+      primitive_poses:
+        - position: {x: 0.719, y: 0.227, z: 0.952}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.52192, y: -0.364819, z: 0.294328}
+            - position: {x: 0.582428, y: -0.379008, z: 0.602348}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.655227645139766, y: 0.26585313605670885, z: 0.6891773611470078, w: 0.15821949303374963}
+        orientation: {x: 0.7069685489923804, y: 0.013883605999850364, z: 0.7066537899923837, w: 0.025360151999726674}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

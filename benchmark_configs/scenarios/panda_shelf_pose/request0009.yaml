@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.686154, y: 0.258701, z: 0.68678}
+            - position: {x: 0.607326, y: 0.217585, z: 0.349715}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.6876448630396522, y: 0.16477847700950177, z: -0.650235534037495, w: 0.2778243080160204}
+        orientation: {x: 0.6899440897521586, y: 0.15486105594437088, z: 0.6611053337625181, w: 0.2508683799098832}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

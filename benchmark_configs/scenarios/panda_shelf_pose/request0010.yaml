@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.628596, y: -0.274459, z: 0.494185}
+            - position: {x: 0.628633, y: -0.274482, z: 0.494193}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.7065658702612432, y: 0.02762229901021297, z: -0.6837869462528209, w: 0.18010300306659063}
+        orientation: {x: -0.7065668518447142, y: 0.027624169993928895, z: -0.6837859928497209, w: 0.18010248496041797}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

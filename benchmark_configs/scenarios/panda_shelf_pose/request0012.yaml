@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.513442, y: -0.142628, z: 0.634008}
+            - position: {x: 0.547379, y: -0.038226, z: 0.603809}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.6801898297106279, y: 0.19324657991778743, z: -0.707063948699195, w: 0.007624129996756479}
+        orientation: {x: 0.6742199680783831, y: 0.21315947602478139, z: 0.6968306270810118, w: 0.1200731010139594}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.144779, 0.520727, 0.439773, -0.758238, -1.038247, 2.684584, 1.248283, 0.035]
+    position: [0.461827, -1.373333, -1.019049, -2.766562, 0.318515, 3.119599, 0.078362, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.557172, y: -0.260422, z: 0.549915}
+            - position: {x: 0.591188, y: 0.224549, z: 0.554423}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.7057486800068925, y: -0.0438144600004279, z: -0.6872979030067123, w: 0.16619472400162308}
+        orientation: {x: -0.6789226270688549, y: 0.19766383402004667, z: -0.687738029069749, w: 0.16434560701666762}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

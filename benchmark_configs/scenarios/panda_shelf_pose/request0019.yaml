@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.608558, y: -0.128945, z: 0.689996}
+            - position: {x: 0.582801, y: -0.131564, z: 0.695288}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.6894553889423031, y: 0.15705085998685722, z: -0.6559391849451078, w: 0.2640645369779018}
+        orientation: {x: -0.6945935687671844, y: -0.13247625295559626, z: -0.7044454897638822, w: 0.06120758597948429}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [2.050808, -0.3484, -1.294971, -2.596176, -2.60833, 1.97307, 2.8973, 0.035]
+    position: [0.859512, -0.861629, -0.844413, -2.300318, 0.592298, 3.299899, 0.228543, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.586533, y: 0.135575, z: 0.294635}
+            - position: {x: 0.630187, y: -0.314601, z: 0.52061}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7066633787596988, y: -0.02526098599140999, z: 0.6863050787666217, w: 0.17021777394211737}
+        orientation: {x: 0.6644253969257599, y: 0.241945408972966, z: 0.7056935319211486, w: 0.04469843399500558}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [1.445598, -0.645671, -1.475655, -1.715105, 1.206845, 2.933076, -0.744832, 0.035]
+    position: [-0.419367, -1.190592, 0.844336, -2.784644, 0.219953, 3.297326, 1.566228, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.636152, y: 0.239119, z: 0.567689}
+            - position: {x: 0.636359, y: -0.300029, z: 0.316092}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.6793590491169218, y: 0.1961441930337576, z: -0.6732344091158677, w: 0.216227122037214}
+        orientation: {x: -0.685753830039648, y: 0.17248342900997238, z: -0.6981300240403635, w: 0.11227475600649134}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

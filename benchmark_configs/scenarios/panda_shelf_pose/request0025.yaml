@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.700514, -1.355392, -1.356484, -2.570802, -0.353937, 3.25321, -0.408352, 0.035]
+    position: [0.34124, -0.890504, -0.192861, -2.821456, -2.556147, 2.661959, 2.765833, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.623262, y: 0.094542, z: 0.699641}
+            - position: {x: 0.569664, y: 0.21926, z: 0.672909}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.6885414621526622, y: 0.1609199230356789, z: 0.69295117215364, w: 0.14083361203122538}
+        orientation: {x: 0.7045623250119579, y: 0.060157434001021, z: 0.6984779040118546, w: 0.11000741300186706}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

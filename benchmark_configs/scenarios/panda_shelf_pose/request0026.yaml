@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.600821, y: -0.372819, z: 0.356208}
+            - position: {x: 0.588342, y: -0.092046, z: 0.522466}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.6944474209051225, y: 0.1332607279817935, z: 0.6629602239094242, w: 0.245902621966404}
+        orientation: {x: -0.706177697591497, y: -0.03623536997903891, z: -0.6897031376010271, w: 0.15591548790980747}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

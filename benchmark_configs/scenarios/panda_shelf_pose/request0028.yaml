@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.925399, -1.209837, 1.645893, -2.889316, 0.559864, 3.7525, 1.94538, 0.035]
+    position: [-0.168271, -0.947081, -0.036675, -2.766132, -0.130209, 3.391236, 0.827631, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.534561, y: -0.251587, z: 0.575064}
+            - position: {x: 0.582267, y: 0.334363, z: 0.480536}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.663221954194396, y: 0.24523045307187913, z: 0.6429225911884462, w: 0.29436237208628013}
+        orientation: {x: 0.6705455761427346, y: 0.22444870504777692, z: 0.6658112581417268, w: 0.23808985205068062}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

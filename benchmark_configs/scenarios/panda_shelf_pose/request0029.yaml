@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.414148, 0.365301, 0.245375, -2.031793, 2.61004, 2.287344, -1.703937, 0.035]
+    position: [-0.287035, -0.72411, 0.16438, -2.576223, 0.016324, 3.429168, 1.053346, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.607195, y: -0.428276, z: 0.571233}
+            - position: {x: 0.603082, y: -0.32091, z: 0.483394}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.6954417038743714, y: 0.1278949889768963, z: 0.7042756428727757, w: 0.06324181498857565}
+        orientation: {x: -0.7069954829385491, y: 0.012566993998907696, z: -0.6986911569392708, w: 0.10876637799054618}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

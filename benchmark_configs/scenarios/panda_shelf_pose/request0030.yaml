@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.634619, y: -0.148267, z: 0.189405}
+            - position: {x: 0.60286, y: 0.237955, z: 0.234229}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.704822430613992, y: -0.05672396196893416, z: -0.696625997618481, w: 0.12132581293355386}
+        orientation: {x: 0.6793407628888289, y: 0.19621992496788948, z: 0.6430560978947667, w: 0.294062448951878}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

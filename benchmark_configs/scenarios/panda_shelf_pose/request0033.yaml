@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-1.769928, -0.432251, 1.895166, -1.31752, -0.716272, 2.915675, 2.445796, 0.035]
+    position: [-0.670228, -1.7628, 1.474982, -2.590717, 2.623846, 2.74067, -0.248182, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.554403, y: 0.373561, z: 0.45839}
+            - position: {x: 0.604341, y: -0.00292, z: 0.703416}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.6882235908765939, y: 0.16232834597089274, z: -0.6801818948780359, w: 0.19326248196534593}
+        orientation: {x: 0.704005162666102, y: 0.06630522696855252, z: 0.6990830206684364, w: 0.10612859194966495}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

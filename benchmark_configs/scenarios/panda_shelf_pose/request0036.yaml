@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.263904, 0.147449, -0.624932, -1.403725, 1.495841, 2.856264, 0.114169, 0.035]
+    position: [0.314192, -0.697691, 0.160502, -2.855422, 0.428282, 3.7525, 1.316263, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.536708, y: 0.096243, z: 0.774192}
+            - position: {x: 0.514732, y: 0.058544, z: 0.960941}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.7067856957722789, y: -0.021320083993130828, z: -0.7011867647740829, w: 0.09130473797058229}
+        orientation: {x: 0.7054866501144487, y: 0.04783590200776025, z: 0.6782966521100378, w: 0.1997847960324104}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.679482, -1.383357, -1.111589, -2.86635, 0.152536, 3.324031, -0.100611, 0.035]
+    position: [1.650423, -1.02492, -1.347186, -2.090789, 0.439047, 3.734189, -0.469503, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.503499, y: -0.095475, z: 0.843811}
+            - position: {x: 0.531405, y: 0.095496, z: 0.31727}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.6971662868208665, y: 0.11815828996963977, z: 0.6891772628229191, w: 0.15821658395934698}
+        orientation: {x: 0.7049801839741073, y: 0.05480469099798713, z: 0.6958161509744439, w: 0.1258541619953776}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

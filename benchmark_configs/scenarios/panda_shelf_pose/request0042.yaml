@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.171636, 0.640351, -0.745073, -0.703885, 1.769384, 2.181016, -0.383591, 0.035]
+    position: [-0.997928, -1.06435, 0.759781, -2.780596, -0.471622, 3.655339, 1.138666, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.627873, y: -0.007549, z: 0.759386}
+            - position: {x: 0.555754, y: 0.291897, z: 0.336009}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.6454883830552, y: 0.28871625402469003, z: 0.6691526310572237, w: 0.22852227101954245}
+        orientation: {x: 0.7070608578639295, y: -0.008262259998409969, z: 0.6840937268683495, w: 0.17892023696556766}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.509277, y: -0.021701, z: 0.419846}
+            - position: {x: 0.544634, y: 0.443552, z: 0.485731}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7060862917278301, y: 0.03798517598535814, z: 0.687885393734846, w: 0.1637466339368818}
+        orientation: {x: -0.6720943280991707, y: 0.21974735703242476, z: -0.6736644470994024, w: 0.21488724003170764}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.623511, y: -0.287094, z: 0.672855}
+            - position: {x: 0.653527, y: 0.082138, z: 0.612271}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.698081150699935, y: 0.11261030595159528, z: 0.6588061237168171, w: 0.2568581658895914}
+        orientation: {x: 0.6546537680057597, y: 0.2672789540023516, z: 0.6669956550058683, w: 0.23474923000206535}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

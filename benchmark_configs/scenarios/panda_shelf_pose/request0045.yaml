@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.559435, y: -0.251752, z: 0.544308}
+            - position: {x: 0.517312, y: 0.270055, z: 0.508256}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.6722107977384698, y: 0.21939556291464196, z: 0.6713481687388054, w: 0.22201321291362355}
+        orientation: {x: -0.6850889099598574, y: 0.1750803759897412, z: -0.697363275959138, w: 0.11698080499314552}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

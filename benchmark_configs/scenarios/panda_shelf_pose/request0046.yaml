@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.657461, y: 0.052778, z: 0.534272}
+            - position: {x: 0.657516, y: 0.052855, z: 0.534271}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.6901079486039944, y: 0.15411016891156673, z: -0.620856550643733, w: 0.3384349548057954}
+        orientation: {x: -0.6901978210496615, y: 0.1538694320110713, z: -0.6207033290446612, w: 0.33864220502436615}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

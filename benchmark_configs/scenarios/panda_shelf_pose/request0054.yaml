@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.530284, y: 0.108936, z: 0.583749}
+            - position: {x: 0.619487, y: -0.086321, z: 0.282131}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.6735769969971811, y: 0.21518935599909947, z: 0.6316310019973567, w: 0.3178519269986698}
+        orientation: {x: 0.6923710092574112, y: 0.1435994560533877, z: 0.7065125132626687, w: 0.02901121101078585}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

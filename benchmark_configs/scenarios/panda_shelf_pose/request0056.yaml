@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.663441, y: 0.349526, z: 0.365358}
+            - position: {x: 0.663445, y: 0.349525, z: 0.365361}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7028705500468188, y: 0.0772831840051479, z: 0.6873409850457843, w: 0.16602008801105875}
+        orientation: {x: 0.7028715822372253, y: 0.07728494202608434, z: 0.6873399422319834, w: 0.16601921705603295}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

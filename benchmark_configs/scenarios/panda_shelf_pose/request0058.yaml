@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.598004, y: -0.292355, z: 0.566727}
+            - position: {x: 0.63828, y: -0.34695, z: 0.644719}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.6584083602793905, y: 0.2578746191094271, z: 0.6977853142960998, w: 0.1144323690485585}
+        orientation: {x: -0.6700708757728889, y: 0.22583665892345584, z: -0.6697139347730098, w: 0.22690542192309357}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.537087, y: -0.237186, z: 0.219712}
+            - position: {x: 0.537088, y: -0.237198, z: 0.21971}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.7070432747241386, y: 0.009897087996138533, z: -0.6800781307346595, w: 0.19361196092445998}
+        orientation: {x: -0.70704287886841, y: 0.009895191998158375, z: -0.6800778108734286, w: 0.19361462696396578}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.703547, -1.091446, 0.75733, -3.046895, -0.127661, 3.725691, 1.191839, 0.035]
+    position: [1.000236, -1.350257, -1.425259, -2.897007, -0.076257, 3.736002, 0.00244, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.552627, y: 0.317191, z: 0.228206}
+            - position: {x: 0.606459, y: 0.308249, z: 0.397813}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.7058609977771231, y: 0.04407028498608473, z: -0.6974917997797656, w: 0.11542638796355391}
+        orientation: {x: -0.6692189098184208, y: 0.22835688093803994, z: -0.655264601822207, w: 0.2657583249278918}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

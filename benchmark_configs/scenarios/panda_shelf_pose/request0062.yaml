@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.523692, -0.783922, -0.644392, -2.934297, -2.805479, 2.30366, 2.8973, 0.035]
+    position: [0.560821, -1.471118, -1.345335, -2.811894, 0.045159, 3.252522, -0.192693, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.574537, y: 0.367535, z: 0.691811}
+            - position: {x: 0.587508, y: -0.226727, z: 0.472045}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.6983787070824824, y: 0.11074478601307956, z: -0.6917093150816946, w: 0.14676851601733415}
+        orientation: {x: 0.7034564960324377, y: 0.07175768300330887, z: 0.6962497200321052, w: 0.12343468100569178}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

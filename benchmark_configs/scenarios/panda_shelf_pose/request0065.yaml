@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.570736, y: 0.078216, z: 0.355486}
+            - position: {x: 0.508244, y: 0.10764, z: 1.005211}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.6649329308086251, y: 0.2408330129306857, z: -0.7012623987981692, w: 0.0899705809741055}
+        orientation: {x: 0.698450343001623, y: -0.1102934410002563, z: 0.7047542040016377, w: 0.05765403000013397}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.590862, y: -0.010535, z: 0.88096}
+            - position: {x: 0.569968, y: -0.078875, z: 0.890563}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7053006901616077, y: 0.05047907301156642, z: 0.7001940831604375, w: 0.09864606202260308}
+        orientation: {x: -0.6465991177464956, y: 0.2861988568877934, z: -0.6928349377283683, w: 0.14134901594458296}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.536623, y: 0.268247, z: 0.279328}
+            - position: {x: 0.54318, y: 0.375893, z: 0.621413}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.6888143589961728, y: 0.16031391999910927, z: -0.6894282559961694, w: 0.15659791099912992}
+        orientation: {x: -0.7068804920774151, y: -0.017867362001956773, z: -0.7061432750773343, w: 0.036910735004042336}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

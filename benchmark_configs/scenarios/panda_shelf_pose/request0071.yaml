@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.541261, y: 0.012845, z: 0.61336}
+            - position: {x: 0.541258, y: 0.012836, z: 0.613399}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.6997481692628215, y: -0.10176279103822153, z: 0.7038759352643719, w: 0.06749445702535053}
+        orientation: {x: 0.6997587609716088, y: -0.10175976499587132, z: 0.7038661189714421, w: 0.06749157899726167}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

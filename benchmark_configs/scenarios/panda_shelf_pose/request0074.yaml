@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.577084, y: 0.275743, z: 0.272925}
+            - position: {x: 0.576959, y: 0.275772, z: 0.272989}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.6903879531766547, y: 0.15325702003921501, z: 0.6969865031783431, w: 0.11868687503036929}
+        orientation: {x: 0.6902603799833975, y: 0.1534844069963083, z: 0.6971028669832329, w: 0.11845141399715095}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.523136, y: -0.440623, z: 0.468425}
+            - position: {x: 0.575955, y: 0.218285, z: 0.443448}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.7043495121665128, y: -0.06237396101474561, z: -0.7027278061661294, w: 0.07858043101857694}
+        orientation: {x: -0.7012774390448016, y: -0.09061602000578907, z: -0.7070795510451722, w: 0.006099090000389644}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.590656, -1.211748, 1.079094, -2.889403, 0.24998, 3.457391, 1.69701, 0.035]
+    position: [0.458359, -1.093375, -1.141394, -2.636284, -0.467118, 3.397904, -0.100925, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.610147, y: -0.165469, z: 0.332761}
+            - position: {x: 0.558464, y: -0.130199, z: 0.746703}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.6568007611298511, y: 0.26194280905178674, z: 0.7031240621390094, w: 0.07493516001481487}
+        orientation: {x: 0.677869181812874, y: -0.20128134294443623, z: 0.7070871518048084, w: 0.0026368699992720913}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.638411, y: -0.267061, z: 0.521745}
+            - position: {x: 0.57985, y: 0.218308, z: 0.189945}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.6810856019667147, y: 0.19005535899071183, z: -0.6497807509682446, w: 0.2789020239863698}
+        orientation: {x: 0.701757570876133, y: 0.0868196429846755, z: 0.6874619728786563, w: 0.16551343497078527}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.638186, y: -0.180387, z: 0.466706}
+            - position: {x: 0.605263, y: -0.47353, z: 0.557898}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7006771012961036, y: 0.095923701040537, z: 0.6476108742736779, w: 0.2836377951198643}
+        orientation: {x: 0.6958533143367334, y: -0.12565245406080502, z: 0.7043712023408554, w: 0.06213561803006831}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

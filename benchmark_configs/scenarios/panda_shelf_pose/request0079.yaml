@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.598061, y: 0.10569, z: 0.455314}
+            - position: {x: 0.596239, y: 0.060143, z: 0.448245}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.6523080540704902, y: 0.2729379510294944, z: -0.6893109610744887, w: 0.1576371670170347}
+        orientation: {x: -0.7064216581132033, y: 0.03114162600499041, z: -0.7044922121128941, w: 0.06074012800973354}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

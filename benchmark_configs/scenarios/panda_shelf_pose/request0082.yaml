@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [1.76438, -0.90126, -1.390463, -1.837059, 0.645243, 3.701609, -0.018409, 0.035]
+    position: [0.652524, -0.910806, -1.259304, -2.455722, -0.521012, 3.493845, -0.103138, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.598388, y: 0.079247, z: 0.882906}
+            - position: {x: 0.593892, y: -0.17981, z: 0.385621}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.704929301265158, y: -0.05543466902085166, z: 0.7050051162651866, w: 0.05449278602049737}
+        orientation: {x: -0.7034023367542246, y: 0.07228407597474326, z: -0.6967172217565605, w: 0.120769523957802}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.603363, y: 0.4316, z: 0.379189}
+            - position: {x: 0.619699, y: -0.204697, z: 0.734758}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.7012820627177124, y: -0.09058375296353727, z: -0.7067716117155028, w: 0.021724204991255342}
+        orientation: {x: -0.6517398838753264, y: 0.2743138009475256, z: -0.67027901787178, w: 0.22519569395692154}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

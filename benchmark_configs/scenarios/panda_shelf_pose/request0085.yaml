@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.552947, y: 0.252223, z: 0.497788}
+            - position: {x: 0.536417, y: -0.322991, z: 0.727301}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.6732204519229104, y: 0.216280174975234, z: 0.6583284309246156, w: 0.2580712809704485}
+        orientation: {x: -0.7061548560102374, y: 0.036636525000531134, z: -0.7041312580102079, w: 0.06482480900093979}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

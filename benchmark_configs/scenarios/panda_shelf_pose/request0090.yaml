@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.805626, -1.446996, -1.618008, -2.615185, -0.661058, 3.346934, -0.558385, 0.035]
+    position: [-0.79839, -1.318479, 1.935779, -2.617481, 1.14308, 3.619754, 1.905927, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.567712, y: 0.213281, z: 0.502924}
+            - position: {x: 0.583636, y: 0.220376, z: 0.747972}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.7065483789636133, y: -0.028197998998547826, z: -0.7070505369635874, w: 0.008590646999557588}
+        orientation: {x: 0.7065909819269656, y: -0.027015277997207654, z: 0.6960539579280547, w: 0.12453211098712814}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.642006, y: 0.205083, z: 0.701253}
+            - position: {x: 0.59742, y: 0.077895, z: 0.702364}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.6834354862414513, y: -0.18140299806408797, z: -0.7068908992497379, w: 0.01772413600626177}
+        orientation: {x: 0.7062520716866543, y: -0.0347387969845873, z: 0.7062969096866344, w: 0.03385118298498111}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-1.649944, -1.564683, 1.840241, -1.706914, 0.469901, 3.715017, 1.455052, 0.035]
+    position: [0.363611, -0.592599, -0.604019, -2.362384, -0.13882, 3.417042, 0.404674, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.603582, y: 0.324723, z: 0.725645}
+            - position: {x: 0.676724, y: 0.034909, z: 0.585147}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.6713161018745655, y: 0.22211187395849866, z: 0.6876798558715079, w: 0.16461294796924228}
+        orientation: {x: 0.7061783170283742, y: 0.036173747001453455, z: 0.670933440026958, w: 0.22327553300897118}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.544055, y: -0.088743, z: 0.683369}
+            - position: {x: 0.514278, y: 0.045791, z: 0.733648}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.6686628192919802, y: 0.2299899331004281, z: 0.703719181307288, w: 0.06909398403017078}
+        orientation: {x: 0.6827533321736042, y: -0.18402643104679253, z: 0.7068824681797395, w: 0.017301337004399224}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.513555, y: -0.083364, z: 0.504684}
+            - position: {x: 0.501072, y: -0.037873, z: 0.586941}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.6431107242072561, y: 0.2941736310948037, z: -0.6903324212224744, w: 0.15268143104920484}
+        orientation: {x: -0.7002557168530313, y: 0.09820644297938858, z: -0.6682355938597516, w: 0.23121119495147374}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.597343, y: -0.327313, z: 0.259854}
+            - position: {x: 0.597314, y: -0.327266, z: 0.259778}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.6697010573863837, y: 0.22691718213091977, z: -0.6707024503869614, w: 0.22398060012922552}
+        orientation: {x: -0.6696812260861507, y: 0.22701049502920362, z: -0.6706642090862771, w: 0.22405983402882404}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -29,71 +29,29 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.331, 0.981, 0.02]
+          dimensions: [0.303, 0.735, 0.02]
         - type: box
-          dimensions: [0.331, 0.981, 0.02]
+          dimensions: [0.303, 0.735, 0.02]
         - type: box
-          dimensions: [0.331, 0.981, 0.02]
+          dimensions: [0.303, 0.735, 0.02]
         - type: box
-          dimensions: [0.331, 0.981, 0.02]
+          dimensions: [0.303, 0.02, 0.765]
         - type: box
-          dimensions: [0.331, 0.981, 0.02]
+          dimensions: [0.303, 0.02, 0.765]
         - type: box
-          dimensions: [0.331, 0.02, 1.1]
-        - type: box
-          dimensions: [0.331, 0.02, 1.1]
-        - type: box
-          dimensions: [0.02, 1.021, 1.1]
-        - type: box
-          dimensions: [0.331, 0.02, 0.943]
+          dimensions: [0.02, 0.775, 0.765]
       primitive_poses:
-        - position: {x: 0.699, y: 0.042, z: 0.127}
+        - position: {x: 0.691, y: 0.013, z: 0.2}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.699, y: 0.042, z: 0.367}
+        - position: {x: 0.691, y: 0.013, z: 0.478}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.699, y: 0.042, z: 0.608}
+        - position: {x: 0.691, y: 0.013, z: 0.755}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.699, y: 0.042, z: 0.849}
+        - position: {x: 0.691, y: -0.365, z: 0.382}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.699, y: 0.042, z: 1.09}
+        - position: {x: 0.691, y: 0.39, z: 0.382}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.699, y: -0.459, z: 0.55}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.699, y: 0.542, z: 0.55}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.874, y: 0.042, z: 0.55}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.699, y: 0.162, z: 0.608}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      meshes:
-        []
-      mesh_poses:
-        []
-    - id: object_0_0
-      header: {frame_id: panda_link0}
-      pose:
-        position: {x: 0.0, y: 0.0, z: 0.0}
-        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      primitives:
-        - type: cylinder
-          dimensions: [0.138, 0.038]
-      primitive_poses:
-        - position: {x: 0.639, y: -0.333, z: 0.206}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      meshes:
-        []
-      mesh_poses:
-        []
-    - id: object_0_1
-      header: {frame_id: panda_link0}
-      pose:
-        position: {x: 0.0, y: 0.0, z: 0.0}
-        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      primitives:
-        - type: cylinder
-          dimensions: [0.121, 0.03]
-      primitive_poses:
-        - position: {x: 0.681, y: 0.135, z: 0.198}
+        - position: {x: 0.853, y: 0.013, z: 0.382}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -106,9 +64,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.174, 0.04]
+          dimensions: [0.088, 0.027]
       primitive_poses:
-        - position: {x: 0.795, y: 0.38, z: 0.464}
+        - position: {x: 0.647, y: 0.252, z: 0.532}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -121,39 +79,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.115, 0.035]
+          dimensions: [0.149, 0.039]
       primitive_poses:
-        - position: {x: 0.745, y: 0.004, z: 0.435}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      meshes:
-        []
-      mesh_poses:
-        []
-    - id: object_2_0
-      header: {frame_id: panda_link0}
-      pose:
-        position: {x: 0.0, y: 0.0, z: 0.0}
-        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      primitives:
-        - type: cylinder
-          dimensions: [0.136, 0.038]
-      primitive_poses:
-        - position: {x: 0.78, y: 0.191, z: 0.686}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      meshes:
-        []
-      mesh_poses:
-        []
-    - id: object_3_0
-      header: {frame_id: panda_link0}
-      pose:
-        position: {x: 0.0, y: 0.0, z: 0.0}
-        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      primitives:
-        - type: cylinder
-          dimensions: [0.097, 0.028]
-      primitive_poses:
-        - position: {x: 0.688, y: 0.432, z: 0.908}
+        - position: {x: 0.757, y: -0.294, z: 0.563}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

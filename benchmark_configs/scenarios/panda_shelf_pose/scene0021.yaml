@@ -29,33 +29,33 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.311, 0.705, 0.02]
+          dimensions: [0.307, 0.833, 0.02]
         - type: box
-          dimensions: [0.311, 0.705, 0.02]
+          dimensions: [0.307, 0.833, 0.02]
         - type: box
-          dimensions: [0.311, 0.705, 0.02]
+          dimensions: [0.307, 0.833, 0.02]
         - type: box
-          dimensions: [0.311, 0.02, 0.789]
+          dimensions: [0.307, 0.02, 0.709]
         - type: box
-          dimensions: [0.311, 0.02, 0.789]
+          dimensions: [0.307, 0.02, 0.709]
         - type: box
-          dimensions: [0.02, 0.745, 0.789]
+          dimensions: [0.02, 0.873, 0.709]
         - type: box
-          dimensions: [0.311, 0.02, 0.608]
+          dimensions: [0.307, 0.02, 0.538]
       primitive_poses:
-        - position: {x: 0.675, y: -0.04, z: 0.151}
+        - position: {x: 0.721, y: -0.134, z: 0.141}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.675, y: -0.04, z: 0.465}
+        - position: {x: 0.721, y: -0.134, z: 0.42}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.675, y: -0.04, z: 0.779}
+        - position: {x: 0.721, y: -0.134, z: 0.699}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.675, y: -0.402, z: 0.394}
+        - position: {x: 0.721, y: -0.56, z: 0.354}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.675, y: 0.322, z: 0.394}
+        - position: {x: 0.721, y: 0.293, z: 0.354}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.841, y: -0.04, z: 0.394}
+        - position: {x: 0.885, y: -0.134, z: 0.354}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.675, y: -0.002, z: 0.465}
+        - position: {x: 0.721, y: -0.043, z: 0.42}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -68,9 +68,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.167, 0.035]
+          dimensions: [0.159, 0.032]
       primitive_poses:
-        - position: {x: 0.779, y: 0.12, z: 0.245}
+        - position: {x: 0.795, y: -0.383, z: 0.23}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -83,9 +83,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.145, 0.035]
+          dimensions: [0.133, 0.03]
       primitive_poses:
-        - position: {x: 0.752, y: 0.008, z: 0.233}
+        - position: {x: 0.659, y: 0.203, z: 0.218}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -98,24 +98,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.124, 0.032]
+          dimensions: [0.084, 0.038]
       primitive_poses:
-        - position: {x: 0.596, y: 0.01, z: 0.537}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      meshes:
-        []
-      mesh_poses:
-        []
-    - id: object_1_1
-      header: {frame_id: panda_link0}
-      pose:
-        position: {x: 0.0, y: 0.0, z: 0.0}
-        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      primitives:
-        - type: cylinder
-          dimensions: [0.088, 0.032]
-      primitive_poses:
-        - position: {x: 0.733, y: 0.036, z: 0.519}
+        - position: {x: 0.646, y: -0.479, z: 0.472}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,101 +29,33 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.321, 0.97, 0.02]
+          dimensions: [0.304, 0.741, 0.02]
         - type: box
-          dimensions: [0.321, 0.97, 0.02]
+          dimensions: [0.304, 0.741, 0.02]
         - type: box
-          dimensions: [0.321, 0.97, 0.02]
+          dimensions: [0.304, 0.741, 0.02]
         - type: box
-          dimensions: [0.321, 0.97, 0.02]
+          dimensions: [0.304, 0.02, 0.793]
         - type: box
-          dimensions: [0.321, 0.97, 0.02]
+          dimensions: [0.304, 0.02, 0.793]
         - type: box
-          dimensions: [0.321, 0.02, 1.1]
+          dimensions: [0.02, 0.781, 0.793]
         - type: box
-          dimensions: [0.321, 0.02, 1.1]
-        - type: box
-          dimensions: [0.02, 1.01, 1.1]
-        - type: box
-          dimensions: [0.321, 0.02, 0.936]
+          dimensions: [0.304, 0.02, 0.647]
       primitive_poses:
-        - position: {x: 0.668, y: -0.053, z: 0.134}
+        - position: {x: 0.621, y: 0.041, z: 0.117}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.668, y: -0.053, z: 0.373}
+        - position: {x: 0.621, y: 0.041, z: 0.45}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.668, y: -0.053, z: 0.612}
+        - position: {x: 0.621, y: 0.041, z: 0.783}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.668, y: -0.053, z: 0.851}
+        - position: {x: 0.621, y: -0.34, z: 0.397}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.668, y: -0.053, z: 1.09}
+        - position: {x: 0.621, y: 0.421, z: 0.397}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.668, y: -0.548, z: 0.55}
+        - position: {x: 0.783, y: 0.041, z: 0.397}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.668, y: 0.442, z: 0.55}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.838, y: -0.053, z: 0.55}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.668, y: -0.103, z: 0.612}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      meshes:
-        []
-      mesh_poses:
-        []
-    - id: object_0_0
-      header: {frame_id: panda_link0}
-      pose:
-        position: {x: 0.0, y: 0.0, z: 0.0}
-        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      primitives:
-        - type: cylinder
-          dimensions: [0.132, 0.026]
-      primitive_poses:
-        - position: {x: 0.708, y: -0.288, z: 0.21}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      meshes:
-        []
-      mesh_poses:
-        []
-    - id: object_0_1
-      header: {frame_id: panda_link0}
-      pose:
-        position: {x: 0.0, y: 0.0, z: 0.0}
-        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      primitives:
-        - type: cylinder
-          dimensions: [0.162, 0.036]
-      primitive_poses:
-        - position: {x: 0.662, y: -0.261, z: 0.225}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      meshes:
-        []
-      mesh_poses:
-        []
-    - id: object_3_0
-      header: {frame_id: panda_link0}
-      pose:
-        position: {x: 0.0, y: 0.0, z: 0.0}
-        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      primitives:
-        - type: cylinder
-          dimensions: [0.123, 0.028]
-      primitive_poses:
-        - position: {x: 0.708, y: -0.081, z: 0.923}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      meshes:
-        []
-      mesh_poses:
-        []
-    - id: object_3_1
-      header: {frame_id: panda_link0}
-      pose:
-        position: {x: 0.0, y: 0.0, z: 0.0}
-        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      primitives:
-        - type: cylinder
-          dimensions: [0.165, 0.025]
-      primitive_poses:
-        - position: {x: 0.648, y: -0.418, z: 0.944}
+        - position: {x: 0.621, y: -0.045, z: 0.45}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

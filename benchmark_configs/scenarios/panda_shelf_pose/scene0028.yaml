@@ -29,33 +29,44 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.332, 0.983, 0.02]
+          dimensions: [0.375, 0.78, 0.02]
         - type: box
-          dimensions: [0.332, 0.983, 0.02]
+          dimensions: [0.375, 0.78, 0.02]
         - type: box
-          dimensions: [0.332, 0.983, 0.02]
+          dimensions: [0.375, 0.78, 0.02]
         - type: box
-          dimensions: [0.332, 0.02, 0.714]
+          dimensions: [0.375, 0.02, 0.674]
         - type: box
-          dimensions: [0.332, 0.02, 0.714]
+          dimensions: [0.375, 0.02, 0.674]
         - type: box
-          dimensions: [0.02, 1.023, 0.714]
-        - type: box
-          dimensions: [0.332, 0.02, 0.582]
+          dimensions: [0.02, 0.82, 0.674]
       primitive_poses:
-        - position: {x: 0.677, y: 0.089, z: 0.101}
+        - position: {x: 0.696, y: 0.096, z: 0.084}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.677, y: 0.089, z: 0.403}
+        - position: {x: 0.696, y: 0.096, z: 0.374}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.677, y: 0.089, z: 0.704}
+        - position: {x: 0.696, y: 0.096, z: 0.664}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.677, y: -0.413, z: 0.357}
+        - position: {x: 0.696, y: -0.304, z: 0.337}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.677, y: 0.59, z: 0.357}
+        - position: {x: 0.696, y: 0.496, z: 0.337}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.853, y: 0.089, z: 0.357}
+        - position: {x: 0.894, y: 0.096, z: 0.337}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.677, y: 0.169, z: 0.403}
+      meshes:
+        []
+      mesh_poses:
+        []
+    - id: object_0_0
+      header: {frame_id: panda_link0}
+      pose:
+        position: {x: 0.0, y: 0.0, z: 0.0}
+        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+      primitives:
+        - type: cylinder
+          dimensions: [0.081, 0.026]
+      primitive_poses:
+        - position: {x: 0.703, y: 0.415, z: 0.135}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -68,24 +79,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.109, 0.025]
+          dimensions: [0.139, 0.029]
       primitive_poses:
-        - position: {x: 0.611, y: 0.344, z: 0.467}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      meshes:
-        []
-      mesh_poses:
-        []
-    - id: object_1_1
-      header: {frame_id: panda_link0}
-      pose:
-        position: {x: 0.0, y: 0.0, z: 0.0}
-        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      primitives:
-        - type: cylinder
-          dimensions: [0.124, 0.033]
-      primitive_poses:
-        - position: {x: 0.723, y: 0.105, z: 0.475}
+        - position: {x: 0.715, y: -0.23, z: 0.454}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,37 +29,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.329, 0.806, 0.02]
+          dimensions: [0.33, 0.776, 0.02]
         - type: box
-          dimensions: [0.329, 0.806, 0.02]
+          dimensions: [0.33, 0.776, 0.02]
         - type: box
-          dimensions: [0.329, 0.806, 0.02]
+          dimensions: [0.33, 0.776, 0.02]
         - type: box
-          dimensions: [0.329, 0.806, 0.02]
+          dimensions: [0.33, 0.776, 0.02]
         - type: box
-          dimensions: [0.329, 0.806, 0.02]
+          dimensions: [0.33, 0.776, 0.02]
         - type: box
-          dimensions: [0.329, 0.02, 1.1]
+          dimensions: [0.33, 0.02, 1.1]
         - type: box
-          dimensions: [0.329, 0.02, 1.1]
+          dimensions: [0.33, 0.02, 1.1]
         - type: box
-          dimensions: [0.02, 0.846, 1.1]
+          dimensions: [0.02, 0.816, 1.1]
+        - type: box
+          dimensions: [0.33, 0.02, 0.896]
       primitive_poses:
-        - position: {x: 0.668, y: 0.007, z: 0.213}
+        - position: {x: 0.645, y: 0.113, z: 0.174}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.668, y: 0.007, z: 0.432}
+        - position: {x: 0.645, y: 0.113, z: 0.403}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.668, y: 0.007, z: 0.651}
+        - position: {x: 0.645, y: 0.113, z: 0.632}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.668, y: 0.007, z: 0.871}
+        - position: {x: 0.645, y: 0.113, z: 0.861}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.668, y: 0.007, z: 1.09}
+        - position: {x: 0.645, y: 0.113, z: 1.09}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.668, y: -0.406, z: 0.55}
+        - position: {x: 0.645, y: -0.285, z: 0.55}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.668, y: 0.42, z: 0.55}
+        - position: {x: 0.645, y: 0.511, z: 0.55}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.843, y: 0.007, z: 0.55}
+        - position: {x: 0.82, y: 0.113, z: 0.55}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+        - position: {x: 0.645, y: 0.218, z: 0.632}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -72,24 +76,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.159, 0.034]
+          dimensions: [0.11, 0.032]
       primitive_poses:
-        - position: {x: 0.577, y: -0.276, z: 0.303}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      meshes:
-        []
-      mesh_poses:
-        []
-    - id: object_0_1
-      header: {frame_id: panda_link0}
-      pose:
-        position: {x: 0.0, y: 0.0, z: 0.0}
-        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      primitives:
-        - type: cylinder
-          dimensions: [0.126, 0.031]
-      primitive_poses:
-        - position: {x: 0.596, y: 0.348, z: 0.286}
+        - position: {x: 0.735, y: -0.066, z: 0.239}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -102,9 +91,54 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.144, 0.034]
+          dimensions: [0.11, 0.037]
       primitive_poses:
-        - position: {x: 0.623, y: -0.222, z: 0.514}
+        - position: {x: 0.757, y: 0.262, z: 0.468}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+      meshes:
+        []
+      mesh_poses:
+        []
+    - id: object_1_1
+      header: {frame_id: panda_link0}
+      pose:
+        position: {x: 0.0, y: 0.0, z: 0.0}
+        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+      primitives:
+        - type: cylinder
+          dimensions: [0.117, 0.04]
+      primitive_poses:
+        - position: {x: 0.558, y: 0.163, z: 0.472}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+      meshes:
+        []
+      mesh_poses:
+        []
+    - id: object_3_0
+      header: {frame_id: panda_link0}
+      pose:
+        position: {x: 0.0, y: 0.0, z: 0.0}
+        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+      primitives:
+        - type: cylinder
+          dimensions: [0.158, 0.039]
+      primitive_poses:
+        - position: {x: 0.742, y: 0.054, z: 0.95}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+      meshes:
+        []
+      mesh_poses:
+        []
+    - id: object_3_1
+      header: {frame_id: panda_link0}
+      pose:
+        position: {x: 0.0, y: 0.0, z: 0.0}
+        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+      primitives:
+        - type: cylinder
+          dimensions: [0.15, 0.027]
+      primitive_poses:
+        - position: {x: 0.679, y: 0.282, z: 0.946}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,41 +29,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.315, 0.934, 0.02]
+          dimensions: [0.337, 0.795, 0.02]
         - type: box
-          dimensions: [0.315, 0.934, 0.02]
+          dimensions: [0.337, 0.795, 0.02]
         - type: box
-          dimensions: [0.315, 0.934, 0.02]
+          dimensions: [0.337, 0.795, 0.02]
         - type: box
-          dimensions: [0.315, 0.934, 0.02]
+          dimensions: [0.337, 0.795, 0.02]
         - type: box
-          dimensions: [0.315, 0.934, 0.02]
+          dimensions: [0.337, 0.795, 0.02]
         - type: box
-          dimensions: [0.315, 0.02, 1.1]
+          dimensions: [0.337, 0.02, 1.1]
         - type: box
-          dimensions: [0.315, 0.02, 1.1]
+          dimensions: [0.337, 0.02, 1.1]
         - type: box
-          dimensions: [0.02, 0.974, 1.1]
+          dimensions: [0.02, 0.835, 1.1]
         - type: box
-          dimensions: [0.315, 0.02, 0.891]
+          dimensions: [0.337, 0.02, 0.858]
       primitive_poses:
-        - position: {x: 0.703, y: -0.044, z: 0.179}
+        - position: {x: 0.68, y: 0.023, z: 0.212}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.703, y: -0.044, z: 0.407}
+        - position: {x: 0.68, y: 0.023, z: 0.432}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.703, y: -0.044, z: 0.634}
+        - position: {x: 0.68, y: 0.023, z: 0.651}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.703, y: -0.044, z: 0.862}
+        - position: {x: 0.68, y: 0.023, z: 0.871}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.703, y: -0.044, z: 1.09}
+        - position: {x: 0.68, y: 0.023, z: 1.09}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.703, y: -0.521, z: 0.55}
+        - position: {x: 0.68, y: -0.385, z: 0.55}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.703, y: 0.433, z: 0.55}
+        - position: {x: 0.68, y: 0.43, z: 0.55}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.871, y: -0.044, z: 0.55}
+        - position: {x: 0.859, y: 0.023, z: 0.55}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.703, y: -0.132, z: 0.634}
+        - position: {x: 0.68, y: 0.07, z: 0.651}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -76,9 +76,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.165, 0.027]
+          dimensions: [0.082, 0.032]
       primitive_poses:
-        - position: {x: 0.694, y: 0.086, z: 0.272}
+        - position: {x: 0.757, y: -0.095, z: 0.263}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -91,9 +91,24 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.104, 0.028]
+          dimensions: [0.12, 0.037]
       primitive_poses:
-        - position: {x: 0.789, y: 0.022, z: 0.241}
+        - position: {x: 0.686, y: 0.131, z: 0.282}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+      meshes:
+        []
+      mesh_poses:
+        []
+    - id: object_1_0
+      header: {frame_id: panda_link0}
+      pose:
+        position: {x: 0.0, y: 0.0, z: 0.0}
+        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+      primitives:
+        - type: cylinder
+          dimensions: [0.13, 0.036]
+      primitive_poses:
+        - position: {x: 0.762, y: 0.294, z: 0.507}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -106,9 +121,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.157, 0.034]
+          dimensions: [0.151, 0.038]
       primitive_poses:
-        - position: {x: 0.654, y: 0.242, z: 0.723}
+        - position: {x: 0.655, y: -0.284, z: 0.737}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -121,24 +136,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.127, 0.029]
+          dimensions: [0.116, 0.034]
       primitive_poses:
-        - position: {x: 0.676, y: 0.211, z: 0.936}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      meshes:
-        []
-      mesh_poses:
-        []
-    - id: object_3_1
-      header: {frame_id: panda_link0}
-      pose:
-        position: {x: 0.0, y: 0.0, z: 0.0}
-        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      primitives:
-        - type: cylinder
-          dimensions: [0.129, 0.028]
-      primitive_poses:
-        - position: {x: 0.716, y: -0.072, z: 0.937}
+        - position: {x: 0.796, y: -0.307, z: 0.939}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,37 +29,37 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.353, 0.964, 0.02]
+          dimensions: [0.357, 0.953, 0.02]
         - type: box
-          dimensions: [0.353, 0.964, 0.02]
+          dimensions: [0.357, 0.953, 0.02]
         - type: box
-          dimensions: [0.353, 0.964, 0.02]
+          dimensions: [0.357, 0.953, 0.02]
         - type: box
-          dimensions: [0.353, 0.964, 0.02]
+          dimensions: [0.357, 0.953, 0.02]
         - type: box
-          dimensions: [0.353, 0.964, 0.02]
+          dimensions: [0.357, 0.02, 1.1]
         - type: box
-          dimensions: [0.353, 0.02, 1.1]
+          dimensions: [0.357, 0.02, 1.1]
         - type: box
-          dimensions: [0.353, 0.02, 1.1]
+          dimensions: [0.02, 0.993, 1.1]
         - type: box
-          dimensions: [0.02, 1.004, 1.1]
+          dimensions: [0.357, 0.02, 0.882]
       primitive_poses:
-        - position: {x: 0.678, y: -0.047, z: 0.162}
+        - position: {x: 0.715, y: 0.014, z: 0.188}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.678, y: -0.047, z: 0.394}
+        - position: {x: 0.715, y: 0.014, z: 0.489}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.678, y: -0.047, z: 0.626}
+        - position: {x: 0.715, y: 0.014, z: 0.789}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.678, y: -0.047, z: 0.858}
+        - position: {x: 0.715, y: 0.014, z: 1.09}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.678, y: -0.047, z: 1.09}
+        - position: {x: 0.715, y: -0.473, z: 0.55}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.678, y: -0.539, z: 0.55}
+        - position: {x: 0.715, y: 0.5, z: 0.55}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.678, y: 0.445, z: 0.55}
+        - position: {x: 0.903, y: 0.014, z: 0.55}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.864, y: -0.047, z: 0.55}
+        - position: {x: 0.715, y: 0.124, z: 0.639}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -72,9 +72,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.143, 0.034]
+          dimensions: [0.085, 0.034]
       primitive_poses:
-        - position: {x: 0.6, y: -0.209, z: 0.244}
+        - position: {x: 0.809, y: 0.254, z: 0.241}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -87,9 +87,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.108, 0.028]
+          dimensions: [0.17, 0.028]
       primitive_poses:
-        - position: {x: 0.57, y: 0.326, z: 0.458}
+        - position: {x: 0.641, y: -0.301, z: 0.584}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -102,9 +102,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.15, 0.031]
+          dimensions: [0.082, 0.027]
       primitive_poses:
-        - position: {x: 0.736, y: -0.438, z: 0.711}
+        - position: {x: 0.838, y: -0.316, z: 0.84}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

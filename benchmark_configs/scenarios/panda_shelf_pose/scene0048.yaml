@@ -29,37 +29,48 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.325, 0.909, 0.02]
+          dimensions: [0.342, 0.799, 0.02]
         - type: box
-          dimensions: [0.325, 0.909, 0.02]
+          dimensions: [0.342, 0.799, 0.02]
         - type: box
-          dimensions: [0.325, 0.909, 0.02]
+          dimensions: [0.342, 0.799, 0.02]
         - type: box
-          dimensions: [0.325, 0.909, 0.02]
+          dimensions: [0.342, 0.799, 0.02]
         - type: box
-          dimensions: [0.325, 0.909, 0.02]
+          dimensions: [0.342, 0.02, 1.067]
         - type: box
-          dimensions: [0.325, 0.02, 1.1]
+          dimensions: [0.342, 0.02, 1.067]
         - type: box
-          dimensions: [0.325, 0.02, 1.1]
-        - type: box
-          dimensions: [0.02, 0.949, 1.1]
+          dimensions: [0.02, 0.839, 1.067]
       primitive_poses:
-        - position: {x: 0.648, y: -0.055, z: 0.076}
+        - position: {x: 0.641, y: 0.121, z: 0.219}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.648, y: -0.055, z: 0.33}
+        - position: {x: 0.641, y: 0.121, z: 0.499}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.648, y: -0.055, z: 0.583}
+        - position: {x: 0.641, y: 0.121, z: 0.778}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.648, y: -0.055, z: 0.837}
+        - position: {x: 0.641, y: 0.121, z: 1.057}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.648, y: -0.055, z: 1.09}
+        - position: {x: 0.641, y: -0.288, z: 0.534}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.648, y: -0.519, z: 0.55}
+        - position: {x: 0.641, y: 0.531, z: 0.534}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.648, y: 0.41, z: 0.55}
+        - position: {x: 0.822, y: 0.121, z: 0.534}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.821, y: -0.055, z: 0.55}
+      meshes:
+        []
+      mesh_poses:
+        []
+    - id: object_0_0
+      header: {frame_id: panda_link0}
+      pose:
+        position: {x: 0.0, y: 0.0, z: 0.0}
+        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+      primitives:
+        - type: cylinder
+          dimensions: [0.126, 0.028]
+      primitive_poses:
+        - position: {x: 0.659, y: 0.27, z: 0.292}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -72,54 +83,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.174, 0.028]
+          dimensions: [0.104, 0.027]
       primitive_poses:
-        - position: {x: 0.614, y: 0.344, z: 0.68}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      meshes:
-        []
-      mesh_poses:
-        []
-    - id: object_2_1
-      header: {frame_id: panda_link0}
-      pose:
-        position: {x: 0.0, y: 0.0, z: 0.0}
-        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      primitives:
-        - type: cylinder
-          dimensions: [0.083, 0.033]
-      primitive_poses:
-        - position: {x: 0.627, y: -0.118, z: 0.635}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      meshes:
-        []
-      mesh_poses:
-        []
-    - id: object_3_0
-      header: {frame_id: panda_link0}
-      pose:
-        position: {x: 0.0, y: 0.0, z: 0.0}
-        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      primitives:
-        - type: cylinder
-          dimensions: [0.109, 0.036]
-      primitive_poses:
-        - position: {x: 0.682, y: 0.033, z: 0.902}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      meshes:
-        []
-      mesh_poses:
-        []
-    - id: object_3_1
-      header: {frame_id: panda_link0}
-      pose:
-        position: {x: 0.0, y: 0.0, z: 0.0}
-        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      primitives:
-        - type: cylinder
-          dimensions: [0.163, 0.035]
-      primitive_poses:
-        - position: {x: 0.683, y: 0.116, z: 0.929}
+        - position: {x: 0.658, y: 0.37, z: 0.84}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,33 +29,33 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.345, 0.993, 0.02]
+          dimensions: [0.327, 0.915, 0.02]
         - type: box
-          dimensions: [0.345, 0.993, 0.02]
+          dimensions: [0.327, 0.915, 0.02]
         - type: box
-          dimensions: [0.345, 0.993, 0.02]
+          dimensions: [0.327, 0.915, 0.02]
         - type: box
-          dimensions: [0.345, 0.993, 0.02]
+          dimensions: [0.327, 0.02, 0.688]
         - type: box
-          dimensions: [0.345, 0.02, 1.081]
+          dimensions: [0.327, 0.02, 0.688]
         - type: box
-          dimensions: [0.345, 0.02, 1.081]
+          dimensions: [0.02, 0.955, 0.688]
         - type: box
-          dimensions: [0.02, 1.033, 1.081]
+          dimensions: [0.327, 0.02, 0.553]
       primitive_poses:
-        - position: {x: 0.721, y: 0.126, z: 0.185}
+        - position: {x: 0.664, y: 0.052, z: 0.105}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.721, y: 0.126, z: 0.48}
+        - position: {x: 0.664, y: 0.052, z: 0.391}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.721, y: 0.126, z: 0.775}
+        - position: {x: 0.664, y: 0.052, z: 0.678}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.721, y: 0.126, z: 1.071}
+        - position: {x: 0.664, y: -0.416, z: 0.344}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.721, y: -0.38, z: 0.54}
+        - position: {x: 0.664, y: 0.52, z: 0.344}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.721, y: 0.633, z: 0.54}
+        - position: {x: 0.838, y: 0.052, z: 0.344}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.904, y: 0.126, z: 0.54}
+        - position: {x: 0.664, y: 0.182, z: 0.391}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -68,39 +68,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.11, 0.039]
+          dimensions: [0.175, 0.028]
       primitive_poses:
-        - position: {x: 0.812, y: 0.175, z: 0.25}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      meshes:
-        []
-      mesh_poses:
-        []
-    - id: object_0_1
-      header: {frame_id: panda_link0}
-      pose:
-        position: {x: 0.0, y: 0.0, z: 0.0}
-        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      primitives:
-        - type: cylinder
-          dimensions: [0.129, 0.031]
-      primitive_poses:
-        - position: {x: 0.615, y: -0.108, z: 0.26}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      meshes:
-        []
-      mesh_poses:
-        []
-    - id: object_1_0
-      header: {frame_id: panda_link0}
-      pose:
-        position: {x: 0.0, y: 0.0, z: 0.0}
-        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      primitives:
-        - type: cylinder
-          dimensions: [0.108, 0.032]
-      primitive_poses:
-        - position: {x: 0.839, y: 0.257, z: 0.544}
+        - position: {x: 0.766, y: 0.261, z: 0.203}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,41 +29,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.313, 0.949, 0.02]
+          dimensions: [0.332, 0.872, 0.02]
         - type: box
-          dimensions: [0.313, 0.949, 0.02]
+          dimensions: [0.332, 0.872, 0.02]
         - type: box
-          dimensions: [0.313, 0.949, 0.02]
+          dimensions: [0.332, 0.872, 0.02]
         - type: box
-          dimensions: [0.313, 0.949, 0.02]
+          dimensions: [0.332, 0.872, 0.02]
         - type: box
-          dimensions: [0.313, 0.949, 0.02]
+          dimensions: [0.332, 0.872, 0.02]
         - type: box
-          dimensions: [0.313, 0.02, 1.1]
+          dimensions: [0.332, 0.02, 1.1]
         - type: box
-          dimensions: [0.313, 0.02, 1.1]
+          dimensions: [0.332, 0.02, 1.1]
         - type: box
-          dimensions: [0.02, 0.989, 1.1]
+          dimensions: [0.02, 0.912, 1.1]
         - type: box
-          dimensions: [0.313, 0.02, 0.837]
+          dimensions: [0.332, 0.02, 0.844]
       primitive_poses:
-        - position: {x: 0.61, y: -0.016, z: 0.233}
+        - position: {x: 0.624, y: 0.101, z: 0.226}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.61, y: -0.016, z: 0.447}
+        - position: {x: 0.624, y: 0.101, z: 0.442}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.61, y: -0.016, z: 0.662}
+        - position: {x: 0.624, y: 0.101, z: 0.658}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.61, y: -0.016, z: 0.876}
+        - position: {x: 0.624, y: 0.101, z: 0.874}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.61, y: -0.016, z: 1.09}
+        - position: {x: 0.624, y: 0.101, z: 1.09}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.61, y: -0.5, z: 0.55}
+        - position: {x: 0.624, y: -0.345, z: 0.55}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.61, y: 0.468, z: 0.55}
+        - position: {x: 0.624, y: 0.548, z: 0.55}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.776, y: -0.016, z: 0.55}
+        - position: {x: 0.8, y: 0.101, z: 0.55}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.61, y: 0.008, z: 0.662}
+        - position: {x: 0.624, y: 0.229, z: 0.658}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -76,24 +76,24 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.099, 0.027]
+          dimensions: [0.118, 0.034]
       primitive_poses:
-        - position: {x: 0.635, y: 0.176, z: 0.293}
+        - position: {x: 0.558, y: 0.101, z: 0.295}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
       mesh_poses:
         []
-    - id: object_1_0
+    - id: object_0_1
       header: {frame_id: panda_link0}
       pose:
         position: {x: 0.0, y: 0.0, z: 0.0}
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.09, 0.035]
+          dimensions: [0.088, 0.03]
       primitive_poses:
-        - position: {x: 0.706, y: -0.071, z: 0.502}
+        - position: {x: 0.519, y: 0.141, z: 0.28}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,37 +29,29 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.374, 0.814, 0.02]
+          dimensions: [0.302, 0.748, 0.02]
         - type: box
-          dimensions: [0.374, 0.814, 0.02]
+          dimensions: [0.302, 0.748, 0.02]
         - type: box
-          dimensions: [0.374, 0.814, 0.02]
+          dimensions: [0.302, 0.748, 0.02]
         - type: box
-          dimensions: [0.374, 0.814, 0.02]
+          dimensions: [0.302, 0.02, 0.697]
         - type: box
-          dimensions: [0.374, 0.814, 0.02]
+          dimensions: [0.302, 0.02, 0.697]
         - type: box
-          dimensions: [0.374, 0.02, 1.1]
-        - type: box
-          dimensions: [0.374, 0.02, 1.1]
-        - type: box
-          dimensions: [0.02, 0.854, 1.1]
+          dimensions: [0.02, 0.788, 0.697]
       primitive_poses:
-        - position: {x: 0.649, y: 0.133, z: 0.161}
+        - position: {x: 0.719, y: -0.035, z: 0.14}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.649, y: 0.133, z: 0.393}
+        - position: {x: 0.719, y: -0.035, z: 0.413}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.649, y: 0.133, z: 0.626}
+        - position: {x: 0.719, y: -0.035, z: 0.687}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.649, y: 0.133, z: 0.858}
+        - position: {x: 0.719, y: -0.419, z: 0.349}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.649, y: 0.133, z: 1.09}
+        - position: {x: 0.719, y: 0.349, z: 0.349}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.649, y: -0.284, z: 0.55}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.649, y: 0.55, z: 0.55}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.846, y: 0.133, z: 0.55}
+        - position: {x: 0.88, y: -0.035, z: 0.349}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -72,39 +64,24 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.116, 0.031]
+          dimensions: [0.175, 0.029]
       primitive_poses:
-        - position: {x: 0.768, y: -0.12, z: 0.229}
+        - position: {x: 0.683, y: -0.2, z: 0.238}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
       mesh_poses:
         []
-    - id: object_2_0
+    - id: object_0_1
       header: {frame_id: panda_link0}
       pose:
         position: {x: 0.0, y: 0.0, z: 0.0}
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.15, 0.026]
+          dimensions: [0.101, 0.027]
       primitive_poses:
-        - position: {x: 0.664, y: 0.06, z: 0.711}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      meshes:
-        []
-      mesh_poses:
-        []
-    - id: object_3_0
-      header: {frame_id: panda_link0}
-      pose:
-        position: {x: 0.0, y: 0.0, z: 0.0}
-        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      primitives:
-        - type: cylinder
-          dimensions: [0.14, 0.035]
-      primitive_poses:
-        - position: {x: 0.593, y: -0.224, z: 0.938}
+        - position: {x: 0.761, y: -0.047, z: 0.201}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,86 +29,63 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.334, 0.999, 0.02]
+          dimensions: [0.342, 0.844, 0.02]
         - type: box
-          dimensions: [0.334, 0.999, 0.02]
+          dimensions: [0.342, 0.844, 0.02]
         - type: box
-          dimensions: [0.334, 0.999, 0.02]
+          dimensions: [0.342, 0.844, 0.02]
         - type: box
-          dimensions: [0.334, 0.999, 0.02]
+          dimensions: [0.342, 0.02, 0.685]
         - type: box
-          dimensions: [0.334, 0.999, 0.02]
+          dimensions: [0.342, 0.02, 0.685]
         - type: box
-          dimensions: [0.334, 0.02, 1.1]
+          dimensions: [0.02, 0.884, 0.685]
         - type: box
-          dimensions: [0.334, 0.02, 1.1]
-        - type: box
-          dimensions: [0.02, 1.039, 1.1]
-        - type: box
-          dimensions: [0.334, 0.02, 0.966]
+          dimensions: [0.342, 0.02, 0.519]
       primitive_poses:
-        - position: {x: 0.672, y: 0.132, z: 0.104}
+        - position: {x: 0.731, y: 0.13, z: 0.135}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.672, y: 0.132, z: 0.351}
+        - position: {x: 0.731, y: 0.13, z: 0.405}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.672, y: 0.132, z: 0.597}
+        - position: {x: 0.731, y: 0.13, z: 0.675}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.672, y: 0.132, z: 0.844}
+        - position: {x: 0.731, y: -0.302, z: 0.342}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.672, y: 0.132, z: 1.09}
+        - position: {x: 0.731, y: 0.562, z: 0.342}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.672, y: -0.378, z: 0.55}
+        - position: {x: 0.912, y: 0.13, z: 0.342}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.672, y: 0.641, z: 0.55}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.849, y: 0.132, z: 0.55}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.672, y: 0.075, z: 0.597}
+        - position: {x: 0.731, y: 0.248, z: 0.405}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
       mesh_poses:
         []
-    - id: object_0_0
+    - id: object_1_0
       header: {frame_id: panda_link0}
       pose:
         position: {x: 0.0, y: 0.0, z: 0.0}
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.098, 0.038]
+          dimensions: [0.153, 0.034]
       primitive_poses:
-        - position: {x: 0.666, y: 0.138, z: 0.163}
+        - position: {x: 0.657, y: 0.292, z: 0.492}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
       mesh_poses:
         []
-    - id: object_2_0
+    - id: object_1_1
       header: {frame_id: panda_link0}
       pose:
         position: {x: 0.0, y: 0.0, z: 0.0}
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.105, 0.027]
+          dimensions: [0.102, 0.028]
       primitive_poses:
-        - position: {x: 0.61, y: -0.18, z: 0.66}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      meshes:
-        []
-      mesh_poses:
-        []
-    - id: object_3_0
-      header: {frame_id: panda_link0}
-      pose:
-        position: {x: 0.0, y: 0.0, z: 0.0}
-        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      primitives:
-        - type: cylinder
-          dimensions: [0.127, 0.034]
-      primitive_poses:
-        - position: {x: 0.648, y: 0.546, z: 0.918}
+        - position: {x: 0.778, y: 0.139, z: 0.466}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

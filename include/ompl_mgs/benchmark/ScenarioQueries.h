@@ -21,6 +21,9 @@
 
 namespace ompl_mgs
 {
+    /// Start and goal clearance of the committed problem sets (metres): above the benchmarks' padding of 0.01.
+    constexpr double DEFAULT_SCENARIO_CLEARANCE = 0.012;
+
     struct ScenarioQuerySettings
     {
         int environmentAttempts{40};     ///< environments drawn for one problem before giving up
@@ -32,9 +35,10 @@ namespace ompl_mgs
         double orientationTolerance{0.05};  ///< pose goal: absolute tolerance about each axis (radians)
         double allowedPlanningTime{5.0};
         /// Metres every link the group moves keeps from the world at the start and the goal (checked as
-        /// RobotValidityChecker padding; static links and self-collision as without it). 0 = no requirement,
-        /// the problems of earlier versions bit for bit.
-        double clearance{0.0};
+        /// RobotValidityChecker padding; static links and self-collision as without it). The default is
+        /// what the committed sets use, so that the benchmarks' 1 cm padding leaves every query solvable;
+        /// 0 = no requirement (the sets of earlier versions, bit for bit).
+        double clearance{DEFAULT_SCENARIO_CLEARANCE};
     };
 
     struct ScenarioProblem
