@@ -75,6 +75,14 @@ run valid 0 "${ROBOT[@]}" --scene "$WORK/scene.yaml" --request "$WORK/valid.yaml
 expect_line valid out '^start valid$'
 expect_line valid out '^goal 0 valid$'
 
+# Link padding: the same valid states collide once the moving links grow by 0.4 m (the shelf is 0.6 m away);
+# a negative padding is bad input naming the option's field.
+run padded 1 "${ROBOT[@]}" --scene "$WORK/scene.yaml" --request "$WORK/valid.yaml" --check --padding 0.4
+expect_line padded out '^start invalid: panda_[a-z0-9]+ <-> shelf_top$'
+run padded_small 0 "${ROBOT[@]}" --scene "$WORK/scene.yaml" --request "$WORK/valid.yaml" --check --padding 0.01
+run padded_negative 2 "${ROBOT[@]}" --scene "$WORK/scene.yaml" --request "$WORK/valid.yaml" --check --padding -0.01
+expect_line padded_negative err 'padding'
+
 run invalid 1 "${ROBOT[@]}" --scene "$WORK/scene.yaml" --request "$WORK/invalid.yaml" --check
 expect_line invalid out '^start valid$'
 expect_line invalid out '^goal 0 invalid: panda_[a-z0-9]+ <-> shelf_top$'
