@@ -15,19 +15,19 @@
 //             solution, 1 on none.
 // Bad input exits 2 with one line on stderr.
 
+#include <ompl/base/PlannerData.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Time.h>
 #include <ompl_mgs/InputError.h>
+#include <ompl_mgs/benchmark/SeededPathSimplifier.h>
 #include <ompl_mgs/planners/PlannerRegistry.h>
 #include <ompl_mgs/planners/RobotPlannerSetup.h>
 #include <ompl_mgs/scene/PoseGoal.h>
 #include <ompl_mgs/scene/ProblemContext.h>
 
 #include <CLI/CLI.hpp>
-#include <ompl/base/PlannerData.h>
-#include <ompl/geometric/PathGeometric.h>
-#include <ompl/geometric/PathSimplifier.h>
-#include <ompl/util/Time.h>
-
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -45,6 +45,9 @@ namespace
         ExitBadInput = 2
     };
 
+    /// The shortcutting's random draws (--simplify): fixed, so that a query's shortcut path never varies.
+    constexpr std::uint32_t SIMPLIFIER_SEED = 1;
+
     /// The flags, before they are checked.
     struct Options
     {
@@ -52,7 +55,7 @@ namespace
         std::vector<std::string> packages;  ///< NAME=DIR
         bool check{false};
         std::string planner{"MGS"};
-        double time{-1.0};  ///< < 0: the request's allowed_planning_time, else 5 s
+        double time{-1.0};                ///< < 0: the request's allowed_planning_time, else 5 s
         std::vector<std::string> params;  ///< KEY=VALUE, the planner's declareParam names
         bool simplify{false};
         std::string json;
@@ -117,7 +120,8 @@ namespace
             if (c == '"' || c == '\\')
                 out << '\\' << c;
             else if (static_cast<unsigned char>(c) < 0x20)
-                out << "\\u" << std::hex << std::setw(4) << std::setfill('0') << static_cast<int>(c) << std::dec;
+                out << "\\u" << std::hex << std::setw(4) << std::setfill('0') << static_cast<int>(c)
+                    << std::dec;
             else
                 out << c;
         }
@@ -151,13 +155,15 @@ namespace
             throw ompl_mgs::InputError(file, "cannot write the --json file");
         out << "{\n  \"status\": " << quoted(outcome.status.asString()) << ",\n  \"exact\": "
             << (outcome.status == ompl::base::PlannerStatus::EXACT_SOLUTION ? "true" : "false")
-            << ",\n  \"planner\": " << quoted(planner.getName()) << ",\n  \"planning_time\": "
-            << number(outcome.seconds) << ",\n  \"simplified\": " << (options.simplify ? "true" : "false")
+            << ",\n  \"planner\": " << quoted(planner.getName())
+            << ",\n  \"planning_time\": " << number(outcome.seconds)
+            << ",\n  \"simplified\": " << (options.simplify ? "true" : "false")
             << ",\n  \"group\": " << quoted(context.group.name) << ",\n  \"joint_names\": [";
         // The group's variables (what a path state holds), not its joints: chains include fixed joints.
         for (std::size_t i = 0; i < context.group.variables.size(); ++i)
             out << (i ? ", " : "")
-                << quoted(context.robot->variableNames()[static_cast<std::size_t>(context.group.variables[i])]);
+                << quoted(
+                       context.robot->variableNames()[static_cast<std::size_t>(context.group.variables[i])]);
         out << "],\n  \"length\": " << (outcome.path ? number(outcome.path->length()) : "null")
             << ",\n  \"path\": [";
         if (outcome.path)
@@ -211,7 +217,9 @@ namespace
             outcome.path = std::make_shared<ompl::geometric::PathGeometric>(
                 *pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>());
             if (options.simplify)
-                ompl::geometric::PathSimplifier(context.si, pdef->getGoal()).simplify(*outcome.path, seconds);
+                // A fixed seed and no time limit: the same inputs give the same shortcut path on any load.
+                ompl_mgs::SeededPathSimplifier(context.si, pdef->getGoal(), SIMPLIFIER_SEED)
+                    .simplifyMax(*outcome.path);
         }
         ompl::base::PlannerData data(context.si);
         planner->getPlannerData(data);
@@ -220,7 +228,8 @@ namespace
         std::cout << planner->getName() << ": " << outcome.status.asString() << " in " << std::fixed
                   << std::setprecision(3) << outcome.seconds << " s";
         if (outcome.path)
-            std::cout << ", " << outcome.path->getStateCount() << " states, length " << outcome.path->length();
+            std::cout << ", " << outcome.path->getStateCount() << " states, length "
+                      << outcome.path->length();
         for (const char* key : {"expansions INTEGER", "collision_checks INTEGER"})
         {
             const auto it = outcome.counters.find(key);
@@ -264,7 +273,8 @@ int main(int argc, char** argv)
     app.add_option("--planner", options.planner, "planner name (MGS, WAStar, FocalSearch, RRTConnect, ...)");
     app.add_option("--time", options.time, "time limit in seconds (default: the request's, else 5)");
     app.add_option("--param", options.params, "planner parameter KEY=VALUE (repeatable)");
-    app.add_flag("--simplify", options.simplify, "shortcut the path (OMPL's PathSimplifier)");
+    app.add_flag("--simplify", options.simplify,
+                 "shortcut the path (OMPL's PathSimplifier, seeded: deterministic)");
     app.add_option("--json", options.json, "write the result as JSON to this file");
     app.add_option("--end-effector", options.endEffector, "end-effector link (default: the group's tip)");
 

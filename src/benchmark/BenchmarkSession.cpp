@@ -162,8 +162,8 @@ namespace ompl_mgs
         ProgressReporter reporter(progress, summary.queries, terminal);
         // Perturbed copies follow their query: keep the query's context for them.
         LoadedContext loaded;
-        // Our planners also get what the robot and scene make possible (end-effector heuristic, workspace roots
-        // for MGS), from the context of the query being run.
+        // Our planners also get what the robot and scene make possible (end-effector heuristic, workspace
+        // roots for MGS), from the context of the query being run.
         const PlannerFactory factory =
             [this, &loaded](const PlannerSpec& spec, const ompl::base::SpaceInformationPtr& si)
         {
@@ -229,6 +229,7 @@ namespace ompl_mgs
             spec.runs = config_.runs;
             spec.maxMemoryMb = config_.maxMemoryMb;
             spec.simplify = config_.simplify;
+            spec.simplifierSeedName = query.baseName();
             spec.measurement.limits =
                 groupJointLimits(*robot, context->group, *context->space, config_.timing, config_.file);
             spec.measurement.dt = config_.timing.dt;

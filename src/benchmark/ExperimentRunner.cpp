@@ -1,6 +1,7 @@
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl_mgs/benchmark/ExperimentRunner.h>
+#include <ompl_mgs/benchmark/SeededPathSimplifier.h>
 
 #include <stdexcept>
 
@@ -39,9 +40,18 @@ namespace ompl_mgs
             [&setup, measurement](const ompl::base::PlannerPtr&, ompl::tools::Benchmark::RunProperties& run)
             { addPathProperties(setup, measurement, run); });
 
-        if (spec.freshGoal)
-            benchmark.setPreRunEvent([&setup, &spec](const ompl::base::PlannerPtr&)
-                                     { setup.setGoal(spec.freshGoal()); });
+        // Every run shortcuts with the same random draws (seeded by the query, not the run): repeated runs of
+        // a deterministic planner give the same path, and planners differ only by the paths they found.
+        const std::uint32_t seed =
+            simplifierSeed(spec.simplifierSeedName.empty() ? spec.name : spec.simplifierSeedName);
+        benchmark.setPreRunEvent(
+            [&setup, &spec, seed](const ompl::base::PlannerPtr&)
+            {
+                if (spec.freshGoal)
+                    setup.setGoal(spec.freshGoal());
+                setup.getPathSimplifier() = std::make_shared<SeededPathSimplifier>(
+                    setup.getSpaceInformation(), setup.getGoal(), seed);
+            });
 
         ompl::tools::Benchmark::Request request(spec.timeLimit, spec.maxMemoryMb, spec.runs);
         request.displayProgress = false;    // mgs_benchmark reports progress per query itself

@@ -146,6 +146,17 @@ grep -q "skipped" "$WORK/shard2.err" && grep -q "log exists" "$WORK/shard2.err" 
 "$BENCH" "$CONFIG" --out "$WORK/shard" --shard 2/2 >/dev/null 2>&1
 [ $? -eq 2 ] || fail "--shard 2/2 accepted"
 
+# 6. Repeated runs of a deterministic planner give the same shortcut path (the shortcutting is seeded by the
+# query): MGS twice on the first query, both solved, the same paper cost and length bit for bit.
+"$BENCH" "$CONFIG" --out "$WORK/repeat" --problems 1 --runs 2 --time 10 --planners MGS     >/dev/null 2>"$WORK/repeat.err" || fail "repeat run failed: $(cat "$WORK/repeat.err")"
+$PY - "$WORK/repeat/results.db" <<'PYEOF' || fail "repeated MGS runs differ"
+import sqlite3, sys
+rows = sqlite3.connect(sys.argv[1]).execute(
+    "SELECT solved, paper_cost, simplified_solution_length FROM runs ORDER BY id").fetchall()
+print("  runs: %s" % rows)
+sys.exit(0 if len(rows) == 2 and rows[0][0] == 1 and rows[0] == rows[1] else 1)
+PYEOF
+
 if [ "$failures" -ne 0 ]; then
     echo "$failures failure(s)"
     exit 1

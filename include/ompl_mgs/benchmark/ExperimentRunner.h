@@ -1,6 +1,7 @@
 #pragma once
 // One benchmark experiment: one query, every planner, through ompl::tools::Benchmark with a SimpleSetup of
-// its own. Benchmark's simplification (shortcutting) is applied to every planner alike; the post-run event
+// its own. Benchmark's simplification (shortcutting, seeded by the query: SeededPathSimplifier) is applied to
+// every planner alike; the post-run event
 // adds the properties of RunProperties.h; the log is written to a temporary file and moved into place when
 // done.
 
@@ -37,6 +38,9 @@ namespace ompl_mgs
         /// When set, every run gets a goal of its own from it (before the run): goals that keep state between
         /// samples (pose goals solving IK from a seeded sequence) then hand every planner the same sequence.
         std::function<ompl::base::GoalPtr()> freshGoal;
+        /// Seeds the shortcutting of every run (SeededPathSimplifier); "" = name. Perturbed copies use their
+        /// base query's name, so that the copies differ only by their start and goal.
+        std::string simplifierSeedName;
     };
 
     /// Runs the experiment and writes its OMPL log to logFile. Every planner is named by its label (the log

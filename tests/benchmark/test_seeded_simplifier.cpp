@@ -1,0 +1,110 @@
+// SeededPathSimplifier: the same seed gives the same shortcut path bit for bit (what makes a deterministic
+// planner's benchmark paths identical across runs); the seed is what varies the result; paths stay valid and
+// never get longer.
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl_mgs/benchmark/SeededPathSimplifier.h>
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace
+{
+    ob::SpaceInformationPtr disc()
+    {
+        auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+        space->setBounds(0.0, 1.0);
+        auto si = std::make_shared<ob::SpaceInformation>(space);
+        // A disc in the middle, so that shortcuts must go around it.
+        si->setStateValidityChecker(
+            [](const ob::State* s)
+            {
+                const double* p = s->as<ob::RealVectorStateSpace::StateType>()->values;
+                return std::hypot(p[0] - 0.5, p[1] - 0.5) > 0.2;
+            });
+        si->setStateValidityCheckingResolution(0.002);
+        si->setup();
+        return si;
+    }
+
+    /// A valid zig-zag over the disc from its left to its right, 41 waypoints: no straight shortcut exists,
+    /// so where the random shortcuts land shows in the result.
+    og::PathGeometric zigzag(const ob::SpaceInformationPtr& si)
+    {
+        og::PathGeometric path(si);
+        ob::State* s = si->allocState();
+        for (int i = 0; i <= 40; ++i)
+        {
+            double* p = s->as<ob::RealVectorStateSpace::StateType>()->values;
+            const double angle = M_PI * (1.0 - i / 40.0);
+            const double radius = 0.3 + ((i % 2 == 0) ? 0.04 : -0.04);
+            p[0] = 0.5 + radius * std::cos(angle);
+            p[1] = 0.5 + radius * std::sin(angle);
+            path.append(s);
+        }
+        si->freeState(s);
+        return path;
+    }
+
+    std::vector<double> values(const og::PathGeometric& path)
+    {
+        std::vector<double> v;
+        for (std::size_t i = 0; i < path.getStateCount(); ++i)
+        {
+            const double* p = path.getState(i)->as<ob::RealVectorStateSpace::StateType>()->values;
+            v.insert(v.end(), p, p + 2);
+        }
+        return v;
+    }
+
+    std::vector<double> simplified(const ob::SpaceInformationPtr& si, std::uint32_t seed)
+    {
+        og::PathGeometric path = zigzag(si);
+        ompl_mgs::SeededPathSimplifier(si, ob::GoalPtr(), seed).simplifyMax(path);
+        CHECK(path.check());
+        CHECK(path.length() <= zigzag(si).length() + 1e-12);
+        return values(path);
+    }
+}  // namespace
+
+TEST_CASE("Seeded shortcutting: same seed, same path bit for bit", "[benchmark][simplifier]")
+{
+    const auto si = disc();
+    REQUIRE(zigzag(si).check());
+    const std::vector<double> a = simplified(si, 7);
+    const std::vector<double> b = simplified(si, 7);
+    REQUIRE(a.size() == b.size());
+    CHECK(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+    CHECK(a.size() < values(zigzag(si)).size());  // it did shortcut
+
+    // reseed() restarts the sequence: one simplifier, two paths, the same result.
+    ompl_mgs::SeededPathSimplifier simplifier(si, ob::GoalPtr(), 7);
+    og::PathGeometric first = zigzag(si), second = zigzag(si);
+    simplifier.simplifyMax(first);
+    simplifier.reseed(7);
+    simplifier.simplifyMax(second);
+    CHECK(values(first) == values(second));
+    CHECK(values(first) == a);
+}
+
+TEST_CASE("Seeded shortcutting: the seed is what varies the draws", "[benchmark][simplifier]")
+{
+    const auto si = disc();
+    const std::vector<double> reference = simplified(si, 1);
+    bool differs = false;
+    for (std::uint32_t seed = 2; seed <= 12 && !differs; ++seed)
+        differs = simplified(si, seed) != reference;
+    CHECK(differs);
+}
+
+TEST_CASE("Simplifier seeds from names are FNV-1a", "[benchmark][simplifier]")
+{
+    CHECK(ompl_mgs::simplifierSeed("") == 2166136261u);
+    CHECK(ompl_mgs::simplifierSeed("a") == 0xe40c292cu);
+    CHECK(ompl_mgs::simplifierSeed("panda_shelf_0001") != ompl_mgs::simplifierSeed("panda_shelf_0002"));
+}
