@@ -15,6 +15,7 @@ plots beside it. Definitions (docs/benchmark.md has the long form):
   time, successful    mean (and median) planning time of the solved runs
   time, all runs      mean planning time of every run, unsolved ones counted at the experiment's time limit
   CV repeats          per query with >= 2 solved runs: std/mean of paper_cost over its runs; mean over queries
+                      (also of the unsimplified solution length: the planner's own path, before shortcutting)
   CV perturbation     per base query with >= 2 solved variants (the query and its perturbed copies): std/mean of
                       the variants' mean paper_cost; mean over base queries
   fine re-check       solved runs whose path is valid at 4x finer resolution / solved runs
@@ -39,7 +40,7 @@ NAME_PATTERN = re.compile(r"^(?P<scenario>.+)_(?P<query>\d+)(?:_p(?P<copy>\d+))?
 
 class Run:
     __slots__ = ("experiment", "scenario", "base", "copy", "planner", "solved", "time", "limit", "cost",
-                 "valid_fine")
+                 "valid_fine", "raw_length")
 
     def __init__(self, **kw):
         for k, v in kw.items():
@@ -63,14 +64,15 @@ def load_runs(path):
     ours = {"scenario", "base_query", "perturbation"} <= exp_cols
     cost = "runs.paper_cost" if "paper_cost" in run_cols else "NULL"
     fine = "runs.path_valid_fine" if "path_valid_fine" in run_cols else "NULL"
+    raw = "runs.solution_length" if "solution_length" in run_cols else "NULL"
     extra = "experiments.scenario, experiments.base_query, experiments.perturbation" if ours else "NULL, NULL, NULL"
     query = ("SELECT experiments.name, %s, plannerConfigs.name, plannerConfigs.id, runs.solved, runs.time, "
-             "experiments.timelimit, %s, %s FROM runs JOIN experiments ON runs.experimentid = experiments.id "
-             "JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id ORDER BY runs.id" % (extra, cost, fine))
+             "experiments.timelimit, %s, %s, %s FROM runs JOIN experiments ON runs.experimentid = experiments.id "
+             "JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id ORDER BY runs.id" % (extra, cost, fine, raw))
     runs = []
     first_seen = {}
     for (name, scenario, base, copy, planner, planner_id, solved, time, limit, paper_cost,
-         valid_fine) in cursor.execute(query):
+         valid_fine, raw_length) in cursor.execute(query):
         if scenario is None:
             match = NAME_PATTERN.match(name)
             if match:
@@ -84,7 +86,8 @@ def load_runs(path):
         runs.append(Run(experiment=name, scenario=scenario, base=base, copy=int(copy or 0), planner=planner,
                         solved=bool(solved), time=float(time), limit=float(limit),
                         cost=None if paper_cost is None else float(paper_cost),
-                        valid_fine=None if valid_fine is None else bool(valid_fine)))
+                        valid_fine=None if valid_fine is None else bool(valid_fine),
+                        raw_length=None if raw_length is None else float(raw_length)))
     connection.close()
     if not runs:
         sys.exit("benchmark_report.py: %s: the database holds no runs" % path)
@@ -141,6 +144,15 @@ class Stats:
             row["ratios"] = ratios
             repeats = [cv_percent(c) for c in costs[p].values()]
             repeats = [c for c in repeats if c is not None]
+            # The same over the planner's own (unsimplified) path length: what the planner returned, before
+            # the shared shortcutting.
+            raw_lengths = {}
+            for r in mine:
+                if r.solved and r.raw_length is not None:
+                    raw_lengths.setdefault(r.experiment, []).append(r.raw_length)
+            raw_cvs = [c for c in (cv_percent(v) for v in raw_lengths.values()) if c is not None]
+            row["cv_repeats_raw"] = mean_or_none(raw_cvs)
+            row["cv_repeats_raw_queries"] = len(raw_cvs)
             row["cv_repeats"] = mean_or_none(repeats)
             row["cv_repeats_queries"] = len(repeats)
             row["cv_repeats_values"] = repeats
@@ -200,10 +212,12 @@ def write_markdown(stats, path, database, images):
     ]
     out += [markdown_table(["Metric"] + p, table), "",
             "Relative cost: in brackets the number of queries both solved; below 1 means %s's paths cost less." % ref,
-            "", "## Consistency (coefficient of variation of the paper cost, %)", ""]
+            "", "## Consistency (coefficient of variation of the paper cost, of the path length where said; %)", ""]
     consistency = [
         ["Over repeated runs of a query"] + [
             "%s (%d)" % (fmt(rows[x]["cv_repeats"], 1), rows[x]["cv_repeats_queries"]) for x in p],
+        ["Over repeated runs, the planner's own path length (before shortcutting)"] + [
+            "%s (%d)" % (fmt(rows[x]["cv_repeats_raw"], 1), rows[x]["cv_repeats_raw_queries"]) for x in p],
         ["Over perturbed copies of a query"] + [
             "%s (%d)" % (fmt(rows[x]["cv_perturbation"], 1), rows[x]["cv_perturbation_queries"]) for x in p],
     ]
