@@ -433,44 +433,37 @@ namespace ompl_mgs
                 publishSolution(u);
                 return ob::PlannerStatus::EXACT_SOLUTION;
             }
+            bool interrupted = false;
             if (lazyEdges_)
-            {
-                bool interrupted = false;
                 expandLazy(u, ptc, interrupted);
-                if (interrupted)
-                    break;
-                ++expansions_;
-                if (graph_->capReached())
+            else
+            {
+                const double gu = records_.g(u);
+                const bool reopen = reopen_;
+                auto wants = [&](NodeId v, double cost)
                 {
-                    OMPL_WARN("%s: node cap reached (max_nodes = %u); stopping without a solution",
-                              getName().c_str(), maxNodes_);
-                    return ob::PlannerStatus::ABORT;
+                    if (v == INVALID_NODE)
+                        return true;
+                    if (!(gu + cost < records_.g(v)))
+                        return false;
+                    return reopen || records_.status(v) != NodeStatus::Closed;
+                };
+                auto take = [&](NodeId v, double cost)
+                {
+                    records_.ensure(std::size_t(v) + 1);
+                    records_.reach(v, gu + cost, u);
+                    pushOpen(v);
+                };
+                if (!graph_->expand(u, ptc, wants, take))
+                {
+                    // Interrupted: u goes back to OPEN so the next solve() generates its remaining edges.
+                    records_.setStatus(u, NodeStatus::Open);
+                    pushOpen(u);
+                    interrupted = true;
                 }
-                continue;
             }
-            const double gu = records_.g(u);
-            const bool reopen = reopen_;
-            auto wants = [&](NodeId v, double cost)
-            {
-                if (v == INVALID_NODE)
-                    return true;
-                if (!(gu + cost < records_.g(v)))
-                    return false;
-                return reopen || records_.status(v) != NodeStatus::Closed;
-            };
-            auto take = [&](NodeId v, double cost)
-            {
-                records_.ensure(std::size_t(v) + 1);
-                records_.reach(v, gu + cost, u);
-                pushOpen(v);
-            };
-            if (!graph_->expand(u, ptc, wants, take))
-            {
-                // Interrupted: u goes back to OPEN so that the next solve() generates its remaining edges.
-                records_.setStatus(u, NodeStatus::Open);
-                pushOpen(u);
+            if (interrupted)
                 break;
-            }
             ++expansions_;
             if (graph_->capReached())
             {

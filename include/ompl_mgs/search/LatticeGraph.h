@@ -103,11 +103,23 @@ namespace ompl_mgs
         bool capReached_ = false;
         // Lattice points whose state expandLazy found invalid (looked up, never searched).
         NodeTable invalid_;
+
+        /// The successor loop both expansions share (adaptive rule, ptc polled before every edge): for each
+        /// primitive applicable at u, onPrimitive(cost) with the target's coordinates in coords_; then
+        /// onGoal(goal, cost) for each other goal within goalThreshold. False when ptc stopped it.
+        template <class OnPrimitive, class OnGoal>
+        bool forEachSuccessor(NodeId u, const ompl::base::PlannerTerminationCondition& ptc,
+                              OnPrimitive&& onPrimitive, OnGoal&& onGoal);
+        /// Writes the values and the state of the lattice point in coords_ to values_ and scratch_.
+        void writeCandidateState();
+        /// Adds the lattice point in coords_ (written by writeCandidateState) as a node; INVALID_NODE and
+        /// capReached() once maxNodes is reached.
+        NodeId addCandidateNode();
     };
 
-    template <class Wants, class Take>
-    bool LatticeGraph::expand(NodeId u, const ompl::base::PlannerTerminationCondition& ptc, Wants&& wants,
-                              Take&& take)
+    template <class OnPrimitive, class OnGoal>
+    bool LatticeGraph::forEachSuccessor(NodeId u, const ompl::base::PlannerTerminationCondition& ptc,
+                                        OnPrimitive&& onPrimitive, OnGoal&& onGoal)
     {
         const ompl::base::State* from = nodes_.state(u);
         const bool useShort = primitives_.hasShort() && adaptive_.useShort(from, nodes_.values(u));
@@ -118,96 +130,94 @@ namespace ompl_mgs
             if (ptc())
                 return false;
             // nodes_ may reallocate when a node is added: take the coordinates of u afresh each time.
-            if (!lattice_->applyDelta(nodes_.coords(u), primitives_.delta(p), coords_.data()))
+            if (lattice_->applyDelta(nodes_.coords(u), primitives_.delta(p), coords_.data()))
+                onPrimitive(primitives_.cost(p));
+        }
+        for (NodeId goal : goals_)
+        {
+            if (goal == u)
                 continue;
-            const double cost = primitives_.cost(p);
+            if (ptc())
+                return false;
+            const double d = lattice_->distance(nodes_.values(u), nodes_.values(goal));
+            if (d > options_.goalThreshold)
+                continue;
+            onGoal(goal, d * primitives_.costPerLength());
+        }
+        return true;
+    }
+
+    inline void LatticeGraph::writeCandidateState()
+    {
+        lattice_->coordsToValues(coords_.data(), values_.data());
+        lattice_->writeValues(values_.data(), scratch_);
+    }
+
+    inline NodeId LatticeGraph::addCandidateNode()
+    {
+        if (nodes_.size() >= options_.maxNodes)
+        {
+            capReached_ = true;
+            return INVALID_NODE;
+        }
+        ++generated_;
+        return nodes_.addLatticeNode(coords_.data(), values_.data(), scratch_);
+    }
+
+    template <class Wants, class Take>
+    bool LatticeGraph::expand(NodeId u, const ompl::base::PlannerTerminationCondition& ptc, Wants&& wants,
+                              Take&& take)
+    {
+        auto onPrimitive = [&](double cost)
+        {
             NodeId v = nodes_.find(coords_.data());
             if (v != INVALID_NODE)
             {
                 if (wants(v, cost) && checkMotion(nodes_.state(u), nodes_.state(v)))
                     take(v, cost);
-                continue;
+                return;
             }
             if (!wants(INVALID_NODE, cost))
-                continue;
-            lattice_->coordsToValues(coords_.data(), values_.data());
-            lattice_->writeValues(values_.data(), scratch_);
+                return;
+            writeCandidateState();
             // The lattice knows the bounds of RealVector axes only; the space is the authority.
             if (!si_->satisfiesBounds(scratch_) || !checkMotion(nodes_.state(u), scratch_))
-                continue;
-            if (nodes_.size() >= options_.maxNodes)
-            {
-                capReached_ = true;
-                continue;
-            }
-            v = nodes_.addLatticeNode(coords_.data(), values_.data(), scratch_);
-            ++generated_;
-            take(v, cost);
-        }
-        for (NodeId goal : goals_)
+                return;
+            v = addCandidateNode();
+            if (v != INVALID_NODE)
+                take(v, cost);
+        };
+        auto onGoal = [&](NodeId goal, double cost)
         {
-            if (goal == u)
-                continue;
-            if (ptc())
-                return false;
-            const double d = lattice_->distance(nodes_.values(u), nodes_.values(goal));
-            if (d > options_.goalThreshold)
-                continue;
-            const double cost = d * primitives_.costPerLength();
             if (wants(goal, cost) && checkMotion(nodes_.state(u), nodes_.state(goal)))
                 take(goal, cost);
-        }
-        return true;
+        };
+        return forEachSuccessor(u, ptc, onPrimitive, onGoal);
     }
 
     template <class Offer>
     bool LatticeGraph::expandLazy(NodeId u, const ompl::base::PlannerTerminationCondition& ptc, Offer&& offer)
     {
-        const ompl::base::State* from = nodes_.state(u);
-        const bool useShort = primitives_.hasShort() && adaptive_.useShort(from, nodes_.values(u));
-        for (std::size_t p = 0; p < primitives_.size(); ++p)
+        auto onPrimitive = [&](double cost)
         {
-            if (primitives_.isShort(p) && !useShort)
-                continue;
-            if (ptc())
-                return false;
-            if (!lattice_->applyDelta(nodes_.coords(u), primitives_.delta(p), coords_.data()))
-                continue;
-            const double cost = primitives_.cost(p);
             NodeId v = nodes_.find(coords_.data());
             if (v == INVALID_NODE)
             {
-                lattice_->coordsToValues(coords_.data(), values_.data());
-                lattice_->writeValues(values_.data(), scratch_);
+                writeCandidateState();
                 if (invalid_.find(coords_.data()) != INVALID_NODE)
-                    continue;
+                    return;
                 ++stateChecks_;
                 if (!si_->satisfiesBounds(scratch_) || !si_->isValid(scratch_))
                 {
                     invalid_.addLatticeNode(coords_.data(), values_.data(), scratch_);
-                    continue;
+                    return;
                 }
-                if (nodes_.size() >= options_.maxNodes)
-                {
-                    capReached_ = true;
-                    continue;
-                }
-                v = nodes_.addLatticeNode(coords_.data(), values_.data(), scratch_);
-                ++generated_;
+                v = addCandidateNode();
+                if (v == INVALID_NODE)
+                    return;
             }
             offer(v, cost);
-        }
-        for (NodeId goal : goals_)
-        {
-            if (goal == u)
-                continue;
-            if (ptc())
-                return false;
-            const double d = lattice_->distance(nodes_.values(u), nodes_.values(goal));
-            if (d > options_.goalThreshold)
-                continue;
-            offer(goal, d * primitives_.costPerLength());
-        }
-        return true;
+        };
+        return forEachSuccessor(u, ptc, onPrimitive, offer);
     }
 }  // namespace ompl_mgs
