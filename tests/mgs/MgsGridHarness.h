@@ -27,16 +27,23 @@ namespace ompl_mgs
             unsigned int maxExpansionsPerState{0};
         };
 
+        /// The grid tests' MGS parameters: unit resolution, the given moves, exact goals only.
+        inline void configureGridMgs(MGS& mgs, const std::vector<MotionPrimitive>& moves, double epsilon,
+                                     unsigned int m)
+        {
+            mgs.setResolution("1");
+            mgs.setPrimitives(moves);
+            mgs.setGoalThreshold(0.0);
+            mgs.setEpsilon(epsilon);
+            mgs.setMaxSubgraphs(m);
+        }
+
         inline std::shared_ptr<MGS> makeGridMgs(const GridProblem& problem,
                                                 const std::vector<MotionPrimitive>& moves, double epsilon,
                                                 unsigned int m)
         {
             auto mgs = std::make_shared<MGS>(problem.si);
-            mgs->setResolution("1");
-            mgs->setPrimitives(moves);
-            mgs->setGoalThreshold(0.0);
-            mgs->setEpsilon(epsilon);
-            mgs->setMaxSubgraphs(m);
+            configureGridMgs(*mgs, moves, epsilon, m);
             mgs->setProblemDefinition(problem.pdef);
             mgs->setup();
             return mgs;

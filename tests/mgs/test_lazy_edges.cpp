@@ -3,7 +3,6 @@
 // optimum with the walls' edge validity, unsolvable problems stay unsolved, runs repeat bit for bit, and lazy
 // needs fewer motion checks on an open grid.
 
-#include <ompl/geometric/PathGeometric.h>
 #include <ompl_mgs/PortableRandom.h>
 #include <ompl_mgs/planners/MGS.h>
 
@@ -16,7 +15,6 @@
 #include "support/ThinWallGrid.h"
 
 namespace ob = ompl::base;
-namespace og = ompl::geometric;
 using namespace ompl_mgs;
 using namespace ompl_mgs::test;
 
@@ -31,17 +29,13 @@ namespace
         MgsStats stats;
     };
 
-    LazyMgsRun solveMgs(const ThinWallGrid& grid, const Cell& start, const Cell& goal, bool lazy,
-                        const std::vector<MotionPrimitive>& moves, double epsilon, unsigned int m,
-                        const std::string& roots = "", bool lazyConnect = false)
+    LazyMgsRun solveMgs(const ThinWallCase& c, bool lazy, const std::vector<MotionPrimitive>& moves,
+                        double epsilon, unsigned int m, const std::string& roots = "",
+                        bool lazyConnect = false)
     {
-        ThinWallProblem problem = makeThinWallProblem(grid, start, goal);
+        ThinWallProblem problem = makeThinWallProblem(c.grid, c.start, c.goal);
         auto mgs = std::make_shared<MGS>(problem.si);
-        mgs->setResolution("1");
-        mgs->setPrimitives(moves);
-        mgs->setGoalThreshold(0.0);
-        mgs->setEpsilon(epsilon);
-        mgs->setMaxSubgraphs(m);
+        configureGridMgs(*mgs, moves, epsilon, m);
         mgs->setLazyEdges(lazy);
         mgs->setLazyConnect(lazyConnect);
         if (!roots.empty())
@@ -56,18 +50,9 @@ namespace
         if (run.status != ob::PlannerStatus::EXACT_SOLUTION)
             return run;
         run.reportedCost = mgs->search()->solutionCost();
-        auto* path = problem.pdef->getSolutionPath()->as<og::PathGeometric>();
-        for (std::size_t i = 0; i < path->getStateCount(); ++i)
-            run.states.push_back(valuesOf(problem.si, path->getState(i)));
-        REQUIRE(run.states.front() == std::vector<double>{double(start.x), double(start.y)});
-        REQUIRE(run.states.back() == std::vector<double>{double(goal.x), double(goal.y)});
+        run.states = checkedSolutionStates(problem);
         for (std::size_t i = 1; i < run.states.size(); ++i)
-        {
-            const auto& a = run.states[i - 1];
-            const auto& b = run.states[i];
-            REQUIRE(grid.segmentFree(a[0], a[1], b[0], b[1]));
-            run.cost += edgeCost(a, b, moves);
-        }
+            run.cost += edgeCost(run.states[i - 1], run.states[i], moves);
         CHECK(run.reportedCost == Approx(run.cost).epsilon(1e-12).margin(1e-9));
         return run;
     }
@@ -89,24 +74,19 @@ namespace
 TEST_CASE("MGS lazy edges: a thin wall forces the exact detour", "[mgs][lazy]")
 {
     quietOmplLogs();
-    const ThinWallGrid grid(7, 5, {ThinWall{2.5, -0.5, 2.5, 3.5}});
     const auto moves = gridPrimitives(GridConnectivity::Eight, true);
-    const Cell start{0, 0, 0};
-    const Cell goal{5, 0, 0};
-    const auto optimum = thinWallDijkstra(grid, start, goal, moves);
-    REQUIRE(optimum);
-    CHECK(*optimum > 5.0 + 1e-9);
+    const ThinWallCase c = detourCase(moves);
     for (bool lazy : {false, true})
     {
         // m = 1, epsilon = 1: the anchor alone is A*, so the cost is the optimum exactly.
-        const LazyMgsRun run = solveMgs(grid, start, goal, lazy, moves, 1.0, 1);
+        const LazyMgsRun run = solveMgs(c, lazy, moves, 1.0, 1);
         REQUIRE(run.status == ob::PlannerStatus::EXACT_SOLUTION);
-        CHECK(run.cost == Approx(*optimum).epsilon(1e-12));
+        CHECK(run.cost == Approx(*c.optimum).epsilon(1e-12));
         CHECK((run.stats.lazyInvalid > 0) == lazy);
         // With a goal root too (bidirectional): never worse than the lattice optimum times epsilon = 1.
-        const LazyMgsRun two = solveMgs(grid, start, goal, lazy, moves, 1.0, 2);
+        const LazyMgsRun two = solveMgs(c, lazy, moves, 1.0, 2);
         REQUIRE(two.status == ob::PlannerStatus::EXACT_SOLUTION);
-        CHECK(two.cost <= *optimum + 1e-9);
+        CHECK(two.cost <= *c.optimum + 1e-9);
     }
 }
 
@@ -120,11 +100,9 @@ TEST_CASE("MGS lazy edges: bound, validity, unsolvable and determinism on random
     std::size_t merges = 0;
     for (std::uint32_t seed = 1; seed <= 20; ++seed)
     {
-        const ThinWallGrid grid = ThinWallGrid::random(24, 24, 520, seed);
-        const Cell start{1, 2, 0};
-        const Cell goal{21, 20, 0};
-        const auto optimum = thinWallDijkstra(grid, start, goal, moves);
-        const std::string roots = randomRoots(grid, seed, 4);
+        const ThinWallCase c = randomWallsCase(seed, moves);
+        const auto& optimum = c.optimum;
+        const std::string roots = randomRoots(c.grid, seed, 4);
         for (double epsilon : {1.0, 3.0})
         {
             for (unsigned int m : {1u, 2u, 6u})
@@ -132,8 +110,7 @@ TEST_CASE("MGS lazy edges: bound, validity, unsolvable and determinism on random
                 for (bool lazy : {false, true})
                 {
                     INFO("seed " << seed << " epsilon " << epsilon << " m " << m << " lazy " << lazy);
-                    const LazyMgsRun run =
-                        solveMgs(grid, start, goal, lazy, moves, epsilon, m, m > 2 ? roots : "");
+                    const LazyMgsRun run = solveMgs(c, lazy, moves, epsilon, m, m > 2 ? roots : "");
                     REQUIRE((run.status == ob::PlannerStatus::EXACT_SOLUTION) == optimum.has_value());
                     merges += run.stats.merges;
                     if (optimum)
@@ -146,14 +123,12 @@ TEST_CASE("MGS lazy edges: bound, validity, unsolvable and determinism on random
                     if (lazy)
                     {
                         // Connect searches lazy too: the same guarantees.
-                        const LazyMgsRun all =
-                            solveMgs(grid, start, goal, lazy, moves, epsilon, m, m > 2 ? roots : "", true);
+                        const LazyMgsRun all = solveMgs(c, lazy, moves, epsilon, m, m > 2 ? roots : "", true);
                         REQUIRE((all.status == ob::PlannerStatus::EXACT_SOLUTION) == optimum.has_value());
                         if (optimum)
                             CHECK(all.cost <= epsilon * *optimum + 1e-9);
                         withInvalid += run.stats.lazyInvalid > 0 ? 1 : 0;
-                        const LazyMgsRun again =
-                            solveMgs(grid, start, goal, lazy, moves, epsilon, m, m > 2 ? roots : "");
+                        const LazyMgsRun again = solveMgs(c, lazy, moves, epsilon, m, m > 2 ? roots : "");
                         CHECK(again.states == run.states);
                         CHECK(again.stats.motionChecks == run.stats.motionChecks);
                         CHECK(again.stats.expansions == run.stats.expansions);
@@ -171,15 +146,12 @@ TEST_CASE("MGS lazy edges: bound, validity, unsolvable and determinism on random
 TEST_CASE("MGS lazy edges: a goal boxed in by thin walls has no solution", "[mgs][lazy]")
 {
     quietOmplLogs();
-    const ThinWallGrid grid(9, 9,
-                            {ThinWall{3.5, 3.5, 4.5, 3.5}, ThinWall{4.5, 3.5, 4.5, 4.5},
-                             ThinWall{4.5, 4.5, 3.5, 4.5}, ThinWall{3.5, 4.5, 3.5, 3.5}});
     const auto moves = gridPrimitives(GridConnectivity::Eight, true);
+    const ThinWallCase c = boxedGoalCase(moves);
     for (bool lazy : {false, true})
         for (unsigned int m : {1u, 2u, 4u})
         {
-            const LazyMgsRun run =
-                solveMgs(grid, {0, 0, 0}, {4, 4, 0}, lazy, moves, 2.0, m, m > 2 ? "7,1;1,7" : "");
+            const LazyMgsRun run = solveMgs(c, lazy, moves, 2.0, m, m > 2 ? "7,1;1,7" : "");
             CHECK(run.status != ob::PlannerStatus::EXACT_SOLUTION);
             CHECK(run.status != ob::PlannerStatus::TIMEOUT);
         }
@@ -188,12 +160,12 @@ TEST_CASE("MGS lazy edges: a goal boxed in by thin walls has no solution", "[mgs
 TEST_CASE("MGS lazy edges: fewer motion checks than eager on an open grid", "[mgs][lazy]")
 {
     quietOmplLogs();
-    const ThinWallGrid grid(40, 40, {});
     const auto moves = gridPrimitives(GridConnectivity::Eight, true);
+    const ThinWallCase c = openCase(moves);
     for (unsigned int m : {1u, 2u})
     {
-        const LazyMgsRun eager = solveMgs(grid, {2, 3, 0}, {35, 30, 0}, false, moves, 2.0, m);
-        const LazyMgsRun lazy = solveMgs(grid, {2, 3, 0}, {35, 30, 0}, true, moves, 2.0, m);
+        const LazyMgsRun eager = solveMgs(c, false, moves, 2.0, m);
+        const LazyMgsRun lazy = solveMgs(c, true, moves, 2.0, m);
         REQUIRE(eager.status == ob::PlannerStatus::EXACT_SOLUTION);
         REQUIRE(lazy.status == ob::PlannerStatus::EXACT_SOLUTION);
         INFO("m " << m << ": eager " << eager.stats.motionChecks << ", lazy " << lazy.stats.motionChecks);

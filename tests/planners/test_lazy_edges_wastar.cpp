@@ -3,7 +3,6 @@
 // unsolvable problems, are deterministic, and lazy needs fewer motion checks where few edges are blocked.
 
 #include <ompl/base/PlannerData.h>
-#include <ompl/geometric/PathGeometric.h>
 #include <ompl_mgs/planners/FocalSearch.h>
 #include <ompl_mgs/planners/WAStar.h>
 
@@ -14,7 +13,6 @@
 #include "support/ThinWallGrid.h"
 
 namespace ob = ompl::base;
-namespace og = ompl::geometric;
 using namespace ompl_mgs;
 using namespace ompl_mgs::test;
 
@@ -41,10 +39,10 @@ namespace
 
     // Solves with a fresh planner and checks every returned edge with the problem's own validator.
     template <class Planner>
-    LazyRun solveThinWall(const ThinWallGrid& grid, const Cell& start, const Cell& goal, bool lazy,
-                          const std::vector<MotionPrimitive>& moves, double bound, bool focal)
+    LazyRun solveThinWall(const ThinWallCase& c, bool lazy, const std::vector<MotionPrimitive>& moves,
+                          double bound)
     {
-        ThinWallProblem problem = makeThinWallProblem(grid, start, goal);
+        ThinWallProblem problem = makeThinWallProblem(c.grid, c.start, c.goal);
         auto planner = std::make_shared<Planner>(problem.si);
         planner->setResolution("1");
         planner->setPrimitives(moves);
@@ -54,7 +52,6 @@ namespace
             planner->setWeight(bound);
         else
             planner->setEpsilon(bound);
-        (void)focal;
         planner->setProblemDefinition(problem.pdef);
         planner->setup();
         LazyRun run;
@@ -64,21 +61,9 @@ namespace
         CHECK(problem.validator->calls() == run.motionChecks);
         if (run.status != ob::PlannerStatus::EXACT_SOLUTION)
             return run;
-        auto* path = problem.pdef->getSolutionPath()->as<og::PathGeometric>();
-        for (std::size_t i = 0; i < path->getStateCount(); ++i)
-        {
-            std::vector<double> v;
-            problem.si->getStateSpace()->copyToReals(v, path->getState(i));
-            run.states.push_back(v);
-        }
-        REQUIRE(run.states.front() == std::vector<double>{double(start.x), double(start.y)});
-        REQUIRE(run.states.back() == std::vector<double>{double(goal.x), double(goal.y)});
+        run.states = checkedSolutionStates(problem);
         for (std::size_t i = 1; i < run.states.size(); ++i)
-        {
-            REQUIRE(grid.segmentFree(run.states[i - 1][0], run.states[i - 1][1], run.states[i][0],
-                                     run.states[i][1]));
             run.cost += moveCost(run.states[i - 1], run.states[i], moves);
-        }
         return run;
     }
 }  // namespace
@@ -86,21 +71,14 @@ namespace
 TEST_CASE("WAStar lazy edges: a thin wall forces the exact detour", "[planners][lazy]")
 {
     quietOmplLogs();
-    // 7 x 5 points; a wall between columns 2 and 3 from y = -0.5 to 3.5: the only way round is at y = 4.
-    const ThinWallGrid grid(7, 5, {ThinWall{2.5, -0.5, 2.5, 3.5}});
     const auto moves = gridPrimitives(GridConnectivity::Eight, true);
-    const Cell start{0, 0, 0};
-    const Cell goal{5, 0, 0};
-    const auto optimum = thinWallDijkstra(grid, start, goal, moves);
-    REQUIRE(optimum);
-    // Up 4 (via diagonals), over and down: 2 straight + 4 diagonal moves... the Dijkstra value is the truth;
-    // it must exceed the free-space optimum of 5.
-    CHECK(*optimum > 5.0 + 1e-9);
+    // The only way round the wall is at y = 4: the Dijkstra value is the truth, above the free-space 5.
+    const ThinWallCase c = detourCase(moves);
     for (bool lazy : {false, true})
     {
-        const LazyRun run = solveThinWall<WAStar>(grid, start, goal, lazy, moves, 1.0, false);
+        const LazyRun run = solveThinWall<WAStar>(c, lazy, moves, 1.0);
         REQUIRE(run.status == ob::PlannerStatus::EXACT_SOLUTION);
-        CHECK(run.cost == Approx(*optimum).epsilon(1e-12));
+        CHECK(run.cost == Approx(*c.optimum).epsilon(1e-12));
         if (lazy)
             CHECK(run.invalidEdges > 0);  // the wall was met lazily, not just avoided
         else
@@ -118,16 +96,14 @@ TEST_CASE("WAStar and FocalSearch lazy edges: bound, validity, unsolvable, deter
     int withInvalid = 0;
     for (std::uint32_t seed = 1; seed <= 20; ++seed)
     {
-        const ThinWallGrid grid = ThinWallGrid::random(24, 24, 520, seed);
-        const Cell start{1, 2, 0};
-        const Cell goal{21, 20, 0};
-        const auto optimum = thinWallDijkstra(grid, start, goal, moves);
+        const ThinWallCase c = randomWallsCase(seed, moves);
+        const auto& optimum = c.optimum;
         for (double bound : {1.0, 2.0})
         {
             for (bool lazy : {false, true})
             {
-                const LazyRun w = solveThinWall<WAStar>(grid, start, goal, lazy, moves, bound, false);
-                const LazyRun f = solveThinWall<FocalSearch>(grid, start, goal, lazy, moves, bound, true);
+                const LazyRun w = solveThinWall<WAStar>(c, lazy, moves, bound);
+                const LazyRun f = solveThinWall<FocalSearch>(c, lazy, moves, bound);
                 for (const LazyRun* run : {&w, &f})
                 {
                     INFO("seed " << seed << " bound " << bound << " lazy " << lazy);
@@ -141,7 +117,7 @@ TEST_CASE("WAStar and FocalSearch lazy edges: bound, validity, unsolvable, deter
                 if (lazy)
                 {
                     // Same input, same output bit for bit.
-                    const LazyRun again = solveThinWall<WAStar>(grid, start, goal, lazy, moves, bound, false);
+                    const LazyRun again = solveThinWall<WAStar>(c, lazy, moves, bound);
                     CHECK(again.states == w.states);
                     CHECK(again.motionChecks == w.motionChecks);
                     withInvalid += w.invalidEdges > 0 ? 1 : 0;
@@ -160,18 +136,15 @@ TEST_CASE("WAStar and FocalSearch lazy edges: bound, validity, unsolvable, deter
 TEST_CASE("WAStar lazy edges: a goal boxed in by thin walls has no solution", "[planners][lazy]")
 {
     quietOmplLogs();
-    // Goal (4, 4) inside a closed square of walls; every lattice point stays a valid state.
-    const ThinWallGrid grid(9, 9,
-                            {ThinWall{3.5, 3.5, 4.5, 3.5}, ThinWall{4.5, 3.5, 4.5, 4.5},
-                             ThinWall{4.5, 4.5, 3.5, 4.5}, ThinWall{3.5, 4.5, 3.5, 3.5}});
     const auto moves = gridPrimitives(GridConnectivity::Eight, true);
-    REQUIRE_FALSE(thinWallDijkstra(grid, {0, 0, 0}, {4, 4, 0}, moves));
+    // Goal (4, 4) inside a closed square of walls; every lattice point stays a valid state.
+    const ThinWallCase c = boxedGoalCase(moves);
     for (bool lazy : {false, true})
     {
-        const LazyRun w = solveThinWall<WAStar>(grid, {0, 0, 0}, {4, 4, 0}, lazy, moves, 2.0, false);
+        const LazyRun w = solveThinWall<WAStar>(c, lazy, moves, 2.0);
         CHECK(w.status != ob::PlannerStatus::EXACT_SOLUTION);
         CHECK(w.status != ob::PlannerStatus::TIMEOUT);
-        const LazyRun f = solveThinWall<FocalSearch>(grid, {0, 0, 0}, {4, 4, 0}, lazy, moves, 2.0, true);
+        const LazyRun f = solveThinWall<FocalSearch>(c, lazy, moves, 2.0);
         CHECK(f.status != ob::PlannerStatus::EXACT_SOLUTION);
         CHECK(f.status != ob::PlannerStatus::TIMEOUT);
     }
@@ -180,13 +153,12 @@ TEST_CASE("WAStar lazy edges: a goal boxed in by thin walls has no solution", "[
 TEST_CASE("WAStar lazy edges: fewer motion checks than eager on an open grid", "[planners][lazy]")
 {
     quietOmplLogs();
-    const ThinWallGrid grid(40, 40, {});
     const auto moves = gridPrimitives(GridConnectivity::Eight, true);
+    const ThinWallCase c = openCase(moves);
     for (double weight : {1.0, 3.0})
     {
-        const LazyRun eager =
-            solveThinWall<WAStar>(grid, {2, 3, 0}, {35, 30, 0}, false, moves, weight, false);
-        const LazyRun lazy = solveThinWall<WAStar>(grid, {2, 3, 0}, {35, 30, 0}, true, moves, weight, false);
+        const LazyRun eager = solveThinWall<WAStar>(c, false, moves, weight);
+        const LazyRun lazy = solveThinWall<WAStar>(c, true, moves, weight);
         REQUIRE(eager.status == ob::PlannerStatus::EXACT_SOLUTION);
         REQUIRE(lazy.status == ob::PlannerStatus::EXACT_SOLUTION);
         INFO("weight " << weight << ": eager " << eager.motionChecks << ", lazy " << lazy.motionChecks);

@@ -1,6 +1,5 @@
 #include "support/GridProblem.h"
 
-#include <ompl/base/goals/GoalState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/util/Console.h>
 #include <ompl_mgs/InputError.h>
@@ -10,6 +9,8 @@
 #include <limits>
 #include <queue>
 #include <random>
+
+#include "support/CellProblem.h"
 
 namespace ob = ompl::base;
 
@@ -157,26 +158,16 @@ namespace ompl_mgs
             problem.grid = grid;
             problem.start = start;
             problem.goal = goal;
-            auto space = std::make_shared<ob::RealVectorStateSpace>(grid.dims());
-            ob::RealVectorBounds bounds(grid.dims());
+            std::vector<int> sizes;
             for (int i = 0; i < grid.dims(); ++i)
-            {
-                bounds.setLow(i, -0.5);
-                bounds.setHigh(i, grid.size(i) - 0.5);
-            }
-            space->setBounds(bounds);
+                sizes.push_back(grid.size(i));
+            const auto space = cellSpace(sizes);
             problem.si = std::make_shared<ob::SpaceInformation>(space);
             problem.checker = std::make_shared<GridValidityChecker>(problem.si, grid);
             problem.si->setStateValidityChecker(problem.checker);
             problem.si->setStateValidityCheckingResolution(checkStepCells / space->getMaximumExtent());
             problem.si->setup();
-            problem.pdef = std::make_shared<ob::ProblemDefinition>(problem.si);
-            ob::State* s = cellState(problem.si, start);
-            ob::State* g = cellState(problem.si, goal);
-            problem.pdef->addStartState(s);
-            problem.pdef->setGoalState(g, 1e-9);
-            problem.si->freeState(s);
-            problem.si->freeState(g);
+            problem.pdef = cellProblemDefinition(problem.si, start, goal);
             return problem;
         }
 

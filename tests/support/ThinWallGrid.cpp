@@ -1,15 +1,18 @@
 #include "support/ThinWallGrid.h"
 
-#include <ompl/base/goals/GoalState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
 #include <ompl_mgs/PortableRandom.h>
 
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <functional>
 #include <limits>
 #include <queue>
 #include <random>
+
+#include "support/CellProblem.h"
 
 namespace ob = ompl::base;
 
@@ -49,6 +52,18 @@ namespace ompl_mgs
             const double* valuesOf(const ob::State* s)
             {
                 return s->as<ob::RealVectorStateSpace::StateType>()->values;
+            }
+
+            // A case with its exact answer over moves.
+            ThinWallCase makeCase(ThinWallGrid grid, const Cell& start, const Cell& goal,
+                                  const std::vector<MotionPrimitive>& moves)
+            {
+                ThinWallCase c;
+                c.grid = std::move(grid);
+                c.start = start;
+                c.goal = goal;
+                c.optimum = thinWallDijkstra(c.grid, start, goal, moves);
+                return c;
             }
         }  // namespace
 
@@ -130,25 +145,12 @@ namespace ompl_mgs
             problem.grid = grid;
             problem.start = start;
             problem.goal = goal;
-            auto space = std::make_shared<ob::RealVectorStateSpace>(2);
-            ob::RealVectorBounds bounds(2);
-            bounds.setLow(0, -0.5);
-            bounds.setHigh(0, grid.nx() - 0.5);
-            bounds.setLow(1, -0.5);
-            bounds.setHigh(1, grid.ny() - 0.5);
-            space->setBounds(bounds);
-            problem.si = std::make_shared<ob::SpaceInformation>(space);
+            problem.si = std::make_shared<ob::SpaceInformation>(cellSpace({grid.nx(), grid.ny()}));
             problem.si->setStateValidityChecker([](const ob::State*) { return true; });
             problem.validator = std::make_shared<ThinWallMotionValidator>(problem.si.get(), grid);
             problem.si->setMotionValidator(problem.validator);
             problem.si->setup();
-            problem.pdef = std::make_shared<ob::ProblemDefinition>(problem.si);
-            ob::State* s = cellState(problem.si, start);
-            ob::State* g = cellState(problem.si, goal);
-            problem.pdef->addStartState(s);
-            problem.pdef->setGoalState(g, 1e-9);
-            problem.si->freeState(s);
-            problem.si->freeState(g);
+            problem.pdef = cellProblemDefinition(problem.si, start, goal);
             return problem;
         }
 
@@ -190,6 +192,56 @@ namespace ompl_mgs
                 }
             }
             return std::nullopt;
+        }
+
+        ThinWallCase detourCase(const std::vector<MotionPrimitive>& moves)
+        {
+            const ThinWallGrid grid(7, 5, {ThinWall{2.5, -0.5, 2.5, 3.5}});
+            ThinWallCase c = makeCase(grid, {0, 0, 0}, {5, 0, 0}, moves);
+            REQUIRE(c.optimum);
+            CHECK(*c.optimum > 5.0 + 1e-9);
+            return c;
+        }
+
+        ThinWallCase randomWallsCase(std::uint32_t seed, const std::vector<MotionPrimitive>& moves)
+        {
+            return makeCase(ThinWallGrid::random(24, 24, 520, seed), {1, 2, 0}, {21, 20, 0}, moves);
+        }
+
+        ThinWallCase boxedGoalCase(const std::vector<MotionPrimitive>& moves)
+        {
+            const ThinWallGrid grid(9, 9,
+                                    {ThinWall{3.5, 3.5, 4.5, 3.5}, ThinWall{4.5, 3.5, 4.5, 4.5},
+                                     ThinWall{4.5, 4.5, 3.5, 4.5}, ThinWall{3.5, 4.5, 3.5, 3.5}});
+            ThinWallCase c = makeCase(grid, {0, 0, 0}, {4, 4, 0}, moves);
+            REQUIRE_FALSE(c.optimum);
+            return c;
+        }
+
+        ThinWallCase openCase(const std::vector<MotionPrimitive>& moves)
+        {
+            return makeCase(ThinWallGrid(40, 40, {}), {2, 3, 0}, {35, 30, 0}, moves);
+        }
+
+        std::vector<std::vector<double>> checkedSolutionStates(const ThinWallProblem& problem)
+        {
+            const auto* path = problem.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+            std::vector<std::vector<double>> states;
+            for (std::size_t i = 0; i < path->getStateCount(); ++i)
+            {
+                std::vector<double> v;
+                problem.si->getStateSpace()->copyToReals(v, path->getState(i));
+                states.push_back(std::move(v));
+            }
+            REQUIRE(states.front() == std::vector<double>{double(problem.start.x), double(problem.start.y)});
+            REQUIRE(states.back() == std::vector<double>{double(problem.goal.x), double(problem.goal.y)});
+            for (std::size_t i = 1; i < states.size(); ++i)
+            {
+                const auto& a = states[i - 1];
+                const auto& b = states[i];
+                REQUIRE(problem.grid.segmentFree(a[0], a[1], b[0], b[1]));
+            }
+            return states;
         }
     }  // namespace test
 }  // namespace ompl_mgs

@@ -77,5 +77,31 @@ namespace ompl_mgs
         /// Exact optimal cost over the primitives (2D deltas) with the walls' edge validity, or none.
         std::optional<double> thinWallDijkstra(const ThinWallGrid& grid, const Cell& start, const Cell& goal,
                                                const std::vector<MotionPrimitive>& primitives);
+
+        /// A thin-wall query and its thinWallDijkstra optimum over the moves it was made with (none:
+        /// unsolvable). The planners' lazy-edge tests share these.
+        struct ThinWallCase
+        {
+            ThinWallGrid grid{1, 1, {}};
+            Cell start;
+            Cell goal;
+            std::optional<double> optimum;
+        };
+
+        /// 7 x 5 points, a wall between columns 2 and 3 from y = -0.5 to 3.5, from (0, 0) to (5, 0): the only
+        /// way round is at y = 4. Requires the optimum to exist and to exceed the free-space optimum of 5.
+        ThinWallCase detourCase(const std::vector<MotionPrimitive>& moves);
+        /// 24 x 24 points, 520 random unit walls (ThinWallGrid::random), from (1, 2) to (21, 20); the
+        /// seed decides whether it is solvable.
+        ThinWallCase randomWallsCase(std::uint32_t seed, const std::vector<MotionPrimitive>& moves);
+        /// 9 x 9 points, the goal (4, 4) closed in by four walls, from (0, 0). Every lattice point stays a
+        /// valid state; requires the query to be unsolvable.
+        ThinWallCase boxedGoalCase(const std::vector<MotionPrimitive>& moves);
+        /// 40 x 40 points, no walls, from (2, 3) to (35, 30).
+        ThinWallCase openCase(const std::vector<MotionPrimitive>& moves);
+
+        /// The states (as values) of the solution path of problem. Requires the path to start and end exactly
+        /// at problem.start and problem.goal and every edge to touch no wall.
+        std::vector<std::vector<double>> checkedSolutionStates(const ThinWallProblem& problem);
     }  // namespace test
 }  // namespace ompl_mgs
