@@ -1,15 +1,17 @@
 // URDF reading: joint types, limits, link tree, and the messages for malformed input.
 
-#include <catch2/catch.hpp>
-#include <cmath>
-
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/robot/RobotModel.h>
 
+#include <catch2/catch.hpp>
+#include <cmath>
+
 #include "robot/RobotTestFiles.h"
+#include "support/InputErrorOf.h"
 
 using namespace ompl_mgs;
 using namespace ompl_mgs_test;
+using ompl_mgs::test::inputErrorOf;
 
 namespace
 {
@@ -19,21 +21,6 @@ namespace
     <limit lower="-1.5" upper="2" effort="10" velocity="1.25"/></joint>
   <joint name="cont" type="continuous"><parent link="l1"/><child link="l2"/><origin xyz="0 0 1"/></joint>
   <joint name="fix" type="fixed"><parent link="l2"/><child link="l3"/></joint>)";
-
-    /// Runs f, expects an InputError and returns its message.
-    template <typename F>
-    std::string errorOf(F f)
-    {
-        try
-        {
-            f();
-        }
-        catch (const InputError& e)
-        {
-            return e.what();
-        }
-        return "no error";
-    }
 
     bool contains(const std::string& text, const std::string& part)
     {
@@ -92,10 +79,11 @@ TEST_CASE("Malformed URDF input throws InputError naming file and element", "[ro
     auto load = [&](const std::string& name, const std::string& text)
     {
         const std::string path = writeFile(dir, name, text);
-        return errorOf([&] { RobotModel::load(path, ""); });
+        return inputErrorOf([&] { RobotModel::load(path, ""); });
     };
 
-    CHECK(contains(errorOf([&] { RobotModel::load(dir + "/missing.urdf", ""); }), dir + "/missing.urdf"));
+    CHECK(
+        contains(inputErrorOf([&] { RobotModel::load(dir + "/missing.urdf", ""); }), dir + "/missing.urdf"));
     const std::string malformed = load("malformed.urdf", "<robot name=\"x\">\n<link name=\"a\">\n</robot>");
     CHECK(contains(malformed, dir + "/malformed.urdf:"));
     CHECK(contains(malformed, "malformed XML"));

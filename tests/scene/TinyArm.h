@@ -9,12 +9,16 @@
 // At zero the arm lies along +x: link3's far face is the plane x = 1.4, y in [-0.05, 0.05],
 // z in [0.06, 0.16]. With joint2 = joint3 = 2.8 link3 folds back across link1 (a self-collision).
 // Groups: "arm" (all three joints), "elbow" (joint2 and joint3 only).
+// Also the requests and problem contexts the scene tests build on it.
 
 #include <ompl_mgs/robot/PackageResolver.h>
 #include <ompl_mgs/robot/RobotModel.h>
+#include <ompl_mgs/scene/ProblemContext.h>
 
+#include <Eigen/Geometry>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace ompl_mgs_test
 {
@@ -67,5 +71,34 @@ namespace ompl_mgs_test
     {
         return ompl_mgs::RobotModel::fromStrings(tinyArmUrdf(), tinyArmSrdf(extraSrdf),
                                                  ompl_mgs::PackageResolver(), ".");
+    }
+
+    /// A request for group (a group of the tiny arm) starting at the full positions start (joint1..3).
+    inline ompl_mgs::MotionPlanRequest armRequest(const std::string& group, std::vector<double> start)
+    {
+        ompl_mgs::MotionPlanRequest request;
+        request.groupName = group;
+        request.startState.names = {"joint1", "joint2", "joint3"};
+        request.startState.positions = std::move(start);
+        return request;
+    }
+
+    /// The problem context of request on the tiny arm (with extraSrdf) in scene, moving links padded (metres).
+    inline std::shared_ptr<ompl_mgs::ProblemContext> tinyArmContext(
+        const ompl_mgs::PlanningScene& scene, const ompl_mgs::MotionPlanRequest& request,
+        double padding = 0.0, const std::string& extraSrdf = "")
+    {
+        return ompl_mgs::ProblemContext::build(tinyArm(extraSrdf), scene, "scene.yaml", request,
+                                               "request.yaml", "", ompl_mgs::PackageResolver(),
+                                               ompl_mgs::ProblemFiles().motionResolution, padding);
+    }
+
+    /// The pose of link3's far face centre, with link3's orientation, at full positions q.
+    inline Eigen::Isometry3d link3Tip(const ompl_mgs::RobotModel& robot, const std::vector<double>& q)
+    {
+        std::vector<Eigen::Isometry3d> poses(robot.linkCount());
+        robot.forwardKinematics(q.data(), poses.data());
+        return poses[static_cast<std::size_t>(robot.linkIndex("link3"))] *
+               Eigen::Translation3d(0.4, 0.0, 0.0);
     }
 }  // namespace ompl_mgs_test

@@ -1,31 +1,16 @@
 #pragma once
-// Shared by the scene and request YAML tests: the InputError text of a parse, table-driven edits of a valid
-// file that must fail with a given message, and write/read round trips.
-
-#include <ompl_mgs/InputError.h>
+// Shared by the scene and request YAML tests: the InputError text of a parse (support/InputErrorOf.h),
+// table-driven edits of a valid file that must fail with a given message, and write/read round trips.
 
 #include <catch2/catch.hpp>
 #include <cstdio>
 #include <string>
 #include <vector>
 
+#include "support/InputErrorOf.h"
+
 namespace ompl_mgs::test
 {
-    /// The InputError message of calling parse ("" when it does not throw).
-    template <typename Parse>
-    std::string inputErrorOf(Parse parse)
-    {
-        try
-        {
-            parse();
-        }
-        catch (const InputError& e)
-        {
-            return e.what();
-        }
-        return "";
-    }
-
     /// text with its first occurrence of from replaced by to; from must occur (else the edit tests nothing).
     inline std::string edited(const std::string& text, const std::string& from, const std::string& to)
     {

@@ -7,86 +7,23 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <functional>
 #include <limits>
 
 #include "scene/TinyArm.h"
+#include "support/InputErrorOf.h"
+#include "support/SceneTestSupport.h"
 
 using namespace ompl_mgs;
-using ompl_mgs_test::tinyArm;
+using namespace ompl_mgs::test;  // support/: scene objects, InputError helpers
+using namespace ompl_mgs_test;   // the tiny arm
 
 namespace
 {
-    Pose poseOf(const Eigen::Isometry3d& transform)
-    {
-        Pose pose;
-        pose.position = transform.translation();
-        pose.orientation = Eigen::Quaterniond(transform.linear());
-        return pose;
-    }
-
-    SceneObject boxObject(const std::string& id, const Eigen::Vector3d& size, const Eigen::Isometry3d& pose)
-    {
-        SceneObject object;
-        object.id = id;
-        object.primitives.push_back({SolidPrimitive::Type::Box, {size.x(), size.y(), size.z()}});
-        object.primitivePoses.push_back(poseOf(pose));
-        return object;
-    }
-
     Eigen::Isometry3d at(double x, double y, double z)
     {
         Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
         pose.translation() = Eigen::Vector3d(x, y, z);
         return pose;
-    }
-
-    MotionPlanRequest armRequest(const std::string& group, std::vector<double> start)
-    {
-        MotionPlanRequest request;
-        request.groupName = group;
-        request.startState.names = {"joint1", "joint2", "joint3"};
-        request.startState.positions = std::move(start);
-        return request;
-    }
-
-    std::shared_ptr<ProblemContext> armContext(const PlanningScene& scene, const MotionPlanRequest& request,
-                                               double padding)
-    {
-        return ProblemContext::build(tinyArm(), scene, "scene.yaml", request, "request.yaml", "",
-                                     PackageResolver(), ProblemFiles().motionResolution, padding);
-    }
-
-    ompl::base::ScopedState<> groupState(const ProblemContext& ctx, const std::vector<double>& values)
-    {
-        ompl::base::ScopedState<> state(ctx.space);
-        for (std::size_t i = 0; i < values.size(); ++i)
-            state[i] = values[i];
-        return state;
-    }
-
-    /// link3's far face centre with link3's orientation at full positions q (TinyArm.h).
-    Eigen::Isometry3d link3Tip(const RobotModel& robot, const std::vector<double>& q)
-    {
-        std::vector<Eigen::Isometry3d> poses(robot.linkCount());
-        robot.forwardKinematics(q.data(), poses.data());
-        return poses[static_cast<std::size_t>(robot.linkIndex("link3"))] *
-               Eigen::Translation3d(0.4, 0.0, 0.0);
-    }
-
-    /// The InputError's (where, problem) of action, or two empty strings when it throws none.
-    std::pair<std::string, std::string> inputError(const std::function<void()>& action)
-    {
-        try
-        {
-            action();
-        }
-        catch (const InputError& e)
-        {
-            return {e.where(), e.problem()};
-        }
-        return {"", ""};
     }
 
     /// A probe robot: a static base box and link1 on a prismatic joint along x at (0.5, 0, 0.5), carrying
@@ -125,28 +62,12 @@ namespace
                                      PackageResolver(), ProblemFiles().motionResolution, padding);
     }
 
-    /// A 0.1 m unit-cube STL (centred at the origin) in the test build folder; returns the folder.
+    /// A 0.1 m cube STL (centred at the origin) in the test build folder; returns the folder.
     std::string cubeStlFolder()
     {
         const std::string folder = std::string(OMPL_MGS_BINARY_DIR) + "/test_padding_meshes";
         std::filesystem::create_directories(folder);
-        std::ofstream stl(folder + "/cube.stl");
-        stl << "solid cube\n";
-        const int faces[12][3][3] = {
-            {{-1, -1, -1}, {1, 1, -1}, {1, -1, -1}}, {{-1, -1, -1}, {-1, 1, -1}, {1, 1, -1}},
-            {{-1, -1, 1}, {1, -1, 1}, {1, 1, 1}},    {{-1, -1, 1}, {1, 1, 1}, {-1, 1, 1}},
-            {{-1, -1, -1}, {1, -1, -1}, {1, -1, 1}}, {{-1, -1, -1}, {1, -1, 1}, {-1, -1, 1}},
-            {{-1, 1, -1}, {1, 1, 1}, {1, 1, -1}},    {{-1, 1, -1}, {-1, 1, 1}, {1, 1, 1}},
-            {{-1, -1, -1}, {-1, 1, 1}, {-1, 1, -1}}, {{-1, -1, -1}, {-1, -1, 1}, {-1, 1, 1}},
-            {{1, -1, -1}, {1, 1, -1}, {1, 1, 1}},    {{1, -1, -1}, {1, 1, 1}, {1, -1, 1}}};
-        for (const auto& face : faces)
-        {
-            stl << "facet normal 0 0 0\nouter loop\n";
-            for (const auto& v : face)
-                stl << "vertex " << 0.05 * v[0] << " " << 0.05 * v[1] << " " << 0.05 * v[2] << "\n";
-            stl << "endloop\nendfacet\n";
-        }
-        stl << "endsolid cube\n";
+        ompl_mgs::test::writeCubeStl(folder + "/cube.stl", 0.05);
         return folder;
     }
 }  // namespace
@@ -160,13 +81,13 @@ TEST_CASE("A link 5 mm from a box is valid without padding and invalid with 1 cm
     scene.objects.push_back(boxObject("probe_box", Eigen::Vector3d(0.1, 0.1, 0.1),
                                       link3Tip(*robot, q) * Eigen::Translation3d(0.05 + 0.005, 0, 0)));
 
-    const auto plain = armContext(scene, armRequest("arm", q), 0.0);
+    const auto plain = tinyArmContext(scene, armRequest("arm", q), 0.0);
     CHECK(plain->checker->padding() == 0.0);
     CHECK(plain->checker->isValid(plain->start.get()));
     CHECK_FALSE(plain->checker->explainInvalid(plain->start.get()));
     CHECK(plain->checker->clearance(plain->start.get()) == Approx(0.005).margin(1e-6));
 
-    const auto padded = armContext(scene, armRequest("arm", q), 0.01);
+    const auto padded = tinyArmContext(scene, armRequest("arm", q), 0.01);
     CHECK(padded->padding == 0.01);
     CHECK(padded->checker->padding() == 0.01);
     CHECK_FALSE(padded->checker->isValid(padded->start.get()));
@@ -174,7 +95,7 @@ TEST_CASE("A link 5 mm from a box is valid without padding and invalid with 1 cm
     CHECK(padded->checker->clearance(padded->start.get()) <= 0.0);
 
     // 3 mm of padding leaves 2 mm: the clearance is that of the grown link.
-    const auto thin = armContext(scene, armRequest("arm", q), 0.003);
+    const auto thin = tinyArmContext(scene, armRequest("arm", q), 0.003);
     CHECK(thin->checker->isValid(thin->start.get()));
     CHECK(thin->checker->clearance(thin->start.get()) == Approx(0.002).margin(1e-6));
 
@@ -236,10 +157,10 @@ TEST_CASE("Links the group does not move keep their real shape against the world
     for (const double padding : {0.0, 0.01})
     {
         CAPTURE(padding);
-        const auto elbow = armContext(scene, armRequest("elbow", zero), padding);
+        const auto elbow = tinyArmContext(scene, armRequest("elbow", zero), padding);
         CHECK(elbow->checker->isValid(groupState(*elbow, {0.0, 0.0}).get()));
         CHECK(elbow->checker->isValid(groupState(*elbow, {1.0, -1.0}).get()));
-        const auto arm = armContext(scene, armRequest("arm", zero), padding);
+        const auto arm = tinyArmContext(scene, armRequest("arm", zero), padding);
         // The base stands on the table whatever the padding; link1 is padded once the group moves it.
         const auto state = groupState(*arm, {0.0, 0.0, 0.0});
         CHECK(arm->checker->isValid(state.get()) == (padding == 0.0));
@@ -249,7 +170,7 @@ TEST_CASE("Links the group does not move keep their real shape against the world
         CHECK(arm->checker->isValid(groupState(*arm, {M_PI / 2, 0.0, 0.0}).get()));
     }
     // The base would collide if it were padded: the table is 1 mm away. Its clearance counts the real base.
-    const auto arm = armContext(scene, armRequest("arm", {M_PI / 2, 0.0, 0.0}), 0.01);
+    const auto arm = tinyArmContext(scene, armRequest("arm", {M_PI / 2, 0.0, 0.0}), 0.01);
     CHECK(arm->checker->clearance(arm->start.get()) == Approx(0.001).margin(1e-6));
 }
 
@@ -258,8 +179,8 @@ TEST_CASE("Padding leaves self-collision unchanged", "[scene][padding]")
     // With the elbow folded (joint2 = 2.8), sweep joint3 in 0.002 rad steps (under 1 mm of link3 travel
     // near link1) across the edge of self-collision: padded self-collision would move the edge by many
     // steps.
-    const auto plain = armContext(PlanningScene(), armRequest("arm", {0.0, 0.0, 0.0}), 0.0);
-    const auto padded = armContext(PlanningScene(), armRequest("arm", {0.0, 0.0, 0.0}), 0.01);
+    const auto plain = tinyArmContext(PlanningScene(), armRequest("arm", {0.0, 0.0, 0.0}), 0.0);
+    const auto padded = tinyArmContext(PlanningScene(), armRequest("arm", {0.0, 0.0, 0.0}), 0.01);
     int valid = 0;
     int invalid = 0;
     for (int i = 0; i <= 2900; ++i)
@@ -286,8 +207,8 @@ TEST_CASE("Zero padding gives the unpadded checker's answers bit for bit", "[sce
     const auto reference =
         ProblemContext::build(tinyArm(), scene, "scene.yaml", armRequest("arm", {0.0, 0.0, 0.0}),
                               "request.yaml", "", PackageResolver());
-    const auto zero = armContext(scene, armRequest("arm", {0.0, 0.0, 0.0}), 0.0);
-    const auto padded = armContext(scene, armRequest("arm", {0.0, 0.0, 0.0}), 0.02);
+    const auto zero = tinyArmContext(scene, armRequest("arm", {0.0, 0.0, 0.0}), 0.0);
+    const auto padded = tinyArmContext(scene, armRequest("arm", {0.0, 0.0, 0.0}), 0.02);
     int validZero = 0;
     int validPadded = 0;
     for (int i = 0; i < 400; ++i)
@@ -322,11 +243,12 @@ TEST_CASE("Padding a moving link with mesh geometry is an InputError naming the 
     const std::string folder = cubeStlFolder();
     const std::string mesh = R"(<mesh filename="cube.stl"/>)";
     const auto meshLink = probeRobot(mesh, "", folder);
-    const auto [where, problem] = inputError([&] { probeContext(meshLink, PlanningScene(), 0.01); });
-    CHECK(where == "padding");
-    CHECK(problem.find("link link1 ") != std::string::npos);
-    CHECK(problem.find("mesh") != std::string::npos);
-    CHECK(problem.find("padding supports primitive link geometry") != std::string::npos);
+    const auto error = inputErrorThrownBy([&] { probeContext(meshLink, PlanningScene(), 0.01); });
+    REQUIRE(error);
+    CHECK(error->where() == "padding");
+    CHECK(error->problem().find("link link1 ") != std::string::npos);
+    CHECK(error->problem().find("mesh") != std::string::npos);
+    CHECK(error->problem().find("padding supports primitive link geometry") != std::string::npos);
     // Without padding the mesh is fine; a meshed static base is fine with padding.
     CHECK(probeContext(meshLink, PlanningScene(), 0.0)
               ->checker->isValid(probeContext(meshLink, PlanningScene(), 0.0)->start.get()));
@@ -344,18 +266,19 @@ TEST_CASE("Negative or non-finite padding is an InputError", "[scene][padding][e
          {-0.001, -1.0, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()})
     {
         CAPTURE(bad);
-        const auto [where, problem] = inputError(
+        const auto error = inputErrorThrownBy(
             [&] {
-                armContext(PlanningScene(), armRequest("arm", {0.0, 0.0, 0.0}), bad);
+                tinyArmContext(PlanningScene(), armRequest("arm", {0.0, 0.0, 0.0}), bad);
             });
-        CHECK(where == "padding");
-        CHECK(problem.find("must be a finite number of metres >= 0") != std::string::npos);
+        REQUIRE(error);
+        CHECK(error->where() == "padding");
+        CHECK(error->problem().find("must be a finite number of metres >= 0") != std::string::npos);
     }
     // The checker's own constructor checks it too.
-    const auto ctx = armContext(PlanningScene(), armRequest("arm", {0.0, 0.0, 0.0}), 0.0);
-    CHECK(
-        inputError(
-            [&]
-            { RobotValidityChecker(ctx->si, ctx->robot, ctx->group, ctx->world, ctx->startPositions, -0.5); })
-            .first == "padding");
+    const auto ctx = tinyArmContext(PlanningScene(), armRequest("arm", {0.0, 0.0, 0.0}), 0.0);
+    const auto own = inputErrorThrownBy(
+        [&]
+        { RobotValidityChecker(ctx->si, ctx->robot, ctx->group, ctx->world, ctx->startPositions, -0.5); });
+    REQUIRE(own);
+    CHECK(own->where() == "padding");
 }

@@ -8,81 +8,15 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <functional>
 #include <thread>
 
 #include "scene/TinyArm.h"
+#include "support/InputErrorOf.h"
+#include "support/SceneTestSupport.h"
 
 using namespace ompl_mgs;
-using ompl_mgs_test::tinyArm;
-
-namespace
-{
-    Pose poseOf(const Eigen::Isometry3d& transform)
-    {
-        Pose pose;
-        pose.position = transform.translation();
-        pose.orientation = Eigen::Quaterniond(transform.linear());
-        return pose;
-    }
-
-    SceneObject boxObject(const std::string& id, const Eigen::Vector3d& size, const Eigen::Isometry3d& pose)
-    {
-        SceneObject object;
-        object.id = id;
-        object.primitives.push_back({SolidPrimitive::Type::Box, {size.x(), size.y(), size.z()}});
-        object.primitivePoses.push_back(poseOf(pose));
-        return object;
-    }
-
-    MotionPlanRequest armRequest(const std::string& group, std::vector<double> start)
-    {
-        MotionPlanRequest request;
-        request.groupName = group;
-        request.startState.names = {"joint1", "joint2", "joint3"};
-        request.startState.positions = std::move(start);
-        return request;
-    }
-
-    std::shared_ptr<ProblemContext> context(const PlanningScene& scene, const MotionPlanRequest& request,
-                                            const std::string& extraSrdf = "")
-    {
-        return ProblemContext::build(tinyArm(extraSrdf), scene, "scene.yaml", request, "request.yaml", "",
-                                     PackageResolver());
-    }
-
-    /// A group state of the context with the given values (group variable order).
-    ompl::base::ScopedState<> groupState(const ProblemContext& ctx, const std::vector<double>& values)
-    {
-        ompl::base::ScopedState<> state(ctx.space);
-        for (std::size_t i = 0; i < values.size(); ++i)
-            state[i] = values[i];
-        return state;
-    }
-
-    /// The pose of link3's far face centre, with link3's orientation, at full positions q.
-    Eigen::Isometry3d link3Tip(const RobotModel& robot, const std::vector<double>& q)
-    {
-        std::vector<Eigen::Isometry3d> poses(robot.linkCount());
-        robot.forwardKinematics(q.data(), poses.data());
-        return poses[static_cast<std::size_t>(robot.linkIndex("link3"))] *
-               Eigen::Translation3d(0.4, 0.0, 0.0);
-    }
-
-    std::string inputError(const std::function<void()>& action)
-    {
-        try
-        {
-            action();
-        }
-        catch (const InputError& e)
-        {
-            return e.what();
-        }
-        return "";
-    }
-}  // namespace
+using namespace ompl_mgs::test;  // support/: scene objects, InputError helpers
+using namespace ompl_mgs_test;   // the tiny arm
 
 TEST_CASE("A box 1 mm beyond a link is clear, 1 mm into it collides", "[scene][checker]")
 {
@@ -95,7 +29,7 @@ TEST_CASE("A box 1 mm beyond a link is clear, 1 mm into it collides", "[scene][c
         PlanningScene scene;
         scene.objects.push_back(
             boxObject("probe", Eigen::Vector3d(0.1, 0.1, 0.1), tip * Eigen::Translation3d(0.05 + gap, 0, 0)));
-        const auto ctx = context(scene, armRequest("arm", q));
+        const auto ctx = tinyArmContext(scene, armRequest("arm", q));
         REQUIRE(ctx->checker->world().bodyCount() == 1);
         const bool valid = ctx->checker->isValid(ctx->start.get());
         const auto reason = ctx->checker->explainInvalid(ctx->start.get());
@@ -118,7 +52,7 @@ TEST_CASE("A box 1 mm beyond a link is clear, 1 mm into it collides", "[scene][c
 TEST_CASE("Self-collision is found, and SRDF-disabled pairs are skipped", "[scene][checker]")
 {
     const MotionPlanRequest folded = armRequest("arm", {0.0, 2.8, 2.8});
-    const auto checked = context(PlanningScene(), folded);
+    const auto checked = tinyArmContext(PlanningScene(), folded);
     const auto& pairs = checked->robot->selfCollisionPairs();
     const int link1 = checked->robot->linkIndex("link1");
     const int link3 = checked->robot->linkIndex("link3");
@@ -126,15 +60,15 @@ TEST_CASE("Self-collision is found, and SRDF-disabled pairs are skipped", "[scen
     CHECK_FALSE(checked->checker->isValid(checked->start.get()));
     CHECK(checked->checker->explainInvalid(checked->start.get()).value_or("") == "link1 <-> link3");
 
-    const auto disabled = context(PlanningScene(), folded,
-                                  R"(<disable_collisions link1="link1" link2="link3" reason="test"/>)");
+    const auto disabled = tinyArmContext(
+        PlanningScene(), folded, 0.0, R"(<disable_collisions link1="link1" link2="link3" reason="test"/>)");
     const auto& fewer = disabled->robot->selfCollisionPairs();
     CHECK(std::find(fewer.begin(), fewer.end(), std::make_pair(link1, link3)) == fewer.end());
     CHECK(disabled->checker->isValid(disabled->start.get()));
     CHECK_FALSE(disabled->checker->explainInvalid(disabled->start.get()));
 
     // Unfolded, nothing touches.
-    const auto straight = context(PlanningScene(), armRequest("arm", {0.0, 0.0, 0.0}));
+    const auto straight = tinyArmContext(PlanningScene(), armRequest("arm", {0.0, 0.0, 0.0}));
     CHECK(straight->checker->isValid(straight->start.get()));
 }
 
@@ -151,16 +85,16 @@ TEST_CASE("Clearance equals the analytic robot-world distance", "[scene][checker
     scene.objects.push_back(ball);
 
     // Straight along x: link3's far face x = 1.4 faces the sphere: 1.6 - 0.05 - 1.4.
-    const auto along = context(scene, armRequest("arm", {0.0, 0.0, 0.0}));
+    const auto along = tinyArmContext(scene, armRequest("arm", {0.0, 0.0, 0.0}));
     CHECK(along->checker->clearance(along->start.get()) == Approx(0.15).margin(1e-6));
 
     // Turned to +y: the nearest body is the base box's edge (0.1, y, 0.05).
-    const auto turned = context(scene, armRequest("arm", {M_PI / 2, 0.0, 0.0}));
+    const auto turned = tinyArmContext(scene, armRequest("arm", {M_PI / 2, 0.0, 0.0}));
     const double expected = std::hypot(1.5, 0.06) - 0.05;
     CHECK(turned->checker->clearance(turned->start.get()) == Approx(expected).margin(1e-6));
 
     // No world: infinite clearance.
-    const auto empty = context(PlanningScene(), armRequest("arm", {0.0, 0.0, 0.0}));
+    const auto empty = tinyArmContext(PlanningScene(), armRequest("arm", {0.0, 0.0, 0.0}));
     CHECK(std::isinf(empty->checker->clearance(empty->start.get())));
 }
 
@@ -172,7 +106,7 @@ TEST_CASE("Joints outside the group stay at the request's start values", "[scene
     postPose.translation() = Eigen::Vector3d(0.0, 1.42, 0.11);
     scene.objects.push_back(boxObject("post", Eigen::Vector3d(0.1, 0.1, 0.1), postPose));
 
-    const auto turned = context(scene, armRequest("elbow", {M_PI / 2, 0.0, 0.0}));
+    const auto turned = tinyArmContext(scene, armRequest("elbow", {M_PI / 2, 0.0, 0.0}));
     REQUIRE(turned->space->getDimension() == 2);
     const auto zero = groupState(*turned, {0.0, 0.0});
     CHECK(turned->fullPositions(zero.get()) == std::vector<double>{M_PI / 2, 0.0, 0.0});
@@ -180,7 +114,7 @@ TEST_CASE("Joints outside the group stay at the request's start values", "[scene
     // Bending the elbow moves the tip off the post.
     CHECK(turned->checker->isValid(groupState(*turned, {0.5, 0.0}).get()));
 
-    const auto straight = context(scene, armRequest("elbow", {0.0, 0.0, 0.0}));
+    const auto straight = tinyArmContext(scene, armRequest("elbow", {0.0, 0.0, 0.0}));
     CHECK(straight->checker->isValid(groupState(*straight, {0.0, 0.0}).get()));
     CHECK(straight->fullPositions(zero.get())[0] == 0.0);
 }
@@ -192,24 +126,24 @@ TEST_CASE("A collision of links the group cannot move makes every state invalid"
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     pose.translation() = Eigen::Vector3d(0.25, 0.0, 0.11);
     scene.objects.push_back(boxObject("block", Eigen::Vector3d(0.05, 0.3, 0.05), pose));
-    const auto ctx = context(scene, armRequest("elbow", {0.0, 0.0, 0.0}));
+    const auto ctx = tinyArmContext(scene, armRequest("elbow", {0.0, 0.0, 0.0}));
     for (const double q2 : {-2.0, 0.0, 1.0})
         CHECK(ctx->checker->explainInvalid(groupState(*ctx, {q2, 0.5}).get()).value_or("") ==
               "link1 <-> block");
     CHECK(ctx->checker->explainInvalid(groupState(*ctx, {3.0, 0.5}).get()).value_or("") ==
           "joint joint2 out of limits");
     // Turning joint1 (start) away clears it.
-    const auto away = context(scene, armRequest("elbow", {M_PI / 2, 0.0, 0.0}));
+    const auto away = tinyArmContext(scene, armRequest("elbow", {M_PI / 2, 0.0, 0.0}));
     CHECK(away->checker->isValid(groupState(*away, {0.0, 0.5}).get()));
     // Planned with joint1 in the group, link1 moves and the block only blocks some states.
-    const auto full = context(scene, armRequest("arm", {0.0, 0.0, 0.0}));
+    const auto full = tinyArmContext(scene, armRequest("arm", {0.0, 0.0, 0.0}));
     CHECK_FALSE(full->checker->isValid(groupState(*full, {0.0, 0.0, 0.5}).get()));
     CHECK(full->checker->isValid(groupState(*full, {M_PI / 2, 0.0, 0.5}).get()));
 }
 
 TEST_CASE("A state beyond a joint limit names the joint", "[scene][checker]")
 {
-    const auto ctx = context(PlanningScene(), armRequest("arm", {0.0, 0.0, 0.0}));
+    const auto ctx = tinyArmContext(PlanningScene(), armRequest("arm", {0.0, 0.0, 0.0}));
     const auto beyond = groupState(*ctx, {0.0, 2.9000001, 0.0});
     CHECK_FALSE(ctx->checker->isValid(beyond.get()));
     CHECK(ctx->checker->explainInvalid(beyond.get()).value_or("") == "joint joint2 out of limits");
@@ -226,26 +160,8 @@ TEST_CASE("Meshes: inline triangles and an STL file relative to the scene file c
     const std::vector<double> q{0.0, 0.0, 0.0};
     const std::string folder = std::string(OMPL_MGS_BINARY_DIR) + "/test_scene_meshes";
     std::filesystem::create_directories(folder + "/meshes");
-    {
-        // A unit cube centred at the origin, as an ASCII STL.
-        std::ofstream stl(folder + "/meshes/cube.stl");
-        stl << "solid cube\n";
-        const int faces[12][3][3] = {
-            {{-1, -1, -1}, {1, 1, -1}, {1, -1, -1}}, {{-1, -1, -1}, {-1, 1, -1}, {1, 1, -1}},
-            {{-1, -1, 1}, {1, -1, 1}, {1, 1, 1}},    {{-1, -1, 1}, {1, 1, 1}, {-1, 1, 1}},
-            {{-1, -1, -1}, {1, -1, -1}, {1, -1, 1}}, {{-1, -1, -1}, {1, -1, 1}, {-1, -1, 1}},
-            {{-1, 1, -1}, {1, 1, 1}, {1, 1, -1}},    {{-1, 1, -1}, {-1, 1, 1}, {1, 1, 1}},
-            {{-1, -1, -1}, {-1, 1, 1}, {-1, 1, -1}}, {{-1, -1, -1}, {-1, -1, 1}, {-1, 1, 1}},
-            {{1, -1, -1}, {1, 1, -1}, {1, 1, 1}},    {{1, -1, -1}, {1, 1, 1}, {1, -1, 1}}};
-        for (const auto& face : faces)
-        {
-            stl << "facet normal 0 0 0\nouter loop\n";
-            for (const auto& v : face)
-                stl << "vertex " << 0.5 * v[0] << " " << 0.5 * v[1] << " " << 0.5 * v[2] << "\n";
-            stl << "endloop\nendfacet\n";
-        }
-        stl << "endsolid cube\n";
-    }
+    // A unit cube centred at the origin, as an ASCII STL.
+    ompl_mgs::test::writeCubeStl(folder + "/meshes/cube.stl", 0.5);
     // The cube scaled to 0.1 m, centred 0.04 m beyond the tip (overlaps by 1 cm), or scaled to 0.06 m
     // (clear by 1 cm).
     for (const double size : {0.1, 0.06})
@@ -288,7 +204,7 @@ TEST_CASE("Meshes: inline triangles and an STL file relative to the scene file c
         object.meshes.push_back(sheet);
         object.meshPoses.push_back(Pose());
         scene.objects.push_back(object);
-        const auto ctx = context(scene, armRequest("arm", q));
+        const auto ctx = tinyArmContext(scene, armRequest("arm", q));
         CHECK(ctx->checker->isValid(ctx->start.get()) == (x > 1.4));
     }
 }
@@ -301,7 +217,7 @@ TEST_CASE("Objects in a link frame or a fixed frame are placed through it", "[sc
     local.translation() = Eigen::Vector3d(1.42, 0.0, 0.0);
     inLink.objects.push_back(boxObject("post", Eigen::Vector3d(0.1, 0.1, 0.1), local));
     inLink.objects[0].frameId = "link1";
-    const auto a = context(inLink, armRequest("elbow", {M_PI / 2, 0.0, 0.0}));
+    const auto a = tinyArmContext(inLink, armRequest("elbow", {M_PI / 2, 0.0, 0.0}));
     CHECK(a->checker->explainInvalid(groupState(*a, {0.0, 0.0}).get()).value_or("") == "link3 <-> post");
 
     PlanningScene inFixed = inLink;
@@ -312,14 +228,14 @@ TEST_CASE("Objects in a link frame or a fixed frame are placed through it", "[sc
     marker.transform.position = Eigen::Vector3d(0.0, 0.0, 0.11);
     marker.transform.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()));
     inFixed.fixedFrames.push_back(marker);
-    const auto b = context(inFixed, armRequest("elbow", {0.0, 0.0, 0.0}));
+    const auto b = tinyArmContext(inFixed, armRequest("elbow", {0.0, 0.0, 0.0}));
     CHECK(b->world->body(0).pose.translation().isApprox(Eigen::Vector3d(0.0, 1.42, 0.11), 1e-12));
 
     PlanningScene unknown = inLink;
     unknown.objects[0].frameId = "nowhere";
-    CHECK(inputError(
+    CHECK(inputErrorOf(
               [&] {
-                  context(unknown, armRequest("elbow", {0.0, 0.0, 0.0}));
+                  tinyArmContext(unknown, armRequest("elbow", {0.0, 0.0, 0.0}));
               }) ==
           "scene.yaml: world.collision_objects[0].header.frame_id: unknown frame 'nowhere' (not a robot link "
           "nor "
@@ -332,7 +248,7 @@ TEST_CASE("Concurrent checks from several threads give the single-thread answers
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     pose.translation() = Eigen::Vector3d(0.6, 0.6, 0.11);
     scene.objects.push_back(boxObject("block", Eigen::Vector3d(0.3, 0.3, 0.3), pose));
-    const auto ctx = context(scene, armRequest("arm", {0.0, 0.0, 0.0}));
+    const auto ctx = tinyArmContext(scene, armRequest("arm", {0.0, 0.0, 0.0}));
 
     std::vector<ompl::base::ScopedState<>> states;
     for (int i = 0; i < 400; ++i)
@@ -372,7 +288,7 @@ TEST_CASE("The context sets a 1 degree motion resolution and builds joint goals"
     goal.jointConstraints.push_back({"joint3", 1.5, 0.0, 0.0, 1.0});
     goal.jointConstraints.push_back({"joint1", 0.25, 0.0, 0.0, 1.0});  // outside the group, met by the start
     request.goals.push_back(goal);
-    const auto ctx = context(PlanningScene(), request);
+    const auto ctx = tinyArmContext(PlanningScene(), request);
     CHECK(ctx->si->getStateValidityCheckingResolution() * ctx->space->getMaximumExtent() ==
           Approx(M_PI / 180).epsilon(1e-12));
     REQUIRE(ctx->jointGoals.size() == 1);
@@ -387,7 +303,7 @@ TEST_CASE("The context sets a 1 degree motion resolution and builds joint goals"
     Eigen::Isometry3d wallPose = Eigen::Isometry3d::Identity();
     wallPose.translation() = Eigen::Vector3d(1.3, 0.0, 0.11);
     wall.objects.push_back(boxObject("wall", Eigen::Vector3d(0.1, 0.005, 0.5), wallPose));
-    const auto walled = context(wall, armRequest("arm", {0.0, 0.0, 0.0}));
+    const auto walled = tinyArmContext(wall, armRequest("arm", {0.0, 0.0, 0.0}));
     const auto left = groupState(*walled, {-0.3, 0.0, 0.0});
     const auto right = groupState(*walled, {0.3, 0.0, 0.0});
     CHECK(walled->si->isValid(left.get()));
@@ -398,39 +314,39 @@ TEST_CASE("The context sets a 1 degree motion resolution and builds joint goals"
 TEST_CASE("Bad input to the context is an InputError naming file and field", "[scene][context][errors]")
 {
     const PlanningScene none;
-    CHECK(inputError(
+    CHECK(inputErrorOf(
               [&] {
-                  context(none, armRequest("legs", {0, 0, 0}));
+                  tinyArmContext(none, armRequest("legs", {0, 0, 0}));
               }) == "request.yaml: group_name: unknown group 'legs' (groups: arm, elbow)");
-    CHECK(inputError(
+    CHECK(inputErrorOf(
               [&] {
-                  context(none, armRequest("", {0, 0, 0}));
+                  tinyArmContext(none, armRequest("", {0, 0, 0}));
               }) == "request.yaml: group_name: no planning group (give --group or the request's group_name)");
 
     MotionPlanRequest unknownStart = armRequest("arm", {0, 0, 0});
     unknownStart.startState.names[1] = "joint9";
-    CHECK(inputError([&] { context(none, unknownStart); }) ==
+    CHECK(inputErrorOf([&] { tinyArmContext(none, unknownStart); }) ==
           "request.yaml: start_state.joint_state.name[1]: unknown joint 'joint9'");
 
     PlanningScene unknownSceneJoint;
     unknownSceneJoint.robotState.names = {"elbow_joint"};
     unknownSceneJoint.robotState.positions = {0.0};
-    CHECK(inputError(
+    CHECK(inputErrorOf(
               [&] {
-                  context(unknownSceneJoint, armRequest("arm", {0, 0, 0}));
+                  tinyArmContext(unknownSceneJoint, armRequest("arm", {0, 0, 0}));
               }) == "scene.yaml: robot_state.joint_state.name[0]: unknown joint 'elbow_joint'");
 
     MotionPlanRequest unknownGoal = armRequest("arm", {0, 0, 0});
     GoalConstraints goal;
     goal.jointConstraints.push_back({"joint7", 1.0, 0.0, 0.0, 1.0});
     unknownGoal.goals.push_back(goal);
-    CHECK(inputError([&] { context(none, unknownGoal); }) ==
+    CHECK(inputErrorOf([&] { tinyArmContext(none, unknownGoal); }) ==
           "request.yaml: goal_constraints[0].joint_constraints[0].joint_name: unknown joint 'joint7'");
 
     MotionPlanRequest movesFixed = armRequest("elbow", {0, 0, 0});
     goal.jointConstraints[0].jointName = "joint1";
     movesFixed.goals.push_back(goal);
-    CHECK(inputError([&] { context(none, movesFixed); }) ==
+    CHECK(inputErrorOf([&] { tinyArmContext(none, movesFixed); }) ==
           "request.yaml: goal_constraints[0].joint_constraints[0].joint_name: joint 'joint1' is not in group "
           "'elbow' and the goal moves it");
 
@@ -442,12 +358,12 @@ TEST_CASE("Bad input to the context is an InputError naming file and field", "[s
     position.regionPoses = {Pose()};
     pose.positionConstraints.push_back(position);
     poseGoal.goals.push_back(pose);
-    CHECK(inputError([&] { context(none, poseGoal); }) ==
+    CHECK(inputErrorOf([&] { tinyArmContext(none, poseGoal); }) ==
           "request.yaml: goal_constraints[0].position_constraints[0].link_name: unknown link 'gripper'");
     poseGoal.goals[0].positionConstraints[0].linkName = "link3";
-    const auto withPose = context(none, poseGoal);
+    const auto withPose = tinyArmContext(none, poseGoal);
     CHECK(withPose->poseGoalIndices == std::vector<std::size_t>{0});
-    CHECK(inputError([&] { withPose->makeProblemDefinition(); }) ==
+    CHECK(inputErrorOf([&] { withPose->makeProblemDefinition(); }) ==
           "request.yaml: goal_constraints: pose goals need a pose goal factory");
 
     PlanningScene badMesh;
@@ -458,13 +374,16 @@ TEST_CASE("Bad input to the context is an InputError naming file and field", "[s
     object.meshes.push_back(mesh);
     object.meshPoses.push_back(Pose());
     badMesh.objects.push_back(object);
-    const std::string meshError = inputError([&] { context(badMesh, armRequest("arm", {0, 0, 0})); });
+    const std::string meshError = inputErrorOf(
+        [&] {
+            tinyArmContext(badMesh, armRequest("arm", {0, 0, 0}));
+        });
     CHECK(meshError.rfind("scene.yaml: world.collision_objects[0].meshes[0]", 0) == 0);
     CHECK(meshError.find("does_not_exist.stl") != std::string::npos);
 
     ProblemFiles files;
     files.urdf = "/nonexistent/robot.urdf";
-    CHECK(inputError([&] { ProblemContext::load(files); }).find("/nonexistent/robot.urdf") !=
+    CHECK(inputErrorOf([&] { ProblemContext::load(files); }).find("/nonexistent/robot.urdf") !=
           std::string::npos);
 }
 
@@ -481,7 +400,7 @@ TEST_CASE("Cylinder and cone dimensions follow MoveIt's order (height, radius)",
         at.position = centre;
         object.primitivePoses.push_back(at);
         scene.objects.push_back(object);
-        const auto ctx = context(scene, armRequest("arm", {0.0, 0.0, 0.0}));
+        const auto ctx = tinyArmContext(scene, armRequest("arm", {0.0, 0.0, 0.0}));
         return ctx->checker->clearance(ctx->start.get());
     };
     // A vertical pole (height 1, radius 0.05) 0.2 m to the side of link3: 0.2 - 0.05 - 0.05.
