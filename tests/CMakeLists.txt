@@ -1,6 +1,6 @@
 # Catch2 2.x tests: tests/<module>/*.cpp make the executable test_<module>, linking only the modules it needs;
 # files named *_slow.cpp make test_<module>_slow, labelled "slow" (the sanitizer run skips those).
-# tests/support/ holds helpers shared by tests (grid problems, an exact Dijkstra).
+# tests/support/ holds helpers shared by tests (grid, cell and thin-wall problems, exact Dijkstras, InputErrorOf).
 add_library(ompl_mgs_catch_main OBJECT main.cpp)
 target_link_libraries(ompl_mgs_catch_main PUBLIC Catch2::Catch2)
 
