@@ -94,6 +94,7 @@ namespace ompl_mgs
         expansionCount_.push_back(0);
         anchorExpanded_.push_back(0);
         anchorEdgeCost_.push_back(0.0);
+        nearestFrontierHint_.push_back(INVALID_NODE);
         return id;
     }
 
@@ -191,6 +192,7 @@ namespace ompl_mgs
         expansionCount_.clear();
         anchorExpanded_.clear();
         anchorEdgeCost_.clear();
+        nearestFrontierHint_.clear();
         rootStartDistance_.clear();
         goalNodes_.clear();
         expansionLog_.clear();
@@ -254,9 +256,30 @@ namespace ompl_mgs
         for (const auto& g : graphs_)
             if (g.get() != &graph && g->active() && g->tracksFrontier())
                 frontierScratch_.push_back(&g->frontier());
+        // The nearest frontier state found last time for this state, or else for its parent, bounds the
+        // answer from above while it is still on another frontier: the trees then prune from the first
+        // level. The answer is the same as without the bound (only farther states are skipped).
+        double bound = std::numeric_limits<double>::infinity();
+        const NodeId parent = graph.contains(id) ? graph.parent(id) : INVALID_NODE;
+        for (const NodeId from : {id, parent})
+        {
+            if (from == INVALID_NODE || nearestFrontierHint_[from] == INVALID_NODE)
+                continue;
+            const NodeId hint = nearestFrontierHint_[from];
+            bool live = false;
+            for (const auto& g : graphs_)
+                live = live || (g.get() != &graph && g->active() && g->tracksFrontier() && g->inFrontier(hint));
+            if (!live)
+                continue;
+            bound = boundThrough(metric_.distance(nodes_->values(id), nodes_->values(hint)));
+            break;
+        }
         std::size_t which = 0;
-        const FrontierIndex::Nearest n = nearestOverFrontiers(frontierScratch_, nodes_->values(id),
-                                                              std::numeric_limits<double>::infinity(), which);
+        FrontierIndex::Nearest n = nearestOverFrontiers(frontierScratch_, nodes_->values(id), bound, which);
+        if (!n.found() && std::isfinite(bound))
+            n = nearestOverFrontiers(frontierScratch_, nodes_->values(id),
+                                     std::numeric_limits<double>::infinity(), which);
+        nearestFrontierHint_[id] = n.found() ? NodeId(n.key) : INVALID_NODE;
         keySeconds_ += secondsSince(t0);
         return n.found() ? n.distance : std::numeric_limits<double>::infinity();
     }

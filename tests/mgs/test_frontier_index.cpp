@@ -224,3 +224,39 @@ TEST_CASE("nearestOverFrontiers takes the nearest of several, skipping null and 
     CHECK_FALSE(n.found());
     CHECK(which == 2);
 }
+
+TEST_CASE("A bound through a live state of any frontier changes no answer of nearestOverFrontiers",
+          "[frontier]")
+{
+    // What MGS's connect keys rely on when they start from the last nearest state: same key, distance and
+    // frontier as the unbounded query, exact ties (lattice values) included.
+    MgsStateMetric metric({1.0, 1.0, 1.0}, {0.0, 2.0 * M_PI, 0.0});
+    std::mt19937 rng(7);
+    std::uniform_int_distribution<int> cell(-4, 4);
+    std::vector<FrontierIndex> frontiers;
+    std::vector<std::vector<std::vector<double>>> points(3);
+    for (int f = 0; f < 3; ++f)
+        frontiers.emplace_back(metric);
+    FrontierIndex::Key key = 0;
+    for (int f = 0; f < 3; ++f)
+        for (int i = 0; i < 200; ++i)
+        {
+            std::vector<double> v{0.25 * cell(rng), 0.25 * cell(rng) + f, 0.25 * cell(rng)};
+            frontiers[static_cast<std::size_t>(f)].insert(key++, v.data());
+            points[static_cast<std::size_t>(f)].push_back(v);
+        }
+    const std::vector<const FrontierIndex*> all{&frontiers[0], &frontiers[1], &frontiers[2]};
+    for (int trial = 0; trial < 500; ++trial)
+    {
+        const double q[] = {0.25 * cell(rng) + 0.1 * (trial % 2), 0.25 * cell(rng), 0.25 * cell(rng)};
+        const auto& through = points[rng() % 3][rng() % 200];
+        std::size_t whichFree = 0, whichBounded = 0;
+        const auto free = ompl_mgs::nearestOverFrontiers(all, q, std::numeric_limits<double>::infinity(), whichFree);
+        const auto bounded = ompl_mgs::nearestOverFrontiers(
+            all, q, ompl_mgs::boundThrough(metric.distance(q, through.data())), whichBounded);
+        REQUIRE(bounded.found());
+        CHECK(bounded.key == free.key);
+        CHECK(bounded.distance == free.distance);
+        CHECK(whichBounded == whichFree);
+    }
+}

@@ -70,6 +70,10 @@ namespace ompl_mgs
         std::unique_ptr<Impl> impl_;
     };
 
+    /// A maxDistance for nearest() that surely keeps a state at `distance` (an upper bound on the answer, e.g. a
+    /// known live state) in range: the tree compares squared distances, which need not round as the root does.
+    inline double boundThrough(double distance) { return distance * (1.0 + 1e-9) + 1e-12; }
+
     /// Nearest live state over several frontiers (each may be null, then skipped); ties to the smaller key,
     /// then to the earlier frontier. Returns the position of the frontier that holds it in which.
     FrontierIndex::Nearest nearestOverFrontiers(const std::vector<const FrontierIndex*>& frontiers,

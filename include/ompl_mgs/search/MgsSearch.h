@@ -164,6 +164,9 @@ namespace ompl_mgs
         std::vector<std::uint8_t> expansionCount_;
         std::vector<std::uint8_t> anchorExpanded_;
         std::vector<double> anchorEdgeCost_;
+        // Per state: the frontier state (of another sub-graph) nearest to it when its connect key was last
+        // computed, a starting bound for the next such query (connectKey).
+        std::vector<NodeId> nearestFrontierHint_;
         std::vector<std::unique_ptr<SubGraph>> graphs_;
         LazyEdges lazy_;  // edge states (all sub-graphs) and the anchor's offers
         std::vector<std::unique_ptr<LazyEdges>> offers_;  // per sub-graph (the anchor's is lazy_)

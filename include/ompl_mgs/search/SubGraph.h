@@ -58,6 +58,11 @@ namespace ompl_mgs
         /// The frontier is kept only while other sub-graphs can ask for it; dropping it frees the tree.
         void setTracksFrontier(bool track, const double* allValues, unsigned int dimension);
         bool tracksFrontier() const { return tracksFrontier_; }
+        /// Whether id is in this sub-graph's frontier index now.
+        bool inFrontier(NodeId id) const
+        {
+            return id < frontierSlot_.size() && frontierSlot_[id] != FrontierIndex::NO_SLOT;
+        }
 
         SubGraphEdges& edges() { return edges_; }
         const SubGraphEdges& edges() const { return edges_; }
