@@ -69,6 +69,7 @@ namespace ompl_mgs
                              "-1.:0.5:1000.");
         declareParam<std::string>("root_selection", this, &MGS::setRootSelection, &MGS::getRootSelection);
         declareParam<std::string>("roots", this, &MGS::setRoots, &MGS::getRoots);
+        declareParam<std::string>("focal_heuristic", this, &MGS::setFocalHeuristic, &MGS::getFocalHeuristic);
         declareParam<bool>("refresh_keys", this, &MGS::setRefreshKeys, &MGS::getRefreshKeys);
         declareParam<bool>("lazy_connect", this, &MGS::setLazyConnect, &MGS::getLazyConnect);
         declareParam<unsigned int>("key_refresh_budget", this, &MGS::setKeyRefreshBudget,
@@ -99,6 +100,14 @@ namespace ompl_mgs
         if (std::isnan(radius))
             throw InputError(getName() + ": connect_radius", "must be a number (< 0 = no radius)");
         connectRadius_ = radius;
+    }
+
+    void MGS::setFocalHeuristic(const std::string& name)
+    {
+        if (name != "task" && name != "joint" && name != "task_joint")
+            throw InputError(getName() + ": focal_heuristic",
+                             "unknown '" + name + "' (known: task, joint, task_joint)");
+        focalHeuristicName_ = name;
     }
 
     void MGS::setRootSelection(const std::string& name)
@@ -225,8 +234,19 @@ namespace ompl_mgs
                 taskHeuristic->addGoal(s);
             if (getHeuristicName() == "task")
                 admissible_ = std::move(taskHeuristic);
-            else
+            else if (focalHeuristicName_ == "task")
                 focal_ = std::move(taskHeuristic);
+            else if (focalHeuristicName_ == "task_joint")
+            {
+                // Metres and joint cost weighted so that both count alike at the start.
+                const double taskAtStart = taskHeuristic->estimate(start, table.values(startNode_));
+                const double jointAtStart = admissible_->estimate(start, table.values(startNode_));
+                const double weight = jointAtStart / std::max(taskAtStart, 1e-3);
+                auto joint = std::make_unique<JointDistanceHeuristic>(lattice, scale);
+                for (NodeId id : g.goalNodes())
+                    joint->addGoal(table.values(id));
+                focal_ = std::make_unique<WeightedSumHeuristic>(std::move(joint), std::move(taskHeuristic), weight);
+            }
         }
 
         rule_ = std::make_unique<AdaptivePrimitiveRule>(&lattice, g.options().adaptiveThreshold, task);

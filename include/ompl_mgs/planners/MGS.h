@@ -58,6 +58,12 @@ namespace ompl_mgs
         /// "goal", "none", "fixed", or the name of the installed selector ("workspace").
         void setRootSelection(const std::string& name);
         const std::string& getRootSelection() const { return rootSelection_; }
+        /// FOCAL's order for goals given as states, with a task-space provider: "task_joint" (default: joint
+        /// distance plus end-effector distance, weighted to count alike at the start), "task" (end-effector
+        /// distance alone, as the paper) or "joint" (joint distance). End-effector distance alone has a plateau
+        /// wherever the hand is at the goal but the arm is not (docs/mgs.md, "FOCAL's heuristic").
+        void setFocalHeuristic(const std::string& name);
+        const std::string& getFocalHeuristic() const { return focalHeuristicName_; }
         /// Installs a selector (e.g. workspace attractors) and selects it.
         void setRootSelector(RootSelectorPtr selector);
         const RootSelectorPtr& getRootSelector() const { return customSelector_; }
@@ -93,6 +99,7 @@ namespace ompl_mgs
         MgsSettings settings_;
         double connectRadius_{DEFAULT_CONNECT_RADIUS};
         std::string rootSelection_{"goal"};
+        std::string focalHeuristicName_{"task_joint"};
         RootSelectorPtr customSelector_;
         std::string rootsText_;
         std::vector<std::vector<double>> fixedRoots_;

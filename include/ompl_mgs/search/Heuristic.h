@@ -8,6 +8,7 @@
 //    scale; usually inadmissible, meant for FOCAL.
 //  - GoalDistanceHeuristic: GoalRegion::distanceGoal times a scale, for goals without goal states.
 //  - FunctionHeuristic: any user function of the state.
+//  - WeightedSumHeuristic: a + weight x b (e.g. joint distance plus end-effector distance), for FOCAL.
 
 #include <ompl/base/State.h>
 #include <ompl/base/goals/GoalRegion.h>
@@ -80,5 +81,23 @@ namespace ompl_mgs
 
       private:
         std::function<double(const ompl::base::State*)> fn_;
+    };
+
+    class WeightedSumHeuristic : public Heuristic
+    {
+      public:
+        WeightedSumHeuristic(std::unique_ptr<Heuristic> a, std::unique_ptr<Heuristic> b, double weight)
+            : a_(std::move(a)), b_(std::move(b)), weight_(weight)
+        {
+        }
+        double estimate(const ompl::base::State* state, const double* values) const override
+        {
+            return a_->estimate(state, values) + weight_ * b_->estimate(state, values);
+        }
+
+      private:
+        std::unique_ptr<Heuristic> a_;
+        std::unique_ptr<Heuristic> b_;
+        double weight_;
     };
 }  // namespace ompl_mgs
