@@ -14,7 +14,7 @@ planners:
   - {name: MGS, label: MGS_workspace}
   - {name: MGS, label: MGS_goal, params: {root_selection: goal}}
   - {name: MGS, label: MGS_none, params: {root_selection: none}}
-  - {name: WAStar}
+  - {name: WAStar, params: {weight: 50}}  # the paper's w = 50, as MGS's epsilon
 time_limit: 5
 runs: 5
 # Motions checked in 8-step segments of 8 x the resolution (the same states): BiTRRT only connects trees closer

@@ -14,7 +14,7 @@ problems:
   - {name: mm_warehouse, folder: scenarios/mm_warehouse}
 planners:
   - {name: MGS}
-  - {name: WAStar}
+  - {name: WAStar, params: {weight: 50}}  # the paper's w = 50, as MGS's epsilon
   - {name: RRTConnect}
   - {name: BiTRRT}
   - {name: PRM}

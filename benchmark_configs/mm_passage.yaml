@@ -12,7 +12,7 @@ problems:
   - {name: mm_passage_pose, folder: scenarios/mm_passage_pose}
 planners:
   - {name: MGS}
-  - {name: WAStar}
+  - {name: WAStar, params: {weight: 50}}  # the paper's w = 50, as MGS's epsilon
   - {name: RRTConnect}
   - {name: BiTRRT}
   - {name: PRM}

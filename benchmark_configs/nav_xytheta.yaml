@@ -9,7 +9,7 @@ problems:
   - {name: nav_xytheta, folder: scenarios/nav_xytheta}
 planners:
   - {name: MGS}
-  - {name: WAStar}
+  - {name: WAStar, params: {weight: 50}}  # the paper's w = 50, as MGS's epsilon
   - {name: RRTConnect}
   - {name: BiTRRT}
   - {name: PRM}

@@ -11,7 +11,7 @@ problems:
   - {name: panda_shelf_pose, folder: scenarios/panda_shelf_pose}
 planners:
   - {name: MGS}
-  - {name: WAStar}
+  - {name: WAStar, params: {weight: 50}}  # the paper's w = 50, as MGS's epsilon
   - {name: RRTConnect}
   - {name: BiTRRT}
   - {name: PRM}
