@@ -20,6 +20,9 @@ plots beside it. Definitions (docs/benchmark.md has the long form):
                       the variants' mean paper_cost; mean over base queries
   fine re-check       solved runs whose path is valid at 4x finer resolution / solved runs
 std is the population standard deviation (numpy's default), CVs are in percent.
+The logs of a query may be split by planner (planners run at different times, into different folders); one
+planner's runs of a query in two logs are an error (they would count twice). Runs longer than 1.5x their limit
+(a suspended or overloaded machine) are named in a warning, on stderr and at the top of report.md.
 """
 import argparse
 import math
@@ -33,6 +36,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+
+# A run longer than this times its limit (plus 1 s) did not run on its own: the report says which queries.
+OVERTIME_FACTOR = 1.5
 
 # Experiment names are scenario_NNNN or scenario_NNNN_pKK (used when the database lacks our columns).
 NAME_PATTERN = re.compile(r"^(?P<scenario>.+)_(?P<query>\d+)(?:_p(?P<copy>\d+))?$")
@@ -66,12 +72,13 @@ def load_runs(path):
     fine = "runs.path_valid_fine" if "path_valid_fine" in run_cols else "NULL"
     raw = "runs.solution_length" if "solution_length" in run_cols else "NULL"
     extra = "experiments.scenario, experiments.base_query, experiments.perturbation" if ours else "NULL, NULL, NULL"
-    query = ("SELECT experiments.name, %s, plannerConfigs.name, plannerConfigs.id, runs.solved, runs.time, "
+    query = ("SELECT experiments.id, experiments.name, %s, plannerConfigs.name, plannerConfigs.id, runs.solved, runs.time, "
              "experiments.timelimit, %s, %s, %s FROM runs JOIN experiments ON runs.experimentid = experiments.id "
              "JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id ORDER BY runs.id" % (extra, cost, fine, raw))
     runs = []
     first_seen = {}
-    for (name, scenario, base, copy, planner, planner_id, solved, time, limit, paper_cost,
+    logs_of = {}  # (query, planner) -> the experiment rows (logs) holding its runs
+    for (experiment_id, name, scenario, base, copy, planner, planner_id, solved, time, limit, paper_cost,
          valid_fine, raw_length) in cursor.execute(query):
         if scenario is None:
             match = NAME_PATTERN.match(name)
@@ -83,6 +90,7 @@ def load_runs(path):
                 scenario, base, copy = "all", name, 0
         planner = planner[len("geometric_"):] if planner.startswith("geometric_") else planner
         first_seen.setdefault(planner, planner_id)
+        logs_of.setdefault((name, planner), set()).add(experiment_id)
         runs.append(Run(experiment=name, scenario=scenario, base=base, copy=int(copy or 0), planner=planner,
                         solved=bool(solved), time=float(time), limit=float(limit),
                         cost=None if paper_cost is None else float(paper_cost),
@@ -91,6 +99,13 @@ def load_runs(path):
     connection.close()
     if not runs:
         sys.exit("benchmark_report.py: %s: the database holds no runs" % path)
+    # Logs of one query may be split by planner (run at different times), but one planner's runs of a query
+    # in two logs would be counted twice: the same query was run into two folders.
+    twice = sorted(key for key, ids in logs_of.items() if len(ids) > 1)
+    if twice:
+        sys.exit("benchmark_report.py: %s: %d query/planner pairs are in more than one log (first: query %s, "
+                 "planner %s): remove the duplicate logs and rebuild the database" % (
+                     path, len(twice), twice[0][0], twice[0][1]))
     planners = sorted(first_seen, key=lambda p: first_seen[p])  # configuration order
     return runs, planners
 
@@ -173,6 +188,8 @@ class Stats:
                 row["scenario_success"][s] = (100.0 * sum(r.solved for r in here) / len(here)) if here else None
             self.rows[p] = row
         self.has_perturbations = any(r.copy > 0 for r in runs)
+        # Runs far past their time limit: the machine was suspended or overloaded while they ran.
+        self.overtime = sorted({r.experiment for r in runs if r.time > OVERTIME_FACTOR * r.limit + 1.0})
 
 
 def fmt(value, digits=2, suffix=""):
@@ -187,6 +204,13 @@ def markdown_table(header, rows):
     return "\n".join(lines)
 
 
+def overtime_message(experiments):
+    shown = ", ".join(experiments[:10]) + (" and %d more" % (len(experiments) - 10) if len(experiments) > 10 else "")
+    return ("**Warning:** %d queries have runs that took more than %.1fx their time limit (the machine was "
+            "suspended or overloaded): %s. Rerun them (delete their logs, run again: the benchmark resumes)." % (
+                len(experiments), OVERTIME_FACTOR, shown))
+
+
 def write_markdown(stats, path, database, images):
     p = stats.planners
     rows = stats.rows
@@ -198,6 +222,8 @@ def write_markdown(stats, path, database, images):
                database, queries, len(stats.scenarios), ", ".join(p), "/".join(fmt(x, 3).rstrip("0").rstrip(".")
                                                                                 for x in limit)), "",
            "## Table I (as in the paper, for our runs)", ""]
+    if stats.overtime:
+        out[-2:-2] = [overtime_message(stats.overtime), ""]
     table = [
         ["Success rate [%]"] + [fmt(rows[x]["success"], 1) for x in p],
         ["Pairwise relative cost [%s / planner]" % ref] + [
@@ -358,6 +384,9 @@ def main():
     out_dir = args.out or os.path.dirname(os.path.abspath(args.database))
     os.makedirs(out_dir, exist_ok=True)
     stats = Stats(runs, planners, reference, args.title)
+    if stats.overtime:
+        print("benchmark_report.py: " + overtime_message(stats.overtime).replace("**Warning:** ", ""),
+              file=sys.stderr)
     images = plot_all(stats, out_dir)
     report = os.path.join(out_dir, "report.md")
     write_markdown(stats, report, args.database, images)

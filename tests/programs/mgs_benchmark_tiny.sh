@@ -94,6 +94,28 @@ grep -q "matches no scenario" "$WORK/report3.out" || fail "--scenarios error: $(
 if $PY "$SOURCE_DIR/scripts/benchmark_report.py" "$WORK/run/results.db" --out "$WORK/report3" --planners Foo \
     >"$WORK/report3.out" 2>&1; then fail "--planners Foo: exit 0"; fi
 grep -q "Foo not in the database" "$WORK/report3.out" || fail "--planners error: $(cat "$WORK/report3.out")"
+# One planner's runs of a query in two logs (the same query run into two folders) would count twice: an error.
+cp -r "$WORK/run/logs" "$WORK/logs_again"
+$PY /usr/bin/ompl_benchmark_statistics "$WORK/run/logs/"*.log "$WORK/logs_again/"*.log -d "$WORK/twice.db" \
+    >/dev/null 2>&1 || fail "ompl_benchmark_statistics on duplicated logs"
+if $PY "$SOURCE_DIR/scripts/benchmark_report.py" "$WORK/twice.db" --out "$WORK/report4" >"$WORK/report4.out" 2>&1
+then fail "duplicated logs: exit 0"; fi
+grep -q "6 query/planner pairs are in more than one log (first: query shelf_0001, planner BiTRRT)" "$WORK/report4.out" \
+    || fail "duplicated logs error: $(cat "$WORK/report4.out")"
+# A run far past its limit (the machine was suspended) is reported, naming its query.
+cp "$WORK/run/results.db" "$WORK/overtime.db"
+$PY -c "
+import sqlite3
+db = sqlite3.connect('$WORK/overtime.db')
+db.execute('UPDATE runs SET time = 100 WHERE id = (SELECT MIN(runs.id) FROM runs JOIN experiments ON '
+           'runs.experimentid = experiments.id WHERE experiments.name = \\'shelf_0002\\')')
+db.commit()"
+$PY "$SOURCE_DIR/scripts/benchmark_report.py" "$WORK/overtime.db" --out "$WORK/report5" >"$WORK/report5.out" 2>&1 \
+    || fail "overtime report: $(cat "$WORK/report5.out")"
+grep -q "^\*\*Warning:\*\* 1 queries have runs that took more than 1.5x their time limit.*: shelf_0002\." \
+    "$WORK/report5/report.md" || fail "overtime warning missing in report.md"
+grep -q "1 queries have runs" "$WORK/report5.out" || fail "overtime warning missing on stderr"
+grep -q "Warning" "$WORK/report/report.md" && fail "warning in the report of a normal run"
 
 # 3. A bad configuration: exit 2 and one line naming the file and the field.
 # (a copy with absolute paths in the scratch folder, so the source tree stays untouched)
