@@ -2,10 +2,11 @@
 """Tables and plots of an mgs_benchmark database (the SQLite file of ompl_benchmark_statistics).
 
     /usr/bin/python3 scripts/benchmark_report.py DIR/results.db [--out DIR] [--reference MGS]
-        [--scenarios REGEX] [--planners A,B,...] [--title TEXT]
+        [--scenarios REGEX] [--planners A,B,...] [--title TEXT] [--paper manipulation|mobile]
 
 --scenarios keeps the queries whose scenario matches (e.g. '^panda_' for the manipulation half of a joint
-database), --planners sets the column order (default: the order planners first appear in the database).
+database), --planners sets the column order (default: the order planners first appear in the database),
+--paper adds the paper's Table I rows (manipulation or mobile half) under ours, in italics.
 
 Writes DIR/report.md (Markdown: the paper's Table I for our runs, consistency, per-scenario success) and PNG
 plots beside it. Definitions (docs/benchmark.md has the long form):
@@ -36,6 +37,20 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+
+# Table I of the MGS paper (its machine and collision checker, 5 runs of 50-150 queries per scenario), for
+# --paper: success [%], pairwise relative cost MGS / planner, planning time [s] of successful and of all runs.
+PAPER_PLANNERS = ["MGS", "WAStar", "RRTConnect", "BiTRRT", "PRM", "RRT", "BiEST", "RRTstar"]
+PAPER_TABLE_I = {
+    "manipulation": {"success": [98.2, 87.5, 86.8, 97.5, 81.4, 65.7, 83.6, 68.2],
+                     "relative_cost": [None, 0.98, 0.78, 0.81, 0.74, 0.74, 0.77, 1.11],
+                     "time_success_mean": [0.41, 0.26, 0.37, 0.39, 0.23, 0.86, 0.48, 5.0],
+                     "time_all_mean": [0.49, 1.18, 1.27, 0.56, 1.62, 2.61, 1.64, 5.0]},
+    "mobile": {"success": [100.0, 74.4, 100.0, 100.0, 94.8, 74.5, 97.7, 63.3],
+               "relative_cost": [None, 1.07, 0.80, 0.88, 0.77, 0.82, 0.72, 0.90],
+               "time_success_mean": [0.20, 0.20, 0.11, 0.21, 0.35, 0.39, 0.24, 5.0],
+               "time_all_mean": [0.20, 1.59, 0.11, 0.21, 0.58, 1.48, 0.46, 5.0]},
+}
 
 # A run longer than this times its limit (plus 1 s) did not run on its own: the report says which queries.
 OVERTIME_FACTOR = 1.5
@@ -124,8 +139,9 @@ def mean_or_none(values):
 class Stats:
     """Every number of the report, per planner."""
 
-    def __init__(self, runs, planners, reference, title=None):
+    def __init__(self, runs, planners, reference, title=None, paper=None):
         self.title = title
+        self.paper = paper  # a key of PAPER_TABLE_I, or None
         self.planners = planners
         self.reference = reference
         self.base_runs = [r for r in runs if r.copy == 0]
@@ -224,14 +240,26 @@ def write_markdown(stats, path, database, images):
            "## Table I (as in the paper, for our runs)", ""]
     if stats.overtime:
         out[-2:-2] = [overtime_message(stats.overtime), ""]
-    table = [
-        ["Success rate [%]"] + [fmt(rows[x]["success"], 1) for x in p],
+    def paper(key, digits):
+        # The paper's row under ours, in italics; "-" for planners the paper does not have.
+        if not stats.paper:
+            return []
+        values = PAPER_TABLE_I[stats.paper][key]
+        cells = []
+        for x in p:
+            v = values[PAPER_PLANNERS.index(x)] if x in PAPER_PLANNERS else None
+            cells.append("*-*" if v is None else "*%s*" % fmt(v, digits))
+        return [["*paper, %s*" % stats.paper] + cells]
+
+    table = [["Success rate [%]"] + [fmt(rows[x]["success"], 1) for x in p]] + paper("success", 1) + [
         ["Pairwise relative cost [%s / planner]" % ref] + [
             "-" if x == ref else "%s (%d)" % (fmt(rows[x]["relative_cost"]), rows[x]["relative_cost_queries"])
-            for x in p],
-        ["Planning time [s], successful runs (mean)"] + [fmt(rows[x]["time_success_mean"], 3) for x in p],
+            for x in p]] + paper("relative_cost", 2) + [
+        ["Planning time [s], successful runs (mean)"] + [fmt(rows[x]["time_success_mean"], 3) for x in p]] + \
+        paper("time_success_mean", 2) + [
         ["Planning time [s], successful runs (median)"] + [fmt(rows[x]["time_success_median"], 3) for x in p],
-        ["Planning time [s], all runs (failures at the limit)"] + [fmt(rows[x]["time_all_mean"], 3) for x in p],
+        ["Planning time [s], all runs (failures at the limit)"] + [fmt(rows[x]["time_all_mean"], 3) for x in p]] + \
+        paper("time_all_mean", 2) + [
         ["Mean paper cost, solved runs"] + [fmt(rows[x]["cost_mean"]) for x in p],
         ["Valid at 4x finer resolution [%]"] + [fmt(rows[x]["valid_fine"], 1) for x in p],
         ["Runs (solved / all)"] + ["%d / %d" % (rows[x]["solved"], rows[x]["runs"]) for x in p],
@@ -355,6 +383,8 @@ def main():
     parser.add_argument("--scenarios", help="only scenarios matching this regular expression")
     parser.add_argument("--planners", help="comma-separated planner labels: the columns, in this order")
     parser.add_argument("--title", help="the report's heading")
+    parser.add_argument("--paper", choices=sorted(PAPER_TABLE_I),
+                        help="add the paper's Table I rows (its manipulation or mobile half) in italics")
     args = parser.parse_args()
     runs, planners = load_runs(args.database)
     if args.scenarios:
@@ -383,7 +413,7 @@ def main():
               file=sys.stderr)
     out_dir = args.out or os.path.dirname(os.path.abspath(args.database))
     os.makedirs(out_dir, exist_ok=True)
-    stats = Stats(runs, planners, reference, args.title)
+    stats = Stats(runs, planners, reference, args.title, args.paper)
     if stats.overtime:
         print("benchmark_report.py: " + overtime_message(stats.overtime).replace("**Warning:** ", ""),
               file=sys.stderr)

@@ -49,9 +49,9 @@ report() { $py "$root/scripts/benchmark_report.py" "$out/results.db" --planners 
 report --out "$out" --title "Seven scenarios (Panda and Ridgeback + UR10e)"
 reports="$out/report.md"
 case ",$robots," in *,panda,*)
-    report --out "$out/panda" --scenarios '^panda_' --title "Manipulation: Panda shelf, bin, cage"
+    report --out "$out/panda" --scenarios '^panda_' --title "Manipulation: Panda shelf, bin, cage" --paper manipulation
     reports="$reports, $out/panda/report.md";; esac
 case ",$robots," in *,mobile,*)
-    report --out "$out/mobile" --scenarios '^mm_' --title "Mobile manipulation: Ridgeback + UR10e"
+    report --out "$out/mobile" --scenarios '^mm_' --title "Mobile manipulation: Ridgeback + UR10e" --paper mobile
     reports="$reports, $out/mobile/report.md";; esac
 echo "database: $out/results.db (OMPL plots: $out/results.pdf); reports: $reports" >&2

@@ -88,6 +88,11 @@ $PY "$SOURCE_DIR/scripts/benchmark_report.py" "$WORK/run/results.db" --out "$WOR
     || fail "benchmark_report.py --planners/--scenarios: $(cat "$WORK/report2.out")"
 grep -q "^# Shelf only$" "$WORK/report2/report.md" || fail "report2: heading"
 grep -q "^| Metric | RRTConnect | MGS |$" "$WORK/report2/report.md" || fail "report2: columns not in --planners order"
+grep -q "\*paper," "$WORK/report2/report.md" && fail "report2: paper rows without --paper"
+$PY "$SOURCE_DIR/scripts/benchmark_report.py" "$WORK/run/results.db" --out "$WORK/report6" --planners RRTConnect,MGS \
+    --paper manipulation >/dev/null 2>&1 || fail "benchmark_report.py --paper"
+grep -q "^| \*paper, manipulation\* | \*86.8\* | \*98.2\* |$" "$WORK/report6/report.md" \
+    || fail "report6: the paper's success row (Table I, manipulation) missing or in the wrong columns"
 if $PY "$SOURCE_DIR/scripts/benchmark_report.py" "$WORK/run/results.db" --out "$WORK/report3" --scenarios '^nothing$' \
     >"$WORK/report3.out" 2>&1; then fail "--scenarios matching nothing: exit 0"; fi
 grep -q "matches no scenario" "$WORK/report3.out" || fail "--scenarios error: $(cat "$WORK/report3.out")"
