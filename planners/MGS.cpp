@@ -7,7 +7,9 @@
 #include <ompl_mgs/roots/FixedRootSelector.h>
 #include <ompl_mgs/roots/GoalRootSelector.h>
 #include <ompl_mgs/roots/NoRootSelector.h>
+#include <ompl_mgs/search/FocalHeuristic.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -104,9 +106,10 @@ namespace ompl_mgs
 
     void MGS::setFocalHeuristic(const std::string& name)
     {
-        if (name != "task" && name != "joint" && name != "task_joint")
+        const auto& names = focalHeuristicNames();
+        if (std::find(names.begin(), names.end(), name) == names.end())
             throw InputError(getName() + ": focal_heuristic",
-                             "unknown '" + name + "' (known: task, joint, task_joint)");
+                             "unknown '" + name + "' (known: task_joint, task, joint)");
         focalHeuristicName_ = name;
     }
 
@@ -227,26 +230,27 @@ namespace ompl_mgs
             admissible_ =
                 std::make_unique<GoalDistanceHeuristic>(dynamic_cast<const ob::GoalRegion*>(goal), scale);
         focal_.reset();
-        if (task && !goals.empty())
+        if (task && !goals.empty() && getHeuristicName() == "task")
         {
+            // The task-space heuristic as the admissible one: FOCAL orders by it too (focal_heuristic unused).
             auto taskHeuristic = std::make_unique<TaskSpaceHeuristic>(task, 1.0);
             for (const ob::State* s : goals)
                 taskHeuristic->addGoal(s);
-            if (getHeuristicName() == "task")
-                admissible_ = std::move(taskHeuristic);
-            else if (focalHeuristicName_ == "task")
-                focal_ = std::move(taskHeuristic);
-            else if (focalHeuristicName_ == "task_joint")
-            {
-                // Metres and joint cost weighted so that both count alike at the start.
-                const double taskAtStart = taskHeuristic->estimate(start, table.values(startNode_));
-                const double jointAtStart = admissible_->estimate(start, table.values(startNode_));
-                const double weight = jointAtStart / std::max(taskAtStart, 1e-3);
-                auto joint = std::make_unique<JointDistanceHeuristic>(lattice, scale);
-                for (NodeId id : g.goalNodes())
-                    joint->addGoal(table.values(id));
-                focal_ = std::make_unique<WeightedSumHeuristic>(std::move(joint), std::move(taskHeuristic), weight);
-            }
+            admissible_ = std::move(taskHeuristic);
+        }
+        else
+        {
+            FocalHeuristicQuery query;
+            query.lattice = &lattice;
+            query.scale = scale;
+            query.taskSpace = task;
+            query.start = start;
+            query.startValues = table.values(startNode_);
+            query.goalStates = goals;
+            for (NodeId id : g.goalNodes())
+                query.goalValues.push_back(table.values(id));
+            query.exactGoals = exactGoalsOnly;
+            focal_ = makeFocalHeuristic(focalHeuristicName_, query);
         }
 
         rule_ = std::make_unique<AdaptivePrimitiveRule>(&lattice, g.options().adaptiveThreshold, task);

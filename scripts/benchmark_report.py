@@ -23,7 +23,7 @@ plots beside it. Definitions (docs/benchmark.md has the long form):
 std is the population standard deviation (numpy's default), CVs are in percent.
 The logs of a query may be split by planner (planners run at different times, into different folders); one
 planner's runs of a query in two logs are an error (they would count twice). Runs longer than 1.5x their limit
-(a suspended or overloaded machine) are named in a warning, on stderr and at the top of report.md.
+plus 1 s (a suspended or overloaded machine) are named in a warning, on stderr and at the top of report.md.
 """
 import argparse
 import math
@@ -222,9 +222,9 @@ def markdown_table(header, rows):
 
 def overtime_message(experiments):
     shown = ", ".join(experiments[:10]) + (" and %d more" % (len(experiments) - 10) if len(experiments) > 10 else "")
-    return ("**Warning:** %d queries have runs that took more than %.1fx their time limit (the machine was "
-            "suspended or overloaded): %s. Rerun them (delete their logs, run again: the benchmark resumes)." % (
-                len(experiments), OVERTIME_FACTOR, shown))
+    return ("**Warning:** %d queries have runs that took more than %.1fx their time limit plus 1 s (the machine "
+            "was suspended or overloaded): %s. Rerun them (delete their logs, run again: the benchmark resumes)."
+            % (len(experiments), OVERTIME_FACTOR, shown))
 
 
 def write_markdown(stats, path, database, images):
@@ -242,7 +242,8 @@ def write_markdown(stats, path, database, images):
         out[-2:-2] = [overtime_message(stats.overtime), ""]
     def paper(key, digits):
         # The paper's row under ours, in italics; "-" for planners the paper does not have.
-        if not stats.paper:
+        # The paper's relative costs divide by MGS: shown only when the reference is MGS too.
+        if not stats.paper or (key == "relative_cost" and ref != "MGS"):
             return []
         values = PAPER_TABLE_I[stats.paper][key]
         cells = []

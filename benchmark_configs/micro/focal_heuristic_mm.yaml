@@ -1,6 +1,6 @@
 # FOCAL's heuristic in MGS's anchor (the four scenarios of Ridgeback + UR10e, joint goals): the paper's end-effector distance
 # (task), joint distance (joint), and the two summed (task_joint), beside weighted A*, in one run:
-#   build/release/bin/mgs_benchmark benchmark_configs/micro/focal_heuristic_mm.yaml --problems 10
+#   build/release/bin/mgs_benchmark benchmark_configs/micro/focal_heuristic_mm.yaml --problems 8
 robot:
   urdf: ../../robots/ridgeback_ur10e/ridgeback_ur10e.urdf
   srdf: ../../robots/ridgeback_ur10e/ridgeback_ur10e.srdf

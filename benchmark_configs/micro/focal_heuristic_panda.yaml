@@ -1,6 +1,6 @@
 # FOCAL's heuristic in MGS's anchor (the three scenarios of Panda, joint goals): the paper's end-effector distance
 # (task), joint distance (joint), and the two summed (task_joint), beside weighted A*, in one run:
-#   build/release/bin/mgs_benchmark benchmark_configs/micro/focal_heuristic_panda.yaml --problems 10
+#   build/release/bin/mgs_benchmark benchmark_configs/micro/focal_heuristic_panda.yaml --problems 8
 robot:
   urdf: ../../robots/panda/panda.urdf
   srdf: ../../robots/panda/panda.srdf

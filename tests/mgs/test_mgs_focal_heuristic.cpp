@@ -1,9 +1,10 @@
-// FOCAL's heuristic in MGS's anchor (parameter focal_heuristic): every choice keeps Theorem 1's bound, the
-// summed heuristic adds its parts as documented, and a bad name is an error naming the parameter. The plateau
-// case shows why the default adds joint distance: a "hand" that sees only x ties every state of a column.
+// FOCAL's heuristic in MGS's anchor (parameter focal_heuristic): the values makeFocalHeuristic orders by (exact,
+// on a plane), every choice keeps Theorem 1's bound in MGS, and a bad name is an error naming the parameter. The
+// plateau case shows why the default adds joint distance: a "hand" that sees only x ties every state of a column.
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/lattice/TaskSpaceProvider.h>
+#include <ompl_mgs/search/FocalHeuristic.h>
 #include <ompl_mgs/search/Heuristic.h>
 
 #include "MgsGridHarness.h"
@@ -58,6 +59,117 @@ TEST_CASE("WeightedSumHeuristic is a + weight x b", "[mgs][heuristic]")
     CHECK(sum.estimate(nullptr, nullptr) == 3.5);
 }
 
+namespace
+{
+    /// A 2D real-vector space, its lattice and states by coordinates, for makeFocalHeuristic.
+    struct Plane
+    {
+        ob::SpaceInformationPtr si;
+        std::unique_ptr<Lattice> lattice;
+        std::vector<ob::State*> states;
+        std::vector<std::vector<double>> values;
+
+        Plane()
+        {
+            auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+            space->setBounds(-10.0, 10.0);
+            si = std::make_shared<ob::SpaceInformation>(space);
+            si->setStateValidityChecker([](const ob::State*) { return true; });
+            si->setup();
+            lattice = std::make_unique<Lattice>(si);
+        }
+        ~Plane()
+        {
+            for (ob::State* s : states)
+                si->freeState(s);
+        }
+        std::size_t add(double x, double y)
+        {
+            ob::State* s = si->allocState();
+            s->as<ob::RealVectorStateSpace::StateType>()->values[0] = x;
+            s->as<ob::RealVectorStateSpace::StateType>()->values[1] = y;
+            states.push_back(s);
+            values.emplace_back(2);
+            lattice->readValues(s, values.back().data());
+            return states.size() - 1;
+        }
+        FocalHeuristicQuery query(std::size_t start, std::size_t goal, bool xOnly, double scale = 0.5)
+        {
+            auto provider = std::make_shared<CellProvider>();
+            provider->xOnly = xOnly;
+            FocalHeuristicQuery q;
+            q.lattice = lattice.get();
+            q.scale = scale;
+            q.taskSpace = provider;
+            q.start = states[start];
+            q.startValues = values[start].data();
+            q.goalStates = {states[goal]};
+            q.goalValues = {values[goal].data()};
+            return q;
+        }
+        double at(const Heuristic& h, std::size_t i) const { return h.estimate(states[i], values[i].data()); }
+    };
+}  // namespace
+
+TEST_CASE("makeFocalHeuristic: what each focal_heuristic orders FOCAL by", "[mgs][heuristic]")
+{
+    Plane plane;
+    const std::size_t start = plane.add(0.0, 0.0), goal = plane.add(3.0, 4.0), other = plane.add(1.0, -2.0);
+    // Joint distance (scale 0.5): start 2.5, other 0.5 x sqrt(4 + 36). The "hand" sees x only: start 3 m, other 2 m.
+    const double jointOther = 0.5 * std::sqrt(40.0);
+    const FocalHeuristicQuery query = plane.query(start, goal, true);
+
+    SECTION("task_joint: joint distance plus the metres weighted to equal it at the start")
+    {
+        const auto h = makeFocalHeuristic("task_joint", query);
+        REQUIRE(h);
+        CHECK(plane.at(*h, start) == Approx(2.0 * 2.5));
+        CHECK(plane.at(*h, goal) == 0.0);
+        CHECK(plane.at(*h, other) == Approx(jointOther + (2.5 / 3.0) * 2.0));
+    }
+    SECTION("task: the end-effector distance in metres")
+    {
+        const auto h = makeFocalHeuristic("task", query);
+        REQUIRE(h);
+        CHECK(plane.at(*h, start) == Approx(3.0));
+        CHECK(plane.at(*h, other) == Approx(2.0));
+    }
+    SECTION("joint, or nothing to measure the hand by: the admissible heuristic (none returned)")
+    {
+        CHECK_FALSE(makeFocalHeuristic("joint", query));
+        FocalHeuristicQuery noProvider = query;
+        noProvider.taskSpace.reset();
+        CHECK_FALSE(makeFocalHeuristic("task_joint", noProvider));
+        FocalHeuristicQuery noGoals = query;
+        noGoals.goalStates.clear();
+        noGoals.goalValues.clear();
+        CHECK_FALSE(makeFocalHeuristic("task", noGoals));
+    }
+    SECTION("goal regions: their goal states are IK samples, so task_joint is the task heuristic")
+    {
+        FocalHeuristicQuery region = query;
+        region.exactGoals = false;
+        const auto h = makeFocalHeuristic("task_joint", region);
+        REQUIRE(h);
+        CHECK(plane.at(*h, start) == Approx(3.0));
+        CHECK(plane.at(*h, other) == Approx(2.0));
+    }
+    SECTION("a hand starting at its goal position: the weight stays bounded")
+    {
+        // x is already right at the start: the start's task distance counts as FOCAL_MIN_START_TASK_DISTANCE.
+        const std::size_t aligned = plane.add(3.0, -1.0);
+        const auto h = makeFocalHeuristic("task_joint", plane.query(aligned, goal, true));
+        REQUIRE(h);
+        CHECK(plane.at(*h, aligned) == Approx(2.5));  // 0.5 x 5, the task term 0
+        CHECK(plane.at(*h, other) == Approx(jointOther + (2.5 / FOCAL_MIN_START_TASK_DISTANCE) * 2.0));
+    }
+    SECTION("an unknown name is an error naming the parameter")
+    {
+        CHECK_THAT(inputErrorOf([&] { makeFocalHeuristic("euclid", query); }),
+                   Catch::Contains("focal_heuristic") && Catch::Contains("euclid"));
+    }
+}
+
 TEST_CASE("Every focal_heuristic keeps MGS within epsilon of the optimum", "[mgs][heuristic]")
 {
     quietOmplLogs();
@@ -95,9 +207,12 @@ TEST_CASE("On a task-space plateau the summed focal heuristic expands fewer stat
     const Cell start{0, 0, 0}, goal{39, 39, 0};
     const MgsRun task = solveWith(grid, start, goal, "task", true, 50.0);
     const MgsRun summed = solveWith(grid, start, goal, "task_joint", true, 50.0);
+    const MgsRun joint = solveWith(grid, start, goal, "joint", true, 50.0);
     REQUIRE(task.status == ob::PlannerStatus::EXACT_SOLUTION);
     REQUIRE(summed.status == ob::PlannerStatus::EXACT_SOLUTION);
+    REQUIRE(joint.status == ob::PlannerStatus::EXACT_SOLUTION);
     CHECK(summed.expansions < task.expansions);
+    CHECK(joint.expansions < task.expansions);
 }
 
 TEST_CASE("An unknown focal_heuristic is an error naming the parameter", "[mgs][heuristic]")

@@ -117,7 +117,7 @@ db.execute('UPDATE runs SET time = 100 WHERE id = (SELECT MIN(runs.id) FROM runs
 db.commit()"
 $PY "$SOURCE_DIR/scripts/benchmark_report.py" "$WORK/overtime.db" --out "$WORK/report5" >"$WORK/report5.out" 2>&1 \
     || fail "overtime report: $(cat "$WORK/report5.out")"
-grep -q "^\*\*Warning:\*\* 1 queries have runs that took more than 1.5x their time limit.*: shelf_0002\." \
+grep -q "^\*\*Warning:\*\* 1 queries have runs that took more than 1.5x their time limit plus 1 s.*: shelf_0002\." \
     "$WORK/report5/report.md" || fail "overtime warning missing in report.md"
 grep -q "1 queries have runs" "$WORK/report5.out" || fail "overtime warning missing on stderr"
 grep -q "Warning" "$WORK/report/report.md" && fail "warning in the report of a normal run"

@@ -58,10 +58,9 @@ namespace ompl_mgs
         /// "goal", "none", "fixed", or the name of the installed selector ("workspace").
         void setRootSelection(const std::string& name);
         const std::string& getRootSelection() const { return rootSelection_; }
-        /// FOCAL's order for goals given as states, with a task-space provider: "task_joint" (default: joint
-        /// distance plus end-effector distance, weighted to count alike at the start), "task" (end-effector
-        /// distance alone, as the paper) or "joint" (joint distance). End-effector distance alone has a plateau
-        /// wherever the hand is at the goal but the arm is not (docs/mgs.md, "FOCAL's heuristic").
+        /// FOCAL's order (search/FocalHeuristic.h): "task_joint" (default), "task" (the paper's end-effector
+        /// distance) or "joint". Unused with heuristic "task", where the task-space heuristic is the admissible
+        /// one and orders FOCAL too.
         void setFocalHeuristic(const std::string& name);
         const std::string& getFocalHeuristic() const { return focalHeuristicName_; }
         /// Installs a selector (e.g. workspace attractors) and selects it.

@@ -1,0 +1,46 @@
+#pragma once
+// FOCAL's order in MGS's anchor (parameter focal_heuristic), made from the query:
+//  - "task_joint" (default): joint distance plus end-effector distance, the metres weighted so that both terms
+//    are equal at the start. End-effector distance alone (the paper's) has a plateau wherever the hand is at its
+//    goal position but the arm is not; the joint term breaks it.
+//  - "task": end-effector distance alone, as the paper.
+//  - "joint": joint distance (the admissible heuristic itself).
+// For goal regions (pose goals) the goal states are IK samples, not the goal: joint distance to one of them is
+// no guide, so "task_joint" uses end-effector distance alone there.
+
+#include <ompl/base/State.h>
+#include <ompl_mgs/lattice/Lattice.h>
+#include <ompl_mgs/lattice/TaskSpaceProvider.h>
+#include <ompl_mgs/search/Heuristic.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace ompl_mgs
+{
+    /// The names focal_heuristic accepts.
+    const std::vector<std::string>& focalHeuristicNames();
+
+    /// The end-effector distance at the start counts as at least this (metres) in the task_joint weight: a hand
+    /// that starts at its goal position would otherwise make the task term outweigh the joint term without bound.
+    constexpr double FOCAL_MIN_START_TASK_DISTANCE = 0.1;
+
+    struct FocalHeuristicQuery
+    {
+        const Lattice* lattice{nullptr};
+        /// Cost per joint-space length (PrimitiveSet::costPerLength()), as the admissible heuristic.
+        double scale{1.0};
+        std::shared_ptr<const TaskSpaceProvider> taskSpace;
+        const ompl::base::State* start{nullptr};
+        const double* startValues{nullptr};
+        std::vector<const ompl::base::State*> goalStates;
+        std::vector<const double*> goalValues;  // lattice values of goalStates
+        /// The goal states are the goal (GoalState / GoalStates), not samples of a region.
+        bool exactGoals{true};
+    };
+
+    /// The heuristic FOCAL orders by; nullptr when that is the admissible heuristic (name "joint", or no
+    /// task-space provider or no goal states). Throws InputError for an unknown name.
+    std::unique_ptr<Heuristic> makeFocalHeuristic(const std::string& name, const FocalHeuristicQuery& query);
+}  // namespace ompl_mgs
