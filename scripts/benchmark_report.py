@@ -22,7 +22,8 @@ plots beside it. Definitions (docs/benchmark.md has the long form):
   fine re-check       solved runs whose path is valid at 4x finer resolution / solved runs
 std is the population standard deviation (numpy's default), CVs are in percent.
 The logs of a query may be split by planner (planners run at different times, into different folders); one
-planner's runs of a query in two logs are an error (they would count twice). Runs longer than 1.5x their limit
+planner's runs of a query in two logs are an error (they would count twice); queries that lack some planner's
+runs (not run yet) are left out, with a note. Runs longer than 1.5x their limit
 plus 1 s (a suspended or overloaded machine) are named in a warning, on stderr and at the top of report.md.
 """
 import argparse
@@ -142,6 +143,7 @@ class Stats:
     def __init__(self, runs, planners, reference, title=None, paper=None):
         self.title = title
         self.paper = paper  # a key of PAPER_TABLE_I, or None
+        self.left_out = None  # the note on queries left out for lack of some planner's runs
         self.planners = planners
         self.reference = reference
         self.base_runs = [r for r in runs if r.copy == 0]
@@ -240,6 +242,8 @@ def write_markdown(stats, path, database, images):
            "## Table I (as in the paper, for our runs)", ""]
     if stats.overtime:
         out[-2:-2] = [overtime_message(stats.overtime), ""]
+    if stats.left_out:
+        out[-2:-2] = [stats.left_out[0].upper() + stats.left_out[1:] + ".", ""]
     def paper(key, digits):
         # The paper's row under ours, in italics; "-" for planners the paper does not have.
         # The paper's relative costs divide by MGS: shown only when the reference is MGS too.
@@ -406,6 +410,22 @@ def main():
                 ", ".join(unknown), ", ".join(planners)))
         planners = wanted
         runs = [r for r in runs if r.planner in wanted]
+    # Success rates and costs compare planners on the same queries: with logs split by planner (some not run
+    # yet), keep the queries every planner ran.
+    have = {}
+    for r in runs:
+        have.setdefault(r.experiment, set()).add(r.planner)
+    incomplete = sorted(e for e, ps in have.items() if not set(planners) <= ps)
+    if len(incomplete) == len(have):
+        sys.exit("benchmark_report.py: %s: no query has runs of every planner (%s)" % (args.database,
+                                                                                    ", ".join(planners)))
+    left_out = None
+    if incomplete:
+        missing = sorted(set(planners) - have[incomplete[0]])
+        left_out = "%d queries lack some planner's runs and are left out (first: %s, without %s)" % (
+            len(incomplete), incomplete[0], ", ".join(missing))
+        print("benchmark_report.py: " + left_out, file=sys.stderr)
+        runs = [r for r in runs if r.experiment not in set(incomplete)]
     reference = args.reference
     if reference not in planners:
         candidates = [p for p in planners if reference.lower() in p.lower()]
@@ -415,6 +435,7 @@ def main():
     out_dir = args.out or os.path.dirname(os.path.abspath(args.database))
     os.makedirs(out_dir, exist_ok=True)
     stats = Stats(runs, planners, reference, args.title, args.paper)
+    stats.left_out = left_out
     if stats.overtime:
         print("benchmark_report.py: " + overtime_message(stats.overtime).replace("**Warning:** ", ""),
               file=sys.stderr)

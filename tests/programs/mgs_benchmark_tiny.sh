@@ -172,6 +172,14 @@ sys.exit(0 if n == 3 else 1)" || fail "resumed database does not hold the three 
 grep -q "skipped" "$WORK/shard2.err" && grep -q "log exists" "$WORK/shard2.err" && fail "--no-resume skipped a query"
 "$BENCH" "$CONFIG" --out "$WORK/shard" --shard 2/2 >/dev/null 2>&1
 [ $? -eq 2 ] || fail "--shard 2/2 accepted"
+# Logs split by planner, some not run yet: the report keeps the queries every planner ran, and says so.
+$PY /usr/bin/ompl_benchmark_statistics "$WORK/run/logs/shelf_0001.log" "$WORK/shard/logs/shelf_0002.log" \
+    -d "$WORK/split.db" >/dev/null 2>&1 || fail "ompl_benchmark_statistics on split logs"
+$PY "$SOURCE_DIR/scripts/benchmark_report.py" "$WORK/split.db" --out "$WORK/report7" >"$WORK/report7.out" 2>&1 \
+    || fail "split logs report: $(cat "$WORK/report7.out")"
+grep -q "^1 queries lack some planner's runs and are left out (first: shelf_0002, without BiTRRT, MGS)\.$" \
+    "$WORK/report7/report.md" || fail "split logs: no note on the query left out"
+grep -q ": 1 queries, 1 scenarios" "$WORK/report7/report.md" || fail "split logs: the incomplete query was counted"
 
 # 6. Repeated runs of a deterministic planner give the same shortcut path (the shortcutting is seeded by the
 # query): MGS twice on the first query, both solved, the same paper cost and length bit for bit.
