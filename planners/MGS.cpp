@@ -106,10 +106,7 @@ namespace ompl_mgs
 
     void MGS::setFocalHeuristic(const std::string& name)
     {
-        const auto& names = focalHeuristicNames();
-        if (std::find(names.begin(), names.end(), name) == names.end())
-            throw InputError(getName() + ": focal_heuristic",
-                             "unknown '" + name + "' (known: task_joint, task, joint)");
+        checkFocalHeuristicName(name, getName() + ": focal_heuristic");
         focalHeuristicName_ = name;
     }
 

@@ -11,11 +11,20 @@ namespace ompl_mgs
         return names;
     }
 
-    std::unique_ptr<Heuristic> makeFocalHeuristic(const std::string& name, const FocalHeuristicQuery& query)
+    void checkFocalHeuristicName(const std::string& name, const std::string& where)
     {
         const auto& names = focalHeuristicNames();
-        if (std::find(names.begin(), names.end(), name) == names.end())
-            throw InputError("focal_heuristic", "unknown '" + name + "' (known: task_joint, task, joint)");
+        if (std::find(names.begin(), names.end(), name) != names.end())
+            return;
+        std::string known;
+        for (const std::string& n : names)
+            known += (known.empty() ? "" : ", ") + n;
+        throw InputError(where, "unknown '" + name + "' (known: " + known + ")");
+    }
+
+    std::unique_ptr<Heuristic> makeFocalHeuristic(const std::string& name, const FocalHeuristicQuery& query)
+    {
+        checkFocalHeuristicName(name, "focal_heuristic");
         if (name == "joint" || !query.taskSpace || query.goalStates.empty())
             return nullptr;
         auto task = std::make_unique<TaskSpaceHeuristic>(query.taskSpace, 1.0);

@@ -6,6 +6,8 @@
 #include <ompl_mgs/benchmark/SeededPathSimplifier.h>
 
 #include <catch2/catch.hpp>
+
+#include "support/DiscWorld.h"
 #include <cmath>
 #include <cstring>
 #include <vector>
@@ -15,22 +17,8 @@ namespace og = ompl::geometric;
 
 namespace
 {
-    ob::SpaceInformationPtr disc()
-    {
-        auto space = std::make_shared<ob::RealVectorStateSpace>(2);
-        space->setBounds(0.0, 1.0);
-        auto si = std::make_shared<ob::SpaceInformation>(space);
-        // A disc in the middle, so that shortcuts must go around it.
-        si->setStateValidityChecker(
-            [](const ob::State* s)
-            {
-                const double* p = s->as<ob::RealVectorStateSpace::StateType>()->values;
-                return std::hypot(p[0] - 0.5, p[1] - 0.5) > 0.2;
-            });
-        si->setStateValidityCheckingResolution(0.002);
-        si->setup();
-        return si;
-    }
+    /// The disc world, checked finely: shortcuts must go around the disc.
+    ob::SpaceInformationPtr disc() { return ompl_mgs::test::discWorld(0.002); }
 
     /// A valid zig-zag over the disc from its left to its right, 41 waypoints: no straight shortcut exists,
     /// so where the random shortcuts land shows in the result.

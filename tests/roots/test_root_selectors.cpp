@@ -10,25 +10,13 @@
 
 #include <catch2/catch.hpp>
 
+#include "support/DiscWorld.h"
+
 namespace ob = ompl::base;
 
 namespace
 {
-    // Unit square, a disc of radius 0.2 at (0.5, 0.5) is an obstacle.
-    ob::SpaceInformationPtr discWorld()
-    {
-        auto space = std::make_shared<ob::RealVectorStateSpace>(2);
-        space->setBounds(0.0, 1.0);
-        auto si = std::make_shared<ob::SpaceInformation>(space);
-        si->setStateValidityChecker(
-            [](const ob::State* s)
-            {
-                const double* x = s->as<ob::RealVectorStateSpace::StateType>()->values;
-                return (x[0] - 0.5) * (x[0] - 0.5) + (x[1] - 0.5) * (x[1] - 0.5) > 0.04;
-            });
-        si->setup();
-        return si;
-    }
+    using ompl_mgs::test::discWorld;
 
     ob::ScopedState<> at(const ob::SpaceInformationPtr& si, double x, double y)
     {

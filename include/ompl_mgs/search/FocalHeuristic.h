@@ -21,6 +21,8 @@ namespace ompl_mgs
 {
     /// The names focal_heuristic accepts.
     const std::vector<std::string>& focalHeuristicNames();
+    /// Throws InputError(where, ...) naming the known ones unless name is one of them.
+    void checkFocalHeuristicName(const std::string& name, const std::string& where);
 
     /// The end-effector distance at the start counts as at least this (metres) in the task_joint weight: a hand
     /// that starts at its goal position would otherwise make the task term outweigh the joint term without bound.
