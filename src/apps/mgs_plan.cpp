@@ -219,7 +219,7 @@ namespace
             if (options.simplify)
                 // A fixed seed and no time limit: the same inputs give the same shortcut path on any load.
                 ompl_mgs::SeededPathSimplifier(context.si, pdef->getGoal(), SIMPLIFIER_SEED)
-                    .simplifyMax(*outcome.path);
+                    .simplifyDeterministically(*outcome.path);
         }
         ompl::base::PlannerData data(context.si);
         planner->getPlannerData(data);
@@ -274,7 +274,7 @@ int main(int argc, char** argv)
     app.add_option("--time", options.time, "time limit in seconds (default: the request's, else 5)");
     app.add_option("--param", options.params, "planner parameter KEY=VALUE (repeatable)");
     app.add_flag("--simplify", options.simplify,
-                 "shortcut the path (OMPL's PathSimplifier, seeded: deterministic)");
+                 "shortcut the path (OMPL's PathSimplifier steps, seeded and without random repair: deterministic)");
     app.add_option("--json", options.json, "write the result as JSON to this file");
     app.add_option("--end-effector", options.endEffector, "end-effector link (default: the group's tip)");
 

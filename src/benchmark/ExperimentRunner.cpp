@@ -2,6 +2,7 @@
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl_mgs/benchmark/ExperimentRunner.h>
 #include <ompl_mgs/benchmark/SeededPathSimplifier.h>
+#include <ompl_mgs/benchmark/SolutionSimplification.h>
 
 #include <stdexcept>
 
@@ -35,28 +36,32 @@ namespace ompl_mgs
             benchmark.addExperimentParameter(name, type, value);
         for (const ompl::base::PlannerPtr& planner : planners)
             benchmark.addPlanner(planner);
-        const PathMeasurement measurement = spec.measurement;
-        benchmark.setPostRunEvent(
-            [&setup, measurement](const ompl::base::PlannerPtr&, ompl::tools::Benchmark::RunProperties& run)
-            { addPathProperties(setup, measurement, run); });
-
-        // Every run shortcuts with the same random draws (seeded by the query, not the run): repeated runs of
-        // a deterministic planner give the same path, and planners differ only by the paths they found.
+        // Every run shortcuts with the same random draws (seeded by the query, not the run) and no random
+        // repair: repeated runs of a deterministic planner give the same path, and planners differ only by
+        // the paths they found. Done here rather than by Benchmark (SolutionSimplification.h says why).
         const std::uint32_t seed =
             simplifierSeed(spec.simplifierSeedName.empty() ? spec.name : spec.simplifierSeedName);
-        benchmark.setPreRunEvent(
-            [&setup, &spec, seed](const ompl::base::PlannerPtr&)
+        const PathMeasurement measurement = spec.measurement;
+        const bool simplify = spec.simplify;
+        benchmark.setPostRunEvent(
+            [&setup, measurement, simplify, seed](const ompl::base::PlannerPtr&,
+                                                  ompl::tools::Benchmark::RunProperties& run)
             {
-                if (spec.freshGoal)
-                    setup.setGoal(spec.freshGoal());
-                setup.getPathSimplifier() = std::make_shared<SeededPathSimplifier>(
-                    setup.getSpaceInformation(), setup.getGoal(), seed);
+                if (simplify)
+                {
+                    SeededPathSimplifier simplifier(setup.getSpaceInformation(), setup.getGoal(), seed);
+                    simplifySolutionOfRun(setup, simplifier, run);
+                }
+                addPathProperties(setup, measurement, run);
             });
+        if (spec.freshGoal)
+            benchmark.setPreRunEvent([&setup, &spec](const ompl::base::PlannerPtr&)
+                                     { setup.setGoal(spec.freshGoal()); });
 
         ompl::tools::Benchmark::Request request(spec.timeLimit, spec.maxMemoryMb, spec.runs);
         request.displayProgress = false;    // mgs_benchmark reports progress per query itself
         request.saveConsoleOutput = false;  // no console files in the working directory
-        request.simplify = spec.simplify;
+        request.simplify = false;           // the post-run event simplifies
         benchmark.benchmark(request);
         if (!benchmark.saveResultsToFile(logFile.c_str()))
             throw std::runtime_error("cannot write the benchmark log '" + logFile + "'");

@@ -10,6 +10,7 @@
 #include "support/DiscWorld.h"
 #include <cmath>
 #include <cstring>
+#include <utility>
 #include <vector>
 
 namespace ob = ompl::base;
@@ -53,7 +54,7 @@ namespace
     std::vector<double> simplified(const ob::SpaceInformationPtr& si, std::uint32_t seed)
     {
         og::PathGeometric path = zigzag(si);
-        ompl_mgs::SeededPathSimplifier(si, ob::GoalPtr(), seed).simplifyMax(path);
+        CHECK(ompl_mgs::SeededPathSimplifier(si, ob::GoalPtr(), seed).simplifyDeterministically(path));
         CHECK(path.check());
         CHECK(path.length() <= zigzag(si).length() + 1e-12);
         return values(path);
@@ -73,11 +74,20 @@ TEST_CASE("Seeded shortcutting: same seed, same path bit for bit", "[benchmark][
     // reseed() restarts the sequence: one simplifier, two paths, the same result.
     ompl_mgs::SeededPathSimplifier simplifier(si, ob::GoalPtr(), 7);
     og::PathGeometric first = zigzag(si), second = zigzag(si);
-    simplifier.simplifyMax(first);
+    simplifier.simplifyDeterministically(first);
     simplifier.reseed(7);
-    simplifier.simplifyMax(second);
+    simplifier.simplifyDeterministically(second);
     CHECK(values(first) == values(second));
     CHECK(values(first) == a);
+}
+
+TEST_CASE("Seeded shortcutting: where no step needs repair, OMPL's simplifyMax result bit for bit",
+          "[benchmark][simplifier]")
+{
+    const auto si = disc();
+    og::PathGeometric ompl = zigzag(si);
+    ompl_mgs::SeededPathSimplifier(si, ob::GoalPtr(), 7).simplifyMax(ompl);
+    CHECK(values(ompl) == simplified(si, 7));
 }
 
 TEST_CASE("Seeded shortcutting: the seed is what varies the draws", "[benchmark][simplifier]")
@@ -95,4 +105,81 @@ TEST_CASE("Simplifier seeds from names are FNV-1a", "[benchmark][simplifier]")
     CHECK(ompl_mgs::simplifierSeed("") == 2166136261u);
     CHECK(ompl_mgs::simplifierSeed("a") == 0xe40c292cu);
     CHECK(ompl_mgs::simplifierSeed("panda_shelf_0001") != ompl_mgs::simplifierSeed("panda_shelf_0002"));
+}
+
+namespace
+{
+    /// A U-turn over a block (x in [0.3, 0.7], y < 0.6) with a thin wall above it (|x - 0.5| < 0.005), checked
+    /// coarsely (a motion of length 0.8 at three points). The path's crossing segment passes the checks, but its
+    /// midpoint lies in the wall: smoothing subdivides there and leaves a state in collision, the case where
+    /// OMPL's simplifyMax repairs by random resampling.
+    ob::SpaceInformationPtr thinWallWorld()
+    {
+        auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+        space->setBounds(0.0, 1.0);
+        auto si = std::make_shared<ob::SpaceInformation>(space);
+        si->setStateValidityChecker(
+            [](const ob::State* s)
+            {
+                const double* x = s->as<ob::RealVectorStateSpace::StateType>()->values;
+                const bool block = x[0] >= 0.3 && x[0] <= 0.7 && x[1] < 0.6;
+                const bool wall = std::abs(x[0] - 0.5) < 0.005 && x[1] >= 0.6;
+                return !block && !wall;
+            });
+        si->setStateValidityCheckingResolution(0.25);
+        si->setup();
+        return si;
+    }
+
+    og::PathGeometric uTurn(const ob::SpaceInformationPtr& si)
+    {
+        og::PathGeometric path(si);
+        ob::State* s = si->allocState();
+        for (const auto& [x, y] : std::vector<std::pair<double, double>>{{0.1, 0.1}, {0.1, 0.8}, {0.9, 0.8}, {0.9, 0.1}})
+        {
+            double* p = s->as<ob::RealVectorStateSpace::StateType>()->values;
+            p[0] = x;
+            p[1] = y;
+            path.append(s);
+        }
+        si->freeState(s);
+        return path;
+    }
+}  // namespace
+
+TEST_CASE("Seeded shortcutting: a smoothing step that leaves a state in collision is undone, not resampled",
+          "[benchmark][simplifier]")
+{
+    // OMPL's repair draws from a UniformValidStateSampler; counting the state samplers the space hands out
+    // shows whether any simplification drew one.
+    const auto si = thinWallWorld();
+    unsigned int samplers = 0;
+    si->getStateSpace()->setStateSamplerAllocator(
+        [&samplers](const ob::StateSpace* space)
+        {
+            ++samplers;
+            return std::make_shared<ob::RealVectorStateSampler>(space);
+        });
+    REQUIRE(uTurn(si).check());
+    {
+        // The case is real: OMPL's smoothing alone puts a state into the wall, and simplifyMax resamples it.
+        og::PathGeometric smoothed = uTurn(si);
+        og::PathSimplifier(si).smoothBSpline(smoothed, 3, smoothed.length() / 100.0);
+        REQUIRE_FALSE(smoothed.check());
+        og::PathGeometric repaired = uTurn(si);
+        ompl_mgs::SeededPathSimplifier(si, ob::GoalPtr(), 7).simplifyMax(repaired);
+        REQUIRE(samplers > 0);
+    }
+    samplers = 0;
+    std::vector<std::vector<double>> results;
+    for (int i = 0; i < 2; ++i)
+    {
+        og::PathGeometric path = uTurn(si);
+        CHECK(ompl_mgs::SeededPathSimplifier(si, ob::GoalPtr(), 7).simplifyDeterministically(path));
+        CHECK(path.check());
+        CHECK(path.length() <= uTurn(si).length() + 1e-12);
+        results.push_back(values(path));
+    }
+    CHECK(samplers == 0);
+    CHECK(results[1] == results[0]);
 }

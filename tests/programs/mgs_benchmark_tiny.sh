@@ -191,6 +191,17 @@ rows = sqlite3.connect(sys.argv[1]).execute(
 print("  runs: %s" % rows)
 sys.exit(0 if len(rows) == 2 and rows[0][0] == 1 and rows[0] == rows[1] else 1)
 PYEOF
+# The post-run event simplifies (Benchmark's own simplification is off): OMPL's seven columns, filled.
+$PY - "$WORK/repeat/results.db" <<'PYEOF' || fail "simplified columns"
+import sqlite3, sys
+names = ["simplification_time", "simplified_solution_length", "simplified_solution_smoothness",
+         "simplified_solution_clearance", "simplified_solution_segments", "simplified_correct_solution",
+         "simplified_correct_solution_strict"]
+rows = sqlite3.connect(sys.argv[1]).execute("SELECT %s FROM runs WHERE solved = 1" % ", ".join(names)).fetchall()
+bad = [r for r in rows if any(v is None for v in r) or r[5] != 1 or r[4] < 1]
+print("  simplified: %s" % rows[:1])
+sys.exit(0 if rows and not bad else 1)
+PYEOF
 
 if [ "$failures" -ne 0 ]; then
     echo "$failures failure(s)"

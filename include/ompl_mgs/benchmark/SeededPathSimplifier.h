@@ -1,9 +1,15 @@
 #pragma once
-// OMPL's PathSimplifier with a seed of our own. The shortcutting and vertex reduction draw random numbers
-// from the simplifier's RNG, which OMPL seeds from a process-wide sequence: the same path simplified twice
-// comes out different, so a deterministic planner's paths would differ run to run after shortcutting. Seeded
-// from the query (not the run), every run of every planner on that query gets the same draws, and simplifyMax
-// (no time limit) makes the result independent of machine load as well.
+// OMPL's PathSimplifier made deterministic, for shortcutting benchmark and mgs_plan paths.
+// - The seed: shortcutting and vertex reduction draw random numbers from the simplifier's RNG, which OMPL seeds
+//   from a process-wide sequence, so the same path simplified twice comes out different. Seeded from the query
+//   (not the run), every run of every planner on that query gets the same draws.
+// - The repair: OMPL's simplifyMax ends its smoothing and its vertex reduction with
+//   PathGeometric::checkAndRepair, which resamples any state left in collision with a UniformValidStateSampler
+//   seeded from that same process-wide sequence (it happens when B-spline smoothing subdivides a segment whose
+//   midpoint the motion checks skipped). simplifyDeterministically() runs the same steps in the same order with
+//   the same draws, but undoes a step that leaves the path invalid instead of resampling. On paths that need no
+//   repair its result is simplifyMax's, bit for bit.
+// No time limit either way: the result does not depend on machine load.
 
 #include <ompl/geometric/PathSimplifier.h>
 
@@ -21,6 +27,17 @@ namespace ompl_mgs
         /// Restarts the random sequence: the next simplification draws what the first one after construction
         /// with this seed drew.
         void reseed(std::uint32_t seed);
+
+        /// simplifyMax's rounds until vertex reduction stops helping: shortcuts (and better goals when the goal
+        /// can be sampled), B-spline smoothing, vertex reduction and collapsing. A step whose result fails
+        /// path.check() is undone. Returns path.check() of the result.
+        bool simplifyDeterministically(ompl::geometric::PathGeometric& path);
+
+      private:
+        /// Runs `step` on `path`; restores the path as it was if the step left it invalid. Returns whether the
+        /// step was kept.
+        template <typename Step>
+        bool keepIfValid(ompl::geometric::PathGeometric& path, const Step& step);
     };
 
     /// A seed from a name (FNV-1a, 32 bits): the same on every machine and standard library.
