@@ -147,13 +147,22 @@ namespace
         std::map<std::string, std::string> counters;           ///< the planner's PlannerData properties
     };
 
+    /// OMPL 1.5's PlannerStatus::asString says "Unknown status" for ABORT, which our lattice planners return
+    /// when they stop at max_nodes or (before OMPL 1.6's INFEASIBLE) have searched the whole lattice.
+    std::string statusName(const ompl::base::PlannerStatus& status)
+    {
+        if (status == ompl::base::PlannerStatus::ABORT)
+            return "Aborted (the node cap, or the whole lattice searched; the planner's warning says which)";
+        return status.asString();
+    }
+
     void writeJson(const std::string& file, const Options& options, const ompl_mgs::ProblemContext& context,
                    const ompl::base::Planner& planner, const PlanOutcome& outcome)
     {
         std::ofstream out(file);
         if (!out)
             throw ompl_mgs::InputError(file, "cannot write the --json file");
-        out << "{\n  \"status\": " << quoted(outcome.status.asString()) << ",\n  \"exact\": "
+        out << "{\n  \"status\": " << quoted(statusName(outcome.status)) << ",\n  \"exact\": "
             << (outcome.status == ompl::base::PlannerStatus::EXACT_SOLUTION ? "true" : "false")
             << ",\n  \"planner\": " << quoted(planner.getName())
             << ",\n  \"planning_time\": " << number(outcome.seconds)
@@ -225,7 +234,7 @@ namespace
         planner->getPlannerData(data);
         outcome.counters = data.properties;
 
-        std::cout << planner->getName() << ": " << outcome.status.asString() << " in " << std::fixed
+        std::cout << planner->getName() << ": " << statusName(outcome.status) << " in " << std::fixed
                   << std::setprecision(3) << outcome.seconds << " s";
         if (outcome.path)
             std::cout << ", " << outcome.path->getStateCount() << " states, length "

@@ -12,7 +12,7 @@ namespace ompl_mgs
     {
         ompl::geometric::SimpleSetup setup(spec.si);
         // Copied into SimpleSetup's own problem definition: replacing that object leaves OMPL 1.5's
-        // SimpleSetup without a path simplifier (and Benchmark's simplification crashes).
+        // SimpleSetup in a half-configured state (its path simplifier, for one, is never made).
         const ompl::base::ProblemDefinitionPtr& pdef = setup.getProblemDefinition();
         for (unsigned int i = 0; i < spec.problem->getStartStateCount(); ++i)
             pdef->addStartState(spec.problem->getStartState(i));

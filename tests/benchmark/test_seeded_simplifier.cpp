@@ -1,6 +1,7 @@
 // SeededPathSimplifier: the same seed gives the same shortcut path bit for bit (what makes a deterministic
 // planner's benchmark paths identical across runs); the seed is what varies the result; paths stay valid and
 // never get longer.
+#include <ompl/base/goals/GoalState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl_mgs/benchmark/SeededPathSimplifier.h>
@@ -88,6 +89,15 @@ TEST_CASE("Seeded shortcutting: where no step needs repair, OMPL's simplifyMax r
     og::PathGeometric ompl = zigzag(si);
     ompl_mgs::SeededPathSimplifier(si, ob::GoalPtr(), 7).simplifyMax(ompl);
     CHECK(values(ompl) == simplified(si, 7));
+
+    // With a goal the simplifier can sample, the better-goal step joins the shortcut rounds.
+    auto goal = std::make_shared<ob::GoalState>(si);
+    goal->setState(zigzag(si).getStates().back());
+    og::PathGeometric withGoalOmpl = zigzag(si), withGoalOurs = zigzag(si);
+    ompl_mgs::SeededPathSimplifier(si, goal, 11).simplifyMax(withGoalOmpl);
+    CHECK(ompl_mgs::SeededPathSimplifier(si, goal, 11).simplifyDeterministically(withGoalOurs));
+    CHECK(values(withGoalOurs) == values(withGoalOmpl));
+    CHECK(values(withGoalOurs) != values(zigzag(si)));
 }
 
 TEST_CASE("Seeded shortcutting: the seed is what varies the draws", "[benchmark][simplifier]")

@@ -135,6 +135,11 @@ YAML
 run bad_mesh 2 "${ROBOT[@]}" --scene "$WORK/mesh_scene.yaml" --request "$WORK/valid.yaml" --check
 expect_line bad_mesh err 'mesh_scene.yaml: world.collision_objects\[0\].meshes\[0\]'
 
+# Planning stopped by the node cap: exit 1 and the status by name (OMPL 1.5 has none for ABORT).
+run node_cap 1 "${ROBOT[@]}" --scene "$WORK/scene.yaml" --request "$WORK/valid.yaml" --planner WAStar --time 10 \
+    --param max_nodes=5
+expect_line node_cap out '^WAStar: Aborted \(the node cap'
+
 run bad_package 2 "${ROBOT[@]}" --package nodir --scene "$WORK/scene.yaml" --request "$WORK/valid.yaml" --check
 run missing_urdf 2 --urdf "$WORK/none.urdf" --scene "$WORK/scene.yaml" --request "$WORK/valid.yaml" --check
 run no_urdf_flag 2 --scene "$WORK/scene.yaml" --check

@@ -7,8 +7,9 @@
 //   PathGeometric::checkAndRepair, which resamples any state left in collision with a UniformValidStateSampler
 //   seeded from that same process-wide sequence (it happens when B-spline smoothing subdivides a segment whose
 //   midpoint the motion checks skipped). simplifyDeterministically() runs the same steps in the same order with
-//   the same draws, but undoes a step that leaves the path invalid instead of resampling. On paths that need no
-//   repair its result is simplifyMax's, bit for bit.
+//   the same draws, but undoes a step that leaves the path invalid instead of resampling. Where no step leaves
+//   the path invalid (it also checks after the shortcuts, where OMPL does not) its result is simplifyMax's, bit
+//   for bit.
 // No time limit either way: the result does not depend on machine load.
 
 #include <ompl/geometric/PathSimplifier.h>
