@@ -305,6 +305,9 @@ namespace ompl_mgs
         }
         const MgsOutcome outcome = search_->run(ptc);
         expansions_ = search_->stats().expansions;
+        // Stopped inside a merge: the next solve() starts over (the same search a first call makes).
+        if (search_->interrupted())
+            searchStarted_ = false;
         switch (outcome)
         {
             case MgsOutcome::Solved:

@@ -26,6 +26,8 @@ namespace ompl_mgs
         }
 
         constexpr unsigned int MAX_SUBGRAPHS = 64;  // closed-in masks are 64 bits wide
+        /// States a merge hands on between two looks at the termination condition.
+        constexpr std::size_t MERGE_CLOCK_INTERVAL = 256;
 
         MgsStateMetric latticeMetric(const Lattice& lattice)
         {
@@ -560,6 +562,12 @@ namespace ompl_mgs
         visited[mergePoint] = 1;
         for (std::size_t head = 0; head < queue.size(); ++head)
         {
+            // Every state handed on costs a key (a nearest-frontier query): look at the clock now and then.
+            if (head % MERGE_CLOCK_INTERVAL == MERGE_CLOCK_INTERVAL - 1 && ptc_ != nullptr && (*ptc_)())
+            {
+                interrupted_ = true;
+                return;
+            }
             const NodeId s = queue[head];
             if (settings_.lazyEdges)
             {
@@ -674,6 +682,8 @@ namespace ompl_mgs
                     receiver->edges().add(inReceiver, mergePoint, c.cost);
             }
             merge(*receiver, *absorbed, mergePoint);
+            if (interrupted_)
+                return;
             holder = receiver;
             spent = secondsSince(t0);
             kept = bookkeepingClock() - b0;
@@ -696,6 +706,8 @@ namespace ompl_mgs
                 ++k;
             auto [receiver, absorbed] = chooseMergingOrder(graph, *graphs_[k]);
             merge(*receiver, *absorbed, id);
+            if (interrupted_)
+                return;
             if (receiver == &graph && !graph.queued(id))
                 closeNode(graph, id);
             spent = secondsSince(t0);
@@ -724,10 +736,20 @@ namespace ompl_mgs
     {
         if (solved())
             return MgsOutcome::Solved;
+        if (interrupted_)
+            return MgsOutcome::Timeout;
+        ptc_ = &ptc;
+        const MgsOutcome outcome = search(ptc);
+        ptc_ = nullptr;
+        return outcome;
+    }
+
+    MgsOutcome MgsSearch::search(const ob::PlannerTerminationCondition& ptc)
+    {
         SubGraph& anchor = *graphs_.front();
         while (true)
         {
-            if (ptc)
+            if (ptc || interrupted_)
                 return MgsOutcome::Timeout;
             if (anchor.queueEmpty())
                 return MgsOutcome::Exhausted;
@@ -754,7 +776,7 @@ namespace ompl_mgs
                 SubGraph& g = *graphs_[i];
                 if (!g.active() || g.queueEmpty())
                     continue;
-                if (ptc)
+                if (ptc || interrupted_)
                     return MgsOutcome::Timeout;
                 const double b0 = bookkeepingClock();
                 const auto t0 = Clock::now();

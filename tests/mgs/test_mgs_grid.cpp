@@ -254,3 +254,52 @@ TEST_CASE("MGS h_connect keys are re-evaluated lazily on pop", "[mgs]")
     CHECK(expansionsWith > 0);
     CHECK(expansionsWithout > 0);
 }
+
+TEST_CASE("MGS looks at the termination condition inside merges and starts over after one stopped there",
+          "[mgs]")
+{
+    // A cup around the start: the anchor fills it while the root's graph grows outside, so merges hand on
+    // hundreds of states. The condition fires at its k-th look, for k across the whole search.
+    std::vector<std::string> rows(80, std::string(120, '.'));
+    for (int x = 20; x <= 60; ++x)
+        rows[60][x] = '#';
+    for (int y = 20; y <= 60; ++y)
+        rows[y][20] = rows[y][60] = '#';
+    rows[40][40] = 'S';
+    rows[70][110] = 'G';
+    Cell start, goal;
+    const auto grid = OccupancyGrid::fromAscii(rows, &start, &goal);
+    const auto moves = gridPrimitives(GridConnectivity::Eight, true);
+    const GridProblem problem = makeProblem(grid, start, goal);
+
+    auto reference = makeGridMgs(problem, moves, 3.0, 3);
+    reference->setRoots("40,10");
+    std::size_t looks = 0;
+    REQUIRE(reference->solve(ob::PlannerTerminationCondition([&looks] { return ++looks == 0; })) ==
+            ob::PlannerStatus::EXACT_SOLUTION);
+    const MgsRun expected = solveAndCheck(*reference, problem, moves);
+    REQUIRE(reference->search()->stats().merges > 0);
+    INFO("looks " << looks << ", merges " << reference->search()->stats().merges << ", expansions "
+                  << reference->search()->stats().expansions);
+
+    std::size_t interrupted = 0;
+    for (std::size_t k = 1; k < looks; k += std::max<std::size_t>(1, looks / 400))
+    {
+        problem.pdef->clearSolutionPaths();
+        auto mgs = makeGridMgs(problem, moves, 3.0, 3);
+        mgs->setRoots("40,10");
+        std::size_t calls = 0;
+        const ob::PlannerStatus status = mgs->solve(ob::PlannerTerminationCondition([&] { return ++calls >= k; }));
+        if (status == ob::PlannerStatus::EXACT_SOLUTION)
+            continue;
+        REQUIRE(status == ob::PlannerStatus::TIMEOUT);
+        if (!mgs->search()->interrupted())
+            continue;
+        ++interrupted;
+        // The next solve() is a new search, the same as a first one: the same path.
+        const MgsRun again = solveAndCheck(*mgs, problem, moves);
+        REQUIRE(again.status == ob::PlannerStatus::EXACT_SOLUTION);
+        CHECK(again.states == expected.states);
+    }
+    CHECK(interrupted > 0);
+}

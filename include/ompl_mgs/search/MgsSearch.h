@@ -69,7 +69,11 @@ namespace ompl_mgs
                    const std::vector<const ompl::base::State*>& roots);
 
         /// Runs until an outcome; a later call continues the same search (after Solved it returns Solved).
+        /// A merge of a large sub-graph can take seconds: the termination condition is looked at during merges
+        /// too, and one stopped half-way leaves the search interrupted() for good (Timeout from then on).
         MgsOutcome run(const ompl::base::PlannerTerminationCondition& ptc);
+        /// True when run() stopped inside a merge: the search cannot continue; begin a new one.
+        bool interrupted() const { return interrupted_; }
 
         bool solved() const { return solutionGoal_ != INVALID_NODE; }
         /// Node ids from the start to the goal state reached (empty when not solved).
@@ -102,6 +106,9 @@ namespace ompl_mgs
         const std::vector<NodeId>& goalNodes() const { return goalNodes_; }
 
       private:
+        /// run()'s loop: one anchor expansion, then one per connect search, until an outcome.
+        MgsOutcome search(const ompl::base::PlannerTerminationCondition& ptc);
+
         struct Connection
         {
             unsigned int graph;
@@ -183,6 +190,9 @@ namespace ompl_mgs
         double retiredFrontierSeconds_{0.0};
 
         mutable MgsStats stats_;
+        /// The termination condition of the run() in progress (null outside it), for merge().
+        const ompl::base::PlannerTerminationCondition* ptc_{nullptr};
+        bool interrupted_{false};
         std::vector<std::pair<NodeId, unsigned int>> expansionLog_;
 
         // Scratch (no allocation in the successor loop).
