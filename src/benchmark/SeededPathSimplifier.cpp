@@ -63,8 +63,9 @@ namespace ompl_mgs
                                         break;
                                 }
                             });
-                keepIfValid(path, [&](ompl::geometric::PathGeometric& p)
-                            { smoothBSpline(p, SMOOTHING_STEPS, p.length() / SMOOTHING_MIN_CHANGE_DIVISOR); });
+                keepIfValid(
+                    path, [&](ompl::geometric::PathGeometric& p)
+                    { smoothBSpline(p, SMOOTHING_STEPS, p.length() / SMOOTHING_MIN_CHANGE_DIVISOR); });
             }
             const bool kept = keepIfValid(path,
                                           [&](ompl::geometric::PathGeometric& p)

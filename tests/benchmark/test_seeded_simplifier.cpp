@@ -7,12 +7,12 @@
 #include <ompl_mgs/benchmark/SeededPathSimplifier.h>
 
 #include <catch2/catch.hpp>
-
-#include "support/DiscWorld.h"
 #include <cmath>
 #include <cstring>
 #include <utility>
 #include <vector>
+
+#include "support/DiscWorld.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -20,25 +20,40 @@ namespace og = ompl::geometric;
 namespace
 {
     /// The disc world, checked finely: shortcuts must go around the disc.
-    ob::SpaceInformationPtr disc() { return ompl_mgs::test::discWorld(0.002); }
+    ob::SpaceInformationPtr disc()
+    {
+        return ompl_mgs::test::discWorld(0.002);
+    }
+
+    /// The path through the given (x, y) waypoints.
+    og::PathGeometric pathThrough(const ob::SpaceInformationPtr& si,
+                                  const std::vector<std::pair<double, double>>& waypoints)
+    {
+        og::PathGeometric path(si);
+        ob::State* s = si->allocState();
+        for (const auto& [x, y] : waypoints)
+        {
+            double* p = s->as<ob::RealVectorStateSpace::StateType>()->values;
+            p[0] = x;
+            p[1] = y;
+            path.append(s);
+        }
+        si->freeState(s);
+        return path;
+    }
 
     /// A valid zig-zag over the disc from its left to its right, 41 waypoints: no straight shortcut exists,
     /// so where the random shortcuts land shows in the result.
     og::PathGeometric zigzag(const ob::SpaceInformationPtr& si)
     {
-        og::PathGeometric path(si);
-        ob::State* s = si->allocState();
+        std::vector<std::pair<double, double>> waypoints;
         for (int i = 0; i <= 40; ++i)
         {
-            double* p = s->as<ob::RealVectorStateSpace::StateType>()->values;
             const double angle = M_PI * (1.0 - i / 40.0);
             const double radius = 0.3 + ((i % 2 == 0) ? 0.04 : -0.04);
-            p[0] = 0.5 + radius * std::cos(angle);
-            p[1] = 0.5 + radius * std::sin(angle);
-            path.append(s);
+            waypoints.emplace_back(0.5 + radius * std::cos(angle), 0.5 + radius * std::sin(angle));
         }
-        si->freeState(s);
-        return path;
+        return pathThrough(si, waypoints);
     }
 
     std::vector<double> values(const og::PathGeometric& path)
@@ -119,10 +134,10 @@ TEST_CASE("Simplifier seeds from names are FNV-1a", "[benchmark][simplifier]")
 
 namespace
 {
-    /// A U-turn over a block (x in [0.3, 0.7], y < 0.6) with a thin wall above it (|x - 0.5| < 0.005), checked
-    /// coarsely (a motion of length 0.8 at three points). The path's crossing segment passes the checks, but its
-    /// midpoint lies in the wall: smoothing subdivides there and leaves a state in collision, the case where
-    /// OMPL's simplifyMax repairs by random resampling.
+    /// A U-turn over a block (x in [0.3, 0.7], y < 0.6) with a thin wall above it (|x - 0.5| < 0.005),
+    /// checked coarsely (a motion of length 0.8 at three points). The path's crossing segment passes the
+    /// checks, but its midpoint lies in the wall: smoothing subdivides there and leaves a state in collision,
+    /// the case where OMPL's simplifyMax repairs by random resampling.
     ob::SpaceInformationPtr thinWallWorld()
     {
         auto space = std::make_shared<ob::RealVectorStateSpace>(2);
@@ -143,17 +158,7 @@ namespace
 
     og::PathGeometric uTurn(const ob::SpaceInformationPtr& si)
     {
-        og::PathGeometric path(si);
-        ob::State* s = si->allocState();
-        for (const auto& [x, y] : std::vector<std::pair<double, double>>{{0.1, 0.1}, {0.1, 0.8}, {0.9, 0.8}, {0.9, 0.1}})
-        {
-            double* p = s->as<ob::RealVectorStateSpace::StateType>()->values;
-            p[0] = x;
-            p[1] = y;
-            path.append(s);
-        }
-        si->freeState(s);
-        return path;
+        return pathThrough(si, {{0.1, 0.1}, {0.1, 0.8}, {0.9, 0.8}, {0.9, 0.1}});
     }
 }  // namespace
 

@@ -289,7 +289,8 @@ TEST_CASE("MGS looks at the termination condition inside merges and starts over 
         auto mgs = makeGridMgs(problem, moves, 3.0, 3);
         mgs->setRoots("40,10");
         std::size_t calls = 0;
-        const ob::PlannerStatus status = mgs->solve(ob::PlannerTerminationCondition([&] { return ++calls >= k; }));
+        const ob::PlannerStatus status =
+            mgs->solve(ob::PlannerTerminationCondition([&] { return ++calls >= k; }));
         if (status == ob::PlannerStatus::EXACT_SOLUTION)
             continue;
         REQUIRE(status == ob::PlannerStatus::TIMEOUT);
