@@ -7,7 +7,7 @@
 #include <ompl_mgs/roots/FixedRootSelector.h>
 #include <ompl_mgs/roots/GoalRootSelector.h>
 #include <ompl_mgs/roots/NoRootSelector.h>
-#include <ompl_mgs/search/FocalHeuristic.h>
+#include <ompl_mgs/mgs/FocalHeuristic.h>
 
 #include <algorithm>
 #include <chrono>

@@ -54,7 +54,9 @@ ompl_mgs_add_module_tests(scene NEEDS scene)
 ompl_mgs_add_module_tests(roots NEEDS roots)
 ompl_mgs_add_module_tests(planners NEEDS planners)
 ompl_mgs_add_module_tests(mgs NEEDS planners)
-ompl_mgs_add_module_tests(benchmark NEEDS benchmark)
+ompl_mgs_add_module_tests(path NEEDS path)
+ompl_mgs_add_module_tests(scenarios NEEDS scenarios)
+ompl_mgs_add_module_tests(benchmark NEEDS benchmark scenarios)
 
 # Tests of the programs and of the installed package (shell scripts run by ctest).
 file(GLOB program_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/programs/*.sh)

@@ -19,9 +19,9 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Time.h>
 #include <ompl_mgs/InputError.h>
-#include <ompl_mgs/benchmark/SeededPathSimplifier.h>
+#include <ompl_mgs/path/SeededPathSimplifier.h>
 #include <ompl_mgs/planners/PlannerRegistry.h>
-#include <ompl_mgs/planners/RobotPlannerSetup.h>
+#include <ompl_mgs/setup/RobotPlannerSetup.h>
 #include <ompl_mgs/scene/PoseGoal.h>
 #include <ompl_mgs/scene/ProblemContext.h>
 

@@ -2,8 +2,8 @@
 // from their seed. See docs/scenarios.md.
 
 #include <ompl_mgs/InputError.h>
-#include <ompl_mgs/benchmark/ScenarioCatalog.h>
-#include <ompl_mgs/benchmark/ScenarioWriter.h>
+#include <ompl_mgs/scenarios/ScenarioCatalog.h>
+#include <ompl_mgs/scenarios/ScenarioWriter.h>
 #include <ompl_mgs/robot/RobotModel.h>
 
 #include <CLI/CLI.hpp>

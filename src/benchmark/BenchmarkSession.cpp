@@ -4,11 +4,11 @@
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/benchmark/BenchmarkSession.h>
 #include <ompl_mgs/benchmark/ExperimentRunner.h>
-#include <ompl_mgs/benchmark/GroupJointLimits.h>
+#include <ompl_mgs/path/GroupJointLimits.h>
 #include <ompl_mgs/benchmark/LogStore.h>
 #include <ompl_mgs/benchmark/ProgressReporter.h>
 #include <ompl_mgs/benchmark/QueryPerturbation.h>
-#include <ompl_mgs/planners/RobotPlannerSetup.h>
+#include <ompl_mgs/setup/RobotPlannerSetup.h>
 #include <ompl_mgs/scene/RequestYaml.h>
 #include <ompl_mgs/scene/SceneYaml.h>
 

@@ -1,2 +1,2 @@
-# Experiment runner over ompl::tools::Benchmark, post-processing, metrics.
-ompl_mgs_add_module(benchmark DEPENDS planners scene roots LIBS yaml-cpp)
+# The benchmark runner over ompl::tools::Benchmark: configuration, query sets, logs, run properties, database.
+ompl_mgs_add_module(benchmark DEPENDS setup path planners scene roots LIBS yaml-cpp)

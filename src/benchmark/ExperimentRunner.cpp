@@ -1,7 +1,7 @@
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl_mgs/benchmark/ExperimentRunner.h>
-#include <ompl_mgs/benchmark/SeededPathSimplifier.h>
+#include <ompl_mgs/path/SeededPathSimplifier.h>
 #include <ompl_mgs/benchmark/SolutionSimplification.h>
 
 #include <stdexcept>

@@ -1,7 +1,7 @@
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/goals/GoalStates.h>
-#include <ompl_mgs/benchmark/JointWaypoints.h>
+#include <ompl_mgs/path/JointWaypoints.h>
 #include <ompl_mgs/benchmark/QueryPerturbation.h>
 
 #include <cmath>

@@ -1,7 +1,7 @@
 #include <ompl/util/String.h>
-#include <ompl_mgs/benchmark/JointWaypoints.h>
-#include <ompl_mgs/benchmark/PathCost.h>
-#include <ompl_mgs/benchmark/PathRecheck.h>
+#include <ompl_mgs/path/JointWaypoints.h>
+#include <ompl_mgs/path/PathCost.h>
+#include <ompl_mgs/path/PathRecheck.h>
 #include <ompl_mgs/benchmark/RunProperties.h>
 
 namespace ompl_mgs

@@ -1,2 +1,2 @@
-# What every graph search shares: node arena, OPEN/FOCAL/CLOSED, sub-graphs, frontier index, heuristics.
-ompl_mgs_add_module(search DEPENDS lattice LIBS nanoflann::nanoflann)
+# What every lattice search shares: node table, graph, records, queues, lazy edges, heuristics.
+ompl_mgs_add_module(search DEPENDS lattice)

@@ -2,7 +2,7 @@
 // space of the same query (PathMeasurement::recheckSpace), so a motion that keeps 5 mm from a box passes
 // although 1 cm of padding rejects it.
 
-#include <ompl_mgs/benchmark/GroupJointLimits.h>
+#include <ompl_mgs/path/GroupJointLimits.h>
 #include <ompl_mgs/benchmark/RunProperties.h>
 #include <ompl_mgs/scene/ProblemContext.h>
 

@@ -5,7 +5,7 @@
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl_mgs/InputError.h>
-#include <ompl_mgs/benchmark/GroupJointLimits.h>
+#include <ompl_mgs/path/GroupJointLimits.h>
 #include <ompl_mgs/benchmark/QueryPerturbation.h>
 #include <ompl_mgs/robot/GroupStateSpace.h>
 

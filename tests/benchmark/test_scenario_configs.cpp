@@ -2,7 +2,7 @@
 
 #include <ompl_mgs/benchmark/BenchmarkConfig.h>
 #include <ompl_mgs/benchmark/QuerySet.h>
-#include <ompl_mgs/benchmark/ScenarioGrid2D.h>
+#include <ompl_mgs/scenarios/ScenarioGrid2D.h>
 #include <yaml-cpp/yaml.h>
 
 #include <catch2/catch.hpp>

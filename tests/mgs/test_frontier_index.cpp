@@ -4,8 +4,8 @@
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/base/spaces/SO2StateSpace.h>
 #include <ompl_mgs/InputError.h>
-#include <ompl_mgs/search/FrontierIndex.h>
-#include <ompl_mgs/search/MgsStateMetric.h>
+#include <ompl_mgs/mgs/FrontierIndex.h>
+#include <ompl_mgs/mgs/MgsStateMetric.h>
 
 #include <catch2/catch.hpp>
 #include <cmath>

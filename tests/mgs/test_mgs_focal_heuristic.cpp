@@ -4,7 +4,7 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/lattice/TaskSpaceProvider.h>
-#include <ompl_mgs/search/FocalHeuristic.h>
+#include <ompl_mgs/mgs/FocalHeuristic.h>
 #include <ompl_mgs/search/Heuristic.h>
 
 #include "MgsGridHarness.h"

@@ -2,6 +2,8 @@
 // The benchmark configuration (one YAML file; relative paths are relative to it). See docs/benchmark.md for
 // the format. Reading it checks every field and throws InputError("FILE: field", problem) on the first fault.
 
+#include <ompl_mgs/path/TimingSpec.h>
+
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -48,16 +50,6 @@ namespace ompl_mgs
         double size{0.0};
         std::uint64_t seed{1};
         unsigned int attempts{100};  ///< draws per copy before giving it up
-    };
-
-    struct TimingSpec
-    {
-        double dt{0.1};                   ///< sampling step of V and A (s)
-        double velocityScale{1.0};        ///< applied to the URDF velocity limits
-        double accelerationScale{1.0};    ///< applied to the acceleration limits
-        double defaultVelocity{1.0};      ///< where the URDF gives no velocity limit
-        double defaultAcceleration{5.0};  ///< for joints not in accelerationLimits
-        std::vector<std::pair<std::string, double>> accelerationLimits;  ///< joint/variable name -> limit
     };
 
     struct BenchmarkConfig

@@ -14,7 +14,7 @@
 
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/tools/benchmark/Benchmark.h>
-#include <ompl_mgs/benchmark/TimeParameterization.h>
+#include <ompl_mgs/path/TimeParameterization.h>
 
 namespace ompl_mgs
 {

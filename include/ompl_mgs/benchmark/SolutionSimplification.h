@@ -15,7 +15,7 @@
 
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/tools/benchmark/Benchmark.h>
-#include <ompl_mgs/benchmark/SeededPathSimplifier.h>
+#include <ompl_mgs/path/SeededPathSimplifier.h>
 
 namespace ompl_mgs
 {

@@ -17,7 +17,7 @@
 
 #include <ompl_mgs/planners/LatticePlannerBase.h>
 #include <ompl_mgs/roots/RootSelector.h>
-#include <ompl_mgs/search/MgsSearch.h>
+#include <ompl_mgs/mgs/MgsSearch.h>
 
 #include <memory>
 #include <string>

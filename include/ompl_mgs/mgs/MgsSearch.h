@@ -1,0 +1,207 @@
+#pragma once
+// Multi-Graph Search (Mishani and Likhachev; paper Algorithm 1 and Algorithm 3) over a Lattice: an anchor
+// focal search from the start and connect searches from roots, all over one NodeTable. Each iteration
+// expands one anchor state and then one state per connect search; after every expansion TryToConnect
+// checks the straight motion to the nearest frontier state of each other sub-graph and merges on success
+// (MergeSubGraphs: BFS over the absorbed graph's stored edges, g recomputed from the receiver).
+// Solutions come from the anchor only, so the focal bound holds (Theorem 1). OMPL-free apart from the
+// state types and the termination condition: the planner (planners/MGS) owns problem handling.
+//
+// Choices the paper leaves open (details in docs/mgs.md):
+//  - A connecting edge, an edge from an off-lattice node (root, goal) and the exact-goal edge cost
+//    PrimitiveSet::costPerLength() times their joint-space length: never more than the lattice path between
+//    their ends, so the admissible heuristic stays admissible, and a path's cost is the sum of its edges.
+//    A connection whose displacement is exactly one primitive costs that primitive.
+//  - MergeSubGraphs relaxes instead of overwriting: a state the receiver already holds keeps the smaller g.
+//  - The merge point of a connect-connect merge keeps its Closed status (no second connect expansion).
+//  - h_connect keys are computed on insertion and lazily re-evaluated when popped (settings).
+//  - Lazy edges (MgsSettings::lazyEdges): successor motions are checked when the successor is popped in that
+//    sub-graph; an invalid one re-parents it from its best other offer (expansions and merges record offers,
+//    per sub-graph; edge states are shared). Merges skip edges known invalid and walk unchecked ones; into
+//    the anchor they hand on g only from states whose parent edge is checked, so every g the anchor
+//    propagates is a checked path cost. The solution path is checked edge by edge before it is returned.
+
+#include <ompl/base/Goal.h>
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl_mgs/lattice/AdaptivePrimitiveRule.h>
+#include <ompl_mgs/lattice/Lattice.h>
+#include <ompl_mgs/lattice/PrimitiveSet.h>
+#include <ompl_mgs/search/Heuristic.h>
+#include <ompl_mgs/search/LazyEdges.h>
+#include <ompl_mgs/mgs/MgsSettings.h>
+#include <ompl_mgs/mgs/MgsStateMetric.h>
+#include <ompl_mgs/mgs/MgsStats.h>
+#include <ompl_mgs/search/NodeTable.h>
+#include <ompl_mgs/mgs/SubGraph.h>
+
+#include <cstdint>
+#include <memory>
+#include <utility>
+#include <vector>
+
+namespace ompl_mgs
+{
+    enum class MgsOutcome
+    {
+        Solved,     ///< the anchor popped a goal state
+        Exhausted,  ///< the anchor's OPEN (hence FOCAL) is empty: no solution on this lattice
+        NodeCap,    ///< the node table reached MgsSettings::nodeCap
+        Timeout     ///< the termination condition fired
+    };
+
+    class MgsSearch
+    {
+      public:
+        /// lattice (origin set at the start), primitives, rule (may be null) and the heuristics must outlive
+        /// the search. admissible orders OPEN (f = g + h); focal orders FOCAL.
+        MgsSearch(ompl::base::SpaceInformationPtr si, const Lattice& lattice, const PrimitiveSet& primitives,
+                  const AdaptivePrimitiveRule* rule, const Heuristic& admissible, const Heuristic& focal,
+                  const MgsSettings& settings);
+        ~MgsSearch();
+        MgsSearch(const MgsSearch&) = delete;
+        MgsSearch& operator=(const MgsSearch&) = delete;
+
+        /// Starts a query. goalStates (may be empty for goals without states) become nodes the anchor can
+        /// connect to exactly; roots beyond m - 1, duplicates, invalid ones and the start itself are skipped.
+        void begin(const ompl::base::State* start, const ompl::base::Goal* goal,
+                   const std::vector<const ompl::base::State*>& goalStates,
+                   const std::vector<const ompl::base::State*>& roots);
+
+        /// Runs until an outcome; a later call continues the same search (after Solved it returns Solved).
+        /// A merge of a large sub-graph can take seconds: the termination condition is looked at during merges
+        /// too, and one stopped half-way leaves the search interrupted() for good (Timeout from then on).
+        MgsOutcome run(const ompl::base::PlannerTerminationCondition& ptc);
+        /// True when run() stopped inside a merge: the search cannot continue; begin a new one.
+        bool interrupted() const { return interrupted_; }
+
+        bool solved() const { return solutionGoal_ != INVALID_NODE; }
+        /// Node ids from the start to the goal state reached (empty when not solved).
+        std::vector<NodeId> solutionPath() const;
+        /// Sum of the edge costs along solutionPath().
+        double solutionCost() const;
+        /// The anchor state with the smallest h so far (for approximate answers).
+        NodeId closestToGoal() const { return closest_; }
+
+        const NodeTable& nodes() const { return *nodes_; }
+        const MgsStats& stats() const;
+        std::size_t subgraphCount() const { return graphs_.size(); }
+        std::size_t activeSubgraphs() const;
+        const SubGraph& subgraph(std::size_t i) const { return *graphs_[i]; }
+        /// Cost of the edge from the anchor parent of id to id (as used for g).
+        double anchorEdgeCost(NodeId id) const
+        {
+            return id < anchorEdgeCost_.size() ? anchorEdgeCost_[id] : 0.0;
+        }
+        /// Expansions of one state over all sub-graphs (Theorem 2 tests).
+        unsigned int expansionCount(NodeId id) const
+        {
+            return id < expansionCount_.size() ? expansionCount_[id] : 0;
+        }
+        /// (node, sub-graph id) of every expansion, when MgsSettings::logExpansions.
+        const std::vector<std::pair<NodeId, unsigned int>>& expansionLog() const { return expansionLog_; }
+        /// Nodes known to be invalid states are kept in the table (validity cached), never in a sub-graph.
+        bool nodeValid(NodeId id) const { return valid_[id] != 0; }
+        NodeId startNode() const { return start_; }
+        const std::vector<NodeId>& goalNodes() const { return goalNodes_; }
+
+      private:
+        /// run()'s loop: one anchor expansion, then one per connect search, until an outcome.
+        MgsOutcome search(const ompl::base::PlannerTerminationCondition& ptc);
+
+        struct Connection
+        {
+            unsigned int graph;
+            NodeId node;
+            double cost;
+        };
+
+        NodeId addNode(bool lattice, const LatticeCoord* coords, const double* values,
+                       const ompl::base::State* state, bool valid);
+        NodeId nodeForState(const ompl::base::State* state);
+        double bookkeepingClock() const;
+        NodeId latticeNode(const LatticeCoord* coords);
+        double h(NodeId id);
+        double hFocal(NodeId id);
+        double connectKey(const SubGraph& graph, NodeId id);
+        void enqueue(SubGraph& graph, NodeId id);
+        void relax(SubGraph& graph, NodeId from, NodeId to, double cost);
+        void closeNode(SubGraph& graph, NodeId id);
+        void expand(SubGraph& graph, NodeId id);
+        NodeId popConnect(SubGraph& graph);
+        /// One expansion step of Algorithm 1 (TryToConnect, merges, closed-elsewhere merge or expansion).
+        void step(SubGraph& graph, NodeId id);
+        void tryToConnect(const SubGraph& graph, NodeId id, std::vector<Connection>& out);
+        std::pair<SubGraph*, SubGraph*> chooseMergingOrder(SubGraph& a, SubGraph& b);
+        void merge(SubGraph& receiver, SubGraph& absorbed, NodeId mergePoint);
+        void addState(SubGraph& receiver, const SubGraph& absorbed, NodeId id, double g, NodeId parent,
+                      double edgeCost);
+        void updateFrontierTracking();
+        bool lazyIn(const SubGraph& graph) const
+        {
+            return settings_.lazyEdges && (graph.isAnchor() || settings_.lazyConnect);
+        }
+        LazyEdges& offersOf(const SubGraph& graph) { return graph.isAnchor() ? lazy_ : *offers_[graph.id()]; }
+        /// Lazy: checks id's parent edge once; on failure re-parents (requeued) or drops it, false.
+        bool checkParent(SubGraph& graph, NodeId id);
+        /// Checks parent edges of id until one is valid (true) or no offer is left (false, id dropped).
+        bool settle(SubGraph& graph, NodeId id);
+        void reparent(SubGraph& graph, NodeId id);
+        bool verifyAnchorPath(SubGraph& anchor, NodeId goal);
+        bool goalSatisfied(NodeId id) const;
+        double edgeCostOffLattice(NodeId a, NodeId b) const;
+        double connectionCost(NodeId a, NodeId b) const;
+
+        ompl::base::SpaceInformationPtr si_;
+        const Lattice& lattice_;
+        const PrimitiveSet& primitives_;
+        const AdaptivePrimitiveRule* rule_;
+        const Heuristic& admissible_;
+        const Heuristic& focalHeuristic_;
+        MgsSettings settings_;
+        MgsStateMetric metric_;
+        unsigned int dimension_;
+        double goalConnectDistance_;
+
+        std::unique_ptr<NodeTable> nodes_;
+        std::vector<std::uint8_t> valid_;
+        std::vector<double> hCache_;
+        std::vector<double> hFocalCache_;
+        std::vector<std::uint64_t> closedIn_;  // bit i: Closed in sub-graph i
+        std::vector<std::uint8_t> expansionCount_;
+        std::vector<std::uint8_t> anchorExpanded_;
+        std::vector<double> anchorEdgeCost_;
+        // Per state: the frontier state (of another sub-graph) nearest to it when its connect key was last
+        // computed, a starting bound for the next such query (connectKey).
+        std::vector<NodeId> nearestFrontierHint_;
+        std::vector<std::unique_ptr<SubGraph>> graphs_;
+        LazyEdges lazy_;  // edge states (all sub-graphs) and the anchor's offers
+        std::vector<std::unique_ptr<LazyEdges>> offers_;  // per sub-graph (the anchor's is lazy_)
+        std::vector<double> rootStartDistance_;  // per sub-graph: h(root, start) for ChooseMergingOrder
+
+        const ompl::base::Goal* goal_{nullptr};
+        NodeId start_{INVALID_NODE};
+        std::vector<NodeId> goalNodes_;
+        NodeId solutionGoal_{INVALID_NODE};
+        NodeId closest_{INVALID_NODE};
+        double closestH_{0.0};
+        bool exhausted_{false};
+        double keySeconds_{0.0};
+        double retiredFrontierSeconds_{0.0};
+
+        mutable MgsStats stats_;
+        /// The termination condition of the run() in progress (null outside it), for merge().
+        const ompl::base::PlannerTerminationCondition* ptc_{nullptr};
+        bool interrupted_{false};
+        std::vector<std::pair<NodeId, unsigned int>> expansionLog_;
+
+        // Scratch (no allocation in the successor loop).
+        mutable std::vector<LatticeCoord> coordsScratch_;
+        std::vector<LatticeCoord> baseScratch_;
+        std::vector<double> valuesScratch_;
+        std::vector<double> expandValues_;
+        ompl::base::State* stateScratch_{nullptr};
+        std::vector<Connection> connections_;
+        std::vector<const FrontierIndex*> frontierScratch_;
+    };
+}  // namespace ompl_mgs

@@ -1,0 +1,43 @@
+#include <ompl_mgs/InputError.h>
+#include <ompl_mgs/mgs/FocalHeuristic.h>
+
+#include <algorithm>
+
+namespace ompl_mgs
+{
+    const std::vector<std::string>& focalHeuristicNames()
+    {
+        static const std::vector<std::string> names{"task_joint", "task", "joint"};
+        return names;
+    }
+
+    void checkFocalHeuristicName(const std::string& name, const std::string& where)
+    {
+        const auto& names = focalHeuristicNames();
+        if (std::find(names.begin(), names.end(), name) != names.end())
+            return;
+        std::string known;
+        for (const std::string& n : names)
+            known += (known.empty() ? "" : ", ") + n;
+        throw InputError(where, "unknown '" + name + "' (known: " + known + ")");
+    }
+
+    std::unique_ptr<Heuristic> makeFocalHeuristic(const std::string& name, const FocalHeuristicQuery& query)
+    {
+        checkFocalHeuristicName(name, "focal_heuristic");
+        if (name == "joint" || !query.taskSpace || query.goalStates.empty())
+            return nullptr;
+        auto task = std::make_unique<TaskSpaceHeuristic>(query.taskSpace, 1.0);
+        for (const ompl::base::State* goal : query.goalStates)
+            task->addGoal(goal);
+        if (name == "task" || !query.exactGoals)
+            return task;
+        auto joint = std::make_unique<JointDistanceHeuristic>(*query.lattice, query.scale);
+        for (const double* values : query.goalValues)
+            joint->addGoal(values);
+        const double taskAtStart = task->estimate(query.start, query.startValues);
+        const double jointAtStart = joint->estimate(query.start, query.startValues);
+        const double weight = jointAtStart / std::max(taskAtStart, FOCAL_MIN_START_TASK_DISTANCE);
+        return std::make_unique<WeightedSumHeuristic>(std::move(joint), std::move(task), weight);
+    }
+}  // namespace ompl_mgs

@@ -1,0 +1,881 @@
+#include <ompl_mgs/InputError.h>
+#include <ompl_mgs/mgs/MgsSearch.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace ob = ompl::base;
+
+namespace ompl_mgs
+{
+    namespace
+    {
+        using Clock = std::chrono::steady_clock;
+
+        double secondsSince(Clock::time_point t0)
+        {
+            return std::chrono::duration<double>(Clock::now() - t0).count();
+        }
+
+        std::uint64_t bit(unsigned int graph)
+        {
+            return std::uint64_t(1) << graph;
+        }
+
+        constexpr unsigned int MAX_SUBGRAPHS = 64;  // closed-in masks are 64 bits wide
+        /// States a merge hands on between two looks at the termination condition.
+        constexpr std::size_t MERGE_CLOCK_INTERVAL = 256;
+
+        MgsStateMetric latticeMetric(const Lattice& lattice)
+        {
+            std::vector<double> weights(lattice.dimension(), 1.0);
+            std::vector<double> periods(lattice.dimension(), 0.0);
+            for (unsigned int i = 0; i < lattice.dimension(); ++i)
+                if (lattice.axis(i).angular)
+                    periods[i] = 2.0 * M_PI;
+            return MgsStateMetric(std::move(weights), std::move(periods));
+        }
+    }  // namespace
+
+    MgsSearch::MgsSearch(ob::SpaceInformationPtr si, const Lattice& lattice, const PrimitiveSet& primitives,
+                         const AdaptivePrimitiveRule* rule, const Heuristic& admissible,
+                         const Heuristic& focal, const MgsSettings& settings)
+        : si_(std::move(si)),
+          lattice_(lattice),
+          primitives_(primitives),
+          rule_(rule),
+          admissible_(admissible),
+          focalHeuristic_(focal),
+          settings_(settings),
+          metric_(latticeMetric(lattice)),
+          dimension_(lattice.dimension())
+    {
+        if (!(settings_.epsilon >= 1.0) || !std::isfinite(settings_.epsilon))
+            throw InputError("MGS: epsilon",
+                             "must be finite and >= 1, got " + std::to_string(settings_.epsilon));
+        if (settings_.maxSubgraphs < 1 || settings_.maxSubgraphs > MAX_SUBGRAPHS)
+            throw InputError("MGS: max_subgraphs",
+                             "must be in [1, 64], got " + std::to_string(settings_.maxSubgraphs));
+        if (!(settings_.connectRadius >= 0.0))
+            throw InputError("MGS: connect_radius", "must be >= 0");
+        if (primitives_.size() == 0)
+            throw InputError("MGS: primitives", "the primitive set is empty");
+        if (!lattice_.hasOrigin())
+            throw InputError("MGS: lattice", "the lattice origin (the start) is not set");
+        goalConnectDistance_ = settings_.goalConnectDistance > 0.0 ? settings_.goalConnectDistance
+                                                                   : 2.0 * primitives_.longestLength();
+        nodes_ = std::make_unique<NodeTable>(si_, dimension_);
+        coordsScratch_.resize(dimension_);
+        baseScratch_.resize(dimension_);
+        valuesScratch_.resize(dimension_);
+        expandValues_.resize(dimension_);
+        stateScratch_ = si_->allocState();
+    }
+
+    MgsSearch::~MgsSearch()
+    {
+        graphs_.clear();
+        nodes_.reset();
+        si_->freeState(stateScratch_);
+    }
+
+    // ---------------------------------------------------------------- nodes
+
+    NodeId MgsSearch::addNode(bool lattice, const LatticeCoord* coords, const double* values,
+                              const ob::State* state, bool valid)
+    {
+        const NodeId id = lattice ? nodes_->addLatticeNode(coords, values, state)
+                                  : nodes_->addOffLatticeNode(coords, values, state);
+        valid_.push_back(valid ? 1 : 0);
+        hCache_.push_back(std::numeric_limits<double>::quiet_NaN());
+        hFocalCache_.push_back(std::numeric_limits<double>::quiet_NaN());
+        closedIn_.push_back(0);
+        expansionCount_.push_back(0);
+        anchorExpanded_.push_back(0);
+        anchorEdgeCost_.push_back(0.0);
+        nearestFrontierHint_.push_back(INVALID_NODE);
+        return id;
+    }
+
+    NodeId MgsSearch::latticeNode(const LatticeCoord* coords)
+    {
+        NodeId id = nodes_->find(coords);
+        if (id != INVALID_NODE)
+            return id;
+        lattice_.coordsToValues(coords, valuesScratch_.data());
+        lattice_.writeValues(valuesScratch_.data(), stateScratch_);
+        ++stats_.stateChecks;
+        const bool valid = si_->isValid(stateScratch_);
+        return addNode(true, coords, valuesScratch_.data(), stateScratch_, valid);
+    }
+
+    NodeId MgsSearch::nodeForState(const ob::State* state)
+    {
+        std::vector<double> values(dimension_);
+        std::vector<LatticeCoord> coords(dimension_);
+        lattice_.readValues(state, values.data());
+        lattice_.nearestCoords(values.data(), coords.data());
+        const bool onLattice = lattice_.isLatticePoint(values.data(), coords.data());
+        if (onLattice)
+        {
+            const NodeId existing = nodes_->find(coords.data());
+            if (existing != INVALID_NODE)
+                return existing;
+        }
+        ++stats_.stateChecks;
+        const bool valid = si_->isValid(state);
+        // The exact state is stored, also for a lattice point (no rounding at the start, goals and roots).
+        return addNode(onLattice, coords.data(), values.data(), state, valid);
+    }
+
+    double MgsSearch::h(NodeId id)
+    {
+        double& cached = hCache_[id];
+        if (std::isnan(cached))
+            cached = admissible_.estimate(nodes_->state(id), nodes_->values(id));
+        return cached;
+    }
+
+    double MgsSearch::hFocal(NodeId id)
+    {
+        double& cached = hFocalCache_[id];
+        if (std::isnan(cached))
+            cached = focalHeuristic_.estimate(nodes_->state(id), nodes_->values(id));
+        return cached;
+    }
+
+    double MgsSearch::edgeCostOffLattice(NodeId a, NodeId b) const
+    {
+        return primitives_.costPerLength() * lattice_.distance(nodes_->values(a), nodes_->values(b));
+    }
+
+    double MgsSearch::connectionCost(NodeId a, NodeId b) const
+    {
+        // A straight connection that happens to be one primitive move costs what that move costs, so the same
+        // motion is never priced two ways; any other connection costs its length at the cheapest rate.
+        if (nodes_->onLattice(a) && nodes_->onLattice(b))
+        {
+            const LatticeCoord* ca = nodes_->coords(a);
+            const LatticeCoord* cb = nodes_->coords(b);
+            for (std::size_t i = 0; i < primitives_.size(); ++i)
+            {
+                if (!lattice_.applyDelta(ca, primitives_.delta(i), coordsScratch_.data()))
+                    continue;
+                if (std::equal(coordsScratch_.begin(), coordsScratch_.end(), cb))
+                    return primitives_.cost(i);
+            }
+        }
+        return edgeCostOffLattice(a, b);
+    }
+
+    double MgsSearch::bookkeepingClock() const
+    {
+        double total = keySeconds_ + retiredFrontierSeconds_;
+        for (const auto& g : graphs_)
+            total += g->frontierSeconds;
+        return total;
+    }
+
+    // ---------------------------------------------------------------- query set-up
+
+    void MgsSearch::begin(const ob::State* start, const ob::Goal* goal,
+                          const std::vector<const ob::State*>& goalStates,
+                          const std::vector<const ob::State*>& roots)
+    {
+        graphs_.clear();
+        nodes_->clear();
+        valid_.clear();
+        hCache_.clear();
+        hFocalCache_.clear();
+        closedIn_.clear();
+        expansionCount_.clear();
+        anchorExpanded_.clear();
+        anchorEdgeCost_.clear();
+        nearestFrontierHint_.clear();
+        rootStartDistance_.clear();
+        goalNodes_.clear();
+        expansionLog_.clear();
+        lazy_.clear();
+        offers_.clear();
+        stats_ = MgsStats();
+        keySeconds_ = 0.0;
+        retiredFrontierSeconds_ = 0.0;
+        solutionGoal_ = INVALID_NODE;
+        exhausted_ = false;
+        goal_ = goal;
+
+        start_ = nodeForState(start);
+        valid_[start_] = 1;  // the planner hands over a valid start
+        closest_ = start_;
+        closestH_ = h(start_);
+        graphs_.push_back(std::make_unique<SubGraph>(0, true, start_, metric_, settings_.epsilon));
+        rootStartDistance_.push_back(0.0);
+
+        for (const ob::State* g : goalStates)
+        {
+            const NodeId id = nodeForState(g);
+            if (std::find(goalNodes_.begin(), goalNodes_.end(), id) == goalNodes_.end())
+                goalNodes_.push_back(id);
+        }
+        for (const ob::State* r : roots)
+        {
+            if (graphs_.size() >= settings_.maxSubgraphs)
+                break;
+            const NodeId id = nodeForState(r);
+            if (!valid_[id] || id == start_)
+                continue;
+            bool duplicate = false;
+            for (const auto& g : graphs_)
+                duplicate = duplicate || g->root() == id;
+            if (duplicate)
+                continue;
+            const auto graphId = static_cast<unsigned int>(graphs_.size());
+            graphs_.push_back(std::make_unique<SubGraph>(graphId, false, id, metric_, settings_.epsilon));
+            rootStartDistance_.push_back(edgeCostOffLattice(id, start_));
+        }
+        stats_.subgraphs = graphs_.size();
+        offers_.resize(graphs_.size());
+        if (settings_.lazyEdges && settings_.lazyConnect)
+            for (std::size_t i = 1; i < graphs_.size(); ++i)
+                offers_[i] = std::make_unique<LazyEdges>();
+        updateFrontierTracking();
+        for (auto& g : graphs_)
+        {
+            g->setCost(g->root(), 0.0, INVALID_NODE);
+            enqueue(*g, g->root());
+        }
+    }
+
+    // ---------------------------------------------------------------- queues and relaxation
+
+    double MgsSearch::connectKey(const SubGraph& graph, NodeId id)
+    {
+        const auto t0 = Clock::now();
+        frontierScratch_.clear();
+        for (const auto& g : graphs_)
+            if (g.get() != &graph && g->active() && g->tracksFrontier())
+                frontierScratch_.push_back(&g->frontier());
+        // The nearest frontier state found last time for this state, or else for its parent, bounds the
+        // answer from above while it is still on another frontier: the trees then prune from the first
+        // level. The answer is the same as without the bound (only farther states are skipped).
+        double bound = std::numeric_limits<double>::infinity();
+        const NodeId parent = graph.contains(id) ? graph.parent(id) : INVALID_NODE;
+        for (const NodeId from : {id, parent})
+        {
+            if (from == INVALID_NODE || nearestFrontierHint_[from] == INVALID_NODE)
+                continue;
+            const NodeId hint = nearestFrontierHint_[from];
+            bool live = false;
+            for (const auto& g : graphs_)
+                live = live || (g.get() != &graph && g->active() && g->tracksFrontier() && g->inFrontier(hint));
+            if (!live)
+                continue;
+            bound = boundThrough(metric_.distance(nodes_->values(id), nodes_->values(hint)));
+            break;
+        }
+        std::size_t which = 0;
+        FrontierIndex::Nearest n = nearestOverFrontiers(frontierScratch_, nodes_->values(id), bound, which);
+        if (!n.found() && std::isfinite(bound))
+            n = nearestOverFrontiers(frontierScratch_, nodes_->values(id),
+                                     std::numeric_limits<double>::infinity(), which);
+        nearestFrontierHint_[id] = n.found() ? NodeId(n.key) : INVALID_NODE;
+        keySeconds_ += secondsSince(t0);
+        return n.found() ? n.distance : std::numeric_limits<double>::infinity();
+    }
+
+    void MgsSearch::enqueue(SubGraph& graph, NodeId id)
+    {
+        closedIn_[id] &= ~bit(graph.id());
+        if (graph.isAnchor())
+            graph.open(id, graph.g(id) + h(id), hFocal(id), nodes_->values(id));
+        else
+            graph.open(id, connectKey(graph, id), 0.0, nodes_->values(id));
+    }
+
+    void MgsSearch::closeNode(SubGraph& graph, NodeId id)
+    {
+        graph.close(id);
+        closedIn_[id] |= bit(graph.id());
+    }
+
+    void MgsSearch::relax(SubGraph& graph, NodeId from, NodeId to, double cost)
+    {
+        if (!graph.isAnchor())
+            graph.edges().add(from, to, cost);
+        const double g = graph.g(from) + cost;
+        const NodeStatus status = graph.status(to);
+        // A closed state only needs offers that reopen it (its own parent edge was checked).
+        if (lazyIn(graph) && (status != NodeStatus::Closed ||
+                              (graph.isAnchor() && settings_.reopenInAnchor && g < graph.g(to))))
+            offersOf(graph).offer(to, from, g, cost);
+        if (status == NodeStatus::Unseen)
+        {
+            graph.setCost(to, g, from);
+        }
+        else if (g < graph.g(to))
+        {
+            if (status == NodeStatus::Closed && !(graph.isAnchor() && settings_.reopenInAnchor))
+                return;  // connect searches never reopen (their order is not by g anyway)
+            const bool dropped = !std::isfinite(graph.g(to));
+            graph.setCost(to, g, from);
+            if (!graph.isAnchor())
+            {
+                // An Open connect state keeps its key (h_connect does not depend on g), unless a failed lazy
+                // edge had taken it out of the queue.
+                if (dropped && lazyIn(graph) && !graph.queued(to))
+                    enqueue(graph, to);
+                return;
+            }
+        }
+        else
+            return;
+        if (graph.isAnchor())
+            anchorEdgeCost_[to] = cost;
+        enqueue(graph, to);
+    }
+
+    NodeId MgsSearch::popConnect(SubGraph& graph)
+    {
+        if (settings_.refreshConnectKeys)
+        {
+            OpenList& open = graph.open();
+            for (unsigned int i = 0; i < settings_.keyRefreshBudget; ++i)
+            {
+                const NodeId top = open.top();
+                const double key = open.topKey();
+                const double fresh = connectKey(graph, top);
+                ++stats_.keyRefreshes;
+                if (!(fresh > key))
+                    break;
+                // The frontier it was measured against has moved away: requeue with the true key.
+                ++stats_.keysRaised;
+                open.push(top, fresh);
+                if (open.top() == top)
+                    break;
+            }
+        }
+        return graph.pop();
+    }
+
+    // ---------------------------------------------------------------- expansion
+
+    void MgsSearch::expand(SubGraph& graph, NodeId id)
+    {
+        closeNode(graph, id);
+        ++graph.expansions;
+        ++stats_.expansions;
+        if (graph.isAnchor())
+        {
+            ++stats_.anchorExpansions;
+            if (anchorExpanded_[id])
+                ++stats_.anchorReopened;
+            anchorExpanded_[id] = 1;
+            if (h(id) < closestH_)
+            {
+                closestH_ = h(id);
+                closest_ = id;
+            }
+        }
+        else
+            ++stats_.connectExpansions;
+        if (expansionCount_[id] < 255)
+            ++expansionCount_[id];
+        if (settings_.logExpansions)
+            expansionLog_.emplace_back(id, graph.id());
+
+        // Copies: adding successors may move the node table's arrays.
+        std::copy(nodes_->values(id), nodes_->values(id) + dimension_, expandValues_.begin());
+        std::copy(nodes_->coords(id), nodes_->coords(id) + dimension_, baseScratch_.begin());
+        const ob::State* state = nodes_->state(id);
+        const bool offLattice = !nodes_->onLattice(id);
+        const bool useShort = rule_ == nullptr || rule_->useShort(state, expandValues_.data());
+
+        if (offLattice)
+        {
+            // An off-lattice node (root, goal) first steps onto its nearest lattice point.
+            const NodeId p = latticeNode(baseScratch_.data());
+            if (valid_[p] && p != id)
+            {
+                ++stats_.motionChecks;
+                if (si_->checkMotion(state, nodes_->state(p)))
+                {
+                    if (lazyIn(graph))
+                        lazy_.setState(id, p, EdgeState::Valid);
+                    relax(graph, id, p, edgeCostOffLattice(id, p));
+                }
+            }
+        }
+        for (std::size_t i = 0; i < primitives_.size(); ++i)
+        {
+            if (primitives_.isShort(i) && !useShort)
+                continue;
+            if (!lattice_.applyDelta(baseScratch_.data(), primitives_.delta(i), coordsScratch_.data()))
+                continue;
+            const NodeId next = latticeNode(coordsScratch_.data());
+            if (!valid_[next] || next == id)
+                continue;
+            if (graph.status(next) == NodeStatus::Closed && !(graph.isAnchor() && settings_.reopenInAnchor))
+                continue;  // nothing could change: no motion check spent
+            if (lazyIn(graph))
+            {
+                // The motion is checked when next is popped (checkParent), if it ever is.
+                if (lazy_.stateEither(id, next) != EdgeState::Invalid)
+                    relax(graph, id, next, offLattice ? edgeCostOffLattice(id, next) : primitives_.cost(i));
+                continue;
+            }
+
+            ++stats_.motionChecks;
+            if (!si_->checkMotion(state, nodes_->state(next)))
+                continue;
+            relax(graph, id, next, offLattice ? edgeCostOffLattice(id, next) : primitives_.cost(i));
+        }
+        if (graph.isAnchor())
+        {
+            // Exact goals: lattice nodes never equal an arbitrary goal state, so connect straight to it.
+            for (NodeId goal : goalNodes_)
+            {
+                if (goal == id || !valid_[goal] || nodes_->onLattice(goal))
+                    continue;
+                if (lattice_.distance(expandValues_.data(), nodes_->values(goal)) > goalConnectDistance_)
+                    continue;
+                ++stats_.motionChecks;
+                if (si_->checkMotion(state, nodes_->state(goal)))
+                {
+                    if (lazyIn(graph))
+                        lazy_.setState(id, goal, EdgeState::Valid);
+                    relax(graph, id, goal, edgeCostOffLattice(id, goal));
+                }
+            }
+        }
+    }
+
+    // ---------------------------------------------------------------- connections and merges
+
+    void MgsSearch::tryToConnect(const SubGraph& graph, NodeId id, std::vector<Connection>& out)
+    {
+        out.clear();
+        const double* values = nodes_->values(id);
+        for (const auto& other : graphs_)
+        {
+            if (other.get() == &graph || !other->active() || !other->tracksFrontier() ||
+                other->frontier().empty())
+                continue;
+            const FrontierIndex::Nearest n = other->frontier().nearest(values, settings_.connectRadius);
+            if (!n.found())
+                continue;
+            if (n.key == id)
+            {
+                out.push_back(Connection{other->id(), id, 0.0});  // the same state is on both frontiers
+                continue;
+            }
+            ++stats_.connectAttempts;
+            ++stats_.motionChecks;
+            if (si_->checkMotion(nodes_->state(id), nodes_->state(n.key)))
+            {
+                if (settings_.lazyEdges)
+                    lazy_.setState(id, n.key, EdgeState::Valid);
+                ++stats_.connections;
+                out.push_back(Connection{other->id(), n.key, connectionCost(id, n.key)});
+            }
+        }
+    }
+
+    std::pair<SubGraph*, SubGraph*> MgsSearch::chooseMergingOrder(SubGraph& a, SubGraph& b)
+    {
+        // The anchor always receives; otherwise the graph whose root looks closer to the start, which is the
+        // one likely to reach the anchor sooner (paper, appendix). Ties: the smaller id receives.
+        if (a.isAnchor())
+            return {&a, &b};
+        if (b.isAnchor())
+            return {&b, &a};
+        const double da = rootStartDistance_[a.id()];
+        const double db = rootStartDistance_[b.id()];
+        if (da < db || (da == db && a.id() < b.id()))
+            return {&a, &b};
+        return {&b, &a};
+    }
+
+    void MgsSearch::addState(SubGraph& receiver, const SubGraph& absorbed, NodeId id, double g, NodeId parent,
+                             double edgeCost)
+    {
+        const NodeStatus status = receiver.status(id);
+        if (receiver.isAnchor())
+        {
+            if (settings_.lazyEdges && parent != INVALID_NODE)
+            {
+                // A merged edge is checked when TryToConnect or an eager connect search made it (validity
+                // taken symmetric, as the merge walk itself does), else the anchor checks it when it pops id.
+                // The offer is the fallback if a cheaper lazy edge fails.
+                if (!settings_.lazyConnect || lazy_.stateEither(parent, id) == EdgeState::Valid)
+                    lazy_.setState(parent, id, EdgeState::Valid);
+                if (status != NodeStatus::Closed || (settings_.reopenInAnchor && g < receiver.g(id)))
+                    lazy_.offer(id, parent, g, edgeCost);
+            }
+            // Into the anchor every state goes to OPEN (closed ones of the absorbed graph are re-expanded).
+            if (status != NodeStatus::Unseen && !(g < receiver.g(id)))
+                return;
+            if (status == NodeStatus::Closed && !settings_.reopenInAnchor)
+                return;
+            receiver.setCost(id, g, parent);
+            anchorEdgeCost_[id] = edgeCost;
+            enqueue(receiver, id);
+            return;
+        }
+        // Connect receiver: closed stays closed, open joins the receiver's OPEN.
+        if (lazyIn(receiver) && parent != INVALID_NODE && status != NodeStatus::Closed)
+            offersOf(receiver).offer(id, parent, g, edgeCost);
+        if (status == NodeStatus::Unseen)
+        {
+            receiver.setCost(id, g, parent);
+            if (absorbed.status(id) == NodeStatus::Closed)
+                closeNode(receiver, id);
+            else
+                enqueue(receiver, id);
+        }
+        else if (status == NodeStatus::Open)
+        {
+            const bool dropped = !std::isfinite(receiver.g(id));
+            if (g < receiver.g(id))
+                receiver.setCost(id, g, parent);
+            if (dropped && lazyIn(receiver) && absorbed.status(id) != NodeStatus::Closed &&
+                !receiver.queued(id))
+                enqueue(receiver, id);  // a failed lazy edge had taken it out of the queue
+            // Expanded by the absorbed graph: its successors arrive with this merge, so expanding it again in
+            // a connect search would be wasted (and break the at-most-twice bound).
+            if (absorbed.status(id) == NodeStatus::Closed && receiver.queued(id))
+                closeNode(receiver, id);
+        }
+    }
+
+    void MgsSearch::merge(SubGraph& receiver, SubGraph& absorbed, NodeId mergePoint)
+    {
+        ++stats_.merges;
+        // BFS from the merge point over the absorbed graph's stored edges (Algorithm 3).
+        const SubGraphAdjacency adjacency(absorbed.edges(), nodes_->size());
+        std::vector<std::uint8_t> visited(nodes_->size(), 0);
+        std::vector<NodeId> queue;
+        queue.reserve(absorbed.members().size());
+        queue.push_back(mergePoint);
+        visited[mergePoint] = 1;
+        for (std::size_t head = 0; head < queue.size(); ++head)
+        {
+            // Every state handed on costs a key (a nearest-frontier query): look at the clock now and then.
+            if (head % MERGE_CLOCK_INTERVAL == MERGE_CLOCK_INTERVAL - 1 && ptc_ != nullptr && (*ptc_)())
+            {
+                interrupted_ = true;
+                return;
+            }
+            const NodeId s = queue[head];
+            if (settings_.lazyEdges)
+            {
+                if (receiver.isAnchor())
+                {
+                    // Hand on only a g reached through checked edges (a failing lazy edge could raise it). A
+                    // frontier state of the absorbed graph has no successors to hand on: the anchor checks it
+                    // when it pops it; an expanded one is checked now.
+                    const NodeId p = receiver.parent(s);
+                    const bool checked = p == INVALID_NODE ? std::isfinite(receiver.g(s))
+                                                           : lazy_.stateEither(p, s) == EdgeState::Valid;
+                    if (!checked && absorbed.status(s) != NodeStatus::Closed && s != mergePoint)
+                        continue;
+                    const std::size_t failedBefore = stats_.lazyInvalid;
+                    if (!checked && !settle(receiver, s))
+                    {
+                        // Reached through a failing edge only: another state may still reach it validly.
+                        if (stats_.lazyInvalid > failedBefore)
+                            visited[s] = 0;
+                        continue;
+                    }
+                }
+                else if (!std::isfinite(receiver.g(s)))
+                    continue;
+            }
+            const double gs = receiver.g(s);
+            // With lazy connect searches, checked edges first: the walk then follows them where it can.
+            const bool checkedFirst = settings_.lazyEdges && settings_.lazyConnect;
+            for (int pass = checkedFirst ? 0 : 1; pass < 2; ++pass)
+                for (const auto* n = adjacency.begin(s); n != adjacency.end(s); ++n)
+                {
+                    if (visited[n->node])
+                        continue;
+                    if (settings_.lazyEdges)
+                    {
+                        const EdgeState known = lazy_.stateEither(s, n->node);
+                        if (known == EdgeState::Invalid || (pass == 0 && known != EdgeState::Valid))
+                            continue;
+                    }
+                    visited[n->node] = 1;
+                    addState(receiver, absorbed, n->node, gs + n->cost, s, n->cost);
+                    queue.push_back(n->node);
+                }
+        }
+        if (!receiver.isAnchor())
+            receiver.edges().append(absorbed.edges());
+        for (NodeId id : absorbed.members())
+            closedIn_[id] &= ~bit(absorbed.id());
+        retiredFrontierSeconds_ += absorbed.frontierSeconds;
+        absorbed.frontierSeconds = 0.0;
+        absorbed.deactivate();
+        updateFrontierTracking();
+    }
+
+    void MgsSearch::updateFrontierTracking()
+    {
+        // Frontiers only serve the other sub-graphs: with the anchor alone they are not kept.
+        const bool track = activeSubgraphs() > 1;
+        for (auto& g : graphs_)
+            if (g->active())
+                g->setTracksFrontier(track, nodes_->size() > 0 ? nodes_->values(0) : nullptr, dimension_);
+    }
+
+    std::size_t MgsSearch::activeSubgraphs() const
+    {
+        std::size_t n = 0;
+        for (const auto& g : graphs_)
+            n += g->active() ? 1 : 0;
+        return n;
+    }
+
+    // ---------------------------------------------------------------- main loop
+
+    void MgsSearch::step(SubGraph& graph, NodeId id)
+    {
+        double b0 = bookkeepingClock();
+        auto t0 = Clock::now();
+        tryToConnect(graph, id, connections_);
+        double spent = secondsSince(t0);
+        double kept = bookkeepingClock() - b0;
+        stats_.timeConnect += spent - kept;
+        stats_.timeBookkeeping += kept;
+
+        SubGraph* holder = &graph;
+        for (const Connection& c : connections_)
+        {
+            SubGraph& other = *graphs_[c.graph];
+            // Earlier merges of this step may have absorbed the target or moved its state elsewhere.
+            if (!other.active() || &other == holder || !other.contains(c.node))
+                continue;
+            // A lazy connect search's frontier state may hang on an unchecked edge: check its way into that
+            // graph first, or the merge walk would reach the graph's body through an edge that may fail.
+            if (c.node != id && !other.isAnchor() && lazyIn(other) && !settle(other, c.node))
+                continue;
+            b0 = bookkeepingClock();
+            t0 = Clock::now();
+            auto [receiver, absorbed] = chooseMergingOrder(*holder, other);
+            NodeId mergePoint = id;
+            if (c.node != id)
+            {
+                // GetConnectingPath + AddVerticesAndEdges: the straight edge joins the absorbed side's end to
+                // the receiver, which then walks the absorbed graph from there.
+                const NodeId inReceiver = receiver == holder ? id : c.node;
+                mergePoint = receiver == holder ? c.node : id;
+                if (settings_.lazyEdges && receiver->isAnchor() && !settle(*receiver, inReceiver))
+                    continue;  // its lazy edges failed and nothing else reaches it: no merge through it
+                if (settings_.lazyEdges && !std::isfinite(receiver->g(inReceiver)))
+                    continue;
+                addState(*receiver, *absorbed, mergePoint, receiver->g(inReceiver) + c.cost, inReceiver,
+                         c.cost);
+                if (!receiver->isAnchor())
+                    receiver->edges().add(inReceiver, mergePoint, c.cost);
+            }
+            merge(*receiver, *absorbed, mergePoint);
+            if (interrupted_)
+                return;
+            holder = receiver;
+            spent = secondsSince(t0);
+            kept = bookkeepingClock() - b0;
+            stats_.timeMerge += spent - kept;
+            stats_.timeBookkeeping += kept;
+        }
+        if (holder != &graph || graph.queued(id))
+            return;  // absorbed (id lives on in the receiver) or requeued by a merge with a smaller g
+
+        t0 = Clock::now();
+        const std::uint64_t elsewhere = closedIn_[id] & ~bit(graph.id());
+        stats_.timeBookkeeping += secondsSince(t0);
+        if (elsewhere != 0)
+        {
+            // Already expanded by another sub-graph: merge through this state instead of expanding it.
+            b0 = bookkeepingClock();
+            t0 = Clock::now();
+            unsigned int k = 0;
+            while ((elsewhere & bit(k)) == 0)
+                ++k;
+            auto [receiver, absorbed] = chooseMergingOrder(graph, *graphs_[k]);
+            merge(*receiver, *absorbed, id);
+            if (interrupted_)
+                return;
+            if (receiver == &graph && !graph.queued(id))
+                closeNode(graph, id);
+            spent = secondsSince(t0);
+            kept = bookkeepingClock() - b0;
+            stats_.timeMerge += spent - kept;
+            stats_.timeBookkeeping += kept;
+            return;
+        }
+        b0 = bookkeepingClock();
+        t0 = Clock::now();
+        expand(graph, id);
+        spent = secondsSince(t0);
+        kept = bookkeepingClock() - b0;
+        stats_.timeExpand += spent - kept;
+        stats_.timeBookkeeping += kept;
+    }
+
+    bool MgsSearch::goalSatisfied(NodeId id) const
+    {
+        if (std::find(goalNodes_.begin(), goalNodes_.end(), id) != goalNodes_.end())
+            return true;
+        return goal_ != nullptr && goal_->isSatisfied(nodes_->state(id));
+    }
+
+    MgsOutcome MgsSearch::run(const ob::PlannerTerminationCondition& ptc)
+    {
+        if (solved())
+            return MgsOutcome::Solved;
+        if (interrupted_)
+            return MgsOutcome::Timeout;
+        ptc_ = &ptc;
+        const MgsOutcome outcome = search(ptc);
+        ptc_ = nullptr;
+        return outcome;
+    }
+
+    MgsOutcome MgsSearch::search(const ob::PlannerTerminationCondition& ptc)
+    {
+        SubGraph& anchor = *graphs_.front();
+        while (true)
+        {
+            if (ptc || interrupted_)
+                return MgsOutcome::Timeout;
+            if (anchor.queueEmpty())
+                return MgsOutcome::Exhausted;
+            if (settings_.nodeCap > 0 && nodes_->size() >= settings_.nodeCap)
+                return MgsOutcome::NodeCap;
+
+            // Phase 1: one anchor expansion (FOCAL keeps exactly {f <= eps * f_min}).
+            const NodeId a = anchor.pop();
+            if (settings_.lazyEdges && !checkParent(anchor, a))
+                continue;
+            if (goalSatisfied(a))
+            {
+                if (settings_.lazyEdges && !verifyAnchorPath(anchor, a))
+                    continue;
+                anchor.close(a);
+                solutionGoal_ = a;
+                return MgsOutcome::Solved;
+            }
+            step(anchor, a);
+
+            // Phase 2: one expansion per connect search, in id order.
+            for (std::size_t i = 1; i < graphs_.size(); ++i)
+            {
+                SubGraph& g = *graphs_[i];
+                if (!g.active() || g.queueEmpty())
+                    continue;
+                if (ptc || interrupted_)
+                    return MgsOutcome::Timeout;
+                const double b0 = bookkeepingClock();
+                const auto t0 = Clock::now();
+                const NodeId c = popConnect(g);
+                const double spent = secondsSince(t0);
+                const double kept = bookkeepingClock() - b0;
+                stats_.timeExpand += spent - kept;
+                stats_.timeBookkeeping += kept;
+                if (lazyIn(g) && !checkParent(g, c))
+                    continue;
+                step(g, c);
+            }
+        }
+    }
+
+    // ---------------------------------------------------------------- lazy edges (anchor)
+
+    void MgsSearch::reparent(SubGraph& graph, NodeId id)
+    {
+        LazyEdges::Offer offer;
+        if (offersOf(graph).best(id, offer, lazy_, true))
+        {
+            graph.setCost(id, offer.g, offer.from);
+            if (graph.isAnchor())
+                anchorEdgeCost_[id] = offer.cost;
+            enqueue(graph, id);
+            return;
+        }
+        // No offer left: out of the queue until an expansion or a merge reaches it again.
+        graph.setCost(id, std::numeric_limits<double>::infinity(), INVALID_NODE);
+        graph.dequeue(id);
+    }
+
+    bool MgsSearch::checkParent(SubGraph& graph, NodeId id)
+    {
+        const NodeId p = graph.parent(id);
+        if (p == INVALID_NODE)
+            return std::isfinite(graph.g(id));
+        const EdgeState known = lazy_.stateEither(p, id);
+        if (known == EdgeState::Valid)
+            return true;
+        bool valid = false;
+        if (known != EdgeState::Invalid)
+        {
+            ++stats_.motionChecks;
+            valid = si_->checkMotion(nodes_->state(p), nodes_->state(id));
+        }
+        if (valid)
+        {
+            lazy_.setState(p, id, EdgeState::Valid);
+            return true;
+        }
+        lazy_.setState(p, id, EdgeState::Invalid);
+        ++stats_.lazyInvalid;
+        reparent(graph, id);
+        return false;
+    }
+
+    bool MgsSearch::settle(SubGraph& graph, NodeId id)
+    {
+        // Each failure marks one offer's edge invalid, so this ends.
+        while (!checkParent(graph, id))
+            if (graph.parent(id) == INVALID_NODE)
+                return false;
+        return true;
+    }
+
+    bool MgsSearch::verifyAnchorPath(SubGraph& anchor, NodeId goal)
+    {
+        const std::vector<NodeId> path = reconstructPath(anchor.records(), goal);
+        for (std::size_t i = 1; i < path.size(); ++i)
+        {
+            if (checkParent(anchor, path[i]))
+                continue;
+            if (path[i] != goal && anchor.contains(goal))
+                enqueue(anchor, goal);  // popped: back to OPEN, its path is repaired first
+            return false;
+        }
+        return true;
+    }
+
+    std::vector<NodeId> MgsSearch::solutionPath() const
+    {
+        if (!solved())
+            return {};
+        return reconstructPath(graphs_.front()->records(), solutionGoal_);
+    }
+
+    double MgsSearch::solutionCost() const
+    {
+        double cost = 0.0;
+        const std::vector<NodeId> path = solutionPath();
+        for (std::size_t i = 1; i < path.size(); ++i)
+            cost += anchorEdgeCost_[path[i]];
+        return cost;
+    }
+
+    const MgsStats& MgsSearch::stats() const
+    {
+        return stats_;
+    }
+}  // namespace ompl_mgs

@@ -1,0 +1,76 @@
+#include <ompl_mgs/setup/RobotPlannerSetup.h>
+
+#include <ompl_mgs/InputError.h>
+#include <ompl_mgs/planners/LatticePlannerBase.h>
+#include <ompl_mgs/planners/MGS.h>
+#include <ompl_mgs/roots/ObstacleVoxelizer.h>
+#include <ompl_mgs/roots/TaskSpaceHeuristics.h>
+#include <ompl_mgs/roots/WorkspaceRootSelector.h>
+#include <ompl_mgs/scene/PoseGoal.h>
+
+namespace ompl_mgs
+{
+    namespace
+    {
+
+        /// The part of the workspace worth a grid: the obstacles within reach, the start and the goal
+        /// end-effector positions, all grown by a margin for detours, clipped to the reach box. Cells away from
+        /// every obstacle never hold an attractor (the BFS wavefront only branches at obstacles), so the grid need
+        /// not cover the whole reach sphere: on a Panda shelf scene this is about a tenth of its cells, which is
+        /// what makes the paper's 2 cm voxels affordable.
+        Eigen::AlignedBox3d taskBounds(const ProblemContext& context, const EndEffectorPositionProvider& ee,
+                                       const std::vector<WorkspaceObstacle>& obstacles, const std::string& tip)
+        {
+            constexpr double margin = 0.3;
+            const double reach = context.robot->reachRadius(tip);
+            const Eigen::AlignedBox3d reachBox(Eigen::Vector3d::Constant(-reach), Eigen::Vector3d::Constant(reach));
+            Eigen::AlignedBox3d box;  // empty
+            for (const WorkspaceObstacle& obstacle : obstacles)
+            {
+                const Eigen::AlignedBox3d clipped = worldAabb(obstacle).intersection(reachBox);
+                if (!clipped.isEmpty())
+                    box.extend(clipped);
+            }
+            box.extend(ee(context.start.get()));
+            for (const auto& goal : context.jointGoals)
+                box.extend(ee(goal.get()));
+            for (std::size_t i : context.poseGoalIndices)
+                box.extend(PoseGoal::regionFromConstraints(context.request.goals[i], *context.robot,
+                                                           context.startPositions,
+                                                           context.requestFile + ": goal_constraints")
+                               .regionPose.translation());
+            box.min().array() -= margin;
+            box.max().array() += margin;
+            return box.intersection(reachBox);
+        }
+    }  // namespace
+
+    bool configurePlannerForRobot(ompl::base::Planner& planner, const ProblemContext& context,
+                                  const RobotPlannerOptions& options)
+    {
+        auto* lattice = dynamic_cast<LatticePlannerBase*>(&planner);
+        if (lattice == nullptr)
+            return false;
+        const std::string& tip = options.endEffectorLink.empty() ? context.group.tipLink : options.endEffectorLink;
+        if (context.robot->linkIndex(tip) < 0)
+            throw InputError("end-effector link", "unknown link '" + tip + "' in robot '" + context.robot->name() + "'");
+
+        GroupStateMapping mapping(context.robot, context.group, context.startPositions);
+        // One provider per planner: it keeps FK scratch buffers (not shareable between threads).
+        const auto ee =
+            std::make_shared<EndEffectorPositionProvider>(context.robot, context.group, mapping, context.space, tip);
+        lattice->setTaskSpaceProvider(ee);
+
+        auto* mgs = dynamic_cast<MGS*>(&planner);
+        if (mgs != nullptr && options.workspaceRoots)
+        {
+            WorkspaceRootSettings settings;
+            settings.voxelSize = options.voxelSize > 0.0 ? options.voxelSize : DEFAULT_WORKSPACE_VOXEL_SIZE;
+            std::vector<WorkspaceObstacle> obstacles = workspaceObstacles(*context.world);
+            settings.bounds = taskBounds(context, *ee, obstacles, tip);
+            mgs->setRootSelector(std::make_shared<WorkspaceRootSelector>(context.robot, context.group, mapping,
+                                                                         std::move(obstacles), settings, tip));
+        }
+        return true;
+    }
+}  // namespace ompl_mgs
