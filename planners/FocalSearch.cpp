@@ -1,16 +1,45 @@
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/planners/FocalSearch.h>
+#include <ompl_mgs/search/FocalHeuristic.h>
+#include <ompl_mgs/search/FocalQueue.h>
+#include <ompl_mgs/search/QueryHeuristics.h>
+#include <ompl_mgs/search/SearchQueue.h>
 
 #include <cmath>
 
 namespace ompl_mgs
 {
-    FocalSearch::FocalSearch(const ompl::base::SpaceInformationPtr& si)
-        : LatticePlannerBase(si, "FocalSearch")
+    namespace
+    {
+        /// OPEN by f = g + h, FOCAL = {f <= epsilon f_min} by h-hat.
+        class FocalPolicy : public SearchQueue
+        {
+          public:
+            FocalPolicy(QueryHeuristics& heuristics, double epsilon)
+                : heuristics_(heuristics), queue_(epsilon)
+            {
+            }
+            void push(NodeId id, double g) override
+            {
+                queue_.push(id, g + heuristics_.h(id), heuristics_.hFocal(id));
+            }
+            bool empty() const override { return queue_.empty(); }
+            NodeId pop() override { return queue_.pop(); }
+            void clear() override { queue_.clear(); }
+
+          private:
+            QueryHeuristics& heuristics_;
+            FocalQueue queue_;
+        };
+    }  // namespace
+
+    FocalSearch::FocalSearch(const ompl::base::SpaceInformationPtr& si) : BestFirstPlanner(si, "FocalSearch")
     {
         setReopen(true);
         declareParam<double>("epsilon", this, &FocalSearch::setEpsilon, &FocalSearch::getEpsilon,
                              "1.:0.1:1000.");
+        declareParam<std::string>("focal_heuristic", this, &FocalSearch::setFocalHeuristic,
+                                  &FocalSearch::getFocalHeuristic);
     }
 
     void FocalSearch::setEpsilon(double epsilon)
@@ -18,12 +47,19 @@ namespace ompl_mgs
         if (!(epsilon >= 1.0) || !std::isfinite(epsilon))
             throw InputError(getName() + ": epsilon",
                              "must be finite and >= 1, got " + std::to_string(epsilon));
-        queue_.setEpsilon(epsilon);
+        epsilon_ = epsilon;
         invalidate();
     }
 
-    void FocalSearch::pushOpen(NodeId id)
+    void FocalSearch::setFocalHeuristic(const std::string& name)
     {
-        queue_.push(id, records_.g(id) + heuristic(id), focalHeuristic(id));
+        checkFocalHeuristicName(name, getName() + ": focal_heuristic");
+        focalHeuristic_ = name;
+        invalidate();
+    }
+
+    std::unique_ptr<SearchQueue> FocalSearch::makeQueue(QueryHeuristics& heuristics) const
+    {
+        return std::make_unique<FocalPolicy>(heuristics, epsilon_);
     }
 }  // namespace ompl_mgs

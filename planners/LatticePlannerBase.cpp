@@ -4,6 +4,9 @@
 #include <ompl/util/Console.h>
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/planners/LatticePlannerBase.h>
+#include <ompl_mgs/search/BestFirstSearch.h>
+#include <ompl_mgs/search/LatticeGraph.h>
+#include <ompl_mgs/search/QueryHeuristics.h>
 
 #include <algorithm>
 #include <cctype>
@@ -77,6 +80,8 @@ namespace ompl_mgs
                                   &LatticePlannerBase::getEdgeCost);
         declareParam<unsigned int>("max_nodes", this, &LatticePlannerBase::setMaxNodes,
                                    &LatticePlannerBase::getMaxNodes, "1:1:1000000000");
+        declareParam<unsigned int>("max_expansions", this, &LatticePlannerBase::setMaxExpansions,
+                                   &LatticePlannerBase::getMaxExpansions, "0:1:1000000000");
         declareParam<double>("goal_threshold", this, &LatticePlannerBase::setGoalThreshold,
                              &LatticePlannerBase::getGoalThreshold, "-1.:0.01:100.");
         declareParam<std::string>("heuristic", this, &LatticePlannerBase::setHeuristicName,
@@ -84,16 +89,9 @@ namespace ompl_mgs
         declareParam<bool>("reopen", this, &LatticePlannerBase::setReopen, &LatticePlannerBase::getReopen);
         declareParam<bool>("lazy_edges", this, &LatticePlannerBase::setLazyEdges,
                            &LatticePlannerBase::getLazyEdges);
-        addPlannerProgressProperty("expansions INTEGER",
-                                   [this] { return std::to_string(expansions_.load()); });
     }
 
     LatticePlannerBase::~LatticePlannerBase() = default;
-
-    void LatticePlannerBase::invalidate()
-    {
-        configured_ = false;
-    }
 
     void LatticePlannerBase::setResolution(const std::string& resolution)
     {
@@ -137,6 +135,12 @@ namespace ompl_mgs
         if (maxNodes < 1)
             throw InputError(getName() + ": max_nodes", "must be >= 1");
         maxNodes_ = maxNodes;
+        invalidate();
+    }
+
+    void LatticePlannerBase::setMaxExpansions(unsigned int maxExpansions)
+    {
+        maxExpansions_ = maxExpansions;
         invalidate();
     }
 
@@ -219,45 +223,30 @@ namespace ompl_mgs
             adaptiveThreshold_ >= 0.0 ? adaptiveThreshold_ : (taskSpace_ ? 0.1 : 3.0 * set.longestLength());
         options.goalThreshold = goalThreshold_ >= 0.0 ? goalThreshold_ : 2.0 * set.longestLength();
         options.maxNodes = maxNodes_;
+        heuristics_.reset();
         graph_ = std::make_unique<LatticeGraph>(std::move(lattice), std::move(set), std::move(options));
-        records_.clear();
-        clearOpen();
-        lazy_.clear();
-        lazyInvalid_ = 0;
-        searchStarted_ = false;
-        solutionNode_ = INVALID_NODE;
-        expansions_ = 0;
+        queryStarted_ = false;
         configured_ = true;
     }
 
     void LatticePlannerBase::clear()
     {
         ob::Planner::clear();
-        records_.clear();
-        clearOpen();
-        lazy_.clear();
-        lazyInvalid_ = 0;
-        hCache_.clear();
-        focalCache_.clear();
-        heuristic_.reset();
-        focalHeuristic_.reset();
-        searchStarted_ = false;
-        solutionNode_ = INVALID_NODE;
-        startNode_ = INVALID_NODE;
-        expansions_ = 0;
+        heuristics_.reset();
+        queryStarted_ = false;
         if (graph_)
-        {
-            // A fresh graph frees every node and resets the counters; the lattice settings stay.
-            configured_ = false;
-            configure();
-        }
+            configure();  // a fresh graph frees every node and resets the counters; the settings stay
     }
 
-    bool LatticePlannerBase::beginSearch(const ob::PlannerTerminationCondition& ptc,
-                                         ob::PlannerStatus& status)
+    bool LatticePlannerBase::beginQuery(const ob::PlannerTerminationCondition& ptc,
+                                        const std::string& focalHeuristic, ob::PlannerStatus& status)
     {
+        if (!configured_ || !graph_)
+            configure();
+        queryStarted_ = false;
+        heuristics_.reset();
         pis_.restart();
-        searchProblem_ = pdef_;
+        queryProblem_ = pdef_;
         const ob::State* start = pis_.nextStart();
         if (start == nullptr)
         {
@@ -265,15 +254,7 @@ namespace ompl_mgs
             status = ob::PlannerStatus::INVALID_START;
             return false;
         }
-        startNode_ = graph_->reset(start);
-        records_.clear();
-        clearOpen();
-        lazy_.clear();
-        lazyInvalid_ = 0;
-        hCache_.clear();
-        focalCache_.clear();
-        expansions_ = 0;
-        solutionNode_ = INVALID_NODE;
+        graph_->reset(start);
 
         ob::Goal* goal = pdef_->getGoal().get();
         goalRegion_ = dynamic_cast<const ob::GoalRegion*>(goal);
@@ -308,294 +289,75 @@ namespace ompl_mgs
             status = ob::PlannerStatus::INVALID_GOAL;
             return false;
         }
-
-        const double scale = graph_->primitives().costPerLength();
-        std::unique_ptr<Heuristic> joint;
-        if (!graph_->goalNodes().empty())
-        {
-            auto h = std::make_unique<JointDistanceHeuristic>(graph_->lattice(), scale);
-            for (NodeId g : graph_->goalNodes())
-                h->addGoal(graph_->nodes().values(g));
-            joint = std::move(h);
-        }
-        else
-            joint = std::make_unique<GoalDistanceHeuristic>(goalRegion_, scale);
-        std::unique_ptr<Heuristic> task;
-        if (taskSpace_ && !graph_->goalNodes().empty())
-        {
-            auto h = std::make_unique<TaskSpaceHeuristic>(taskSpace_, 1.0);
-            for (NodeId g : graph_->goalNodes())
-                h->addGoal(graph_->nodes().state(g));
-            task = std::move(h);
-        }
-        if (heuristicName_ == "user")
-            heuristic_ = std::make_unique<FunctionHeuristic>(userHeuristic_);
-        else if (heuristicName_ == "task" && task)
-        {
-            heuristic_ = std::move(task);
-            task.reset();
-        }
-        else
-            heuristic_ = std::move(joint);
-        focalHeuristic_ = std::move(task);  // null: the focal key falls back to the heuristic
-
-        records_.ensure(graph_->nodes().size());
-        records_.reach(startNode_, 0.0, INVALID_NODE);
-        pushOpen(startNode_);
-        searchStarted_ = true;
+        HeuristicChoice choice;
+        choice.admissible = heuristicName_;
+        choice.user = userHeuristic_;
+        choice.focal = focalHeuristic;
+        choice.taskSpace = taskSpace_;
+        heuristics_ = std::make_unique<QueryHeuristics>(*graph_, choice, goalRegion_, exactGoalsOnly_);
+        queryStarted_ = true;
         return true;
     }
 
-    double LatticePlannerBase::heuristic(NodeId id)
-    {
-        if (id >= hCache_.size())
-            hCache_.resize(std::max<std::size_t>(graph_->nodes().size(), std::size_t(id) + 1),
-                           std::numeric_limits<double>::quiet_NaN());
-        double& h = hCache_[id];
-        if (std::isnan(h))
-            h = heuristic_->estimate(graph_->nodes().state(id), graph_->nodes().values(id));
-        return h;
-    }
-
-    double LatticePlannerBase::focalHeuristic(NodeId id)
-    {
-        if (!focalHeuristic_)
-            return heuristic(id);
-        if (id >= focalCache_.size())
-            focalCache_.resize(std::max<std::size_t>(graph_->nodes().size(), std::size_t(id) + 1),
-                               std::numeric_limits<double>::quiet_NaN());
-        double& h = focalCache_[id];
-        if (std::isnan(h))
-            h = focalHeuristic_->estimate(graph_->nodes().state(id), graph_->nodes().values(id));
-        return h;
-    }
-
-    bool LatticePlannerBase::isGoal(NodeId id) const
-    {
-        if (graph_->isGoalNode(id))
-            return true;
-        return !exactGoalsOnly_ && goalRegion_->isSatisfied(graph_->nodes().state(id));
-    }
-
-    void LatticePlannerBase::publishSolution(NodeId id)
+    void LatticePlannerBase::publishPath(const std::vector<NodeId>& nodes)
     {
         auto path = std::make_shared<og::PathGeometric>(si_);
-        for (NodeId n : reconstructPath(records_, id))
+        for (NodeId n : nodes)
             path->append(graph_->nodes().state(n));
         pdef_->addSolutionPath(path, false, 0.0, getName());
     }
 
-    ob::PlannerStatus LatticePlannerBase::solve(const ob::PlannerTerminationCondition& ptc)
+    ob::PlannerStatus LatticePlannerBase::unsolvedStatus(SearchOutcome outcome,
+                                                         std::uint64_t expansions) const
     {
-        checkValidity();
-        if (!configured_ || !graph_)
-            configure();
-        if (searchStarted_ && searchProblem_ != pdef_)
-            searchStarted_ = false;
-        if (!searchStarted_)
+        const auto n = static_cast<unsigned long long>(expansions);
+        switch (outcome)
         {
-            ob::PlannerStatus status;
-            if (!beginSearch(ptc, status))
-                return status;
-        }
-        if (solutionNode_ != INVALID_NODE)
-        {
-            publishSolution(solutionNode_);
-            return ob::PlannerStatus::EXACT_SOLUTION;
-        }
-
-        while (!ptc())
-        {
-            if (openEmpty())
-            {
+            case SearchOutcome::Exhausted:
                 OMPL_INFORM(
                     "%s: the lattice is exhausted after %llu expansions: no solution exists on this "
                     "lattice (resolution, primitives)",
-                    getName().c_str(), static_cast<unsigned long long>(expansions_.load()));
+                    getName().c_str(), n);
 #if OMPL_VERSION_VALUE >= 1006000
                 return ob::PlannerStatus::INFEASIBLE;
 #else
                 return ob::PlannerStatus::ABORT;
 #endif
-            }
-            const NodeId u = popBest();
-            if (lazyEdges_ && !checkParentEdge(u))
-                continue;
-            records_.setStatus(u, NodeStatus::Closed);
-            if (isGoal(u))
-            {
-                if (lazyEdges_ && !verifyPath(u))
-                    continue;
-                solutionNode_ = u;
-                OMPL_INFORM("%s: solution of cost %g after %llu expansions, %zu nodes", getName().c_str(),
-                            records_.g(u), static_cast<unsigned long long>(expansions_.load()),
-                            graph_->nodes().size());
-                publishSolution(u);
-                return ob::PlannerStatus::EXACT_SOLUTION;
-            }
-            bool interrupted = false;
-            if (lazyEdges_)
-                expandLazy(u, ptc, interrupted);
-            else
-            {
-                const double gu = records_.g(u);
-                const bool reopen = reopen_;
-                auto wants = [&](NodeId v, double cost)
-                {
-                    if (v == INVALID_NODE)
-                        return true;
-                    if (!(gu + cost < records_.g(v)))
-                        return false;
-                    return reopen || records_.status(v) != NodeStatus::Closed;
-                };
-                auto take = [&](NodeId v, double cost)
-                {
-                    records_.ensure(std::size_t(v) + 1);
-                    records_.reach(v, gu + cost, u);
-                    pushOpen(v);
-                };
-                if (!graph_->expand(u, ptc, wants, take))
-                {
-                    // Interrupted: u goes back to OPEN so the next solve() generates its remaining edges.
-                    records_.setStatus(u, NodeStatus::Open);
-                    pushOpen(u);
-                    interrupted = true;
-                }
-            }
-            if (interrupted)
-                break;
-            ++expansions_;
-            if (graph_->capReached())
-            {
+            case SearchOutcome::NodeCap:
                 OMPL_WARN("%s: node cap reached (max_nodes = %u); stopping without a solution",
                           getName().c_str(), maxNodes_);
                 return ob::PlannerStatus::ABORT;
-            }
+            case SearchOutcome::ExpansionBudget:
+                OMPL_INFORM("%s: expansion budget used (max_expansions = %u); stopping without a solution",
+                            getName().c_str(), maxExpansions_);
+                return ob::PlannerStatus::ABORT;
+            case SearchOutcome::Solved:
+            case SearchOutcome::Timeout:
+                break;
         }
         return ob::PlannerStatus::TIMEOUT;
     }
 
-    bool LatticePlannerBase::checkParentEdge(NodeId u)
+    std::uint64_t LatticePlannerBase::generated() const
     {
-        // A node dropped by a failed edge (no other offer) may still sit in OPEN with an infinite key.
-        if (!std::isfinite(records_.g(u)))
-            return false;
-        const NodeId p = records_.parent(u);
-        if (p == INVALID_NODE || lazy_.valid(p, u))
-            return true;
-        if (graph_->checkMotion(graph_->nodes().state(p), graph_->nodes().state(u)))
-        {
-            lazy_.setState(p, u, EdgeState::Valid);
-            return true;
-        }
-        lazy_.setState(p, u, EdgeState::Invalid);
-        ++lazyInvalid_;
-        reparent(u);
-        return false;
+        return graph_ ? graph_->generated() : 0;
     }
 
-    void LatticePlannerBase::reparent(NodeId u)
+    std::uint64_t LatticePlannerBase::stateChecks() const
     {
-        // The best remaining offer, its edge unchecked until u is popped again; none: u waits, out of OPEN in
-        // effect (infinite g), until an expansion offers it again.
-        LazyEdges::Offer offer;
-        records_.setStatus(u, NodeStatus::Open);
-        if (lazy_.best(u, offer))
-        {
-            records_.setG(u, offer.g);
-            records_.setParent(u, offer.from);
-            pushOpen(u);
-            return;
-        }
-        records_.setG(u, std::numeric_limits<double>::infinity());
-        records_.setParent(u, INVALID_NODE);
+        return graph_ ? graph_->stateChecks() : 0;
     }
 
-    bool LatticePlannerBase::verifyPath(NodeId goal)
+    std::uint64_t LatticePlannerBase::motionChecks() const
     {
-        const std::vector<NodeId> path = reconstructPath(records_, goal);
-        for (std::size_t i = 1; i < path.size(); ++i)
-        {
-            const NodeId a = path[i - 1];
-            const NodeId b = path[i];
-            if (lazy_.valid(a, b))
-                continue;
-            if (graph_->checkMotion(graph_->nodes().state(a), graph_->nodes().state(b)))
-            {
-                lazy_.setState(a, b, EdgeState::Valid);
-                continue;
-            }
-            lazy_.setState(a, b, EdgeState::Invalid);
-            ++lazyInvalid_;
-            reparent(b);
-            if (b != goal)
-            {
-                records_.setStatus(goal, NodeStatus::Open);
-                pushOpen(goal);
-            }
-            return false;
-        }
-        return true;
+        return graph_ ? graph_->motionChecks() : 0;
     }
 
-    void LatticePlannerBase::expandLazy(NodeId u, const ob::PlannerTerminationCondition& ptc,
-                                        bool& interrupted)
+    void LatticePlannerBase::addGraphProperties(ob::PlannerData& data) const
     {
-        const double gu = records_.g(u);
-        const bool reopen = reopen_;
-        auto offer = [&](NodeId v, double cost)
-        {
-            if (lazy_.invalid(u, v))
-                return;
-            records_.ensure(std::size_t(v) + 1);
-            const NodeStatus status = records_.status(v);
-            const double g = gu + cost;
-            const bool improves = g < records_.g(v);
-            if (status == NodeStatus::Closed && (!reopen || !improves))
-                return;  // a closed node never needs this offer (its own parent edge was checked)
-            lazy_.offer(v, u, g, cost);
-            if (improves)
-            {
-                records_.reach(v, g, u);
-                pushOpen(v);
-            }
-        };
-        interrupted = !graph_->expandLazy(u, ptc, offer);
-        if (interrupted)
-        {
-            // u goes back to OPEN so that the next solve() generates its remaining edges.
-            records_.setStatus(u, NodeStatus::Open);
-            pushOpen(u);
-        }
-    }
-
-    void LatticePlannerBase::getPlannerData(ob::PlannerData& data) const
-    {
-        ob::Planner::getPlannerData(data);
-        data.properties["expansions INTEGER"] = std::to_string(expansions_.load());
-        data.properties["generated INTEGER"] = std::to_string(generated());
-        data.properties["collision_checks INTEGER"] = std::to_string(motionChecks());
-        data.properties["motion_checks INTEGER"] = std::to_string(motionChecks());
-        data.properties["state_checks INTEGER"] = std::to_string(graph_ ? graph_->stateChecks() : 0);
-        data.properties["lazy_invalid_edges INTEGER"] = std::to_string(lazyInvalid_);
-        data.properties["nodes INTEGER"] = std::to_string(graph_ ? graph_->nodes().size() : 0);
-        if (!graph_ || !searchStarted_)
-            return;
-        const NodeTable& nodes = graph_->nodes();
-        data.addStartVertex(ob::PlannerDataVertex(nodes.state(startNode_)));
-        for (NodeId g : graph_->goalNodes())
-            if (records_.status(g) != NodeStatus::Unseen)
-                data.addGoalVertex(ob::PlannerDataVertex(nodes.state(g)));
-        for (NodeId id = 0; id < records_.size(); ++id)
-        {
-            if (records_.status(id) == NodeStatus::Unseen)
-                continue;
-            const NodeId p = records_.parent(id);
-            if (p == INVALID_NODE)
-                data.addVertex(ob::PlannerDataVertex(nodes.state(id)));
-            else
-                data.addEdge(ob::PlannerDataVertex(nodes.state(p)), ob::PlannerDataVertex(nodes.state(id)),
-                             ob::PlannerDataEdge(), ob::Cost(records_.g(id) - records_.g(p)));
-        }
+        auto& p = data.properties;
+        p["nodes INTEGER"] = std::to_string(graph_ ? graph_->nodes().size() : 0);
+        p["state_checks INTEGER"] = std::to_string(graph_ ? graph_->stateChecks() : 0);
+        p["motion_checks INTEGER"] = std::to_string(graph_ ? graph_->motionChecks() : 0);
     }
 }  // namespace ompl_mgs

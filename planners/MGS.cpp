@@ -3,11 +3,14 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
 #include <ompl_mgs/InputError.h>
+#include <ompl_mgs/mgs/MgsSearch.h>
 #include <ompl_mgs/planners/MGS.h>
 #include <ompl_mgs/roots/FixedRootSelector.h>
 #include <ompl_mgs/roots/GoalRootSelector.h>
 #include <ompl_mgs/roots/NoRootSelector.h>
-#include <ompl_mgs/mgs/FocalHeuristic.h>
+#include <ompl_mgs/search/FocalHeuristic.h>
+#include <ompl_mgs/search/LatticeGraph.h>
+#include <ompl_mgs/search/QueryHeuristics.h>
 
 #include <algorithm>
 #include <chrono>
@@ -76,6 +79,8 @@ namespace ompl_mgs
         declareParam<bool>("lazy_connect", this, &MGS::setLazyConnect, &MGS::getLazyConnect);
         declareParam<unsigned int>("key_refresh_budget", this, &MGS::setKeyRefreshBudget,
                                    &MGS::getKeyRefreshBudget, "0:1:1000");
+        addPlannerProgressProperty("expansions INTEGER",
+                                   [this] { return std::to_string(expansions_.load()); });
         addPlannerProgressProperty(
             "subgraphs INTEGER", [this] { return std::to_string(search_ ? search_->activeSubgraphs() : 0); });
     }
@@ -157,11 +162,9 @@ namespace ompl_mgs
 
     void MGS::clear()
     {
-        LatticePlannerBase::clear();
         search_.reset();
-        admissible_.reset();
-        focal_.reset();
-        rule_.reset();
+        LatticePlannerBase::clear();
+        expansions_ = 0;
         rootSelectionTime_ = 0.0;
         rootsSelected_ = 0;
         published_ = false;
@@ -193,67 +196,16 @@ namespace ompl_mgs
         return customSelector_->selectRoots(request);
     }
 
-    bool MGS::startMgs(ob::PlannerStatus& status)
+    bool MGS::startQuery(const ob::PlannerTerminationCondition& ptc, ob::PlannerStatus& status)
     {
-        if (getHeuristicName() == "user")
-        {
-            // The base keeps the user function private; MGS cannot evaluate it (reported to the lead).
-            OMPL_ERROR("%s: heuristic 'user' is not supported by MGS; use 'joint' or 'task'",
-                       getName().c_str());
-            status = ob::PlannerStatus::ABORT;
+        search_.reset();
+        if (!beginQuery(ptc, focalHeuristicName_, status))
             return false;
-        }
         const LatticeGraph& g = *graph();
-        const Lattice& lattice = g.lattice();
-        const NodeTable& table = g.nodes();
-        const ob::State* start = table.state(startNode_);
+        const ob::State* start = g.nodes().state(g.startNode());
         std::vector<const ob::State*> goals;
         for (NodeId id : g.goalNodes())
-            goals.push_back(table.state(id));
-        const ob::Goal* goal = pdef_->getGoal().get();
-        const bool exactGoalsOnly = dynamic_cast<const ob::GoalState*>(goal) != nullptr ||
-                                    dynamic_cast<const ob::GoalStates*>(goal) != nullptr;
-
-        const double scale = g.primitives().costPerLength();
-        const auto& task = g.options().taskSpace;
-        if (!goals.empty())
-        {
-            auto joint = std::make_unique<JointDistanceHeuristic>(lattice, scale);
-            for (NodeId id : g.goalNodes())
-                joint->addGoal(table.values(id));
-            admissible_ = std::move(joint);
-        }
-        else
-            admissible_ =
-                std::make_unique<GoalDistanceHeuristic>(dynamic_cast<const ob::GoalRegion*>(goal), scale);
-        focal_.reset();
-        if (task && !goals.empty() && getHeuristicName() == "task")
-        {
-            // The task-space heuristic as the admissible one: FOCAL orders by it too (focal_heuristic unused).
-            auto taskHeuristic = std::make_unique<TaskSpaceHeuristic>(task, 1.0);
-            for (const ob::State* s : goals)
-                taskHeuristic->addGoal(s);
-            admissible_ = std::move(taskHeuristic);
-        }
-        else
-        {
-            FocalHeuristicQuery query;
-            query.lattice = &lattice;
-            query.scale = scale;
-            query.taskSpace = task;
-            query.start = start;
-            query.startValues = table.values(startNode_);
-            query.goalStates = goals;
-            for (NodeId id : g.goalNodes())
-                query.goalValues.push_back(table.values(id));
-            query.exactGoals = exactGoalsOnly;
-            focal_ = makeFocalHeuristic(focalHeuristicName_, query);
-        }
-
-        rule_ = std::make_unique<AdaptivePrimitiveRule>(&lattice, g.options().adaptiveThreshold, task);
-        rule_->addAnchor(start, table.values(startNode_));
-        for (NodeId id : g.goalNodes())
-            rule_->addAnchor(table.state(id), table.values(id));
+            goals.push_back(g.nodes().state(id));
 
         // Root selection depends on the problem, so it runs (and is timed) here, not in setup().
         const auto t0 = std::chrono::steady_clock::now();
@@ -266,14 +218,11 @@ namespace ompl_mgs
         MgsSettings settings = settings_;
         settings.reopenInAnchor = getReopen();
         settings.lazyEdges = getLazyEdges();
-        settings.nodeCap = getMaxNodes();
-        settings.goalConnectDistance = g.options().goalThreshold;
+        settings.maxExpansions = getMaxExpansions();
         settings.connectRadius = connectRadius_ < 0.0 ? std::numeric_limits<double>::infinity()
                                                       : connectRadius_ * g.primitives().longestLength();
-        search_ = std::make_unique<MgsSearch>(si_, lattice, g.primitives(),
-                                              g.primitives().hasShort() ? rule_.get() : nullptr, *admissible_,
-                                              focal_ ? *focal_ : *admissible_, settings);
-        search_->begin(start, exactGoalsOnly ? nullptr : goal, goals, rootStates);
+        search_ = std::make_unique<MgsSearch>(mutableGraph(), heuristics(), settings);
+        search_->begin(searchGoalRegion(), rootStates);
         rootsSelected_ = search_->subgraphCount() - 1;
         published_ = false;
         return true;
@@ -281,61 +230,32 @@ namespace ompl_mgs
 
     void MGS::publish()
     {
-        auto path = std::make_shared<og::PathGeometric>(si_);
-        for (NodeId id : search_->solutionPath())
-            path->append(search_->nodes().state(id));
-        pdef_->addSolutionPath(path, false, 0.0, getName());
+        publishPath(search_->solutionPath());
         published_ = true;
     }
 
     ob::PlannerStatus MGS::solve(const ob::PlannerTerminationCondition& ptc)
     {
         checkValidity();
-        if (!searchStarted_ || !search_)
+        if (!queryStarted() || !search_)
         {
-            configure();
             ob::PlannerStatus status;
-            if (!beginSearch(ptc, status))
+            if (!startQuery(ptc, status))
                 return status;
-            if (!startMgs(status))
-            {
-                searchStarted_ = false;
-                return status;
-            }
         }
-        const MgsOutcome outcome = search_->run(ptc);
+        const SearchOutcome outcome = search_->run(ptc);
         expansions_ = search_->stats().expansions;
         // Stopped inside a merge: the next solve() starts over (the same search a first call makes).
         if (search_->interrupted())
-            searchStarted_ = false;
-        switch (outcome)
-        {
-            case MgsOutcome::Solved:
-                if (!published_)
-                    OMPL_INFORM(
-                        "%s: solution of cost %g after %zu expansions (%zu anchor), %zu merges, %zu nodes",
+            endQuery();
+        if (outcome != SearchOutcome::Solved)
+            return unsolvedStatus(outcome, search_->stats().expansions);
+        if (!published_)
+            OMPL_INFORM("%s: solution of cost %g after %zu expansions (%zu anchor), %zu merges, %zu nodes",
                         getName().c_str(), search_->solutionCost(), search_->stats().expansions,
                         search_->stats().anchorExpansions, search_->stats().merges, search_->nodes().size());
-                publish();
-                return ob::PlannerStatus::EXACT_SOLUTION;
-            case MgsOutcome::Exhausted:
-                OMPL_INFORM(
-                    "%s: the anchor's OPEN is empty after %zu expansions: no solution on this lattice "
-                    "within the bound (resolution, primitives)",
-                    getName().c_str(), search_->stats().expansions);
-#if OMPL_VERSION_VALUE >= 1006000
-                return ob::PlannerStatus::INFEASIBLE;
-#else
-                return ob::PlannerStatus::ABORT;
-#endif
-            case MgsOutcome::NodeCap:
-                OMPL_WARN("%s: node cap reached (max_nodes = %u); stopping without a solution",
-                          getName().c_str(), getMaxNodes());
-                return ob::PlannerStatus::ABORT;
-            case MgsOutcome::Timeout:
-                break;
-        }
-        return ob::PlannerStatus::TIMEOUT;
+        publish();
+        return ob::PlannerStatus::EXACT_SOLUTION;
     }
 
     void MGS::getPlannerData(ob::PlannerData& data) const
@@ -351,13 +271,10 @@ namespace ompl_mgs
         p["subgraphs INTEGER"] = std::to_string(stats.subgraphs);
         p["connect_attempts INTEGER"] = std::to_string(stats.connectAttempts);
         p["connections INTEGER"] = std::to_string(stats.connections);
-        p["collision_checks INTEGER"] = std::to_string(stats.collisionChecks());
-        p["motion_checks INTEGER"] = std::to_string(stats.motionChecks);
-        p["state_checks INTEGER"] = std::to_string(stats.stateChecks);
         p["lazy_invalid_edges INTEGER"] = std::to_string(stats.lazyInvalid);
         p["key_refreshes INTEGER"] = std::to_string(stats.keyRefreshes);
         p["keys_raised INTEGER"] = std::to_string(stats.keysRaised);
-        p["nodes INTEGER"] = std::to_string(search_ ? search_->nodes().size() : 0);
+        addGraphProperties(data);
         p["time_expand REAL"] = std::to_string(stats.timeExpand);
         p["time_connect REAL"] = std::to_string(stats.timeConnect);
         p["time_merge REAL"] = std::to_string(stats.timeMerge);

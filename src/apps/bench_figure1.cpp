@@ -10,8 +10,11 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
 #include <ompl_mgs/InputError.h>
+#include <ompl_mgs/mgs/MgsSearch.h>
 #include <ompl_mgs/planners/MGS.h>
 #include <ompl_mgs/planners/WAStar.h>
+#include <ompl_mgs/search/BestFirstSearch.h>
+#include <ompl_mgs/search/LatticeGraph.h>
 
 #include <CLI/CLI.hpp>
 #include <cmath>
@@ -97,22 +100,6 @@ namespace
 
       private:
         const GridMap& map_;
-    };
-
-    /// WAStar that remembers the order in which it expands nodes (for the figure).
-    class RecordingWAStar : public WAStar
-    {
-      public:
-        using WAStar::WAStar;
-        std::vector<NodeId> expanded;
-
-      protected:
-        NodeId popBest() override
-        {
-            const NodeId id = WAStar::popBest();
-            expanded.push_back(id);
-            return id;
-        }
     };
 
     std::vector<MotionPrimitive> eightConnected(bool uniform)
@@ -210,11 +197,12 @@ int main(int argc, char** argv)
         mgs.setup();
         const ob::PlannerStatus mgsStatus = mgs.solve(60.0);
 
-        RecordingWAStar wastar(si);
+        WAStar wastar(si);
         wastar.setResolution("1");
         wastar.setPrimitives(moves);
         wastar.setGoalThreshold(0.0);
         wastar.setWeight(epsilon);
+        wastar.setLogExpansions(true);
         auto waProblem = makeProblem();
         wastar.setProblemDefinition(waProblem);
         wastar.setup();
@@ -228,7 +216,7 @@ int main(int argc, char** argv)
             const double* v = search.nodes().values(node);
             expansions << "MGS," << v[0] << "," << v[1] << "," << graph << "\n";
         }
-        for (NodeId node : wastar.expanded)
+        for (NodeId node : wastar.search()->expansionLog())
         {
             const double* v = wastar.graph()->nodes().values(node);
             expansions << "WAStar," << v[0] << "," << v[1] << ",0\n";

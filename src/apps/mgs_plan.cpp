@@ -21,9 +21,9 @@
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/path/SeededPathSimplifier.h>
 #include <ompl_mgs/planners/PlannerRegistry.h>
-#include <ompl_mgs/setup/RobotPlannerSetup.h>
 #include <ompl_mgs/scene/PoseGoal.h>
 #include <ompl_mgs/scene/ProblemContext.h>
+#include <ompl_mgs/setup/RobotPlannerSetup.h>
 
 #include <CLI/CLI.hpp>
 #include <cmath>
@@ -239,7 +239,7 @@ namespace
         if (outcome.path)
             std::cout << ", " << outcome.path->getStateCount() << " states, length "
                       << outcome.path->length();
-        for (const char* key : {"expansions INTEGER", "collision_checks INTEGER"})
+        for (const char* key : {"expansions INTEGER", "state_checks INTEGER", "motion_checks INTEGER"})
         {
             const auto it = outcome.counters.find(key);
             if (it != outcome.counters.end())
@@ -282,8 +282,9 @@ int main(int argc, char** argv)
     app.add_option("--planner", options.planner, "planner name (MGS, WAStar, FocalSearch, RRTConnect, ...)");
     app.add_option("--time", options.time, "time limit in seconds (default: the request's, else 5)");
     app.add_option("--param", options.params, "planner parameter KEY=VALUE (repeatable)");
-    app.add_flag("--simplify", options.simplify,
-                 "shortcut the path (OMPL's PathSimplifier steps, seeded and without random repair: deterministic)");
+    app.add_flag(
+        "--simplify", options.simplify,
+        "shortcut the path (OMPL's PathSimplifier steps, seeded and without random repair: deterministic)");
     app.add_option("--json", options.json, "write the result as JSON to this file");
     app.add_option("--end-effector", options.endEffector, "end-effector link (default: the group's tip)");
 

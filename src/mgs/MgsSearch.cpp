@@ -1,5 +1,6 @@
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/mgs/MgsSearch.h>
+#include <ompl_mgs/search/LazyEdgeChecks.h>
 
 #include <algorithm>
 #include <chrono>
@@ -40,18 +41,23 @@ namespace ompl_mgs
         }
     }  // namespace
 
-    MgsSearch::MgsSearch(ob::SpaceInformationPtr si, const Lattice& lattice, const PrimitiveSet& primitives,
-                         const AdaptivePrimitiveRule* rule, const Heuristic& admissible,
-                         const Heuristic& focal, const MgsSettings& settings)
-        : si_(std::move(si)),
-          lattice_(lattice),
-          primitives_(primitives),
-          rule_(rule),
-          admissible_(admissible),
-          focalHeuristic_(focal),
+    /// A sub-graph's records seen by the shared lazy-edge checks (search/LazyEdgeChecks.h).
+    struct MgsSearch::Tree
+    {
+        MgsSearch& search;
+        SubGraph& graph;
+        double g(NodeId id) const { return graph.g(id); }
+        NodeId parent(NodeId id) const { return graph.parent(id); }
+        void reparent(NodeId id) { search.reparent(graph, id); }
+        void requeue(NodeId id) { search.enqueue(graph, id); }
+    };
+
+    MgsSearch::MgsSearch(LatticeGraph& graph, QueryHeuristics& heuristics, const MgsSettings& settings)
+        : graph_(graph),
+          heuristics_(heuristics),
           settings_(settings),
-          metric_(latticeMetric(lattice)),
-          dimension_(lattice.dimension())
+          metric_(latticeMetric(graph.lattice())),
+          dimension_(graph.lattice().dimension())
     {
         if (!(settings_.epsilon >= 1.0) || !std::isfinite(settings_.epsilon))
             throw InputError("MGS: epsilon",
@@ -61,114 +67,24 @@ namespace ompl_mgs
                              "must be in [1, 64], got " + std::to_string(settings_.maxSubgraphs));
         if (!(settings_.connectRadius >= 0.0))
             throw InputError("MGS: connect_radius", "must be >= 0");
-        if (primitives_.size() == 0)
-            throw InputError("MGS: primitives", "the primitive set is empty");
-        if (!lattice_.hasOrigin())
+        if (!graph_.lattice().hasOrigin())
             throw InputError("MGS: lattice", "the lattice origin (the start) is not set");
-        goalConnectDistance_ = settings_.goalConnectDistance > 0.0 ? settings_.goalConnectDistance
-                                                                   : 2.0 * primitives_.longestLength();
-        nodes_ = std::make_unique<NodeTable>(si_, dimension_);
-        coordsScratch_.resize(dimension_);
-        baseScratch_.resize(dimension_);
-        valuesScratch_.resize(dimension_);
-        expandValues_.resize(dimension_);
-        stateScratch_ = si_->allocState();
     }
 
-    MgsSearch::~MgsSearch()
-    {
-        graphs_.clear();
-        nodes_.reset();
-        si_->freeState(stateScratch_);
-    }
+    MgsSearch::~MgsSearch() = default;
 
     // ---------------------------------------------------------------- nodes
 
-    NodeId MgsSearch::addNode(bool lattice, const LatticeCoord* coords, const double* values,
-                              const ob::State* state, bool valid)
+    void MgsSearch::track(NodeId id)
     {
-        const NodeId id = lattice ? nodes_->addLatticeNode(coords, values, state)
-                                  : nodes_->addOffLatticeNode(coords, values, state);
-        valid_.push_back(valid ? 1 : 0);
-        hCache_.push_back(std::numeric_limits<double>::quiet_NaN());
-        hFocalCache_.push_back(std::numeric_limits<double>::quiet_NaN());
-        closedIn_.push_back(0);
-        expansionCount_.push_back(0);
-        anchorExpanded_.push_back(0);
-        anchorEdgeCost_.push_back(0.0);
-        nearestFrontierHint_.push_back(INVALID_NODE);
-        return id;
-    }
-
-    NodeId MgsSearch::latticeNode(const LatticeCoord* coords)
-    {
-        NodeId id = nodes_->find(coords);
-        if (id != INVALID_NODE)
-            return id;
-        lattice_.coordsToValues(coords, valuesScratch_.data());
-        lattice_.writeValues(valuesScratch_.data(), stateScratch_);
-        ++stats_.stateChecks;
-        const bool valid = si_->isValid(stateScratch_);
-        return addNode(true, coords, valuesScratch_.data(), stateScratch_, valid);
-    }
-
-    NodeId MgsSearch::nodeForState(const ob::State* state)
-    {
-        std::vector<double> values(dimension_);
-        std::vector<LatticeCoord> coords(dimension_);
-        lattice_.readValues(state, values.data());
-        lattice_.nearestCoords(values.data(), coords.data());
-        const bool onLattice = lattice_.isLatticePoint(values.data(), coords.data());
-        if (onLattice)
-        {
-            const NodeId existing = nodes_->find(coords.data());
-            if (existing != INVALID_NODE)
-                return existing;
-        }
-        ++stats_.stateChecks;
-        const bool valid = si_->isValid(state);
-        // The exact state is stored, also for a lattice point (no rounding at the start, goals and roots).
-        return addNode(onLattice, coords.data(), values.data(), state, valid);
-    }
-
-    double MgsSearch::h(NodeId id)
-    {
-        double& cached = hCache_[id];
-        if (std::isnan(cached))
-            cached = admissible_.estimate(nodes_->state(id), nodes_->values(id));
-        return cached;
-    }
-
-    double MgsSearch::hFocal(NodeId id)
-    {
-        double& cached = hFocalCache_[id];
-        if (std::isnan(cached))
-            cached = focalHeuristic_.estimate(nodes_->state(id), nodes_->values(id));
-        return cached;
-    }
-
-    double MgsSearch::edgeCostOffLattice(NodeId a, NodeId b) const
-    {
-        return primitives_.costPerLength() * lattice_.distance(nodes_->values(a), nodes_->values(b));
-    }
-
-    double MgsSearch::connectionCost(NodeId a, NodeId b) const
-    {
-        // A straight connection that happens to be one primitive move costs what that move costs, so the same
-        // motion is never priced two ways; any other connection costs its length at the cheapest rate.
-        if (nodes_->onLattice(a) && nodes_->onLattice(b))
-        {
-            const LatticeCoord* ca = nodes_->coords(a);
-            const LatticeCoord* cb = nodes_->coords(b);
-            for (std::size_t i = 0; i < primitives_.size(); ++i)
-            {
-                if (!lattice_.applyDelta(ca, primitives_.delta(i), coordsScratch_.data()))
-                    continue;
-                if (std::equal(coordsScratch_.begin(), coordsScratch_.end(), cb))
-                    return primitives_.cost(i);
-            }
-        }
-        return edgeCostOffLattice(a, b);
+        if (id < closedIn_.size())
+            return;
+        const std::size_t n = std::max<std::size_t>(graph_.nodes().size(), std::size_t(id) + 1);
+        closedIn_.resize(n, 0);
+        expansionCount_.resize(n, 0);
+        anchorExpanded_.resize(n, 0);
+        anchorEdgeCost_.resize(n, 0.0);
+        nearestFrontierHint_.resize(n, INVALID_NODE);
     }
 
     double MgsSearch::bookkeepingClock() const
@@ -181,51 +97,34 @@ namespace ompl_mgs
 
     // ---------------------------------------------------------------- query set-up
 
-    void MgsSearch::begin(const ob::State* start, const ob::Goal* goal,
-                          const std::vector<const ob::State*>& goalStates,
-                          const std::vector<const ob::State*>& roots)
+    void MgsSearch::begin(const ob::Goal* goal, const std::vector<const ob::State*>& roots)
     {
         graphs_.clear();
-        nodes_->clear();
-        valid_.clear();
-        hCache_.clear();
-        hFocalCache_.clear();
         closedIn_.clear();
         expansionCount_.clear();
         anchorExpanded_.clear();
         anchorEdgeCost_.clear();
         nearestFrontierHint_.clear();
         rootStartDistance_.clear();
-        goalNodes_.clear();
         expansionLog_.clear();
-        lazy_.clear();
-        offers_.clear();
         stats_ = MgsStats();
         keySeconds_ = 0.0;
         retiredFrontierSeconds_ = 0.0;
         solutionGoal_ = INVALID_NODE;
-        exhausted_ = false;
+        interrupted_ = false;
         goal_ = goal;
 
-        start_ = nodeForState(start);
-        valid_[start_] = 1;  // the planner hands over a valid start
-        closest_ = start_;
-        closestH_ = h(start_);
+        start_ = graph_.startNode();
+        track(start_);
         graphs_.push_back(std::make_unique<SubGraph>(0, true, start_, metric_, settings_.epsilon));
         rootStartDistance_.push_back(0.0);
-
-        for (const ob::State* g : goalStates)
-        {
-            const NodeId id = nodeForState(g);
-            if (std::find(goalNodes_.begin(), goalNodes_.end(), id) == goalNodes_.end())
-                goalNodes_.push_back(id);
-        }
         for (const ob::State* r : roots)
         {
             if (graphs_.size() >= settings_.maxSubgraphs)
                 break;
-            const NodeId id = nodeForState(r);
-            if (!valid_[id] || id == start_)
+            const NodeId id = graph_.nodeForState(r);
+            track(id);
+            if (!graph_.valid(id) || id == start_)
                 continue;
             bool duplicate = false;
             for (const auto& g : graphs_)
@@ -234,13 +133,9 @@ namespace ompl_mgs
                 continue;
             const auto graphId = static_cast<unsigned int>(graphs_.size());
             graphs_.push_back(std::make_unique<SubGraph>(graphId, false, id, metric_, settings_.epsilon));
-            rootStartDistance_.push_back(edgeCostOffLattice(id, start_));
+            rootStartDistance_.push_back(graph_.straightCost(id, start_));
         }
         stats_.subgraphs = graphs_.size();
-        offers_.resize(graphs_.size());
-        if (settings_.lazyEdges && settings_.lazyConnect)
-            for (std::size_t i = 1; i < graphs_.size(); ++i)
-                offers_[i] = std::make_unique<LazyEdges>();
         updateFrontierTracking();
         for (auto& g : graphs_)
         {
@@ -270,16 +165,18 @@ namespace ompl_mgs
             const NodeId hint = nearestFrontierHint_[from];
             bool live = false;
             for (const auto& g : graphs_)
-                live = live || (g.get() != &graph && g->active() && g->tracksFrontier() && g->inFrontier(hint));
+                live =
+                    live || (g.get() != &graph && g->active() && g->tracksFrontier() && g->inFrontier(hint));
             if (!live)
                 continue;
-            bound = boundThrough(metric_.distance(nodes_->values(id), nodes_->values(hint)));
+            bound = boundThrough(metric_.distance(graph_.nodes().values(id), graph_.nodes().values(hint)));
             break;
         }
         std::size_t which = 0;
-        FrontierIndex::Nearest n = nearestOverFrontiers(frontierScratch_, nodes_->values(id), bound, which);
+        FrontierIndex::Nearest n =
+            nearestOverFrontiers(frontierScratch_, graph_.nodes().values(id), bound, which);
         if (!n.found() && std::isfinite(bound))
-            n = nearestOverFrontiers(frontierScratch_, nodes_->values(id),
+            n = nearestOverFrontiers(frontierScratch_, graph_.nodes().values(id),
                                      std::numeric_limits<double>::infinity(), which);
         nearestFrontierHint_[id] = n.found() ? NodeId(n.key) : INVALID_NODE;
         keySeconds_ += secondsSince(t0);
@@ -290,9 +187,10 @@ namespace ompl_mgs
     {
         closedIn_[id] &= ~bit(graph.id());
         if (graph.isAnchor())
-            graph.open(id, graph.g(id) + h(id), hFocal(id), nodes_->values(id));
+            graph.open(id, graph.g(id) + heuristics_.h(id), heuristics_.hFocal(id),
+                       graph_.nodes().values(id));
         else
-            graph.open(id, connectKey(graph, id), 0.0, nodes_->values(id));
+            graph.open(id, connectKey(graph, id), 0.0, graph_.nodes().values(id));
     }
 
     void MgsSearch::closeNode(SubGraph& graph, NodeId id)
@@ -310,7 +208,7 @@ namespace ompl_mgs
         // A closed state only needs offers that reopen it (its own parent edge was checked).
         if (lazyIn(graph) && (status != NodeStatus::Closed ||
                               (graph.isAnchor() && settings_.reopenInAnchor && g < graph.g(to))))
-            offersOf(graph).offer(to, from, g, cost);
+            graph.offers().offer(to, from, g, cost);
         if (status == NodeStatus::Unseen)
         {
             graph.setCost(to, g, from);
@@ -373,11 +271,6 @@ namespace ompl_mgs
             if (anchorExpanded_[id])
                 ++stats_.anchorReopened;
             anchorExpanded_[id] = 1;
-            if (h(id) < closestH_)
-            {
-                closestH_ = h(id);
-                closest_ = id;
-            }
         }
         else
             ++stats_.connectExpansions;
@@ -386,70 +279,38 @@ namespace ompl_mgs
         if (settings_.logExpansions)
             expansionLog_.emplace_back(id, graph.id());
 
-        // Copies: adding successors may move the node table's arrays.
-        std::copy(nodes_->values(id), nodes_->values(id) + dimension_, expandValues_.begin());
-        std::copy(nodes_->coords(id), nodes_->coords(id) + dimension_, baseScratch_.begin());
-        const ob::State* state = nodes_->state(id);
-        const bool offLattice = !nodes_->onLattice(id);
-        const bool useShort = rule_ == nullptr || rule_->useShort(state, expandValues_.data());
-
-        if (offLattice)
+        const bool lazy = lazyIn(graph);
+        const bool reopen = graph.isAnchor() && settings_.reopenInAnchor;
+        auto visit = [&](NodeId next, double cost, SuccessorKind kind)
         {
-            // An off-lattice node (root, goal) first steps onto its nearest lattice point.
-            const NodeId p = latticeNode(baseScratch_.data());
-            if (valid_[p] && p != id)
+            track(next);
+            if (kind == SuccessorKind::Primitive)
             {
-                ++stats_.motionChecks;
-                if (si_->checkMotion(state, nodes_->state(p)))
+                if (graph.status(next) == NodeStatus::Closed && !reopen)
+                    return;  // nothing could change: no motion check spent
+                if (lazy)
                 {
-                    if (lazyIn(graph))
-                        lazy_.setState(id, p, EdgeState::Valid);
-                    relax(graph, id, p, edgeCostOffLattice(id, p));
+                    // The motion is checked when next is popped (checkParent), if it ever is.
+                    if (graph_.edges().stateEither(id, next) != EdgeState::Invalid)
+                        relax(graph, id, next, cost);
+                    return;
                 }
+                if (graph_.checkMotion(id, next))
+                    relax(graph, id, next, cost);
+                return;
             }
-        }
-        for (std::size_t i = 0; i < primitives_.size(); ++i)
-        {
-            if (primitives_.isShort(i) && !useShort)
-                continue;
-            if (!lattice_.applyDelta(baseScratch_.data(), primitives_.delta(i), coordsScratch_.data()))
-                continue;
-            const NodeId next = latticeNode(coordsScratch_.data());
-            if (!valid_[next] || next == id)
-                continue;
-            if (graph.status(next) == NodeStatus::Closed && !(graph.isAnchor() && settings_.reopenInAnchor))
-                continue;  // nothing could change: no motion check spent
-            if (lazyIn(graph))
-            {
-                // The motion is checked when next is popped (checkParent), if it ever is.
-                if (lazy_.stateEither(id, next) != EdgeState::Invalid)
-                    relax(graph, id, next, offLattice ? edgeCostOffLattice(id, next) : primitives_.cost(i));
-                continue;
-            }
-
-            ++stats_.motionChecks;
-            if (!si_->checkMotion(state, nodes_->state(next)))
-                continue;
-            relax(graph, id, next, offLattice ? edgeCostOffLattice(id, next) : primitives_.cost(i));
-        }
-        if (graph.isAnchor())
-        {
-            // Exact goals: lattice nodes never equal an arbitrary goal state, so connect straight to it.
-            for (NodeId goal : goalNodes_)
-            {
-                if (goal == id || !valid_[goal] || nodes_->onLattice(goal))
-                    continue;
-                if (lattice_.distance(expandValues_.data(), nodes_->values(goal)) > goalConnectDistance_)
-                    continue;
-                ++stats_.motionChecks;
-                if (si_->checkMotion(state, nodes_->state(goal)))
-                {
-                    if (lazyIn(graph))
-                        lazy_.setState(id, goal, EdgeState::Valid);
-                    relax(graph, id, goal, edgeCostOffLattice(id, goal));
-                }
-            }
-        }
+            // The step of an off-lattice node onto the lattice and the straight goal connections are checked
+            // now.
+            if (!graph_.checkMotion(id, next))
+                return;
+            if (lazy)
+                graph_.edges().setState(id, next, EdgeState::Valid);
+            relax(graph, id, next, cost);
+        };
+        // Expansions are not interrupted (a merge can be, see merge()): one costs milliseconds at most.
+        graph_.forEachSuccessor(id, ob::plannerNonTerminatingCondition(),
+                                graph.isAnchor() ? GoalConnections::OffLattice : GoalConnections::None,
+                                visit);
     }
 
     // ---------------------------------------------------------------- connections and merges
@@ -457,7 +318,7 @@ namespace ompl_mgs
     void MgsSearch::tryToConnect(const SubGraph& graph, NodeId id, std::vector<Connection>& out)
     {
         out.clear();
-        const double* values = nodes_->values(id);
+        const double* values = graph_.nodes().values(id);
         for (const auto& other : graphs_)
         {
             if (other.get() == &graph || !other->active() || !other->tracksFrontier() ||
@@ -472,13 +333,12 @@ namespace ompl_mgs
                 continue;
             }
             ++stats_.connectAttempts;
-            ++stats_.motionChecks;
-            if (si_->checkMotion(nodes_->state(id), nodes_->state(n.key)))
+            if (graph_.checkMotion(id, n.key))
             {
                 if (settings_.lazyEdges)
-                    lazy_.setState(id, n.key, EdgeState::Valid);
+                    graph_.edges().setState(id, n.key, EdgeState::Valid);
                 ++stats_.connections;
-                out.push_back(Connection{other->id(), n.key, connectionCost(id, n.key)});
+                out.push_back(Connection{other->id(), n.key, graph_.connectionCost(id, n.key)});
             }
         }
     }
@@ -509,10 +369,10 @@ namespace ompl_mgs
                 // A merged edge is checked when TryToConnect or an eager connect search made it (validity
                 // taken symmetric, as the merge walk itself does), else the anchor checks it when it pops id.
                 // The offer is the fallback if a cheaper lazy edge fails.
-                if (!settings_.lazyConnect || lazy_.stateEither(parent, id) == EdgeState::Valid)
-                    lazy_.setState(parent, id, EdgeState::Valid);
+                if (!settings_.lazyConnect || graph_.edges().stateEither(parent, id) == EdgeState::Valid)
+                    graph_.edges().setState(parent, id, EdgeState::Valid);
                 if (status != NodeStatus::Closed || (settings_.reopenInAnchor && g < receiver.g(id)))
-                    lazy_.offer(id, parent, g, edgeCost);
+                    receiver.offers().offer(id, parent, g, edgeCost);
             }
             // Into the anchor every state goes to OPEN (closed ones of the absorbed graph are re-expanded).
             if (status != NodeStatus::Unseen && !(g < receiver.g(id)))
@@ -526,7 +386,7 @@ namespace ompl_mgs
         }
         // Connect receiver: closed stays closed, open joins the receiver's OPEN.
         if (lazyIn(receiver) && parent != INVALID_NODE && status != NodeStatus::Closed)
-            offersOf(receiver).offer(id, parent, g, edgeCost);
+            receiver.offers().offer(id, parent, g, edgeCost);
         if (status == NodeStatus::Unseen)
         {
             receiver.setCost(id, g, parent);
@@ -554,8 +414,8 @@ namespace ompl_mgs
     {
         ++stats_.merges;
         // BFS from the merge point over the absorbed graph's stored edges (Algorithm 3).
-        const SubGraphAdjacency adjacency(absorbed.edges(), nodes_->size());
-        std::vector<std::uint8_t> visited(nodes_->size(), 0);
+        const SubGraphAdjacency adjacency(absorbed.edges(), graph_.nodes().size());
+        std::vector<std::uint8_t> visited(graph_.nodes().size(), 0);
         std::vector<NodeId> queue;
         queue.reserve(absorbed.members().size());
         queue.push_back(mergePoint);
@@ -577,8 +437,9 @@ namespace ompl_mgs
                     // frontier state of the absorbed graph has no successors to hand on: the anchor checks it
                     // when it pops it; an expanded one is checked now.
                     const NodeId p = receiver.parent(s);
-                    const bool checked = p == INVALID_NODE ? std::isfinite(receiver.g(s))
-                                                           : lazy_.stateEither(p, s) == EdgeState::Valid;
+                    const bool checked = p == INVALID_NODE
+                                             ? std::isfinite(receiver.g(s))
+                                             : graph_.edges().stateEither(p, s) == EdgeState::Valid;
                     if (!checked && absorbed.status(s) != NodeStatus::Closed && s != mergePoint)
                         continue;
                     const std::size_t failedBefore = stats_.lazyInvalid;
@@ -603,7 +464,7 @@ namespace ompl_mgs
                         continue;
                     if (settings_.lazyEdges)
                     {
-                        const EdgeState known = lazy_.stateEither(s, n->node);
+                        const EdgeState known = graph_.edges().stateEither(s, n->node);
                         if (known == EdgeState::Invalid || (pass == 0 && known != EdgeState::Valid))
                             continue;
                     }
@@ -628,7 +489,8 @@ namespace ompl_mgs
         const bool track = activeSubgraphs() > 1;
         for (auto& g : graphs_)
             if (g->active())
-                g->setTracksFrontier(track, nodes_->size() > 0 ? nodes_->values(0) : nullptr, dimension_);
+                g->setTracksFrontier(track, graph_.nodes().size() > 0 ? graph_.nodes().values(0) : nullptr,
+                                     dimension_);
     }
 
     std::size_t MgsSearch::activeSubgraphs() const
@@ -727,34 +589,36 @@ namespace ompl_mgs
 
     bool MgsSearch::goalSatisfied(NodeId id) const
     {
-        if (std::find(goalNodes_.begin(), goalNodes_.end(), id) != goalNodes_.end())
+        if (graph_.isGoalNode(id))
             return true;
-        return goal_ != nullptr && goal_->isSatisfied(nodes_->state(id));
+        return goal_ != nullptr && goal_->isSatisfied(graph_.nodes().state(id));
     }
 
-    MgsOutcome MgsSearch::run(const ob::PlannerTerminationCondition& ptc)
+    SearchOutcome MgsSearch::run(const ob::PlannerTerminationCondition& ptc)
     {
         if (solved())
-            return MgsOutcome::Solved;
+            return SearchOutcome::Solved;
         if (interrupted_)
-            return MgsOutcome::Timeout;
+            return SearchOutcome::Timeout;
         ptc_ = &ptc;
-        const MgsOutcome outcome = search(ptc);
+        const SearchOutcome outcome = search(ptc);
         ptc_ = nullptr;
         return outcome;
     }
 
-    MgsOutcome MgsSearch::search(const ob::PlannerTerminationCondition& ptc)
+    SearchOutcome MgsSearch::search(const ob::PlannerTerminationCondition& ptc)
     {
         SubGraph& anchor = *graphs_.front();
         while (true)
         {
             if (ptc || interrupted_)
-                return MgsOutcome::Timeout;
+                return SearchOutcome::Timeout;
             if (anchor.queueEmpty())
-                return MgsOutcome::Exhausted;
-            if (settings_.nodeCap > 0 && nodes_->size() >= settings_.nodeCap)
-                return MgsOutcome::NodeCap;
+                return SearchOutcome::Exhausted;
+            if (settings_.maxExpansions > 0 && stats_.expansions >= settings_.maxExpansions)
+                return SearchOutcome::ExpansionBudget;
+            if (graph_.capReached())
+                return SearchOutcome::NodeCap;
 
             // Phase 1: one anchor expansion (FOCAL keeps exactly {f <= eps * f_min}).
             const NodeId a = anchor.pop();
@@ -766,7 +630,7 @@ namespace ompl_mgs
                     continue;
                 anchor.close(a);
                 solutionGoal_ = a;
-                return MgsOutcome::Solved;
+                return SearchOutcome::Solved;
             }
             step(anchor, a);
 
@@ -777,7 +641,7 @@ namespace ompl_mgs
                 if (!g.active() || g.queueEmpty())
                     continue;
                 if (ptc || interrupted_)
-                    return MgsOutcome::Timeout;
+                    return SearchOutcome::Timeout;
                 const double b0 = bookkeepingClock();
                 const auto t0 = Clock::now();
                 const NodeId c = popConnect(g);
@@ -796,8 +660,8 @@ namespace ompl_mgs
 
     void MgsSearch::reparent(SubGraph& graph, NodeId id)
     {
-        LazyEdges::Offer offer;
-        if (offersOf(graph).best(id, offer, lazy_, true))
+        EdgeOffers::Offer offer;
+        if (graph.offers().best(id, offer, graph_.edges(), true))
         {
             graph.setCost(id, offer.g, offer.from);
             if (graph.isAnchor())
@@ -812,27 +676,8 @@ namespace ompl_mgs
 
     bool MgsSearch::checkParent(SubGraph& graph, NodeId id)
     {
-        const NodeId p = graph.parent(id);
-        if (p == INVALID_NODE)
-            return std::isfinite(graph.g(id));
-        const EdgeState known = lazy_.stateEither(p, id);
-        if (known == EdgeState::Valid)
-            return true;
-        bool valid = false;
-        if (known != EdgeState::Invalid)
-        {
-            ++stats_.motionChecks;
-            valid = si_->checkMotion(nodes_->state(p), nodes_->state(id));
-        }
-        if (valid)
-        {
-            lazy_.setState(p, id, EdgeState::Valid);
-            return true;
-        }
-        lazy_.setState(p, id, EdgeState::Invalid);
-        ++stats_.lazyInvalid;
-        reparent(graph, id);
-        return false;
+        Tree tree{*this, graph};
+        return checkParentEdge(graph_, tree, id, true, stats_.lazyInvalid);
     }
 
     bool MgsSearch::settle(SubGraph& graph, NodeId id)
@@ -846,16 +691,8 @@ namespace ompl_mgs
 
     bool MgsSearch::verifyAnchorPath(SubGraph& anchor, NodeId goal)
     {
-        const std::vector<NodeId> path = reconstructPath(anchor.records(), goal);
-        for (std::size_t i = 1; i < path.size(); ++i)
-        {
-            if (checkParent(anchor, path[i]))
-                continue;
-            if (path[i] != goal && anchor.contains(goal))
-                enqueue(anchor, goal);  // popped: back to OPEN, its path is repaired first
-            return false;
-        }
-        return true;
+        Tree tree{*this, anchor};
+        return verifyPath(graph_, tree, anchor.records(), goal, true, stats_.lazyInvalid);
     }
 
     std::vector<NodeId> MgsSearch::solutionPath() const

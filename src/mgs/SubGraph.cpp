@@ -99,6 +99,7 @@ namespace ompl_mgs
         frontierSlot_.clear();
         frontierSlot_.shrink_to_fit();
         edges_.clear();
+        offers_.clear();
         members_.clear();
         members_.shrink_to_fit();
     }

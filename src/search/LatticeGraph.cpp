@@ -12,8 +12,7 @@ namespace ompl_mgs
           primitives_(std::move(primitives)),
           options_(std::move(options)),
           adaptive_(lattice_.get(), options_.adaptiveThreshold, options_.taskSpace),
-          nodes_(si_, lattice_ ? lattice_->dimension() : 1),
-          invalid_(si_, lattice_ ? lattice_->dimension() : 1)
+          nodes_(si_, lattice_ ? lattice_->dimension() : 1)
     {
         if (!lattice_)
             throw InputError("LatticeGraph", "no lattice");
@@ -21,7 +20,9 @@ namespace ompl_mgs
             throw InputError("LatticeGraph", "no motion primitives");
         scratch_ = si_->allocState();
         coords_.resize(lattice_->dimension());
+        base_.resize(lattice_->dimension());
         values_.resize(lattice_->dimension());
+        moved_.resize(lattice_->dimension());
     }
 
     LatticeGraph::~LatticeGraph()
@@ -32,19 +33,39 @@ namespace ompl_mgs
     NodeId LatticeGraph::reset(const ompl::base::State* start)
     {
         nodes_.clear();
+        validity_.clear();
         goals_.clear();
+        edges_.clear();
         adaptive_.clearAnchors();
         motionChecks_ = 0;
-        generated_ = 0;
         stateChecks_ = 0;
+        generated_ = 0;
+        invalidNodes_ = 0;
         capReached_ = false;
-        invalid_.clear();
         lattice_->setOrigin(start);
         std::fill(coords_.begin(), coords_.end(), 0);
         lattice_->readValues(start, values_.data());
-        const NodeId id = nodes_.addLatticeNode(coords_.data(), values_.data(), start);
+        const NodeId id = addNode(true, values_.data(), start, NodeValidity::Valid);
         adaptive_.addAnchor(start, values_.data());
         return id;
+    }
+
+    NodeId LatticeGraph::addNode(bool onLattice, const double* values, const ompl::base::State* state,
+                                 NodeValidity validity)
+    {
+        const NodeId id = onLattice ? nodes_.addLatticeNode(coords_.data(), values, state)
+                                    : nodes_.addOffLatticeNode(coords_.data(), values, state);
+        validity_.push_back(validity);
+        if (validity == NodeValidity::Invalid)
+            ++invalidNodes_;
+        return id;
+    }
+
+    bool LatticeGraph::checkState(const ompl::base::State* state)
+    {
+        ++stateChecks_;
+        // The lattice knows the bounds of RealVector axes only; the space is the authority.
+        return si_->satisfiesBounds(state) && si_->isValid(state);
     }
 
     NodeId LatticeGraph::addGoal(const ompl::base::State* goal)
@@ -57,18 +78,69 @@ namespace ompl_mgs
             id = nodes_.find(coords_.data());
             // The goal state itself is stored (not the recomputed lattice values): a path ends exactly on it.
             if (id == INVALID_NODE)
-                id = nodes_.addLatticeNode(coords_.data(), values_.data(), goal);
+                id = addNode(true, values_.data(), goal, NodeValidity::Valid);
         }
         else
-            id = nodes_.addOffLatticeNode(coords_.data(), values_.data(), goal);
+            id = addNode(false, values_.data(), goal, NodeValidity::Valid);
         if (!isGoalNode(id))
             goals_.push_back(id);
         adaptive_.addAnchor(goal, nodes_.values(id));
         return id;
     }
 
+    NodeId LatticeGraph::nodeForState(const ompl::base::State* state)
+    {
+        lattice_->readValues(state, values_.data());
+        lattice_->nearestCoords(values_.data(), coords_.data());
+        const bool onLattice = lattice_->isLatticePoint(values_.data(), coords_.data());
+        if (onLattice)
+        {
+            const NodeId existing = nodes_.find(coords_.data());
+            if (existing != INVALID_NODE)
+                return existing;
+        }
+        const NodeValidity validity = checkState(state) ? NodeValidity::Valid : NodeValidity::Invalid;
+        // The exact state is stored, also for a lattice point (no rounding of roots).
+        return addNode(onLattice, values_.data(), state, validity);
+    }
+
+    NodeId LatticeGraph::latticeNodeAtScratch()
+    {
+        const NodeId existing = nodes_.find(coords_.data());
+        if (existing != INVALID_NODE)
+            return existing;
+        if (nodes_.size() >= options_.maxNodes)
+        {
+            capReached_ = true;
+            return INVALID_NODE;
+        }
+        lattice_->coordsToValues(coords_.data(), values_.data());
+        lattice_->writeValues(values_.data(), scratch_);
+        const bool valid = checkState(scratch_);
+        if (valid)
+            ++generated_;
+        return addNode(true, values_.data(), scratch_, valid ? NodeValidity::Valid : NodeValidity::Invalid);
+    }
+
     bool LatticeGraph::isGoalNode(NodeId id) const
     {
         return std::find(goals_.begin(), goals_.end(), id) != goals_.end();
+    }
+
+    double LatticeGraph::connectionCost(NodeId a, NodeId b) const
+    {
+        if (nodes_.onLattice(a) && nodes_.onLattice(b))
+        {
+            const LatticeCoord* ca = nodes_.coords(a);
+            const LatticeCoord* cb = nodes_.coords(b);
+            for (std::size_t i = 0; i < primitives_.size(); ++i)
+            {
+                if (!lattice_->applyDelta(ca, primitives_.delta(i), moved_.data()))
+                    continue;
+                if (std::equal(moved_.begin(), moved_.end(), cb))
+                    return primitives_.cost(i);
+            }
+        }
+        return straightCost(a, b);
     }
 }  // namespace ompl_mgs

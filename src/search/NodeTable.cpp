@@ -1,20 +1,11 @@
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/search/NodeTable.h>
+#include <ompl_mgs/search/detail/HashMix.h>
 
 namespace ompl_mgs
 {
     namespace
     {
-        std::uint64_t mix(std::uint64_t x)
-        {
-            // splitmix64 finaliser: spreads nearby coordinates over the whole table.
-            x ^= x >> 30;
-            x *= 0xbf58476d1ce4e5b9ULL;
-            x ^= x >> 27;
-            x *= 0x94d049bb133111ebULL;
-            x ^= x >> 31;
-            return x;
-        }
         constexpr std::uint64_t EMPTY_SLOT = ~std::uint64_t(0);
 
         std::uint64_t slotOf(NodeId id, std::uint64_t hash)
@@ -44,7 +35,7 @@ namespace ompl_mgs
     {
         std::uint64_t h = 0x9e3779b97f4a7c15ULL;
         for (unsigned int i = 0; i < dimension_; ++i)
-            h = mix(h ^ static_cast<std::uint32_t>(coords[i]));
+            h = detail::mix64(h ^ static_cast<std::uint32_t>(coords[i]));
         return h;
     }
 

@@ -4,6 +4,7 @@
 
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl_mgs/mgs/MgsSearch.h>
 #include <ompl_mgs/planners/MGS.h>
 
 #include <catch2/catch.hpp>

@@ -4,6 +4,7 @@
 // needs fewer motion checks on an open grid.
 
 #include <ompl_mgs/PortableRandom.h>
+#include <ompl_mgs/mgs/MgsSearch.h>
 #include <ompl_mgs/planners/MGS.h>
 
 #include <catch2/catch.hpp>
@@ -27,6 +28,7 @@ namespace
         double cost{0.0};
         double reportedCost{0.0};
         MgsStats stats;
+        std::uint64_t motionChecks{0};
     };
 
     LazyMgsRun solveMgs(const ThinWallCase& c, bool lazy, const std::vector<MotionPrimitive>& moves,
@@ -46,7 +48,8 @@ namespace
         run.status = mgs->solve(20.0);
         REQUIRE(mgs->search() != nullptr);
         run.stats = mgs->search()->stats();
-        CHECK(problem.validator->calls() == run.stats.motionChecks);
+        run.motionChecks = mgs->motionChecks();
+        CHECK(problem.validator->calls() == run.motionChecks);
         if (run.status != ob::PlannerStatus::EXACT_SOLUTION)
             return run;
         run.reportedCost = mgs->search()->solutionCost();
@@ -130,7 +133,7 @@ TEST_CASE("MGS lazy edges: bound, validity, unsolvable and determinism on random
                         withInvalid += run.stats.lazyInvalid > 0 ? 1 : 0;
                         const LazyMgsRun again = solveMgs(c, lazy, moves, epsilon, m, m > 2 ? roots : "");
                         CHECK(again.states == run.states);
-                        CHECK(again.stats.motionChecks == run.stats.motionChecks);
+                        CHECK(again.motionChecks == run.motionChecks);
                         CHECK(again.stats.expansions == run.stats.expansions);
                     }
                 }
@@ -168,8 +171,8 @@ TEST_CASE("MGS lazy edges: fewer motion checks than eager on an open grid", "[mg
         const LazyMgsRun lazy = solveMgs(c, true, moves, 2.0, m);
         REQUIRE(eager.status == ob::PlannerStatus::EXACT_SOLUTION);
         REQUIRE(lazy.status == ob::PlannerStatus::EXACT_SOLUTION);
-        INFO("m " << m << ": eager " << eager.stats.motionChecks << ", lazy " << lazy.stats.motionChecks);
-        CHECK(lazy.stats.motionChecks < eager.stats.motionChecks);
+        INFO("m " << m << ": eager " << eager.motionChecks << ", lazy " << lazy.motionChecks);
+        CHECK(lazy.motionChecks < eager.motionChecks);
         CHECK(lazy.stats.lazyInvalid == 0);
     }
 }

@@ -1,10 +1,11 @@
-// FOCAL's heuristic in MGS's anchor (parameter focal_heuristic): the values makeFocalHeuristic orders by (exact,
-// on a plane), every choice keeps Theorem 1's bound in MGS, and a bad name is an error naming the parameter. The
-// plateau case shows why the default adds joint distance: a "hand" that sees only x ties every state of a column.
+// FOCAL's heuristic in MGS's anchor (parameter focal_heuristic): the values makeFocalHeuristic orders by
+// (exact, on a plane), every choice keeps Theorem 1's bound in MGS, and a bad name is an error naming the
+// parameter. The plateau case shows why the default adds joint distance: a "hand" that sees only x ties every
+// state of a column.
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/lattice/TaskSpaceProvider.h>
-#include <ompl_mgs/mgs/FocalHeuristic.h>
+#include <ompl_mgs/search/FocalHeuristic.h>
 #include <ompl_mgs/search/Heuristic.h>
 
 #include "MgsGridHarness.h"
@@ -115,7 +116,8 @@ TEST_CASE("makeFocalHeuristic: what each focal_heuristic orders FOCAL by", "[mgs
 {
     Plane plane;
     const std::size_t start = plane.add(0.0, 0.0), goal = plane.add(3.0, 4.0), other = plane.add(1.0, -2.0);
-    // Joint distance (scale 0.5): start 2.5, other 0.5 x sqrt(4 + 36). The "hand" sees x only: start 3 m, other 2 m.
+    // Joint distance (scale 0.5): start 2.5, other 0.5 x sqrt(4 + 36). The "hand" sees x only: start 3 m,
+    // other 2 m.
     const double jointOther = 0.5 * std::sqrt(40.0);
     const FocalHeuristicQuery query = plane.query(start, goal, true);
 

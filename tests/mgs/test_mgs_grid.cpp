@@ -142,13 +142,17 @@ TEST_CASE("MGS planner data: counters, vertices tagged by sub-graph", "[mgs]")
     mgs->getPlannerData(data);
     for (const char* key :
          {"expansions INTEGER", "anchor_expansions INTEGER", "connect_expansions INTEGER", "merges INTEGER",
-          "subgraphs INTEGER", "connect_attempts INTEGER", "collision_checks INTEGER", "time_expand REAL",
-          "time_connect REAL", "time_merge REAL", "time_bookkeeping REAL", "root_selection_time REAL"})
+          "subgraphs INTEGER", "connect_attempts INTEGER", "state_checks INTEGER", "motion_checks INTEGER",
+          "nodes INTEGER", "time_expand REAL", "time_connect REAL", "time_merge REAL",
+          "time_bookkeeping REAL", "root_selection_time REAL"})
     {
         INFO(key);
         REQUIRE(data.properties.count(key) == 1);
         CHECK(data.properties[key].find_first_of(",;") == std::string::npos);
     }
+    CHECK(data.properties.count("collision_checks INTEGER") == 0);  // each counter once
+    CHECK(data.properties["motion_checks INTEGER"] == std::to_string(mgs->motionChecks()));
+    CHECK(data.properties["state_checks INTEGER"] == std::to_string(mgs->stateChecks()));
     const auto& stats = mgs->search()->stats();
     CHECK(std::stoul(data.properties["subgraphs INTEGER"]) == 3);
     CHECK(stats.expansions == stats.anchorExpansions + stats.connectExpansions);

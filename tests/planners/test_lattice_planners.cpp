@@ -11,6 +11,7 @@
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/planners/FocalSearch.h>
 #include <ompl_mgs/planners/WAStar.h>
+#include <ompl_mgs/search/LatticeGraph.h>
 
 #include <catch2/catch.hpp>
 #include <chrono>
@@ -346,9 +347,12 @@ TEST_CASE("planner data: vertices, edges and the run properties", "[planners][da
     planner->getPlannerData(data);
     CHECK(data.properties.at("expansions INTEGER") == std::to_string(planner->expansions()));
     CHECK(data.properties.at("generated INTEGER") == std::to_string(planner->generated()));
-    CHECK(data.properties.at("collision_checks INTEGER") == std::to_string(planner->motionChecks()));
+    CHECK(data.properties.at("motion_checks INTEGER") == std::to_string(planner->motionChecks()));
+    CHECK(data.properties.at("state_checks INTEGER") == std::to_string(planner->stateChecks()));
+    CHECK(data.properties.count("collision_checks INTEGER") == 0);  // each counter once
     CHECK(data.properties.at("nodes INTEGER") == std::to_string(planner->graph()->nodes().size()));
-    CHECK(data.numVertices() == planner->graph()->nodes().size());
+    // Every valid node is reached; invalid lattice points stay in the table only (their verdict cached).
+    CHECK(data.numVertices() == planner->graph()->nodes().size() - planner->graph()->invalidNodes());
     CHECK(data.numEdges() == data.numVertices() - 1);  // a search tree
     CHECK(data.numStartVertices() == 1);
     CHECK(planner->getName() == "WAStar");

@@ -73,7 +73,8 @@ TEST_CASE("reconstructPath follows parents from the root", "[search][records]")
     CHECK_THROWS_AS(reconstructPath(r, 4), std::logic_error);
 }
 
-TEST_CASE("LatticeGraph generates valid successors and checks motions only when asked", "[search][graph]")
+TEST_CASE("LatticeGraph visits valid successors, checking each new state once and no motion",
+          "[search][graph]")
 {
     Cell s, g;
     const auto grid = OccupancyGrid::fromAscii({"...", ".S#", "..G"}, &s, &g);
@@ -89,27 +90,22 @@ TEST_CASE("LatticeGraph generates valid successors and checks motions only when 
     const NodeId goal = graph.addGoal(goalState);
     CHECK(graph.nodes().onLattice(goal));
     CHECK(graph.isGoalNode(goal));
+    CHECK(graph.valid(start));
+    CHECK(graph.valid(goal));
 
-    // Nothing wanted: no motion checked, nothing created.
     const ob::PlannerTerminationCondition never([] { return false; });
-    CHECK(graph.expand(
-        start, never, [](NodeId, double) { return false; }, [](NodeId, double) {}));
-    CHECK(graph.motionChecks() == 0);
-    CHECK(graph.nodes().size() == 2);
-
-    std::vector<std::pair<std::vector<double>, double>> taken;
-    CHECK(graph.expand(
-        start, never, [](NodeId, double) { return true; },
-        [&](NodeId v, double cost)
-        {
-            const double* x = graph.nodes().values(v);
-            taken.push_back({{x[0], x[1]}, cost});
-        }));
-    CHECK(graph.motionChecks() == 8);
-    // 8 neighbours of (1,1) minus the blocked (2,1): seven valid edges, the goal (2,2) among them.
-    REQUIRE(taken.size() == 7);
+    std::vector<std::pair<std::vector<double>, double>> visited;
+    auto collect = [&](NodeId v, double cost, SuccessorKind kind)
+    {
+        CHECK(kind == SuccessorKind::Primitive);
+        const double* x = graph.nodes().values(v);
+        visited.push_back({{x[0], x[1]}, cost});
+    };
+    CHECK(graph.forEachSuccessor(start, never, GoalConnections::All, collect));
+    // 8 neighbours of (1,1) minus the blocked (2,1): seven valid successors, the goal (2,2) among them.
+    REQUIRE(visited.size() == 7);
     bool sawGoal = false;
-    for (const auto& [x, cost] : taken)
+    for (const auto& [x, cost] : visited)
     {
         const bool diagonal = x[0] != 1.0 && x[1] != 1.0;
         CHECK(cost == Approx(diagonal ? std::sqrt(2.0) : 1.0));
@@ -117,13 +113,85 @@ TEST_CASE("LatticeGraph generates valid successors and checks motions only when 
         sawGoal = sawGoal || (x[0] == 2.0 && x[1] == 2.0);
     }
     CHECK(sawGoal);
-    CHECK(graph.nodes().size() == 8);  // start, goal (existing), six new
+    CHECK(graph.motionChecks() == 0);
+    CHECK(graph.stateChecks() == 7);   // seven new lattice points; the goal was known
+    CHECK(graph.nodes().size() == 9);  // start, goal, six new valid ones and the blocked cell
+    CHECK(graph.invalidNodes() == 1);
+    CHECK(graph.generated() == 6);
 
-    // A stopped termination condition interrupts the expansion.
+    // A second visit finds every node (no state checked again).
+    visited.clear();
+    CHECK(graph.forEachSuccessor(start, never, GoalConnections::All, collect));
+    CHECK(visited.size() == 7);
+    CHECK(graph.stateChecks() == 7);
+
+    // A stopped termination condition interrupts the visit.
     const ob::PlannerTerminationCondition always([] { return true; });
-    CHECK_FALSE(graph.expand(
-        start, always, [](NodeId, double) { return true; }, [](NodeId, double) {}));
+    CHECK_FALSE(
+        graph.forEachSuccessor(start, always, GoalConnections::All, [](NodeId, double, SuccessorKind) {}));
     problem.si->freeState(goalState);
+}
+
+TEST_CASE("LatticeGraph: off-lattice nodes step onto the lattice; goal connections by kind",
+          "[search][graph]")
+{
+    const OccupancyGrid open(2, 6, 6);
+    const auto problem = makeGridProblem(open, {1, 1, 0}, {4, 4, 0});
+    auto lattice = std::make_shared<Lattice>(problem.si);
+    lattice->setSteps({1.0});
+    LatticeGraphOptions options;
+    options.goalThreshold = 2.0;
+    LatticeGraph graph(
+        lattice, PrimitiveSet(*lattice, gridPrimitives(GridConnectivity::Four, true), EdgeCostKind::Length),
+        options);
+    const NodeId start = graph.reset(problem.pdef->getStartState(0));
+    // An off-lattice goal half a cell from the lattice point (3, 2).
+    ob::State* off = problem.si->allocState();
+    double* v = off->as<ob::RealVectorStateSpace::StateType>()->values;
+    v[0] = 3.0;
+    v[1] = 2.5;
+    const NodeId goal = graph.addGoal(off);
+    CHECK_FALSE(graph.nodes().onLattice(goal));
+    const NodeId root = graph.nodeForState(off);  // an off-lattice state that is no goal: its own node
+    CHECK(root != goal);
+    CHECK(graph.valid(root));
+    CHECK(graph.stateChecks() == 1);
+    const ob::PlannerTerminationCondition never([] { return false; });
+
+    std::vector<std::pair<SuccessorKind, double>> kinds;
+    auto collect = [&](NodeId, double cost, SuccessorKind kind)
+    {
+        kinds.push_back({kind, cost});
+    };
+    CHECK(graph.forEachSuccessor(root, never, GoalConnections::None, collect));
+    // First the step onto its nearest lattice point, then the four moves, priced by length.
+    REQUIRE(kinds.size() == 5);
+    CHECK(kinds[0].first == SuccessorKind::LatticeStep);
+    CHECK(kinds[0].second == Approx(0.5));
+    for (std::size_t i = 1; i < kinds.size(); ++i)
+        CHECK(kinds[i].first == SuccessorKind::Primitive);
+
+    // From the start (distance to the goal 2.06 > 2) no connection; from (2, 2) (distance 1.12) one.
+    kinds.clear();
+    CHECK(graph.forEachSuccessor(start, never, GoalConnections::All, collect));
+    CHECK(kinds.size() == 4);
+    ob::State* at22 = cellState(problem.si, {2, 2, 0});
+    const NodeId near = graph.nodeForState(at22);  // a lattice point: its lattice node
+    CHECK(graph.nodes().onLattice(near));
+    CHECK(graph.nodeForState(at22) == near);
+    problem.si->freeState(at22);
+    kinds.clear();
+    CHECK(graph.forEachSuccessor(near, never, GoalConnections::None, collect));
+    CHECK(kinds.size() == 4);
+    kinds.clear();
+    CHECK(graph.forEachSuccessor(near, never, GoalConnections::OffLattice, collect));
+    REQUIRE(kinds.size() == 5);
+    CHECK(kinds.back().first == SuccessorKind::GoalConnection);
+    CHECK(kinds.back().second == Approx(std::hypot(1.0, 0.5)));
+    CHECK(graph.motionChecks() == 0);
+    CHECK(graph.checkMotion(near, goal));
+    CHECK(graph.motionChecks() == 1);
+    problem.si->freeState(off);
 }
 
 TEST_CASE("grid support: Dijkstra on hand-made maps", "[support]")

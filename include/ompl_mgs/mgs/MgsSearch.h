@@ -1,39 +1,36 @@
 #pragma once
-// Multi-Graph Search (Mishani and Likhachev; paper Algorithm 1 and Algorithm 3) over a Lattice: an anchor
-// focal search from the start and connect searches from roots, all over one NodeTable. Each iteration
-// expands one anchor state and then one state per connect search; after every expansion TryToConnect
-// checks the straight motion to the nearest frontier state of each other sub-graph and merges on success
-// (MergeSubGraphs: BFS over the absorbed graph's stored edges, g recomputed from the receiver).
-// Solutions come from the anchor only, so the focal bound holds (Theorem 1). OMPL-free apart from the
-// state types and the termination condition: the planner (planners/MGS) owns problem handling.
+// Multi-Graph Search (Mishani and Likhachev; paper Algorithm 1 and Algorithm 3) over the query's
+// LatticeGraph: an anchor focal search from the start and connect searches from roots, all over the graph's
+// one NodeTable; the graph generates successors and keeps node and edge verdicts, each sub-graph its own
+// records and queue. Each iteration expands one anchor state and then one state per connect search; after
+// every expansion TryToConnect checks the straight motion to the nearest frontier state of each other
+// sub-graph and merges on success (MergeSubGraphs: BFS over the absorbed graph's stored edges, g recomputed
+// from the receiver). Solutions come from the anchor only, so the focal bound holds (Theorem 1). OMPL-free
+// apart from the state types and the termination condition: the planner (planners/MGS) owns problem handling.
 //
 // Choices the paper leaves open (details in docs/mgs.md):
-//  - A connecting edge, an edge from an off-lattice node (root, goal) and the exact-goal edge cost
-//    PrimitiveSet::costPerLength() times their joint-space length: never more than the lattice path between
-//    their ends, so the admissible heuristic stays admissible, and a path's cost is the sum of its edges.
-//    A connection whose displacement is exactly one primitive costs that primitive.
+//  - A connecting edge, an edge from an off-lattice node (root, goal) and the exact-goal edge cost their
+//    LatticeGraph::straightCost (a connection of exactly one primitive: that primitive's cost), so the
+//    admissible heuristic stays admissible and a path's cost is the sum of its edges.
 //  - MergeSubGraphs relaxes instead of overwriting: a state the receiver already holds keeps the smaller g.
 //  - The merge point of a connect-connect merge keeps its Closed status (no second connect expansion).
 //  - h_connect keys are computed on insertion and lazily re-evaluated when popped (settings).
 //  - Lazy edges (MgsSettings::lazyEdges): successor motions are checked when the successor is popped in that
-//    sub-graph; an invalid one re-parents it from its best other offer (expansions and merges record offers,
-//    per sub-graph; edge states are shared). Merges skip edges known invalid and walk unchecked ones; into
-//    the anchor they hand on g only from states whose parent edge is checked, so every g the anchor
-//    propagates is a checked path cost. The solution path is checked edge by edge before it is returned.
+//    sub-graph (search/LazyEdgeChecks.h); an invalid one re-parents it from its best other offer (expansions
+//    and merges record offers, per sub-graph; edge verdicts are the graph's). Merges skip edges known invalid
+//    and walk unchecked ones; into the anchor they hand on g only from states whose parent edge is checked,
+//    so every g the anchor propagates is a checked path cost. The solution path is checked edge by edge
+//    before it is returned.
 
 #include <ompl/base/Goal.h>
 #include <ompl/base/PlannerTerminationCondition.h>
-#include <ompl/base/SpaceInformation.h>
-#include <ompl_mgs/lattice/AdaptivePrimitiveRule.h>
-#include <ompl_mgs/lattice/Lattice.h>
-#include <ompl_mgs/lattice/PrimitiveSet.h>
-#include <ompl_mgs/search/Heuristic.h>
-#include <ompl_mgs/search/LazyEdges.h>
 #include <ompl_mgs/mgs/MgsSettings.h>
 #include <ompl_mgs/mgs/MgsStateMetric.h>
 #include <ompl_mgs/mgs/MgsStats.h>
-#include <ompl_mgs/search/NodeTable.h>
 #include <ompl_mgs/mgs/SubGraph.h>
+#include <ompl_mgs/search/LatticeGraph.h>
+#include <ompl_mgs/search/QueryHeuristics.h>
+#include <ompl_mgs/search/SearchOutcome.h>
 
 #include <cstdint>
 #include <memory>
@@ -42,36 +39,26 @@
 
 namespace ompl_mgs
 {
-    enum class MgsOutcome
-    {
-        Solved,     ///< the anchor popped a goal state
-        Exhausted,  ///< the anchor's OPEN (hence FOCAL) is empty: no solution on this lattice
-        NodeCap,    ///< the node table reached MgsSettings::nodeCap
-        Timeout     ///< the termination condition fired
-    };
-
     class MgsSearch
     {
       public:
-        /// lattice (origin set at the start), primitives, rule (may be null) and the heuristics must outlive
-        /// the search. admissible orders OPEN (f = g + h); focal orders FOCAL.
-        MgsSearch(ompl::base::SpaceInformationPtr si, const Lattice& lattice, const PrimitiveSet& primitives,
-                  const AdaptivePrimitiveRule* rule, const Heuristic& admissible, const Heuristic& focal,
-                  const MgsSettings& settings);
+        /// graph: reset with the query's start and goals; heuristics: the query's (h orders OPEN, h-hat
+        /// FOCAL). Both must outlive the search.
+        MgsSearch(LatticeGraph& graph, QueryHeuristics& heuristics, const MgsSettings& settings);
         ~MgsSearch();
         MgsSearch(const MgsSearch&) = delete;
         MgsSearch& operator=(const MgsSearch&) = delete;
 
-        /// Starts a query. goalStates (may be empty for goals without states) become nodes the anchor can
-        /// connect to exactly; roots beyond m - 1, duplicates, invalid ones and the start itself are skipped.
-        void begin(const ompl::base::State* start, const ompl::base::Goal* goal,
-                   const std::vector<const ompl::base::State*>& goalStates,
-                   const std::vector<const ompl::base::State*>& roots);
+        /// Starts the search from the graph's start; it ends on the graph's goal nodes and, when goal is not
+        /// null, on any expanded anchor state satisfying it. Roots beyond m - 1, duplicates, invalid ones and
+        /// the start itself are skipped.
+        void begin(const ompl::base::Goal* goal, const std::vector<const ompl::base::State*>& roots);
 
         /// Runs until an outcome; a later call continues the same search (after Solved it returns Solved).
-        /// A merge of a large sub-graph can take seconds: the termination condition is looked at during merges
-        /// too, and one stopped half-way leaves the search interrupted() for good (Timeout from then on).
-        MgsOutcome run(const ompl::base::PlannerTerminationCondition& ptc);
+        /// A merge of a large sub-graph can take seconds: the termination condition is looked at during
+        /// merges too, and one stopped half-way leaves the search interrupted() for good (Timeout from then
+        /// on).
+        SearchOutcome run(const ompl::base::PlannerTerminationCondition& ptc);
         /// True when run() stopped inside a merge: the search cannot continue; begin a new one.
         bool interrupted() const { return interrupted_; }
 
@@ -80,10 +67,8 @@ namespace ompl_mgs
         std::vector<NodeId> solutionPath() const;
         /// Sum of the edge costs along solutionPath().
         double solutionCost() const;
-        /// The anchor state with the smallest h so far (for approximate answers).
-        NodeId closestToGoal() const { return closest_; }
-
-        const NodeTable& nodes() const { return *nodes_; }
+        const LatticeGraph& graph() const { return graph_; }
+        const NodeTable& nodes() const { return graph_.nodes(); }
         const MgsStats& stats() const;
         std::size_t subgraphCount() const { return graphs_.size(); }
         std::size_t activeSubgraphs() const;
@@ -100,14 +85,12 @@ namespace ompl_mgs
         }
         /// (node, sub-graph id) of every expansion, when MgsSettings::logExpansions.
         const std::vector<std::pair<NodeId, unsigned int>>& expansionLog() const { return expansionLog_; }
-        /// Nodes known to be invalid states are kept in the table (validity cached), never in a sub-graph.
-        bool nodeValid(NodeId id) const { return valid_[id] != 0; }
         NodeId startNode() const { return start_; }
-        const std::vector<NodeId>& goalNodes() const { return goalNodes_; }
+        const std::vector<NodeId>& goalNodes() const { return graph_.goalNodes(); }
 
       private:
         /// run()'s loop: one anchor expansion, then one per connect search, until an outcome.
-        MgsOutcome search(const ompl::base::PlannerTerminationCondition& ptc);
+        SearchOutcome search(const ompl::base::PlannerTerminationCondition& ptc);
 
         struct Connection
         {
@@ -116,13 +99,10 @@ namespace ompl_mgs
             double cost;
         };
 
-        NodeId addNode(bool lattice, const LatticeCoord* coords, const double* values,
-                       const ompl::base::State* state, bool valid);
-        NodeId nodeForState(const ompl::base::State* state);
+        struct Tree;  // a sub-graph as the Tree of search/LazyEdgeChecks.h
+        /// Makes the per-node arrays cover id (nodes are created by the graph).
+        void track(NodeId id);
         double bookkeepingClock() const;
-        NodeId latticeNode(const LatticeCoord* coords);
-        double h(NodeId id);
-        double hFocal(NodeId id);
         double connectKey(const SubGraph& graph, NodeId id);
         void enqueue(SubGraph& graph, NodeId id);
         void relax(SubGraph& graph, NodeId from, NodeId to, double cost);
@@ -141,7 +121,6 @@ namespace ompl_mgs
         {
             return settings_.lazyEdges && (graph.isAnchor() || settings_.lazyConnect);
         }
-        LazyEdges& offersOf(const SubGraph& graph) { return graph.isAnchor() ? lazy_ : *offers_[graph.id()]; }
         /// Lazy: checks id's parent edge once; on failure re-parents (requeued) or drops it, false.
         bool checkParent(SubGraph& graph, NodeId id);
         /// Checks parent edges of id until one is valid (true) or no offer is left (false, id dropped).
@@ -149,24 +128,13 @@ namespace ompl_mgs
         void reparent(SubGraph& graph, NodeId id);
         bool verifyAnchorPath(SubGraph& anchor, NodeId goal);
         bool goalSatisfied(NodeId id) const;
-        double edgeCostOffLattice(NodeId a, NodeId b) const;
-        double connectionCost(NodeId a, NodeId b) const;
 
-        ompl::base::SpaceInformationPtr si_;
-        const Lattice& lattice_;
-        const PrimitiveSet& primitives_;
-        const AdaptivePrimitiveRule* rule_;
-        const Heuristic& admissible_;
-        const Heuristic& focalHeuristic_;
+        LatticeGraph& graph_;
+        QueryHeuristics& heuristics_;
         MgsSettings settings_;
         MgsStateMetric metric_;
         unsigned int dimension_;
-        double goalConnectDistance_;
 
-        std::unique_ptr<NodeTable> nodes_;
-        std::vector<std::uint8_t> valid_;
-        std::vector<double> hCache_;
-        std::vector<double> hFocalCache_;
         std::vector<std::uint64_t> closedIn_;  // bit i: Closed in sub-graph i
         std::vector<std::uint8_t> expansionCount_;
         std::vector<std::uint8_t> anchorExpanded_;
@@ -175,17 +143,11 @@ namespace ompl_mgs
         // computed, a starting bound for the next such query (connectKey).
         std::vector<NodeId> nearestFrontierHint_;
         std::vector<std::unique_ptr<SubGraph>> graphs_;
-        LazyEdges lazy_;  // edge states (all sub-graphs) and the anchor's offers
-        std::vector<std::unique_ptr<LazyEdges>> offers_;  // per sub-graph (the anchor's is lazy_)
         std::vector<double> rootStartDistance_;  // per sub-graph: h(root, start) for ChooseMergingOrder
 
         const ompl::base::Goal* goal_{nullptr};
         NodeId start_{INVALID_NODE};
-        std::vector<NodeId> goalNodes_;
         NodeId solutionGoal_{INVALID_NODE};
-        NodeId closest_{INVALID_NODE};
-        double closestH_{0.0};
-        bool exhausted_{false};
         double keySeconds_{0.0};
         double retiredFrontierSeconds_{0.0};
 
@@ -195,12 +157,6 @@ namespace ompl_mgs
         bool interrupted_{false};
         std::vector<std::pair<NodeId, unsigned int>> expansionLog_;
 
-        // Scratch (no allocation in the successor loop).
-        mutable std::vector<LatticeCoord> coordsScratch_;
-        std::vector<LatticeCoord> baseScratch_;
-        std::vector<double> valuesScratch_;
-        std::vector<double> expandValues_;
-        ompl::base::State* stateScratch_{nullptr};
         std::vector<Connection> connections_;
         std::vector<const FrontierIndex*> frontierScratch_;
     };

@@ -2,6 +2,7 @@
 // The knobs of one MGS search (the planner maps its declared parameters onto these).
 
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 
 namespace ompl_mgs
@@ -22,11 +23,8 @@ namespace ompl_mgs
         /// Reopen anchor states that are reached again with a smaller g. Needed for the bound of Theorem 1
         /// under focal ordering; off gives the at-most-twice bound of Theorem 2 unconditionally.
         bool reopenInAnchor = true;
-        /// Stop (status node cap) once the node table holds this many nodes; 0 = no cap.
-        std::size_t nodeCap = 0;
-        /// The anchor tries the straight motion to an off-lattice goal state from states this close to it
-        /// (joint-space distance); <= 0 means twice the longest primitive.
-        double goalConnectDistance = 0.0;
+        /// Stop after this many expansions (anchor and connect; 0 = no limit).
+        std::uint64_t maxExpansions = 0;
         /// Lazy edges: successor motions are checked when the successor is popped, not when it is generated
         /// (TryToConnect, goal and off-lattice edges stay eager).
         bool lazyEdges = false;

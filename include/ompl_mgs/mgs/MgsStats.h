@@ -1,7 +1,9 @@
 #pragma once
-// Counters and time split of one MGS search; the planner reports them as PlannerData properties.
+// Counters and time split of one MGS search; the planner reports them as PlannerData properties (state and
+// motion checks are the LatticeGraph's).
 
 #include <cstddef>
+#include <cstdint>
 
 namespace ompl_mgs
 {
@@ -15,16 +17,12 @@ namespace ompl_mgs
         std::size_t subgraphs{0};        ///< sub-graphs the search started with (anchor included)
         std::size_t connectAttempts{0};  ///< motions checked by TryToConnect
         std::size_t connections{0};      ///< of which collision-free
-        std::size_t stateChecks{0};      ///< state validity checks made by the search
-        std::size_t motionChecks{0};     ///< motion checks (successor edges, connections, goal connections)
-        std::size_t lazyInvalid{0};      ///< anchor edges found invalid when checked lazily
+        std::uint64_t lazyInvalid{0};    ///< edges found invalid when checked lazily
         std::size_t keyRefreshes{0};     ///< h_connect re-evaluations on pop
         std::size_t keysRaised{0};       ///< of which found stale (the key rose and the state was requeued)
         double timeExpand{0.0};          ///< successor generation and checks, queue updates
         double timeConnect{0.0};         ///< TryToConnect (nearest frontier queries and motion checks)
         double timeMerge{0.0};           ///< MergeSubGraphs
         double timeBookkeeping{0.0};     ///< frontier index updates, h_connect keys, closed-elsewhere tests
-
-        std::size_t collisionChecks() const { return stateChecks + motionChecks; }
     };
 }  // namespace ompl_mgs

@@ -1,15 +1,17 @@
 #pragma once
-// One MGS sub-graph G_i over the shared NodeTable (paper, Section IV-A): its records (g, parent, status),
+// One MGS sub-graph G_i over the query's LatticeGraph (paper, Section IV-A): its records (g, parent, status),
 // its queue (the anchor: OPEN by f and FOCAL by h-hat; a connect search: OPEN by h_connect), the KD-tree of
-// its frontier (its OPEN states, for the other sub-graphs' TryToConnect and h_connect), its stored edges and
+// its frontier (its OPEN states, for the other sub-graphs' TryToConnect and h_connect), its lazy-edge offers,
+// its stored edges and
 // the list of its members in the order they joined (every walk over a sub-graph uses that order).
 // Every status change goes through open()/close() so that records, queue and frontier always agree.
 
-#include <ompl_mgs/search/FocalQueue.h>
 #include <ompl_mgs/mgs/FrontierIndex.h>
+#include <ompl_mgs/mgs/SubGraphEdges.h>
+#include <ompl_mgs/search/EdgeOffers.h>
+#include <ompl_mgs/search/FocalQueue.h>
 #include <ompl_mgs/search/OpenList.h>
 #include <ompl_mgs/search/SearchRecords.h>
-#include <ompl_mgs/mgs/SubGraphEdges.h>
 
 #include <vector>
 
@@ -66,6 +68,9 @@ namespace ompl_mgs
 
         SubGraphEdges& edges() { return edges_; }
         const SubGraphEdges& edges() const { return edges_; }
+        /// Offers made to this sub-graph's states (lazy edges).
+        EdgeOffers& offers() { return offers_; }
+        const EdgeOffers& offers() const { return offers_; }
 
         std::size_t expansions{0};
         /// Time spent updating the frontier index (MGS bookkeeping, reported apart from expansion time).
@@ -88,6 +93,7 @@ namespace ompl_mgs
         bool tracksFrontier_{true};
         std::vector<FrontierIndex::Slot> frontierSlot_;
         SubGraphEdges edges_;
+        EdgeOffers offers_;
         std::vector<NodeId> members_;
     };
 }  // namespace ompl_mgs

@@ -1,15 +1,22 @@
 #pragma once
-// The implicit graph of a lattice: the shared NodeTable, the primitive set with the adaptive rule,
-// whole-motion validity checks (si->checkMotion at the space's resolution, counted) and the straight
-// connection to exact goal states. It holds no search state: expand() asks the caller, per candidate edge,
-// whether the edge could improve its records before paying for a motion check, so one graph serves any number
-// of searches (weighted A*, focal search, every MGS sub-graph) with their own SearchRecords.
+// The implicit graph of a lattice for one query, shared by every search over it (weighted A*, focal search,
+// each MGS sub-graph); it holds no search state, each search keeps its own records.
+//  - Nodes: the NodeTable (coordinates, values, OMPL state, once per node) and one validity verdict per node.
+//    A lattice point's state is checked once, when it first becomes a node; invalid points stay in the table
+//    (and count towards max_nodes), so no state is ever checked twice.
+//  - The start (node 0, the lattice origin), exact goals, and nodes for other states (MGS roots), which are
+//    lattice nodes when they are lattice points and off-lattice nodes otherwise.
+//  - Successors: the primitives (short ones where the adaptive rule says so), the step of an off-lattice node
+//    onto its nearest lattice point, and straight connections to exact goals.
+//  - Motion checks (si->checkMotion at the space's resolution), counted, with the verdict of every checked
+//    edge kept in EdgeValidity for the lazy searches.
 
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl_mgs/lattice/AdaptivePrimitiveRule.h>
 #include <ompl_mgs/lattice/Lattice.h>
 #include <ompl_mgs/lattice/PrimitiveSet.h>
+#include <ompl_mgs/search/EdgeValidity.h>
 #include <ompl_mgs/search/NodeTable.h>
 
 #include <cstdint>
@@ -30,6 +37,30 @@ namespace ompl_mgs
         std::size_t maxNodes = 2000000;
     };
 
+    enum class NodeValidity : unsigned char
+    {
+        Unknown = 0,
+        Valid = 1,
+        Invalid = 2
+    };
+
+    /// What kind of edge a successor is reached by.
+    enum class SuccessorKind : unsigned char
+    {
+        Primitive,       ///< a motion primitive (its cost; from an off-lattice node, straightCost)
+        LatticeStep,     ///< from an off-lattice node onto its nearest lattice point (straightCost)
+        GoalConnection,  ///< the straight motion to an exact goal (straightCost)
+    };
+
+    /// Which exact goals a search connects to straight.
+    enum class GoalConnections : unsigned char
+    {
+        None,        ///< none (MGS connect searches)
+        OffLattice,  ///< goals that are not lattice points (MGS's anchor; lattice goals are met by
+                     ///< primitives)
+        All,         ///< every goal within the threshold (weighted A*, focal search)
+    };
+
     class LatticeGraph
     {
       public:
@@ -38,186 +69,140 @@ namespace ompl_mgs
         LatticeGraph(const LatticeGraph&) = delete;
         LatticeGraph& operator=(const LatticeGraph&) = delete;
 
-        /// Forgets every node, puts the lattice origin at start and adds it as node 0.
+        /// Forgets every node and edge verdict, puts the lattice origin at start and adds it as node 0.
         NodeId reset(const ompl::base::State* start);
-        /// Adds an exact goal state: the lattice node itself when the state is a lattice point, otherwise an
-        /// off-lattice node reached by straight connections. Returns its id.
+        /// Adds an exact goal state (valid, as the planner's input states are): the lattice node itself when
+        /// the state is a lattice point, otherwise an off-lattice node. Returns its id.
         NodeId addGoal(const ompl::base::State* goal);
+        /// The node of any other state (an MGS root): the existing lattice node when it is one, otherwise a
+        /// new node holding the exact state, whose validity is checked now (counted).
+        NodeId nodeForState(const ompl::base::State* state);
         bool isGoalNode(NodeId id) const;
         const std::vector<NodeId>& goalNodes() const { return goals_; }
+        NodeId startNode() const { return 0; }
 
-        /// Straight motion check between two states (counted in motionChecks()).
-        bool checkMotion(const ompl::base::State* from, const ompl::base::State* to)
+        bool valid(NodeId id) const { return validity_[id] == NodeValidity::Valid; }
+        NodeValidity validity(NodeId id) const { return validity_[id]; }
+
+        /// Straight motion check between two nodes (counted in motionChecks()).
+        bool checkMotion(NodeId from, NodeId to)
         {
             ++motionChecks_;
-            return si_->checkMotion(from, to);
+            return si_->checkMotion(nodes_.state(from), nodes_.state(to));
         }
-        /// Cost of a straight connection between two nodes, in the primitives' cost units.
-        double connectionCost(NodeId a, NodeId b) const
+        /// Verdicts of the edges checked so far (by any search of this query).
+        EdgeValidity& edges() { return edges_; }
+        const EdgeValidity& edges() const { return edges_; }
+
+        /// Cost of a straight edge that is not a primitive (connections, goal and off-lattice edges):
+        /// PrimitiveSet::costPerLength() times its joint-space length, which never exceeds the lattice path
+        /// between its ends, so admissible heuristics stay admissible.
+        double straightCost(NodeId a, NodeId b) const
         {
             return lattice_->distance(nodes_.values(a), nodes_.values(b)) * primitives_.costPerLength();
         }
+        /// As straightCost, except that a displacement of exactly one primitive costs that primitive: the
+        /// same motion is never priced two ways.
+        double connectionCost(NodeId a, NodeId b) const;
 
-        /// Generates the successors of u. For each candidate edge (v, cost) wants(v, cost) is asked first
-        /// (v == INVALID_NODE for a node not created yet); only then is the motion checked, and for a valid
-        /// motion the node is created if needed and take(v, cost) called. Returns false when ptc stopped it
-        /// before all edges were generated (the caller must expand u again later).
-        template <class Wants, class Take>
-        bool expand(NodeId u, const ompl::base::PlannerTerminationCondition& ptc, Wants&& wants, Take&& take);
-
-        /// Lazy variant (lazy_edges): generates the successors of u checking only their states (each lattice
-        /// point once: invalid ones are remembered apart, not as nodes), never the motions. offer(v, cost)
-        /// is called for every valid successor, existing or new; the caller checks the edge later. Returns
-        /// false when ptc stopped it.
-        template <class Offer>
-        bool expandLazy(NodeId u, const ompl::base::PlannerTerminationCondition& ptc, Offer&& offer);
+        /// Visits the successors of u whose states are valid, creating their nodes (state checked once) as
+        /// needed: for an off-lattice u first its nearest lattice point, then each primitive applicable at u,
+        /// then the goals `goals` selects within the goal threshold. visit(v, cost, kind); the caller checks
+        /// the motion (now, or lazily). ptc is polled before every edge; false when it stopped the visit.
+        template <class Visit>
+        bool forEachSuccessor(NodeId u, const ompl::base::PlannerTerminationCondition& ptc,
+                              GoalConnections goals, Visit&& visit);
 
         Lattice& lattice() { return *lattice_; }
         const Lattice& lattice() const { return *lattice_; }
-        const std::shared_ptr<Lattice>& latticePtr() const { return lattice_; }
         const PrimitiveSet& primitives() const { return primitives_; }
         const NodeTable& nodes() const { return nodes_; }
         const LatticeGraphOptions& options() const { return options_; }
         const ompl::base::SpaceInformationPtr& spaceInformation() const { return si_; }
 
         std::uint64_t motionChecks() const { return motionChecks_; }
-        std::uint64_t generated() const { return generated_; }
-        /// State validity checks made by expandLazy (eager expansion checks states inside checkMotion).
         std::uint64_t stateChecks() const { return stateChecks_; }
+        /// Valid lattice nodes created by successor generation.
+        std::uint64_t generated() const { return generated_; }
+        /// Lattice points found invalid (they stay in the table).
+        std::uint64_t invalidNodes() const { return invalidNodes_; }
         bool capReached() const { return capReached_; }
 
       private:
+        /// The lattice node at coords_, created (and its state checked) if new; INVALID_NODE at the cap.
+        NodeId latticeNodeAtScratch();
+        NodeId addNode(bool onLattice, const double* values, const ompl::base::State* state,
+                       NodeValidity validity);
+        /// Checks a state as every new node's state is checked: inside the space's bounds and valid.
+        bool checkState(const ompl::base::State* state);
+
         ompl::base::SpaceInformationPtr si_;
         std::shared_ptr<Lattice> lattice_;
         PrimitiveSet primitives_;
         LatticeGraphOptions options_;
         AdaptivePrimitiveRule adaptive_;
         NodeTable nodes_;
+        std::vector<NodeValidity> validity_;
         std::vector<NodeId> goals_;
+        EdgeValidity edges_;
         ompl::base::State* scratch_;
         std::vector<LatticeCoord> coords_;
+        std::vector<LatticeCoord> base_;
         std::vector<double> values_;
+        mutable std::vector<LatticeCoord> moved_;
         std::uint64_t motionChecks_ = 0;
-        std::uint64_t generated_ = 0;
         std::uint64_t stateChecks_ = 0;
+        std::uint64_t generated_ = 0;
+        std::uint64_t invalidNodes_ = 0;
         bool capReached_ = false;
-        // Lattice points whose state expandLazy found invalid (looked up, never searched).
-        NodeTable invalid_;
-
-        /// The successor loop both expansions share (adaptive rule, ptc polled before every edge): for each
-        /// primitive applicable at u, onPrimitive(cost) with the target's coordinates in coords_; then
-        /// onGoal(goal, cost) for each other goal within goalThreshold. False when ptc stopped it.
-        template <class OnPrimitive, class OnGoal>
-        bool forEachSuccessor(NodeId u, const ompl::base::PlannerTerminationCondition& ptc,
-                              OnPrimitive&& onPrimitive, OnGoal&& onGoal);
-        /// Writes the values and the state of the lattice point in coords_ to values_ and scratch_.
-        void writeCandidateState();
-        /// Adds the lattice point in coords_ (written by writeCandidateState) as a node; INVALID_NODE and
-        /// capReached() once maxNodes is reached.
-        NodeId addCandidateNode();
     };
 
-    template <class OnPrimitive, class OnGoal>
+    template <class Visit>
     bool LatticeGraph::forEachSuccessor(NodeId u, const ompl::base::PlannerTerminationCondition& ptc,
-                                        OnPrimitive&& onPrimitive, OnGoal&& onGoal)
+                                        GoalConnections goals, Visit&& visit)
     {
-        const ompl::base::State* from = nodes_.state(u);
-        const bool useShort = primitives_.hasShort() && adaptive_.useShort(from, nodes_.values(u));
-        for (std::size_t p = 0; p < primitives_.size(); ++p)
+        const bool offLattice = !nodes_.onLattice(u);
+        // Copies: adding nodes may move the table's arrays.
+        std::copy(nodes_.coords(u), nodes_.coords(u) + base_.size(), base_.begin());
+        const bool useShort = primitives_.hasShort() && adaptive_.useShort(nodes_.state(u), nodes_.values(u));
+        if (offLattice)
         {
-            if (primitives_.isShort(p) && !useShort)
+            std::copy(base_.begin(), base_.end(), coords_.begin());
+            const NodeId p = latticeNodeAtScratch();
+            if (p != INVALID_NODE && p != u && valid(p))
+                visit(p, straightCost(u, p), SuccessorKind::LatticeStep);
+        }
+        for (std::size_t i = 0; i < primitives_.size(); ++i)
+        {
+            if (primitives_.isShort(i) && !useShort)
                 continue;
             if (ptc())
                 return false;
-            // nodes_ may reallocate when a node is added: take the coordinates of u afresh each time.
-            if (lattice_->applyDelta(nodes_.coords(u), primitives_.delta(p), coords_.data()))
-                onPrimitive(primitives_.cost(p));
+            if (!lattice_->applyDelta(base_.data(), primitives_.delta(i), coords_.data()))
+                continue;
+            const NodeId v = latticeNodeAtScratch();
+            if (v == INVALID_NODE || v == u || !valid(v))
+                continue;
+            visit(v, offLattice ? straightCost(u, v) : primitives_.cost(i), SuccessorKind::Primitive);
         }
+        if (goals == GoalConnections::None)
+            return true;
+        // MGS's anchor always tries its off-lattice goals (they are reachable no other way), also with
+        // goal_threshold 0; the single-queue searches use the threshold as given.
+        const double threshold = goals == GoalConnections::OffLattice && !(options_.goalThreshold > 0.0)
+                                     ? 2.0 * primitives_.longestLength()
+                                     : options_.goalThreshold;
         for (NodeId goal : goals_)
         {
-            if (goal == u)
+            if (goal == u ||
+                (goals == GoalConnections::OffLattice && (nodes_.onLattice(goal) || !valid(goal))))
                 continue;
             if (ptc())
                 return false;
-            const double d = lattice_->distance(nodes_.values(u), nodes_.values(goal));
-            if (d > options_.goalThreshold)
+            if (lattice_->distance(nodes_.values(u), nodes_.values(goal)) > threshold)
                 continue;
-            onGoal(goal, d * primitives_.costPerLength());
+            visit(goal, straightCost(u, goal), SuccessorKind::GoalConnection);
         }
         return true;
-    }
-
-    inline void LatticeGraph::writeCandidateState()
-    {
-        lattice_->coordsToValues(coords_.data(), values_.data());
-        lattice_->writeValues(values_.data(), scratch_);
-    }
-
-    inline NodeId LatticeGraph::addCandidateNode()
-    {
-        if (nodes_.size() >= options_.maxNodes)
-        {
-            capReached_ = true;
-            return INVALID_NODE;
-        }
-        ++generated_;
-        return nodes_.addLatticeNode(coords_.data(), values_.data(), scratch_);
-    }
-
-    template <class Wants, class Take>
-    bool LatticeGraph::expand(NodeId u, const ompl::base::PlannerTerminationCondition& ptc, Wants&& wants,
-                              Take&& take)
-    {
-        auto onPrimitive = [&](double cost)
-        {
-            NodeId v = nodes_.find(coords_.data());
-            if (v != INVALID_NODE)
-            {
-                if (wants(v, cost) && checkMotion(nodes_.state(u), nodes_.state(v)))
-                    take(v, cost);
-                return;
-            }
-            if (!wants(INVALID_NODE, cost))
-                return;
-            writeCandidateState();
-            // The lattice knows the bounds of RealVector axes only; the space is the authority.
-            if (!si_->satisfiesBounds(scratch_) || !checkMotion(nodes_.state(u), scratch_))
-                return;
-            v = addCandidateNode();
-            if (v != INVALID_NODE)
-                take(v, cost);
-        };
-        auto onGoal = [&](NodeId goal, double cost)
-        {
-            if (wants(goal, cost) && checkMotion(nodes_.state(u), nodes_.state(goal)))
-                take(goal, cost);
-        };
-        return forEachSuccessor(u, ptc, onPrimitive, onGoal);
-    }
-
-    template <class Offer>
-    bool LatticeGraph::expandLazy(NodeId u, const ompl::base::PlannerTerminationCondition& ptc, Offer&& offer)
-    {
-        auto onPrimitive = [&](double cost)
-        {
-            NodeId v = nodes_.find(coords_.data());
-            if (v == INVALID_NODE)
-            {
-                writeCandidateState();
-                if (invalid_.find(coords_.data()) != INVALID_NODE)
-                    return;
-                ++stateChecks_;
-                if (!si_->satisfiesBounds(scratch_) || !si_->isValid(scratch_))
-                {
-                    invalid_.addLatticeNode(coords_.data(), values_.data(), scratch_);
-                    return;
-                }
-                v = addCandidateNode();
-                if (v == INVALID_NODE)
-                    return;
-            }
-            offer(v, cost);
-        };
-        return forEachSuccessor(u, ptc, onPrimitive, offer);
     }
 }  // namespace ompl_mgs

@@ -1,12 +1,13 @@
 #pragma once
 // FOCAL's order in MGS's anchor (parameter focal_heuristic), made from the query:
-//  - "task_joint" (default): joint distance plus end-effector distance, the metres weighted so that both terms
-//    are equal at the start. End-effector distance alone (the paper's) has a plateau wherever the hand is at its
-//    goal position but the arm is not; the joint term breaks it.
+//  - "task_joint" (default): joint distance plus end-effector distance, the metres weighted so that both
+//  terms
+//    are equal at the start. End-effector distance alone (the paper's) has a plateau wherever the hand is at
+//    its goal position but the arm is not; the joint term breaks it.
 //  - "task": end-effector distance alone, as the paper.
 //  - "joint": joint distance (the admissible heuristic itself).
-// For goal regions (pose goals) the goal states are IK samples, not the goal: joint distance to one of them is
-// no guide, so "task_joint" uses end-effector distance alone there.
+// For goal regions (pose goals) the goal states are IK samples, not the goal: joint distance to one of them
+// is no guide, so "task_joint" uses end-effector distance alone there.
 
 #include <ompl/base/State.h>
 #include <ompl_mgs/lattice/Lattice.h>
@@ -24,8 +25,9 @@ namespace ompl_mgs
     /// Throws InputError(where, ...) naming the known ones unless name is one of them.
     void checkFocalHeuristicName(const std::string& name, const std::string& where);
 
-    /// The end-effector distance at the start counts as at least this (metres) in the task_joint weight: a hand
-    /// that starts at its goal position would otherwise make the task term outweigh the joint term without bound.
+    /// The end-effector distance at the start counts as at least this (metres) in the task_joint weight: a
+    /// hand that starts at its goal position would otherwise make the task term outweigh the joint term
+    /// without bound.
     constexpr double FOCAL_MIN_START_TASK_DISTANCE = 0.1;
 
     struct FocalHeuristicQuery

@@ -1,5 +1,5 @@
 #include <ompl_mgs/InputError.h>
-#include <ompl_mgs/mgs/FocalHeuristic.h>
+#include <ompl_mgs/search/FocalHeuristic.h>
 
 #include <algorithm>
 
