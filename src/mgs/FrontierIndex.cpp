@@ -1,5 +1,5 @@
 #include <ompl_mgs/InputError.h>
-#include <ompl_mgs/mgs/FrontierIndex.h>
+#include <ompl_mgs/mgs/detail/FrontierIndex.h>
 
 #include <cmath>
 #include <nanoflann.hpp>

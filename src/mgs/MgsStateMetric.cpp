@@ -1,7 +1,7 @@
 #include <ompl/base/StateSpace.h>
 #include <ompl/base/spaces/SO2StateSpace.h>
 #include <ompl_mgs/InputError.h>
-#include <ompl_mgs/mgs/MgsStateMetric.h>
+#include <ompl_mgs/mgs/detail/MgsStateMetric.h>
 
 #include <cmath>
 #include <string>

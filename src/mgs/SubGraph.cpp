@@ -1,4 +1,4 @@
-#include <ompl_mgs/mgs/SubGraph.h>
+#include <ompl_mgs/mgs/detail/SubGraph.h>
 
 #include <algorithm>
 #include <chrono>

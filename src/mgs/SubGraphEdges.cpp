@@ -1,5 +1,5 @@
 #include <ompl_mgs/InputError.h>
-#include <ompl_mgs/mgs/SubGraphEdges.h>
+#include <ompl_mgs/mgs/detail/SubGraphEdges.h>
 
 #include <string>
 

@@ -1,5 +1,5 @@
 #include <ompl_mgs/InputError.h>
-#include <ompl_mgs/roots/TaskSpaceHeuristics.h>
+#include <ompl_mgs/roots/EndEffectorPositionProvider.h>
 
 ompl_mgs::EndEffectorPositionProvider::EndEffectorPositionProvider(
     std::shared_ptr<const RobotModel> model, const PlanningGroup& group, GroupStateMapping mapping,

@@ -1,6 +1,6 @@
 #include <ompl_mgs/InputError.h>
-#include <ompl_mgs/search/NodeTable.h>
 #include <ompl_mgs/search/detail/HashMix.h>
+#include <ompl_mgs/search/detail/NodeTable.h>
 
 namespace ompl_mgs
 {

@@ -1,12 +1,11 @@
-#include <ompl_mgs/setup/RobotPlannerSetup.h>
-
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/planners/LatticePlannerBase.h>
 #include <ompl_mgs/planners/MGS.h>
+#include <ompl_mgs/roots/EndEffectorPositionProvider.h>
 #include <ompl_mgs/roots/ObstacleVoxelizer.h>
-#include <ompl_mgs/roots/TaskSpaceHeuristics.h>
 #include <ompl_mgs/roots/WorkspaceRootSelector.h>
 #include <ompl_mgs/scene/PoseGoal.h>
+#include <ompl_mgs/setup/RobotPlannerSetup.h>
 
 namespace ompl_mgs
 {
@@ -14,16 +13,18 @@ namespace ompl_mgs
     {
 
         /// The part of the workspace worth a grid: the obstacles within reach, the start and the goal
-        /// end-effector positions, all grown by a margin for detours, clipped to the reach box. Cells away from
-        /// every obstacle never hold an attractor (the BFS wavefront only branches at obstacles), so the grid need
-        /// not cover the whole reach sphere: on a Panda shelf scene this is about a tenth of its cells, which is
-        /// what makes the paper's 2 cm voxels affordable.
+        /// end-effector positions, all grown by a margin for detours, clipped to the reach box. Cells away
+        /// from every obstacle never hold an attractor (the BFS wavefront only branches at obstacles), so the
+        /// grid need not cover the whole reach sphere: on a Panda shelf scene this is about a tenth of its
+        /// cells, which is what makes the paper's 2 cm voxels affordable.
         Eigen::AlignedBox3d taskBounds(const ProblemContext& context, const EndEffectorPositionProvider& ee,
-                                       const std::vector<WorkspaceObstacle>& obstacles, const std::string& tip)
+                                       const std::vector<WorkspaceObstacle>& obstacles,
+                                       const std::string& tip)
         {
             constexpr double margin = 0.3;
             const double reach = context.robot->reachRadius(tip);
-            const Eigen::AlignedBox3d reachBox(Eigen::Vector3d::Constant(-reach), Eigen::Vector3d::Constant(reach));
+            const Eigen::AlignedBox3d reachBox(Eigen::Vector3d::Constant(-reach),
+                                               Eigen::Vector3d::Constant(reach));
             Eigen::AlignedBox3d box;  // empty
             for (const WorkspaceObstacle& obstacle : obstacles)
             {
@@ -51,14 +52,16 @@ namespace ompl_mgs
         auto* lattice = dynamic_cast<LatticePlannerBase*>(&planner);
         if (lattice == nullptr)
             return false;
-        const std::string& tip = options.endEffectorLink.empty() ? context.group.tipLink : options.endEffectorLink;
+        const std::string& tip =
+            options.endEffectorLink.empty() ? context.group.tipLink : options.endEffectorLink;
         if (context.robot->linkIndex(tip) < 0)
-            throw InputError("end-effector link", "unknown link '" + tip + "' in robot '" + context.robot->name() + "'");
+            throw InputError("end-effector link",
+                             "unknown link '" + tip + "' in robot '" + context.robot->name() + "'");
 
         GroupStateMapping mapping(context.robot, context.group, context.startPositions);
         // One provider per planner: it keeps FK scratch buffers (not shareable between threads).
-        const auto ee =
-            std::make_shared<EndEffectorPositionProvider>(context.robot, context.group, mapping, context.space, tip);
+        const auto ee = std::make_shared<EndEffectorPositionProvider>(context.robot, context.group, mapping,
+                                                                      context.space, tip);
         lattice->setTaskSpaceProvider(ee);
 
         auto* mgs = dynamic_cast<MGS*>(&planner);
@@ -68,8 +71,8 @@ namespace ompl_mgs
             settings.voxelSize = options.voxelSize > 0.0 ? options.voxelSize : DEFAULT_WORKSPACE_VOXEL_SIZE;
             std::vector<WorkspaceObstacle> obstacles = workspaceObstacles(*context.world);
             settings.bounds = taskBounds(context, *ee, obstacles, tip);
-            mgs->setRootSelector(std::make_shared<WorkspaceRootSelector>(context.robot, context.group, mapping,
-                                                                         std::move(obstacles), settings, tip));
+            mgs->setRootSelector(std::make_shared<WorkspaceRootSelector>(
+                context.robot, context.group, mapping, std::move(obstacles), settings, tip));
         }
         return true;
     }

@@ -4,8 +4,8 @@
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/base/spaces/SO2StateSpace.h>
 #include <ompl_mgs/InputError.h>
-#include <ompl_mgs/mgs/FrontierIndex.h>
-#include <ompl_mgs/mgs/MgsStateMetric.h>
+#include <ompl_mgs/mgs/detail/FrontierIndex.h>
+#include <ompl_mgs/mgs/detail/MgsStateMetric.h>
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -251,7 +251,8 @@ TEST_CASE("A bound through a live state of any frontier changes no answer of nea
         const double q[] = {0.25 * cell(rng) + 0.1 * (trial % 2), 0.25 * cell(rng), 0.25 * cell(rng)};
         const auto& through = points[rng() % 3][rng() % 200];
         std::size_t whichFree = 0, whichBounded = 0;
-        const auto free = ompl_mgs::nearestOverFrontiers(all, q, std::numeric_limits<double>::infinity(), whichFree);
+        const auto free =
+            ompl_mgs::nearestOverFrontiers(all, q, std::numeric_limits<double>::infinity(), whichFree);
         const auto bounded = ompl_mgs::nearestOverFrontiers(
             all, q, ompl_mgs::boundThrough(metric.distance(q, through.data())), whichBounded);
         REQUIRE(bounded.found());

@@ -308,3 +308,39 @@ TEST_CASE("MGS looks at the termination condition inside merges and starts over 
     }
     CHECK(interrupted > 0);
 }
+
+TEST_CASE("MGS orders OPEN by a user heuristic (heuristic 'user')", "[mgs][heuristic]")
+{
+    Cell start, goal;
+    const auto grid = OccupancyGrid::fromAscii(WALL_MAP, &start, &goal);
+    const auto moves = gridPrimitives(GridConnectivity::Eight, true);
+    const double optimal = *gridDijkstra(grid, start, goal, moves);
+    for (unsigned int m : {1u, 2u})
+    {
+        INFO("m = " << m);
+        const GridProblem problem = makeProblem(grid, start, goal);
+        auto mgs = makeGridMgs(problem, moves, 1.0, m);
+        // h = 0 is admissible: with epsilon 1 the cost is at most the lattice optimum (connections are
+        // straight edges, which can undercut it), and the function must be what is used.
+        std::size_t calls = 0;
+        mgs->setHeuristic(
+            [&calls](const ob::State*)
+            {
+                ++calls;
+                return 0.0;
+            });
+        CHECK(mgs->getHeuristicName() == "user");
+        mgs->setup();
+        const MgsRun run = solveAndCheck(*mgs, problem, moves);
+        REQUIRE(run.status == ob::PlannerStatus::EXACT_SOLUTION);
+        CHECK(calls > 0);
+        CHECK(run.reportedCost <= optimal + 1e-9);
+        // With h = 0 the anchor is uniform-cost search: it expands more than with the joint distance.
+        const GridProblem again = makeProblem(grid, start, goal);
+        auto joint = makeGridMgs(again, moves, 1.0, m);
+        const MgsRun guided = solveAndCheck(*joint, again, moves);
+        REQUIRE(guided.status == ob::PlannerStatus::EXACT_SOLUTION);
+        CHECK(guided.reportedCost <= optimal + 1e-9);
+        CHECK(run.expansions > guided.expansions);
+    }
+}

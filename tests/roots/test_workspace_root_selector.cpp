@@ -1,6 +1,6 @@
 // WorkspaceRootSelector and the task-space heuristics on a Panda with a wall.
 
-#include <ompl_mgs/roots/TaskSpaceHeuristics.h>
+#include <ompl_mgs/roots/EndEffectorPositionProvider.h>
 #include <ompl_mgs/roots/WorkspaceRootSelector.h>
 
 #include <catch2/catch.hpp>
@@ -90,15 +90,11 @@ TEST_CASE("Workspace roots around a wall: valid, within budget, counted, determi
         const Eigen::Vector3d startEe = (*provider)(p.start->get());
         const Eigen::Vector3d goalEe = (*provider)(p.goal->get());
         CHECK((goalEe - selector.goalPosition()).norm() < 1e-12);
-        EndEffectorDistanceHeuristic euclid(provider, goalEe);
-        WorkspaceDistanceHeuristic bfs(provider, field);
-        CHECK(euclid(p.goal->get()) == 0.0);
-        CHECK(euclid(p.start->get()) == Approx((startEe - goalEe).norm()));
         // 26-connected steps: never shorter than the Chebyshev distance (less one cell for the rounding to
         // cell centres), never longer than the Manhattan one plus the wall's detour.
         const double chebyshev = (startEe - goalEe).cwiseAbs().maxCoeff();
-        CHECK(bfs(p.start->get()) >= chebyshev - ARM_VOXEL_SIZE);
-        CHECK(bfs(p.start->get()) <= (startEe - goalEe).cwiseAbs().sum() + 1.0);
+        CHECK(field->distance(startEe) >= chebyshev - ARM_VOXEL_SIZE);
+        CHECK(field->distance(startEe) <= (startEe - goalEe).cwiseAbs().sum() + 1.0);
         double xyz[3];
         provider->endEffectorPosition(p.start->get(), xyz);
         CHECK(Eigen::Vector3d(xyz[0], xyz[1], xyz[2]) == startEe);

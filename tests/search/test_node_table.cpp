@@ -3,8 +3,8 @@
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl_mgs/search/LatticeGraph.h>
-#include <ompl_mgs/search/NodeTable.h>
 #include <ompl_mgs/search/SearchRecords.h>
+#include <ompl_mgs/search/detail/NodeTable.h>
 
 #include <catch2/catch.hpp>
 #include <random>

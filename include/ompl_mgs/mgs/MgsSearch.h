@@ -7,27 +7,14 @@
 // sub-graph and merges on success (MergeSubGraphs: BFS over the absorbed graph's stored edges, g recomputed
 // from the receiver). Solutions come from the anchor only, so the focal bound holds (Theorem 1). OMPL-free
 // apart from the state types and the termination condition: the planner (planners/MGS) owns problem handling.
-//
-// Choices the paper leaves open (details in docs/mgs.md):
-//  - A connecting edge, an edge from an off-lattice node (root, goal) and the exact-goal edge cost their
-//    LatticeGraph::straightCost (a connection of exactly one primitive: that primitive's cost), so the
-//    admissible heuristic stays admissible and a path's cost is the sum of its edges.
-//  - MergeSubGraphs relaxes instead of overwriting: a state the receiver already holds keeps the smaller g.
-//  - The merge point of a connect-connect merge keeps its Closed status (no second connect expansion).
-//  - h_connect keys are computed on insertion and lazily re-evaluated when popped (settings).
-//  - Lazy edges (MgsSettings::lazyEdges): successor motions are checked when the successor is popped in that
-//    sub-graph (search/LazyEdgeChecks.h); an invalid one re-parents it from its best other offer (expansions
-//    and merges record offers, per sub-graph; edge verdicts are the graph's). Merges skip edges known invalid
-//    and walk unchecked ones; into the anchor they hand on g only from states whose parent edge is checked,
-//    so every g the anchor propagates is a checked path cost. The solution path is checked edge by edge
-//    before it is returned.
+// The choices the paper leaves open (edge costs, merges, stale keys, lazy edges) are in docs/mgs.md.
 
 #include <ompl/base/Goal.h>
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl_mgs/mgs/MgsSettings.h>
-#include <ompl_mgs/mgs/MgsStateMetric.h>
 #include <ompl_mgs/mgs/MgsStats.h>
-#include <ompl_mgs/mgs/SubGraph.h>
+#include <ompl_mgs/mgs/detail/MgsStateMetric.h>
+#include <ompl_mgs/mgs/detail/SubGraph.h>
 #include <ompl_mgs/search/LatticeGraph.h>
 #include <ompl_mgs/search/QueryHeuristics.h>
 #include <ompl_mgs/search/SearchOutcome.h>

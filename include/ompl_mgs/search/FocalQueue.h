@@ -7,7 +7,7 @@
 // Ties break by key, then insertion order (a state that is pushed again gets a new insertion order).
 
 #include <ompl_mgs/search/NodeId.h>
-#include <ompl_mgs/search/PoolAllocator.h>
+#include <ompl_mgs/search/detail/PoolAllocator.h>
 
 #include <cstdint>
 #include <limits>

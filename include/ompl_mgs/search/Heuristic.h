@@ -51,7 +51,6 @@ namespace ompl_mgs
         {
         }
         void addGoal(const ompl::base::State* goal);
-        void addGoalPosition(const std::array<double, 3>& position) { goals_.push_back(position); }
         double estimate(const ompl::base::State* state, const double* values) const override;
 
       private:

@@ -17,7 +17,7 @@
 #include <ompl_mgs/lattice/Lattice.h>
 #include <ompl_mgs/lattice/PrimitiveSet.h>
 #include <ompl_mgs/search/EdgeValidity.h>
-#include <ompl_mgs/search/NodeTable.h>
+#include <ompl_mgs/search/detail/NodeTable.h>
 
 #include <cstdint>
 #include <memory>

@@ -4,7 +4,7 @@
 // walked in key order, and ties break by insertion order (deterministic).
 
 #include <ompl_mgs/search/NodeId.h>
-#include <ompl_mgs/search/PoolAllocator.h>
+#include <ompl_mgs/search/detail/PoolAllocator.h>
 
 #include <cstdint>
 #include <set>

@@ -11,7 +11,7 @@
 // Removal marks a slot dead; the tree is rebuilt from the live slots once dead ones outnumber them, which
 // keeps queries proportional to the live frontier and the work per update amortised O(log^2 n).
 
-#include <ompl_mgs/mgs/MgsStateMetric.h>
+#include <ompl_mgs/mgs/detail/MgsStateMetric.h>
 
 #include <cstdint>
 #include <limits>
@@ -70,9 +70,13 @@ namespace ompl_mgs
         std::unique_ptr<Impl> impl_;
     };
 
-    /// A maxDistance for nearest() that surely keeps a state at `distance` (an upper bound on the answer, e.g. a
-    /// known live state) in range: the tree compares squared distances, which need not round as the root does.
-    inline double boundThrough(double distance) { return distance * (1.0 + 1e-9) + 1e-12; }
+    /// A maxDistance for nearest() that surely keeps a state at `distance` (an upper bound on the answer,
+    /// e.g. a known live state) in range: the tree compares squared distances, which need not round as the
+    /// root does.
+    inline double boundThrough(double distance)
+    {
+        return distance * (1.0 + 1e-9) + 1e-12;
+    }
 
     /// Nearest live state over several frontiers (each may be null, then skipped); ties to the smaller key,
     /// then to the earlier frontier. Returns the position of the frontier that holds it in which.

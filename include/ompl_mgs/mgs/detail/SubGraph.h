@@ -6,8 +6,8 @@
 // the list of its members in the order they joined (every walk over a sub-graph uses that order).
 // Every status change goes through open()/close() so that records, queue and frontier always agree.
 
-#include <ompl_mgs/mgs/FrontierIndex.h>
-#include <ompl_mgs/mgs/SubGraphEdges.h>
+#include <ompl_mgs/mgs/detail/FrontierIndex.h>
+#include <ompl_mgs/mgs/detail/SubGraphEdges.h>
 #include <ompl_mgs/search/EdgeOffers.h>
 #include <ompl_mgs/search/FocalQueue.h>
 #include <ompl_mgs/search/OpenList.h>
