@@ -89,6 +89,8 @@ namespace ompl_mgs
         declareParam<bool>("reopen", this, &LatticePlannerBase::setReopen, &LatticePlannerBase::getReopen);
         declareParam<bool>("lazy_edges", this, &LatticePlannerBase::setLazyEdges,
                            &LatticePlannerBase::getLazyEdges);
+        declareParam<bool>("lazy_states", this, &LatticePlannerBase::setLazyStates,
+                           &LatticePlannerBase::getLazyStates);
     }
 
     LatticePlannerBase::~LatticePlannerBase() = default;
@@ -174,6 +176,12 @@ namespace ompl_mgs
         invalidate();
     }
 
+    void LatticePlannerBase::setLazyStates(bool lazy)
+    {
+        lazyStates_ = lazy;
+        invalidate();
+    }
+
     void LatticePlannerBase::setPrimitives(std::vector<MotionPrimitive> primitives)
     {
         userPrimitives_ = std::move(primitives);
@@ -223,6 +231,7 @@ namespace ompl_mgs
             adaptiveThreshold_ >= 0.0 ? adaptiveThreshold_ : (taskSpace_ ? 0.1 : 3.0 * set.longestLength());
         options.goalThreshold = goalThreshold_ >= 0.0 ? goalThreshold_ : 2.0 * set.longestLength();
         options.maxNodes = maxNodes_;
+        options.lazyStates = lazyStates_;
         heuristics_.reset();
         graph_ = std::make_unique<LatticeGraph>(std::move(lattice), std::move(set), std::move(options));
         queryStarted_ = false;

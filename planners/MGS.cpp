@@ -77,6 +77,9 @@ namespace ompl_mgs
         declareParam<std::string>("focal_heuristic", this, &MGS::setFocalHeuristic, &MGS::getFocalHeuristic);
         declareParam<bool>("refresh_keys", this, &MGS::setRefreshKeys, &MGS::getRefreshKeys);
         declareParam<bool>("lazy_connect", this, &MGS::setLazyConnect, &MGS::getLazyConnect);
+        declareParam<bool>("lazy_connect_keys", this, &MGS::setLazyConnectKeys, &MGS::getLazyConnectKeys);
+        declareParam<double>("key_approximation", this, &MGS::setKeyApproximation, &MGS::getKeyApproximation,
+                             "0.:0.1:10.");
         declareParam<unsigned int>("key_refresh_budget", this, &MGS::setKeyRefreshBudget,
                                    &MGS::getKeyRefreshBudget, "0:1:1000");
         addPlannerProgressProperty("expansions INTEGER",
@@ -100,6 +103,13 @@ namespace ompl_mgs
         if (m < 1 || m > 64)
             throw InputError(getName() + ": max_subgraphs", "must be in [1, 64], got " + std::to_string(m));
         settings_.maxSubgraphs = m;
+    }
+
+    void MGS::setKeyApproximation(double a)
+    {
+        if (!(a >= 0.0) || !std::isfinite(a))
+            throw InputError(getName() + ": key_approximation", "must be finite and >= 0");
+        settings_.keyApproximation = a;
     }
 
     void MGS::setConnectRadius(double radius)
@@ -279,6 +289,7 @@ namespace ompl_mgs
         p["time_connect REAL"] = std::to_string(stats.timeConnect);
         p["time_merge REAL"] = std::to_string(stats.timeMerge);
         p["time_bookkeeping REAL"] = std::to_string(stats.timeBookkeeping);
+        p["time_keys REAL"] = std::to_string(stats.timeKeys);
         p["root_selection_time REAL"] = std::to_string(rootSelectionTime_);
         p["roots_selected INTEGER"] = std::to_string(rootsSelected_);
         if (!search_)

@@ -226,7 +226,8 @@ namespace ompl_mgs
         return impl_->rebuilds;
     }
 
-    FrontierIndex::Nearest FrontierIndex::nearest(const double* query, double maxDistance) const
+    FrontierIndex::Nearest FrontierIndex::nearest(const double* query, double maxDistance,
+                                                  double approximation) const
     {
         const Impl& m = *impl_;
         if (m.live == 0 || !(maxDistance >= 0.0))
@@ -234,7 +235,8 @@ namespace ompl_mgs
         const double maxSquared = std::isinf(maxDistance) ? maxDistance : maxDistance * maxDistance;
         ExactNearestResult result(m, query, maxSquared);
         m.metric->embed(query, m.queryEmbedded.data());
-        m.tree->findNeighbors(result, m.queryEmbedded.data(), nanoflann::SearchParams());
+        m.tree->findNeighbors(result, m.queryEmbedded.data(),
+                              nanoflann::SearchParams(32, static_cast<float>(approximation)));
         return result.result();
     }
 
@@ -249,7 +251,8 @@ namespace ompl_mgs
     }
 
     FrontierIndex::Nearest nearestOverFrontiers(const std::vector<const FrontierIndex*>& frontiers,
-                                                const double* query, double maxDistance, std::size_t& which)
+                                                const double* query, double maxDistance, std::size_t& which,
+                                                double approximation)
     {
         FrontierIndex::Nearest best;
         which = frontiers.size();
@@ -258,7 +261,7 @@ namespace ompl_mgs
         {
             if (frontiers[i] == nullptr || frontiers[i]->empty())
                 continue;
-            const FrontierIndex::Nearest n = frontiers[i]->nearest(query, bound);
+            const FrontierIndex::Nearest n = frontiers[i]->nearest(query, bound, approximation);
             if (!n.found())
                 continue;
             if (!best.found() || n.distance < best.distance ||

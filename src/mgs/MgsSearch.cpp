@@ -85,6 +85,7 @@ namespace ompl_mgs
         anchorExpanded_.resize(n, 0);
         anchorEdgeCost_.resize(n, 0.0);
         nearestFrontierHint_.resize(n, INVALID_NODE);
+        exactKey_.resize(n, std::numeric_limits<double>::quiet_NaN());
     }
 
     double MgsSearch::bookkeepingClock() const
@@ -105,6 +106,7 @@ namespace ompl_mgs
         anchorExpanded_.clear();
         anchorEdgeCost_.clear();
         nearestFrontierHint_.clear();
+        exactKey_.clear();
         rootStartDistance_.clear();
         expansionLog_.clear();
         stats_ = MgsStats();
@@ -173,14 +175,16 @@ namespace ompl_mgs
             break;
         }
         std::size_t which = 0;
-        FrontierIndex::Nearest n =
-            nearestOverFrontiers(frontierScratch_, graph_.nodes().values(id), bound, which);
+        FrontierIndex::Nearest n = nearestOverFrontiers(frontierScratch_, graph_.nodes().values(id), bound,
+                                                        which, settings_.keyApproximation);
         if (!n.found() && std::isfinite(bound))
             n = nearestOverFrontiers(frontierScratch_, graph_.nodes().values(id),
-                                     std::numeric_limits<double>::infinity(), which);
+                                     std::numeric_limits<double>::infinity(), which,
+                                     settings_.keyApproximation);
         nearestFrontierHint_[id] = n.found() ? NodeId(n.key) : INVALID_NODE;
         keySeconds_ += secondsSince(t0);
-        return n.found() ? n.distance : std::numeric_limits<double>::infinity();
+        exactKey_[id] = n.found() ? n.distance : std::numeric_limits<double>::infinity();
+        return exactKey_[id];
     }
 
     void MgsSearch::enqueue(SubGraph& graph, NodeId id)
@@ -190,7 +194,19 @@ namespace ompl_mgs
             graph.open(id, graph.g(id) + heuristics_.h(id), heuristics_.hFocal(id),
                        graph_.nodes().values(id));
         else
-            graph.open(id, connectKey(graph, id), 0.0, graph_.nodes().values(id));
+            graph.open(id, lazyConnectKey(graph, id), 0.0, graph_.nodes().values(id));
+    }
+
+    double MgsSearch::lazyConnectKey(const SubGraph& graph, NodeId id)
+    {
+        if (!settings_.lazyConnectKeys)
+            return connectKey(graph, id);
+        const NodeId p = graph.parent(id);
+        if (p == INVALID_NODE || std::isnan(exactKey_[p]) || !std::isfinite(exactKey_[p]))
+            return connectKey(graph, id);
+        // The frontier nearest to the parent is at most d(parent, id) farther from id.
+        const double d = metric_.distance(graph_.nodes().values(p), graph_.nodes().values(id));
+        return std::max(0.0, exactKey_[p] - d);
     }
 
     void MgsSearch::closeNode(SubGraph& graph, NodeId id)
@@ -237,12 +253,16 @@ namespace ompl_mgs
 
     NodeId MgsSearch::popConnect(SubGraph& graph)
     {
-        if (settings_.refreshConnectKeys)
+        if (settings_.refreshConnectKeys || settings_.lazyConnectKeys)
         {
             OpenList& open = graph.open();
-            for (unsigned int i = 0; i < settings_.keyRefreshBudget; ++i)
+            for (unsigned int i = 0; i < settings_.keyRefreshBudget && !open.empty(); ++i)
             {
                 const NodeId top = open.top();
+                // A key query costs more than a lazy edge check: states that fail their edge never need one
+                // (a failed check re-parents or drops the top, and the loop looks at the new top).
+                if (lazyIn(graph) && !checkParent(graph, top))
+                    continue;
                 const double key = open.topKey();
                 const double fresh = connectKey(graph, top);
                 ++stats_.keyRefreshes;
@@ -254,6 +274,8 @@ namespace ompl_mgs
                 if (open.top() == top)
                     break;
             }
+            if (open.empty())
+                return INVALID_NODE;  // every state at the top failed its edge
         }
         return graph.pop();
     }
@@ -332,6 +354,8 @@ namespace ompl_mgs
                 out.push_back(Connection{other->id(), id, 0.0});  // the same state is on both frontiers
                 continue;
             }
+            if (graph_.invalid(n.key))
+                continue;  // a frontier state found invalid since (lazy states): its own search drops it
             ++stats_.connectAttempts;
             if (graph_.checkMotion(id, n.key))
             {
@@ -649,7 +673,7 @@ namespace ompl_mgs
                 const double kept = bookkeepingClock() - b0;
                 stats_.timeExpand += spent - kept;
                 stats_.timeBookkeeping += kept;
-                if (lazyIn(g) && !checkParent(g, c))
+                if (c == INVALID_NODE || (lazyIn(g) && !checkParent(g, c)))
                     continue;
                 step(g, c);
             }
@@ -661,7 +685,7 @@ namespace ompl_mgs
     void MgsSearch::reparent(SubGraph& graph, NodeId id)
     {
         EdgeOffers::Offer offer;
-        if (graph.offers().best(id, offer, graph_.edges(), true))
+        if (!graph_.invalid(id) && graph.offers().best(id, offer, graph_.edges(), true))
         {
             graph.setCost(id, offer.g, offer.from);
             if (graph.isAnchor())
@@ -713,6 +737,7 @@ namespace ompl_mgs
 
     const MgsStats& MgsSearch::stats() const
     {
+        stats_.timeKeys = keySeconds_;
         return stats_;
     }
 }  // namespace ompl_mgs

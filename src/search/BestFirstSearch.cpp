@@ -105,7 +105,7 @@ namespace ompl_mgs
         // queue in effect (infinite g), until an expansion offers it again.
         EdgeOffers::Offer offer;
         records_.setStatus(u, NodeStatus::Open);
-        if (offers_.best(u, offer, graph_.edges(), false))
+        if (!graph_.invalid(u) && offers_.best(u, offer, graph_.edges(), false))
         {
             records_.setG(u, offer.g);
             records_.setParent(u, offer.from);

@@ -116,10 +116,19 @@ namespace ompl_mgs
         }
         lattice_->coordsToValues(coords_.data(), values_.data());
         lattice_->writeValues(values_.data(), scratch_);
-        const bool valid = checkState(scratch_);
-        if (valid)
+        NodeValidity verdict = NodeValidity::Unknown;
+        if (!options_.lazyStates)
+            verdict = checkState(scratch_) ? NodeValidity::Valid : NodeValidity::Invalid;
+        if (verdict != NodeValidity::Invalid)
             ++generated_;
-        return addNode(true, values_.data(), scratch_, valid ? NodeValidity::Valid : NodeValidity::Invalid);
+        return addNode(true, values_.data(), scratch_, verdict);
+    }
+
+    bool LatticeGraph::checkNode(NodeId id)
+    {
+        if (validity_[id] == NodeValidity::Unknown)
+            setVerdict(id, checkState(nodes_.state(id)) ? NodeValidity::Valid : NodeValidity::Invalid);
+        return valid(id);
     }
 
     bool LatticeGraph::isGoalNode(NodeId id) const

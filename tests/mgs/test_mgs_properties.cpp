@@ -85,7 +85,7 @@ namespace
 
     void checkProblems(int dims, GridConnectivity connectivity, bool lengthCosts,
                        const std::vector<double>& epsilons, unsigned int m, bool reopen, int seeds,
-                       Tally& tally)
+                       Tally& tally, bool lazyStates = false)
     {
         const auto moves = gridPrimitives(connectivity, lengthCosts);
         for (int seed = 1; seed <= seeds; ++seed)
@@ -95,10 +95,11 @@ namespace
             for (double eps : epsilons)
             {
                 INFO("dims " << dims << " seed " << seed << " eps " << eps << " m " << m << " reopen "
-                             << reopen);
+                             << reopen << " lazy states " << lazyStates);
                 const GridProblem problem = makeProblem(rp.grid, rp.start, rp.goal);
                 auto mgs = makeGridMgs(problem, moves, eps, m);
                 mgs->setReopen(reopen);
+                mgs->setLazyStates(lazyStates);
                 if (!rp.roots.empty())
                     mgs->setRoots(rootsText(rp.roots, dims));
                 const MgsRun run = solveAndCheck(*mgs, problem, moves);
@@ -137,6 +138,23 @@ TEST_CASE("MGS on random 2D 8-connected grids: bound, completeness, valid paths"
         }
 }
 
+TEST_CASE("MGS with lazy state checks on random grids: bound, completeness, valid paths", "[mgs][properties]")
+{
+    // Half the cells of these grids are blocked: most generated states are invalid, and with lazy states they
+    // are only found out when popped.
+    for (bool lengthCosts : {true, false})
+        for (unsigned int m : {1u, 2u, 6u})
+        {
+            Tally tally;
+            checkProblems(2, GridConnectivity::Eight, lengthCosts, {1.0, 1.5, 3.0, 50.0}, m, true, 30, tally,
+                          true);
+            CHECK(tally.solvable > 0);
+            CHECK(tally.unsolvable > 0);
+            if (m > 1)
+                CHECK(tally.merged > 0);
+        }
+}
+
 TEST_CASE("MGS on random 3D 26-connected grids: bound, completeness, valid paths", "[mgs][properties]")
 {
     for (unsigned int m : {1u, 2u, 6u})
@@ -150,9 +168,11 @@ TEST_CASE("MGS on random 3D 26-connected grids: bound, completeness, valid paths
 
 TEST_CASE("MGS without reopening expands no state more than twice (Theorem 2)", "[mgs][properties]")
 {
-    Tally tally2, tally3;
+    Tally tally2, tally3, lazy3;
     checkProblems(2, GridConnectivity::Eight, true, {1.0, 2.0, 50.0}, 6, false, 30, tally2);
     checkProblems(3, GridConnectivity::TwentySix, false, {1.0, 50.0}, 6, false, 16, tally3);
+    checkProblems(3, GridConnectivity::TwentySix, true, {1.0, 50.0}, 6, false, 16, lazy3, true);
+    CHECK(lazy3.maxExpansions <= 2);
     CHECK(tally2.maxExpansions == 2);  // the bound is reached: merged states are expanded again by the anchor
     CHECK(tally2.unsolvable + tally3.unsolvable > 0);
 }

@@ -95,38 +95,41 @@ TEST_CASE("WAStar matches Dijkstra with w = 1 and stays within w times it", "[pl
     const Mode modes[] = {
         {GridConnectivity::Four, false}, {GridConnectivity::Eight, true}, {GridConnectivity::Eight, false}};
     int solved = 0, unsolvable = 0;
-    for (const Mode& mode : modes)
-        for (std::uint32_t seed = 1; seed <= 25; ++seed)
-        {
-            auto grid = OccupancyGrid::random(2, 18, 14, 1, 0.3, seed);
-            const Cell s = freeCell(grid, {0, 0, 0});
-            const Cell g = freeCell(grid, {17, 13, 0});
-            const auto moves = gridPrimitives(mode.connectivity, mode.lengthCosts);
-            const auto optimum = gridDijkstra(grid, s, g, moves);
-            for (double w : {1.0, 1.5, 3.0})
+    for (bool lazyStates : {false, true})
+        for (const Mode& mode : modes)
+            for (std::uint32_t seed = 1; seed <= 25; ++seed)
             {
-                const auto problem = makeGridProblem(grid, s, g);
-                auto planner = std::make_shared<WAStar>(problem.si);
-                configureForGrid(*planner, moves);
-                planner->setEdgeCost(mode.lengthCosts ? "length" : "uniform");
-                planner->setWeight(w);
-                const Outcome out = run(*planner, problem, mode.lengthCosts);
-                INFO("seed " << seed << " w " << w << " length " << mode.lengthCosts);
-                if (!optimum)
+                auto grid = OccupancyGrid::random(2, 18, 14, 1, 0.3, seed);
+                const Cell s = freeCell(grid, {0, 0, 0});
+                const Cell g = freeCell(grid, {17, 13, 0});
+                const auto moves = gridPrimitives(mode.connectivity, mode.lengthCosts);
+                const auto optimum = gridDijkstra(grid, s, g, moves);
+                for (double w : {1.0, 1.5, 3.0})
                 {
-                    CHECK(out.status == ob::PlannerStatus::ABORT);
-                    ++unsolvable;
-                    continue;
+                    const auto problem = makeGridProblem(grid, s, g);
+                    auto planner = std::make_shared<WAStar>(problem.si);
+                    configureForGrid(*planner, moves);
+                    planner->setEdgeCost(mode.lengthCosts ? "length" : "uniform");
+                    planner->setWeight(w);
+                    planner->setLazyStates(lazyStates);
+                    const Outcome out = run(*planner, problem, mode.lengthCosts);
+                    INFO("seed " << seed << " w " << w << " length " << mode.lengthCosts << " lazy states "
+                                 << lazyStates);
+                    if (!optimum)
+                    {
+                        CHECK(out.status == ob::PlannerStatus::ABORT);
+                        ++unsolvable;
+                        continue;
+                    }
+                    REQUIRE(out.status == ob::PlannerStatus::EXACT_SOLUTION);
+                    ++solved;
+                    if (w == 1.0)
+                        CHECK(out.cost == Approx(*optimum).epsilon(1e-12));
+                    else
+                        CHECK(out.cost <= w * *optimum + 1e-9);
+                    CHECK(out.cost >= *optimum - 1e-9);
                 }
-                REQUIRE(out.status == ob::PlannerStatus::EXACT_SOLUTION);
-                ++solved;
-                if (w == 1.0)
-                    CHECK(out.cost == Approx(*optimum).epsilon(1e-12));
-                else
-                    CHECK(out.cost <= w * *optimum + 1e-9);
-                CHECK(out.cost >= *optimum - 1e-9);
             }
-        }
     // The seeds must exercise both outcomes, or the test proves little.
     CHECK(solved > 50);
     CHECK(unsolvable > 0);
@@ -143,24 +146,26 @@ TEST_CASE("FocalSearch stays within epsilon times the optimum", "[planners][foca
         const auto moves = gridPrimitives(GridConnectivity::Eight, true);
         const auto optimum = gridDijkstra(grid, s, g, moves);
         for (double eps : {1.0, 1.2, 2.0})
-        {
-            const auto problem = makeGridProblem(grid, s, g);
-            auto planner = std::make_shared<FocalSearch>(problem.si);
-            configureForGrid(*planner, moves);
-            planner->setEpsilon(eps);
-            const Outcome out = run(*planner, problem, true);
-            INFO("seed " << seed << " eps " << eps);
-            if (!optimum)
+            for (bool lazyStates : {false, true})
             {
-                CHECK(out.status == ob::PlannerStatus::ABORT);
-                continue;
+                const auto problem = makeGridProblem(grid, s, g);
+                auto planner = std::make_shared<FocalSearch>(problem.si);
+                configureForGrid(*planner, moves);
+                planner->setEpsilon(eps);
+                planner->setLazyStates(lazyStates);
+                const Outcome out = run(*planner, problem, true);
+                INFO("seed " << seed << " eps " << eps << " lazy states " << lazyStates);
+                if (!optimum)
+                {
+                    CHECK(out.status == ob::PlannerStatus::ABORT);
+                    continue;
+                }
+                REQUIRE(out.status == ob::PlannerStatus::EXACT_SOLUTION);
+                ++solved;
+                CHECK(out.cost <= eps * *optimum + 1e-9);
+                if (eps == 1.0)
+                    CHECK(out.cost == Approx(*optimum).epsilon(1e-12));
             }
-            REQUIRE(out.status == ob::PlannerStatus::EXACT_SOLUTION);
-            ++solved;
-            CHECK(out.cost <= eps * *optimum + 1e-9);
-            if (eps == 1.0)
-                CHECK(out.cost == Approx(*optimum).epsilon(1e-12));
-        }
     }
-    CHECK(solved > 40);
+    CHECK(solved > 80);
 }

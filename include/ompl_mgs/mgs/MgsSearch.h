@@ -91,6 +91,8 @@ namespace ompl_mgs
         void track(NodeId id);
         double bookkeepingClock() const;
         double connectKey(const SubGraph& graph, NodeId id);
+        /// connectKey, or with lazy keys a lower bound from the parent's key.
+        double lazyConnectKey(const SubGraph& graph, NodeId id);
         void enqueue(SubGraph& graph, NodeId id);
         void relax(SubGraph& graph, NodeId from, NodeId to, double cost);
         void closeNode(SubGraph& graph, NodeId id);
@@ -129,6 +131,8 @@ namespace ompl_mgs
         // Per state: the frontier state (of another sub-graph) nearest to it when its connect key was last
         // computed, a starting bound for the next such query (connectKey).
         std::vector<NodeId> nearestFrontierHint_;
+        // Per state: the h_connect key its last nearest-frontier query gave (lazy keys bound children by it).
+        std::vector<double> exactKey_;
         std::vector<std::unique_ptr<SubGraph>> graphs_;
         std::vector<double> rootStartDistance_;  // per sub-graph: h(root, start) for ChooseMergingOrder
 

@@ -20,6 +20,13 @@ namespace ompl_mgs
         bool refreshConnectKeys = true;
         /// Re-evaluations allowed per pop before the best seen is taken.
         unsigned int keyRefreshBudget = 8;
+        /// Lazy h_connect: a successor enters a connect search with the lower bound key(parent) - d(parent,
+        /// s) (triangle inequality) instead of a nearest-frontier query; its true key is computed when it
+        /// comes to the top (the refresh on pop), so states never popped cost no query.
+        bool lazyConnectKeys = false;
+        /// h_connect keys may come from a frontier state up to (1 + this) times farther than the nearest one
+        /// (a KD-tree query that prunes more); 0 = exact.
+        double keyApproximation = 0.0;
         /// Reopen anchor states that are reached again with a smaller g. Needed for the bound of Theorem 1
         /// under focal ordering; off gives the at-most-twice bound of Theorem 2 unconditionally.
         bool reopenInAnchor = true;

@@ -24,5 +24,6 @@ namespace ompl_mgs
         double timeConnect{0.0};         ///< TryToConnect (nearest frontier queries and motion checks)
         double timeMerge{0.0};           ///< MergeSubGraphs
         double timeBookkeeping{0.0};     ///< frontier index updates, h_connect keys, closed-elsewhere tests
+        double timeKeys{0.0};            ///< of which h_connect keys (nearest-frontier queries)
     };
 }  // namespace ompl_mgs

@@ -68,6 +68,9 @@ namespace ompl_mgs
         /// Check edges when their target is popped, not when generated.
         void setLazyEdges(bool lazy);
         bool getLazyEdges() const { return lazyEdges_; }
+        /// Check a new node's state with the first motion into it, not when it is generated.
+        void setLazyStates(bool lazy);
+        bool getLazyStates() const { return lazyStates_; }
 
         /// Replaces the single-joint primitives by a user set (e.g. the 8-connected moves of a grid); an
         /// empty set restores the single-joint ones.
@@ -124,6 +127,7 @@ namespace ompl_mgs
         std::string heuristicName_ = "joint";
         bool reopen_ = false;
         bool lazyEdges_ = true;
+        bool lazyStates_ = false;
         std::vector<MotionPrimitive> userPrimitives_;
         std::shared_ptr<const TaskSpaceProvider> taskSpace_;
         std::function<double(const ompl::base::State*)> userHeuristic_;

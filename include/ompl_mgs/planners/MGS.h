@@ -47,6 +47,12 @@ namespace ompl_mgs
         /// With lazy_edges, connect searches lazy too (default on; off = the anchor only).
         void setLazyConnect(bool lazy) { settings_.lazyConnect = lazy; }
         bool getLazyConnect() const { return settings_.lazyConnect; }
+        /// Lazy h_connect keys: lower bounds from the parent, the true key when popped (MgsSettings).
+        void setLazyConnectKeys(bool lazy) { settings_.lazyConnectKeys = lazy; }
+        bool getLazyConnectKeys() const { return settings_.lazyConnectKeys; }
+        /// h_connect keys within (1 + a) of the nearest frontier distance (a cheaper query; 0 = exact).
+        void setKeyApproximation(double a);
+        double getKeyApproximation() const { return settings_.keyApproximation; }
         /// Key re-evaluations per connect pop (default 8).
         void setKeyRefreshBudget(unsigned int budget) { settings_.keyRefreshBudget = budget; }
         unsigned int getKeyRefreshBudget() const { return settings_.keyRefreshBudget; }

@@ -2,8 +2,9 @@
 // The implicit graph of a lattice for one query, shared by every search over it (weighted A*, focal search,
 // each MGS sub-graph); it holds no search state, each search keeps its own records.
 //  - Nodes: the NodeTable (coordinates, values, OMPL state, once per node) and one validity verdict per node.
-//    A lattice point's state is checked once, when it first becomes a node; invalid points stay in the table
-//    (and count towards max_nodes), so no state is ever checked twice.
+//    A lattice point's state is checked once: when it first becomes a node, or with lazyStates when a motion
+//    into it is first checked; invalid points stay in the table (and count towards max_nodes), so no state is
+//    ever checked twice.
 //  - The start (node 0, the lattice origin), exact goals, and nodes for other states (MGS roots), which are
 //    lattice nodes when they are lattice points and off-lattice nodes otherwise.
 //  - Successors: the primitives (short ones where the adaptive rule says so), the step of an off-lattice node
@@ -35,6 +36,10 @@ namespace ompl_mgs
         double goalThreshold = 0.0;
         /// No node is created beyond this count (capReached() tells).
         std::size_t maxNodes = 2000000;
+        /// Lazy state validity: a new lattice node's state is not checked when it is created (its verdict
+        /// stays Unknown) but when a search first checks a motion into it, so successors that are never
+        /// expanded cost no check at all.
+        bool lazyStates = false;
     };
 
     enum class NodeValidity : unsigned char
@@ -82,13 +87,21 @@ namespace ompl_mgs
         NodeId startNode() const { return 0; }
 
         bool valid(NodeId id) const { return validity_[id] == NodeValidity::Valid; }
+        bool invalid(NodeId id) const { return validity_[id] == NodeValidity::Invalid; }
         NodeValidity validity(NodeId id) const { return validity_[id]; }
+        /// The state's verdict, checking it now (counted) if it is not known yet.
+        bool checkNode(NodeId id);
 
-        /// Straight motion check between two nodes (counted in motionChecks()).
+        /// Straight motion check between two nodes (counted in motionChecks()). A valid motion proves both
+        /// ends valid: their verdicts are kept.
         bool checkMotion(NodeId from, NodeId to)
         {
             ++motionChecks_;
-            return si_->checkMotion(nodes_.state(from), nodes_.state(to));
+            if (!si_->checkMotion(nodes_.state(from), nodes_.state(to)))
+                return false;
+            setVerdict(from, NodeValidity::Valid);
+            setVerdict(to, NodeValidity::Valid);
+            return true;
         }
         /// Verdicts of the edges checked so far (by any search of this query).
         EdgeValidity& edges() { return edges_; }
@@ -105,10 +118,11 @@ namespace ompl_mgs
         /// same motion is never priced two ways.
         double connectionCost(NodeId a, NodeId b) const;
 
-        /// Visits the successors of u whose states are valid, creating their nodes (state checked once) as
-        /// needed: for an off-lattice u first its nearest lattice point, then each primitive applicable at u,
-        /// then the goals `goals` selects within the goal threshold. visit(v, cost, kind); the caller checks
-        /// the motion (now, or lazily). ptc is polled before every edge; false when it stopped the visit.
+        /// Visits the successors of u whose states are not known invalid, creating their nodes (state checked
+        /// once, or with lazyStates not yet) as needed: for an off-lattice u first its nearest lattice point,
+        /// then each primitive applicable at u, then the goals `goals` selects within the goal threshold.
+        /// visit(v, cost, kind); the caller checks the motion (now, or lazily). ptc is polled before every
+        /// edge; false when it stopped the visit.
         template <class Visit>
         bool forEachSuccessor(NodeId u, const ompl::base::PlannerTerminationCondition& ptc,
                               GoalConnections goals, Visit&& visit);
@@ -122,7 +136,7 @@ namespace ompl_mgs
 
         std::uint64_t motionChecks() const { return motionChecks_; }
         std::uint64_t stateChecks() const { return stateChecks_; }
-        /// Valid lattice nodes created by successor generation.
+        /// Lattice nodes created by successor generation, less those found invalid at creation.
         std::uint64_t generated() const { return generated_; }
         /// Lattice points found invalid (they stay in the table).
         std::uint64_t invalidNodes() const { return invalidNodes_; }
@@ -133,6 +147,13 @@ namespace ompl_mgs
         NodeId latticeNodeAtScratch();
         NodeId addNode(bool onLattice, const double* values, const ompl::base::State* state,
                        NodeValidity validity);
+        void setVerdict(NodeId id, NodeValidity verdict)
+        {
+            if (validity_[id] == NodeValidity::Unknown && verdict == NodeValidity::Invalid)
+                ++invalidNodes_;
+            if (validity_[id] == NodeValidity::Unknown)
+                validity_[id] = verdict;
+        }
         /// Checks a state as every new node's state is checked: inside the space's bounds and valid.
         bool checkState(const ompl::base::State* state);
 
@@ -169,7 +190,7 @@ namespace ompl_mgs
         {
             std::copy(base_.begin(), base_.end(), coords_.begin());
             const NodeId p = latticeNodeAtScratch();
-            if (p != INVALID_NODE && p != u && valid(p))
+            if (p != INVALID_NODE && p != u && !invalid(p))
                 visit(p, straightCost(u, p), SuccessorKind::LatticeStep);
         }
         for (std::size_t i = 0; i < primitives_.size(); ++i)
@@ -181,7 +202,7 @@ namespace ompl_mgs
             if (!lattice_->applyDelta(base_.data(), primitives_.delta(i), coords_.data()))
                 continue;
             const NodeId v = latticeNodeAtScratch();
-            if (v == INVALID_NODE || v == u || !valid(v))
+            if (v == INVALID_NODE || v == u || invalid(v))
                 continue;
             visit(v, offLattice ? straightCost(u, v) : primitives_.cost(i), SuccessorKind::Primitive);
         }

@@ -7,6 +7,7 @@
 // A Tree is one search's records seen through four calls:
 //   double g(NodeId) const;  NodeId parent(NodeId) const;
 //   void reparent(NodeId);   // after its parent edge failed: the best remaining offer (requeued), or none
+//                            // (also when the node's own state is invalid)
 //   void requeue(NodeId);    // back to the queue with its current g
 // `symmetric`: a verdict known for the reverse edge counts too (MGS walks merged edges both ways).
 
@@ -32,13 +33,16 @@ namespace ompl_mgs
         const EdgeState known = symmetric ? edges.stateEither(p, id) : edges.state(p, id);
         if (known == EdgeState::Valid)
             return true;
-        if (known != EdgeState::Invalid && graph.checkMotion(p, id))
+        if (known != EdgeState::Invalid && !graph.invalid(id) && graph.checkMotion(p, id))
         {
             edges.setState(p, id, EdgeState::Valid);
             return true;
         }
         edges.setState(p, id, EdgeState::Invalid);
         ++invalidEdges;
+        // With lazy states the motion may have failed at its end: one state check tells, and an invalid node
+        // is never offered again (Tree::reparent drops it).
+        graph.checkNode(id);
         tree.reparent(id);
         return false;
     }

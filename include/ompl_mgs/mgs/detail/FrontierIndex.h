@@ -55,8 +55,10 @@ namespace ompl_mgs
         const double* values(Slot slot) const;
 
         /// The live state nearest to query within maxDistance (inclusive); not found() when there is none.
-        Nearest nearest(const double* query,
-                        double maxDistance = std::numeric_limits<double>::infinity()) const;
+        /// approximation > 0 allows an answer up to (1 + approximation) times the nearest distance (the tree
+        /// prunes more; still deterministic, the same set and history give the same answer).
+        Nearest nearest(const double* query, double maxDistance = std::numeric_limits<double>::infinity(),
+                        double approximation = 0.0) const;
 
         /// Live slots in ascending slot order (deterministic), for moving a frontier into another graph.
         std::vector<Slot> liveSlots() const;
@@ -81,5 +83,6 @@ namespace ompl_mgs
     /// Nearest live state over several frontiers (each may be null, then skipped); ties to the smaller key,
     /// then to the earlier frontier. Returns the position of the frontier that holds it in which.
     FrontierIndex::Nearest nearestOverFrontiers(const std::vector<const FrontierIndex*>& frontiers,
-                                                const double* query, double maxDistance, std::size_t& which);
+                                                const double* query, double maxDistance, std::size_t& which,
+                                                double approximation = 0.0);
 }  // namespace ompl_mgs
