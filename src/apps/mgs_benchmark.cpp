@@ -38,6 +38,10 @@ int main(int argc, char** argv)
     app.add_option("--shard", shard, "I/N: run queries I, I+N, I+2N, ... (0 <= I < N)");
     app.add_flag("--no-resume", noResume, "run every query again even when its log exists");
     app.add_flag("--no-statistics", noStatistics, "do not make the database and plots at the end");
+    app.add_option("--view", options.views,
+                   "QUERY[,QUERY...]: also write the plan view of each planner's first run "
+                   "on these queries (OUT/views/QUERY/PLANNER.html; run even when logged)")
+        ->delimiter(',');
     try
     {
         app.parse(argc, argv);

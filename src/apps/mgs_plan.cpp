@@ -3,7 +3,8 @@
 //   mgs_plan --urdf FILE [--srdf FILE] [--package NAME=DIR]... [--group NAME]
 //            --scene S.yaml --request R.yaml --check
 //   mgs_plan ... --scene S.yaml --request R.yaml --planner NAME --time SECONDS [--param KEY=VALUE]...
-//            [--simplify] [--json OUT.json] [--end-effector LINK]
+//            [--simplify] [--json OUT.json] [--end-effector LINK] [--view OUT.html]
+//   mgs_plan ... --scene S.yaml [--request R.yaml] --view OUT.html --view-from PLAN.json   (a saved plan)
 //
 // Flow: flags -> ProblemContext (robot + scene + request) -> one mode. Modes:
 //   --check   prints one line per state of the request (start, then each goal):
@@ -24,6 +25,7 @@
 #include <ompl_mgs/setup/RobotPlannerSetup.h>
 #include <ompl_mgs/scene/PoseGoal.h>
 #include <ompl_mgs/scene/ProblemContext.h>
+#include <ompl_mgs/view/PlanView.h>
 
 #include <CLI/CLI.hpp>
 #include <cmath>
@@ -60,6 +62,8 @@ namespace
         bool simplify{false};
         std::string json;
         std::string endEffector;
+        std::string view;      ///< the plan view page (docs/viewer.md)
+        std::string viewFrom;  ///< a saved --json plan to view instead of planning
     };
 
     /// Messages go out on one line, whatever the libraries put in them.
@@ -210,6 +214,8 @@ namespace
         robotOptions.endEffectorLink = options.endEffector;
         ompl_mgs::configurePlannerForRobot(*planner, context, robotOptions);
         ompl_mgs::applyPlannerParams(*planner, options.params, "mgs_plan: --param");
+        if (!options.view.empty())
+            ompl_mgs::prepareForView(*planner);
         planner->setup();
 
         double seconds = options.time;
@@ -248,6 +254,14 @@ namespace
         std::cout << std::endl;
         if (!options.json.empty())
             writeJson(options.json, options, context, *planner, outcome);
+        if (!options.view.empty())
+        {
+            const bool exact = outcome.status == ompl::base::PlannerStatus::EXACT_SOLUTION;
+            ompl_mgs::writePlanViewPage(
+                options.view, ompl_mgs::makePlanView(context, *planner,
+                                                     {statusName(outcome.status), exact, outcome.path.get()},
+                                                     {options.endEffector}));
+        }
         return outcome.status == ompl::base::PlannerStatus::EXACT_SOLUTION ? ExitValid : ExitInvalid;
     }
 
@@ -257,6 +271,14 @@ namespace
         const auto context = ompl_mgs::ProblemContext::load(options.files);
         if (options.check)
             return runCheck(*context);
+        if (!options.viewFrom.empty())
+        {
+            if (options.view.empty())
+                throw ompl_mgs::InputError("--view-from", "needs --view OUT.html");
+            ompl_mgs::writePlanViewPage(
+                options.view, ompl_mgs::makeSavedPlanView(*context, options.viewFrom, {options.endEffector}));
+            return ExitValid;
+        }
         if (options.files.request.empty())
             throw ompl_mgs::InputError("mgs_plan", "planning needs --request");
         return runPlan(options, *context);
@@ -286,6 +308,9 @@ int main(int argc, char** argv)
                  "shortcut the path (OMPL's PathSimplifier steps, seeded and without random repair: deterministic)");
     app.add_option("--json", options.json, "write the result as JSON to this file");
     app.add_option("--end-effector", options.endEffector, "end-effector link (default: the group's tip)");
+    app.add_option("--view", options.view, "write the plan view (one HTML page: scene, robot, path, search)");
+    app.add_option("--view-from", options.viewFrom,
+                   "with --view: view this saved --json plan instead of planning");
 
     try
     {

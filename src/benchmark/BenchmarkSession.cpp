@@ -3,6 +3,7 @@
 #include <ompl/util/String.h>
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/benchmark/BenchmarkSession.h>
+#include <ompl_mgs/benchmark/BenchmarkViews.h>
 #include <ompl_mgs/benchmark/ExperimentRunner.h>
 #include <ompl_mgs/path/GroupJointLimits.h>
 #include <ompl_mgs/benchmark/LogStore.h>
@@ -11,6 +12,7 @@
 #include <ompl_mgs/setup/RobotPlannerSetup.h>
 #include <ompl_mgs/scene/RequestYaml.h>
 #include <ompl_mgs/scene/SceneYaml.h>
+#include <ompl_mgs/view/SearchLayers.h>
 
 #include <algorithm>
 #include <chrono>
@@ -120,6 +122,13 @@ namespace ompl_mgs
             readMotionPlanRequest(q.request);
         }
         queries_ = options_.shard.select(withPerturbedCopies(base, config_.perturbation.count));
+        for (const std::string& view : options_.views)
+            if (std::none_of(queries_.begin(), queries_.end(),
+                             [&](const QuerySpec& q) { return q.experimentName() == view; }))
+                throw InputError("--view",
+                                 "'" + view + "' is not a query of this run (names like " +
+                                     (queries_.empty() ? "shelf_0001" : queries_.front().experimentName()) +
+                                     ")");
     }
 
     ompl::base::PlannerPtr BenchmarkSession::makePlanner(const PlannerSpec& spec,
@@ -164,16 +173,21 @@ namespace ompl_mgs
         LoadedContext loaded;
         // Our planners also get what the robot and scene make possible (end-effector heuristic, workspace
         // roots for MGS), from the context of the query being run.
+        bool viewed = false;  // the query being run writes plan views (SessionOptions::views)
         const PlannerFactory factory =
-            [this, &loaded](const PlannerSpec& spec, const ompl::base::SpaceInformationPtr& si)
+            [this, &loaded, &viewed](const PlannerSpec& spec, const ompl::base::SpaceInformationPtr& si)
         {
-            return makePlanner(spec, si, loaded.context.get());
+            ompl::base::PlannerPtr planner = makePlanner(spec, si, loaded.context.get());
+            if (viewed)
+                prepareForView(*planner);
+            return planner;
         };
         std::string contextOf;
         for (const QuerySpec& query : queries_)
         {
             const std::string name = query.experimentName();
-            if (options_.resume && store.has(name))
+            viewed = std::find(options_.views.begin(), options_.views.end(), name) != options_.views.end();
+            if (options_.resume && store.has(name) && !viewed)
             {
                 ++summary.skipped;
                 reporter.queryDone(name, 0.0, true);
@@ -242,6 +256,9 @@ namespace ompl_mgs
                 {
                     return context->makeProblemDefinition(poseGoals_)->getGoal();
                 };
+            if (viewed)
+                spec.afterRun = planViewWriter(loaded.context, (fs::path(output_) / "views" / name).string(),
+                                               config_.robot.endEffector);
             runExperiment(spec, factory, store.temporaryPath(name));
             store.commit(name);
             ++summary.ran;

@@ -44,8 +44,8 @@ namespace ompl_mgs
         const PathMeasurement measurement = spec.measurement;
         const bool simplify = spec.simplify;
         benchmark.setPostRunEvent(
-            [&setup, measurement, simplify, seed](const ompl::base::PlannerPtr&,
-                                                  ompl::tools::Benchmark::RunProperties& run)
+            [&setup, &spec, measurement, simplify, seed](const ompl::base::PlannerPtr& planner,
+                                                         ompl::tools::Benchmark::RunProperties& run)
             {
                 if (simplify)
                 {
@@ -53,6 +53,8 @@ namespace ompl_mgs
                     simplifySolutionOfRun(setup, simplifier, run);
                 }
                 addPathProperties(setup, measurement, run);
+                if (spec.afterRun)
+                    spec.afterRun(*planner, *setup.getProblemDefinition());
             });
         if (spec.freshGoal)
             benchmark.setPreRunEvent([&setup, &spec](const ompl::base::PlannerPtr&)

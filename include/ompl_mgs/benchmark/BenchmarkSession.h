@@ -28,6 +28,9 @@ namespace ompl_mgs
         Shard shard;
         bool resume{true};      ///< skip queries whose log exists
         bool statistics{true};  ///< make the database and plots at the end
+        /// Queries (experiment names) whose runs also write plan views, OUTPUT/views/QUERY/PLANNER.html;
+        /// they run even when their log exists.
+        std::vector<std::string> views;
         StatisticsTool statisticsTool;
     };
 

@@ -41,6 +41,10 @@ namespace ompl_mgs
         /// Seeds the shortcutting of every run (SeededPathSimplifier); "" = name. Perturbed copies use their
         /// base query's name, so that the copies differ only by their start and goal.
         std::string simplifierSeedName;
+        /// Called after every run, once its path is shortcut, with the planner and the problem that holds
+        /// the path (mgs_benchmark --view writes plan views from it); unset = nothing.
+        std::function<void(const ompl::base::Planner& planner, const ompl::base::ProblemDefinition& problem)>
+            afterRun;
     };
 
     /// Runs the experiment and writes its OMPL log to logFile. Every planner is named by its label (the log
