@@ -3,10 +3,14 @@
 
     /usr/bin/python3 scripts/benchmark_report.py DIR/results.db [--out DIR] [--reference MGS]
         [--scenarios REGEX] [--planners A,B,...] [--title TEXT] [--paper manipulation|mobile]
+        [--path-figure QUERY[:PLANNER]]...
 
 --scenarios keeps the queries whose scenario matches (e.g. '^panda_' for the manipulation half of a joint
 database), --planners sets the column order (default: the order planners first appear in the database),
 --paper adds the paper's Table I rows (manipulation or mobile half) under ours, in italics.
+--path-figure draws the path (and search) of a query from the plan views `mgs_benchmark --view QUERY` wrote
+into DIR/views/QUERY/PLANNER.html (scripts/plan_figure.py; every planner's view unless PLANNER is given), as
+path_QUERY_PLANNER.png in the report.
 
 Writes DIR/report.md (Markdown: the paper's Table I for our runs, consistency, per-scenario success) and PNG
 plots beside it. Definitions (docs/benchmark.md has the long form):
@@ -38,6 +42,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import plan_figure  # noqa: E402
 
 # Table I of the MGS paper (its machine and collision checker, 5 runs of 50-150 queries per scenario), for
 # --paper: success [%], pairwise relative cost MGS / planner, planning time [s] of successful and of all runs.
@@ -380,6 +387,33 @@ def save(fig, out_dir, name):
     return path
 
 
+def path_figures(specs, database, out_dir):
+    """The pictures of --path-figure QUERY[:PLANNER] from the plan views beside the database."""
+    images = []
+    views = os.path.join(os.path.dirname(os.path.abspath(database)), "views")
+    for spec in specs:
+        query, _, planner = spec.partition(":")
+        folder = os.path.join(views, query)
+        pages = sorted(f for f in os.listdir(folder) if f.endswith(".html")) if os.path.isdir(folder) else []
+        if planner:
+            pages = [p for p in pages if p == planner + ".html"]
+        if not pages:
+            sys.exit("benchmark_report.py: --path-figure %s: no plan view in %s (run mgs_benchmark ... --view %s)"
+                     % (spec, os.path.join(folder, (planner or "*") + ".html"), query))
+        for page in pages:
+            label = page[:-len(".html")]
+            image = os.path.join(out_dir, "path_%s_%s.png" % (query, label))
+            if any(image == done for _, done in images):
+                continue
+            try:
+                view = plan_figure.load_view(os.path.join(folder, page))
+            except plan_figure.ViewError as e:
+                sys.exit("benchmark_report.py: --path-figure %s: %s" % (spec, e))
+            plan_figure.draw_plan(view, image, title="%s on %s" % (label, query))
+            images.append(("path of %s, %s" % (query, label), image))
+    return images
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("database")
@@ -390,6 +424,8 @@ def main():
     parser.add_argument("--title", help="the report's heading")
     parser.add_argument("--paper", choices=sorted(PAPER_TABLE_I),
                         help="add the paper's Table I rows (its manipulation or mobile half) in italics")
+    parser.add_argument("--path-figure", action="append", default=[], metavar="QUERY[:PLANNER]",
+                        help="draw a query's path from its plan views (mgs_benchmark --view QUERY); repeatable")
     args = parser.parse_args()
     runs, planners = load_runs(args.database)
     if args.scenarios:
@@ -439,7 +475,8 @@ def main():
     if stats.overtime:
         print("benchmark_report.py: " + overtime_message(stats.overtime).replace("**Warning:** ", ""),
               file=sys.stderr)
-    images = plot_all(stats, out_dir)
+    paths = path_figures(args.path_figure, args.database, out_dir)  # first: a wrong query stops before any plot
+    images = plot_all(stats, out_dir) + paths
     report = os.path.join(out_dir, "report.md")
     write_markdown(stats, report, args.database, images)
     print("report: %s" % report)

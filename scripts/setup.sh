@@ -16,6 +16,7 @@ packages=(
   libcli11-dev                     # command-line flags of mgs_plan / mgs_benchmark
   catch2                           # unit tests
   python3 python3-numpy python3-matplotlib sqlite3   # database -> tables and plots
+  chromium                         # headless browser: the plan view's page test (tests/programs/view_browser.sh)
 )
 
 missing=()

@@ -3,6 +3,7 @@
 
     view_check.py PAGE.html --screenshot OUT.png [--expect ready|failed] [--timeout 60] [--browser PATH]
                   [--fragment 'frame=mid&field=on']   (the page's #options, docs/viewer.md)
+                  [--expect-status REGEX]             (the panel's status line, e.g. '^no path')
 
 Drives the browser over the DevTools protocol on a pipe (--remote-debugging-pipe: no port, no network, no
 package beyond Python's own): loads the page, waits until the page's window.mgsView.state leaves 'loading',
@@ -10,12 +11,13 @@ collects every JavaScript exception and console error, takes a screenshot and me
 
 Prints one JSON object (state, errors, stats, pixel statistics) and exits 0 when the page ended as --expect
 says and, for 'ready', raised no JavaScript error and drew a canvas that is not blank; 1 otherwise; 77 when no
-browser is installed (the test then reports a skip).
+browser is installed or --browser is 'none' (the test then reports a skip).
 """
 import argparse
 import base64
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -128,7 +130,7 @@ def pixel_statistics(png_file):
             "background": [round(float(c), 3) for c in background]}
 
 
-def check(page, screenshot, expect, timeout, executable, fragment=""):
+def check(page, screenshot, expect, timeout, executable, fragment="", expect_status=None):
     profile = tempfile.mkdtemp(prefix="view_check_")
     browser = Browser(executable, profile)
     try:
@@ -153,6 +155,9 @@ def check(page, screenshot, expect, timeout, executable, fragment=""):
         view = browser.send("Runtime.evaluate", {"expression": "JSON.stringify(window.mgsView || null)",
                                                  "returnByValue": True}, session=session)
         view = json.loads(view.get("result", {}).get("value") or "null") or {}
+        status = browser.send("Runtime.evaluate", {"expression": "(document.getElementById('status') || {}).textContent",
+                                                   "returnByValue": True}, session=session)
+        status = status.get("result", {}).get("value") or ""
         shot = browser.send("Page.captureScreenshot", {"format": "png"}, session=session, timeout=60.0)
         with open(screenshot, "wb") as f:
             f.write(base64.b64decode(shot["data"]))
@@ -162,7 +167,7 @@ def check(page, screenshot, expect, timeout, executable, fragment=""):
         shutil.rmtree(profile, ignore_errors=True)
 
     stats = pixel_statistics(screenshot)
-    report = {"page": page, "state": state, "expected": expect, "page_errors": view.get("errors", []),
+    report = {"page": page, "state": state, "expected": expect, "status": status, "page_errors": view.get("errors", []),
               "javascript_errors": errors, "stats": view.get("stats", {}), "pixels": stats}
     problems = []
     if state != expect:
@@ -177,6 +182,8 @@ def check(page, screenshot, expect, timeout, executable, fragment=""):
         # A failed page must say why in words, not stay blank.
         if not view.get("errors"):
             problems.append("the failed page shows no message")
+    if expect_status and not re.search(expect_status, status):
+        problems.append(f"the status line says '{status}', expected '{expect_status}'")
     report["problems"] = problems
     print(json.dumps(report, indent=1))
     return 0 if not problems else 1
@@ -190,12 +197,15 @@ def main():
     parser.add_argument("--timeout", type=float, default=90.0)
     parser.add_argument("--browser", default=os.environ.get("OMPL_MGS_BROWSER", ""))
     parser.add_argument("--fragment", default="", help="the page's #options (docs/viewer.md)")
+    parser.add_argument("--expect-status", default=None, help="a regular expression the status line must match")
     args = parser.parse_args()
-    executable = args.browser or next((shutil.which(b) for b in BROWSERS if shutil.which(b)), None)
+    # --browser none (or OMPL_MGS_BROWSER=none) skips as if none were installed.
+    executable = None if args.browser == "none" else args.browser or next(
+        (shutil.which(b) for b in BROWSERS if shutil.which(b)), None)
     if not executable:
         print("SKIP: no headless browser installed (Debian: apt-get install chromium; scripts/setup.sh does it)")
         return SKIP
-    return check(args.page, args.screenshot, args.expect, args.timeout, executable, args.fragment)
+    return check(args.page, args.screenshot, args.expect, args.timeout, executable, args.fragment, args.expect_status)
 
 
 if __name__ == "__main__":

@@ -64,5 +64,6 @@ file(GLOB program_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/programs/*
 foreach(t IN LISTS program_tests)
   get_filename_component(tname ${t} NAME_WE)
   add_test(NAME program_${tname} COMMAND bash ${t} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-  set_tests_properties(program_${tname} PROPERTIES LABELS program TIMEOUT 1800)
+  # 77: the test could not run here (e.g. no browser for the plan view) and says why.
+  set_tests_properties(program_${tname} PROPERTIES LABELS program TIMEOUT 1800 SKIP_RETURN_CODE 77)
 endforeach()

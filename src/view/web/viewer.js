@@ -8,6 +8,9 @@ const $ = (id) => document.getElementById(id);
 function showError(message) {
   mgsView.errors.push(String(message));
   mgsView.state = 'failed';
+  const status = $('status');
+  status.textContent = 'the plan view could not be drawn';
+  status.className = 'failed';
   const box = $('error');
   box.style.display = 'block';
   box.textContent = 'The plan view could not be drawn:\n' + mgsView.errors.join('\n');
