@@ -44,37 +44,20 @@ namespace ompl_mgs
         }
     }
 
-    JsonWriter& JsonWriter::beginObject()
+    JsonWriter& JsonWriter::open(char bracket)
     {
         separate();
-        out_ += '{';
+        out_ += bracket;
         nonEmpty_.push_back(false);
         return *this;
     }
 
-    JsonWriter& JsonWriter::endObject()
+    JsonWriter& JsonWriter::close(char bracket)
     {
         if (nonEmpty_.empty())
-            throw std::logic_error("JsonWriter: endObject without beginObject");
+            throw std::logic_error(std::string("JsonWriter: '") + bracket + "' closes nothing");
         nonEmpty_.pop_back();
-        out_ += '}';
-        return *this;
-    }
-
-    JsonWriter& JsonWriter::beginArray()
-    {
-        separate();
-        out_ += '[';
-        nonEmpty_.push_back(false);
-        return *this;
-    }
-
-    JsonWriter& JsonWriter::endArray()
-    {
-        if (nonEmpty_.empty())
-            throw std::logic_error("JsonWriter: endArray without beginArray");
-        nonEmpty_.pop_back();
-        out_ += ']';
+        out_ += bracket;
         return *this;
     }
 

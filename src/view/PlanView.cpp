@@ -19,18 +19,8 @@ namespace ompl_mgs
         void appendPoses(const std::vector<Eigen::Isometry3d>& poses, std::vector<float>& out)
         {
             for (const Eigen::Isometry3d& pose : poses)
-            {
-                const Eigen::Quaterniond q(pose.rotation());
-                const double values[7] = {pose.translation().x(),
-                                          pose.translation().y(),
-                                          pose.translation().z(),
-                                          q.x(),
-                                          q.y(),
-                                          q.z(),
-                                          q.w()};
-                for (double v : values)
+                for (double v : poseValues(pose))
                     out.push_back(static_cast<float>(v));
-            }
         }
 
         std::string fileName(const std::string& path)

@@ -5,16 +5,14 @@ namespace ompl_mgs
 {
     namespace
     {
-        std::vector<double> poseValues(const Eigen::Isometry3d& pose)
+        /// Empty arrays are null: the layer is not known (not "known to be empty").
+        template <typename T>
+        void base64OrNull(JsonWriter& json, const std::vector<T>& values)
         {
-            const Eigen::Quaterniond q(pose.rotation());
-            return {pose.translation().x(),
-                    pose.translation().y(),
-                    pose.translation().z(),
-                    q.x(),
-                    q.y(),
-                    q.z(),
-                    q.w()};
+            if (values.empty())
+                json.null();
+            else
+                json.base64(values);
         }
 
         std::vector<double> values(const Eigen::Vector3d& v)
@@ -26,7 +24,8 @@ namespace ompl_mgs
         {
             json.beginObject();
             json.key("shape").value(placed.shape);
-            json.key("pose").numbers(poseValues(placed.pose));
+            const auto pose = poseValues(placed.pose);
+            json.key("pose").numbers({pose.begin(), pose.end()});
             json.key("label").value(placed.label);
             json.endObject();
         }
@@ -47,22 +46,10 @@ namespace ompl_mgs
             json.key("positions").base64(s.positions);
             json.key("tags").base64(s.tags);
             json.key("order").base64(s.order);
-            json.key("expanded");
-            if (s.expanded.empty())
-                json.null();
-            else
-                json.base64(s.expanded);
+            base64OrNull(json.key("expanded"), s.expanded);
             json.key("expanded_source").value(s.expandedSource);
-            json.key("expanded_by");
-            if (s.expandedBy.empty())
-                json.null();
-            else
-                json.base64(s.expandedBy);
-            json.key("expansion");
-            if (s.expansion.empty())
-                json.null();
-            else
-                json.base64(s.expansion);
+            base64OrNull(json.key("expanded_by"), s.expandedBy);
+            base64OrNull(json.key("expansion"), s.expansion);
             json.key("edges").base64(s.edges);
             json.key("roots").beginArray();
             for (const SubGraphRootView& r : s.roots)
@@ -112,6 +99,18 @@ namespace ompl_mgs
             json.endObject();
         }
     }  // namespace
+
+    std::array<double, 7> poseValues(const Eigen::Isometry3d& pose)
+    {
+        const Eigen::Quaterniond q(pose.rotation());
+        return {pose.translation().x(),
+                pose.translation().y(),
+                pose.translation().z(),
+                q.x(),
+                q.y(),
+                q.z(),
+                q.w()};
+    }
 
     std::string PlanViewData::toJson() const
     {
@@ -170,11 +169,7 @@ namespace ompl_mgs
 
         json.key("poses").beginObject();
         json.key("start").base64(startPoses);
-        json.key("goal");
-        if (goalPoses.empty())
-            json.null();
-        else
-            json.base64(goalPoses);
+        base64OrNull(json.key("goal"), goalPoses);
         json.key("frames").value(frameCount());
         json.key("path").base64(pathPoses);
         json.key("waypoints").base64(waypointFrames);

@@ -50,6 +50,14 @@ namespace ompl_mgs
                 at += n + 1;
             }
         }
+
+        /// Cylinders, capsules and cones: a radius and a length along z.
+        template <typename Shape>
+        ViewShape alongZ(const char* kind, const fcl::CollisionGeometryd& geometry)
+        {
+            const auto& shape = static_cast<const Shape&>(geometry);
+            return {kind, {shape.radius, shape.lz}, {}, {}};
+        }
     }  // namespace
 
     ViewShape viewShape(const fcl::CollisionGeometryd& geometry)
@@ -60,41 +68,20 @@ namespace ompl_mgs
             case fcl::GEOM_BOX:
             {
                 const auto& box = static_cast<const fcl::Boxd&>(geometry);
-                shape.kind = "box";
-                shape.size = {box.side[0], box.side[1], box.side[2]};
-                return shape;
+                return {"box", {box.side[0], box.side[1], box.side[2]}, {}, {}};
             }
             case fcl::GEOM_SPHERE:
-                shape.kind = "sphere";
-                shape.size = {static_cast<const fcl::Sphered&>(geometry).radius};
-                return shape;
+                return {"sphere", {static_cast<const fcl::Sphered&>(geometry).radius}, {}, {}};
             case fcl::GEOM_CYLINDER:
-            {
-                const auto& c = static_cast<const fcl::Cylinderd&>(geometry);
-                shape.kind = "cylinder";
-                shape.size = {c.radius, c.lz};
-                return shape;
-            }
+                return alongZ<fcl::Cylinderd>("cylinder", geometry);
             case fcl::GEOM_CAPSULE:
-            {
-                const auto& c = static_cast<const fcl::Capsuled&>(geometry);
-                shape.kind = "capsule";
-                shape.size = {c.radius, c.lz};
-                return shape;
-            }
+                return alongZ<fcl::Capsuled>("capsule", geometry);
             case fcl::GEOM_CONE:
-            {
-                const auto& c = static_cast<const fcl::Coned&>(geometry);
-                shape.kind = "cone";
-                shape.size = {c.radius, c.lz};
-                return shape;
-            }
+                return alongZ<fcl::Coned>("cone", geometry);
             case fcl::GEOM_ELLIPSOID:
             {
                 const auto& e = static_cast<const fcl::Ellipsoidd&>(geometry);
-                shape.kind = "ellipsoid";
-                shape.size = {e.radii[0], e.radii[1], e.radii[2]};
-                return shape;
+                return {"ellipsoid", {e.radii[0], e.radii[1], e.radii[2]}, {}, {}};
             }
             case fcl::GEOM_CONVEX:
                 fromConvex(static_cast<const fcl::Convexd&>(geometry), shape);

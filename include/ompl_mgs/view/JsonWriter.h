@@ -12,10 +12,10 @@ namespace ompl_mgs
     class JsonWriter
     {
       public:
-        JsonWriter& beginObject();
-        JsonWriter& endObject();
-        JsonWriter& beginArray();
-        JsonWriter& endArray();
+        JsonWriter& beginObject() { return open('{'); }
+        JsonWriter& endObject() { return close('}'); }
+        JsonWriter& beginArray() { return open('['); }
+        JsonWriter& endArray() { return close(']'); }
         /// The key of the next value (inside an object).
         JsonWriter& key(const std::string& name);
 
@@ -45,6 +45,8 @@ namespace ompl_mgs
 
       private:
         void separate();
+        JsonWriter& open(char bracket);
+        JsonWriter& close(char bracket);
 
         std::string out_;
         /// Per open container: whether it already holds an element.

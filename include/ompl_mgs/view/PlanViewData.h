@@ -8,6 +8,7 @@
 #include <ompl_mgs/view/ViewShape.h>
 
 #include <Eigen/Geometry>
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -16,6 +17,9 @@
 
 namespace ompl_mgs
 {
+    /// The 7 numbers of a pose: x y z qx qy qz qw.
+    std::array<double, 7> poseValues(const Eigen::Isometry3d& pose);
+
     /// A shape placed in its frame (an obstacle in the planning frame, a link shape in its link's frame).
     struct PlacedShape
     {
