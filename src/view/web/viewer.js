@@ -73,7 +73,7 @@ function fillPanel(data) {
   status.textContent = q.solved ? 'path found: ' + q.status : 'no path: ' + q.status;
   status.className = q.solved ? 'solved' : 'failed';
   const notes = $('notes');
-  for (const n of data.notes.concat(data.search.notes)) {
+  for (const n of data.notes) {
     if (n === status.textContent) continue;  // "no path: ..." is the status line already
     const li = document.createElement('li');
     li.textContent = n;
@@ -439,6 +439,8 @@ function main(data, THREE, OrbitControls) {
             attractorCount > rootCount, redraw(otherCells), '#c0392b');
   const merges = search.merges === null ? 'merges: not an MGS run' : 'merges: ' + search.merges;
   searchLayers.appendChild(Object.assign(document.createElement('div'), { textContent: merges }));
+  for (const note of search.notes)  // what the planner did not record, beside the layers it concerns
+    searchLayers.appendChild(Object.assign(document.createElement('div'), { textContent: note, className: 'layer-note' }));
   if (fieldPlane) fieldPlane.visible = OPTIONS.field === 'on';
   addToggle(searchLayers, 'heuristic field slice (BFS depth)', !!fieldPlane && fieldPlane.visible, !!field,
             fieldPlane ? redraw(fieldPlane) : () => {});
