@@ -127,7 +127,9 @@ namespace ompl_mgs
             else if (meshes == 0)
                 view.notes.push_back("robot '" + view.robot +
                                      "' has no meshes: its collision primitives are drawn");
-            if (context.jointGoals.empty())
+            if (context.request.goals.empty())
+                view.notes.push_back("the request has no goal");
+            else if (context.jointGoals.empty())
                 view.notes.push_back(view.goalTarget
                                          ? "pose goal: the target position is marked"
                                          : "no goal state to draw (pose goal in an unknown frame)");

@@ -280,6 +280,15 @@ TEST_CASE("A saved plan: joint names mapped by name, mismatches named", "[view]"
     CHECK(near(posed(view.pathPoses, view.links.size(), view.waypointFrames[1], tip),
                linkPosition(*context, full, view.endEffector)));
     CHECK(view.search.stateCount() == 0);
+    // Without a request the start comes from the scene, and the page says there is no goal.
+    ProblemFiles files;
+    files.urdf = SOURCE + "/robots/panda/panda.urdf";
+    files.srdf = SOURCE + "/robots/panda/panda.srdf";
+    files.group = "panda_arm";
+    const PlanViewData noRequest = makeSavedPlanView(*ProblemContext::load(files), file);
+    CHECK(std::find(noRequest.notes.begin(), noRequest.notes.end(), "the request has no goal") !=
+          noRequest.notes.end());
+    CHECK(noRequest.goalPoses.empty());
 
     using test::inputErrorOf;
     write("\"panda_joint1\", \"elbow\"", "");
