@@ -94,6 +94,8 @@ namespace ompl_mgs
     {
         if (auto* mgs = dynamic_cast<MGS*>(&planner))
             mgs->setLogExpansions(true);
+        else if (auto* bestFirst = dynamic_cast<BestFirstPlanner*>(&planner))
+            bestFirst->setLogExpansions(true);
     }
 
     SearchLayers readSearchLayers(const ProblemContext& context, const ob::Planner& planner,
@@ -191,7 +193,26 @@ namespace ompl_mgs
         else
         {
             layers.colourBy = oneTag ? "order" : "tag";
-            if (lattice != nullptr)
+            const auto* bestFirst = dynamic_cast<const BestFirstPlanner*>(&planner);
+            if (bestFirst != nullptr && bestFirst->search() != nullptr &&
+                !bestFirst->search()->expansionLog().empty())
+            {
+                // The search's own expansion log (prepareForView switched it on): the true expansion order.
+                const auto& log = bestFirst->search()->expansionLog();
+                layers.expanded.assign(n, 0);
+                layers.expansion.assign(n, SearchLayers::NOT_EXPANDED);
+                for (std::size_t k = 0; k < log.size(); ++k)
+                {
+                    const unsigned int v = log[k] < vertexOfNode.size() ? vertexOfNode[log[k]] : n;
+                    if (v < n && layers.expansion[v] == SearchLayers::NOT_EXPANDED)
+                    {
+                        layers.expanded[v] = 1;
+                        layers.expansion[v] = static_cast<std::uint32_t>(k);
+                    }
+                }
+                layers.expandedSource = "the search's expansion log";
+            }
+            else if (lattice != nullptr)
             {
                 layers.expanded = hasChild;
                 layers.expandedSource =
