@@ -43,7 +43,7 @@ namespace ompl_mgs
             search_.reset();
             queue_.reset();
             ob::PlannerStatus status;
-            if (!beginQuery(ptc, focalHeuristicName(), status))
+            if (!beginQuery(ptc, focalHeuristicName(), status, extraHeuristicNames()))
                 return status;
             BestFirstSettings settings;
             settings.lazyEdges = getLazyEdges();

@@ -157,9 +157,9 @@ namespace ompl_mgs
     void LatticePlannerBase::setHeuristicName(const std::string& name)
     {
         const std::string lower = lowerCase(name);
-        if (lower != "joint" && lower != "task" && lower != "user")
+        if (lower != "joint" && lower != "task" && lower != "bfs" && lower != "user")
             throw InputError(getName() + ": heuristic",
-                             "unknown heuristic '" + name + "' (valid: joint, task, user)");
+                             "unknown heuristic '" + name + "' (valid: joint, task, bfs, user)");
         heuristicName_ = lower;
         invalidate();
     }
@@ -194,6 +194,12 @@ namespace ompl_mgs
         invalidate();
     }
 
+    void LatticePlannerBase::setWorkspaceDistance(std::shared_ptr<WorkspaceDistance> distance)
+    {
+        workspace_ = std::move(distance);
+        invalidate();
+    }
+
     void LatticePlannerBase::setHeuristic(std::function<double(const ob::State*)> heuristic)
     {
         userHeuristic_ = std::move(heuristic);
@@ -221,6 +227,9 @@ namespace ompl_mgs
         if (heuristicName_ == "task" && !taskSpace_)
             throw InputError(getName() + ": heuristic",
                              "'task' needs a TaskSpaceProvider (setTaskSpaceProvider)");
+        if (heuristicName_ == "bfs" && (!taskSpace_ || !workspace_))
+            throw InputError(getName() + ": heuristic",
+                             "'bfs' needs a TaskSpaceProvider and a WorkspaceDistance (a robot and a scene)");
         if (heuristicName_ == "user" && !userHeuristic_)
             throw InputError(getName() + ": heuristic", "'user' needs a heuristic function (setHeuristic)");
 
@@ -248,7 +257,8 @@ namespace ompl_mgs
     }
 
     bool LatticePlannerBase::beginQuery(const ob::PlannerTerminationCondition& ptc,
-                                        const std::string& focalHeuristic, ob::PlannerStatus& status)
+                                        const std::string& focalHeuristic, ob::PlannerStatus& status,
+                                        const std::vector<std::string>& extraHeuristics)
     {
         if (!configured_ || !graph_)
             configure();
@@ -303,6 +313,8 @@ namespace ompl_mgs
         choice.user = userHeuristic_;
         choice.focal = focalHeuristic;
         choice.taskSpace = taskSpace_;
+        choice.workspace = workspace_;
+        choice.extra = extraHeuristics;
         heuristics_ = std::make_unique<QueryHeuristics>(*graph_, choice, goalRegion_, exactGoalsOnly_);
         queryStarted_ = true;
         return true;
@@ -368,5 +380,7 @@ namespace ompl_mgs
         p["nodes INTEGER"] = std::to_string(graph_ ? graph_->nodes().size() : 0);
         p["state_checks INTEGER"] = std::to_string(graph_ ? graph_->stateChecks() : 0);
         p["motion_checks INTEGER"] = std::to_string(graph_ ? graph_->motionChecks() : 0);
+        // The workspace BFS of the "bfs" heuristics (per query; the occupancy grid is built once per scene).
+        p["heuristic_time REAL"] = std::to_string(heuristics_ ? heuristics_->workspaceSeconds() : 0.0);
     }
 }  // namespace ompl_mgs

@@ -7,6 +7,7 @@
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/planners/FocalSearch.h>
 #include <ompl_mgs/planners/MGS.h>
+#include <ompl_mgs/planners/MHAStar.h>
 #include <ompl_mgs/planners/PlannerRegistry.h>
 #include <ompl_mgs/planners/WAStar.h>
 
@@ -51,6 +52,7 @@ namespace ompl_mgs
         r.add("MGS", allocatorOf<MGS>());
         r.add("WAStar", allocatorOf<WAStar>());
         r.add("FocalSearch", allocatorOf<FocalSearch>());
+        r.add("MHAStar", allocatorOf<MHAStar>());
         r.add("RRTConnect", allocatorOf<og::RRTConnect>());
         r.add("BiTRRT", allocatorOf<og::BiTRRT>());
         r.add("PRM", allocatorOf<og::PRM>());

@@ -17,61 +17,52 @@ std::vector<ompl_mgs::WorkspaceObstacle> ompl_mgs::workspaceObstacles(const Coll
     return obstacles;
 }
 
+namespace
+{
+    std::shared_ptr<ompl_mgs::WorkspaceGoalField> makeField(
+        const ompl_mgs::RobotModel& model, std::vector<ompl_mgs::WorkspaceObstacle> obstacles,
+        const ompl_mgs::WorkspaceRootSettings& settings, const std::string& tipLink)
+    {
+        ompl_mgs::WorkspaceGridSettings grid;
+        grid.voxelSize = settings.voxelSize;
+        grid.inflation = settings.inflation;
+        grid.bounds = settings.bounds;
+        // The root link sits at the origin of the planning frame (RobotModel's FK convention).
+        grid.reachRadius = model.reachRadius(tipLink);
+        return std::make_shared<ompl_mgs::WorkspaceGoalField>(std::move(obstacles), grid);
+    }
+}  // namespace
+
 ompl_mgs::WorkspaceRootSelector::WorkspaceRootSelector(std::shared_ptr<const RobotModel> model,
                                                        const PlanningGroup& group, GroupStateMapping mapping,
                                                        std::vector<WorkspaceObstacle> obstacles,
                                                        WorkspaceRootSettings settings,
                                                        const std::string& tipLink,
                                                        const Eigen::Vector3d& pointInTip)
+    : WorkspaceRootSelector(
+          model, group, std::move(mapping),
+          makeField(*model, std::move(obstacles), settings, tipLink.empty() ? group.tipLink : tipLink),
+          settings, tipLink, pointInTip)
+{
+}
+
+ompl_mgs::WorkspaceRootSelector::WorkspaceRootSelector(std::shared_ptr<const RobotModel> model,
+                                                       const PlanningGroup& group, GroupStateMapping mapping,
+                                                       std::shared_ptr<WorkspaceGoalField> field,
+                                                       WorkspaceRootSettings settings,
+                                                       const std::string& tipLink,
+                                                       const Eigen::Vector3d& pointInTip)
     : model_(std::move(model)),
       group_(group),
       mapping_(std::move(mapping)),
-      obstacles_(std::move(obstacles)),
       settings_(std::move(settings)),
       tipLink_(tipLink.empty() ? group.tipLink : tipLink),
       pointInTip_(pointInTip),
-      ik_(model_, group, tipLink_, pointInTip, settings_.ik)
+      ik_(model_, group, tipLink_, pointInTip, settings_.ik),
+      field_(std::move(field))
 {
-    if (!(settings_.voxelSize > 0.0))
-        throw InputError("WorkspaceRootSelector: voxel size", "must be positive");
-    if (!(settings_.inflation >= 0.0))
-        throw InputError("WorkspaceRootSelector: inflation", "must be >= 0");
-    requireObstacleGeometry(obstacles_, "WorkspaceRootSelector");
-}
-
-const ompl_mgs::OccupancyGrid3D& ompl_mgs::WorkspaceRootSelector::grid()
-{
-    if (grid_)
-        return *grid_;
-    const auto begin = std::chrono::steady_clock::now();
-    Eigen::AlignedBox3d box;
-    if (settings_.bounds)
-        box = *settings_.bounds;
-    else
-    {
-        // The root link sits at the origin of the planning frame (RobotModel's FK convention).
-        const double reach = model_->reachRadius(tipLink_);
-        box = Eigen::AlignedBox3d(Eigen::Vector3d::Constant(-reach), Eigen::Vector3d::Constant(reach));
-    }
-    grid_ = std::make_unique<OccupancyGrid3D>(box.min(), box.max(), settings_.voxelSize);
-    if (!settings_.bounds)
-    {
-        // The end effector never leaves the reach sphere: closing the corners of the cube halves the BFS.
-        const double limit = model_->reachRadius(tipLink_) + settings_.voxelSize;
-        for (std::size_t i = 0; i < grid_->cellCount(); ++i)
-            if (grid_->centre(i).squaredNorm() > limit * limit)
-                grid_->setOccupied(i, true);
-    }
-    voxelizeObstacles(obstacles_, settings_.inflation, *grid_);
-    gridSeconds_ = secondsSince(begin);
-    return *grid_;
-}
-
-std::shared_ptr<const ompl_mgs::WorkspaceDistanceField> ompl_mgs::WorkspaceRootSelector::distanceField()
-{
-    if (!field_ && bfs_ && grid_)
-        field_ = std::make_shared<WorkspaceDistanceField>(*grid_, *bfs_);
-    return field_;
+    if (!field_)
+        throw InputError("WorkspaceRootSelector: field", "null workspace field");
 }
 
 std::vector<ompl::base::ScopedState<>> ompl_mgs::WorkspaceRootSelector::selectRoots(
@@ -112,19 +103,18 @@ std::vector<ompl::base::ScopedState<>> ompl_mgs::WorkspaceRootSelector::selectRo
         return roots;
     }
 
-    const bool gridCached = static_cast<bool>(grid_);
-    const OccupancyGrid3D& cells = grid();
-    stats.gridSeconds = gridCached ? 0.0 : gridSeconds_;
+    const bool gridCached = field_->prepared() || field_->gridSeconds() > 0.0;
+    const OccupancyGrid3D& cells = field_->grid();
+    stats.gridSeconds = gridCached ? 0.0 : field_->gridSeconds();
 
     // Backward BFS and forward rollout.
     const auto bfsBegin = std::chrono::steady_clock::now();
     std::vector<double> startPositions(model_->variableCount());
     mapping_.toFull(space, request.start, startPositions.data());
     const Eigen::Vector3d startPosition = ik_.controlledPose(startPositions.data()).translation();
-    field_.reset();
-    bfs_ = std::make_unique<WorkspaceAttractors>(cells);
-    WorkspaceAttractors& field = *bfs_;
-    field.computeBackward(cells.index(cells.clampedCellOf(goalPosition_)));
+    // The heuristic may have run the BFS from this goal already (the same query): then it is reused.
+    field_->prepareFor(goalPosition_);
+    const WorkspaceAttractors& field = *field_->attractors();
     // With a goal state among the roots, the goal cell's attractor would only duplicate it.
     const AttractorOrder order = orderAttractors(field, cells.index(cells.clampedCellOf(startPosition)),
                                                  settings_.forwardAttractors, !roots.empty());

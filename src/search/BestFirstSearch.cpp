@@ -46,6 +46,7 @@ namespace ompl_mgs
             if (settings_.lazyEdges && !checkParentEdge(graph_, *this, u, false, lazyInvalid_))
                 continue;
             records_.setStatus(u, NodeStatus::Closed);
+            queue_.closed(u);
             if (isGoal(u))
             {
                 if (settings_.lazyEdges && !verifyPath(graph_, *this, records_, u, false, lazyInvalid_))

@@ -7,7 +7,7 @@ namespace ompl_mgs
 {
     const std::vector<std::string>& focalHeuristicNames()
     {
-        static const std::vector<std::string> names{"task_joint", "task", "joint"};
+        static const std::vector<std::string> names{"task_joint", "task", "bfs", "bfs_joint", "joint"};
         return names;
     }
 
@@ -27,10 +27,19 @@ namespace ompl_mgs
         checkFocalHeuristicName(name, "focal_heuristic");
         if (name == "joint" || !query.taskSpace || query.goalStates.empty())
             return nullptr;
-        auto task = std::make_unique<TaskSpaceHeuristic>(query.taskSpace, 1.0);
-        for (const ompl::base::State* goal : query.goalStates)
-            task->addGoal(goal);
-        if (name == "task" || !query.exactGoals)
+        std::unique_ptr<Heuristic> task;
+        const bool bfs = (name == "bfs" || name == "bfs_joint") && query.workspace;
+        if (bfs)
+            task = std::make_unique<WorkspaceDistanceHeuristic>(query.taskSpace, query.workspace,
+                                                                query.workspace->cellSize());  // metres
+        else
+        {
+            auto euclidean = std::make_unique<TaskSpaceHeuristic>(query.taskSpace, 1.0);
+            for (const ompl::base::State* goal : query.goalStates)
+                euclidean->addGoal(goal);
+            task = std::move(euclidean);
+        }
+        if (name == "task" || name == "bfs" || !query.exactGoals)
             return task;
         auto joint = std::make_unique<JointDistanceHeuristic>(*query.lattice, query.scale);
         for (const double* values : query.goalValues)

@@ -41,6 +41,13 @@ namespace ompl_mgs
         return scale_ * std::sqrt(best);
     }
 
+    double WorkspaceDistanceHeuristic::estimate(const ompl::base::State* state, const double*) const
+    {
+        double p[3];
+        provider_->endEffectorPosition(state, p);
+        return scale_ * distance_->distance(p) / distance_->cellSize();
+    }
+
     double GoalDistanceHeuristic::estimate(const ompl::base::State* state, const double*) const
     {
         return scale_ * std::max(0.0, goal_->distanceGoal(state));

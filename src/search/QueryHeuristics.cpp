@@ -2,6 +2,8 @@
 #include <ompl_mgs/search/FocalHeuristic.h>
 #include <ompl_mgs/search/QueryHeuristics.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -15,7 +17,54 @@ namespace ompl_mgs
         const double scale = graph.primitives().costPerLength();
         const std::vector<NodeId>& goals = graph.goalNodes();
         const bool taskAvailable = choice.taskSpace && !goals.empty();
-        if (choice.admissible == "user")
+        const bool wantsWorkspace =
+            choice.admissible == "bfs" || choice.focal == "bfs" || choice.focal == "bfs_joint" ||
+            std::find(choice.extra.begin(), choice.extra.end(), "bfs") != choice.extra.end();
+        if (wantsWorkspace && taskAvailable && choice.workspace)
+        {
+            // The goal's end-effector positions (for pose goals the IK samples, all at the target).
+            const auto t0 = std::chrono::steady_clock::now();
+            std::vector<std::array<double, 3>> positions;
+            for (NodeId g : goals)
+            {
+                std::array<double, 3> p{};
+                choice.taskSpace->endEffectorPosition(nodes.state(g), p.data());
+                positions.push_back(p);
+            }
+            choice.workspace->prepare(positions);
+            workspace_ = choice.workspace;
+            workspaceSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        }
+        // One long primitive's cost per cell: unit edges count cells, as the paper's baselines do.
+        const double perCell = graph.primitives().costPerLength() * graph.primitives().longestLength();
+        for (const std::string& name : choice.extra)
+        {
+            if (name != "bfs" && name != "task")
+                throw InputError("heuristics", "unknown heuristic '" + name + "' (valid: bfs, task)");
+            if (name == "bfs" && workspace_)
+                extra_.push_back(
+                    std::make_unique<WorkspaceDistanceHeuristic>(choice.taskSpace, workspace_, perCell));
+            else if (taskAvailable)
+            {
+                const double cell = workspace_ ? workspace_->cellSize() : DEFAULT_TASK_CELL;
+                auto task = std::make_unique<TaskSpaceHeuristic>(choice.taskSpace, perCell / cell);
+                for (NodeId g : goals)
+                    task->addGoal(nodes.state(g));
+                extra_.push_back(std::move(task));
+            }
+            else
+            {
+                // No task space: the joint distance (inflated by the queue's weight like any other).
+                auto joint = std::make_unique<JointDistanceHeuristic>(graph.lattice(), scale);
+                for (NodeId g : goals)
+                    joint->addGoal(nodes.values(g));
+                extra_.push_back(std::move(joint));
+            }
+        }
+        extraCaches_.resize(extra_.size());
+        if (choice.admissible == "bfs" && workspace_)
+            admissible_ = std::make_unique<WorkspaceDistanceHeuristic>(choice.taskSpace, workspace_, perCell);
+        else if (choice.admissible == "user")
         {
             if (!choice.user)
                 throw InputError("heuristic", "'user' needs a heuristic function (setHeuristic)");
@@ -55,6 +104,7 @@ namespace ompl_mgs
             query.goalValues.push_back(nodes.values(g));
         }
         query.exactGoals = exactGoals;
+        query.workspace = workspace_;
         focal_ = makeFocalHeuristic(choice.focal, query);
     }
 

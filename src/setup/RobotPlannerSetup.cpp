@@ -3,6 +3,7 @@
 #include <ompl_mgs/planners/MGS.h>
 #include <ompl_mgs/roots/EndEffectorPositionProvider.h>
 #include <ompl_mgs/roots/ObstacleVoxelizer.h>
+#include <ompl_mgs/roots/WorkspaceGoalField.h>
 #include <ompl_mgs/roots/WorkspaceRootSelector.h>
 #include <ompl_mgs/scene/PoseGoal.h>
 #include <ompl_mgs/setup/RobotPlannerSetup.h>
@@ -64,15 +65,22 @@ namespace ompl_mgs
                                                                       context.space, tip);
         lattice->setTaskSpaceProvider(ee);
 
+        // One workspace grid and goal BFS for the "bfs" heuristics and workspace root selection.
+        std::vector<WorkspaceObstacle> obstacles = workspaceObstacles(*context.world);
+        WorkspaceGridSettings grid;
+        grid.voxelSize = options.voxelSize > 0.0 ? options.voxelSize : DEFAULT_WORKSPACE_VOXEL_SIZE;
+        grid.bounds = taskBounds(context, *ee, obstacles, tip);
+        const auto field = std::make_shared<WorkspaceGoalField>(std::move(obstacles), grid);
+        lattice->setWorkspaceDistance(field);
+
         auto* mgs = dynamic_cast<MGS*>(&planner);
         if (mgs != nullptr && options.workspaceRoots)
         {
             WorkspaceRootSettings settings;
-            settings.voxelSize = options.voxelSize > 0.0 ? options.voxelSize : DEFAULT_WORKSPACE_VOXEL_SIZE;
-            std::vector<WorkspaceObstacle> obstacles = workspaceObstacles(*context.world);
-            settings.bounds = taskBounds(context, *ee, obstacles, tip);
-            mgs->setRootSelector(std::make_shared<WorkspaceRootSelector>(
-                context.robot, context.group, mapping, std::move(obstacles), settings, tip));
+            settings.voxelSize = grid.voxelSize;
+            settings.bounds = grid.bounds;
+            mgs->setRootSelector(std::make_shared<WorkspaceRootSelector>(context.robot, context.group,
+                                                                         mapping, field, settings, tip));
         }
         return true;
     }

@@ -18,8 +18,8 @@ TEST_CASE("the default registry holds our planners and OMPL's, found case-insens
     const auto problem = makeGridProblem(OccupancyGrid(2, 5, 5), {0, 0, 0}, {4, 4, 0});
     PlannerRegistry registry = PlannerRegistry::withDefaults();
     // The lead registers MGS first; then our baselines and OMPL's planners.
-    const std::vector<std::string> expected{"MGS", "WAStar", "FocalSearch", "RRTConnect", "BiTRRT",
-                                            "PRM", "RRT",    "BiEST",       "RRTstar"};
+    const std::vector<std::string> expected{"MGS",    "WAStar", "FocalSearch", "MHAStar", "RRTConnect",
+                                            "BiTRRT", "PRM",    "RRT",         "BiEST",   "RRTstar"};
     for (const auto& name : expected)
     {
         auto planner = registry.create(name, problem.si);

@@ -6,6 +6,8 @@
 #include <ompl_mgs/planners/LatticePlannerBase.h>
 
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace ompl_mgs
 {
@@ -36,6 +38,8 @@ namespace ompl_mgs
         virtual std::unique_ptr<SearchQueue> makeQueue(QueryHeuristics& heuristics) const = 0;
         /// FOCAL's order (a focal_heuristic name) for the query's heuristics.
         virtual std::string focalHeuristicName() const { return "task"; }
+        /// More heuristics the queue needs (QueryHeuristics::hExtra), e.g. MHA*'s.
+        virtual std::vector<std::string> extraHeuristicNames() const { return {}; }
 
       private:
         std::unique_ptr<SearchQueue> queue_;

@@ -23,6 +23,7 @@ namespace ompl_mgs
 {
     class LatticeGraph;
     class QueryHeuristics;
+    class WorkspaceDistance;
 
     class LatticePlannerBase : public ompl::base::Planner
     {
@@ -59,7 +60,7 @@ namespace ompl_mgs
         /// Joint-space distance from which the straight motion to an exact goal is tried (< 0: automatic).
         void setGoalThreshold(double threshold);
         double getGoalThreshold() const { return goalThreshold_; }
-        /// OPEN's heuristic: "joint", "task" or "user".
+        /// OPEN's heuristic: "joint", "task", "bfs" or "user".
         void setHeuristicName(const std::string& name);
         const std::string& getHeuristicName() const { return heuristicName_; }
         /// Re-open closed states whose g improves.
@@ -77,6 +78,10 @@ namespace ompl_mgs
         void setPrimitives(std::vector<MotionPrimitive> primitives);
         /// End-effector positions: enables heuristic "task" and a task-space adaptive threshold (metres).
         void setTaskSpaceProvider(std::shared_ptr<const TaskSpaceProvider> provider);
+        /// The workspace BFS distance of the end effector (heuristic "bfs", focal_heuristic "bfs" and
+        /// "bfs_joint"); prepared for each query's goal inside solve().
+        void setWorkspaceDistance(std::shared_ptr<WorkspaceDistance> distance);
+        const std::shared_ptr<WorkspaceDistance>& getWorkspaceDistance() const { return workspace_; }
         /// A user heuristic (cost-to-go in edge-cost units); selects heuristic "user".
         void setHeuristic(std::function<double(const ompl::base::State*)> heuristic);
 
@@ -96,9 +101,11 @@ namespace ompl_mgs
         bool queryStarted() const { return queryStarted_ && configured_ && queryProblem_ == pdef_; }
         void endQuery() { queryStarted_ = false; }
         /// Starts a query: rebuilds the graph if needed, puts the start and goals in it and makes the
-        /// heuristics (FOCAL ordered by focalHeuristic). False with status set when the problem is unusable.
+        /// heuristics (FOCAL ordered by focalHeuristic; extraHeuristics for planners with more queues). False
+        /// with status set when the problem is unusable.
         bool beginQuery(const ompl::base::PlannerTerminationCondition& ptc, const std::string& focalHeuristic,
-                        ompl::base::PlannerStatus& status);
+                        ompl::base::PlannerStatus& status,
+                        const std::vector<std::string>& extraHeuristics = {});
         LatticeGraph& mutableGraph() { return *graph_; }
         QueryHeuristics& heuristics() { return *heuristics_; }
         /// The goal region a search also ends in (any satisfying state), or null when only the exact goal
@@ -130,6 +137,7 @@ namespace ompl_mgs
         bool lazyStates_ = false;
         std::vector<MotionPrimitive> userPrimitives_;
         std::shared_ptr<const TaskSpaceProvider> taskSpace_;
+        std::shared_ptr<WorkspaceDistance> workspace_;
         std::function<double(const ompl::base::State*)> userHeuristic_;
 
         std::unique_ptr<LatticeGraph> graph_;

@@ -1,9 +1,9 @@
 #pragma once
 // Workspace-aware root selection (paper: Algorithm 2; appendix "Root Selection").
 //
-// 1. Occupancy grid of the end effector's workspace (built once per selector, the obstacles being fixed):
-//    voxelSize cells over the given bounds or the root link's origin +- RobotModel::reachRadius(tip),
-//    obstacles inflated by `inflation`.
+// 1. Occupancy grid of the end effector's workspace and the backward BFS (WorkspaceGoalField, shared with the
+//    workspace heuristic so that a query runs the BFS once): voxelSize cells over the given bounds or the
+//    root link's origin +- RobotModel::reachRadius(tip), obstacles inflated by `inflation`.
 // 2. Goal end-effector position: FK of the first goal state, or a PoseGoal's target position.
 // 3. Backward BFS from the goal cell and forward rollout from the start's end-effector cell
 //    (WorkspaceAttractors). Attractors: the backward ones in discovery order, then the forward ones not among
@@ -24,6 +24,7 @@
 #include <ompl_mgs/roots/RootSelector.h>
 #include <ompl_mgs/roots/WorkspaceAttractors.h>
 #include <ompl_mgs/roots/WorkspaceDistanceField.h>
+#include <ompl_mgs/roots/WorkspaceGoalField.h>
 #include <ompl_mgs/scene/CollisionWorld.h>
 
 #include <Eigen/Geometry>
@@ -70,39 +71,45 @@ namespace ompl_mgs
                               WorkspaceRootSettings settings = WorkspaceRootSettings(),
                               const std::string& tipLink = "",
                               const Eigen::Vector3d& pointInTip = Eigen::Vector3d::Zero());
+        /// The same over a shared field (its grid settings replace voxelSize, inflation and bounds).
+        WorkspaceRootSelector(std::shared_ptr<const RobotModel> model, const PlanningGroup& group,
+                              GroupStateMapping mapping, std::shared_ptr<WorkspaceGoalField> field,
+                              WorkspaceRootSettings settings = WorkspaceRootSettings(),
+                              const std::string& tipLink = "",
+                              const Eigen::Vector3d& pointInTip = Eigen::Vector3d::Zero());
 
         std::string name() const override { return "workspace"; }
         std::vector<ompl::base::ScopedState<>> selectRoots(const RootRequest& request) override;
 
-        /// The occupancy grid (built on the first selectRoots() call, or by buildGrid()).
-        const OccupancyGrid3D& grid();
+        /// The occupancy grid (built on the first selectRoots() call, or by this call).
+        const OccupancyGrid3D& grid() { return field_->grid(); }
         /// Seconds spent building the grid (once).
-        double gridSeconds() const { return gridSeconds_; }
+        double gridSeconds() const { return field_->gridSeconds(); }
         /// Attractors of the last selection.
         const std::vector<AttractorRecord>& attractors() const { return records_; }
-        /// BFS distance field of the last selection (null before the first). Built on the first call after
-        /// a selection (it costs about as much as the BFS), so planners that do not use it do not pay.
-        std::shared_ptr<const WorkspaceDistanceField> distanceField();
+        /// BFS distance field of the last selection (null before the first).
+        std::shared_ptr<const WorkspaceDistanceField> distanceField() const
+        {
+            return field_->distanceField();
+        }
         /// The backward BFS of the last selection (null before the first).
-        const WorkspaceAttractors* attractorField() const { return bfs_.get(); }
+        const WorkspaceAttractors* attractorField() const { return field_->attractors(); }
         /// Goal end-effector position of the last selection.
         const Eigen::Vector3d& goalPosition() const { return goalPosition_; }
+        /// The grid and BFS (shared with the workspace heuristic).
+        const std::shared_ptr<WorkspaceGoalField>& goalField() const { return field_; }
         const WorkspaceRootSettings& settings() const { return settings_; }
 
       private:
         std::shared_ptr<const RobotModel> model_;
         PlanningGroup group_;
         GroupStateMapping mapping_;
-        std::vector<WorkspaceObstacle> obstacles_;
         WorkspaceRootSettings settings_;
         std::string tipLink_;
         Eigen::Vector3d pointInTip_;
         DifferentialIK ik_;
-        std::unique_ptr<OccupancyGrid3D> grid_;
-        double gridSeconds_{0.0};
+        std::shared_ptr<WorkspaceGoalField> field_;
         std::vector<AttractorRecord> records_;
-        std::unique_ptr<WorkspaceAttractors> bfs_;
-        std::shared_ptr<const WorkspaceDistanceField> field_;
         Eigen::Vector3d goalPosition_{Eigen::Vector3d::Zero()};
     };
 }  // namespace ompl_mgs

@@ -1,13 +1,17 @@
 #pragma once
-// FOCAL's order in MGS's anchor (parameter focal_heuristic), made from the query:
-//  - "task_joint" (default): joint distance plus end-effector distance, the metres weighted so that both
-//  terms
-//    are equal at the start. End-effector distance alone (the paper's) has a plateau wherever the hand is at
-//    its goal position but the arm is not; the joint term breaks it.
-//  - "task": end-effector distance alone, as the paper.
+// FOCAL's order (parameter focal_heuristic of MGS and FocalSearch), made from the query:
+//  - "task_joint": joint distance plus end-effector distance, the metres weighted so that both terms are
+//  equal
+//    at the start. End-effector distance alone has a plateau wherever the hand is at its goal position but
+//    the arm is not; the joint term breaks it.
+//  - "task": end-effector distance alone.
+//  - "bfs": the workspace BFS distance of the end effector (the paper's baselines' heuristic): it goes around
+//    obstacles where the straight end-effector distance leads into them. Needs a WorkspaceDistance; without
+//    one it is "task".
+//  - "bfs_joint": joint distance plus the BFS distance, weighted as task_joint.
 //  - "joint": joint distance (the admissible heuristic itself).
 // For goal regions (pose goals) the goal states are IK samples, not the goal: joint distance to one of them
-// is no guide, so "task_joint" uses end-effector distance alone there.
+// is no guide, so the *_joint orders use the task-space term alone there.
 
 #include <ompl/base/State.h>
 #include <ompl_mgs/lattice/Lattice.h>
@@ -42,6 +46,9 @@ namespace ompl_mgs
         std::vector<const double*> goalValues;  // lattice values of goalStates
         /// The goal states are the goal (GoalState / GoalStates), not samples of a region.
         bool exactGoals{true};
+        /// Prepared for this query's goal ("bfs", "bfs_joint"; null: they fall back to the end-effector
+        /// distance).
+        std::shared_ptr<const WorkspaceDistance> workspace;
     };
 
     /// The heuristic FOCAL orders by; nullptr when that is the admissible heuristic (name "joint", or no

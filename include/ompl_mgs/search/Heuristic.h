@@ -8,12 +8,16 @@
 //    scale; usually inadmissible, meant for FOCAL.
 //  - GoalDistanceHeuristic: GoalRegion::distanceGoal times a scale, for goals without goal states.
 //  - FunctionHeuristic: any user function of the state.
+//  - WorkspaceDistanceHeuristic: the workspace BFS distance of the end effector to the goal, in cells (one
+//  cell
+//    per primitive, the paper's baselines' unit), times a scale; inadmissible, for FOCAL and weighted A*.
 //  - WeightedSumHeuristic: a + weight x b (e.g. joint distance plus end-effector distance), for FOCAL.
 
 #include <ompl/base/State.h>
 #include <ompl/base/goals/GoalRegion.h>
 #include <ompl_mgs/lattice/Lattice.h>
 #include <ompl_mgs/lattice/TaskSpaceProvider.h>
+#include <ompl_mgs/search/WorkspaceDistance.h>
 
 #include <array>
 #include <functional>
@@ -57,6 +61,23 @@ namespace ompl_mgs
         std::shared_ptr<const TaskSpaceProvider> provider_;
         double scale_;
         std::vector<std::array<double, 3>> goals_;
+    };
+
+    class WorkspaceDistanceHeuristic : public Heuristic
+    {
+      public:
+        /// distance must be prepared for the query's goal.
+        WorkspaceDistanceHeuristic(std::shared_ptr<const TaskSpaceProvider> provider,
+                                   std::shared_ptr<const WorkspaceDistance> distance, double scale)
+            : provider_(std::move(provider)), distance_(std::move(distance)), scale_(scale)
+        {
+        }
+        double estimate(const ompl::base::State* state, const double* values) const override;
+
+      private:
+        std::shared_ptr<const TaskSpaceProvider> provider_;
+        std::shared_ptr<const WorkspaceDistance> distance_;
+        double scale_;
     };
 
     class GoalDistanceHeuristic : public Heuristic

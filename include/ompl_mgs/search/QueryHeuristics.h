@@ -2,8 +2,12 @@
 // The heuristics of one query, built the same way for every lattice planner (WAStar, FocalSearch, MGS):
 //  - h orders OPEN (f = g + h). Parameter heuristic: "joint" (default: joint-space distance to the nearest
 //    exact goal, or GoalRegion::distanceGoal without goal states; admissible and consistent), "task"
-//    (end-effector distance, needs a TaskSpaceProvider) or "user" (a function of the state).
+//    (end-effector distance, needs a TaskSpaceProvider), "bfs" (the workspace BFS distance in cells, one long
+//    primitive's cost per cell as the paper's baselines price it; needs a WorkspaceDistance) or "user" (a
+//    function of the state). Only "joint" is admissible: the others give up the planners' cost bound.
 //  - h-hat orders FOCAL (focal_heuristic, search/FocalHeuristic.h); with heuristic "task" it is h itself.
+//  - extra inadmissible heuristics by name, in cost units (MHA*'s queues): "bfs" (as heuristic "bfs") and
+//    "task" (the end-effector distance in the same cells: metres / cell size x one long primitive's cost).
 // Both are cached per node, so each costs one virtual call per node of the query.
 
 #include <ompl/base/goals/GoalRegion.h>
@@ -18,12 +22,19 @@
 
 namespace ompl_mgs
 {
+    /// Metres per cell of the extra "task" heuristic when no workspace distance gives a cell size.
+    constexpr double DEFAULT_TASK_CELL = 0.05;
+
     struct HeuristicChoice
     {
         std::string admissible = "joint";  ///< "joint", "task" or "user"
         std::function<double(const ompl::base::State*)> user;
         std::string focal = "task";  ///< a focal_heuristic name
         std::shared_ptr<const TaskSpaceProvider> taskSpace;
+        /// For "bfs" and the bfs focal orders; prepared here for the query's goal when one of them is chosen.
+        std::shared_ptr<WorkspaceDistance> workspace;
+        /// Extra inadmissible heuristics ("bfs", "task"), e.g. MHA*'s queues.
+        std::vector<std::string> extra;
     };
 
     class QueryHeuristics
@@ -37,7 +48,14 @@ namespace ompl_mgs
 
         double h(NodeId id) { return cached(hCache_, *admissible_, id); }
         double hFocal(NodeId id) { return focal_ ? cached(focalCache_, *focal_, id) : h(id); }
+        /// The i-th extra heuristic of the choice (HeuristicChoice::extra).
+        double hExtra(std::size_t i, NodeId id) { return cached(extraCaches_[i], *extra_[i], id); }
+        std::size_t extraCount() const { return extra_.size(); }
         const Heuristic& admissible() const { return *admissible_; }
+        /// The workspace distance prepared for this query (null when no choice needed it).
+        const std::shared_ptr<WorkspaceDistance>& workspace() const { return workspace_; }
+        /// Seconds spent preparing it.
+        double workspaceSeconds() const { return workspaceSeconds_; }
 
       private:
         double cached(std::vector<double>& cache, const Heuristic& heuristic, NodeId id);
@@ -45,6 +63,10 @@ namespace ompl_mgs
         const LatticeGraph& graph_;
         std::unique_ptr<Heuristic> admissible_;
         std::unique_ptr<Heuristic> focal_;  // null: FOCAL orders by h
+        std::vector<std::unique_ptr<Heuristic>> extra_;
+        std::vector<std::vector<double>> extraCaches_;
+        std::shared_ptr<WorkspaceDistance> workspace_;
+        double workspaceSeconds_ = 0.0;
         std::vector<double> hCache_;
         std::vector<double> focalCache_;
     };

@@ -15,6 +15,9 @@ namespace ompl_mgs
         virtual bool empty() const = 0;
         /// Takes the state to expand next out of the queue (the queue is not empty).
         virtual NodeId pop() = 0;
+        /// The state last popped passed its checks and is expanded now (a popped state that fails its lazy
+        /// edge check is pushed again instead).
+        virtual void closed(NodeId) {}
         virtual void clear() = 0;
     };
 }  // namespace ompl_mgs
