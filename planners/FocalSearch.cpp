@@ -44,10 +44,7 @@ namespace ompl_mgs
 
     void FocalSearch::setEpsilon(double epsilon)
     {
-        if (!(epsilon >= 1.0) || !std::isfinite(epsilon))
-            throw InputError(getName() + ": epsilon",
-                             "must be finite and >= 1, got " + std::to_string(epsilon));
-        epsilon_ = epsilon;
+        epsilon_ = checkedWeight(epsilon, "epsilon");
         invalidate();
     }
 

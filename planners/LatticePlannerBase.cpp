@@ -95,6 +95,14 @@ namespace ompl_mgs
 
     LatticePlannerBase::~LatticePlannerBase() = default;
 
+    double LatticePlannerBase::checkedWeight(double value, const std::string& parameter) const
+    {
+        if (!(value >= 1.0) || !std::isfinite(value))
+            throw InputError(getName() + ": " + parameter,
+                             "must be finite and >= 1, got " + std::to_string(value));
+        return value;
+    }
+
     void LatticePlannerBase::setResolution(const std::string& resolution)
     {
         parseResolution(resolution, getName() + ": resolution");  // reject bad text now, not at solve()

@@ -92,10 +92,7 @@ namespace ompl_mgs
 
     void MGS::setEpsilon(double epsilon)
     {
-        if (!(epsilon >= 1.0) || !std::isfinite(epsilon))
-            throw InputError(getName() + ": epsilon",
-                             "must be finite and >= 1, got " + std::to_string(epsilon));
-        settings_.epsilon = epsilon;
+        settings_.epsilon = checkedWeight(epsilon, "epsilon");
     }
 
     void MGS::setMaxSubgraphs(unsigned int m)

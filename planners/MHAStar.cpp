@@ -123,19 +123,13 @@ namespace ompl_mgs
 
     void MHAStar::setWeight(double weight)
     {
-        if (!(weight >= 1.0) || !std::isfinite(weight))
-            throw InputError(getName() + ": weight",
-                             "must be finite and >= 1, got " + std::to_string(weight));
-        weight_ = weight;
+        weight_ = checkedWeight(weight, "weight");
         invalidate();
     }
 
     void MHAStar::setAnchorWeight(double weight)
     {
-        if (!(weight >= 1.0) || !std::isfinite(weight))
-            throw InputError(getName() + ": anchor_weight",
-                             "must be finite and >= 1, got " + std::to_string(weight));
-        anchorWeight_ = weight;
+        anchorWeight_ = checkedWeight(weight, "anchor_weight");
         invalidate();
     }
 

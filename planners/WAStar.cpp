@@ -37,10 +37,7 @@ namespace ompl_mgs
 
     void WAStar::setWeight(double weight)
     {
-        if (!(weight >= 1.0) || !std::isfinite(weight))
-            throw InputError(getName() + ": weight",
-                             "must be finite and >= 1, got " + std::to_string(weight));
-        weight_ = weight;
+        weight_ = checkedWeight(weight, "weight");
         invalidate();
     }
 

@@ -93,6 +93,8 @@ namespace ompl_mgs
         std::uint64_t motionChecks() const;
 
       protected:
+        /// value, checked as a bound or weight: finite and >= 1, else InputError("<planner>: <parameter>").
+        double checkedWeight(double value, const std::string& parameter) const;
         /// Builds the graph for the current parameters (setup(), and solve() after a parameter changed).
         void configure();
         /// Marks the search to be restarted at the next solve() (a parameter changed).
