@@ -84,6 +84,8 @@ namespace ompl_mgs
                                    &LatticePlannerBase::getMaxExpansions, "0:1:1000000000");
         declareParam<double>("goal_threshold", this, &LatticePlannerBase::setGoalThreshold,
                              &LatticePlannerBase::getGoalThreshold, "-1.:0.01:100.");
+        declareParam<double>("snap_distance", this, &LatticePlannerBase::setSnapDistance,
+                             &LatticePlannerBase::getSnapDistance, "0.:0.01:10.");
         declareParam<std::string>("heuristic", this, &LatticePlannerBase::setHeuristicName,
                                   &LatticePlannerBase::getHeuristicName);
         declareParam<bool>("reopen", this, &LatticePlannerBase::setReopen, &LatticePlannerBase::getReopen);
@@ -162,6 +164,14 @@ namespace ompl_mgs
         invalidate();
     }
 
+    void LatticePlannerBase::setSnapDistance(double metres)
+    {
+        if (!(metres >= 0.0) || !std::isfinite(metres))
+            throw InputError(getName() + ": snap_distance", "must be finite and >= 0");
+        snapDistance_ = metres;
+        invalidate();
+    }
+
     void LatticePlannerBase::setHeuristicName(const std::string& name)
     {
         const std::string lower = lowerCase(name);
@@ -208,6 +218,15 @@ namespace ompl_mgs
         invalidate();
     }
 
+    void LatticePlannerBase::setPlanarBase(std::shared_ptr<PlanarBaseDistance> distance, PlanarBaseDims dims)
+    {
+        if (distance && !dims.valid())
+            throw InputError(getName() + ": planar base", "the base's x and y dimensions are not valid");
+        base_ = std::move(distance);
+        baseDims_ = dims;
+        invalidate();
+    }
+
     void LatticePlannerBase::setHeuristic(std::function<double(const ob::State*)> heuristic)
     {
         userHeuristic_ = std::move(heuristic);
@@ -249,6 +268,7 @@ namespace ompl_mgs
         options.goalThreshold = goalThreshold_ >= 0.0 ? goalThreshold_ : 2.0 * set.longestLength();
         options.maxNodes = maxNodes_;
         options.lazyStates = lazyStates_;
+        options.snapDistance = taskSpace_ ? snapDistance_ : 0.0;
         heuristics_.reset();
         graph_ = std::make_unique<LatticeGraph>(std::move(lattice), std::move(set), std::move(options));
         queryStarted_ = false;
@@ -323,6 +343,8 @@ namespace ompl_mgs
         choice.taskSpace = taskSpace_;
         choice.workspace = workspace_;
         choice.extra = extraHeuristics;
+        choice.base = base_;
+        choice.baseDims = baseDims_;
         heuristics_ = std::make_unique<QueryHeuristics>(*graph_, choice, goalRegion_, exactGoalsOnly_);
         queryStarted_ = true;
         return true;

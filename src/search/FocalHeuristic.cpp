@@ -22,11 +22,29 @@ namespace ompl_mgs
         throw InputError(where, "unknown '" + name + "' (known: " + known + ")");
     }
 
+    namespace
+    {
+        /// The joint term of FOCAL's orders: base-aware with a mobile base.
+        std::unique_ptr<Heuristic> jointTerm(const FocalHeuristicQuery& query)
+        {
+            if (query.base && query.baseDims.valid() && !query.goalValues.empty())
+                return std::make_unique<BaseAwareJointDistanceHeuristic>(
+                    *query.lattice, query.scale, query.baseDims, query.base, query.goalValues.front());
+            auto joint = std::make_unique<JointDistanceHeuristic>(*query.lattice, query.scale);
+            for (const double* values : query.goalValues)
+                joint->addGoal(values);
+            return joint;
+        }
+    }  // namespace
+
     std::unique_ptr<Heuristic> makeFocalHeuristic(const std::string& name, const FocalHeuristicQuery& query)
     {
         checkFocalHeuristicName(name, "focal_heuristic");
-        if (name == "joint" || !query.taskSpace || query.goalStates.empty())
-            return nullptr;
+        const bool withBase = query.base && query.baseDims.valid() && !query.goalValues.empty();
+        if (name == "joint")
+            return withBase && query.exactGoals ? jointTerm(query) : nullptr;
+        if (!query.taskSpace || query.goalStates.empty())
+            return withBase && query.exactGoals ? jointTerm(query) : nullptr;
         std::unique_ptr<Heuristic> task;
         const bool bfs = (name == "bfs" || name == "bfs_joint") && query.workspace;
         if (bfs)
@@ -41,9 +59,7 @@ namespace ompl_mgs
         }
         if (name == "task" || name == "bfs" || !query.exactGoals)
             return task;
-        auto joint = std::make_unique<JointDistanceHeuristic>(*query.lattice, query.scale);
-        for (const double* values : query.goalValues)
-            joint->addGoal(values);
+        std::unique_ptr<Heuristic> joint = jointTerm(query);
         const double taskAtStart = task->estimate(query.start, query.startValues);
         const double jointAtStart = joint->estimate(query.start, query.startValues);
         const double weight = jointAtStart / std::max(taskAtStart, FOCAL_MIN_START_TASK_DISTANCE);

@@ -1,5 +1,6 @@
 #include <ompl_mgs/search/Heuristic.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -17,6 +18,27 @@ namespace ompl_mgs
         for (std::size_t k = 0; k + n <= goals_.size(); k += n)
             best = std::min(best, lattice_.distance(values, goals_.data() + k));
         return goals_.empty() ? 0.0 : scale_ * best;
+    }
+
+    BaseAwareJointDistanceHeuristic::BaseAwareJointDistanceHeuristic(
+        const Lattice& lattice, double scale, PlanarBaseDims dims,
+        std::shared_ptr<const PlanarBaseDistance> base, const double* goal)
+        : lattice_(lattice),
+          scale_(scale),
+          dims_(dims),
+          base_(std::move(base)),
+          goal_(goal, goal + lattice.dimension())
+    {
+    }
+
+    double BaseAwareJointDistanceHeuristic::estimate(const ompl::base::State*, const double* values) const
+    {
+        // The squared joint distance less the base's straight x-y part, plus its floor distance squared.
+        const double all = lattice_.distance(values, goal_.data());
+        const double dx = values[dims_.x] - goal_[dims_.x];
+        const double dy = values[dims_.y] - goal_[dims_.y];
+        const double floor = base_->distance(values[dims_.x], values[dims_.y]);
+        return scale_ * std::sqrt(std::max(0.0, all * all - dx * dx - dy * dy) + floor * floor);
     }
 
     void TaskSpaceHeuristic::addGoal(const ompl::base::State* goal)

@@ -35,6 +35,7 @@ namespace ompl_mgs
         nodes_.clear();
         validity_.clear();
         goals_.clear();
+        goalPositions_.clear();
         edges_.clear();
         adaptive_.clearAnchors();
         motionChecks_ = 0;
@@ -83,7 +84,15 @@ namespace ompl_mgs
         else
             id = addNode(false, values_.data(), goal, NodeValidity::Valid);
         if (!isGoalNode(id))
+        {
             goals_.push_back(id);
+            if (options_.taskSpace && options_.snapDistance > 0.0)
+            {
+                std::array<double, 3> p{};
+                options_.taskSpace->endEffectorPosition(goal, p.data());
+                goalPositions_.push_back(p);
+            }
+        }
         adaptive_.addAnchor(goal, nodes_.values(id));
         return id;
     }
@@ -129,6 +138,13 @@ namespace ompl_mgs
         if (validity_[id] == NodeValidity::Unknown)
             setVerdict(id, checkState(nodes_.state(id)) ? NodeValidity::Valid : NodeValidity::Invalid);
         return valid(id);
+    }
+
+    bool LatticeGraph::withinSnap(const double* p, std::size_t k) const
+    {
+        const auto& g = goalPositions_[k];
+        const double dx = p[0] - g[0], dy = p[1] - g[1], dz = p[2] - g[2];
+        return dx * dx + dy * dy + dz * dz <= options_.snapDistance * options_.snapDistance;
     }
 
     bool LatticeGraph::isGoalNode(NodeId id) const

@@ -35,6 +35,17 @@ namespace ompl_mgs
             workspace_ = choice.workspace;
             workspaceSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         }
+        std::shared_ptr<PlanarBaseDistance> base;
+        if (choice.base && choice.baseDims.valid() && !goals.empty() &&
+            static_cast<unsigned int>(std::max(choice.baseDims.x, choice.baseDims.y)) <
+                graph.lattice().dimension())
+        {
+            const auto t0 = std::chrono::steady_clock::now();
+            const double* g = nodes.values(goals.front());
+            choice.base->prepare(g[choice.baseDims.x], g[choice.baseDims.y]);
+            base = choice.base;
+            workspaceSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        }
         // One long primitive's cost per cell: unit edges count cells, as the paper's baselines do.
         const double perCell = graph.primitives().costPerLength() * graph.primitives().longestLength();
         for (const std::string& name : choice.extra)
@@ -105,6 +116,8 @@ namespace ompl_mgs
         }
         query.exactGoals = exactGoals;
         query.workspace = workspace_;
+        query.base = base;
+        query.baseDims = choice.baseDims;
         focal_ = makeFocalHeuristic(choice.focal, query);
     }
 

@@ -1,7 +1,9 @@
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/planners/LatticePlannerBase.h>
 #include <ompl_mgs/planners/MGS.h>
+#include <ompl_mgs/robot/PlanarBase.h>
 #include <ompl_mgs/roots/EndEffectorPositionProvider.h>
+#include <ompl_mgs/roots/FloorDistanceField.h>
 #include <ompl_mgs/roots/ObstacleVoxelizer.h>
 #include <ompl_mgs/roots/WorkspaceGoalField.h>
 #include <ompl_mgs/roots/WorkspaceRootSelector.h>
@@ -45,6 +47,36 @@ namespace ompl_mgs
             box.max().array() += margin;
             return box.intersection(reachBox);
         }
+
+        /// The floor a mobile base may need: the obstacles, the start and the goal base positions, grown by a
+        /// metre for detours, within the base's joint limits.
+        Eigen::AlignedBox2d floorBounds(const ProblemContext& context, const PlanarBase& base,
+                                        const std::vector<WorkspaceObstacle>& obstacles)
+        {
+            constexpr double margin = 1.0;
+            Eigen::AlignedBox2d box;
+            for (const WorkspaceObstacle& obstacle : obstacles)
+            {
+                const Eigen::AlignedBox3d aabb = worldAabb(obstacle);
+                box.extend(aabb.min().head<2>());
+                box.extend(aabb.max().head<2>());
+            }
+            std::vector<double> values;
+            const auto addState = [&](const ompl::base::State* state)
+            {
+                context.space->copyToReals(values, state);
+                box.extend(Eigen::Vector2d(values[static_cast<std::size_t>(base.xVariable)],
+                                           values[static_cast<std::size_t>(base.yVariable)]));
+            };
+            addState(context.start.get());
+            for (const auto& goal : context.jointGoals)
+                addState(goal.get());
+            box.min().array() -= margin;
+            box.max().array() += margin;
+            const Eigen::AlignedBox2d limits(Eigen::Vector2d(base.xLower, base.yLower),
+                                             Eigen::Vector2d(base.xUpper, base.yUpper));
+            return box.intersection(limits);
+        }
     }  // namespace
 
     bool configurePlannerForRobot(ompl::base::Planner& planner, const ProblemContext& context,
@@ -72,6 +104,22 @@ namespace ompl_mgs
         grid.bounds = taskBounds(context, *ee, obstacles, tip);
         const auto field = std::make_shared<WorkspaceGoalField>(std::move(obstacles), grid);
         lattice->setWorkspaceDistance(field);
+
+        // A mobile base: FOCAL's joint terms take its way around obstacles on the floor.
+        if (const std::optional<PlanarBase> base = findPlanarBase(*context.robot, context.group);
+            base && base->zMax > base->zMin)
+        {
+            FloorFieldSettings floor;
+            floor.cellSize = grid.voxelSize;
+            floor.inflation = base->inscribedRadius;
+            floor.zMin = base->zMin;
+            floor.zMax = base->zMax;
+            floor.bounds = floorBounds(context, *base, workspaceObstacles(*context.world));
+            if (!floor.bounds.isEmpty())
+                lattice->setPlanarBase(
+                    std::make_shared<FloorDistanceField>(workspaceObstacles(*context.world), floor),
+                    PlanarBaseDims{base->xVariable, base->yVariable});
+        }
 
         auto* mgs = dynamic_cast<MGS*>(&planner);
         if (mgs != nullptr && options.workspaceRoots)

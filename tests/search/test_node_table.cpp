@@ -234,3 +234,56 @@ TEST_CASE("grid support: Dijkstra on hand-made maps", "[support]")
     CHECK_FALSE(problem.si->isValid(st));  // cell (2, 1)
     problem.si->freeState(st);
 }
+
+namespace
+{
+    /// Every state's end effector at the same point: every node is within any snap distance of the goal.
+    class ConstantPosition : public TaskSpaceProvider
+    {
+      public:
+        void endEffectorPosition(const ob::State*, double xyz[3]) const override
+        {
+            xyz[0] = xyz[1] = xyz[2] = 0.0;
+        }
+    };
+}  // namespace
+
+TEST_CASE("LatticeGraph snaps to a goal whose end effector is near, however far in joint space",
+          "[search][graph]")
+{
+    const OccupancyGrid open(2, 12, 12);
+    const auto problem = makeGridProblem(open, {1, 1, 0}, {10, 10, 0});
+    for (double snap : {0.0, 0.05})
+    {
+        auto lattice = std::make_shared<Lattice>(problem.si);
+        lattice->setSteps({1.0});
+        LatticeGraphOptions options;
+        options.goalThreshold = 1.5;
+        options.taskSpace = std::make_shared<ConstantPosition>();
+        options.snapDistance = snap;
+        LatticeGraph graph(
+            lattice,
+            PrimitiveSet(*lattice, gridPrimitives(GridConnectivity::Four, true), EdgeCostKind::Length),
+            options);
+        const NodeId start = graph.reset(problem.pdef->getStartState(0));
+        ob::State* goalState = cellState(problem.si, {10, 10, 0});
+        const NodeId goal = graph.addGoal(goalState);
+        problem.si->freeState(goalState);
+        bool connected = false;
+        double cost = 0.0;
+        CHECK(graph.forEachSuccessor(start, ob::PlannerTerminationCondition([] { return false; }),
+                                     GoalConnections::All,
+                                     [&](NodeId v, double c, SuccessorKind kind)
+                                     {
+                                         if (kind == SuccessorKind::GoalConnection && v == goal)
+                                         {
+                                             connected = true;
+                                             cost = c;
+                                         }
+                                     }));
+        INFO("snap " << snap);
+        CHECK(connected == (snap > 0.0));  // 12.7 cells away: beyond the joint-space threshold of 1.5
+        if (connected)
+            CHECK(cost == Approx(std::hypot(9.0, 9.0)));
+    }
+}

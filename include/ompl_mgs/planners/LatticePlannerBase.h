@@ -11,6 +11,7 @@
 #include <ompl_mgs/lattice/MotionPrimitive.h>
 #include <ompl_mgs/lattice/TaskSpaceProvider.h>
 #include <ompl_mgs/search/NodeId.h>
+#include <ompl_mgs/search/PlanarBaseDistance.h>
 #include <ompl_mgs/search/SearchOutcome.h>
 
 #include <cstdint>
@@ -60,6 +61,10 @@ namespace ompl_mgs
         /// Joint-space distance from which the straight motion to an exact goal is tried (< 0: automatic).
         void setGoalThreshold(double threshold);
         double getGoalThreshold() const { return goalThreshold_; }
+        /// Also try the straight motion to a goal from states whose end effector is this close to the goal's
+        /// (metres; 0 = off; needs a TaskSpaceProvider).
+        void setSnapDistance(double metres);
+        double getSnapDistance() const { return snapDistance_; }
         /// OPEN's heuristic: "joint", "task", "bfs" or "user".
         void setHeuristicName(const std::string& name);
         const std::string& getHeuristicName() const { return heuristicName_; }
@@ -82,6 +87,9 @@ namespace ompl_mgs
         /// "bfs_joint"); prepared for each query's goal inside solve().
         void setWorkspaceDistance(std::shared_ptr<WorkspaceDistance> distance);
         const std::shared_ptr<WorkspaceDistance>& getWorkspaceDistance() const { return workspace_; }
+        /// A mobile base: its floor distance and where its x and y are among the state's values; FOCAL's
+        /// joint terms then route the base around obstacles.
+        void setPlanarBase(std::shared_ptr<PlanarBaseDistance> distance, PlanarBaseDims dims);
         /// A user heuristic (cost-to-go in edge-cost units); selects heuristic "user".
         void setHeuristic(std::function<double(const ompl::base::State*)> heuristic);
 
@@ -133,6 +141,7 @@ namespace ompl_mgs
         unsigned int maxNodes_ = 2000000;
         unsigned int maxExpansions_ = 0;
         double goalThreshold_ = -1.0;
+        double snapDistance_ = 0.0;
         std::string heuristicName_ = "joint";
         bool reopen_ = false;
         bool lazyEdges_ = true;
@@ -140,6 +149,8 @@ namespace ompl_mgs
         std::vector<MotionPrimitive> userPrimitives_;
         std::shared_ptr<const TaskSpaceProvider> taskSpace_;
         std::shared_ptr<WorkspaceDistance> workspace_;
+        std::shared_ptr<PlanarBaseDistance> base_;
+        PlanarBaseDims baseDims_;
         std::function<double(const ompl::base::State*)> userHeuristic_;
 
         std::unique_ptr<LatticeGraph> graph_;

@@ -10,8 +10,10 @@
 //    one it is "task".
 //  - "bfs_joint": joint distance plus the BFS distance, weighted as task_joint.
 //  - "joint": joint distance (the admissible heuristic itself).
-// For goal regions (pose goals) the goal states are IK samples, not the goal: joint distance to one of them
-// is no guide, so the *_joint orders use the task-space term alone there.
+// With a mobile base (FocalHeuristicQuery::base) every joint term, "joint" included, takes the base's
+// distance through free floor space for its x-y part (BaseAwareJointDistanceHeuristic). For goal regions
+// (pose goals) the goal states are IK samples, not the goal: joint distance to one of them is no guide, so
+// the *_joint orders use the task-space term alone there.
 
 #include <ompl/base/State.h>
 #include <ompl_mgs/lattice/Lattice.h>
@@ -49,9 +51,13 @@ namespace ompl_mgs
         /// Prepared for this query's goal ("bfs", "bfs_joint"; null: they fall back to the end-effector
         /// distance).
         std::shared_ptr<const WorkspaceDistance> workspace;
+        /// A mobile base's floor distance, prepared for the goal's base position (null: plain joint
+        /// distance).
+        std::shared_ptr<const PlanarBaseDistance> base;
+        PlanarBaseDims baseDims;
     };
 
-    /// The heuristic FOCAL orders by; nullptr when that is the admissible heuristic (name "joint", or no
-    /// task-space provider or no goal states). Throws InputError for an unknown name.
+    /// The heuristic FOCAL orders by; nullptr when that is the admissible heuristic (name "joint" without a
+    /// base, or no task-space provider or no goal states). Throws InputError for an unknown name.
     std::unique_ptr<Heuristic> makeFocalHeuristic(const std::string& name, const FocalHeuristicQuery& query);
 }  // namespace ompl_mgs

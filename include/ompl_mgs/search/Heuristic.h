@@ -11,12 +11,15 @@
 //  - WorkspaceDistanceHeuristic: the workspace BFS distance of the end effector to the goal, in cells (one
 //  cell
 //    per primitive, the paper's baselines' unit), times a scale; inadmissible, for FOCAL and weighted A*.
+//  - BaseAwareJointDistanceHeuristic: joint distance with a mobile base's straight x-y part replaced by its
+//    distance through free floor space (PlanarBaseDistance); inadmissible (grid paths), for FOCAL.
 //  - WeightedSumHeuristic: a + weight x b (e.g. joint distance plus end-effector distance), for FOCAL.
 
 #include <ompl/base/State.h>
 #include <ompl/base/goals/GoalRegion.h>
 #include <ompl_mgs/lattice/Lattice.h>
 #include <ompl_mgs/lattice/TaskSpaceProvider.h>
+#include <ompl_mgs/search/PlanarBaseDistance.h>
 #include <ompl_mgs/search/WorkspaceDistance.h>
 
 #include <array>
@@ -45,6 +48,22 @@ namespace ompl_mgs
         const Lattice& lattice_;
         double scale_;
         std::vector<double> goals_;  // flat, lattice dimension per goal
+    };
+
+    class BaseAwareJointDistanceHeuristic : public Heuristic
+    {
+      public:
+        /// goal: lattice values of the goal (base prepared for its x and y).
+        BaseAwareJointDistanceHeuristic(const Lattice& lattice, double scale, PlanarBaseDims dims,
+                                        std::shared_ptr<const PlanarBaseDistance> base, const double* goal);
+        double estimate(const ompl::base::State* state, const double* values) const override;
+
+      private:
+        const Lattice& lattice_;
+        double scale_;
+        PlanarBaseDims dims_;
+        std::shared_ptr<const PlanarBaseDistance> base_;
+        std::vector<double> goal_;
     };
 
     class TaskSpaceHeuristic : public Heuristic

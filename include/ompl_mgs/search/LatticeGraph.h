@@ -20,6 +20,7 @@
 #include <ompl_mgs/search/EdgeValidity.h>
 #include <ompl_mgs/search/detail/NodeTable.h>
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -34,6 +35,10 @@ namespace ompl_mgs
         std::shared_ptr<const TaskSpaceProvider> taskSpace;
         /// Straight motions to an exact goal state are tried from nodes within this joint-space distance.
         double goalThreshold = 0.0;
+        /// ... and, with a TaskSpaceProvider, from nodes whose end effector is within this many metres of the
+        /// goal state's (snap to the goal: the arm may be far from the goal configuration in joint space
+        /// while the hand is already there); 0 = off.
+        double snapDistance = 0.0;
         /// No node is created beyond this count (capReached() tells).
         std::size_t maxNodes = 2000000;
         /// Lazy state validity: a new lattice node's state is not checked when it is created (its verdict
@@ -156,6 +161,8 @@ namespace ompl_mgs
         }
         /// Checks a state as every new node's state is checked: inside the space's bounds and valid.
         bool checkState(const ompl::base::State* state);
+        /// Whether u's end effector is within snapDistance of goal k's.
+        bool withinSnap(const double* uPosition, std::size_t k) const;
 
         ompl::base::SpaceInformationPtr si_;
         std::shared_ptr<Lattice> lattice_;
@@ -165,6 +172,7 @@ namespace ompl_mgs
         NodeTable nodes_;
         std::vector<NodeValidity> validity_;
         std::vector<NodeId> goals_;
+        std::vector<std::array<double, 3>> goalPositions_;  // end effector of each goal (snapDistance)
         EdgeValidity edges_;
         ompl::base::State* scratch_;
         std::vector<LatticeCoord> coords_;
@@ -213,14 +221,20 @@ namespace ompl_mgs
         const double threshold = goals == GoalConnections::OffLattice && !(options_.goalThreshold > 0.0)
                                      ? 2.0 * primitives_.longestLength()
                                      : options_.goalThreshold;
-        for (NodeId goal : goals_)
+        const bool snap = options_.snapDistance > 0.0 && !goalPositions_.empty();
+        double position[3] = {0.0, 0.0, 0.0};
+        if (snap)
+            options_.taskSpace->endEffectorPosition(nodes_.state(u), position);
+        for (std::size_t k = 0; k < goals_.size(); ++k)
         {
+            const NodeId goal = goals_[k];
             if (goal == u ||
                 (goals == GoalConnections::OffLattice && (nodes_.onLattice(goal) || !valid(goal))))
                 continue;
             if (ptc())
                 return false;
-            if (lattice_->distance(nodes_.values(u), nodes_.values(goal)) > threshold)
+            if (lattice_->distance(nodes_.values(u), nodes_.values(goal)) > threshold &&
+                !(snap && withinSnap(position, k)))
                 continue;
             visit(goal, straightCost(u, goal), SuccessorKind::GoalConnection);
         }

@@ -33,6 +33,10 @@ namespace ompl_mgs
         std::shared_ptr<const TaskSpaceProvider> taskSpace;
         /// For "bfs" and the bfs focal orders; prepared here for the query's goal when one of them is chosen.
         std::shared_ptr<WorkspaceDistance> workspace;
+        /// A mobile base's floor distance and where its x and y are (FOCAL's joint terms), prepared here for
+        /// the first goal's base position.
+        std::shared_ptr<PlanarBaseDistance> base;
+        PlanarBaseDims baseDims;
         /// Extra inadmissible heuristics ("bfs", "task"), e.g. MHA*'s queues.
         std::vector<std::string> extra;
     };

@@ -1,0 +1,68 @@
+// findPlanarBase: the Ridgeback's x and y joints and footprint are found from its URDF; an arm has no base.
+#include <ompl_mgs/robot/PlanarBase.h>
+#include <ompl_mgs/robot/RobotModel.h>
+
+#include <catch2/catch.hpp>
+
+#include "RobotTestFiles.h"
+
+using namespace ompl_mgs;
+using ompl_mgs_test::robotsDir;
+
+TEST_CASE("The Ridgeback + UR10e's planar base: x and y variables, footprint and height band",
+          "[robot][base]")
+{
+    const auto robot = RobotModel::load(robotsDir() + "/ridgeback_ur10e/ridgeback_ur10e.urdf",
+                                        robotsDir() + "/ridgeback_ur10e/ridgeback_ur10e.srdf");
+    for (const std::string& name : robot->groupNames())
+    {
+        const PlanningGroup& group = robot->group(name);
+        const auto base = findPlanarBase(*robot, group);
+        const bool hasBaseJoints =
+            std::find(group.jointNames.begin(), group.jointNames.end(), "base_x") != group.jointNames.end();
+        INFO("group " << name);
+        CHECK(base.has_value() == hasBaseJoints);
+        if (!base)
+            continue;
+        CHECK(robot->variableNames()[static_cast<std::size_t>(group.variables[base->xVariable])] == "base_x");
+        CHECK(robot->variableNames()[static_cast<std::size_t>(group.variables[base->yVariable])] == "base_y");
+        // The published footprint 0.96 x 0.793 m, centred: the inscribed radius is half the width; the body
+        // rises from 2 cm to the top plate at 0.296 m (docs/robots.md); the arm's mount may add to the top.
+        CHECK(base->inscribedRadius == Approx(0.793 / 2).margin(0.02));
+        CHECK(base->zMin == Approx(0.02).margin(1e-6));
+        CHECK(base->zMax >= 0.296 - 1e-6);
+        CHECK(base->xLower == Approx(-5.0));
+        CHECK(base->yUpper == Approx(5.0));
+    }
+}
+
+TEST_CASE("An arm on a fixed base has no planar base", "[robot][base]")
+{
+    const auto robot = RobotModel::load(robotsDir() + "/panda/panda.urdf", robotsDir() + "/panda/panda.srdf");
+    for (const std::string& name : robot->groupNames())
+        CHECK_FALSE(findPlanarBase(*robot, robot->group(name)).has_value());
+}
+
+TEST_CASE("A planar joint is a base; a prismatic joint along z is not", "[robot][base]")
+{
+    const std::string body = R"(
+  <link name="world"/>
+  <link name="base"><collision><geometry><box size="0.6 0.4 0.2"/></geometry><origin xyz="0 0 0.1"/></collision></link>
+  <link name="lift"/>
+  <joint name="drive" type="planar"><parent link="world"/><child link="base"/><axis xyz="0 0 1"/></joint>
+  <joint name="z" type="prismatic"><parent link="base"/><child link="lift"/><axis xyz="0 0 1"/>
+    <limit lower="0" upper="1" effort="1" velocity="1"/></joint>)";
+    const std::string srdf = R"(<robot name="test_robot">
+  <group name="all"><joint name="drive"/><joint name="z"/></group>
+  <group name="lift"><joint name="z"/></group>
+</robot>)";
+    const auto robot = RobotModel::fromStrings(ompl_mgs_test::urdf(body), srdf, PackageResolver(), ".");
+    const auto base = findPlanarBase(*robot, robot->group("all"));
+    REQUIRE(base.has_value());
+    CHECK(base->xVariable == 0);
+    CHECK(base->yVariable == 1);
+    CHECK(base->inscribedRadius == Approx(0.2));
+    CHECK(base->zMin == Approx(0.0).margin(1e-9));
+    CHECK(base->zMax == Approx(0.2));
+    CHECK_FALSE(findPlanarBase(*robot, robot->group("lift")).has_value());
+}
