@@ -1,9 +1,8 @@
+#include <ompl_mgs/InputError.h>
 #include <ompl_mgs/robot/PackageResolver.h>
 
 #include <cstdlib>
 #include <filesystem>
-
-#include <ompl_mgs/InputError.h>
 
 namespace fs = std::filesystem;
 
@@ -75,6 +74,13 @@ namespace ompl_mgs
             const std::size_t slash = rest.find('/');
             const std::string name = rest.substr(0, slash);
             const std::string relative = slash == std::string::npos ? "" : rest.substr(slash + 1);
+            if (name.empty())
+                throw InputError(where, "'" + uri + "' names no package");
+            // package://NAME/../.. would reach files outside the package: a typo, or a description that only
+            // works from one checkout.
+            const fs::path inside = fs::path(relative).lexically_normal();
+            if (inside.is_absolute() || (!inside.empty() && *inside.begin() == ".."))
+                throw InputError(where, "'" + uri + "' leaves the folder of package '" + name + "'");
             const std::string dir = packageDirectory(name);
             if (dir.empty())
             {
@@ -92,6 +98,9 @@ namespace ompl_mgs
             path = uri.substr(filePrefix.size());
         else if (fs::path(uri).is_absolute())
             path = uri;
+        else if (const std::size_t scheme = uri.find("://"); scheme != std::string::npos)
+            throw InputError(where, "'" + uri + "': unsupported URI scheme '" + uri.substr(0, scheme) +
+                                        "' (package://, file:// and paths are)");
         else
             path = fs::path(baseDir.empty() ? "." : baseDir) / uri;
 

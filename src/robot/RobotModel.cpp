@@ -1,3 +1,4 @@
+#include <ompl_mgs/InputError.h>
 #include <ompl_mgs/robot/RobotModel.h>
 
 #include <algorithm>
@@ -6,9 +7,6 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
-#include <urdf_parser/urdf_parser.h>
-
-#include <ompl_mgs/InputError.h>
 
 #include "RobotModelData.h"
 
@@ -224,10 +222,7 @@ namespace ompl_mgs
                                                 const std::string& urdfWhere, const std::string& srdfWhere)
         {
             UrdfPreRead pre = preReadUrdf(urdfXml, urdfWhere, packages, baseDir);
-            const urdf::ModelInterfaceSharedPtr urdfModel = urdf::parseURDF(pre.kinematicXml);
-            if (!urdfModel || !urdfModel->getRoot())
-                throw InputError(urdfWhere,
-                                 "urdfdom rejected the robot description (its message is printed above)");
+            const urdf::ModelInterfaceSharedPtr urdfModel = parseKinematics(pre.kinematicXml, urdfWhere);
 
             auto data = std::make_unique<RobotModel::Data>();
             RobotModel::Data& d = *data;

@@ -1,11 +1,12 @@
 #pragma once
 // Internal: the data of a RobotModel, shared by the files that build it and the files that compute with it.
 
+#include <ompl_mgs/robot/RobotModel.h>
+#include <urdf_parser/urdf_parser.h>
+
 #include <map>
 #include <string>
 #include <vector>
-
-#include <ompl_mgs/robot/RobotModel.h>
 
 namespace ompl_mgs
 {
@@ -57,6 +58,9 @@ namespace ompl_mgs
     };
     UrdfPreRead preReadUrdf(const std::string& urdfXml, const std::string& where,
                             const PackageResolver& packages, const std::string& baseDir);
+    /// urdfdom's model of the pre-read text; what urdfdom reports goes into the InputError it throws when
+    /// it refuses the text, not to the console.
+    urdf::ModelInterfaceSharedPtr parseKinematics(const std::string& kinematicXml, const std::string& where);
 
     /// Computes the enabled self-collision pairs of data (adjacency, disabled pairs and, without an SRDF, the
     /// sampling rules) and fills data.selfCollisionPairs / selfCollisionMatrix.

@@ -1,21 +1,23 @@
 // Reads what urdfdom does not give us: capsules and the collision geometry of every link, and checks numbers
 // so that a bad value is reported with its joint and attribute rather than as a bare parser failure.
 
+#include <console_bridge/console.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <ompl_mgs/InputError.h>
+#include <ompl_mgs/robot/MeshLoader.h>
+#include <urdf_parser/urdf_parser.h>
+
 #include <boost/property_tree/ptree.hpp>
 #include <boost/property_tree/xml_parser.hpp>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <fcl/geometry/shape/box.h>
-#include <fcl/geometry/shape/capsule.h>
-#include <fcl/geometry/shape/cylinder.h>
-#include <fcl/geometry/shape/sphere.h>
 #include <map>
 #include <set>
 #include <sstream>
-
-#include <ompl_mgs/InputError.h>
-#include <ompl_mgs/robot/MeshLoader.h>
 
 #include "RobotModelData.h"
 
@@ -170,18 +172,28 @@ namespace ompl_mgs
             return result;
         }
 
-        void checkJointNumbers(const pt::ptree& joint, const std::string& where)
+        const std::set<std::string>& jointTypes()
+        {
+            static const std::set<std::string> types{"revolute", "continuous", "prismatic",
+                                                     "fixed",    "floating",   "planar"};
+            return types;
+        }
+
+        /// Checks the numbers urdfdom would read, naming the joint and attribute. urdfdom ignores the axis of
+        /// fixed and floating joints (franka_description gives its fixed flange joint a zero axis), so we do.
+        void checkJointNumbers(const pt::ptree& joint, const std::string& type, const std::string& where)
         {
             readOrigin(joint, where);
             const auto axis = joint.find("axis");
-            if (axis != joint.not_found())
+            if (axis != joint.not_found() && type != "fixed" && type != "floating")
             {
                 double xyz[3];
                 parseDoubles(attribute(axis->second, "xyz", where + " <axis>"), 3, xyz, where + " axis xyz");
                 if (xyz[0] == 0 && xyz[1] == 0 && xyz[2] == 0)
-                    throw InputError(where + " axis xyz", "axis is zero");
+                    throw InputError(where + " axis xyz",
+                                     "axis is zero (a " + type + " joint needs a direction)");
             }
-            for (const char* elementName : {"limit", "mimic", "dynamics", "safety_controller"})
+            for (const char* elementName : {"limit", "mimic", "dynamics", "safety_controller", "calibration"})
             {
                 const auto element = joint.find(elementName);
                 if (element == joint.not_found())
@@ -194,6 +206,35 @@ namespace ompl_mgs
                         parseDouble(value.data(), where + " " + elementName + " " + name);
             }
         }
+
+        /// Removes the children of element whose tag is one of tags.
+        void eraseChildren(pt::ptree& element, const std::set<std::string>& tags)
+        {
+            for (auto it = element.begin(); it != element.end();)
+                it = tags.count(it->first) != 0 ? element.erase(it) : std::next(it);
+        }
+
+        /// Collects what urdfdom reports through console_bridge while it parses, instead of printing it: the
+        /// first error becomes part of our one-line message. console_bridge's handler is process-wide, so
+        /// robots are loaded one at a time.
+        class UrdfdomMessages : public console_bridge::OutputHandler
+        {
+          public:
+            UrdfdomMessages() { console_bridge::useOutputHandler(this); }
+            ~UrdfdomMessages() override { console_bridge::restorePreviousOutputHandler(); }
+            UrdfdomMessages(const UrdfdomMessages&) = delete;
+            UrdfdomMessages& operator=(const UrdfdomMessages&) = delete;
+
+            void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override
+            {
+                if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && firstError_.empty())
+                    firstError_ = text;
+            }
+            const std::string& firstError() const { return firstError_; }
+
+          private:
+            std::string firstError_;
+        };
     }  // namespace
 
     UrdfPreRead preReadUrdf(const std::string& urdfXml, const std::string& where,
@@ -214,8 +255,10 @@ namespace ompl_mgs
             throw InputError(where, "no <robot> element");
         pt::ptree& robot = robotIt->second;
 
+        attribute(robot, "name", where + " <robot>");
         UrdfPreRead result;
         std::set<std::string> linkNames;
+        std::set<std::string> jointNames;
         std::map<std::string, std::string> parentOfChild;             // child link -> joint
         std::vector<std::pair<std::string, std::string>> jointLinks;  // (joint where, parent link) to check
         for (auto& [tag, element] : robot)
@@ -232,18 +275,22 @@ namespace ompl_mgs
                     if (childTag == "collision")
                         shapes.push_back(readCollision(
                             child, linkWhere + " collision " + std::to_string(index++), packages, baseDir));
-                // urdfdom gets the kinematics only: it rejects capsules and would load visual meshes for
-                // nothing.
-                for (auto it = element.begin(); it != element.end();)
-                    it = (it->first == "collision" || it->first == "visual") ? element.erase(it)
-                                                                             : std::next(it);
+                // urdfdom gets the kinematics only: it rejects capsules, would load visual meshes for
+                // nothing, and inertia is not ours to check.
+                eraseChildren(element, {"collision", "visual", "inertial"});
             }
             else if (tag == "joint")
             {
                 const std::string jointName = attribute(element, "name", where + " <joint>");
                 const std::string jointWhere = where + ": joint '" + jointName + "'";
-                checkJointNumbers(element, jointWhere);
+                if (!jointNames.insert(jointName).second)
+                    throw InputError(jointWhere, "joint defined twice");
                 const std::string type = attribute(element, "type", jointWhere);
+                if (jointTypes().count(type) == 0)
+                    throw InputError(jointWhere + " type", "unknown joint type '" + type +
+                                                               "' (revolute, continuous, prismatic, fixed, "
+                                                               "floating, planar)");
+                checkJointNumbers(element, type, jointWhere);
                 if ((type == "revolute" || type == "prismatic") &&
                     element.find("limit") == element.not_found())
                     throw InputError(jointWhere,
@@ -259,8 +306,15 @@ namespace ompl_mgs
                                                      parentOfChild[childLink] + "'");
                 jointLinks.emplace_back(jointWhere + " <parent>", parentLink);
                 jointLinks.emplace_back(jointWhere + " <child>", childLink);
+                // Checked above and not used: urdfdom need not read them (it refuses, say, a safety
+                // controller without k_velocity).
+                eraseChildren(element, {"dynamics", "safety_controller", "calibration"});
+                if (type == "fixed" || type == "floating")
+                    eraseChildren(element, {"axis"});
             }
         }
+        // Appearance, simulation and hardware descriptions (materials, Gazebo, transmissions) are not read.
+        eraseChildren(robot, {"material", "gazebo", "transmission"});
         for (const auto& [jointWhere, link] : jointLinks)
             if (linkNames.count(link) == 0)
                 throw InputError(jointWhere, "unknown link '" + link + "'");
@@ -280,5 +334,20 @@ namespace ompl_mgs
         pt::write_xml(out, tree);
         result.kinematicXml = out.str();
         return result;
+    }
+
+    urdf::ModelInterfaceSharedPtr parseKinematics(const std::string& kinematicXml, const std::string& where)
+    {
+        urdf::ModelInterfaceSharedPtr model;
+        std::string message;
+        {
+            const UrdfdomMessages messages;
+            model = urdf::parseURDF(kinematicXml);
+            message = messages.firstError();
+        }
+        if (!model || !model->getRoot())
+            throw InputError(where, "urdfdom rejected the robot description" +
+                                        (message.empty() ? std::string() : ": " + message));
+        return model;
     }
 }  // namespace ompl_mgs

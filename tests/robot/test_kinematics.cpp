@@ -1,6 +1,10 @@
 // Forward kinematics against hand computations and the published DH tables; Jacobians against finite
 // differences of forward kinematics.
 
+#include <ompl/base/ScopedState.h>
+#include <ompl_mgs/robot/GroupStateSpace.h>
+#include <ompl_mgs/robot/RobotModel.h>
+
 #include <atomic>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -9,11 +13,7 @@
 #include <new>
 #include <random>
 
-#include <ompl/base/ScopedState.h>
-
-#include <ompl_mgs/robot/GroupStateSpace.h>
-#include <ompl_mgs/robot/RobotModel.h>
-
+#include "robot/KinematicsReference.h"
 #include "robot/RobotTestFiles.h"
 
 using namespace ompl_mgs;
@@ -134,56 +134,9 @@ void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcep
 
 namespace
 {
-    /// Craig's (modified) DH transform: Rx(alpha) Tx(a) Rz(theta) Tz(d).
-    Eigen::Isometry3d craig(double a, double alpha, double d, double theta)
-    {
-        Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-        t.rotate(Eigen::AngleAxisd(alpha, Eigen::Vector3d::UnitX()));
-        t.translate(Eigen::Vector3d(a, 0, 0));
-        t.rotate(Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ()));
-        t.translate(Eigen::Vector3d(0, 0, d));
-        return t;
-    }
-
-    /// Flange pose from Franka's published DH table.
-    Eigen::Isometry3d pandaFlangeDh(const double* q)
-    {
-        const double a[8] = {0, 0, 0, 0.0825, -0.0825, 0, 0.088, 0};
-        const double d[8] = {0.333, 0, 0.316, 0, 0.384, 0, 0, 0.107};
-        const double alpha[8] = {0, -M_PI / 2, M_PI / 2, M_PI / 2, -M_PI / 2, M_PI / 2, M_PI / 2, 0};
-        Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-        for (int i = 0; i < 8; ++i)
-            t = t * craig(a[i], alpha[i], d[i], i < 7 ? q[i] : 0.0);
-        return t;
-    }
-
-    /// Standard DH transform: Rz(theta) Tz(d) Tx(a) Rx(alpha).
-    Eigen::Isometry3d standardDh(double a, double alpha, double d, double theta)
-    {
-        Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-        t.rotate(Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ()));
-        t.translate(Eigen::Vector3d(0, 0, d));
-        t.translate(Eigen::Vector3d(a, 0, 0));
-        t.rotate(Eigen::AngleAxisd(alpha, Eigen::Vector3d::UnitX()));
-        return t;
-    }
-
     std::shared_ptr<const RobotModel> panda()
     {
         return RobotModel::load(robotsDir() + "/panda/panda.urdf", robotsDir() + "/panda/panda.srdf");
-    }
-
-    std::vector<double> randomPositions(const RobotModel& model, std::mt19937_64& rng)
-    {
-        std::vector<double> q(model.variableCount());
-        for (std::size_t i = 0; i < q.size(); ++i)
-        {
-            double lo = model.variableLower(i), hi = model.variableUpper(i);
-            if (!std::isfinite(lo) || !std::isfinite(hi))
-                lo = -1, hi = 1;
-            q[i] = std::uniform_real_distribution<double>(lo, hi)(rng);
-        }
-        return q;
     }
 
     /// Checks J against central differences of FK for a point on a link, at positions q.
@@ -273,9 +226,6 @@ TEST_CASE("UR10e FK matches the published standard DH parameters", "[robot][kine
     REQUIRE(model->variableCount() == 9);
     const int tool = model->linkIndex("tool0");
     const int mount = model->linkIndex("ur_base_link");
-    const double d[6] = {0.1807, 0, 0, 0.17415, 0.11985, 0.11655};
-    const double a[6] = {0, -0.6127, -0.57155, 0, 0, 0};
-    const double alpha[6] = {M_PI / 2, 0, 0, M_PI / 2, -M_PI / 2, 0};
     std::vector<Eigen::Isometry3d> poses(model->linkCount());
 
     std::vector<double> q(9, 0.0);
@@ -290,12 +240,9 @@ TEST_CASE("UR10e FK matches the published standard DH parameters", "[robot][kine
     {
         q = randomPositions(*model, rng);
         model->forwardKinematics(q.data(), poses.data());
-        Eigen::Isometry3d expected = Eigen::Isometry3d::Identity();
-        for (int i = 0; i < 6; ++i)
-            expected = expected * standardDh(a[i], alpha[i], d[i], q[3 + i]);
         const Eigen::Isometry3d base =
             Eigen::Translation3d(q[0], q[1], 0.296) * Eigen::AngleAxisd(q[2], Eigen::Vector3d::UnitZ());
-        expected = base * expected;
+        const Eigen::Isometry3d expected = base * ur10eToolDh(q.data() + 3);
         CHECK((poses[tool].translation() - expected.translation()).norm() < 1e-9);
         CHECK((poses[tool].linear() - expected.linear()).norm() < 1e-9);
     }

@@ -1,8 +1,8 @@
-#include <catch2/catch.hpp>
-#include <cstdlib>
-
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/robot/PackageResolver.h>
+
+#include <catch2/catch.hpp>
+#include <cstdlib>
 
 #include "robot/RobotTestFiles.h"
 
@@ -54,6 +54,39 @@ TEST_CASE("PackageResolver reports unknown packages and missing files", "[robot]
     }
     CHECK_THROWS_AS(resolver.resolve("nothing.stl", dir, "w"), InputError);
     CHECK_THROWS_AS(resolver.resolve("", dir, "w"), InputError);
+}
+
+TEST_CASE("package:// paths that leave the package folder are refused", "[robot][package][errors]")
+{
+    const std::string dir = scratchDir("package_resolver_escape");
+    writeFile(dir, "secret.stl", "x");
+    writeFile(dir, "pkgs/known/meshes/x.stl", "x");
+    PackageResolver resolver;
+    resolver.useRosPackagePath(false);
+    resolver.addPackage("known", dir + "/pkgs/known");
+    // Inside the package, even through "..", is fine.
+    CHECK(resolver.resolve("package://known/meshes/../meshes/x.stl", dir, "w") ==
+          dir + "/pkgs/known/meshes/x.stl");
+    for (const std::string uri :
+         {"package://known/../../secret.stl", "package://known/meshes/../../../secret.stl",
+          "package://known/..", "package://known//etc/passwd"})
+    {
+        INFO(uri);
+        try
+        {
+            resolver.resolve(uri, dir, "robot.urdf: link 'a'");
+            FAIL("no exception");
+        }
+        catch (const InputError& e)
+        {
+            CHECK(e.where() == "robot.urdf: link 'a'");
+            CHECK(e.problem() == "'" + uri + "' leaves the folder of package 'known'");
+        }
+    }
+    CHECK_THROWS_WITH(resolver.resolve("package:///meshes/x.stl", dir, "w"),
+                      Catch::Contains("names no package"));
+    CHECK_THROWS_WITH(resolver.resolve("http://example.com/x.stl", dir, "w"),
+                      Catch::Contains("unsupported URI scheme 'http'"));
 }
 
 TEST_CASE("PackageResolver searches ROS_PACKAGE_PATH after explicit packages", "[robot][package]")

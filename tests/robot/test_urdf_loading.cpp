@@ -124,4 +124,42 @@ TEST_CASE("Malformed URDF input throws InputError naming file and element", "[ro
     CHECK(contains(load("zeroaxis.urdf", urdf(R"(<link name="a"/><link name="b"/>
   <joint name="j" type="continuous"><parent link="a"/><child link="b"/><axis xyz="0 0 0"/></joint>)")),
                    "axis is zero"));
+    CHECK(contains(load("badtype.urdf", urdf(R"(<link name="a"/><link name="b"/>
+  <joint name="j" type="hinge"><parent link="a"/><child link="b"/></joint>)")),
+                   "joint 'j' type: unknown joint type 'hinge'"));
+    CHECK(contains(load("twojoints.urdf", urdf(R"(<link name="a"/><link name="b"/><link name="c"/>
+  <joint name="j" type="fixed"><parent link="a"/><child link="b"/></joint>
+  <joint name="j" type="fixed"><parent link="b"/><child link="c"/></joint>)")),
+                   "joint 'j': joint defined twice"));
+    CHECK(contains(load("noname.urdf", "<robot><link name=\"a\"/></robot>"),
+                   "<robot>: missing attribute 'name'"));
+    CHECK(contains(load("badcalibration.urdf", urdf(R"(<link name="a"/><link name="b"/>
+  <joint name="j" type="continuous"><parent link="a"/><child link="b"/><calibration rising="up"/></joint>)")),
+                   "joint 'j' calibration rising"));
+    // What only urdfdom refuses comes back with urdfdom's own reason, on one line.
+    const std::string noEffort = load("noeffort.urdf", urdf(R"(<link name="a"/><link name="b"/>
+  <joint name="j" type="revolute"><parent link="a"/><child link="b"/><limit lower="0" upper="1"/></joint>)"));
+    CHECK(contains(noEffort, dir + "/noeffort.urdf: urdfdom rejected the robot description: "));
+    CHECK(noEffort.find('\n') == std::string::npos);
+    CHECK(noEffort.size() >
+          std::string(dir + "/noeffort.urdf: urdfdom rejected the robot description: ").size());
+}
+
+TEST_CASE("What a fixed or floating joint's axis says is ignored, as urdfdom does", "[robot][urdf]")
+{
+    // franka_description's panda_joint8 has <axis xyz="0 0 0"/>; urdfdom does not read the axis of fixed or
+    // floating joints at all, so neither a zero nor a malformed one there is an error.
+    const auto model = RobotModel::fromStrings(urdf(R"(<link name="a"/><link name="b"/><link name="c"/>
+  <joint name="flange" type="fixed"><parent link="a"/><child link="b"/><origin xyz="0 0 0.107"/>
+    <axis xyz="0 0 0"/></joint>
+  <joint name="free" type="floating"><parent link="b"/><child link="c"/><axis xyz="not an axis"/></joint>)"),
+                                               "", PackageResolver(), ".");
+    CHECK(model->jointCount() == 2);
+    CHECK(model->variableCount() == 7);
+    std::vector<Eigen::Isometry3d> poses(model->linkCount());
+    const std::vector<double> q = model->defaultPositions();
+    model->forwardKinematics(q.data(), poses.data());
+    CHECK(
+        (poses[static_cast<std::size_t>(model->linkIndex("c"))].translation() - Eigen::Vector3d(0, 0, 0.107))
+            .norm() < 1e-12);
 }
