@@ -1,4 +1,5 @@
 #include <ompl_mgs/InputError.h>
+#include <ompl_mgs/InputLimits.h>
 #include <ompl_mgs/scene/RequestYaml.h>
 
 #include "YamlField.h"
@@ -66,6 +67,16 @@ namespace ompl_mgs
             if (field.has("name"))
                 goal.name = field.required("name").text();
             goal.jointConstraints = readOptionalList(field, "joint_constraints", readJointConstraint);
+            // Two constraints on one joint: which one was meant? (Duplicate start joints are refused too.)
+            for (std::size_t j = 1; j < goal.jointConstraints.size(); ++j)
+                for (std::size_t k = 0; k < j; ++k)
+                    if (goal.jointConstraints[k].jointName == goal.jointConstraints[j].jointName)
+                        field.required("joint_constraints")
+                            .element(j)
+                            .required("joint_name")
+                            .fail("joint '" + goal.jointConstraints[j].jointName +
+                                  "' is constrained twice (also " + "joint_constraints[" + std::to_string(k) +
+                                  "])");
             goal.positionConstraints =
                 readOptionalList(field, "position_constraints", readPositionConstraint);
             goal.orientationConstraints =
@@ -85,6 +96,10 @@ namespace ompl_mgs
             request.startState = readRobotState(root, "start_state");
             request.goals = readOptionalList(root, "goal_constraints", readGoal);
             request.allowedPlanningTime = readNonNegative(root, "allowed_planning_time", 0.0);
+            if (request.allowedPlanningTime > MAX_PLANNING_TIME)
+                root.required("allowed_planning_time")
+                    .fail("at most " + std::to_string(static_cast<long>(MAX_PLANNING_TIME)) + " s, got " +
+                          root.required("allowed_planning_time").text());
             if (root.has("planner_id"))
                 request.plannerId = root.required("planner_id").text();
             if (root.has("num_planning_attempts"))
@@ -157,7 +172,7 @@ namespace ompl_mgs
 
     MotionPlanRequest readMotionPlanRequest(const std::string& path)
     {
-        return readRequest(YamlField::loadFile(path));
+        return readRequest(YamlField::loadFile(path, "request file"));
     }
 
     MotionPlanRequest parseMotionPlanRequest(const std::string& text, const std::string& source)

@@ -190,7 +190,7 @@ namespace ompl_mgs
 
     PlanningScene readPlanningScene(const std::string& path)
     {
-        return readScene(YamlField::loadFile(path));
+        return readScene(YamlField::loadFile(path, "scene file"));
     }
 
     PlanningScene parsePlanningScene(const std::string& text, const std::string& source)

@@ -1,11 +1,10 @@
 #include "YamlField.h"
 
 #include <ompl_mgs/InputError.h>
+#include <ompl_mgs/InputFile.h>
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <utility>
 
 namespace ompl_mgs
@@ -29,14 +28,9 @@ namespace ompl_mgs
     {
     }
 
-    YamlField YamlField::loadFile(const std::string& path)
+    YamlField YamlField::loadFile(const std::string& path, const std::string& kind)
     {
-        std::ifstream in(path, std::ios::binary);
-        if (!in)
-            throw InputError(path, "cannot open file");
-        std::stringstream buffer;
-        buffer << in.rdbuf();
-        return parseText(buffer.str(), path);
+        return parseText(readInputFile(path, kind), path);
     }
 
     YamlField YamlField::parseText(const std::string& text, const std::string& source)

@@ -16,8 +16,9 @@ namespace ompl_mgs
       public:
         YamlField(YAML::Node node, std::string source, std::string path);
 
-        /// Loads a file / parses text. @throws InputError (missing file, malformed YAML)
-        static YamlField loadFile(const std::string& path);
+        /// Loads a file / parses text. kind names the file in messages ("scene file").
+        /// @throws InputError (missing file, not a regular file, too large, malformed YAML)
+        static YamlField loadFile(const std::string& path, const std::string& kind);
         static YamlField parseText(const std::string& text, const std::string& source);
 
         /// True when this is a map holding key with a non-null value. @throws InputError when not a map

@@ -178,7 +178,12 @@ TEST_CASE("Request errors name the file, the field and the problem", "[scene][ya
          {"tolerance_above: 0.001", "tolerance_above: -1",
           "request0001.yaml: goal_constraints[0].joint_constraints[0].tolerance_above: must not be negative"},
          {"num_planning_attempts: 2", "num_planning_attempts: two",
-          "request0001.yaml: num_planning_attempts: expected a whole number, got 'two'"}},
+          "request0001.yaml: num_planning_attempts: expected a whole number, got 'two'"},
+         {"{joint_name: panda_joint2, position: -0.5}", "{joint_name: panda_joint1, position: -0.5}",
+          "request0001.yaml: goal_constraints[0].joint_constraints[1].joint_name: joint 'panda_joint1' is "
+          "constrained twice (also joint_constraints[0])"},
+         {"allowed_planning_time: 5", "allowed_planning_time: 1e308",
+          "request0001.yaml: allowed_planning_time: at most 86400 s, got 1e308"}},
         requestError);
 
     CHECK(requestError("goal_constraints:\n  - name: nothing\n") ==

@@ -1,10 +1,13 @@
 // MoveIt scene YAML: reading (MoveIt and MotionBenchMaker layouts), writing, round trips, and errors.
 
 #include <ompl_mgs/InputError.h>
+#include <ompl_mgs/scene/RequestYaml.h>
 #include <ompl_mgs/scene/SceneYaml.h>
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "YamlTestSupport.h"
@@ -279,10 +282,29 @@ TEST_CASE("A missing or unwritable scene file is an InputError naming it", "[sce
     }
     catch (const InputError& e)
     {
-        CHECK(std::string(e.what()) == "/nonexistent/scene0042.yaml: cannot open file");
+        CHECK(std::string(e.what()) == "/nonexistent/scene0042.yaml: cannot open file: no such scene file");
         CHECK(e.where() == "/nonexistent/scene0042.yaml");
     }
     CHECK_THROWS_AS(writePlanningScene(PlanningScene(), "/nonexistent/dir/out.yaml"), InputError);
+}
+
+TEST_CASE("A scene path that is a folder, a device or a huge file is refused before reading",
+          "[scene][yaml][errors]")
+{
+    const std::filesystem::path dir =
+        std::filesystem::path(OMPL_MGS_BINARY_DIR) / "test_scratch" / "scene_paths";
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir / "scene0001.yaml");
+    CHECK(test::inputErrorOf([&] { readPlanningScene((dir / "scene0001.yaml").string()); }) ==
+          (dir / "scene0001.yaml").string() + ": is a folder, not a scene file");
+    CHECK(test::inputErrorOf([] { readMotionPlanRequest("/dev/null"); }) ==
+          "/dev/null: is not a regular file (a device, pipe or socket), not a request file");
+    // A sparse file: 33 MiB long, nothing written.
+    const std::filesystem::path huge = dir / "huge.yaml";
+    std::ofstream(huge.string()).close();
+    std::filesystem::resize_file(huge, std::uintmax_t(33) << 20);
+    CHECK(test::inputErrorOf([&] { readPlanningScene(huge.string()); }) ==
+          huge.string() + ": the scene file has 34603008 bytes, more than the 32 MiB an input file may have");
 }
 
 TEST_CASE("The written scene text is exactly MoveIt's layout", "[scene][yaml]")
