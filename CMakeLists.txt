@@ -13,10 +13,21 @@ endif()
 
 option(OMPL_MGS_BUILD_TESTS "Build the Catch2 tests" ON)
 option(OMPL_MGS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(OMPL_MGS_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; everything instrumented)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+if(OMPL_MGS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "OMPL_MGS_FUZZ needs clang (scripts/fuzz.sh sets CXX=clang++)")
+  endif()
+  # Coverage for libFuzzer and sanitizers in the library's code too; the targets link libFuzzer itself.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 if(OMPL_MGS_SANITIZE)
@@ -38,6 +49,9 @@ if(OMPL_MGS_BUILD_TESTS)
   find_package(Catch2 REQUIRED)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(OMPL_MGS_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 include(ompl_mgsInstall)

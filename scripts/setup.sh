@@ -5,6 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ccache pkg-config
+  clang libclang-rt-14-dev         # the libFuzzer targets (scripts/fuzz.sh)
   libompl-dev ompl-demos           # the planning library; ompl-demos ships ompl_benchmark_statistics
   libeigen3-dev                    # kinematics and linear algebra
   libfcl-dev                       # collision checking and distance

@@ -3,7 +3,7 @@
 //   mgs_plan --urdf FILE [--srdf FILE] [--package NAME=DIR]... [--group NAME]
 //            --scene S.yaml --request R.yaml --check
 //   mgs_plan ... --scene S.yaml --request R.yaml --planner NAME --time SECONDS [--param KEY=VALUE]...
-//            [--simplify] [--json OUT.json] [--end-effector LINK]
+//            [--simplify] [--json OUT.json] [--end-effector LINK] [--valid-segment-count-factor K]
 //
 // Flow: flags -> ProblemContext (robot + scene + request) -> one mode. Modes:
 //   --check   prints one line per state of the request (start, then each goal):
@@ -13,25 +13,34 @@
 //             prints a one-line summary and, with --json, writes status, planner, planning time, joint
 //             names, the path's states, its length and the planner's counters; exit 0 on an exact
 //             solution, 1 on none.
-// Bad input exits 2 with one line on stderr.
+// Bad input exits 2 with one line on stderr (docs/bad_input.md): files that are not regular or too large,
+// times and paddings out of range, planner parameters that do not fit their declared type and range, a --json
+// file that cannot be written in full.
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Console.h>
 #include <ompl/util/Time.h>
 #include <ompl_mgs/InputError.h>
+#include <ompl_mgs/InputLimits.h>
 #include <ompl_mgs/path/SeededPathSimplifier.h>
 #include <ompl_mgs/planners/PlannerRegistry.h>
-#include <ompl_mgs/setup/RobotPlannerSetup.h>
 #include <ompl_mgs/scene/PoseGoal.h>
 #include <ompl_mgs/scene/ProblemContext.h>
+#include <ompl_mgs/setup/OmplPlannerSetup.h>
+#include <ompl_mgs/setup/PlannerParameters.h>
+#include <ompl_mgs/setup/RobotPlannerSetup.h>
 
 #include <CLI/CLI.hpp>
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -55,11 +64,12 @@ namespace
         std::vector<std::string> packages;  ///< NAME=DIR
         bool check{false};
         std::string planner{"MGS"};
-        double time{-1.0};                ///< < 0: the request's allowed_planning_time, else 5 s
+        std::optional<double> time;       ///< none: the request's allowed_planning_time, else 5 s
         std::vector<std::string> params;  ///< KEY=VALUE, the planner's declareParam names
         bool simplify{false};
-        std::string json;
+        std::optional<std::string> json;
         std::string endEffector;
+        unsigned int validSegmentCountFactor{ompl_mgs::DEFAULT_VALID_SEGMENT_COUNT_FACTOR};
     };
 
     /// Messages go out on one line, whatever the libraries put in them.
@@ -161,7 +171,8 @@ namespace
     {
         std::ofstream out(file);
         if (!out)
-            throw ompl_mgs::InputError(file, "cannot write the --json file");
+            throw ompl_mgs::InputError(file,
+                                       "cannot write the --json file: " + std::string(std::strerror(errno)));
         out << "{\n  \"status\": " << quoted(statusName(outcome.status)) << ",\n  \"exact\": "
             << (outcome.status == ompl::base::PlannerStatus::EXACT_SOLUTION ? "true" : "false")
             << ",\n  \"planner\": " << quoted(planner.getName())
@@ -196,25 +207,34 @@ namespace
             first = false;
         }
         out << (first ? "" : "\n  ") << "}\n}\n";
-        if (!out)
-            throw ompl_mgs::InputError(file, "cannot write the --json file");
+        // Buffered text reaches the file only when flushed: a full disk shows up there, or at close.
+        out.flush();
+        const bool written = static_cast<bool>(out);
+        out.close();
+        if (!written || out.fail())
+            throw ompl_mgs::InputError(file, "cannot write the --json file in full (disk full?)");
     }
 
     /// Planning mode: one planner of the registry, configured for the robot, on the request.
     int runPlan(const Options& options, const ompl_mgs::ProblemContext& context)
     {
-        const ompl_mgs::PlannerRegistry registry = ompl_mgs::PlannerRegistry::withDefaults();
-        const ompl::base::PlannerPtr planner = registry.create(options.planner, context.si);
-        planner->setProblemDefinition(context.makeProblemDefinition(ompl_mgs::makePoseGoalFactory()));
+        std::vector<std::pair<std::string, std::string>> params;
+        for (const std::string& setting : options.params)
+            params.push_back(ompl_mgs::splitPlannerSetting(setting, "--param " + setting));
         ompl_mgs::RobotPlannerOptions robotOptions;
         robotOptions.endEffectorLink = options.endEffector;
-        ompl_mgs::configurePlannerForRobot(*planner, context, robotOptions);
-        ompl_mgs::applyPlannerParams(*planner, options.params, "mgs_plan: --param");
+        // The same set-up as mgs_benchmark's (OmplPlannerSetup.h).
+        const ompl::base::PlannerPtr planner = ompl_mgs::makeRobotPlanner(
+            ompl_mgs::PlannerRegistry::withDefaults(), options.planner, context.si, &context, robotOptions,
+            params,
+            [](const std::string& key, const std::string& value) { return "--param " + key + "=" + value; });
+        planner->setProblemDefinition(context.makeProblemDefinition(ompl_mgs::makePoseGoalFactory()));
         planner->setup();
 
-        double seconds = options.time;
-        if (seconds < 0.0)
-            seconds = context.request.allowedPlanningTime > 0.0 ? context.request.allowedPlanningTime : 5.0;
+        const double seconds = options.time ? *options.time
+                               : context.request.allowedPlanningTime > 0.0
+                                   ? context.request.allowedPlanningTime
+                                   : 5.0;
         PlanOutcome outcome;
         const ompl::time::point started = ompl::time::now();
         outcome.status = planner->solve(seconds);
@@ -246,15 +266,30 @@ namespace
                 std::cout << ", " << std::string(key, std::string(key).find(' ')) << " " << it->second;
         }
         std::cout << std::endl;
-        if (!options.json.empty())
-            writeJson(options.json, options, context, *planner, outcome);
+        if (options.json)
+            writeJson(*options.json, options, context, *planner, outcome);
         return outcome.status == ompl::base::PlannerStatus::EXACT_SOLUTION ? ExitValid : ExitInvalid;
+    }
+
+    /// Numbers and names no run can use, refused before anything is loaded.
+    void checkOptions(const Options& options)
+    {
+        if (options.time)
+            ompl_mgs::checkedPlanningTime(*options.time, "--time");
+        ompl_mgs::checkedPadding(options.files.padding, "--padding");
+        if (options.json && options.json->empty())
+            throw ompl_mgs::InputError("--json", "empty file name");
     }
 
     int run(Options& options)
     {
+        checkOptions(options);
         addPackages(options);
+        // Declared before the context: its space refers to them (OmplPlannerSetup.h).
+        ompl_mgs::ReplacedProjections replacedProjections;
         const auto context = ompl_mgs::ProblemContext::load(options.files);
+        ompl_mgs::applyValidSegmentCountFactor(*context, options.validSegmentCountFactor, replacedProjections,
+                                               "--valid-segment-count-factor");
         if (options.check)
             return runCheck(*context);
         if (options.files.request.empty())
@@ -282,10 +317,14 @@ int main(int argc, char** argv)
     app.add_option("--planner", options.planner, "planner name (MGS, WAStar, FocalSearch, RRTConnect, ...)");
     app.add_option("--time", options.time, "time limit in seconds (default: the request's, else 5)");
     app.add_option("--param", options.params, "planner parameter KEY=VALUE (repeatable)");
-    app.add_flag("--simplify", options.simplify,
-                 "shortcut the path (OMPL's PathSimplifier steps, seeded and without random repair: deterministic)");
+    app.add_flag(
+        "--simplify", options.simplify,
+        "shortcut the path (OMPL's PathSimplifier steps, seeded and without random repair: deterministic)");
     app.add_option("--json", options.json, "write the result as JSON to this file");
     app.add_option("--end-effector", options.endEffector, "end-effector link (default: the group's tip)");
+    app.add_option(
+        "--valid-segment-count-factor", options.validSegmentCountFactor,
+        "motions checked in K times longer segments of K steps each, as mgs_benchmark does (default 8)");
 
     try
     {
@@ -304,6 +343,8 @@ int main(int argc, char** argv)
 
     try
     {
+        // OMPL's own info and debug lines would come between our output lines (and before a bad-input line).
+        ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
         return run(options);
     }
     catch (const ompl_mgs::InputError& e)

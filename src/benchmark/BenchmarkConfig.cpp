@@ -1,4 +1,6 @@
 #include <ompl_mgs/InputError.h>
+#include <ompl_mgs/InputFile.h>
+#include <ompl_mgs/InputLimits.h>
 #include <ompl_mgs/benchmark/BenchmarkConfig.h>
 #include <yaml-cpp/yaml.h>
 
@@ -6,9 +8,7 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 namespace fs = std::filesystem;
 
@@ -69,6 +69,22 @@ namespace ompl_mgs
                 if (!(value > 0.0))
                     fail(field, "must be positive, got " + node.Scalar(), node);
                 return value;
+            }
+
+            /// A number within the bounds of InputLimits.h (checkedPlanningTime, checkedPadding), with the
+            /// file, field and line in the message.
+            double bounded(const YAML::Node& node, const std::string& field,
+                           double (*check)(double, const std::string&)) const
+            {
+                const double value = number(node, field);
+                try
+                {
+                    return check(value, field);
+                }
+                catch (const InputError& e)
+                {
+                    fail(field, e.problem(), node);
+                }
             }
 
             double nonNegative(const YAML::Node& node, const std::string& field) const
@@ -403,7 +419,7 @@ namespace ompl_mgs
         config.problemSets = readProblems(r, root["problems"]);
         config.planners = readPlanners(r, root["planners"]);
         if (root["time_limit"])
-            config.timeLimit = r.positive(root["time_limit"], "time_limit");
+            config.timeLimit = r.bounded(root["time_limit"], "time_limit", checkedPlanningTime);
         if (root["runs"])
             config.runs = static_cast<unsigned int>(r.count(root["runs"], "runs", 1));
         if (root["max_memory"])
@@ -416,12 +432,14 @@ namespace ompl_mgs
         {
             const std::uint64_t factor =
                 r.count(root["valid_segment_count_factor"], "valid_segment_count_factor", 1);
-            if (factor > 1000)
-                r.fail("valid_segment_count_factor", "at most 1000", root["valid_segment_count_factor"]);
+            if (factor > MAX_VALID_SEGMENT_COUNT_FACTOR)
+                r.fail("valid_segment_count_factor",
+                       "at most " + std::to_string(MAX_VALID_SEGMENT_COUNT_FACTOR),
+                       root["valid_segment_count_factor"]);
             config.validSegmentCountFactor = static_cast<unsigned int>(factor);
         }
         if (root["padding"])
-            config.padding = r.nonNegative(root["padding"], "padding");  // finite (number() checks)
+            config.padding = r.bounded(root["padding"], "padding", checkedPadding);
         if (root["perturbation"])
             config.perturbation = readPerturbation(r, root["perturbation"]);
         if (root["time_parameterization"])
@@ -433,12 +451,8 @@ namespace ompl_mgs
 
     BenchmarkConfig loadBenchmarkConfig(const std::string& path)
     {
-        std::ifstream in(path);
-        if (!in)
-            throw InputError(path, "cannot read the benchmark configuration");
-        std::stringstream text;
-        text << in.rdbuf();
+        const std::string text = readInputFile(path, "benchmark configuration");
         const std::string base = fs::absolute(fs::path(path)).parent_path().string();
-        return parseBenchmarkConfig(text.str(), path, base);
+        return parseBenchmarkConfig(text, path, base);
     }
 }  // namespace ompl_mgs

@@ -2,15 +2,16 @@
 #include <ompl/base/goals/GoalStates.h>
 #include <ompl/util/String.h>
 #include <ompl_mgs/InputError.h>
+#include <ompl_mgs/InputLimits.h>
+#include <ompl_mgs/benchmark/BenchmarkLog.h>
 #include <ompl_mgs/benchmark/BenchmarkSession.h>
 #include <ompl_mgs/benchmark/ExperimentRunner.h>
-#include <ompl_mgs/path/GroupJointLimits.h>
-#include <ompl_mgs/benchmark/LogStore.h>
 #include <ompl_mgs/benchmark/ProgressReporter.h>
 #include <ompl_mgs/benchmark/QueryPerturbation.h>
-#include <ompl_mgs/setup/RobotPlannerSetup.h>
+#include <ompl_mgs/path/GroupJointLimits.h>
 #include <ompl_mgs/scene/RequestYaml.h>
 #include <ompl_mgs/scene/SceneYaml.h>
+#include <ompl_mgs/setup/OmplPlannerSetup.h>
 
 #include <algorithm>
 #include <chrono>
@@ -22,12 +23,11 @@ namespace ompl_mgs
 {
     namespace
     {
-        /// A query's context, and the projections its space had before applySegmentFactor set it up again:
-        /// OMPL 1.5 keeps the old projections' parameters in the space's parameter set, so they must outlive
-        /// the space (members are destroyed in reverse order: the context first).
+        /// A query's contexts and the projections their spaces had before the segment factor set them up
+        /// again (OmplPlannerSetup.h: they must outlive the spaces; members are destroyed in reverse order).
         struct LoadedContext
         {
-            std::vector<ompl::base::ProjectionEvaluatorPtr> replacedProjections;
+            ReplacedProjections replacedProjections;
             std::shared_ptr<ProblemContext> context;
             /// The same query with the real obstacles, for the fine re-check (only with padding).
             std::shared_ptr<ProblemContext> unpadded;
@@ -40,19 +40,12 @@ namespace ompl_mgs
             }
         };
 
-        /// Same motion-check density in `factor` times longer segments (see BenchmarkConfig).
-        void applySegmentFactor(const ProblemContext& context, unsigned int factor,
-                                std::vector<ompl::base::ProjectionEvaluatorPtr>& replacedProjections)
+        std::string joined(const std::vector<std::string>& items)
         {
-            if (factor <= 1)
-                return;
-            ompl::base::StateSpace& space = *context.si->getStateSpace();
-            for (const auto& entry : space.getRegisteredProjections())
-                replacedProjections.push_back(entry.second);
-            const double segment = space.getLongestValidSegmentLength() * factor;
-            space.setLongestValidSegmentFraction(std::min(1.0, segment / space.getMaximumExtent()));
-            space.setValidSegmentCountFactor(space.getValidSegmentCountFactor() * factor);
-            space.setup();  // recomputes the segment length from the fraction
+            std::string out;
+            for (const std::string& item : items)
+                out += (out.empty() ? "" : ", ") + item;
+            return out;
         }
     }  // namespace
 
@@ -64,31 +57,34 @@ namespace ompl_mgs
           poseGoals_(std::move(poseGoals))
     {
         if (options_.timeLimit)
-        {
-            if (!(*options_.timeLimit > 0.0))
-                throw InputError("--time", "must be positive");
-            config_.timeLimit = *options_.timeLimit;
-        }
+            config_.timeLimit = checkedPlanningTime(*options_.timeLimit, "--time");
         if (options_.runs)
         {
             if (*options_.runs == 0)
                 throw InputError("--runs", "must be at least 1");
             config_.runs = *options_.runs;
         }
-        if (!options_.planners.empty())
+        if (options_.problemsPerScenario && *options_.problemsPerScenario == 0)
+            throw InputError("--problems", "must be at least 1 (leave it out to run every query)");
+        if (options_.statisticsTimeLimit &&
+            !(*options_.statisticsTimeLimit > 0.0 && std::isfinite(*options_.statisticsTimeLimit)))
+            throw InputError("--statistics-time-limit", "must be a positive number of seconds");
+        if (options_.planners)
         {
+            if (options_.planners->empty())
+                throw InputError("--planners", "no planner label given");
             std::vector<PlannerSpec> kept;
-            for (const std::string& label : options_.planners)
+            for (const std::string& label : *options_.planners)
             {
                 auto found = std::find_if(config_.planners.begin(), config_.planners.end(),
                                           [&](const PlannerSpec& p) { return p.label == label; });
                 if (found == config_.planners.end())
                 {
-                    std::string known;
+                    std::vector<std::string> known;
                     for (const PlannerSpec& p : config_.planners)
-                        known += (known.empty() ? "" : ", ") + p.label;
+                        known.push_back(p.label);
                     throw InputError("--planners", "'" + label + "' is not a planner of " + config_.file +
-                                                       " (labels: " + known + ")");
+                                                       " (labels: " + joined(known) + ")");
                 }
                 if (std::none_of(kept.begin(), kept.end(),
                                  [&](const PlannerSpec& p) { return p.label == label; }))
@@ -98,50 +94,76 @@ namespace ompl_mgs
         }
         for (std::size_t i = 0; i < config_.planners.size(); ++i)
             if (!registry_.contains(config_.planners[i].name))
-            {
-                std::string known;
-                for (const std::string& n : registry_.names())
-                    known += (known.empty() ? "" : ", ") + n;
                 throw InputError(config_.file + ": planners[" + std::to_string(i) + "].name",
-                                 "unknown planner '" + config_.planners[i].name + "' (known: " + known + ")");
-            }
-        output_ = options_.output.empty() ? config_.output
-                                          : fs::absolute(options_.output).lexically_normal().string();
+                                 "unknown planner '" + config_.planners[i].name +
+                                     "' (known: " + joined(registry_.names()) + ")");
+        if (options_.output && options_.output->empty())
+            throw InputError("--out", "empty folder name");
+        output_ =
+            options_.output ? fs::absolute(*options_.output).lexically_normal().string() : config_.output;
         if (output_.empty())
             throw InputError(config_.file + ": output", "missing: give an output folder here or with --out");
 
         std::vector<QuerySpec> base =
-            firstQueriesPerScenario(listQueries(config_), options_.problemsPerScenario);
-        // Read every scene and request now: a broken file fails the benchmark before hours of runs, not
-        // after.
+            firstQueriesPerScenario(listQueries(config_), options_.problemsPerScenario.value_or(0));
+        queries_ = options_.shard.select(withPerturbedCopies(base, config_.perturbation.count));
+
+        for (const auto& [name, dir] : config_.robot.packages)
+            packages_.addPackage(name, dir);
+        robot_ = RobotModel::load(config_.robot.urdf, config_.robot.srdf, packages_);
+        if (!robot_->hasGroup(config_.robot.group))
+            throw InputError(config_.file + ": robot.group",
+                             "unknown group '" + config_.robot.group + "' of robot '" + robot_->name() +
+                                 "' (groups: " + joined(robot_->groupNames()) + ")");
+        if (!config_.robot.endEffector.empty() && robot_->linkIndex(config_.robot.endEffector) < 0)
+            throw InputError(
+                config_.file + ": robot.end_effector",
+                "unknown link '" + config_.robot.endEffector + "' of robot '" + robot_->name() + "'");
+        // A broken query or planner parameter fails the benchmark before hours of runs, not after.
+        checkQueriesAndPlanners(base);
+
+        store_ = std::make_unique<LogStore>(output_);
+        store_->removeTemporaries();  // after the lock: they are no other run's
+    }
+
+    BenchmarkSession::~BenchmarkSession() = default;
+
+    std::shared_ptr<ProblemContext> BenchmarkSession::buildContext(const QuerySpec& query,
+                                                                   double padding) const
+    {
+        return ProblemContext::build(robot_, readPlanningScene(query.scene), query.scene,
+                                     readMotionPlanRequest(query.request), query.request, config_.robot.group,
+                                     packages_, ProblemFiles().motionResolution, padding);
+    }
+
+    void BenchmarkSession::checkQueriesAndPlanners(const std::vector<QuerySpec>& base) const
+    {
+        std::shared_ptr<ProblemContext> first;
         for (const QuerySpec& q : base)
         {
-            readPlanningScene(q.scene);
-            readMotionPlanRequest(q.request);
+            std::shared_ptr<ProblemContext> context = buildContext(q, config_.padding);
+            context->makeProblemDefinition(poseGoals_);
+            if (!first)
+                first = std::move(context);
         }
-        queries_ = options_.shard.select(withPerturbedCopies(base, config_.perturbation.count));
+        if (!first)
+            return;
+        for (const PlannerSpec& spec : config_.planners)
+            makePlanner(spec, first->si, first.get());
     }
 
     ompl::base::PlannerPtr BenchmarkSession::makePlanner(const PlannerSpec& spec,
                                                          const ompl::base::SpaceInformationPtr& si,
                                                          const ProblemContext* context) const
     {
-        ompl::base::PlannerPtr planner = registry_.create(spec.name, si);
-        if (context != nullptr)
-        {
-            RobotPlannerOptions options;
-            options.endEffectorLink = config_.robot.endEffector;
-            configurePlannerForRobot(*planner, *context, options);
-        }
-        std::vector<std::string> settings;
-        for (const auto& [key, value] : spec.params)
-            settings.push_back(key + "=" + value);
         std::size_t index = 0;
         while (config_.planners[index].label != spec.label)
             ++index;
-        applyPlannerParams(*planner, settings,
-                           config_.file + ": planners[" + std::to_string(index) + "].params");
-        return planner;
+        const std::string field = config_.file + ": planners[" + std::to_string(index) + "].params.";
+        RobotPlannerOptions options;
+        options.endEffectorLink = config_.robot.endEffector;
+        return makeRobotPlanner(registry_, spec.name, si, context, options, spec.params,
+                                [&field](const std::string& key, const std::string&) { return field + key; });
     }
 
     SessionSummary BenchmarkSession::run(std::ostream& progress, bool terminal)
@@ -149,15 +171,7 @@ namespace ompl_mgs
         SessionSummary summary;
         summary.queries = static_cast<unsigned int>(queries_.size());
         summary.outputFolder = output_;
-        const LogStore store(output_);
-        store.removeTemporaries();
-
-        PackageResolver packages;
-        for (const auto& [name, dir] : config_.robot.packages)
-            packages.addPackage(name, dir);
-        // The robot is read once; scenes and requests per query.
-        const std::shared_ptr<const RobotModel> robot =
-            RobotModel::load(config_.robot.urdf, config_.robot.srdf, packages);
+        const LogStore& store = *store_;
 
         ProgressReporter reporter(progress, summary.queries, terminal);
         // Perturbed copies follow their query: keep the query's context for them.
@@ -173,24 +187,35 @@ namespace ompl_mgs
         for (const QuerySpec& query : queries_)
         {
             const std::string name = query.experimentName();
-            if (options_.resume && store.has(name))
+            if (options_.resume)
             {
-                ++summary.skipped;
-                reporter.queryDone(name, 0.0, true);
-                continue;
+                const std::string problem = store.problem(name);
+                if (problem.empty())
+                {
+                    ++summary.skipped;
+                    reporter.queryDone(name, 0.0, true);
+                    continue;
+                }
+                if (problem != "missing")
+                {
+                    // A log cut short (a full disk, a crash of an older version): run the query again, keep
+                    // what the log held.
+                    const std::string aside = store.setAside(store.logPath(name));
+                    summary.rerunLogs.emplace_back(aside, problem);
+                    reporter.note(name + ": its log is not complete (" + problem + "); moved to " + aside +
+                                  ", running the query again");
+                }
             }
             const auto started = std::chrono::steady_clock::now();
             if (!loaded.context || contextOf != query.baseName())
             {
                 loaded.reset();
-                const PlanningScene scene = readPlanningScene(query.scene);
-                const MotionPlanRequest request = readMotionPlanRequest(query.request);
                 const auto build = [&](double padding)
                 {
-                    auto context = ProblemContext::build(robot, scene, query.scene, request, query.request,
-                                                         config_.robot.group, packages,
-                                                         ProblemFiles().motionResolution, padding);
-                    applySegmentFactor(*context, config_.validSegmentCountFactor, loaded.replacedProjections);
+                    std::shared_ptr<ProblemContext> context = buildContext(query, padding);
+                    applyValidSegmentCountFactor(*context, config_.validSegmentCountFactor,
+                                                 loaded.replacedProjections,
+                                                 config_.file + ": valid_segment_count_factor");
                     return context;
                 };
                 loaded.context = build(config_.padding);
@@ -231,7 +256,7 @@ namespace ompl_mgs
             spec.simplify = config_.simplify;
             spec.simplifierSeedName = query.baseName();
             spec.measurement.limits =
-                groupJointLimits(*robot, context->group, *context->space, config_.timing, config_.file);
+                groupJointLimits(*robot_, context->group, *context->space, config_.timing, config_.file);
             spec.measurement.dt = config_.timing.dt;
             if (loaded.unpadded)
                 spec.measurement.recheckSpace = loaded.unpadded->si;
@@ -242,8 +267,7 @@ namespace ompl_mgs
                 {
                     return context->makeProblemDefinition(poseGoals_)->getGoal();
                 };
-            runExperiment(spec, factory, store.temporaryPath(name));
-            store.commit(name);
+            store.write(name, runExperiment(spec, factory));
             ++summary.ran;
             reporter.queryDone(
                 name, std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(),
@@ -251,22 +275,39 @@ namespace ompl_mgs
         }
         reporter.finish();
 
-        if (options_.statistics)
+        if (!options_.statistics)
+            return summary;
+        // Every log in the folder goes into the database, also those copied in from other shards: one that is
+        // not complete would make the script read for ever, so it is set aside and left out.
+        std::vector<std::string> logs;
+        for (const std::string& log : store.logs())
         {
-            const std::vector<std::string> logs = store.logs();
-            if (logs.empty())
-                return summary;
-            const std::string database = (fs::path(output_) / "results.db").string();
-            summary.statisticsStatus =
-                makeStatisticsDatabase(logs, database, true, (fs::path(output_) / "statistics.log").string(),
-                                       options_.statisticsTool);
-            if (summary.statisticsStatus == 0)
+            const std::string problem = benchmarkLogFileProblem(log);
+            if (problem.empty())
+                logs.push_back(log);
+            else
             {
-                summary.database = database;
-                const std::string pdf = (fs::path(output_) / "results.pdf").string();
-                if (fs::exists(pdf))
-                    summary.plots = pdf;
+                const std::string aside = store.setAside(log);
+                summary.excludedLogs.emplace_back(aside, problem);
+                progress << "mgs_benchmark: " << log << " is not complete (" << problem << "); moved to "
+                         << aside << " and left out of the database" << std::endl;
             }
+        }
+        if (logs.empty())
+            return summary;
+        const std::string database = (fs::path(output_) / "results.db").string();
+        summary.statisticsRan = true;
+        summary.statisticsTimeLimit =
+            options_.statisticsTimeLimit.value_or(defaultStatisticsTimeLimit(logs.size()));
+        summary.statistics =
+            makeStatisticsDatabase(logs, database, true, (fs::path(output_) / "statistics.log").string(),
+                                   summary.statisticsTimeLimit, options_.statisticsTool);
+        if (summary.statistics.succeeded())
+        {
+            summary.database = database;
+            const std::string pdf = (fs::path(output_) / "results.pdf").string();
+            if (fs::exists(pdf))
+                summary.plots = pdf;
         }
         return summary;
     }

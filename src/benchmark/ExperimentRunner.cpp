@@ -1,14 +1,15 @@
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl_mgs/benchmark/ExperimentRunner.h>
-#include <ompl_mgs/path/SeededPathSimplifier.h>
 #include <ompl_mgs/benchmark/SolutionSimplification.h>
+#include <ompl_mgs/path/SeededPathSimplifier.h>
 
+#include <sstream>
 #include <stdexcept>
 
 namespace ompl_mgs
 {
-    void runExperiment(const ExperimentSpec& spec, const PlannerFactory& factory, const std::string& logFile)
+    std::string runExperiment(const ExperimentSpec& spec, const PlannerFactory& factory)
     {
         ompl::geometric::SimpleSetup setup(spec.si);
         // Copied into SimpleSetup's own problem definition: replacing that object leaves OMPL 1.5's
@@ -63,7 +64,11 @@ namespace ompl_mgs
         request.saveConsoleOutput = false;  // no console files in the working directory
         request.simplify = false;           // the post-run event simplifies
         benchmark.benchmark(request);
-        if (!benchmark.saveResultsToFile(logFile.c_str()))
-            throw std::runtime_error("cannot write the benchmark log '" + logFile + "'");
+        // To text, not saveResultsToFile: that one does not report a failed write, and when it cannot open
+        // the file it writes ompl_<host>_<date>.log into the working folder instead (LogStore writes).
+        std::ostringstream log;
+        if (!benchmark.saveResultsToStream(log) || !log)
+            throw std::runtime_error("OMPL produced no benchmark log for " + spec.name);
+        return log.str();
     }
 }  // namespace ompl_mgs

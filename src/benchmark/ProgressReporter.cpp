@@ -51,6 +51,14 @@ namespace ompl_mgs
             out_ << lastLine_ << std::endl;
     }
 
+    void ProgressReporter::note(const std::string& message)
+    {
+        if (terminal_)
+            out_ << "\r\033[K" << message << '\n' << lastLine_ << std::flush;
+        else
+            out_ << message << std::endl;
+    }
+
     void ProgressReporter::finish()
     {
         if (terminal_ && done_ > 0)

@@ -1,4 +1,5 @@
 #include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/config.h>
 #include <ompl_mgs/path/SeededPathSimplifier.h>
 
 namespace ompl_mgs
@@ -16,6 +17,17 @@ namespace ompl_mgs
         /// states back, so a bound keeps a pathological path from looping for ever; real paths stop in a few.
         constexpr unsigned int MAX_ROUNDS = 100;
     }  // namespace
+
+    bool SeededPathSimplifier::shortcut(ompl::geometric::PathGeometric& path)
+    {
+        // OMPL 1.7 renamed shortcutPath to partialShortcutPath (ompl#1120, beside the new ropeShortcutPath);
+        // its simplify() calls partialShortcutPath where 1.5's and 1.6's call shortcutPath: the same step.
+#if OMPL_VERSION_VALUE >= 1007000
+        return partialShortcutPath(path);
+#else
+        return shortcutPath(path);
+#endif
+    }
 
     SeededPathSimplifier::SeededPathSimplifier(const ompl::base::SpaceInformationPtr& si,
                                                const ompl::base::GoalPtr& goal, std::uint32_t seed)
@@ -57,9 +69,9 @@ namespace ompl_mgs
                             {
                                 for (unsigned int i = 0; i < SHORTCUT_ROUNDS; ++i)
                                 {
-                                    const bool shortcut = shortcutPath(p);
+                                    const bool shortened = shortcut(p);
                                     const bool betterGoal = gsr_ ? findBetterGoal(p, never) : false;
-                                    if (!shortcut && !betterGoal)
+                                    if (!shortened && !betterGoal)
                                         break;
                                 }
                             });

@@ -1,4 +1,5 @@
 #include <ompl_mgs/InputError.h>
+#include <ompl_mgs/InputFile.h>
 #include <ompl_mgs/robot/RobotModel.h>
 
 #include <algorithm>
@@ -16,15 +17,7 @@ namespace ompl_mgs
     {
         std::string readFile(const std::string& path, const std::string& what)
         {
-            std::error_code ec;
-            if (!std::filesystem::is_regular_file(path, ec))
-                throw InputError(path, what + " file not found");
-            std::ifstream in(path, std::ios::binary);
-            std::ostringstream text;
-            text << in.rdbuf();
-            if (!in && !in.eof())
-                throw InputError(path, "cannot read " + what + " file");
-            return text.str();
+            return readInputFile(path, what + " file");  // regular files of sane size only
         }
 
         JointType jointType(const urdf::Joint& joint, const std::string& where)

@@ -4,6 +4,7 @@
 #include <ompl_mgs/robot/RobotModel.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <boost/property_tree/ptree.hpp>
 #include <map>
 #include <string>
 #include <vector>
@@ -61,6 +62,10 @@ namespace ompl_mgs
     /// urdfdom's model of the pre-read text; what urdfdom reports goes into the InputError it throws when
     /// it refuses the text, not to the console.
     urdf::ModelInterfaceSharedPtr parseKinematics(const std::string& kinematicXml, const std::string& where);
+
+    /// Parses URDF or SRDF text (where names it in messages) into a tree with a <robot> element, after
+    /// refusing nesting deeper than a robot description has. @throws InputError
+    boost::property_tree::ptree readRobotXml(const std::string& xml, const std::string& where);
 
     /// Computes the enabled self-collision pairs of data (adjacency, disabled pairs and, without an SRDF, the
     /// sampling rules) and fills data.selfCollisionPairs / selfCollisionMatrix.

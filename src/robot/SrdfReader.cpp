@@ -1,12 +1,11 @@
 // SRDF: planning groups (<chain>, <joint>, <link>, nested <group>) and <disable_collisions>.
 
+#include <ompl_mgs/InputError.h>
+
 #include <algorithm>
 #include <boost/property_tree/ptree.hpp>
-#include <boost/property_tree/xml_parser.hpp>
 #include <set>
 #include <sstream>
-
-#include <ompl_mgs/InputError.h>
 
 #include "RobotModelData.h"
 
@@ -32,9 +31,10 @@ namespace ompl_mgs
 
         class GroupBuilder
         {
-        public:
-            GroupBuilder(const std::map<std::string, GroupSpec>& specs, const RobotModel::Data& data)
-                : specs_(specs), data_(data)
+          public:
+            GroupBuilder(const std::map<std::string, GroupSpec>& specs, const RobotModel::Data& data,
+                         const std::set<std::string>& virtualJoints = {})
+                : specs_(specs), data_(data), virtualJoints_(virtualJoints)
             {
             }
 
@@ -73,6 +73,10 @@ namespace ompl_mgs
                     {
                         const std::string where = spec.where + " <joint>";
                         const std::string jointName = attribute(child, "name", where);
+                        // MoveIt's virtual joint (the base on the world: PR2's "base" group holds it) is
+                        // not in the URDF; the robot's root stays where the URDF puts it.
+                        if (virtualJoints_.count(jointName) != 0)
+                            continue;
                         const auto it = data_.jointIndex.find(jointName);
                         if (it == data_.jointIndex.end())
                             throw InputError(where, "unknown joint '" + jointName + "'");
@@ -108,9 +112,10 @@ namespace ompl_mgs
                 return it->second;
             }
 
-        private:
+          private:
             const std::map<std::string, GroupSpec>& specs_;
             const RobotModel::Data& data_;
+            const std::set<std::string>& virtualJoints_;
             std::map<std::string, std::set<int>> resolved_;
         };
 
@@ -145,21 +150,11 @@ namespace ompl_mgs
     std::vector<std::pair<int, int>> readSrdf(const std::string& srdfXml, const std::string& srdfWhere,
                                               RobotModel::Data& data)
     {
-        pt::ptree tree;
-        try
-        {
-            std::istringstream in(srdfXml);
-            pt::read_xml(in, tree, pt::xml_parser::no_comments);
-        }
-        catch (const pt::xml_parser_error& e)
-        {
-            throw InputError(srdfWhere + ":" + std::to_string(e.line()), "malformed XML: " + e.message());
-        }
+        const pt::ptree tree = readRobotXml(srdfXml, srdfWhere);
         const auto robotIt = tree.find("robot");
-        if (robotIt == tree.not_found())
-            throw InputError(srdfWhere, "no <robot> element");
 
         std::map<std::string, GroupSpec> specs;
+        std::set<std::string> virtualJoints;
         std::vector<std::pair<int, int>> disabled;
         GroupBuilder links(specs, data);
         for (const auto& [tag, element] : robotIt->second)
@@ -171,6 +166,8 @@ namespace ompl_mgs
                 if (!specs.emplace(name, GroupSpec{&element, where}).second)
                     throw InputError(where, "group defined twice");
             }
+            else if (tag == "virtual_joint")
+                virtualJoints.insert(attribute(element, "name", srdfWhere + " <virtual_joint>"));
             else if (tag == "disable_collisions")
             {
                 const std::string where = srdfWhere + " <disable_collisions>";
@@ -183,7 +180,7 @@ namespace ompl_mgs
             }
         }
 
-        GroupBuilder builder(specs, data);
+        GroupBuilder builder(specs, data, virtualJoints);
         for (const auto& [name, spec] : specs)
         {
             std::vector<std::string> stack;

@@ -10,6 +10,7 @@
 #include <ompl_mgs/robot/MeshLoader.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
 #include <boost/property_tree/ptree.hpp>
 #include <boost/property_tree/xml_parser.hpp>
 #include <cerrno>
@@ -172,6 +173,53 @@ namespace ompl_mgs
             return result;
         }
 
+        constexpr std::size_t MAX_XML_DEPTH = 64;
+        constexpr std::size_t MAX_LINKS = 1000;
+
+        /// The deepest nesting of elements in xml, counted without parsing: tags (quoted attribute values
+        /// skipped), not comments, CDATA, declarations or processing instructions.
+        std::size_t xmlNestingDepth(const std::string& xml)
+        {
+            std::size_t depth = 0, deepest = 0;
+            for (std::size_t i = xml.find('<'); i != std::string::npos; i = xml.find('<', i + 1))
+            {
+                const auto skipPast = [&](const char* end)
+                {
+                    return xml.find(end, i + 1);
+                };
+                if (xml.compare(i, 4, "<!--") == 0)
+                    i = skipPast("-->");
+                else if (xml.compare(i, 9, "<![CDATA[") == 0)
+                    i = skipPast("]]>");
+                else if (i + 1 < xml.size() && (xml[i + 1] == '?' || xml[i + 1] == '!'))
+                    i = skipPast(">");
+                else
+                {
+                    std::size_t j = i + 1;
+                    char quote = 0;
+                    for (; j < xml.size() && (quote != 0 || xml[j] != '>'); ++j)
+                        if (quote != 0 && xml[j] == quote)
+                            quote = 0;
+                        else if (quote == 0 && (xml[j] == '"' || xml[j] == '\''))
+                            quote = xml[j];
+                    if (j >= xml.size())
+                        break;
+                    if (xml[i + 1] == '/')
+                        depth = depth > 0 ? depth - 1 : 0;
+                    else
+                    {
+                        deepest = std::max(deepest, depth + 1);
+                        if (xml[j - 1] != '/')
+                            ++depth;
+                    }
+                    i = j;
+                }
+                if (i == std::string::npos)
+                    break;
+            }
+            return deepest;
+        }
+
         const std::set<std::string>& jointTypes()
         {
             static const std::set<std::string> types{"revolute", "continuous", "prismatic",
@@ -237,23 +285,32 @@ namespace ompl_mgs
         };
     }  // namespace
 
-    UrdfPreRead preReadUrdf(const std::string& urdfXml, const std::string& where,
-                            const PackageResolver& packages, const std::string& baseDir)
+    pt::ptree readRobotXml(const std::string& xml, const std::string& where)
     {
+        // The XML parser and the tree it makes recurse once per nesting level: a hostile file nested
+        // thousands deep would overflow the stack. URDF and SRDF nest about five deep.
+        if (xmlNestingDepth(xml) > MAX_XML_DEPTH)
+            throw InputError(where, "elements nested more than " + std::to_string(MAX_XML_DEPTH) + " deep");
         pt::ptree tree;
         try
         {
-            std::istringstream in(urdfXml);
+            std::istringstream in(xml);
             pt::read_xml(in, tree, pt::xml_parser::no_comments);
         }
         catch (const pt::xml_parser_error& e)
         {
             throw InputError(where + ":" + std::to_string(e.line()), "malformed XML: " + e.message());
         }
-        const auto robotIt = tree.find("robot");
-        if (robotIt == tree.not_found())
+        if (tree.find("robot") == tree.not_found())
             throw InputError(where, "no <robot> element");
-        pt::ptree& robot = robotIt->second;
+        return tree;
+    }
+
+    UrdfPreRead preReadUrdf(const std::string& urdfXml, const std::string& where,
+                            const PackageResolver& packages, const std::string& baseDir)
+    {
+        pt::ptree tree = readRobotXml(urdfXml, where);
+        pt::ptree& robot = tree.find("robot")->second;
 
         attribute(robot, "name", where + " <robot>");
         UrdfPreRead result;
@@ -265,6 +322,10 @@ namespace ompl_mgs
         {
             if (tag == "link")
             {
+                // The kinematic tree is built recursively and keeps every link's path from the root.
+                if (linkNames.size() == MAX_LINKS)
+                    throw InputError(where, "more than " + std::to_string(MAX_LINKS) +
+                                                " links (no robot we plan for has a tenth of that)");
                 const std::string linkName = attribute(element, "name", where + " <link>");
                 const std::string linkWhere = where + ": link '" + linkName + "'";
                 if (!linkNames.insert(linkName).second)

@@ -129,7 +129,7 @@ TEST_CASE("defaults: 5 s, 5 runs, simplification on, no perturbation")
     CHECK(c.timing.dt == 0.1);
     CHECK(c.planners[1].name == "RRTConnect");
     CHECK(c.output.empty());
-    CHECK(c.validSegmentCountFactor == 1);
+    CHECK(c.validSegmentCountFactor == 8);  // mgs_plan's default too (SegmentFactor.h)
     CHECK(c.padding == 0.0);
 }
 
@@ -164,8 +164,34 @@ TEST_CASE("faults name the file and the field")
     CHECK(whereOf(s, MINIMAL + "padding: .inf\n") == "cfg.yaml: padding (line 4)");
     CHECK(whereOf(s, MINIMAL + "padding: 1cm\n").rfind("cfg.yaml: padding", 0) == 0);
     CHECK(whereOf(s, MINIMAL + "simplify: maybe\n").rfind("cfg.yaml: simplify", 0) == 0);
+    // Values that overflow into nonsense: an instant timeout, an infinite padding.
+    CHECK(whereOf(s, MINIMAL + "time_limit: 1e308\n") == "cfg.yaml: time_limit (line 4)");
+    CHECK(whereOf(s, MINIMAL + "time_limit: 86401\n") == "cfg.yaml: time_limit (line 4)");
+    CHECK(whereOf(s, MINIMAL + "padding: 1.7e308\n") == "cfg.yaml: padding (line 4)");
+    CHECK(whereOf(s, MINIMAL + "padding: 2\n") == "cfg.yaml: padding (line 4)");
+    CHECK(whereOf(s, MINIMAL + "valid_segment_count_factor: 1001\n") ==
+          "cfg.yaml: valid_segment_count_factor (line 4)");
     CHECK(whereOf(s, "robot: [\n").rfind("cfg.yaml", 0) == 0);
     CHECK_THROWS_AS(loadBenchmarkConfig((s.dir / "missing.yaml").string()), InputError);
+}
+
+TEST_CASE("a configuration path that is a folder or a device is refused before reading")
+{
+    Scratch s;
+    try
+    {
+        loadBenchmarkConfig((s.dir / "shelf").string());
+        FAIL("no exception");
+    }
+    catch (const InputError& e)
+    {
+        CHECK(std::string(e.what()) ==
+              (s.dir / "shelf").string() + ": is a folder, not a benchmark configuration");
+    }
+    // /dev/zero would be read for ever.
+    CHECK_THROWS_WITH(
+        loadBenchmarkConfig("/dev/zero"),
+        "/dev/zero: is not a regular file (a device, pipe or socket), not a benchmark configuration");
 }
 
 TEST_CASE("a MotionBenchMaker folder pairs scenes with requests in id order")

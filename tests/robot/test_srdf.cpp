@@ -1,9 +1,9 @@
 // SRDF groups (chain, joint, link, nested group), disabled pairs, and the messages for bad SRDF input.
 
-#include <catch2/catch.hpp>
-
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/robot/RobotModel.h>
+
+#include <catch2/catch.hpp>
 
 #include "robot/RobotTestFiles.h"
 
@@ -60,6 +60,22 @@ TEST_CASE("SRDF groups from chains, joints, links and nested groups", "[robot][s
     CHECK(model->hasGroup("outer"));
     CHECK_FALSE(model->hasGroup("inner"));
     CHECK_THROWS_WITH(model->group("inner"), Catch::Contains("group 'inner'"));
+}
+
+TEST_CASE("A group holding MoveIt's virtual joint (PR2's base group) loads without it", "[robot][srdf]")
+{
+    const auto model = withSrdf(R"(
+  <virtual_joint name="world_joint" type="planar" parent_frame="odom_combined" child_link="base"/>
+  <group name="base"><joint name="world_joint"/></group>
+  <group name="arm_and_base"><joint name="world_joint"/><joint name="j1"/><joint name="j2"/></group>
+  <group_state name="home" group="arm_and_base"><joint name="j1" value="0"/></group_state>
+  <end_effector name="tip" parent_link="l2" group="base"/>
+  <passive_joint name="jb"/>)");
+    CHECK(model->group("base").variables.empty());
+    CHECK(model->group("arm_and_base").jointNames == std::vector<std::string>{"j1", "j2"});
+    // A joint that is neither in the URDF nor virtual is still an error.
+    CHECK_THROWS_WITH(withSrdf(R"(<group name="g"><joint name="world_joint"/></group>)"),
+                      Catch::Contains("unknown joint 'world_joint'"));
 }
 
 TEST_CASE("Bad SRDF input throws InputError naming the element", "[robot][srdf][errors]")

@@ -145,6 +145,36 @@ TEST_CASE("Malformed URDF input throws InputError naming file and element", "[ro
           std::string(dir + "/noeffort.urdf: urdfdom rejected the robot description: ").size());
 }
 
+TEST_CASE("Hostile sizes: deep nesting and huge link counts are refused before they recurse",
+          "[robot][urdf][errors]")
+{
+    // 200000 nested elements overflowed the stack of the recursive XML parser.
+    std::string deep = "<robot name=\"deep\">";
+    for (int i = 0; i < 200000; ++i)
+        deep += "<a>";
+    for (int i = 0; i < 200000; ++i)
+        deep += "</a>";
+    deep += "</robot>";
+    CHECK_THROWS_WITH(RobotModel::fromStrings(deep, "", PackageResolver(), "."),
+                      "URDF text: elements nested more than 64 deep");
+    CHECK_THROWS_WITH(RobotModel::fromStrings(urdf("<link name=\"a\"/>"), deep, PackageResolver(), "."),
+                      "SRDF text: elements nested more than 64 deep");
+    // Quoted '>' and '/>' and comments do not count as nesting.
+    const auto model = RobotModel::fromStrings(
+        urdf("<!-- <a><a><a> --><link name=\"a>b/>\"/><link name=\"c\"/>"
+             "<joint name=\"j\" type=\"fixed\"><parent link=\"a>b/>\"/><child link=\"c\"/></joint>"),
+        "", PackageResolver(), ".");
+    CHECK(model->linkIndex("a>b/>") == 0);
+    // A chain of links is built recursively: more links than any robot has are refused.
+    std::string chain = "<link name=\"l0\"/>";
+    for (int i = 1; i <= 1000; ++i)
+        chain += "<link name=\"l" + std::to_string(i) + "\"/><joint name=\"j" + std::to_string(i) +
+                 "\" type=\"fixed\"><parent link=\"l" + std::to_string(i - 1) + "\"/><child link=\"l" +
+                 std::to_string(i) + "\"/></joint>";
+    CHECK_THROWS_WITH(RobotModel::fromStrings(urdf(chain), "", PackageResolver(), "."),
+                      Catch::Contains("more than 1000 links"));
+}
+
 TEST_CASE("What a fixed or floating joint's axis says is ignored, as urdfdom does", "[robot][urdf]")
 {
     // franka_description's panda_joint8 has <axis xyz="0 0 0"/>; urdfdom does not read the axis of fixed or

@@ -3,6 +3,7 @@
 // the format. Reading it checks every field and throws InputError("FILE: field", problem) on the first fault.
 
 #include <ompl_mgs/path/TimingSpec.h>
+#include <ompl_mgs/setup/SegmentFactor.h>
 
 #include <cstdint>
 #include <string>
@@ -65,8 +66,9 @@ namespace ompl_mgs
         std::uint64_t seed{0};  ///< OMPL's global seed for the sampling planners; 0 leaves OMPL's own
         /// Motions are checked in K times longer segments of K sub-steps each: the same states are checked,
         /// but planners that scale a distance with the segment length (BiTRRT connects trees only closer
-        /// than 10 segments) see OMPL-like segments. 1 leaves the problem's setting.
-        unsigned int validSegmentCountFactor{1};
+        /// than 10 segments) see OMPL-like segments. 1 leaves the problem's setting; the default is
+        /// mgs_plan's (SegmentFactor.h).
+        unsigned int validSegmentCountFactor{DEFAULT_VALID_SEGMENT_COUNT_FACTOR};
         /// Metres the links the group moves grow by against the world while planning (ProblemFiles::padding);
         /// the fine re-check of the paths uses an unpadded context of the same query. 0 = none.
         double padding{0.0};

@@ -5,11 +5,13 @@
 // folder.
 
 #include <ompl_mgs/benchmark/BenchmarkConfig.h>
+#include <ompl_mgs/benchmark/LogStore.h>
 #include <ompl_mgs/benchmark/QuerySet.h>
 #include <ompl_mgs/benchmark/StatisticsDatabase.h>
 #include <ompl_mgs/planners/PlannerRegistry.h>
 #include <ompl_mgs/scene/ProblemContext.h>
 
+#include <memory>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -20,14 +22,16 @@ namespace ompl_mgs
     /// What the command line can change.
     struct SessionOptions
     {
-        std::string output;                   ///< replaces the configuration's output folder when not empty
-        std::optional<double> timeLimit;      ///< seconds per run
-        std::optional<unsigned int> runs;     ///< runs per planner and query
-        std::vector<std::string> planners;    ///< labels to keep (empty keeps all)
-        unsigned int problemsPerScenario{0};  ///< first N queries of each scenario (0 = all)
+        std::optional<std::string> output;                 ///< replaces the configuration's output folder
+        std::optional<double> timeLimit;                   ///< seconds per run
+        std::optional<unsigned int> runs;                  ///< runs per planner and query
+        std::optional<std::vector<std::string>> planners;  ///< labels to keep (none: all)
+        std::optional<unsigned int> problemsPerScenario;   ///< first N queries of each scenario (none: all)
         Shard shard;
-        bool resume{true};      ///< skip queries whose log exists
+        bool resume{true};      ///< skip queries whose log exists and is complete
         bool statistics{true};  ///< make the database and plots at the end
+        /// Seconds ompl_benchmark_statistics may take (none: defaultStatisticsTimeLimit of the log count).
+        std::optional<double> statisticsTimeLimit;
         StatisticsTool statisticsTool;
     };
 
@@ -35,21 +39,31 @@ namespace ompl_mgs
     {
         unsigned int queries{0};  ///< in this shard
         unsigned int ran{0};
-        unsigned int skipped{0};               ///< logs that existed
+        unsigned int skipped{0};               ///< complete logs that existed
         unsigned int invalidPerturbations{0};  ///< perturbed copies without a valid draw (no log)
+        /// Logs found incomplete (file set aside as, problem): of this session's queries (run again), and
+        /// found in the folder at the statistics step (left out of the database).
+        std::vector<std::pair<std::string, std::string>> rerunLogs;
+        std::vector<std::pair<std::string, std::string>> excludedLogs;
         std::string outputFolder;
-        std::string database;     ///< "" when statistics were off or failed
-        std::string plots;        ///< the PDF, "" when not made
-        int statisticsStatus{0};  ///< exit status of ompl_benchmark_statistics
+        std::string database;  ///< "" when statistics were off or failed
+        std::string plots;     ///< the PDF, "" when not made
+        bool statisticsRan{false};
+        double statisticsTimeLimit{0.0};
+        StatisticsOutcome statistics;
     };
 
     class BenchmarkSession
     {
       public:
-        /// Applies the options and checks them and the planners against the registry.
-        /// @throws InputError naming the configuration field or the option at fault
+        /// Applies the options and checks everything a run needs before any run starts: the options, the
+        /// planners against the registry, every scene and request, the robot and its group, every query's
+        /// problem against the robot, every planner's parameters, and the output folder (it must be writable;
+        /// its lock is taken here and held while the session lives).
+        /// @throws InputError naming the configuration field, the file or the option at fault
         BenchmarkSession(BenchmarkConfig config, SessionOptions options, PlannerRegistry registry,
                          ProblemContext::PoseGoalFactory poseGoals = {});
+        ~BenchmarkSession();
 
         const BenchmarkConfig& config() const { return config_; }
         /// The queries this session runs (after selection, perturbed copies and shard), in order.
@@ -62,10 +76,14 @@ namespace ompl_mgs
         SessionSummary run(std::ostream& progress, bool terminal);
 
       private:
-        /// The planner of spec, configured for context's robot and scene when given (RobotPlannerSetup.h), then
-        /// given spec's parameters (so that they override what the robot setup chose, e.g. root_selection).
+        /// The planner of spec, configured for context's robot and scene when given, then given spec's
+        /// parameters (OmplPlannerSetup.h: the same set-up as mgs_plan's).
         ompl::base::PlannerPtr makePlanner(const PlannerSpec& spec, const ompl::base::SpaceInformationPtr& si,
                                            const ProblemContext* context) const;
+        /// Builds the context of every base query and every planner on the first, so that a fault in any of
+        /// them stops the benchmark before it starts.
+        void checkQueriesAndPlanners(const std::vector<QuerySpec>& base) const;
+        std::shared_ptr<ProblemContext> buildContext(const QuerySpec& query, double padding) const;
 
         BenchmarkConfig config_;
         SessionOptions options_;
@@ -73,5 +91,8 @@ namespace ompl_mgs
         ProblemContext::PoseGoalFactory poseGoals_;
         std::vector<QuerySpec> queries_;
         std::string output_;
+        PackageResolver packages_;
+        std::shared_ptr<const RobotModel> robot_;
+        std::unique_ptr<LogStore> store_;
     };
 }  // namespace ompl_mgs

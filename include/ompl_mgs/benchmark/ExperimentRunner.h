@@ -2,8 +2,7 @@
 // One benchmark experiment: one query, every planner, through ompl::tools::Benchmark with a SimpleSetup of
 // its own. Benchmark's simplification (shortcutting, seeded by the query: SeededPathSimplifier) is applied to
 // every planner alike; the post-run event
-// adds the properties of RunProperties.h; the log is written to a temporary file and moved into place when
-// done.
+// adds the properties of RunProperties.h; the log comes back as text, for LogStore to write.
 
 #include <ompl/base/Planner.h>
 #include <ompl/base/ProblemDefinition.h>
@@ -43,7 +42,7 @@ namespace ompl_mgs
         std::string simplifierSeedName;
     };
 
-    /// Runs the experiment and writes its OMPL log to logFile. Every planner is named by its label (the log
-    /// says geometric_<label>). @throws std::runtime_error when the log cannot be written
-    void runExperiment(const ExperimentSpec& spec, const PlannerFactory& factory, const std::string& logFile);
+    /// Runs the experiment and returns its OMPL log (the text saveResultsToStream writes). Every planner is
+    /// named by its label (the log says geometric_<label>). @throws std::runtime_error when OMPL makes none
+    std::string runExperiment(const ExperimentSpec& spec, const PlannerFactory& factory);
 }  // namespace ompl_mgs

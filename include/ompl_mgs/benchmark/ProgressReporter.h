@@ -16,6 +16,8 @@ namespace ompl_mgs
 
         /// A query has finished after `seconds` (skipped: its log existed, it took no time to speak of).
         void queryDone(const std::string& experiment, double seconds, bool skipped);
+        /// A line of its own between the progress lines (on a terminal the progress line is rewritten after).
+        void note(const std::string& message);
         /// Ends the in-place line on a terminal.
         void finish();
 
