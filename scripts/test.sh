@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds, and runs every test through ctest. Exits non-zero on any failure.
-#   scripts/test.sh              Release build of the library, programs and tests in build/test
+#   scripts/test.sh              Release build of the library, programs and tests in build/test, then every
+#                                libFuzzer target for 30 s (scripts/fuzz.sh, build/fuzz)
 #   scripts/test.sh --sanitize   the unit tests under AddressSanitizer + UndefinedBehaviorSanitizer in build/asan
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -17,3 +18,4 @@ fi
 
 bash scripts/build.sh build/test
 ctest --test-dir build/test --output-on-failure -j2
+bash scripts/fuzz.sh --seconds "${OMPL_MGS_FUZZ_SECONDS:-30}"

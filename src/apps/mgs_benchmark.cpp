@@ -23,6 +23,14 @@
 
 namespace
 {
+    /// Messages go out on one line, whatever the files put in them (a quoted YAML text may hold newlines).
+    std::string oneLine(std::string text)
+    {
+        std::replace(text.begin(), text.end(), '\n', ' ');
+        std::replace(text.begin(), text.end(), '\r', ' ');
+        return text;
+    }
+
     /// "A,B,C" as labels; an empty one ("A,,B", ",") is a typo, not "all".
     std::vector<std::string> plannerLabels(const std::string& list)
     {
@@ -102,9 +110,7 @@ int main(int argc, char** argv)
         if (e.get_exit_code() == 0)
             return app.exit(e);  // --help
         // Bad options are bad input like a bad configuration: one line, status 2.
-        std::string message = e.what();
-        std::replace(message.begin(), message.end(), '\n', ' ');
-        std::cerr << "mgs_benchmark: " << message << std::endl;
+        std::cerr << "mgs_benchmark: " << oneLine(e.what()) << std::endl;
         return 2;
     }
 
@@ -162,12 +168,12 @@ int main(int argc, char** argv)
     }
     catch (const ompl_mgs::InputError& e)
     {
-        std::cerr << "mgs_benchmark: " << e.what() << std::endl;
+        std::cerr << "mgs_benchmark: " << oneLine(e.what()) << std::endl;
         return 2;
     }
     catch (const std::exception& e)
     {
-        std::cerr << "mgs_benchmark: error: " << e.what() << std::endl;
+        std::cerr << "mgs_benchmark: error: " << oneLine(e.what()) << std::endl;
         return 1;
     }
 }

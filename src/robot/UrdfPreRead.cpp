@@ -317,6 +317,7 @@ namespace ompl_mgs
         std::set<std::string> linkNames;
         std::set<std::string> jointNames;
         std::map<std::string, std::string> parentOfChild;             // child link -> joint
+        std::map<std::string, std::string> parentLinkOf;              // child link -> parent link
         std::vector<std::pair<std::string, std::string>> jointLinks;  // (joint where, parent link) to check
         for (auto& [tag, element] : robot)
         {
@@ -365,6 +366,7 @@ namespace ompl_mgs
                 if (!parentOfChild.emplace(childLink, jointName).second)
                     throw InputError(jointWhere, "link '" + childLink + "' already has parent joint '" +
                                                      parentOfChild[childLink] + "'");
+                parentLinkOf[childLink] = parentLink;
                 jointLinks.emplace_back(jointWhere + " <parent>", parentLink);
                 jointLinks.emplace_back(jointWhere + " <child>", childLink);
                 // Checked above and not used: urdfdom need not read them (it refuses, say, a safety
@@ -390,6 +392,24 @@ namespace ompl_mgs
                 list += (list.empty() ? "'" : ", '") + r + "'";
             throw InputError(where, roots.empty() ? "no root link (the joints form a cycle)"
                                                   : "the link tree must have one root, found " + list);
+        }
+        // One root and one parent per link still allow a cycle beside the tree; urdfdom would build it (and
+        // leak it: its links hold their children by shared pointers, found by fuzz_robot).
+        std::map<std::string, bool> reachesRoot{{roots.front(), true}};
+        for (const std::string& link : linkNames)
+        {
+            std::vector<std::string> path;
+            std::string current = link;
+            while (reachesRoot.count(current) == 0)
+            {
+                if (std::find(path.begin(), path.end(), current) != path.end())
+                    throw InputError(where + ": joint '" + parentOfChild[current] + "'",
+                                     "closes a cycle of links through '" + current + "' (a URDF is a tree)");
+                path.push_back(current);
+                current = parentLinkOf.at(current);
+            }
+            for (const std::string& onPath : path)
+                reachesRoot[onPath] = true;
         }
         std::ostringstream out;
         pt::write_xml(out, tree);

@@ -124,6 +124,13 @@ TEST_CASE("Malformed URDF input throws InputError naming file and element", "[ro
     CHECK(contains(load("zeroaxis.urdf", urdf(R"(<link name="a"/><link name="b"/>
   <joint name="j" type="continuous"><parent link="a"/><child link="b"/><axis xyz="0 0 0"/></joint>)")),
                    "axis is zero"));
+    // A cycle beside the tree: one root, one parent per link (found by fuzz_robot: urdfdom leaked it).
+    CHECK(contains(
+        load("cycle.urdf", urdf(R"(<link name="root"/><link name="a"/><link name="b"/><link name="c"/>
+  <joint name="ra" type="fixed"><parent link="root"/><child link="a"/></joint>
+  <joint name="bc" type="fixed"><parent link="b"/><child link="c"/></joint>
+  <joint name="cb" type="fixed"><parent link="c"/><child link="b"/></joint>)")),
+        "closes a cycle of links through"));
     CHECK(contains(load("badtype.urdf", urdf(R"(<link name="a"/><link name="b"/>
   <joint name="j" type="hinge"><parent link="a"/><child link="b"/></joint>)")),
                    "joint 'j' type: unknown joint type 'hinge'"));

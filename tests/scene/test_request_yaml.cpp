@@ -199,6 +199,12 @@ TEST_CASE("Request errors name the file, the field and the problem", "[scene][ya
           "request0001.yaml: goal_constraints[0].position_constraints[0].constraint_region.primitives[0]"
           ".dimensions: box needs 3 dimensions, got 2");
     CHECK(requestError("group_name: [a]\n") == "request0001.yaml: group_name: expected text, got a list");
+    // Not UTF-8 (found by fuzz_request: our writer would have changed it).
+    CHECK(requestError("planner_id: \"\xd5\xf5x\"\n") ==
+          "request0001.yaml: planner_id: text is not valid UTF-8");
+    CHECK(requestError("planner_id: \"\xc0\xaf\"\n") ==
+          "request0001.yaml: planner_id: text is not valid UTF-8");
+    CHECK(requestError("planner_id: \"\xc3\xa9t\xc3\xa9 \xe2\x82\xac\"\n") == "");
     CHECK(requestError("a: [1, 2\n").rfind("request0001.yaml: malformed YAML", 0) == 0);
     CHECK_THROWS_AS(readMotionPlanRequest("/nonexistent/request.yaml"), InputError);
 }
