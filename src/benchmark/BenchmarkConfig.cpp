@@ -28,10 +28,19 @@ namespace ompl_mgs
             [[noreturn]] void fail(const std::string& field, const std::string& problem,
                                    const YAML::Node& node) const
             {
-                std::string where = file_ + ": " + field;
+                std::string where = field.empty() ? file_ : file_ + ": " + field;
                 if (node.IsDefined() && node.Mark().line >= 0)
                     where += " (line " + std::to_string(node.Mark().line + 1) + ")";
                 throw InputError(where, problem);
+            }
+
+            /// A mapping's key as text (a key that is itself a list or mapping is refused, not thrown as
+            /// yaml-cpp's bad conversion: found by fuzz_benchmark_config).
+            std::string key(const YAML::Node& keyNode, const std::string& field) const
+            {
+                if (!keyNode.IsScalar())
+                    fail(field, "expected a plain key, got a list or mapping as key", keyNode);
+                return keyNode.Scalar();
             }
 
             void allowOnly(const YAML::Node& map, const std::string& field,
@@ -39,7 +48,7 @@ namespace ompl_mgs
             {
                 for (const auto& entry : map)
                 {
-                    const std::string key = entry.first.as<std::string>();
+                    const std::string key = this->key(entry.first, field);
                     if (keys.count(key) == 0)
                     {
                         std::string known;
@@ -187,7 +196,7 @@ namespace ompl_mgs
                 r.requireMap(packages, "robot.packages");
                 for (const auto& entry : packages)
                 {
-                    const std::string name = entry.first.as<std::string>();
+                    const std::string name = r.key(entry.first, "robot.packages");
                     robot.packages.emplace_back(name,
                                                 r.existingFolder(entry.second, "robot.packages." + name));
                 }
@@ -320,7 +329,7 @@ namespace ompl_mgs
                         r.requireMap(params, field + ".params");
                         for (const auto& entry : params)
                         {
-                            const std::string key = entry.first.as<std::string>();
+                            const std::string key = r.key(entry.first, field + ".params");
                             planner.params.emplace_back(key,
                                                         r.string(entry.second, field + ".params." + key));
                         }
@@ -382,7 +391,7 @@ namespace ompl_mgs
                 r.requireMap(limits, f + ".acceleration_limits");
                 for (const auto& entry : limits)
                 {
-                    const std::string joint = entry.first.as<std::string>();
+                    const std::string joint = r.key(entry.first, f + ".acceleration_limits");
                     t.accelerationLimits.emplace_back(
                         joint, r.positive(entry.second, f + ".acceleration_limits." + joint));
                 }

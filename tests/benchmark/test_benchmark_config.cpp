@@ -164,6 +164,10 @@ TEST_CASE("faults name the file and the field")
     CHECK(whereOf(s, MINIMAL + "padding: .inf\n") == "cfg.yaml: padding (line 4)");
     CHECK(whereOf(s, MINIMAL + "padding: 1cm\n").rfind("cfg.yaml: padding", 0) == 0);
     CHECK(whereOf(s, MINIMAL + "simplify: maybe\n").rfind("cfg.yaml: simplify", 0) == 0);
+    // A key that is a mapping (found by fuzz_benchmark_config: yaml-cpp's conversion threw).
+    CHECK(whereOf(s, ROBOT + "problems: shelf\nplanners: [{name: MGS, params: {{a: 1}: 2}}]\n") ==
+          "cfg.yaml: planners[0].params (line 3)");
+    CHECK(whereOf(s, MINIMAL + "{x: 1}: 2\n") == "cfg.yaml (line 4)");
     // Values that overflow into nonsense: an instant timeout, an infinite padding.
     CHECK(whereOf(s, MINIMAL + "time_limit: 1e308\n") == "cfg.yaml: time_limit (line 4)");
     CHECK(whereOf(s, MINIMAL + "time_limit: 86401\n") == "cfg.yaml: time_limit (line 4)");
