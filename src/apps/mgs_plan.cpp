@@ -36,6 +36,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -279,6 +280,15 @@ namespace
         ompl_mgs::checkedPadding(options.files.padding, "--padding");
         if (options.json && options.json->empty())
             throw ompl_mgs::InputError("--json", "empty file name");
+        // Found out after planning, a missing folder would cost the plan.
+        if (options.json)
+        {
+            const std::filesystem::path folder = std::filesystem::path(*options.json).parent_path();
+            std::error_code ec;
+            if (!folder.empty() && !std::filesystem::is_directory(folder, ec))
+                throw ompl_mgs::InputError(*options.json, "cannot write the --json file: no folder '" +
+                                                              folder.string() + "'");
+        }
     }
 
     int run(Options& options)

@@ -1,6 +1,7 @@
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/InputFile.h>
 #include <ompl_mgs/InputLimits.h>
+#include <ompl_mgs/YamlAliases.h>
 #include <ompl_mgs/benchmark/BenchmarkConfig.h>
 #include <yaml-cpp/yaml.h>
 
@@ -403,6 +404,7 @@ namespace ompl_mgs
     BenchmarkConfig parseBenchmarkConfig(const std::string& text, const std::string& file,
                                          const std::string& baseDir)
     {
+        checkYamlAliases(text, file);
         YAML::Node root;
         try
         {

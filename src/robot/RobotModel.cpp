@@ -242,7 +242,15 @@ namespace ompl_mgs
             }
             d.geometry.resize(d.linkNames.size());
             for (auto& [linkName, shapes] : pre.geometry)
-                d.geometry[d.linkIndex.at(linkName)] = std::move(shapes);
+            {
+                // The pre-read and urdfdom parse the same text; should they ever read a name differently, say
+                // so.
+                const auto link = d.linkIndex.find(linkName);
+                if (link == d.linkIndex.end())
+                    throw InputError(urdfWhere + ": link '" + linkName + "'",
+                                     "urdfdom reads this link's name differently");
+                d.geometry[static_cast<std::size_t>(link->second)] = std::move(shapes);
+            }
 
             std::vector<std::pair<int, int>> disabled;
             if (!srdfXml.empty())

@@ -7,6 +7,7 @@
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <ompl_mgs/InputError.h>
+#include <ompl_mgs/Utf8.h>
 #include <ompl_mgs/robot/MeshLoader.h>
 #include <urdf_parser/urdf_parser.h>
 
@@ -255,6 +256,19 @@ namespace ompl_mgs
             }
         }
 
+        /// A link's or joint's name: UTF-8 text without control characters, else urdfdom's XML parser reads
+        /// it differently from ours (found by fuzz_robot) and the two models would not match.
+        std::string name(const pt::ptree& element, const std::string& where)
+        {
+            const std::string text = attribute(element, "name", where);
+            if (text.empty() || !isUtf8(text) ||
+                std::any_of(text.begin(), text.end(),
+                            [](char c) { return static_cast<unsigned char>(c) < 0x20; }))
+                throw InputError(where + " name",
+                                 "a name must be non-empty UTF-8 text without control characters");
+            return text;
+        }
+
         /// Removes the children of element whose tag is one of tags.
         void eraseChildren(pt::ptree& element, const std::set<std::string>& tags)
         {
@@ -327,7 +341,7 @@ namespace ompl_mgs
                 if (linkNames.size() == MAX_LINKS)
                     throw InputError(where, "more than " + std::to_string(MAX_LINKS) +
                                                 " links (no robot we plan for has a tenth of that)");
-                const std::string linkName = attribute(element, "name", where + " <link>");
+                const std::string linkName = name(element, where + " <link>");
                 const std::string linkWhere = where + ": link '" + linkName + "'";
                 if (!linkNames.insert(linkName).second)
                     throw InputError(linkWhere, "link defined twice");
@@ -343,7 +357,7 @@ namespace ompl_mgs
             }
             else if (tag == "joint")
             {
-                const std::string jointName = attribute(element, "name", where + " <joint>");
+                const std::string jointName = name(element, where + " <joint>");
                 const std::string jointWhere = where + ": joint '" + jointName + "'";
                 if (!jointNames.insert(jointName).second)
                     throw InputError(jointWhere, "joint defined twice");

@@ -168,6 +168,16 @@ TEST_CASE("faults name the file and the field")
     CHECK(whereOf(s, ROBOT + "problems: shelf\nplanners: [{name: MGS, params: {{a: 1}: 2}}]\n") ==
           "cfg.yaml: planners[0].params (line 3)");
     CHECK(whereOf(s, MINIMAL + "{x: 1}: 2\n") == "cfg.yaml (line 4)");
+    // Aliases that expand to a billion planners (a "billion laughs").
+    std::string bomb = "x0: &x0 MGS\n";
+    for (int level = 1; level <= 9; ++level)
+    {
+        bomb += "x" + std::to_string(level) + ": &x" + std::to_string(level) + " [";
+        for (int k = 0; k < 10; ++k)
+            bomb += std::string(k ? ", " : "") + "*x" + std::to_string(level - 1);
+        bomb += "]\n";
+    }
+    CHECK(whereOf(s, bomb + ROBOT + "problems: shelf\nplanners: *x9\n") == "cfg.yaml");
     // Values that overflow into nonsense: an instant timeout, an infinite padding.
     CHECK(whereOf(s, MINIMAL + "time_limit: 1e308\n") == "cfg.yaml: time_limit (line 4)");
     CHECK(whereOf(s, MINIMAL + "time_limit: 86401\n") == "cfg.yaml: time_limit (line 4)");

@@ -43,6 +43,9 @@ bad scene_huge "huge.yaml: the scene file has 41943040 bytes, more than the 32 M
 bad json_empty "^--json: empty file name" "${ROBOT[@]}" "${QUERY[@]}" --planner RRTConnect --time 5 --json ''
 bad json_full "^/dev/full: cannot write the --json file in full" "${ROBOT[@]}" "${QUERY[@]}" --planner RRTConnect \
     --time 5 --json /dev/full
+bad json_folder "^$WORK/none/plan.json: cannot write the --json file: no folder '$WORK/none'$" "${ROBOT[@]}" \
+    "${QUERY[@]}" --planner RRTConnect --time 5 --json "$WORK/none/plan.json"
+grep -q "^RRTConnect" "$WORK/json_folder.out" && fail "json_folder: planned before the --json folder was checked"
 
 # Planner parameters: parsed against the declared type and range, one line naming planner, parameter, value.
 bad param_negative "^--param max_nodes=-5: MGS parameter 'max_nodes' takes a whole number >= 0.*got '-5'$" \

@@ -131,6 +131,10 @@ TEST_CASE("Malformed URDF input throws InputError naming file and element", "[ro
   <joint name="bc" type="fixed"><parent link="b"/><child link="c"/></joint>
   <joint name="cb" type="fixed"><parent link="c"/><child link="b"/></joint>)")),
         "closes a cycle of links through"));
+    // A name urdfdom's parser reads differently (found by fuzz_robot: a byte that is not UTF-8).
+    CHECK(contains(load("badname.urdf", urdf("<link name=\"bas\xee\x6e>x\"/>")),
+                   "<link> name: a name must be"));
+    CHECK(contains(load("tabname.urdf", urdf("<link name=\"a\tb\"/>")), "<link> name: a name must be"));
     CHECK(contains(load("badtype.urdf", urdf(R"(<link name="a"/><link name="b"/>
   <joint name="j" type="hinge"><parent link="a"/><child link="b"/></joint>)")),
                    "joint 'j' type: unknown joint type 'hinge'"));

@@ -307,6 +307,28 @@ TEST_CASE("A scene path that is a folder, a device or a huge file is refused bef
           huge.string() + ": the scene file has 34603008 bytes, more than the 32 MiB an input file may have");
 }
 
+TEST_CASE("Aliases that expand a scene a thousand times over are refused before the scene is built",
+          "[scene][yaml][errors]")
+{
+    // One mesh of 50000 aliased vertices, used by 2000 objects: 10^8 vertices to read from 0.4 MB of text.
+    std::string bomb = "p: &p [0, 0, 1]\nt: &t [[0, 1, 2]]\nv: &v [";
+    for (int k = 0; k < 50000; ++k)
+        bomb += k ? ", *p" : "*p";
+    bomb += "]\nworld:\n  collision_objects:\n";
+    for (int k = 0; k < 2000; ++k)
+        bomb += "    - {id: o" + std::to_string(k) +
+                ", meshes: [{vertices: *v, triangles: *t}], mesh_poses: [{position: [0, 0, 0], orientation: "
+                "[0, 0, 0, "
+                "1]}]}\n";
+    CHECK(sceneError(bomb) == "scene0001.yaml: YAML aliases (*name) expand to more than 100000 nodes");
+    // A few aliases are fine (the box is read twice).
+    CHECK(
+        sceneError(
+            "b: &b {type: box, dimensions: [1, 2, 3]}\nworld: {collision_objects: [{id: x, primitives: [*b, "
+            "*b], primitive_poses: [{position: [0, 0, 0], orientation: [0, 0, 0, 1]}, {position: [0, 0, 1], "
+            "orientation: [0, 0, 0, 1]}]}]}\n") == "");
+}
+
 TEST_CASE("The written scene text is exactly MoveIt's layout", "[scene][yaml]")
 {
     // Pins the writer byte for byte (field order, flow style, number text), not only its round trip.
