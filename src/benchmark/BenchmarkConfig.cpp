@@ -1,4 +1,7 @@
 #include <ompl_mgs/InputError.h>
+#include <ompl_mgs/InputFile.h>
+#include <ompl_mgs/InputLimits.h>
+#include <ompl_mgs/YamlAliases.h>
 #include <ompl_mgs/benchmark/BenchmarkConfig.h>
 #include <yaml-cpp/yaml.h>
 
@@ -6,9 +9,7 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 namespace fs = std::filesystem;
 
@@ -28,10 +29,19 @@ namespace ompl_mgs
             [[noreturn]] void fail(const std::string& field, const std::string& problem,
                                    const YAML::Node& node) const
             {
-                std::string where = file_ + ": " + field;
+                std::string where = field.empty() ? file_ : file_ + ": " + field;
                 if (node.IsDefined() && node.Mark().line >= 0)
                     where += " (line " + std::to_string(node.Mark().line + 1) + ")";
                 throw InputError(where, problem);
+            }
+
+            /// A mapping's key as text (a key that is itself a list or mapping is refused, not thrown as
+            /// yaml-cpp's bad conversion: found by fuzz_benchmark_config).
+            std::string key(const YAML::Node& keyNode, const std::string& field) const
+            {
+                if (!keyNode.IsScalar())
+                    fail(field, "expected a plain key, got a list or mapping as key", keyNode);
+                return keyNode.Scalar();
             }
 
             void allowOnly(const YAML::Node& map, const std::string& field,
@@ -39,7 +49,7 @@ namespace ompl_mgs
             {
                 for (const auto& entry : map)
                 {
-                    const std::string key = entry.first.as<std::string>();
+                    const std::string key = this->key(entry.first, field);
                     if (keys.count(key) == 0)
                     {
                         std::string known;
@@ -69,6 +79,22 @@ namespace ompl_mgs
                 if (!(value > 0.0))
                     fail(field, "must be positive, got " + node.Scalar(), node);
                 return value;
+            }
+
+            /// A number within the bounds of InputLimits.h (checkedPlanningTime, checkedPadding), with the
+            /// file, field and line in the message.
+            double bounded(const YAML::Node& node, const std::string& field,
+                           double (*check)(double, const std::string&)) const
+            {
+                const double value = number(node, field);
+                try
+                {
+                    return check(value, field);
+                }
+                catch (const InputError& e)
+                {
+                    fail(field, e.problem(), node);
+                }
             }
 
             double nonNegative(const YAML::Node& node, const std::string& field) const
@@ -171,7 +197,7 @@ namespace ompl_mgs
                 r.requireMap(packages, "robot.packages");
                 for (const auto& entry : packages)
                 {
-                    const std::string name = entry.first.as<std::string>();
+                    const std::string name = r.key(entry.first, "robot.packages");
                     robot.packages.emplace_back(name,
                                                 r.existingFolder(entry.second, "robot.packages." + name));
                 }
@@ -304,7 +330,7 @@ namespace ompl_mgs
                         r.requireMap(params, field + ".params");
                         for (const auto& entry : params)
                         {
-                            const std::string key = entry.first.as<std::string>();
+                            const std::string key = r.key(entry.first, field + ".params");
                             planner.params.emplace_back(key,
                                                         r.string(entry.second, field + ".params." + key));
                         }
@@ -366,7 +392,7 @@ namespace ompl_mgs
                 r.requireMap(limits, f + ".acceleration_limits");
                 for (const auto& entry : limits)
                 {
-                    const std::string joint = entry.first.as<std::string>();
+                    const std::string joint = r.key(entry.first, f + ".acceleration_limits");
                     t.accelerationLimits.emplace_back(
                         joint, r.positive(entry.second, f + ".acceleration_limits." + joint));
                 }
@@ -378,6 +404,7 @@ namespace ompl_mgs
     BenchmarkConfig parseBenchmarkConfig(const std::string& text, const std::string& file,
                                          const std::string& baseDir)
     {
+        checkYamlAliases(text, file);
         YAML::Node root;
         try
         {
@@ -403,7 +430,7 @@ namespace ompl_mgs
         config.problemSets = readProblems(r, root["problems"]);
         config.planners = readPlanners(r, root["planners"]);
         if (root["time_limit"])
-            config.timeLimit = r.positive(root["time_limit"], "time_limit");
+            config.timeLimit = r.bounded(root["time_limit"], "time_limit", checkedPlanningTime);
         if (root["runs"])
             config.runs = static_cast<unsigned int>(r.count(root["runs"], "runs", 1));
         if (root["max_memory"])
@@ -416,12 +443,14 @@ namespace ompl_mgs
         {
             const std::uint64_t factor =
                 r.count(root["valid_segment_count_factor"], "valid_segment_count_factor", 1);
-            if (factor > 1000)
-                r.fail("valid_segment_count_factor", "at most 1000", root["valid_segment_count_factor"]);
+            if (factor > MAX_VALID_SEGMENT_COUNT_FACTOR)
+                r.fail("valid_segment_count_factor",
+                       "at most " + std::to_string(MAX_VALID_SEGMENT_COUNT_FACTOR),
+                       root["valid_segment_count_factor"]);
             config.validSegmentCountFactor = static_cast<unsigned int>(factor);
         }
         if (root["padding"])
-            config.padding = r.nonNegative(root["padding"], "padding");  // finite (number() checks)
+            config.padding = r.bounded(root["padding"], "padding", checkedPadding);
         if (root["perturbation"])
             config.perturbation = readPerturbation(r, root["perturbation"]);
         if (root["time_parameterization"])
@@ -433,12 +462,8 @@ namespace ompl_mgs
 
     BenchmarkConfig loadBenchmarkConfig(const std::string& path)
     {
-        std::ifstream in(path);
-        if (!in)
-            throw InputError(path, "cannot read the benchmark configuration");
-        std::stringstream text;
-        text << in.rdbuf();
+        const std::string text = readInputFile(path, "benchmark configuration");
         const std::string base = fs::absolute(fs::path(path)).parent_path().string();
-        return parseBenchmarkConfig(text.str(), path, base);
+        return parseBenchmarkConfig(text, path, base);
     }
 }  // namespace ompl_mgs

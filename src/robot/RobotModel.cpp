@@ -1,3 +1,5 @@
+#include <ompl_mgs/InputError.h>
+#include <ompl_mgs/InputFile.h>
 #include <ompl_mgs/robot/RobotModel.h>
 
 #include <algorithm>
@@ -6,9 +8,6 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
-#include <urdf_parser/urdf_parser.h>
-
-#include <ompl_mgs/InputError.h>
 
 #include "RobotModelData.h"
 
@@ -18,15 +17,7 @@ namespace ompl_mgs
     {
         std::string readFile(const std::string& path, const std::string& what)
         {
-            std::error_code ec;
-            if (!std::filesystem::is_regular_file(path, ec))
-                throw InputError(path, what + " file not found");
-            std::ifstream in(path, std::ios::binary);
-            std::ostringstream text;
-            text << in.rdbuf();
-            if (!in && !in.eof())
-                throw InputError(path, "cannot read " + what + " file");
-            return text.str();
+            return readInputFile(path, what + " file");  // regular files of sane size only
         }
 
         JointType jointType(const urdf::Joint& joint, const std::string& where)
@@ -224,10 +215,7 @@ namespace ompl_mgs
                                                 const std::string& urdfWhere, const std::string& srdfWhere)
         {
             UrdfPreRead pre = preReadUrdf(urdfXml, urdfWhere, packages, baseDir);
-            const urdf::ModelInterfaceSharedPtr urdfModel = urdf::parseURDF(pre.kinematicXml);
-            if (!urdfModel || !urdfModel->getRoot())
-                throw InputError(urdfWhere,
-                                 "urdfdom rejected the robot description (its message is printed above)");
+            const urdf::ModelInterfaceSharedPtr urdfModel = parseKinematics(pre.kinematicXml, urdfWhere);
 
             auto data = std::make_unique<RobotModel::Data>();
             RobotModel::Data& d = *data;
@@ -254,7 +242,15 @@ namespace ompl_mgs
             }
             d.geometry.resize(d.linkNames.size());
             for (auto& [linkName, shapes] : pre.geometry)
-                d.geometry[d.linkIndex.at(linkName)] = std::move(shapes);
+            {
+                // The pre-read and urdfdom parse the same text; should they ever read a name differently, say
+                // so.
+                const auto link = d.linkIndex.find(linkName);
+                if (link == d.linkIndex.end())
+                    throw InputError(urdfWhere + ": link '" + linkName + "'",
+                                     "urdfdom reads this link's name differently");
+                d.geometry[static_cast<std::size_t>(link->second)] = std::move(shapes);
+            }
 
             std::vector<std::pair<int, int>> disabled;
             if (!srdfXml.empty())

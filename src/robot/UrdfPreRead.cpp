@@ -1,21 +1,25 @@
 // Reads what urdfdom does not give us: capsules and the collision geometry of every link, and checks numbers
 // so that a bad value is reported with its joint and attribute rather than as a bare parser failure.
 
+#include <console_bridge/console.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <ompl_mgs/InputError.h>
+#include <ompl_mgs/Utf8.h>
+#include <ompl_mgs/robot/MeshLoader.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <algorithm>
 #include <boost/property_tree/ptree.hpp>
 #include <boost/property_tree/xml_parser.hpp>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <fcl/geometry/shape/box.h>
-#include <fcl/geometry/shape/capsule.h>
-#include <fcl/geometry/shape/cylinder.h>
-#include <fcl/geometry/shape/sphere.h>
 #include <map>
 #include <set>
 #include <sstream>
-
-#include <ompl_mgs/InputError.h>
-#include <ompl_mgs/robot/MeshLoader.h>
 
 #include "RobotModelData.h"
 
@@ -170,18 +174,75 @@ namespace ompl_mgs
             return result;
         }
 
-        void checkJointNumbers(const pt::ptree& joint, const std::string& where)
+        constexpr std::size_t MAX_XML_DEPTH = 64;
+        constexpr std::size_t MAX_LINKS = 1000;
+
+        /// The deepest nesting of elements in xml, counted without parsing: tags (quoted attribute values
+        /// skipped), not comments, CDATA, declarations or processing instructions.
+        std::size_t xmlNestingDepth(const std::string& xml)
+        {
+            std::size_t depth = 0, deepest = 0;
+            for (std::size_t i = xml.find('<'); i != std::string::npos; i = xml.find('<', i + 1))
+            {
+                const auto skipPast = [&](const char* end)
+                {
+                    return xml.find(end, i + 1);
+                };
+                if (xml.compare(i, 4, "<!--") == 0)
+                    i = skipPast("-->");
+                else if (xml.compare(i, 9, "<![CDATA[") == 0)
+                    i = skipPast("]]>");
+                else if (i + 1 < xml.size() && (xml[i + 1] == '?' || xml[i + 1] == '!'))
+                    i = skipPast(">");
+                else
+                {
+                    std::size_t j = i + 1;
+                    char quote = 0;
+                    for (; j < xml.size() && (quote != 0 || xml[j] != '>'); ++j)
+                        if (quote != 0 && xml[j] == quote)
+                            quote = 0;
+                        else if (quote == 0 && (xml[j] == '"' || xml[j] == '\''))
+                            quote = xml[j];
+                    if (j >= xml.size())
+                        break;
+                    if (xml[i + 1] == '/')
+                        depth = depth > 0 ? depth - 1 : 0;
+                    else
+                    {
+                        deepest = std::max(deepest, depth + 1);
+                        if (xml[j - 1] != '/')
+                            ++depth;
+                    }
+                    i = j;
+                }
+                if (i == std::string::npos)
+                    break;
+            }
+            return deepest;
+        }
+
+        const std::set<std::string>& jointTypes()
+        {
+            static const std::set<std::string> types{"revolute", "continuous", "prismatic",
+                                                     "fixed",    "floating",   "planar"};
+            return types;
+        }
+
+        /// Checks the numbers urdfdom would read, naming the joint and attribute. urdfdom ignores the axis of
+        /// fixed and floating joints (franka_description gives its fixed flange joint a zero axis), so we do.
+        void checkJointNumbers(const pt::ptree& joint, const std::string& type, const std::string& where)
         {
             readOrigin(joint, where);
             const auto axis = joint.find("axis");
-            if (axis != joint.not_found())
+            if (axis != joint.not_found() && type != "fixed" && type != "floating")
             {
                 double xyz[3];
                 parseDoubles(attribute(axis->second, "xyz", where + " <axis>"), 3, xyz, where + " axis xyz");
                 if (xyz[0] == 0 && xyz[1] == 0 && xyz[2] == 0)
-                    throw InputError(where + " axis xyz", "axis is zero");
+                    throw InputError(where + " axis xyz",
+                                     "axis is zero (a " + type + " joint needs a direction)");
             }
-            for (const char* elementName : {"limit", "mimic", "dynamics", "safety_controller"})
+            for (const char* elementName : {"limit", "mimic", "dynamics", "safety_controller", "calibration"})
             {
                 const auto element = joint.find(elementName);
                 if (element == joint.not_found())
@@ -194,35 +255,93 @@ namespace ompl_mgs
                         parseDouble(value.data(), where + " " + elementName + " " + name);
             }
         }
+
+        /// A link's or joint's name: UTF-8 text without control characters, else urdfdom's XML parser reads
+        /// it differently from ours (found by fuzz_robot) and the two models would not match.
+        std::string name(const pt::ptree& element, const std::string& where)
+        {
+            const std::string text = attribute(element, "name", where);
+            if (text.empty() || !isUtf8(text) ||
+                std::any_of(text.begin(), text.end(),
+                            [](char c) { return static_cast<unsigned char>(c) < 0x20; }))
+                throw InputError(where + " name",
+                                 "a name must be non-empty UTF-8 text without control characters");
+            return text;
+        }
+
+        /// Removes the children of element whose tag is one of tags.
+        void eraseChildren(pt::ptree& element, const std::set<std::string>& tags)
+        {
+            for (auto it = element.begin(); it != element.end();)
+                it = tags.count(it->first) != 0 ? element.erase(it) : std::next(it);
+        }
+
+        /// Collects what urdfdom reports through console_bridge while it parses, instead of printing it: the
+        /// first error becomes part of our one-line message. console_bridge's handler is process-wide, so
+        /// robots are loaded one at a time.
+        class UrdfdomMessages : public console_bridge::OutputHandler
+        {
+          public:
+            UrdfdomMessages() { console_bridge::useOutputHandler(this); }
+            ~UrdfdomMessages() override { console_bridge::restorePreviousOutputHandler(); }
+            UrdfdomMessages(const UrdfdomMessages&) = delete;
+            UrdfdomMessages& operator=(const UrdfdomMessages&) = delete;
+
+            void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override
+            {
+                if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && firstError_.empty())
+                    firstError_ = text;
+            }
+            const std::string& firstError() const { return firstError_; }
+
+          private:
+            std::string firstError_;
+        };
     }  // namespace
 
-    UrdfPreRead preReadUrdf(const std::string& urdfXml, const std::string& where,
-                            const PackageResolver& packages, const std::string& baseDir)
+    pt::ptree readRobotXml(const std::string& xml, const std::string& where)
     {
+        // The XML parser and the tree it makes recurse once per nesting level: a hostile file nested
+        // thousands deep would overflow the stack. URDF and SRDF nest about five deep.
+        if (xmlNestingDepth(xml) > MAX_XML_DEPTH)
+            throw InputError(where, "elements nested more than " + std::to_string(MAX_XML_DEPTH) + " deep");
         pt::ptree tree;
         try
         {
-            std::istringstream in(urdfXml);
+            std::istringstream in(xml);
             pt::read_xml(in, tree, pt::xml_parser::no_comments);
         }
         catch (const pt::xml_parser_error& e)
         {
             throw InputError(where + ":" + std::to_string(e.line()), "malformed XML: " + e.message());
         }
-        const auto robotIt = tree.find("robot");
-        if (robotIt == tree.not_found())
+        if (tree.find("robot") == tree.not_found())
             throw InputError(where, "no <robot> element");
-        pt::ptree& robot = robotIt->second;
+        return tree;
+    }
 
+    UrdfPreRead preReadUrdf(const std::string& urdfXml, const std::string& where,
+                            const PackageResolver& packages, const std::string& baseDir)
+    {
+        pt::ptree tree = readRobotXml(urdfXml, where);
+        pt::ptree& robot = tree.find("robot")->second;
+
+        attribute(robot, "name", where + " <robot>");
         UrdfPreRead result;
         std::set<std::string> linkNames;
+        std::set<std::string> jointNames;
         std::map<std::string, std::string> parentOfChild;             // child link -> joint
+        std::map<std::string, std::string> parentLinkOf;              // child link -> parent link
         std::vector<std::pair<std::string, std::string>> jointLinks;  // (joint where, parent link) to check
         for (auto& [tag, element] : robot)
         {
             if (tag == "link")
             {
-                const std::string linkName = attribute(element, "name", where + " <link>");
+                // The kinematic tree is built recursively and keeps every link's path from the root.
+                if (linkNames.size() == MAX_LINKS)
+                    throw InputError(where, "more than " + std::to_string(MAX_LINKS) +
+                                                " links (no robot we plan for has a tenth of that)");
+                const std::string linkName = name(element, where + " <link>");
                 const std::string linkWhere = where + ": link '" + linkName + "'";
                 if (!linkNames.insert(linkName).second)
                     throw InputError(linkWhere, "link defined twice");
@@ -232,18 +351,22 @@ namespace ompl_mgs
                     if (childTag == "collision")
                         shapes.push_back(readCollision(
                             child, linkWhere + " collision " + std::to_string(index++), packages, baseDir));
-                // urdfdom gets the kinematics only: it rejects capsules and would load visual meshes for
-                // nothing.
-                for (auto it = element.begin(); it != element.end();)
-                    it = (it->first == "collision" || it->first == "visual") ? element.erase(it)
-                                                                             : std::next(it);
+                // urdfdom gets the kinematics only: it rejects capsules, would load visual meshes for
+                // nothing, and inertia is not ours to check.
+                eraseChildren(element, {"collision", "visual", "inertial"});
             }
             else if (tag == "joint")
             {
-                const std::string jointName = attribute(element, "name", where + " <joint>");
+                const std::string jointName = name(element, where + " <joint>");
                 const std::string jointWhere = where + ": joint '" + jointName + "'";
-                checkJointNumbers(element, jointWhere);
+                if (!jointNames.insert(jointName).second)
+                    throw InputError(jointWhere, "joint defined twice");
                 const std::string type = attribute(element, "type", jointWhere);
+                if (jointTypes().count(type) == 0)
+                    throw InputError(jointWhere + " type", "unknown joint type '" + type +
+                                                               "' (revolute, continuous, prismatic, fixed, "
+                                                               "floating, planar)");
+                checkJointNumbers(element, type, jointWhere);
                 if ((type == "revolute" || type == "prismatic") &&
                     element.find("limit") == element.not_found())
                     throw InputError(jointWhere,
@@ -257,10 +380,18 @@ namespace ompl_mgs
                 if (!parentOfChild.emplace(childLink, jointName).second)
                     throw InputError(jointWhere, "link '" + childLink + "' already has parent joint '" +
                                                      parentOfChild[childLink] + "'");
+                parentLinkOf[childLink] = parentLink;
                 jointLinks.emplace_back(jointWhere + " <parent>", parentLink);
                 jointLinks.emplace_back(jointWhere + " <child>", childLink);
+                // Checked above and not used: urdfdom need not read them (it refuses, say, a safety
+                // controller without k_velocity).
+                eraseChildren(element, {"dynamics", "safety_controller", "calibration"});
+                if (type == "fixed" || type == "floating")
+                    eraseChildren(element, {"axis"});
             }
         }
+        // Appearance, simulation and hardware descriptions (materials, Gazebo, transmissions) are not read.
+        eraseChildren(robot, {"material", "gazebo", "transmission"});
         for (const auto& [jointWhere, link] : jointLinks)
             if (linkNames.count(link) == 0)
                 throw InputError(jointWhere, "unknown link '" + link + "'");
@@ -276,9 +407,42 @@ namespace ompl_mgs
             throw InputError(where, roots.empty() ? "no root link (the joints form a cycle)"
                                                   : "the link tree must have one root, found " + list);
         }
+        // One root and one parent per link still allow a cycle beside the tree; urdfdom would build it (and
+        // leak it: its links hold their children by shared pointers, found by fuzz_robot).
+        std::map<std::string, bool> reachesRoot{{roots.front(), true}};
+        for (const std::string& link : linkNames)
+        {
+            std::vector<std::string> path;
+            std::string current = link;
+            while (reachesRoot.count(current) == 0)
+            {
+                if (std::find(path.begin(), path.end(), current) != path.end())
+                    throw InputError(where + ": joint '" + parentOfChild[current] + "'",
+                                     "closes a cycle of links through '" + current + "' (a URDF is a tree)");
+                path.push_back(current);
+                current = parentLinkOf.at(current);
+            }
+            for (const std::string& onPath : path)
+                reachesRoot[onPath] = true;
+        }
         std::ostringstream out;
         pt::write_xml(out, tree);
         result.kinematicXml = out.str();
         return result;
+    }
+
+    urdf::ModelInterfaceSharedPtr parseKinematics(const std::string& kinematicXml, const std::string& where)
+    {
+        urdf::ModelInterfaceSharedPtr model;
+        std::string message;
+        {
+            const UrdfdomMessages messages;
+            model = urdf::parseURDF(kinematicXml);
+            message = messages.firstError();
+        }
+        if (!model || !model->getRoot())
+            throw InputError(where, "urdfdom rejected the robot description" +
+                                        (message.empty() ? std::string() : ": " + message));
+        return model;
     }
 }  // namespace ompl_mgs

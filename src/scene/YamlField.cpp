@@ -1,11 +1,12 @@
 #include "YamlField.h"
 
 #include <ompl_mgs/InputError.h>
+#include <ompl_mgs/InputFile.h>
+#include <ompl_mgs/Utf8.h>
+#include <ompl_mgs/YamlAliases.h>
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <utility>
 
 namespace ompl_mgs
@@ -29,18 +30,14 @@ namespace ompl_mgs
     {
     }
 
-    YamlField YamlField::loadFile(const std::string& path)
+    YamlField YamlField::loadFile(const std::string& path, const std::string& kind)
     {
-        std::ifstream in(path, std::ios::binary);
-        if (!in)
-            throw InputError(path, "cannot open file");
-        std::stringstream buffer;
-        buffer << in.rdbuf();
-        return parseText(buffer.str(), path);
+        return parseText(readInputFile(path, kind), path);
     }
 
     YamlField YamlField::parseText(const std::string& text, const std::string& source)
     {
+        checkYamlAliases(text, source);
         try
         {
             return YamlField(YAML::Load(text), source, "");
@@ -131,6 +128,9 @@ namespace ompl_mgs
     {
         if (!node_.IsScalar())
             fail("expected text, got " + describe(node_));
+        // YAML is UTF-8; bytes that are not would come back changed from our writer (found by fuzz_request).
+        if (!isUtf8(node_.Scalar()))
+            fail("text is not valid UTF-8");
         return node_.Scalar();
     }
 

@@ -124,4 +124,83 @@ TEST_CASE("Malformed URDF input throws InputError naming file and element", "[ro
     CHECK(contains(load("zeroaxis.urdf", urdf(R"(<link name="a"/><link name="b"/>
   <joint name="j" type="continuous"><parent link="a"/><child link="b"/><axis xyz="0 0 0"/></joint>)")),
                    "axis is zero"));
+    // A cycle beside the tree: one root, one parent per link (found by fuzz_robot: urdfdom leaked it).
+    CHECK(contains(
+        load("cycle.urdf", urdf(R"(<link name="root"/><link name="a"/><link name="b"/><link name="c"/>
+  <joint name="ra" type="fixed"><parent link="root"/><child link="a"/></joint>
+  <joint name="bc" type="fixed"><parent link="b"/><child link="c"/></joint>
+  <joint name="cb" type="fixed"><parent link="c"/><child link="b"/></joint>)")),
+        "closes a cycle of links through"));
+    // A name urdfdom's parser reads differently (found by fuzz_robot: a byte that is not UTF-8).
+    CHECK(contains(load("badname.urdf", urdf("<link name=\"bas\xee\x6e>x\"/>")),
+                   "<link> name: a name must be"));
+    CHECK(contains(load("tabname.urdf", urdf("<link name=\"a\tb\"/>")), "<link> name: a name must be"));
+    CHECK(contains(load("badtype.urdf", urdf(R"(<link name="a"/><link name="b"/>
+  <joint name="j" type="hinge"><parent link="a"/><child link="b"/></joint>)")),
+                   "joint 'j' type: unknown joint type 'hinge'"));
+    CHECK(contains(load("twojoints.urdf", urdf(R"(<link name="a"/><link name="b"/><link name="c"/>
+  <joint name="j" type="fixed"><parent link="a"/><child link="b"/></joint>
+  <joint name="j" type="fixed"><parent link="b"/><child link="c"/></joint>)")),
+                   "joint 'j': joint defined twice"));
+    CHECK(contains(load("noname.urdf", "<robot><link name=\"a\"/></robot>"),
+                   "<robot>: missing attribute 'name'"));
+    CHECK(contains(load("badcalibration.urdf", urdf(R"(<link name="a"/><link name="b"/>
+  <joint name="j" type="continuous"><parent link="a"/><child link="b"/><calibration rising="up"/></joint>)")),
+                   "joint 'j' calibration rising"));
+    // What only urdfdom refuses comes back with urdfdom's own reason, on one line.
+    const std::string noEffort = load("noeffort.urdf", urdf(R"(<link name="a"/><link name="b"/>
+  <joint name="j" type="revolute"><parent link="a"/><child link="b"/><limit lower="0" upper="1"/></joint>)"));
+    CHECK(contains(noEffort, dir + "/noeffort.urdf: urdfdom rejected the robot description: "));
+    CHECK(noEffort.find('\n') == std::string::npos);
+    CHECK(noEffort.size() >
+          std::string(dir + "/noeffort.urdf: urdfdom rejected the robot description: ").size());
+}
+
+TEST_CASE("Hostile sizes: deep nesting and huge link counts are refused before they recurse",
+          "[robot][urdf][errors]")
+{
+    // 200000 nested elements overflowed the stack of the recursive XML parser.
+    std::string deep = "<robot name=\"deep\">";
+    for (int i = 0; i < 200000; ++i)
+        deep += "<a>";
+    for (int i = 0; i < 200000; ++i)
+        deep += "</a>";
+    deep += "</robot>";
+    CHECK_THROWS_WITH(RobotModel::fromStrings(deep, "", PackageResolver(), "."),
+                      "URDF text: elements nested more than 64 deep");
+    CHECK_THROWS_WITH(RobotModel::fromStrings(urdf("<link name=\"a\"/>"), deep, PackageResolver(), "."),
+                      "SRDF text: elements nested more than 64 deep");
+    // Quoted '>' and '/>' and comments do not count as nesting.
+    const auto model = RobotModel::fromStrings(
+        urdf("<!-- <a><a><a> --><link name=\"a>b/>\"/><link name=\"c\"/>"
+             "<joint name=\"j\" type=\"fixed\"><parent link=\"a>b/>\"/><child link=\"c\"/></joint>"),
+        "", PackageResolver(), ".");
+    CHECK(model->linkIndex("a>b/>") == 0);
+    // A chain of links is built recursively: more links than any robot has are refused.
+    std::string chain = "<link name=\"l0\"/>";
+    for (int i = 1; i <= 1000; ++i)
+        chain += "<link name=\"l" + std::to_string(i) + "\"/><joint name=\"j" + std::to_string(i) +
+                 "\" type=\"fixed\"><parent link=\"l" + std::to_string(i - 1) + "\"/><child link=\"l" +
+                 std::to_string(i) + "\"/></joint>";
+    CHECK_THROWS_WITH(RobotModel::fromStrings(urdf(chain), "", PackageResolver(), "."),
+                      Catch::Contains("more than 1000 links"));
+}
+
+TEST_CASE("What a fixed or floating joint's axis says is ignored, as urdfdom does", "[robot][urdf]")
+{
+    // franka_description's panda_joint8 has <axis xyz="0 0 0"/>; urdfdom does not read the axis of fixed or
+    // floating joints at all, so neither a zero nor a malformed one there is an error.
+    const auto model = RobotModel::fromStrings(urdf(R"(<link name="a"/><link name="b"/><link name="c"/>
+  <joint name="flange" type="fixed"><parent link="a"/><child link="b"/><origin xyz="0 0 0.107"/>
+    <axis xyz="0 0 0"/></joint>
+  <joint name="free" type="floating"><parent link="b"/><child link="c"/><axis xyz="not an axis"/></joint>)"),
+                                               "", PackageResolver(), ".");
+    CHECK(model->jointCount() == 2);
+    CHECK(model->variableCount() == 7);
+    std::vector<Eigen::Isometry3d> poses(model->linkCount());
+    const std::vector<double> q = model->defaultPositions();
+    model->forwardKinematics(q.data(), poses.data());
+    CHECK(
+        (poses[static_cast<std::size_t>(model->linkIndex("c"))].translation() - Eigen::Vector3d(0, 0, 0.107))
+            .norm() < 1e-12);
 }

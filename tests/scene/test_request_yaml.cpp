@@ -178,7 +178,12 @@ TEST_CASE("Request errors name the file, the field and the problem", "[scene][ya
          {"tolerance_above: 0.001", "tolerance_above: -1",
           "request0001.yaml: goal_constraints[0].joint_constraints[0].tolerance_above: must not be negative"},
          {"num_planning_attempts: 2", "num_planning_attempts: two",
-          "request0001.yaml: num_planning_attempts: expected a whole number, got 'two'"}},
+          "request0001.yaml: num_planning_attempts: expected a whole number, got 'two'"},
+         {"{joint_name: panda_joint2, position: -0.5}", "{joint_name: panda_joint1, position: -0.5}",
+          "request0001.yaml: goal_constraints[0].joint_constraints[1].joint_name: joint 'panda_joint1' is "
+          "constrained twice (also joint_constraints[0])"},
+         {"allowed_planning_time: 5", "allowed_planning_time: 1e308",
+          "request0001.yaml: allowed_planning_time: at most 86400 s, got 1e308"}},
         requestError);
 
     CHECK(requestError("goal_constraints:\n  - name: nothing\n") ==
@@ -194,6 +199,12 @@ TEST_CASE("Request errors name the file, the field and the problem", "[scene][ya
           "request0001.yaml: goal_constraints[0].position_constraints[0].constraint_region.primitives[0]"
           ".dimensions: box needs 3 dimensions, got 2");
     CHECK(requestError("group_name: [a]\n") == "request0001.yaml: group_name: expected text, got a list");
+    // Not UTF-8 (found by fuzz_request: our writer would have changed it).
+    CHECK(requestError("planner_id: \"\xd5\xf5x\"\n") ==
+          "request0001.yaml: planner_id: text is not valid UTF-8");
+    CHECK(requestError("planner_id: \"\xc0\xaf\"\n") ==
+          "request0001.yaml: planner_id: text is not valid UTF-8");
+    CHECK(requestError("planner_id: \"\xc3\xa9t\xc3\xa9 \xe2\x82\xac\"\n") == "");
     CHECK(requestError("a: [1, 2\n").rfind("request0001.yaml: malformed YAML", 0) == 0);
     CHECK_THROWS_AS(readMotionPlanRequest("/nonexistent/request.yaml"), InputError);
 }
