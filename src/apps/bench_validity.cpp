@@ -1,16 +1,26 @@
-// bench_validity: validity checks per second of the FCL checker for the Panda in a shelf scene, with the
-// primitive model (robots/panda/panda.urdf) and the meshed model (panda_mesh.urdf), on the same random
-// configurations (uniform in the joint limits, fixed seed, so valid and invalid states mix).
+// bench_validity: state and motion checks per second, plain FCL against the cover checker, side by side in
+// one run (rounds alternate between them, so a change of machine load hits both alike). Robots: the Panda
+// with primitive (panda.urdf) and meshed (panda_mesh.urdf) links in a shelf scene, and the Ridgeback + UR10e
+// in a warehouse scene. The same random configurations (uniform in the joint limits, fixed seed) and the same
+// random motions (from valid configurations, up to --motion-length rad) go through every checker; the
+// answers are compared too (a mismatch is an error).
 //
-//   bench_validity [--configs N] [--seed S] [--scene FILE] [--min-seconds T]
+//   bench_validity [--configs N] [--motions M] [--seed S] [--min-seconds T] [--robot NAME]...
+//
+// Checkers: "fcl" is FCL with OMPL's DiscreteMotionValidator (the checking of earlier versions); "covers"
+// is the default RobotValidityChecker with certified motions; "covers/sampled" checks motions at the
+// resolution only (OMPL's answers, faster).
 
 #include <ompl_mgs/InputError.h>
+#include <ompl_mgs/PortableRandom.h>
 #include <ompl_mgs/scene/ProblemContext.h>
+#include <ompl_mgs/scene/RobotMotionValidator.h>
 #include <ompl_mgs/scene/SceneYaml.h>
 
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
+#include <functional>
 #include <iostream>
 #include <random>
 #include <string>
@@ -18,101 +28,206 @@
 
 namespace
 {
-    struct Measurement
+    using Clock = std::chrono::steady_clock;
+
+    struct Robot
     {
-        double checksPerSecond{0.0};
-        double validFraction{0.0};
-        std::size_t checks{0};
+        std::string name, urdf, srdf, group, scene;
     };
 
-    /// Group states drawn uniformly within the joint limits.
-    std::vector<ompl::base::ScopedState<>> randomStates(const ompl_mgs::ProblemContext& context,
-                                                        std::size_t count, std::uint64_t seed)
+    /// Full positions drawn uniformly within the group's joint limits (angles in [-pi, pi)).
+    std::vector<std::vector<double>> randomPositions(const ompl_mgs::ProblemContext& context,
+                                                     std::size_t count, std::mt19937& engine)
     {
-        std::mt19937_64 generator(seed);
-        std::vector<ompl::base::ScopedState<>> states;
-        states.reserve(count);
+        std::vector<std::vector<double>> all;
         for (std::size_t i = 0; i < count; ++i)
         {
-            ompl::base::ScopedState<> state(context.space);
-            for (std::size_t k = 0; k < context.group.variables.size(); ++k)
+            std::vector<double> q = context.startPositions;
+            for (const int v : context.group.variables)
             {
-                const auto v = static_cast<std::size_t>(context.group.variables[k]);
-                std::uniform_real_distribution<double> uniform(context.robot->variableLower(v),
-                                                               context.robot->variableUpper(v));
-                state[k] = uniform(generator);
+                const auto k = static_cast<std::size_t>(v);
+                const bool angle = context.robot->variableIsAngle(k);
+                const double lo = angle ? -M_PI : context.robot->variableLower(k);
+                const double hi = angle ? M_PI : context.robot->variableUpper(k);
+                q[k] = lo + (hi - lo) * ompl_mgs::uniformUnit(engine);
             }
-            states.push_back(state);
+            all.push_back(std::move(q));
         }
-        return states;
+        return all;
     }
 
-    /// Checks every state, repeating the whole set until minSeconds have passed.
-    Measurement measure(const ompl_mgs::ProblemContext& context,
-                        const std::vector<ompl::base::ScopedState<>>& states, double minSeconds)
+    /// Runs each job over its whole input in alternating rounds until every job has run minSeconds;
+    /// returns items per second per job.
+    std::vector<double> alternate(const std::vector<std::function<std::size_t()>>& jobs, double minSeconds)
     {
-        using Clock = std::chrono::steady_clock;
-        std::size_t valid = 0;
-        for (const auto& state : states)  // warm-up pass; also counts the valid states
-            valid += context.checker->isValid(state.get()) ? 1 : 0;
-        Measurement m;
-        m.validFraction = static_cast<double>(valid) / static_cast<double>(states.size());
-        const auto begin = Clock::now();
-        double elapsed = 0.0;
-        do
+        std::vector<double> seconds(jobs.size(), 0.0);
+        std::vector<std::size_t> items(jobs.size(), 0);
+        for (const auto& job : jobs)
+            job();  // warm-up: scratch sets, caches
+        for (bool done = false; !done;)
         {
-            for (const auto& state : states)
-                context.checker->isValid(state.get());
-            m.checks += states.size();
-            elapsed = std::chrono::duration<double>(Clock::now() - begin).count();
-        } while (elapsed < minSeconds);
-        m.checksPerSecond = static_cast<double>(m.checks) / elapsed;
-        return m;
+            done = true;
+            for (std::size_t j = 0; j < jobs.size(); ++j)
+            {
+                const auto begin = Clock::now();
+                items[j] += jobs[j]();
+                seconds[j] += std::chrono::duration<double>(Clock::now() - begin).count();
+                done = done && seconds[j] >= minSeconds;
+            }
+        }
+        std::vector<double> rates;
+        for (std::size_t j = 0; j < jobs.size(); ++j)
+            rates.push_back(static_cast<double>(items[j]) / seconds[j]);
+        return rates;
     }
 }  // namespace
 
 int main(int argc, char** argv)
 {
-    std::size_t configs = 10000;
-    std::uint64_t seed = 1;
-    double minSeconds = 2.0;
-    std::string scene = std::string(OMPL_MGS_SOURCE_DIR) + "/benchmark_configs/micro/panda_shelf.yaml";
-    const std::string panda = std::string(OMPL_MGS_SOURCE_DIR) + "/robots/panda";
+    std::size_t configs = 10000, motions = 2000;
+    std::uint32_t seed = 1;
+    double minSeconds = 2.0, motionLength = 0.5;
+    std::vector<std::string> only;
+    const std::string source = OMPL_MGS_SOURCE_DIR;
+    const std::string panda = source + "/robots/panda";
+    const std::string mobile = source + "/robots/ridgeback_ur10e";
 
-    CLI::App app{"Validity checks per second: Panda (primitive and meshed) in a shelf scene",
-                 "bench_validity"};
-    app.add_option("--configs", configs, "random configurations per model")->check(CLI::PositiveNumber);
-    app.add_option("--seed", seed, "random seed of the configurations");
-    app.add_option("--scene", scene, "MoveIt scene YAML");
-    app.add_option("--min-seconds", minSeconds, "least time spent checking per model");
+    CLI::App app{"State and motion checks per second: plain FCL against the cover checker", "bench_validity"};
+    app.add_option("--configs", configs, "random configurations per robot")->check(CLI::PositiveNumber);
+    app.add_option("--motions", motions, "random motions per robot")->check(CLI::PositiveNumber);
+    app.add_option("--motion-length", motionLength, "longest motion (rad, joint space)");
+    app.add_option("--seed", seed, "random seed");
+    app.add_option("--min-seconds", minSeconds, "least time spent per checker and measurement");
+    app.add_option("--robot", only, "only these robots (panda, panda_mesh, ridgeback)");
     CLI11_PARSE(app, argc, argv);
 
+    const std::vector<Robot> robots{
+        {"panda", panda + "/panda.urdf", panda + "/panda.srdf", "panda_arm",
+         source + "/benchmark_configs/micro/panda_shelf.yaml"},
+        {"panda_mesh", panda + "/panda_mesh.urdf", panda + "/panda.srdf", "panda_arm",
+         source + "/benchmark_configs/micro/panda_shelf.yaml"},
+        {"ridgeback", mobile + "/ridgeback_ur10e.urdf", mobile + "/ridgeback_ur10e.srdf",
+         "mobile_manipulator", source + "/benchmark_configs/scenarios/mm_warehouse/scene0001.yaml"}};
     try
     {
         ompl_mgs::PackageResolver packages;
         packages.addPackage("panda", panda);
-        const ompl_mgs::PlanningScene world = ompl_mgs::readPlanningScene(scene);
-        ompl_mgs::MotionPlanRequest request;
-        request.groupName = "panda_arm";
-
-        std::printf("scene %s, %zu configurations, seed %llu\n", scene.c_str(), configs,
-                    static_cast<unsigned long long>(seed));
-        std::printf("%-16s %12s %10s %8s\n", "model", "checks/s", "us/check", "valid");
-        double perCheck[2] = {0.0, 0.0};
-        const char* models[2] = {"panda.urdf", "panda_mesh.urdf"};
-        for (int m = 0; m < 2; ++m)
+        std::printf("%zu configurations and %zu motions (<= %.2f rad) per robot, seed %u\n", configs, motions,
+                    motionLength, seed);
+        std::printf("%-11s %-15s %12s %12s %9s %9s\n", "robot", "checker", "states/s", "motions/s",
+                    "x states", "x motions");
+        for (const Robot& r : robots)
         {
-            const auto robot =
-                ompl_mgs::RobotModel::load(panda + "/" + models[m], panda + "/panda.srdf", packages);
-            const auto context =
-                ompl_mgs::ProblemContext::build(robot, world, scene, request, "request", "", packages);
-            const auto states = randomStates(*context, configs, seed);
-            const Measurement result = measure(*context, states, minSeconds);
-            perCheck[m] = 1e6 / result.checksPerSecond;
-            std::printf("%-16s %12.0f %10.2f %7.1f%%\n", models[m], result.checksPerSecond, perCheck[m],
-                        100.0 * result.validFraction);
+            if (!only.empty() && std::find(only.begin(), only.end(), r.name) == only.end())
+                continue;
+            const auto robot = ompl_mgs::RobotModel::load(r.urdf, r.srdf, packages);
+            const ompl_mgs::PlanningScene scene = ompl_mgs::readPlanningScene(r.scene);
+            ompl_mgs::MotionPlanRequest request;
+            request.groupName = r.group;
+            const auto build = [&](ompl_mgs::ValidityOptions validity)
+            {
+                return ompl_mgs::ProblemContext::build(robot, scene, r.scene, request, "request", "",
+                                                       packages, ompl_mgs::ProblemFiles().motionResolution,
+                                                       0.0, validity);
+            };
+            const auto fcl = build({ompl_mgs::StateCheck::Fcl, ompl_mgs::MotionCheck::Sampled});
+            const auto covers = build({});
+            const ompl_mgs::RobotMotionValidator sampled(covers->si.get(), covers->checker,
+                                                         ompl_mgs::MotionCheck::Sampled);
+
+            std::mt19937 engine(seed);
+            const auto states = randomPositions(*fcl, configs, engine);
+            std::vector<std::pair<ompl::base::ScopedState<>, ompl::base::ScopedState<>>> pairs;
+            std::size_t mismatches = 0, validStates = 0;
+            for (const auto& q : states)
+            {
+                const bool valid = fcl->checker->isValidFull(q.data());
+                mismatches += valid != covers->checker->isValidFull(q.data()) ? 1 : 0;
+                validStates += valid ? 1 : 0;
+            }
+            // Motions: from a valid configuration toward a random one, cut to a random length.
+            for (std::size_t i = 0; pairs.size() < motions && i < 100 * motions; ++i)
+            {
+                const auto& a = states[i % states.size()];
+                if (!fcl->checker->isValidFull(a.data()))
+                    continue;
+                std::vector<double> b = randomPositions(*fcl, 1, engine).front();
+                double length = 0.0;
+                for (const int v : fcl->group.variables)
+                    length += std::pow(b[static_cast<std::size_t>(v)] - a[static_cast<std::size_t>(v)], 2);
+                length = std::sqrt(length);
+                const double keep = motionLength * ompl_mgs::uniformUnit(engine) / std::max(length, 1e-12);
+                for (const int v : fcl->group.variables)
+                {
+                    const auto k = static_cast<std::size_t>(v);
+                    b[k] = a[k] + std::min(1.0, keep) * (b[k] - a[k]);
+                }
+                ompl::base::ScopedState<> from(fcl->space), to(fcl->space);
+                fcl->checker->mapping().fromFull(*fcl->space, a.data(), from.get());
+                fcl->checker->mapping().fromFull(*fcl->space, b.data(), to.get());
+                pairs.emplace_back(from, to);
+            }
+            std::size_t motionMismatches = 0, validMotions = 0, certifiedValid = 0, certifiedWrong = 0;
+            for (const auto& [from, to] : pairs)
+            {
+                const bool valid = fcl->si->checkMotion(from.get(), to.get());
+                const bool certified = covers->si->checkMotion(from.get(), to.get());
+                validMotions += valid ? 1 : 0;
+                motionMismatches += valid != sampled.checkMotion(from.get(), to.get()) ? 1 : 0;
+                certifiedValid += certified ? 1 : 0;
+                certifiedWrong += certified && !valid ? 1 : 0;
+            }
+
+            const auto stateJob = [&](const ompl_mgs::ProblemContext& context)
+            {
+                return [&]()
+                {
+                    for (const auto& q : states)
+                        context.checker->isValidFull(q.data());
+                    return states.size();
+                };
+            };
+            const auto motionJob = [&](const ompl::base::MotionValidator& validator)
+            {
+                return [&]()
+                {
+                    for (const auto& [from, to] : pairs)
+                        validator.checkMotion(from.get(), to.get());
+                    return pairs.size();
+                };
+            };
+            covers->checker->resetCounters();
+            const std::vector<double> stateRates = alternate({stateJob(*fcl), stateJob(*covers)}, minSeconds);
+            const ompl_mgs::CheckerCounters counted = covers->checker->counters();
+            const std::vector<double> motionRates =
+                alternate({motionJob(*fcl->si->getMotionValidator()), motionJob(*covers->motionValidator),
+                           motionJob(sampled)},
+                          minSeconds);
+            std::printf("%-11s %-15s %12.0f %12.0f %9s %9s\n", r.name.c_str(), "fcl", stateRates[0],
+                        motionRates[0], "1.00", "1.00");
+            std::printf("%-11s %-15s %12.0f %12.0f %9.2f %9.2f\n", r.name.c_str(), "covers", stateRates[1],
+                        motionRates[1], stateRates[1] / stateRates[0], motionRates[1] / motionRates[0]);
+            std::printf("%-11s %-15s %12s %12.0f %9s %9.2f\n", r.name.c_str(), "covers/sampled", "",
+                        motionRates[2], "", motionRates[2] / motionRates[0]);
+            const double n = static_cast<double>(std::max<std::uint64_t>(counted.states, 1));
+            std::printf(
+                "  %s: valid states %.1f%%, state mismatches %zu; valid motions %.1f%% (certified %.1f%%), "
+                "sampled mismatches %zu, certified-but-invalid %zu\n",
+                r.name.c_str(), 100.0 * validStates / states.size(), mismatches,
+                100.0 * validMotions / std::max<std::size_t>(pairs.size(), 1),
+                100.0 * certifiedValid / std::max<std::size_t>(pairs.size(), 1), motionMismatches,
+                certifiedWrong);
+            std::printf(
+                "  %s: covers decided %.1f%% free, %.1f%% contact; limits %.1f%%, FCL %.1f%% "
+                "(%.2f pair tests per state)\n",
+                r.name.c_str(), 100.0 * counted.coverFree / n, 100.0 * counted.coverContact / n,
+                100.0 * counted.byLimits / n, 100.0 * counted.byFcl / n, counted.fclPairs / n);
+            if (mismatches + motionMismatches + certifiedWrong > 0)
+            {
+                std::fprintf(stderr, "bench_validity: the checkers disagree\n");
+                return 1;
+            }
         }
-        std::printf("mesh/primitive time per check: %.2f\n", perCheck[1] / perCheck[0]);
     }
     catch (const ompl_mgs::InputError& e)
     {

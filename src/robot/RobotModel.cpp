@@ -1,4 +1,6 @@
+#include <ompl_mgs/InputError.h>
 #include <ompl_mgs/robot/RobotModel.h>
+#include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
 #include <cmath>
@@ -6,9 +8,6 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
-#include <urdf_parser/urdf_parser.h>
-
-#include <ompl_mgs/InputError.h>
 
 #include "RobotModelData.h"
 
@@ -255,6 +254,10 @@ namespace ompl_mgs
             d.geometry.resize(d.linkNames.size());
             for (auto& [linkName, shapes] : pre.geometry)
                 d.geometry[d.linkIndex.at(linkName)] = std::move(shapes);
+            // Sphere covers once per robot (the validity checkers of every query share them).
+            for (std::vector<LinkGeometry>& shapes : d.geometry)
+                for (LinkGeometry& shape : shapes)
+                    shape.cover = std::make_shared<const BodyCover>(computeBodyCover(*shape.geometry));
 
             std::vector<std::pair<int, int>> disabled;
             if (!srdfXml.empty())

@@ -61,13 +61,13 @@ namespace ompl_mgs
         MotionPlanRequest request =
             files.request.empty() ? MotionPlanRequest() : readMotionPlanRequest(files.request);
         return build(std::move(robot), std::move(scene), files.scene, std::move(request), files.request,
-                     files.group, packages, files.motionResolution, files.padding);
+                     files.group, packages, files.motionResolution, files.padding, files.validity);
     }
 
     std::shared_ptr<ProblemContext> ProblemContext::build(
         std::shared_ptr<const RobotModel> robot, PlanningScene scene, const std::string& sceneFile,
         MotionPlanRequest request, const std::string& requestFile, const std::string& groupOverride,
-        const PackageResolver& packages, double motionResolution, double padding)
+        const PackageResolver& packages, double motionResolution, double padding, ValidityOptions validity)
     {
         if (!robot)
             throw std::invalid_argument("ProblemContext::build: no robot");
@@ -112,9 +112,16 @@ namespace ompl_mgs
         auto context = std::make_shared<ProblemContext>(space);
         context->space = space;
         context->si = std::make_shared<ompl::base::SpaceInformation>(space);
-        context->checker =
-            std::make_shared<RobotValidityChecker>(context->si, robot, group, world, startPositions, padding);
+        context->checker = std::make_shared<RobotValidityChecker>(context->si, robot, group, world,
+                                                                  startPositions, padding, validity.states);
         context->si->setStateValidityChecker(context->checker);
+        if (validity.states == StateCheck::Covers || validity.motions == MotionCheck::Certified)
+        {
+            context->motionValidator =
+                std::make_shared<RobotMotionValidator>(context->si.get(), context->checker, validity.motions);
+            context->si->setMotionValidator(context->motionValidator);
+        }
+        context->validity = validity;
         // OMPL sets the motion check step as a fraction of the space's extent; make it motionResolution.
         context->si->setStateValidityCheckingResolution(
             std::min(1.0, motionResolution / space->getMaximumExtent()));

@@ -1,6 +1,3 @@
-#include <fcl/geometry/shape/box.h>
-#include <fcl/geometry/shape/capsule.h>
-#include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
@@ -14,23 +11,11 @@
 #include <limits>
 #include <sstream>
 
+#include "CheckerScratch.h"
+#include "PaddedGeometry.h"
+
 namespace ompl_mgs
 {
-    /// Per-thread working memory of one check; sized once, reused for every check.
-    struct RobotValidityChecker::Scratch
-    {
-        std::vector<double> positions;
-        std::vector<Eigen::Isometry3d> linkPoses;
-        std::vector<std::unique_ptr<fcl::CollisionObjectd>> bodies;  ///< one per RobotBody
-        std::vector<std::unique_ptr<fcl::CollisionObjectd>> padded;  ///< per RobotBody, null when not padded
-        /// Per RobotBody: the object checked against the world (the padded one, else the real one).
-        std::vector<fcl::CollisionObjectd*> worldSide;
-        fcl::CollisionRequestd collisionRequest;
-        fcl::CollisionResultd collisionResult;
-        fcl::DistanceRequestd distanceRequest;
-        fcl::DistanceResultd distanceResult;
-    };
-
     namespace
     {
         /// What the broadphase callbacks need; lives on the caller's stack.
@@ -63,35 +48,6 @@ namespace ompl_mgs
             const fcl::CollisionObjectd* worldObject = a == query.robotObject ? b : a;
             query.hitBody = query.world->bodyIndex(worldObject);
             return true;  // one contact is enough
-        }
-
-        /// The shape grown by p in every direction (contains every point within p of the shape), or null
-        /// when the shape is not a primitive we can grow exactly.
-        std::shared_ptr<fcl::CollisionGeometryd> grownShape(const fcl::CollisionGeometryd& shape, double p)
-        {
-            switch (shape.getNodeType())
-            {
-                case fcl::GEOM_BOX:
-                {
-                    const auto& box = static_cast<const fcl::Boxd&>(shape);
-                    return std::make_shared<fcl::Boxd>(box.side + fcl::Vector3d::Constant(2.0 * p));
-                }
-                case fcl::GEOM_SPHERE:
-                    return std::make_shared<fcl::Sphered>(static_cast<const fcl::Sphered&>(shape).radius + p);
-                case fcl::GEOM_CAPSULE:
-                {
-                    // The round caps grow with the radius; the length of the straight part stays.
-                    const auto& capsule = static_cast<const fcl::Capsuled&>(shape);
-                    return std::make_shared<fcl::Capsuled>(capsule.radius + p, capsule.lz);
-                }
-                case fcl::GEOM_CYLINDER:
-                {
-                    const auto& cylinder = static_cast<const fcl::Cylinderd&>(shape);
-                    return std::make_shared<fcl::Cylinderd>(cylinder.radius + p, cylinder.lz + 2.0 * p);
-                }
-                default:
-                    return nullptr;
-            }
         }
 
         bool distanceCallback(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data, double& bound)
@@ -127,9 +83,10 @@ namespace ompl_mgs
                                                std::shared_ptr<const RobotModel> model,
                                                const PlanningGroup& group,
                                                std::shared_ptr<const CollisionWorld> world,
-                                               std::vector<double> fixedPositions, double padding)
+                                               std::vector<double> fixedPositions, double padding,
+                                               StateCheck check)
         : RobotValidityChecker(si.get(), std::move(model), group, std::move(world), std::move(fixedPositions),
-                               padding)
+                               padding, check)
     {
     }
 
@@ -137,12 +94,14 @@ namespace ompl_mgs
                                                std::shared_ptr<const RobotModel> model,
                                                const PlanningGroup& group,
                                                std::shared_ptr<const CollisionWorld> world,
-                                               std::vector<double> fixedPositions, double padding)
+                                               std::vector<double> fixedPositions, double padding,
+                                               StateCheck check)
         : ompl::base::StateValidityChecker(si),
           model_(std::move(model)),
           group_(group),
           world_(std::move(world)),
           mapping_(model_, group_, fixedPositions),
+          check_(check),
           padding_(padding)
     {
         initialise(std::move(fixedPositions));
@@ -184,11 +143,12 @@ namespace ompl_mgs
         std::vector<char> linkMoves(model_->linkCount(), 0);
         for (std::size_t link = 0; link < model_->linkCount(); ++link)
             linkMoves[link] = linkMovesWithGroup(static_cast<int>(link)) ? 1 : 0;
+        bodyMoves_.assign(robotBodies_.size(), 0);
         for (std::size_t i = 0; i < robotBodies_.size(); ++i)
-            if (linkMoves[static_cast<std::size_t>(robotBodies_[i].link)])
-                movingBodies_.push_back(static_cast<int>(i));
-            else
-                staticBodies_.push_back(static_cast<int>(i));
+        {
+            bodyMoves_[i] = linkMoves[static_cast<std::size_t>(robotBodies_[i].link)];
+            (bodyMoves_[i] ? movingBodies_ : staticBodies_).push_back(static_cast<int>(i));
+        }
         std::vector<std::pair<int, int>> staticPairs;
         for (const auto& [linkA, linkB] : model_->selfCollisionPairs())
             for (int a = firstBodyOfLink[linkA]; a < firstBodyOfLink[linkA + 1]; ++a)
@@ -198,33 +158,55 @@ namespace ompl_mgs
                                        !linkMoves[static_cast<std::size_t>(linkB)];
                     (fixed ? staticPairs : selfPairs_).emplace_back(a, b);
                 }
-        makePaddedGeometry();
+        makeWorldParts();
         pool_.reserve(16);
+        allScratch_.reserve(16);
 
         std::unique_ptr<Scratch> scratch = acquire();
         placeRobot(*scratch);
         staticFinding_ = findCollision(*scratch, staticPairs, staticBodies_);
         release(std::move(scratch));
+        if (check_ == StateCheck::Covers)
+            covers();
     }
 
-    void RobotValidityChecker::makePaddedGeometry()
+    void RobotValidityChecker::makeWorldParts()
     {
-        paddedGeometry_.assign(robotBodies_.size(), nullptr);
-        if (padding_ == 0.0)
-            return;
-        for (const int i : movingBodies_)
+        partBegin_.assign(1, 0);
+        for (std::size_t i = 0; i < robotBodies_.size(); ++i)
         {
-            const RobotBody& body = robotBodies_[static_cast<std::size_t>(i)];
-            const LinkGeometry& shape =
-                model_->collisionGeometry(static_cast<std::size_t>(body.link))[body.geometry];
-            paddedGeometry_[static_cast<std::size_t>(i)] = grownShape(*shape.geometry, padding_);
-            if (!paddedGeometry_[static_cast<std::size_t>(i)])
-                throw InputError("padding",
-                                 "link " + model_->linkName(static_cast<std::size_t>(body.link)) +
-                                     " moves with group '" + group_.name + "' and has " + shape.description +
-                                     " collision geometry; padding supports primitive link geometry "
-                                     "(box, sphere, cylinder, capsule) only");
+            const RobotBody& body = robotBodies_[i];
+            const LinkGeometry& shape = model_->collisionGeometry(
+                static_cast<std::size_t>(body.link))[static_cast<std::size_t>(body.geometry)];
+            if (padding_ == 0.0 || !bodyMoves_[i])
+                worldParts_.push_back({nullptr, shape.origin});
+            else if (auto grown = grownPrimitive(*shape.geometry, padding_))
+                worldParts_.push_back({std::move(grown), shape.origin});
+            else
+            {
+                // A mesh: its cover's coarse spheres, grown (the same geometry the cover checker tests).
+                const BodyCover cover = shape.cover ? *shape.cover : computeBodyCover(*shape.geometry);
+                for (const CoverSphere& s : paddedSpheres(cover, padding_))
+                    worldParts_.push_back({std::make_shared<fcl::Sphered>(s.radius),
+                                           shape.origin * Eigen::Translation3d(s.center)});
+            }
+            partBegin_.push_back(static_cast<int>(worldParts_.size()));
         }
+    }
+
+    const CoverChecker& RobotValidityChecker::covers() const
+    {
+        std::call_once(
+            coversOnce_,
+            [this]()
+            {
+                std::vector<CoverChecker::Body> bodies;
+                for (std::size_t i = 0; i < robotBodies_.size(); ++i)
+                    bodies.push_back({robotBodies_[i].link, robotBodies_[i].geometry, bodyMoves_[i] != 0});
+                covers_ = std::make_unique<const CoverChecker>(*model_, bodies, selfPairs_, padding_, world_,
+                                                               group_.variables);
+            });
+        return *covers_;
     }
 
     bool RobotValidityChecker::linkMovesWithGroup(int link) const
@@ -264,27 +246,37 @@ namespace ompl_mgs
         scratch->positions.assign(mapping_.fixedPositions().begin(), mapping_.fixedPositions().end());
         scratch->linkPoses.assign(model_->linkCount(), Eigen::Isometry3d::Identity());
         scratch->bodies.reserve(robotBodies_.size());
-        scratch->padded.resize(robotBodies_.size());
-        scratch->worldSide.resize(robotBodies_.size());
         for (std::size_t i = 0; i < robotBodies_.size(); ++i)
         {
             const LinkGeometry& shape = model_->collisionGeometry(
                 static_cast<std::size_t>(robotBodies_[i].link))[robotBodies_[i].geometry];
             auto object = std::make_unique<fcl::CollisionObjectd>(shape.geometry);
             object->setUserData(reinterpret_cast<void*>(static_cast<std::intptr_t>(i)));
-            scratch->worldSide[i] = object.get();
             scratch->bodies.push_back(std::move(object));
-            if (paddedGeometry_[i])
-            {
-                scratch->padded[i] = std::make_unique<fcl::CollisionObjectd>(paddedGeometry_[i]);
-                scratch->padded[i]->setUserData(reinterpret_cast<void*>(static_cast<std::intptr_t>(i)));
-                scratch->worldSide[i] = scratch->padded[i].get();
-            }
         }
+        scratch->grown.resize(worldParts_.size());
+        scratch->parts.resize(worldParts_.size());
+        for (std::size_t i = 0; i < robotBodies_.size(); ++i)
+            for (int k = partBegin_[i]; k < partBegin_[i + 1]; ++k)
+            {
+                const WorldPart& part = worldParts_[static_cast<std::size_t>(k)];
+                if (!part.geometry)
+                {
+                    scratch->parts[static_cast<std::size_t>(k)] = scratch->bodies[i].get();
+                    continue;
+                }
+                auto& object = scratch->grown[static_cast<std::size_t>(k)];
+                object = std::make_unique<fcl::CollisionObjectd>(part.geometry);
+                object->setUserData(reinterpret_cast<void*>(static_cast<std::intptr_t>(i)));
+                scratch->parts[static_cast<std::size_t>(k)] = object.get();
+            }
+        scratch->placed.assign(robotBodies_.size(), 0);
         scratch->collisionRequest.num_max_contacts = 1;
         scratch->collisionRequest.enable_contact = false;
         scratch->distanceRequest.enable_nearest_points = false;
         scratch->distanceRequest.enable_signed_distance = true;
+        std::lock_guard<std::mutex> lock(poolMutex_);
+        allScratch_.push_back(scratch.get());
         return scratch;
     }
 
@@ -294,29 +286,37 @@ namespace ompl_mgs
         pool_.push_back(std::move(scratch));
     }
 
+    void RobotValidityChecker::placeBody(Scratch& scratch, int body) const
+    {
+        const auto i = static_cast<std::size_t>(body);
+        if (scratch.placed[i] == scratch.placeStamp)
+            return;
+        scratch.placed[i] = scratch.placeStamp;
+        const RobotBody& b = robotBodies_[i];
+        const Eigen::Isometry3d& linkPose = scratch.linkPoses[static_cast<std::size_t>(b.link)];
+        const LinkGeometry& shape = model_->collisionGeometry(static_cast<std::size_t>(b.link))[b.geometry];
+        fcl::CollisionObjectd& object = *scratch.bodies[i];
+        object.setTransform(linkPose * shape.origin);
+        object.computeAABB();
+        for (int k = partBegin_[i]; k < partBegin_[i + 1]; ++k)
+            if (fcl::CollisionObjectd* grown = scratch.grown[static_cast<std::size_t>(k)].get())
+            {
+                grown->setTransform(linkPose * worldParts_[static_cast<std::size_t>(k)].offset);
+                grown->computeAABB();
+            }
+    }
+
     void RobotValidityChecker::placeRobot(Scratch& scratch) const
     {
         model_->forwardKinematics(scratch.positions.data(), scratch.linkPoses.data());
+        ++scratch.placeStamp;
         for (std::size_t i = 0; i < robotBodies_.size(); ++i)
-        {
-            const RobotBody& body = robotBodies_[i];
-            const LinkGeometry& shape =
-                model_->collisionGeometry(static_cast<std::size_t>(body.link))[body.geometry];
-            fcl::CollisionObjectd& object = *scratch.bodies[i];
-            object.setTransform(scratch.linkPoses[static_cast<std::size_t>(body.link)] * shape.origin);
-            object.computeAABB();
-            if (fcl::CollisionObjectd* padded = scratch.padded[i].get())
-            {
-                padded->setTransform(object.getTransform());
-                padded->computeAABB();
-            }
-        }
+            placeBody(scratch, static_cast<int>(i));
     }
 
-    RobotValidityChecker::Finding RobotValidityChecker::evaluate(Scratch& scratch) const
+    RobotValidityChecker::Finding RobotValidityChecker::checkLimits(const double* q) const
     {
         Finding finding;
-        const double* q = scratch.positions.data();
         for (const int v : boundedGroupVariables_)
         {
             const auto i = static_cast<std::size_t>(v);
@@ -327,11 +327,104 @@ namespace ompl_mgs
                 return finding;
             }
         }
+        return finding;
+    }
 
+    RobotValidityChecker::Finding RobotValidityChecker::evaluate(Scratch& scratch) const
+    {
+        return check_ == StateCheck::Covers ? evaluateCovers(scratch) : evaluateFcl(scratch);
+    }
+
+    RobotValidityChecker::Finding RobotValidityChecker::evaluateFcl(Scratch& scratch) const
+    {
+        Finding finding = checkLimits(scratch.positions.data());
+        if (finding.kind != Finding::Kind::None)
+            return finding;
         if (staticFinding_.kind != Finding::Kind::None)
             return staticFinding_;
         placeRobot(scratch);
         return findCollision(scratch, selfPairs_, movingBodies_);
+    }
+
+    RobotValidityChecker::Finding RobotValidityChecker::evaluateCovers(Scratch& scratch) const
+    {
+        Finding finding = checkLimits(scratch.positions.data());
+        if (finding.kind != Finding::Kind::None)
+            return finding;
+        if (staticFinding_.kind != Finding::Kind::None)
+            return staticFinding_;
+        const CoverChecker& checker = covers();
+        if (!scratch.workReady)
+        {
+            checker.prepare(scratch.work);
+            scratch.workReady = true;
+        }
+        model_->forwardKinematics(scratch.positions.data(), scratch.linkPoses.data());
+        if (!checker.decide(scratch.work, scratch.linkPoses.data(), CoverChecker::Query()))
+        {
+            scratch.counters.add(Counter::CoverContact);
+            finding.kind =
+                Finding::Kind::WorldCollision;  // which pair is not recorded (explainInvalid asks FCL)
+            return finding;
+        }
+        if (scratch.work.worldUndecided.empty() && scratch.work.selfUndecided.empty())
+        {
+            scratch.counters.add(Counter::CoverFree);
+            return finding;
+        }
+        return undecidedPairs(scratch);
+    }
+
+    RobotValidityChecker::Finding RobotValidityChecker::undecidedPairs(Scratch& scratch) const
+    {
+        // The same tests as evaluateFcl's (bounding boxes, then the narrow phase) on the open pairs only.
+        scratch.counters.add(Counter::ByFcl);
+        ++scratch.placeStamp;
+        const CoverChecker& checker = covers();
+        Finding finding;
+        for (const int p : scratch.work.selfUndecided)
+        {
+            const auto [a, b] = checker.selfPair(static_cast<std::size_t>(p));
+            placeBody(scratch, a);
+            placeBody(scratch, b);
+            fcl::CollisionObjectd& objectA = *scratch.bodies[static_cast<std::size_t>(a)];
+            fcl::CollisionObjectd& objectB = *scratch.bodies[static_cast<std::size_t>(b)];
+            scratch.counters.add(Counter::FclPairs);
+            if (!boxesOverlap(objectA.getAABB(), objectB.getAABB()))
+                continue;
+            scratch.collisionResult.clear();
+            fcl::collide(&objectA, &objectB, scratch.collisionRequest, scratch.collisionResult);
+            if (scratch.collisionResult.isCollision())
+            {
+                finding.kind = Finding::Kind::SelfCollision;
+                finding.first = a;
+                finding.second = b;
+                return finding;
+            }
+        }
+        for (const auto& [body, obstacle] : scratch.work.worldUndecided)
+        {
+            placeBody(scratch, body);
+            const fcl::CollisionObjectd& worldObject = world_->object(static_cast<std::size_t>(obstacle));
+            for (int k = partBegin_[static_cast<std::size_t>(body)];
+                 k < partBegin_[static_cast<std::size_t>(body) + 1]; ++k)
+            {
+                fcl::CollisionObjectd* part = scratch.parts[static_cast<std::size_t>(k)];
+                scratch.counters.add(Counter::FclPairs);
+                if (!boxesOverlap(part->getAABB(), worldObject.getAABB()))
+                    continue;
+                scratch.collisionResult.clear();
+                fcl::collide(part, &worldObject, scratch.collisionRequest, scratch.collisionResult);
+                if (scratch.collisionResult.isCollision())
+                {
+                    finding.kind = Finding::Kind::WorldCollision;
+                    finding.first = body;
+                    finding.second = obstacle;
+                    return finding;
+                }
+            }
+        }
+        return finding;
     }
 
     RobotValidityChecker::Finding RobotValidityChecker::findCollision(
@@ -360,23 +453,25 @@ namespace ompl_mgs
         if (world_->bodyCount() == 0)
             return finding;
         for (const int i : worldBodies)
-        {
-            fcl::CollisionObjectd* body = scratch.worldSide[static_cast<std::size_t>(i)];
-            WorldQuery query{body,
-                             &scratch.collisionRequest,
-                             &scratch.collisionResult,
-                             &scratch.distanceRequest,
-                             &scratch.distanceResult,
-                             world_.get()};
-            world_->manager().collide(body, &query, collideCallback);
-            if (query.hitBody >= 0)
+            for (int k = partBegin_[static_cast<std::size_t>(i)];
+                 k < partBegin_[static_cast<std::size_t>(i) + 1]; ++k)
             {
-                finding.kind = Finding::Kind::WorldCollision;
-                finding.first = i;
-                finding.second = query.hitBody;
-                return finding;
+                fcl::CollisionObjectd* part = scratch.parts[static_cast<std::size_t>(k)];
+                WorldQuery query{part,
+                                 &scratch.collisionRequest,
+                                 &scratch.collisionResult,
+                                 &scratch.distanceRequest,
+                                 &scratch.distanceResult,
+                                 world_.get()};
+                world_->manager().collide(part, &query, collideCallback);
+                if (query.hitBody >= 0)
+                {
+                    finding.kind = Finding::Kind::WorldCollision;
+                    finding.first = i;
+                    finding.second = query.hitBody;
+                    return finding;
+                }
             }
-        }
         return finding;
     }
 
@@ -403,35 +498,44 @@ namespace ompl_mgs
         return "";
     }
 
+    void RobotValidityChecker::count(Scratch& scratch, const Finding& finding) const
+    {
+        scratch.counters.add(Counter::States);
+        if (finding.kind != Finding::Kind::None)
+            scratch.counters.add(Counter::InvalidStates);
+        if (finding.kind == Finding::Kind::JointLimit)
+            scratch.counters.add(Counter::ByLimits);
+        else if (staticFinding_.kind != Finding::Kind::None)
+            scratch.counters.add(Counter::ByStatic);
+        else if (check_ == StateCheck::Fcl)
+            scratch.counters.add(Counter::ByFcl);
+    }
+
     bool RobotValidityChecker::isValid(const ompl::base::State* state) const
     {
         std::unique_ptr<Scratch> scratch = acquire();
         mapping_.toFull(*si_->getStateSpace(), state, scratch->positions.data());
-        const bool valid = evaluate(*scratch).kind == Finding::Kind::None;
+        const Finding finding = evaluate(*scratch);
+        count(*scratch, finding);
         release(std::move(scratch));
-        checks_.fetch_add(1, std::memory_order_relaxed);
-        if (!valid)
-            invalid_.fetch_add(1, std::memory_order_relaxed);
-        return valid;
+        return finding.kind == Finding::Kind::None;
     }
 
     bool RobotValidityChecker::isValidFull(const double* positions) const
     {
         std::unique_ptr<Scratch> scratch = acquire();
         std::copy(positions, positions + model_->variableCount(), scratch->positions.begin());
-        const bool valid = evaluate(*scratch).kind == Finding::Kind::None;
+        const Finding finding = evaluate(*scratch);
+        count(*scratch, finding);
         release(std::move(scratch));
-        checks_.fetch_add(1, std::memory_order_relaxed);
-        if (!valid)
-            invalid_.fetch_add(1, std::memory_order_relaxed);
-        return valid;
+        return finding.kind == Finding::Kind::None;
     }
 
     std::optional<std::string> RobotValidityChecker::explainInvalidFull(const double* positions) const
     {
         std::unique_ptr<Scratch> scratch = acquire();
         std::copy(positions, positions + model_->variableCount(), scratch->positions.begin());
-        const Finding finding = evaluate(*scratch);
+        const Finding finding = evaluateFcl(*scratch);
         release(std::move(scratch));
         if (finding.kind == Finding::Kind::None)
             return std::nullopt;
@@ -449,12 +553,12 @@ namespace ompl_mgs
     {
         placeRobot(scratch);
         double best = std::numeric_limits<double>::infinity();
-        for (std::size_t i = 0; i < scratch.worldSide.size() && best > 0.0; ++i)
+        for (std::size_t i = 0; i < scratch.parts.size() && best > 0.0; ++i)
         {
-            WorldQuery query{scratch.worldSide[i],     &scratch.collisionRequest, &scratch.collisionResult,
+            WorldQuery query{scratch.parts[i],         &scratch.collisionRequest, &scratch.collisionResult,
                              &scratch.distanceRequest, &scratch.distanceResult,   world_.get()};
             query.minDistance = best;
-            world_->manager().distance(scratch.worldSide[i], &query, distanceCallback);
+            world_->manager().distance(scratch.parts[i], &query, distanceCallback);
             best = std::min(best, query.minDistance);
         }
         return best;
@@ -482,9 +586,19 @@ namespace ompl_mgs
         return distance;
     }
 
+    CheckerCounters RobotValidityChecker::counters() const
+    {
+        CheckerCounters total;
+        std::lock_guard<std::mutex> lock(poolMutex_);
+        for (const Scratch* scratch : allScratch_)
+            scratch->counters.addTo(total);
+        return total;
+    }
+
     void RobotValidityChecker::resetCounters()
     {
-        checks_.store(0, std::memory_order_relaxed);
-        invalid_.store(0, std::memory_order_relaxed);
+        std::lock_guard<std::mutex> lock(poolMutex_);
+        for (Scratch* scratch : allScratch_)
+            scratch->counters.reset();
     }
 }  // namespace ompl_mgs

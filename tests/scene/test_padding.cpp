@@ -238,25 +238,46 @@ TEST_CASE("Zero padding gives the unpadded checker's answers bit for bit", "[sce
     CHECK(validPadded < validZero);
 }
 
-TEST_CASE("Padding a moving link with mesh geometry is an InputError naming the link", "[scene][padding]")
+TEST_CASE("A padded meshed link keeps the padding from obstacles, with both state checks", "[scene][padding]")
 {
+    // link1 is a 0.1 m cube mesh at (0.5 + q, 0, 0.5); a box's near face at x = 0.85, so the real gap is
+    // 0.3 - q. Padded, the mesh is its cover's fine spheres grown by p: never closer than p, and never
+    // rejected beyond p plus the cover's overshoot.
     const std::string folder = cubeStlFolder();
     const std::string mesh = R"(<mesh filename="cube.stl"/>)";
     const auto meshLink = probeRobot(mesh, "", folder);
-    const auto error = inputErrorThrownBy([&] { probeContext(meshLink, PlanningScene(), 0.01); });
-    REQUIRE(error);
-    CHECK(error->where() == "padding");
-    CHECK(error->problem().find("link link1 ") != std::string::npos);
-    CHECK(error->problem().find("mesh") != std::string::npos);
-    CHECK(error->problem().find("padding supports primitive link geometry") != std::string::npos);
-    // Without padding the mesh is fine; a meshed static base is fine with padding.
-    CHECK(probeContext(meshLink, PlanningScene(), 0.0)
-              ->checker->isValid(probeContext(meshLink, PlanningScene(), 0.0)->start.get()));
-    const auto meshBase = probeRobot(R"(<box size="0.1 0.1 0.1"/>)", mesh, folder);
     PlanningScene scene;
-    // The mesh base (a 0.1 m cube at the origin) 1 mm above a floor.
-    scene.objects.push_back(boxObject("floor", Eigen::Vector3d(1.0, 1.0, 0.1), at(0.0, 0.0, -0.101)));
-    const auto ctx = probeContext(meshBase, scene, 0.01);
+    scene.objects.push_back(boxObject("wall", Eigen::Vector3d(0.2, 0.2, 0.2), at(0.95, 0.0, 0.5)));
+    const double p = 0.01;
+    const auto covers = probeContext(meshLink, scene, p);
+    MotionPlanRequest request;
+    request.groupName = "probe";
+    const auto fcl =
+        ProblemContext::build(meshLink, scene, "scene.yaml", request, "request.yaml", "", PackageResolver(),
+                              ProblemFiles().motionResolution, p, {StateCheck::Fcl, MotionCheck::Sampled});
+    const double overshoot = meshLink->collisionGeometry(1).front().cover->fineOvershoot;
+    CHECK(overshoot < 0.03);
+    int valid = 0, invalid = 0;
+    for (int i = 0; i <= 400; ++i)
+    {
+        const double q = 0.2 + 0.0005 * i;
+        const double gap = 0.3 - q;
+        const bool answer = covers->checker->isValid(groupState(*covers, {q}).get());
+        REQUIRE(fcl->checker->isValid(groupState(*fcl, {q}).get()) == answer);
+        if (gap <= p)
+            REQUIRE_FALSE(answer);
+        if (gap > p + overshoot + 1e-6)
+            REQUIRE(answer);
+        ++(answer ? valid : invalid);
+    }
+    CHECK(valid > 50);
+    CHECK(invalid > 50);
+    CHECK(covers->checker->explainInvalid(groupState(*covers, {0.3}).get()).value_or("") == "link1 <-> wall");
+    // A meshed static base keeps its real shape: 1 mm above a floor it stays valid with padding.
+    const auto meshBase = probeRobot(R"(<box size="0.1 0.1 0.1"/>)", mesh, folder);
+    PlanningScene floor;
+    floor.objects.push_back(boxObject("floor", Eigen::Vector3d(1.0, 1.0, 0.1), at(0.0, 0.0, -0.101)));
+    const auto ctx = probeContext(meshBase, floor, 0.01);
     CHECK(ctx->checker->isValid(ctx->start.get()));
 }
 

@@ -1,15 +1,16 @@
 #pragma once
 // A robot's kinematic tree, planning groups and collision geometry, read from URDF (+ SRDF).
 
+#include <fcl/geometry/collision_geometry.h>
+#include <ompl_mgs/robot/PackageResolver.h>
+#include <ompl_mgs/robot/SphereCover.h>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <fcl/geometry/collision_geometry.h>
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <ompl_mgs/robot/PackageResolver.h>
 
 namespace ompl_mgs
 {
@@ -53,11 +54,13 @@ namespace ompl_mgs
         std::shared_ptr<fcl::CollisionGeometryd> geometry;
         Eigen::Isometry3d origin;
         std::string description;  ///< e.g. "box 0.1x0.2x0.3", "mesh file.stl"
+        /// Sphere cover of geometry in the geometry's own frame (not moved by origin), made at load time.
+        std::shared_ptr<const BodyCover> cover;
     };
 
     class RobotModel
     {
-    public:
+      public:
         /// Number of random configurations tried, without an SRDF, to find link pairs that never collide.
         static constexpr std::size_t SELF_COLLISION_SAMPLES = 2000;
 
@@ -132,7 +135,7 @@ namespace ompl_mgs
         RobotModel(const RobotModel&) = delete;
         RobotModel& operator=(const RobotModel&) = delete;
 
-    private:
+      private:
         std::unique_ptr<Data> d_;
     };
 }  // namespace ompl_mgs

@@ -62,6 +62,8 @@ namespace ompl_mgs
         int bodyIndex(const fcl::CollisionObjectd* object) const;
 
         const fcl::DynamicAABBTreeCollisionManagerd& manager() const { return manager_; }
+        /// The placed FCL object of body i (its AABB computed).
+        const fcl::CollisionObjectd& object(std::size_t i) const { return *objects_[i]; }
 
       private:
         std::vector<Body> bodies_;

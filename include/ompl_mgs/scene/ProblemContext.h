@@ -6,6 +6,7 @@
 //
 // Start state: the robot's default positions, overwritten by the scene's robot_state, then by the
 // request's start_state. Joints outside the group stay there for the whole query.
+// Checking: ProblemFiles::validity (default: the cover checker and certified motions; docs/scene.md).
 // Joint goals: the start state with the goal's joint constraints applied (group joints a goal does not name
 // keep their start value).
 // Pose goals (position + orientation constraints) are kept as data here (poseGoalIndices); turning them
@@ -21,7 +22,9 @@
 #include <ompl_mgs/scene/CollisionWorld.h>
 #include <ompl_mgs/scene/MotionPlanRequest.h>
 #include <ompl_mgs/scene/PlanningScene.h>
+#include <ompl_mgs/scene/RobotMotionValidator.h>
 #include <ompl_mgs/scene/RobotValidityChecker.h>
+#include <ompl_mgs/scene/ValidityOptions.h>
 
 #include <functional>
 #include <memory>
@@ -49,6 +52,11 @@ namespace ompl_mgs
         /// from a joint axis by about r * 0.0175 m, so halfway between two checked states it is at most
         /// r * 0.0087 m from a checked pose: 0.01 covers points within about 1.1 m of the axis.
         double padding{0.0};
+        /// How states and motions are checked: by default the cover checker (FCL's answers, faster) and
+        /// certified motions (every state of a valid motion is valid). StateCheck::Fcl with
+        /// MotionCheck::Sampled is FCL with OMPL's DiscreteMotionValidator (the checking of earlier
+        /// versions).
+        ValidityOptions validity{};
     };
 
     class ProblemContext
@@ -68,7 +76,7 @@ namespace ompl_mgs
             std::shared_ptr<const RobotModel> robot, PlanningScene scene, const std::string& sceneFile,
             MotionPlanRequest request, const std::string& requestFile, const std::string& groupOverride,
             const PackageResolver& packages, double motionResolution = ProblemFiles().motionResolution,
-            double padding = 0.0);
+            double padding = 0.0, ValidityOptions validity = {});
 
         /// A problem definition with the start state and the goals: the joint goals as one GoalState (one
         /// goal) or GoalStates (several); pose goals through poseGoalFactory. A request whose goals are all
@@ -91,6 +99,10 @@ namespace ompl_mgs
         ompl::base::StateSpacePtr space;
         ompl::base::SpaceInformationPtr si;  ///< set up, with checker and motion resolution
         std::shared_ptr<RobotValidityChecker> checker;
+        /// si's motion validator; null when OMPL's DiscreteMotionValidator is used (StateCheck::Fcl with
+        /// MotionCheck::Sampled).
+        std::shared_ptr<RobotMotionValidator> motionValidator;
+        ValidityOptions validity;
         double motionResolution{0.0};
         double padding{0.0};  ///< of the checker's moving links (metres)
         ompl::base::ScopedState<> start;

@@ -1,26 +1,34 @@
 #pragma once
-// The FCL-backed OMPL validity checker of a planning group: joint limits, self-collision (the model's
-// pairs, which honour the SRDF) and robot against world. Joints outside the group are held at fixed
-// positions (the request's start state).
+// The OMPL validity checker of a planning group: joint limits, self-collision (the model's pairs, which
+// honour the SRDF) and robot against world. Joints outside the group are held at fixed positions (the
+// request's start state).
+//
+// Two ways to decide a state, with the same answers (StateCheck, docs/scene.md):
+// - Covers (default): each body's sphere cover (computed when the robot was loaded) against a distance grid
+//   of the world (made here, once), and against the other bodies' covers. A pair whose covers keep apart is
+//   free; a pair where an inner ball reaches deep into the other body is in contact; FCL's narrow phase
+//   decides only the pairs in between. The verdict is FCL's verdict on the same geometry.
+// - Fcl: FCL's broadphase and narrow phase for everything (the reference).
 //
 // Threads: isValid, clearance and explainInvalid are const and may be called from any number of threads at
 // once (several planners, or OMPL's parallel tools). Each call borrows a scratch set (full position vector,
-// link poses, the robot's FCL objects) from a small pool guarded by a mutex and returns it at the end, so a
-// check allocates nothing once the pool holds one scratch set per concurrent thread. Robot geometry and the
-// world are shared read-only. Counters are atomics.
+// link poses, the robot's FCL objects, the cover checker's working memory, counters) from a small pool
+// guarded by a mutex and returns it at the end, so a check allocates nothing once the pool holds one scratch
+// set per concurrent thread. Robot geometry and the world are shared read-only.
 //
 // Padding (MoveIt's link padding): with padding p > 0 the links the group moves are checked against the world
-// with grown copies of their shapes (box sides + p, sphere and capsule radius + p, cylinder radius + p and
-// length + 2p), so a state is valid only when every moving link keeps about p from every obstacle. That
-// covers the space a motion sweeps between two checked states. Links the group does not move (a base
-// standing on its table) and self-collision keep the real shapes. p is fixed at construction.
+// as grown shapes: primitives grow exactly (box sides + 2p, sphere and capsule radius + p, cylinder radius +
+// p and length + 2p), meshes are checked as their cover's fine spheres grown by p (the spheres hold every
+// triangle, so the grown spheres hold every point within p of the mesh). Links the group does not move (a
+// base standing on its table) and self-collision keep the real shapes. p is fixed at construction.
 
 #include <ompl/base/StateValidityChecker.h>
 #include <ompl_mgs/robot/GroupStateSpace.h>
 #include <ompl_mgs/robot/RobotModel.h>
+#include <ompl_mgs/scene/CheckerCounters.h>
 #include <ompl_mgs/scene/CollisionWorld.h>
+#include <ompl_mgs/scene/ValidityOptions.h>
 
-#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <mutex>
@@ -30,22 +38,24 @@
 
 namespace ompl_mgs
 {
+    class CoverChecker;
+
     class RobotValidityChecker : public ompl::base::StateValidityChecker
     {
       public:
         /// si's state space must be makeGroupStateSpace(*model, group). fixedPositions: full robot positions
         /// (model->variableCount() values) giving the joints outside the group. padding: metres the moving
-        /// links grow by against the world (0 = the real shapes).
-        /// @throws InputError("padding", ...) when padding is negative or not finite, or when it is positive
-        /// and a link the group moves has mesh collision geometry (only primitives can be grown exactly)
+        /// links grow by against the world (0 = the real shapes). check: how states are decided.
+        /// @throws InputError("padding", ...) when padding is negative or not finite
         RobotValidityChecker(const ompl::base::SpaceInformationPtr& si,
                              std::shared_ptr<const RobotModel> model, const PlanningGroup& group,
                              std::shared_ptr<const CollisionWorld> world, std::vector<double> fixedPositions,
-                             double padding = 0.0);
+                             double padding = 0.0, StateCheck check = StateCheck::Covers);
         /// Same with a raw SpaceInformation (OMPL's own constructor style; si must outlive the checker).
         RobotValidityChecker(ompl::base::SpaceInformation* si, std::shared_ptr<const RobotModel> model,
                              const PlanningGroup& group, std::shared_ptr<const CollisionWorld> world,
-                             std::vector<double> fixedPositions, double padding = 0.0);
+                             std::vector<double> fixedPositions, double padding = 0.0,
+                             StateCheck check = StateCheck::Covers);
         ~RobotValidityChecker() override;
 
         /// Joint limits, self-collision (real shapes), static links against the world (real shapes), moving
@@ -59,9 +69,9 @@ namespace ompl_mgs
 
         /// Why a state is invalid: "joint panda_joint4 out of limits", "panda_link5 <-> shelf_top" (robot
         /// link and world object; with padding also when the link only comes closer than the padding) or
-        /// "panda_link3 <-> panda_link7" (self); nullopt when valid.
-        /// Limits are reported first, then collisions of links the group cannot move (decided once, at
-        /// construction), then self-collision, then the world, each in a fixed order.
+        /// "panda_link3 <-> panda_link7" (self); nullopt when valid. Always found by FCL (so the text is the
+        /// same in both modes). Limits are reported first, then collisions of links the group cannot move
+        /// (decided once, at construction), then self-collision, then the world, each in a fixed order.
         std::optional<std::string> explainInvalid(const ompl::base::State* state) const;
 
         /// The same three checks on full robot positions (model->variableCount() values).
@@ -69,9 +79,13 @@ namespace ompl_mgs
         std::optional<std::string> explainInvalidFull(const double* positions) const;
         double clearanceFull(const double* positions) const;
 
-        /// Number of isValid calls (all threads) and how many of them were invalid.
-        std::uint64_t checkCount() const { return checks_.load(std::memory_order_relaxed); }
-        std::uint64_t invalidCount() const { return invalid_.load(std::memory_order_relaxed); }
+        /// Number of state checks (isValid, isValidFull, all threads) and how many of them were invalid.
+        std::uint64_t checkCount() const { return counters().states; }
+        std::uint64_t invalidCount() const { return counters().invalidStates; }
+        /// Every counter: how many checks each level decided, and the motion validator's counts. Exact
+        /// when no check runs at the same time.
+        CheckerCounters counters() const;
+        /// Zeroes every counter (call it while no check runs).
         void resetCounters();
 
         const GroupStateMapping& mapping() const { return mapping_; }
@@ -80,8 +94,10 @@ namespace ompl_mgs
         const PlanningGroup& group() const { return group_; }
         /// Metres the moving links grow by against the world.
         double padding() const { return padding_; }
+        StateCheck stateCheck() const { return check_; }
 
       private:
+        friend class RobotMotionValidator;
         struct Scratch;
         /// What made a state invalid: the kind and the bodies or joint involved.
         struct Finding
@@ -102,14 +118,28 @@ namespace ompl_mgs
             int link;
             int geometry;
         };
+        /// What a robot body is checked as against the world: its own shape, or (with padding) a grown
+        /// primitive or one of the spheres of a padded mesh, at offset in the link's frame.
+        struct WorldPart
+        {
+            std::shared_ptr<fcl::CollisionGeometryd> geometry;  ///< null: the body's own shape
+            Eigen::Isometry3d offset{Eigen::Isometry3d::Identity()};
+        };
 
         void initialise(std::vector<double> fixedPositions);
-        /// Grown copies of the moving links' shapes (paddedGeometry_), when padding_ > 0.
-        void makePaddedGeometry();
+        /// The world parts of every body (worldParts_, partBegin_).
+        void makeWorldParts();
         std::unique_ptr<Scratch> acquire() const;
         void release(std::unique_ptr<Scratch> scratch) const;
-        /// Runs the checks on scratch.positions and stops at the first finding.
+        /// Runs the checks on scratch.positions and stops at the first finding: the cover checker and FCL
+        /// for what it leaves open (Covers), or FCL alone.
         Finding evaluate(Scratch& scratch) const;
+        Finding evaluateFcl(Scratch& scratch) const;
+        Finding evaluateCovers(Scratch& scratch) const;
+        /// Joint limits of the group's bounded variables.
+        Finding checkLimits(const double* positions) const;
+        /// FCL on the pairs the cover checker left open (scratch's work lists).
+        Finding undecidedPairs(Scratch& scratch) const;
         /// The first colliding pair among pairs, else the first of worldBodies touching the world
         /// (robot placed already).
         Finding findCollision(Scratch& scratch, const std::vector<std::pair<int, int>>& pairs,
@@ -118,29 +148,38 @@ namespace ompl_mgs
         bool linkMovesWithGroup(int link) const;
         /// Places the robot's FCL objects at the link poses of scratch.positions.
         void placeRobot(Scratch& scratch) const;
+        /// Places one body's FCL objects (its own and its world parts) at scratch.linkPoses, once per check.
+        void placeBody(Scratch& scratch, int body) const;
         /// Smallest robot-world distance at scratch.positions.
         double worldDistance(Scratch& scratch) const;
         std::string describe(const Finding& finding) const;
+        /// The cover checker (made on first use when the state check is Fcl).
+        const CoverChecker& covers() const;
+        /// Counts a finished state check.
+        void count(Scratch& scratch, const Finding& finding) const;
 
         std::shared_ptr<const RobotModel> model_;
         PlanningGroup group_;
         std::shared_ptr<const CollisionWorld> world_;
         GroupStateMapping mapping_;
+        StateCheck check_{StateCheck::Covers};
 
         std::vector<int> boundedGroupVariables_;      ///< group variables with limits
         std::vector<RobotBody> robotBodies_;          ///< every shape of every link, link order
         std::vector<std::pair<int, int>> selfPairs_;  ///< pairs from model.selfCollisionPairs(), one moving
         std::vector<int> movingBodies_;               ///< bodies a group variable moves
         std::vector<int> staticBodies_;               ///< bodies that keep their pose (joints held fixed)
+        std::vector<char> bodyMoves_;                 ///< per body
         double padding_{0.0};
-        /// Per robot body: the grown shape used against the world, null = the real shape (static bodies, or
-        /// no padding).
-        std::vector<std::shared_ptr<fcl::CollisionGeometryd>> paddedGeometry_;
-        Finding staticFinding_;  ///< collision among static bodies, decided at construction
+        std::vector<WorldPart> worldParts_;
+        std::vector<int> partBegin_;  ///< body i's parts: worldParts_[partBegin_[i] .. partBegin_[i + 1])
+        Finding staticFinding_;       ///< collision among static bodies, decided at construction
+
+        mutable std::once_flag coversOnce_;
+        mutable std::unique_ptr<const CoverChecker> covers_;
 
         mutable std::mutex poolMutex_;
         mutable std::vector<std::unique_ptr<Scratch>> pool_;
-        mutable std::atomic<std::uint64_t> checks_{0};
-        mutable std::atomic<std::uint64_t> invalid_{0};
+        mutable std::vector<Scratch*> allScratch_;  ///< every scratch set ever made (for the counters)
     };
 }  // namespace ompl_mgs

@@ -1,0 +1,73 @@
+#pragma once
+// Internal to the scene module: the per-thread working memory of RobotValidityChecker (and of the motion
+// validator, which borrows it). Sized when made, reused by every check.
+
+#include <fcl/narrowphase/collision_object.h>
+#include <fcl/narrowphase/collision_request.h>
+#include <fcl/narrowphase/collision_result.h>
+#include <fcl/narrowphase/distance_request.h>
+#include <fcl/narrowphase/distance_result.h>
+#include <ompl/base/StateSpace.h>
+#include <ompl_mgs/scene/RobotValidityChecker.h>
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "CounterSet.h"
+#include "CoverChecker.h"
+
+namespace ompl_mgs
+{
+    /// Buffers of one motion check (RobotMotionValidator).
+    struct MotionWork
+    {
+        /// A segment [t0, t1] of the motion between evaluated states (records r0, r1); sample indices i0,
+        /// i1 of the motion resolution's states, or -1 below the resolution.
+        struct Interval
+        {
+            double t0, t1;
+            int r0, r1;
+            int i0, i1;
+        };
+
+        explicit MotionWork(ompl::base::StateSpacePtr stateSpace)
+            : space(std::move(stateSpace)), state(space->allocState())
+        {
+        }
+        ~MotionWork() { space->freeState(state); }
+        MotionWork(const MotionWork&) = delete;
+        MotionWork& operator=(const MotionWork&) = delete;
+
+        ompl::base::StateSpacePtr space;
+        ompl::base::State* state;                     ///< the interpolated state being checked
+        std::vector<double> from, to;                 ///< full positions of the motion's ends
+        std::vector<double> worldMotion, selfMotion;  ///< per entry: most it moves over the whole motion
+        std::vector<std::uint8_t> worldActive, selfActive;
+        std::vector<std::uint8_t> allActive;  ///< all ones (full checks of the ends)
+        std::vector<double> worldTarget, selfTarget;
+        std::vector<double> records;  ///< per evaluated state: world, then self clearances
+        std::vector<Interval> queue;
+        std::size_t head{0};
+    };
+
+    struct RobotValidityChecker::Scratch
+    {
+        std::vector<double> positions;
+        std::vector<Eigen::Isometry3d> linkPoses;
+        std::vector<std::unique_ptr<fcl::CollisionObjectd>> bodies;  ///< one per RobotBody
+        std::vector<std::unique_ptr<fcl::CollisionObjectd>> grown;   ///< per world part with its own shape
+        /// Per world part: the object checked against the world (its own, else the body's).
+        std::vector<fcl::CollisionObjectd*> parts;
+        std::vector<std::uint64_t> placed;  ///< per body: placeStamp when placed in this check
+        std::uint64_t placeStamp{0};
+        fcl::CollisionRequestd collisionRequest;
+        fcl::CollisionResultd collisionResult;
+        fcl::DistanceRequestd distanceRequest;
+        fcl::DistanceResultd distanceResult;
+        CoverChecker::Work work;
+        bool workReady{false};
+        std::unique_ptr<MotionWork> motion;  ///< made by the first motion check on this scratch set
+        CounterSet counters;
+    };
+}  // namespace ompl_mgs

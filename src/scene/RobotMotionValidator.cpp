@@ -1,0 +1,310 @@
+#include <ompl/base/SpaceInformation.h>
+#include <ompl_mgs/scene/RobotMotionValidator.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "CheckerScratch.h"
+
+namespace ompl_mgs
+{
+    namespace
+    {
+        constexpr double kInfinity = std::numeric_limits<double>::infinity();
+    }  // namespace
+
+    /// One motion check: the borrowed scratch set, the motion's bounds and the evaluated states' records.
+    struct RobotMotionValidator::Run
+    {
+        const RobotValidityChecker& checker;
+        RobotValidityChecker::Scratch& scratch;
+        MotionWork& work;
+        const CoverChecker& covers;
+        const ompl::base::StateSpace& space;
+        const ompl::base::State* s1;
+        const ompl::base::State* s2;
+        std::size_t worldCount{covers.worldEntries()};
+        std::size_t selfCount{covers.selfPairCount()};
+        std::size_t stride{worldCount + selfCount};
+        int records{0};
+
+        double* record(int r) { return &work.records[static_cast<std::size_t>(r) * stride]; }
+
+        int newRecord()
+        {
+            const std::size_t need = static_cast<std::size_t>(records + 1) * stride;
+            if (work.records.size() < need)
+                work.records.resize(std::max(need, 2 * work.records.size()));  // grows to the longest motion
+            std::fill(record(records), record(records) + stride, kInfinity);
+            return records++;
+        }
+
+        /// The motion's bounds: per body and pair, the most it moves from s1 to s2; which of them move.
+        void prepare()
+        {
+            const std::size_t n = checker.model_->variableCount();
+            work.from.resize(n);
+            work.to.resize(n);
+            checker.mapping_.toFull(space, s1, work.from.data());
+            checker.mapping_.toFull(space, s2, work.to.data());
+            const std::vector<int>& variables = checker.group_.variables;
+            const auto motion = [&](const double* coefficients)
+            {
+                double m = 0.0;
+                for (std::size_t k = 0; k < variables.size(); ++k)
+                {
+                    const auto v = static_cast<std::size_t>(variables[k]);
+                    double step = work.to[v] - work.from[v];
+                    // SO2 components interpolate the short way round.
+                    if (checker.model_->variableIsAngle(v))
+                        step = std::remainder(step, 2.0 * M_PI);
+                    if (step != 0.0)
+                        m += std::abs(step) * coefficients[k];
+                }
+                return m;
+            };
+            work.worldMotion.resize(worldCount);
+            work.worldActive.resize(worldCount);
+            work.worldTarget.resize(worldCount);
+            for (std::size_t e = 0; e < worldCount; ++e)
+            {
+                work.worldMotion[e] = motion(covers.worldMotion(e));
+                work.worldActive[e] = work.worldMotion[e] > 0.0 ? 1 : 0;
+            }
+            work.selfMotion.resize(selfCount);
+            work.selfActive.resize(selfCount);
+            work.selfTarget.resize(selfCount);
+            for (std::size_t p = 0; p < selfCount; ++p)
+            {
+                work.selfMotion[p] = motion(covers.selfMotion(p));
+                work.selfActive[p] = work.selfMotion[p] > 0.0 ? 1 : 0;
+            }
+            work.allActive.assign(std::max(worldCount, selfCount), 1);
+            work.queue.clear();
+            work.head = 0;
+        }
+
+        void place(double t)
+        {
+            if (t <= 0.0)
+                checker.mapping_.toFull(space, s1, scratch.positions.data());
+            else if (t >= 1.0)
+                checker.mapping_.toFull(space, s2, scratch.positions.data());
+            else
+            {
+                space.interpolate(s1, s2, t, work.state);
+                checker.mapping_.toFull(space, work.state, scratch.positions.data());
+            }
+        }
+
+        /// Checks the state at fraction t into record r: its validity (fcl: FCL decides what the covers
+        /// leave open; else only proven contacts make it invalid) and the clearances, refined for a segment
+        /// of the given length (a fraction of the motion) on either side. all: every body and pair, else
+        /// only those the motion moves.
+        bool evaluate(double t, int r, double span, bool all, bool fcl)
+        {
+            place(t);
+            scratch.counters.add(Counter::MotionStates);
+            if (checker.checkLimits(scratch.positions.data()).kind !=
+                    RobotValidityChecker::Finding::Kind::None ||
+                checker.staticFinding_.kind != RobotValidityChecker::Finding::Kind::None)
+                return false;
+            checker.model_->forwardKinematics(scratch.positions.data(), scratch.linkPoses.data());
+            for (std::size_t e = 0; e < worldCount; ++e)
+                work.worldTarget[e] = 0.5 * span * work.worldMotion[e] + CoverChecker::kMargin;
+            for (std::size_t p = 0; p < selfCount; ++p)
+                work.selfTarget[p] = 0.5 * span * work.selfMotion[p] + CoverChecker::kMargin;
+            CoverChecker::Query query;
+            query.worldTarget = work.worldTarget.data();
+            query.selfTarget = work.selfTarget.data();
+            query.worldClearance = record(r);
+            query.selfClearance = record(r) + worldCount;
+            query.worldActive = all ? work.allActive.data() : work.worldActive.data();
+            query.selfActive = all ? work.allActive.data() : work.selfActive.data();
+            const bool coversValid = covers.decide(scratch.work, scratch.linkPoses.data(), query);
+            if (checker.check_ == StateCheck::Fcl && fcl)
+            {
+                // FCL decides the state; the covers only give the clearances (none after a contact).
+                if (!coversValid)
+                    std::fill(record(r), record(r) + stride, -kInfinity);
+                return checker.evaluateFcl(scratch).kind == RobotValidityChecker::Finding::Kind::None;
+            }
+            if (!coversValid)
+                return false;
+            if (!fcl || (scratch.work.worldUndecided.empty() && scratch.work.selfUndecided.empty()))
+                return true;
+            return checker.undecidedPairs(scratch).kind == RobotValidityChecker::Finding::Kind::None;
+        }
+
+        /// Whether every moving body and pair keeps clear over the segment of length span between records.
+        bool certified(int r0, int r1, double span)
+        {
+            const double* a = record(r0);
+            const double* b = record(r1);
+            for (std::size_t e = 0; e < worldCount; ++e)
+                if (work.worldActive[e] &&
+                    !(a[e] + b[e] > span * work.worldMotion[e] + CoverChecker::kMargin))
+                    return false;
+            for (std::size_t p = 0; p < selfCount; ++p)
+                if (work.selfActive[p] && !(a[worldCount + p] + b[worldCount + p] >
+                                            span * work.selfMotion[p] + CoverChecker::kMargin))
+                    return false;
+            return true;
+        }
+
+        void push(const MotionWork::Interval& interval)
+        {
+            if (work.head == work.queue.size())
+            {
+                work.queue.clear();
+                work.head = 0;
+            }
+            work.queue.push_back(interval);
+        }
+
+        /// Coarse to fine over the intervals queued (breadth first, so collisions anywhere show up early).
+        /// Sampled: only the resolution's states are looked at; certified: intervals are split further
+        /// until certified, within budget evaluations.
+        bool run(MotionCheck mode, int segments, int budget)
+        {
+            int evaluations = records;
+            while (work.head < work.queue.size())
+            {
+                const MotionWork::Interval interval = work.queue[work.head++];
+                const double span = interval.t1 - interval.t0;
+                if (certified(interval.r0, interval.r1, span))
+                {
+                    scratch.counters.add(Counter::CertifiedSegments);
+                    continue;
+                }
+                double t = 0.0;
+                int middle = -1;
+                if (interval.i0 >= 0 && interval.i1 - interval.i0 >= 2)
+                {
+                    middle = (interval.i0 + interval.i1) / 2;
+                    t = static_cast<double>(middle) / segments;
+                }
+                else if (mode == MotionCheck::Sampled)
+                    continue;  // no state of the resolution inside
+                else if (span * segments < kFinestStep || evaluations >= budget)
+                {
+                    scratch.counters.add(Counter::Uncertifiable);
+                    return false;
+                }
+                else
+                {
+                    t = 0.5 * (interval.t0 + interval.t1);
+                    scratch.counters.add(Counter::FinerStates);
+                }
+                const int r = newRecord();
+                ++evaluations;
+                if (!evaluate(t, r, 0.5 * span, false, true))
+                    return false;
+                push({interval.t0, t, interval.r0, r, middle >= 0 ? interval.i0 : -1, middle});
+                push({t, interval.t1, r, interval.r1, middle, middle >= 0 ? interval.i1 : -1});
+            }
+            return true;
+        }
+    };
+
+    RobotMotionValidator::RobotMotionValidator(ompl::base::SpaceInformation* si,
+                                               std::shared_ptr<const RobotValidityChecker> checker,
+                                               MotionCheck mode)
+        : ompl::base::MotionValidator(si), checker_(std::move(checker)), mode_(mode)
+    {
+        if (!checker_)
+            throw std::invalid_argument("RobotMotionValidator: a checker is required");
+    }
+
+    bool RobotMotionValidator::checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const
+    {
+        std::unique_ptr<RobotValidityChecker::Scratch> scratch = checker_->acquire();
+        const CoverChecker& covers = checker_->covers();
+        if (!scratch->workReady)
+        {
+            covers.prepare(scratch->work);
+            scratch->workReady = true;
+        }
+        if (!scratch->motion)
+            scratch->motion = std::make_unique<MotionWork>(si_->getStateSpace());
+        const ompl::base::StateSpace& space = *si_->getStateSpace();
+        Run run{*checker_, *scratch, *scratch->motion, covers, space, s1, s2};
+        run.prepare();
+        scratch->counters.add(Counter::Motions);
+
+        const int segments = std::max(1u, space.validSegmentCount(s1, s2));
+        // Both ends are checked in full (every body, every pair): what the motion does not move is decided
+        // there for the whole motion. Sampled mode takes s1 as valid (OMPL's contract) and only wants its
+        // clearances.
+        const int first = run.newRecord();
+        const bool firstValid = run.evaluate(0.0, first, 1.0, true, mode_ == MotionCheck::Certified);
+        bool valid = firstValid || mode_ == MotionCheck::Sampled;
+        if (!firstValid)
+            std::fill(run.record(first), run.record(first) + run.stride, -kInfinity);
+        int last = -1;
+        if (valid)
+        {
+            last = run.newRecord();
+            valid = run.evaluate(1.0, last, 1.0, true, true);
+        }
+        if (valid)
+        {
+            run.push({0.0, 1.0, first, last, 0, segments});
+            valid = run.run(mode_, segments, 4 * segments + 64);
+        }
+        if (!valid)
+            scratch->counters.add(Counter::InvalidMotions);
+        checker_->release(std::move(scratch));
+        return valid;
+    }
+
+    bool RobotMotionValidator::checkMotion(const ompl::base::State* s1, const ompl::base::State* s2,
+                                           std::pair<ompl::base::State*, double>& lastValid) const
+    {
+        std::unique_ptr<RobotValidityChecker::Scratch> scratch = checker_->acquire();
+        const CoverChecker& covers = checker_->covers();
+        if (!scratch->workReady)
+        {
+            covers.prepare(scratch->work);
+            scratch->workReady = true;
+        }
+        if (!scratch->motion)
+            scratch->motion = std::make_unique<MotionWork>(si_->getStateSpace());
+        const ompl::base::StateSpace& space = *si_->getStateSpace();
+        Run run{*checker_, *scratch, *scratch->motion, covers, space, s1, s2};
+        run.prepare();
+        scratch->counters.add(Counter::Motions);
+
+        // In order: each state of the resolution, and (certified) each segment between two of them.
+        const int segments = std::max(1u, space.validSegmentCount(s1, s2));
+        int previous = run.newRecord();
+        bool valid = run.evaluate(0.0, previous, 1.0 / segments, true, mode_ == MotionCheck::Certified) ||
+                     mode_ == MotionCheck::Sampled;
+        int lastGood = 0;
+        for (int i = 1; valid && i <= segments; ++i)
+        {
+            const int r = run.newRecord();
+            valid = run.evaluate(static_cast<double>(i) / segments, r, 1.0 / segments, true, true);
+            if (valid && mode_ == MotionCheck::Certified)
+            {
+                run.push({static_cast<double>(i - 1) / segments, static_cast<double>(i) / segments, previous,
+                          r, -1, -1});
+                valid = run.run(mode_, segments, run.records + 4 * segments + 64);
+            }
+            if (valid)
+                lastGood = i;
+            previous = r;
+        }
+        if (!valid)
+        {
+            scratch->counters.add(Counter::InvalidMotions);
+            const double t = static_cast<double>(lastGood) / segments;
+            if (lastValid.first != nullptr)
+                space.interpolate(s1, s2, t, lastValid.first);
+            lastValid.second = t;
+        }
+        checker_->release(std::move(scratch));
+        return valid;
+    }
+}  // namespace ompl_mgs
