@@ -8,6 +8,7 @@
 #include <ompl_mgs/robot/SphereCover.h>
 #include <ompl_mgs/robot/TriangleBvh.h>
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -481,6 +482,8 @@ namespace ompl_mgs
             cover.bound = {Eigen::Vector3d::Zero(), safeRadius(0.5 * length + r), 0.0};
             cover.volume = M_PI * r * r * length + 4.0 / 3.0 * M_PI * r * r * r;
             cover.method = "capsule chain";
+            cover.hasBox = true;
+            cover.boxHalf = Eigen::Vector3d(r, r, 0.5 * length + r);
             // The fewest spheres for a 6% (coarse) or 1% (fine) radius excess, within the settings.
             const auto count = [r](double span, double excess, int most)
             {
@@ -522,6 +525,8 @@ namespace ompl_mgs
             cover.bound = {Eigen::Vector3d::Zero(), safeRadius(half.norm()), 0.0};
             cover.volume = side.prod();
             cover.method = "box cells";
+            cover.hasBox = true;
+            cover.boxHalf = half;
             // Cells of about equal sides; a cell's eight corners hold it.
             const double cell = std::cbrt(std::max(cover.volume, 1e-30) / settings.pieces);
             int n[3];
@@ -581,6 +586,8 @@ namespace ompl_mgs
             cover.bound = {Eigen::Vector3d::Zero(), safeRadius(std::sqrt(r * r + 0.25 * h * h)), 0.0};
             cover.volume = M_PI * r * r * h;
             cover.method = "cylinder cells";
+            cover.hasBox = true;
+            cover.boxHalf = Eigen::Vector3d(r, r, 0.5 * h);
             const int sectors = 32, rings = 3;
             const int slabs =
                 std::clamp(static_cast<int>(std::lround(settings.pieces / double(sectors * rings))), 1,
@@ -604,6 +611,8 @@ namespace ompl_mgs
             cover.bound = {Eigen::Vector3d::Zero(), safeRadius(std::sqrt(r * r + 0.25 * h * h)), 0.0};
             cover.volume = M_PI * r * r * h / 3.0;
             cover.method = "cone (bounding cylinder cells)";
+            cover.hasBox = true;
+            cover.boxHalf = Eigen::Vector3d(r, r, 0.5 * h);
             // Depth from the cone's (radius, height) cross-section, a triangle.
             const auto depth = [r, h](const Eigen::Vector3d& p)
             {
@@ -711,6 +720,37 @@ namespace ompl_mgs
                 candidates.depth.push_back(0.0);
             }
             coverPieces(pieces, candidates, depth, spacing, settings, bvh.closed(), cover);
+
+            // The box: the mesh's own axes or its principal axes, whichever holds it in less volume.
+            Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+            for (const Eigen::Vector3d& v : vertices)
+                mean += v / static_cast<double>(vertices.size());
+            Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+            for (const Eigen::Vector3d& v : vertices)
+                covariance += (v - mean) * (v - mean).transpose();
+            const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> principal(covariance);
+            Eigen::Matrix3d axes = principal.eigenvectors();
+            if (axes.determinant() < 0.0)
+                axes.col(0) = -axes.col(0);
+            for (const Eigen::Matrix3d& rotation : {Eigen::Matrix3d(Eigen::Matrix3d::Identity()), axes})
+            {
+                Eigen::Vector3d lo = Eigen::Vector3d::Constant(kHuge), hi = -lo;
+                for (const Eigen::Vector3d& v : vertices)
+                {
+                    const Eigen::Vector3d local = rotation.transpose() * v;
+                    lo = lo.cwiseMin(local);
+                    hi = hi.cwiseMax(local);
+                }
+                const Eigen::Vector3d half =
+                    0.5 * (hi - lo) * (1.0 + 1e-12) + Eigen::Vector3d::Constant(1e-12);
+                if (!cover.hasBox || half.prod() < cover.boxHalf.prod())
+                {
+                    cover.hasBox = true;
+                    cover.boxRotation = rotation;
+                    cover.boxCenter = rotation * (0.5 * (lo + hi));
+                    cover.boxHalf = half;
+                }
+            }
 
             // Surface points spread over the mesh: farthest-point order from the vertex nearest the centre.
             cover.connectedSurface = bvh.connected();
@@ -824,37 +864,114 @@ namespace ompl_mgs
         }
     }  // namespace
 
+    namespace
+    {
+        BodyCover computeCover(const fcl::CollisionGeometryd& geometry, const CoverSettings& settings);
+
+        /// Points on a primitive's surface, spread over it (contact proofs test them against the other body).
+        std::vector<Eigen::Vector3d> primitiveSurface(const fcl::CollisionGeometryd& geometry)
+        {
+            std::vector<Eigen::Vector3d> points;
+            const auto ring = [&](double r, double z)
+            {
+                for (int k = 0; k < 8; ++k)
+                    points.emplace_back(r * std::cos(k * M_PI / 4.0), r * std::sin(k * M_PI / 4.0), z);
+            };
+            switch (geometry.getNodeType())
+            {
+                case fcl::GEOM_BOX:
+                {
+                    const Eigen::Vector3d half = 0.5 * static_cast<const fcl::Boxd&>(geometry).side;
+                    for (int i = -1; i <= 1; ++i)
+                        for (int j = -1; j <= 1; ++j)
+                            for (int k = -1; k <= 1; ++k)
+                                if (i != 0 || j != 0 || k != 0)
+                                    points.push_back(half.cwiseProduct(Eigen::Vector3d(i, j, k)));
+                    break;
+                }
+                case fcl::GEOM_SPHERE:
+                {
+                    const double r = static_cast<const fcl::Sphered&>(geometry).radius;
+                    ring(r, 0.0);
+                    for (const double z : {-r, r})
+                        points.emplace_back(0.0, 0.0, z);
+                    break;
+                }
+                case fcl::GEOM_CYLINDER:
+                case fcl::GEOM_CAPSULE:
+                {
+                    const bool capsule = geometry.getNodeType() == fcl::GEOM_CAPSULE;
+                    const double r = capsule ? static_cast<const fcl::Capsuled&>(geometry).radius
+                                             : static_cast<const fcl::Cylinderd&>(geometry).radius;
+                    const double h = capsule ? static_cast<const fcl::Capsuled&>(geometry).lz
+                                             : static_cast<const fcl::Cylinderd&>(geometry).lz;
+                    for (const double z : {-0.5 * h, 0.0, 0.5 * h})
+                        ring(r, z);
+                    for (const double z : {-0.5 * h, 0.5 * h})
+                        points.emplace_back(0.0, 0.0, capsule ? z + std::copysign(r, z) : z);
+                    break;
+                }
+                case fcl::GEOM_CONE:
+                {
+                    const auto& cone = static_cast<const fcl::Coned&>(geometry);
+                    ring(cone.radius, -0.5 * cone.lz);
+                    points.emplace_back(0.0, 0.0, 0.5 * cone.lz);
+                    points.emplace_back(0.0, 0.0, -0.5 * cone.lz);
+                    break;
+                }
+                default:
+                    break;
+            }
+            return points;
+        }
+    }  // namespace
+
     BodyCover computeBodyCover(const fcl::CollisionGeometryd& geometry, const CoverSettings& settings)
     {
-        switch (geometry.getNodeType())
+        BodyCover cover = computeCover(geometry, settings);
+        if (cover.interior == BodyCover::Interior::Solid)
         {
-            case fcl::GEOM_BOX:
-                return boxCover(static_cast<const fcl::Boxd&>(geometry).side, settings);
-            case fcl::GEOM_SPHERE:
-                return sphereCover(static_cast<const fcl::Sphered&>(geometry).radius);
-            case fcl::GEOM_CAPSULE:
-            {
-                const auto& capsule = static_cast<const fcl::Capsuled&>(geometry);
-                return capsuleCover(capsule.radius, capsule.lz, settings);
-            }
-            case fcl::GEOM_CYLINDER:
-            {
-                const auto& cylinder = static_cast<const fcl::Cylinderd&>(geometry);
-                return cylinderCover(cylinder.radius, cylinder.lz, settings);
-            }
-            case fcl::GEOM_CONE:
-            {
-                const auto& cone = static_cast<const fcl::Coned&>(geometry);
-                return coneCover(cone.radius, cone.lz, settings);
-            }
-            default:
-                break;
+            cover.surfacePoints = primitiveSurface(geometry);
+            cover.connectedSurface = true;  // a convex solid's boundary is one piece
         }
-        if (const auto* model = dynamic_cast<const fcl::BVHModel<fcl::OBBRSSd>*>(&geometry))
-            if (model->num_tris > 0)
-                return meshCover(*model, settings);
-        return boundOnlyCover(geometry);
+        return cover;
     }
+
+    namespace
+    {
+        BodyCover computeCover(const fcl::CollisionGeometryd& geometry, const CoverSettings& settings)
+        {
+            switch (geometry.getNodeType())
+            {
+                case fcl::GEOM_BOX:
+                    return boxCover(static_cast<const fcl::Boxd&>(geometry).side, settings);
+                case fcl::GEOM_SPHERE:
+                    return sphereCover(static_cast<const fcl::Sphered&>(geometry).radius);
+                case fcl::GEOM_CAPSULE:
+                {
+                    const auto& capsule = static_cast<const fcl::Capsuled&>(geometry);
+                    return capsuleCover(capsule.radius, capsule.lz, settings);
+                }
+                case fcl::GEOM_CYLINDER:
+                {
+                    const auto& cylinder = static_cast<const fcl::Cylinderd&>(geometry);
+                    return cylinderCover(cylinder.radius, cylinder.lz, settings);
+                }
+                case fcl::GEOM_CONE:
+                {
+                    const auto& cone = static_cast<const fcl::Coned&>(geometry);
+                    return coneCover(cone.radius, cone.lz, settings);
+                }
+                default:
+                    break;
+            }
+            if (const auto* model = dynamic_cast<const fcl::BVHModel<fcl::OBBRSSd>*>(&geometry))
+                if (model->num_tris > 0)
+                    return meshCover(*model, settings);
+            return boundOnlyCover(geometry);
+        }
+
+    }  // namespace
 
     CoverVolume measureCoverVolume(const BodyCover& cover, const fcl::CollisionGeometryd& geometry, bool fine,
                                    int samplesPerAxis)

@@ -81,7 +81,7 @@ namespace ompl_mgs
             const Tree& tb = trees_[static_cast<std::size_t>(entry.treeB)];
             const bool closedA = ta.interior == BodyCover::Interior::ClosedSurface;
             const bool closedB = tb.interior == BodyCover::Interior::ClosedSurface;
-            entry.provable = (ta.convex && tb.convex) || (closedA && tb.convex) || (ta.convex && closedB) ||
+            entry.provable = ta.convex || tb.convex ||
                              (closedA && closedB && (ta.connectedSurface || tb.connectedSurface));
             self_.push_back(entry);
         }
@@ -136,6 +136,12 @@ namespace ompl_mgs
                                         t.bound.center.norm() + t.bound.radius);
         const Eigen::Vector3d extent = Eigen::Vector3d::Constant(std::isfinite(reach) ? reach + 0.01 : 1e9);
         grid_ = std::make_unique<const WorldDistanceGrid>(*worldBodies_, -extent, extent);
+        for (std::size_t o = 0; o < grid_->obstacleCount(); ++o)
+        {
+            OrientedBox box;
+            grid_->obstacle(o).boundingBox(box.rotation, box.centre, box.half);
+            obstacleBoxes_.push_back(box);
+        }
         computeMotionBounds(model, groupVariables);
     }
 
@@ -155,6 +161,10 @@ namespace ompl_mgs
             surfaceSlot_.push_back(slots_++);
         }
         t.surfaceEnd = static_cast<int>(surface_.size());
+        t.hasBox = cover.hasBox;
+        t.box.rotation = origin.linear() * cover.boxRotation;
+        t.box.centre = origin * cover.boxCenter;
+        t.box.half = cover.boxHalf;
         t.coarseBegin = static_cast<int>(coarse_.size());
         for (std::size_t i = 0; i < cover.coarse.size(); ++i)
         {
@@ -201,18 +211,21 @@ namespace ompl_mgs
         work.selfUndecided.reserve(self_.size());
         work.obstacleMark.assign(grid_->obstacleCount(), 0);
         work.mark = 0;
+        work.selfLinkCentres.assign(selfLinks_.size(), Eigen::Vector3d::Zero());
+        work.worldLinkCentres.assign(worldLinks_.size(), Eigen::Vector3d::Zero());
     }
 
-    const Eigen::Vector3d& CoverChecker::centre(Work& work, int slot, const Eigen::Isometry3d& pose,
-                                                const Eigen::Vector3d& local) const
+    OrientedBox CoverChecker::placed(const Tree& t, const Eigen::Isometry3d& pose)
     {
-        const auto i = static_cast<std::size_t>(slot);
-        if (work.stamps[i] != work.stamp)
-        {
-            work.centres[i] = pose * local;
-            work.stamps[i] = work.stamp;
-        }
-        return work.centres[i];
+        return {pose.linear() * t.box.rotation, pose * t.box.centre, t.box.half};
+    }
+
+    double CoverChecker::boxGap(const OrientedBox& box, int obstacle) const
+    {
+        const ObstacleShape& o = grid_->obstacle(static_cast<std::size_t>(obstacle));
+        if (o.kind() == ObstacleShape::Kind::Sphere)
+            return boxPointDistance(box, o.position()) - o.radius();
+        return boxSeparation(box, obstacleBoxes_[static_cast<std::size_t>(obstacle)]);
     }
 
     bool CoverChecker::decide(Work& work, const Eigen::Isometry3d* linkPoses, const Query& query) const
@@ -228,7 +241,51 @@ namespace ompl_mgs
         {
             return !flags || flags[i];
         };
-        // Link pairs first: far apart, every body pair of them is.
+        // Link bounds in one pass; the world's cells are fetched while the self pairs are tested.
+        for (std::size_t l = 0; l < worldLinks_.size(); ++l)
+        {
+            const LinkBound& link = worldLinks_[l];
+            const Eigen::Isometry3d& pose = linkPoses[link.link];
+            work.worldLinkCentres[l] = pose.linear() * link.bound.center + pose.translation();
+            grid_->prefetch(work.worldLinkCentres[l]);
+        }
+        for (std::size_t l = 0; l < selfLinks_.size(); ++l)
+        {
+            const LinkBound& link = selfLinks_[l];
+            const Eigen::Isometry3d& pose = linkPoses[link.link];
+            work.selfLinkCentres[l] = pose.linear() * link.bound.center + pose.translation();
+        }
+        // The world first (in cluttered scenes most contacts are there), then the link pairs: far apart,
+        // every body pair of them is.
+        for (std::size_t l = 0; l < worldLinks_.size(); ++l)
+        {
+            const LinkBound& link = worldLinks_[l];
+            double most = -kInfinity;
+            for (int e = link.first; e < link.last; ++e)
+                if (active(query.worldActive, e))
+                    most = std::max(most, target(query.worldTarget, e));
+            if (most == -kInfinity)
+                continue;
+            const double gap = grid_->lookup(work.worldLinkCentres[l]).lowerBound - link.bound.radius;
+            if (gap > most + kMargin)
+            {
+                if (query.worldClearance)
+                    for (int e = link.first; e < link.last; ++e)
+                        query.worldClearance[e] = gap;
+                continue;
+            }
+            for (int e = link.first; e < link.last; ++e)
+            {
+                if (!active(query.worldActive, e))
+                    continue;
+                const double clearance = worldClearance(work, linkPoses, static_cast<std::size_t>(e),
+                                                        target(query.worldTarget, e));
+                if (clearance == -kInfinity)
+                    return false;
+                if (query.worldClearance)
+                    query.worldClearance[e] = clearance;
+            }
+        }
         for (const LinkPair& lp : linkPairs_)
         {
             double most = -kInfinity;
@@ -239,8 +296,8 @@ namespace ompl_mgs
                 continue;
             const LinkBound& la = selfLinks_[static_cast<std::size_t>(lp.boundA)];
             const LinkBound& lb = selfLinks_[static_cast<std::size_t>(lp.boundB)];
-            const Eigen::Vector3d& ca = centre(work, la.slot, linkPoses[la.link], la.bound.center);
-            const Eigen::Vector3d& cb = centre(work, lb.slot, linkPoses[lb.link], lb.bound.center);
+            const Eigen::Vector3d& ca = work.selfLinkCentres[static_cast<std::size_t>(lp.boundA)];
+            const Eigen::Vector3d& cb = work.selfLinkCentres[static_cast<std::size_t>(lp.boundB)];
             const double reach = la.bound.radius + lb.bound.radius + most + kMargin;
             const double d2 = (ca - cb).squaredNorm();
             if (d2 > reach * reach)
@@ -264,35 +321,6 @@ namespace ompl_mgs
                     return false;
                 if (query.selfClearance)
                     query.selfClearance[p] = clearance;
-            }
-        }
-        for (const LinkBound& link : worldLinks_)
-        {
-            double most = -kInfinity;
-            for (int e = link.first; e < link.last; ++e)
-                if (active(query.worldActive, e))
-                    most = std::max(most, target(query.worldTarget, e));
-            if (most == -kInfinity)
-                continue;
-            const Eigen::Vector3d& c = centre(work, link.slot, linkPoses[link.link], link.bound.center);
-            const double gap = grid_->lookup(c).lowerBound - link.bound.radius;
-            if (gap > most + kMargin)
-            {
-                if (query.worldClearance)
-                    for (int e = link.first; e < link.last; ++e)
-                        query.worldClearance[e] = gap;
-                continue;
-            }
-            for (int e = link.first; e < link.last; ++e)
-            {
-                if (!active(query.worldActive, e))
-                    continue;
-                const double clearance = worldClearance(work, linkPoses, static_cast<std::size_t>(e),
-                                                        target(query.worldTarget, e));
-                if (clearance == -kInfinity)
-                    return false;
-                if (query.worldClearance)
-                    query.worldClearance[e] = clearance;
             }
         }
         return true;
@@ -330,12 +358,33 @@ namespace ompl_mgs
 
         ++work.mark;
         const int body = world_[entry].body;
+        bool boxPlaced = false;
+        OrientedBox box;
+        // A pair the spheres leave open: a surface point of the body deep in a solid obstacle proves the
+        // contact (true); the body's box, if it keeps clear, decides it free; else it is left to FCL.
         const auto undecided = [&](int obstacle)
         {
             if (work.obstacleMark[static_cast<std::size_t>(obstacle)] == work.mark)
-                return;
+                return false;
             work.obstacleMark[static_cast<std::size_t>(obstacle)] = work.mark;
+            const ObstacleShape& shape = grid_->obstacle(static_cast<std::size_t>(obstacle));
+            if (shape.solid())
+                for (int k = t.surfaceBegin; k < t.surfaceEnd; ++k)
+                    if (shape.distance(centre(work, surfaceSlot_[static_cast<std::size_t>(k)], pose,
+                                              surface_[static_cast<std::size_t>(k)])) < -kMargin)
+                        return true;
+            if (t.hasBox)
+            {
+                if (!boxPlaced)
+                {
+                    box = placed(t, pose);
+                    boxPlaced = true;
+                }
+                if (boxGap(box, obstacle) > kMargin)
+                    return false;
+            }
             work.worldUndecided.emplace_back(body, obstacle);
+            return false;
         };
         const double band = grid_->band();
         double clearance = kInfinity;
@@ -350,8 +399,8 @@ namespace ompl_mgs
                 const double d = grid_->obstacle(static_cast<std::size_t>(*o)).distance(c, band);
                 if (d < s.innerRadius - kMargin && worldContact(t, boundCentre, c, s.innerRadius, *o))
                     return -kInfinity;
-                if (leaf && d - s.radius <= kMargin)
-                    undecided(*o);
+                if (leaf && d - s.radius <= kMargin && undecided(*o))
+                    return -kInfinity;
                 best = std::min(best, d - s.radius);
             }
             return best;
@@ -417,34 +466,74 @@ namespace ompl_mgs
         return false;
     }
 
+    bool CoverChecker::surfaceInside(Work& work, const Eigen::Isometry3d* linkPoses, const Tree& a,
+                                     const Tree& b, bool& beyond) const
+    {
+        // Inner balls of b (coarse, and the fine ones under a coarse sphere the point is in) against a's
+        // surface points within b's bound; beyond: whether one of a's points is outside b's bound.
+        const Eigen::Isometry3d& poseA = linkPoses[a.link];
+        const Eigen::Isometry3d& poseB = linkPoses[b.link];
+        const Eigen::Vector3d& boundB = centre(work, b.boundSlot, poseB, b.bound.center);
+        const double far = b.bound.radius + kMargin;
+        bool in = false;
+        beyond = false;
+        const auto deepIn = [&](const Eigen::Vector3d& p, const CoverSphere& s, int slot)
+        {
+            const double deep = s.innerRadius - kMargin;
+            return deep > 0.0 && (p - centre(work, slot, poseB, s.center)).squaredNorm() < deep * deep;
+        };
+        for (int k = a.surfaceBegin; k < a.surfaceEnd && !(in && beyond); ++k)
+        {
+            const Eigen::Vector3d& p = centre(work, surfaceSlot_[static_cast<std::size_t>(k)], poseA,
+                                              surface_[static_cast<std::size_t>(k)]);
+            if ((p - boundB).squaredNorm() > far * far)
+            {
+                beyond = true;
+                continue;
+            }
+            for (int j = b.coarseBegin; !in && j < b.coarseEnd; ++j)
+            {
+                const CoverSphere& s = coarse_[static_cast<std::size_t>(j)];
+                const int slot = coarseSlot_[static_cast<std::size_t>(j)];
+                if (deepIn(p, s, slot))
+                {
+                    in = true;
+                    break;
+                }
+                if ((p - centre(work, slot, poseB, s.center)).squaredNorm() > s.radius * s.radius)
+                    continue;
+                for (int f = fineBegin_[static_cast<std::size_t>(j)];
+                     !in && f < fineBegin_[static_cast<std::size_t>(j) + 1]; ++f)
+                    in =
+                        deepIn(p, fine_[static_cast<std::size_t>(f)], fineSlot_[static_cast<std::size_t>(f)]);
+            }
+        }
+        return in;
+    }
+
     bool CoverChecker::meshCrossesMesh(Work& work, const Eigen::Isometry3d* linkPoses, const Tree& a,
                                        const Tree& b) const
     {
         // a's triangles are connected, one of a's surface points is deep inside b's closed volume and another
         // is outside b's bounding sphere: a path over a's triangles between them crosses b's triangles.
-        if (!a.connectedSurface || b.interior != BodyCover::Interior::ClosedSurface)
+        if (a.interior == BodyCover::Interior::Solid || !a.connectedSurface ||
+            b.interior != BodyCover::Interior::ClosedSurface)
             return false;
-        const Eigen::Isometry3d& poseA = linkPoses[a.link];
-        const Eigen::Vector3d& boundB = centre(work, b.boundSlot, linkPoses[b.link], b.bound.center);
-        bool in = false, out = false;
-        for (int k = a.surfaceBegin; k < a.surfaceEnd && !(in && out); ++k)
-        {
-            const Eigen::Vector3d& p = centre(work, surfaceSlot_[static_cast<std::size_t>(k)], poseA,
-                                              surface_[static_cast<std::size_t>(k)]);
-            const double far = b.bound.radius + kMargin;
-            if (!out && (p - boundB).squaredNorm() > far * far)
-                out = true;
-            for (int j = b.coarseBegin; !in && j < b.coarseEnd; ++j)
-            {
-                const CoverSphere& s = coarse_[static_cast<std::size_t>(j)];
-                const double deep = s.innerRadius - kMargin;
-                if (deep > 0.0 &&
-                    (p - centre(work, coarseSlot_[static_cast<std::size_t>(j)], linkPoses[b.link], s.center))
-                            .squaredNorm() < deep * deep)
-                    in = true;
-            }
-        }
-        return in && out;
+        bool beyond = false;
+        const bool in = surfaceInside(work, linkPoses, a, b, beyond);
+        return in && beyond;
+    }
+
+    bool CoverChecker::surfaceContact(Work& work, const Eigen::Isometry3d* linkPoses, const Tree& ta,
+                                      const Tree& tb) const
+    {
+        // A point FCL tests of one body (its triangles, or its solid) deep inside the other's solid.
+        bool beyond = false;
+        if (tb.convex && surfaceInside(work, linkPoses, ta, tb, beyond))
+            return true;
+        if (ta.convex && surfaceInside(work, linkPoses, tb, ta, beyond))
+            return true;
+        return meshCrossesMesh(work, linkPoses, ta, tb) || meshCrossesMesh(work, linkPoses, tb, ta);
     }
 
     bool CoverChecker::selfContact(Work& work, const Eigen::Isometry3d* linkPoses, const Tree& ta,
@@ -567,6 +656,38 @@ namespace ompl_mgs
                     }
                 }
             }
+        }
+        if (undecided && entry.provable && proof != 1 && surfaceContact(work, linkPoses, ta, tb))
+            return -kInfinity;
+        if (undecided && (ta.hasBox || tb.hasBox))
+        {
+            // Boxes, when the bodies have them, decide what their spheres could not: box against box, or a
+            // box against the other body's finest spheres.
+            // The gap between one body's box and the other's finest spheres.
+            const auto boxToLeaves = [&](const Tree& boxed, const Eigen::Isometry3d& boxPose,
+                                         const Tree& other, const Eigen::Isometry3d& otherPose)
+            {
+                const OrientedBox box = placed(boxed, boxPose);
+                double gapToBox = kInfinity;
+                for (int i = other.coarseBegin; i < other.coarseEnd && gapToBox > kMargin; ++i)
+                {
+                    const Span leaves = children(i);
+                    for (int k = 0; k < leaves.count; ++k)
+                        gapToBox =
+                            std::min(gapToBox, boxPointDistance(box, centre(work, leaves.slots[k], otherPose,
+                                                                            leaves.spheres[k].center)) -
+                                                   leaves.spheres[k].radius);
+                }
+                return gapToBox;
+            };
+            double apart = -kInfinity;
+            if (ta.hasBox && tb.hasBox)
+                apart = boxSeparation(placed(ta, poseA), placed(tb, poseB));
+            if (ta.hasBox && !(apart > kMargin))
+                apart = std::max(apart, boxToLeaves(ta, poseA, tb, poseB));
+            if (tb.hasBox && !(apart > kMargin))
+                apart = std::max(apart, boxToLeaves(tb, poseB, ta, poseA));
+            undecided = !(apart > kMargin);
         }
         if (undecided)
             work.selfUndecided.push_back(static_cast<int>(pair));

@@ -22,6 +22,8 @@
 #include <utility>
 #include <vector>
 
+#include "OrientedBox.h"
+
 namespace ompl_mgs
 {
     class CoverChecker
@@ -55,6 +57,7 @@ namespace ompl_mgs
             std::vector<int> selfUndecided;                   ///< self pair indices for FCL
             std::vector<std::uint64_t> obstacleMark;          ///< dedupes worldUndecided per body
             std::uint64_t mark{0};
+            std::vector<Eigen::Vector3d> selfLinkCentres, worldLinkCentres;  ///< per check, link bounds
         };
         void prepare(Work& work) const;
 
@@ -102,6 +105,8 @@ namespace ompl_mgs
             int boundSlot;  ///< index into Work::centres
             int coarseBegin, coarseEnd;
             int surfaceBegin, surfaceEnd;
+            bool hasBox;
+            OrientedBox box;  ///< link frame
         };
         struct WorldEntry
         {
@@ -133,8 +138,18 @@ namespace ompl_mgs
         /// A bound around the trees (of one link) and its slot.
         LinkBound linkBound(const std::vector<int>& trees);
         /// World centre of a sphere slot (cached per check).
-        const Eigen::Vector3d& centre(Work& work, int slot, const Eigen::Isometry3d& pose,
-                                      const Eigen::Vector3d& local) const;
+        __attribute__((always_inline)) const Eigen::Vector3d& centre(Work& work, int slot,
+                                                                     const Eigen::Isometry3d& pose,
+                                                                     const Eigen::Vector3d& local) const
+        {
+            const auto i = static_cast<std::size_t>(slot);
+            if (work.stamps[i] != work.stamp)
+            {
+                work.centres[i] = pose.linear() * local + pose.translation();
+                work.stamps[i] = work.stamp;
+            }
+            return work.centres[i];
+        }
         /// Clearance of a world entry, or -infinity after a proven contact.
         double worldClearance(Work& work, const Eigen::Isometry3d* linkPoses, std::size_t entry,
                               double target) const;
@@ -153,9 +168,20 @@ namespace ompl_mgs
         /// another lies beyond b's bound, and a's triangles are connected.
         bool meshCrossesMesh(Work& work, const Eigen::Isometry3d* linkPoses, const Tree& a,
                              const Tree& b) const;
+        /// Whether a surface point of a lies deep in an inner ball of b; beyond: whether one lies outside b's
+        /// bound.
+        bool surfaceInside(Work& work, const Eigen::Isometry3d* linkPoses, const Tree& a, const Tree& b,
+                           bool& beyond) const;
+        /// A contact proven by surface points (see surfaceInside, meshCrossesMesh).
+        bool surfaceContact(Work& work, const Eigen::Isometry3d* linkPoses, const Tree& ta,
+                            const Tree& tb) const;
         /// A convex solid crosses closed mesh b's triangles: one of its inner balls reaches beyond b's bound.
         bool solidLeavesMesh(Work& work, const Eigen::Isometry3d* linkPoses, const Tree& solid,
                              const Tree& mesh) const;
+        /// The tree's box placed by pose.
+        static OrientedBox placed(const Tree& t, const Eigen::Isometry3d& pose);
+        /// Lower bound on the distance from a tree's box (placed) to obstacle o.
+        double boxGap(const OrientedBox& box, int obstacle) const;
         void computeMotionBounds(const RobotModel& model, const std::vector<int>& groupVariables);
 
         std::shared_ptr<const CollisionWorld> worldBodies_;
@@ -171,6 +197,7 @@ namespace ompl_mgs
         std::vector<LinkBound> worldLinks_;  ///< moving links; their world entries are contiguous
         std::vector<LinkBound> selfLinks_;
         std::vector<LinkPair> linkPairs_;
+        std::vector<OrientedBox> obstacleBoxes_;  ///< per obstacle, its bounding box
         int slots_{0};
         std::vector<WorldEntry> world_;
         std::vector<SelfEntry> self_;

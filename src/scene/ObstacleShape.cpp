@@ -175,6 +175,31 @@ namespace ompl_mgs
         return (witness - local).norm() <= reach - margin && localDistance(witness) <= -margin;
     }
 
+    void ObstacleShape::boundingBox(Eigen::Matrix3d& rotation, Eigen::Vector3d& centre,
+                                    Eigen::Vector3d& half) const
+    {
+        switch (kind_)
+        {
+            case Kind::Box:
+            case Kind::Cylinder:
+            case Kind::Cone:
+                rotation = rotationT_.transpose();
+                centre = translation_;
+                half = half_;
+                return;
+            case Kind::Mesh:
+                rotation = rotationT_.transpose();
+                centre = translation_ + rotation * (0.5 * (mesh_->lower() + mesh_->upper()));
+                half = 0.5 * (mesh_->upper() - mesh_->lower());
+                return;
+            default:
+                rotation.setIdentity();
+                centre = 0.5 * (lower_ + upper_);
+                half = 0.5 * (upper_ - lower_);
+                return;
+        }
+    }
+
     double ObstacleShape::farthestDeepPoint(const Eigen::Vector3d& q, double margin) const
     {
         const Eigen::Vector3d local = toLocal(q);

@@ -1,4 +1,5 @@
 #include <ompl/base/SpaceInformation.h>
+#include <ompl_mgs/robot/FastKinematics.h>
 #include <ompl_mgs/scene/RobotMotionValidator.h>
 
 #include <algorithm>
@@ -110,7 +111,7 @@ namespace ompl_mgs
                     RobotValidityChecker::Finding::Kind::None ||
                 checker.staticFinding_.kind != RobotValidityChecker::Finding::Kind::None)
                 return false;
-            checker.model_->forwardKinematics(scratch.positions.data(), scratch.linkPoses.data());
+            checker.fast_->compute(scratch.positions.data(), scratch.linkPoses.data());
             for (std::size_t e = 0; e < worldCount; ++e)
                 work.worldTarget[e] = 0.5 * span * work.worldMotion[e] + CoverChecker::kMargin;
             for (std::size_t p = 0; p < selfCount; ++p)

@@ -3,6 +3,7 @@
 #include <fcl/narrowphase/distance.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl_mgs/InputError.h>
+#include <ompl_mgs/robot/FastKinematics.h>
 #include <ompl_mgs/scene/RobotValidityChecker.h>
 
 #include <algorithm>
@@ -107,7 +108,10 @@ namespace ompl_mgs
         initialise(std::move(fixedPositions));
     }
 
-    RobotValidityChecker::~RobotValidityChecker() = default;
+    RobotValidityChecker::~RobotValidityChecker()
+    {
+        delete spare_.exchange(nullptr);
+    }
 
     void RobotValidityChecker::initialise(std::vector<double> fixedPositions)
     {
@@ -159,6 +163,7 @@ namespace ompl_mgs
                     (fixed ? staticPairs : selfPairs_).emplace_back(a, b);
                 }
         makeWorldParts();
+        fast_ = std::make_unique<const FastKinematics>(*model_);
         pool_.reserve(16);
         allScratch_.reserve(16);
 
@@ -232,6 +237,8 @@ namespace ompl_mgs
 
     std::unique_ptr<RobotValidityChecker::Scratch> RobotValidityChecker::acquire() const
     {
+        if (Scratch* spare = spare_.exchange(nullptr, std::memory_order_acquire))
+            return std::unique_ptr<Scratch>(spare);
         {
             std::lock_guard<std::mutex> lock(poolMutex_);
             if (!pool_.empty())
@@ -282,6 +289,13 @@ namespace ompl_mgs
 
     void RobotValidityChecker::release(std::unique_ptr<Scratch> scratch) const
     {
+        Scratch* expected = nullptr;
+        if (spare_.compare_exchange_strong(expected, scratch.get(), std::memory_order_release,
+                                           std::memory_order_relaxed))
+        {
+            scratch.release();  // owned by spare_ now
+            return;
+        }
         std::lock_guard<std::mutex> lock(poolMutex_);
         pool_.push_back(std::move(scratch));
     }
@@ -359,7 +373,7 @@ namespace ompl_mgs
             checker.prepare(scratch.work);
             scratch.workReady = true;
         }
-        model_->forwardKinematics(scratch.positions.data(), scratch.linkPoses.data());
+        fast_->compute(scratch.positions.data(), scratch.linkPoses.data());
         if (!checker.decide(scratch.work, scratch.linkPoses.data(), CoverChecker::Query()))
         {
             scratch.counters.add(Counter::CoverContact);
@@ -377,8 +391,10 @@ namespace ompl_mgs
 
     RobotValidityChecker::Finding RobotValidityChecker::undecidedPairs(Scratch& scratch) const
     {
-        // The same tests as evaluateFcl's (bounding boxes, then the narrow phase) on the open pairs only.
+        // The same tests as evaluateFcl's (bounding boxes, then the narrow phase, on the model's own poses)
+        // on the open pairs only.
         scratch.counters.add(Counter::ByFcl);
+        model_->forwardKinematics(scratch.positions.data(), scratch.linkPoses.data());
         ++scratch.placeStamp;
         const CoverChecker& checker = covers();
         Finding finding;
@@ -414,7 +430,8 @@ namespace ompl_mgs
                 if (!boxesOverlap(part->getAABB(), worldObject.getAABB()))
                     continue;
                 scratch.collisionResult.clear();
-                fcl::collide(part, &worldObject, scratch.collisionRequest, scratch.collisionResult);
+                // The broadphase hands FCL (world object, robot object): the same order, the same answer.
+                fcl::collide(&worldObject, part, scratch.collisionRequest, scratch.collisionResult);
                 if (scratch.collisionResult.isCollision())
                 {
                     finding.kind = Finding::Kind::WorldCollision;

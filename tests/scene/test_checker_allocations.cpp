@@ -7,6 +7,7 @@
 // thread that turned counting on, so other tests are unaffected.
 
 #include <ompl_mgs/scene/ProblemContext.h>
+#include <ompl_mgs/scene/RobotMotionValidator.h>
 #include <ompl_mgs/scene/SceneYaml.h>
 
 #include <catch2/catch.hpp>
@@ -137,6 +138,29 @@ TEST_CASE("isValid allocates nothing after warm-up (boxes against spheres)", "[s
     CHECK(allocationsOfChecks(*ctx, states, valid) == 0);
     CHECK(valid > 30);  // both outcomes occur
     CHECK(valid < 270);
+
+    // Motions between them, certified (the default) and at the resolution: after one pass (the buffers
+    // grow to the longest motion), nothing more.
+    for (const MotionCheck mode : {MotionCheck::Certified, MotionCheck::Sampled})
+    {
+        const RobotMotionValidator validator(ctx->si.get(), ctx->checker, mode);
+        const auto pass = [&]()
+        {
+            long validMotions = 0;
+            for (std::size_t i = 0; i + 1 < states.size(); ++i)
+                validMotions += validator.checkMotion(states[i].get(), states[i + 1].get()) ? 1 : 0;
+            return validMotions;
+        };
+        pass();
+        countingAllocations = true;
+        allocationCount = 0;
+        const long validMotions = pass();
+        countingAllocations = false;
+        if (allocationCounting)
+            CHECK(allocationCount == 0);
+        CHECK(validMotions > 10);
+        CHECK(validMotions < 290);
+    }
 }
 
 TEST_CASE("Panda checks: FCL's narrow-phase allocations per check stay bounded",

@@ -1,11 +1,11 @@
 #pragma once
 // The OMPL state space of a planning group and the mapping between its states and full robot positions.
 
-#include <memory>
 #include <ompl/base/StateSpace.h>
-#include <vector>
-
 #include <ompl_mgs/robot/RobotModel.h>
+
+#include <memory>
+#include <vector>
 
 namespace ompl_mgs
 {
@@ -19,7 +19,7 @@ namespace ompl_mgs
     /// Copies between states of makeGroupStateSpace(model, group) and full robot position vectors.
     class GroupStateMapping
     {
-    public:
+      public:
         /// fixedPositions: full robot positions, used for the joints outside the group.
         GroupStateMapping(std::shared_ptr<const RobotModel> model, const PlanningGroup& group,
                           std::vector<double> fixedPositions);
@@ -37,7 +37,7 @@ namespace ompl_mgs
         const std::vector<double>& fixedPositions() const { return fixedPositions_; }
         void setFixedPositions(std::vector<double> fixedPositions);
 
-    private:
+      private:
         /// Where group variable i lives in a state: component (-1 for a plain RealVector space), index, SO2
         /// or not.
         struct Slot

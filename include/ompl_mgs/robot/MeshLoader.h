@@ -1,8 +1,9 @@
 #pragma once
 // Reads triangle meshes (STL, DAE, OBJ and whatever else assimp reads) into FCL collision geometry.
 
-#include <Eigen/Core>
 #include <fcl/geometry/collision_geometry.h>
+
+#include <Eigen/Core>
 #include <memory>
 #include <string>
 

@@ -11,7 +11,7 @@ namespace ompl_mgs
     /// Packages given with addPackage() are searched before ROS_PACKAGE_PATH, in the order they were added.
     class PackageResolver
     {
-    public:
+      public:
         /// Declares package NAME to live in DIR (as given on the command line with --package NAME=DIR).
         void addPackage(const std::string& name, const std::string& dir);
 
@@ -28,7 +28,7 @@ namespace ompl_mgs
         /// ROS_PACKAGE_PATH).
         std::string packageDirectory(const std::string& name) const;
 
-    private:
+      private:
         /// Every directory where package NAME would be looked for, in search order.
         std::vector<std::string> candidateDirectories(const std::string& name) const;
 

@@ -19,6 +19,7 @@
 #include <fcl/geometry/collision_geometry.h>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <string>
 #include <vector>
 
@@ -48,10 +49,16 @@ namespace ompl_mgs
         /// Upper bounds on how far a point of a coarse (fine) sphere can be from the body.
         double coarseOvershoot{0.0}, fineOvershoot{0.0};
         double volume{0.0};  ///< of a solid or of a closed mesh's volume; 0 otherwise
-        /// Meshes: up to 32 of its vertices, spread over it (farthest-point order), and whether its
-        /// triangles are one edge-connected piece. Contact proofs between two meshes use them.
+        /// Points of the body's surface (meshes: up to 32 vertices in farthest-point order; primitives:
+        /// points spread over the surface) and whether the surface is one piece (meshes: edge-connected
+        /// triangles). Contact proofs use them: a surface point deep inside another body.
         std::vector<Eigen::Vector3d> surfacePoints;
         bool connectedSurface{false};
+        /// An oriented box holding the whole body (rotation, centre, half sides), when one is worth it: the
+        /// last test before FCL (exact for boxes, tight for box-like meshes). Spheres have none.
+        bool hasBox{false};
+        Eigen::Matrix3d boxRotation{Eigen::Matrix3d::Identity()};
+        Eigen::Vector3d boxCenter{Eigen::Vector3d::Zero()}, boxHalf{Eigen::Vector3d::Zero()};
         std::string method;  ///< e.g. "capsule chain", "box cells", "mesh sub-triangles"
     };
 

@@ -43,7 +43,15 @@ namespace ompl_mgs
         /// cylinder), -infinity for the other kinds or when the solid is thinner than 2 margin.
         double farthestDeepPoint(const Eigen::Vector3d& q, double margin) const;
 
+        /// A box holding the obstacle, in the planning frame: the box itself, a cylinder's or cone's
+        /// bounding box, a mesh's box in its own frame, or (Other, spheres) the world bounding box.
+        void boundingBox(Eigen::Matrix3d& rotation, Eigen::Vector3d& centre, Eigen::Vector3d& half) const;
+
         Kind kind() const { return kind_; }
+        /// The obstacle's origin in the planning frame (a sphere's centre) and a sphere's, cylinder's or
+        /// cone's radius.
+        const Eigen::Vector3d& position() const { return translation_; }
+        double radius() const { return radius_; }
         /// Box, sphere, cylinder or cone: FCL collides the solid.
         bool solid() const { return kind_ != Kind::Mesh && kind_ != Kind::Other; }
         const Eigen::Vector3d& lower() const { return lower_; }  ///< world bounding box

@@ -29,6 +29,7 @@
 #include <ompl_mgs/scene/CollisionWorld.h>
 #include <ompl_mgs/scene/ValidityOptions.h>
 
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <mutex>
@@ -39,6 +40,7 @@
 namespace ompl_mgs
 {
     class CoverChecker;
+    class FastKinematics;
 
     class RobotValidityChecker : public ompl::base::StateValidityChecker
     {
@@ -175,9 +177,13 @@ namespace ompl_mgs
         std::vector<int> partBegin_;  ///< body i's parts: worldParts_[partBegin_[i] .. partBegin_[i + 1])
         Finding staticFinding_;       ///< collision among static bodies, decided at construction
 
+        std::unique_ptr<const FastKinematics> fast_;  ///< the cover checker's poses (FCL gets the model's)
         mutable std::once_flag coversOnce_;
         mutable std::unique_ptr<const CoverChecker> covers_;
 
+        /// One scratch set kept outside the pool: a single checking thread takes and returns it without the
+        /// mutex.
+        mutable std::atomic<Scratch*> spare_{nullptr};
         mutable std::mutex poolMutex_;
         mutable std::vector<std::unique_ptr<Scratch>> pool_;
         mutable std::vector<Scratch*> allScratch_;  ///< every scratch set ever made (for the counters)

@@ -67,6 +67,18 @@ namespace ompl_mgs
             return {0.0, everyObstacle_.data(), everyObstacle_.data() + everyObstacle_.size()};
         }
 
+        /// Asks the memory system for p's cell ahead of a lookup (a hint; nothing else happens).
+        void prefetch(const Eigen::Vector3d& p) const
+        {
+            const Eigen::Vector3d g = (p - origin_) * inverseCell_;
+            if (g.x() >= 0.0 && g.y() >= 0.0 && g.z() >= 0.0 && g.x() < size_[0] && g.y() < size_[1] &&
+                g.z() < size_[2])
+                __builtin_prefetch(
+                    &cells_[(static_cast<std::size_t>(g.z()) * size_[1] + static_cast<std::size_t>(g.y())) *
+                                size_[0] +
+                            static_cast<std::size_t>(g.x())]);
+        }
+
         std::size_t obstacleCount() const { return obstacles_.size(); }
         const ObstacleShape& obstacle(std::size_t i) const { return obstacles_[i]; }
         double band() const { return band_; }
