@@ -168,8 +168,10 @@ int main(int argc, char** argv)
                 pairs.emplace_back(from, to);
             }
             std::size_t motionMismatches = 0, validMotions = 0, certifiedValid = 0, certifiedWrong = 0;
+            double resolutionStates = 0.0;
             for (const auto& [from, to] : pairs)
             {
+                resolutionStates += fcl->space->validSegmentCount(from.get(), to.get());
                 const bool valid = fcl->si->checkMotion(from.get(), to.get());
                 const bool certified = covers->si->checkMotion(from.get(), to.get());
                 validMotions += valid ? 1 : 0;
@@ -203,6 +205,13 @@ int main(int argc, char** argv)
                 alternate({motionJob(*fcl->si->getMotionValidator()), motionJob(*covers->motionValidator),
                            motionJob(sampled)},
                           minSeconds);
+            // States looked at per motion, certified and sampled (one pass each).
+            covers->checker->resetCounters();
+            motionJob (*covers->motionValidator)();
+            const ompl_mgs::CheckerCounters certifiedCounts = covers->checker->counters();
+            covers->checker->resetCounters();
+            motionJob(sampled)();
+            const ompl_mgs::CheckerCounters sampledCounts = covers->checker->counters();
             std::printf("%-11s %-15s %12.0f %12.0f %9s %9s\n", r.name.c_str(), "fcl", stateRates[0],
                         motionRates[0], "1.00", "1.00");
             std::printf("%-11s %-15s %12.0f %12.0f %9.2f %9.2f\n", r.name.c_str(), "covers", stateRates[1],
@@ -222,6 +231,12 @@ int main(int argc, char** argv)
                 "(%.2f pair tests per state)\n",
                 r.name.c_str(), 100.0 * counted.coverFree / n, 100.0 * counted.coverContact / n,
                 100.0 * counted.byLimits / n, 100.0 * counted.byFcl / n, counted.fclPairs / n);
+            const double m = static_cast<double>(std::max<std::size_t>(pairs.size(), 1));
+            std::printf(
+                "  %s: states per motion: certified %.1f (%.1f between the resolution's), sampled %.1f, "
+                "plain FCL up to %.1f\n",
+                r.name.c_str(), certifiedCounts.motionStates / m, certifiedCounts.finerStates / m,
+                sampledCounts.motionStates / m, resolutionStates / m);
             if (mismatches + motionMismatches + certifiedWrong > 0)
             {
                 std::fprintf(stderr, "bench_validity: the checkers disagree\n");

@@ -42,11 +42,16 @@ namespace ompl_mgs
         ompl::base::StateSpacePtr space;
         ompl::base::State* state;                     ///< the interpolated state being checked
         std::vector<double> from, to;                 ///< full positions of the motion's ends
+        std::vector<double> steps;                    ///< per group variable: how far the motion moves it
         std::vector<double> worldMotion, selfMotion;  ///< per entry: most it moves over the whole motion
         std::vector<std::uint8_t> worldActive, selfActive;
         std::vector<std::uint8_t> allActive;  ///< all ones (full checks of the ends)
         std::vector<double> worldTarget, selfTarget;
         std::vector<double> records;  ///< per evaluated state: world, then self clearances
+        std::vector<double>
+            reached;  ///< per evaluated state and entry: the target its clearance was refined to
+        std::vector<double> recordT;  ///< per evaluated state: its fraction of the motion
+        std::vector<int> short_;      ///< entries a segment's first clearances do not certify
         std::vector<Interval> queue;
         std::size_t head{0};
     };

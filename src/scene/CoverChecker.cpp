@@ -326,6 +326,24 @@ namespace ompl_mgs
         return true;
     }
 
+    double CoverChecker::worldEntryClearance(Work& work, const Eigen::Isometry3d* linkPoses,
+                                             std::size_t entry, double target) const
+    {
+        const std::size_t undecided = work.worldUndecided.size();
+        const double clearance = worldClearance(work, linkPoses, entry, target);
+        work.worldUndecided.resize(undecided);
+        return clearance;
+    }
+
+    double CoverChecker::selfPairClearance(Work& work, const Eigen::Isometry3d* linkPoses, std::size_t pair,
+                                           double target) const
+    {
+        const std::size_t undecided = work.selfUndecided.size();
+        const double clearance = selfClearance(work, linkPoses, pair, target, true);
+        work.selfUndecided.resize(undecided);
+        return clearance;
+    }
+
     bool CoverChecker::worldContact(const Tree& t, const Eigen::Vector3d& boundCentre,
                                     const Eigen::Vector3d& c, double inner, int obstacle) const
     {

@@ -78,6 +78,15 @@ namespace ompl_mgs
         /// the pairs it could not decide are in work.worldUndecided and work.selfUndecided (empty: valid).
         bool decide(Work& work, const Eigen::Isometry3d* linkPoses, const Query& query) const;
 
+        /// The clearance of one world entry (self pair) at linkPoses, refined up to target; -infinity after a
+        /// proven contact. Undecided pairs it meets are not recorded.
+        double worldEntryClearance(Work& work, const Eigen::Isometry3d* linkPoses, std::size_t entry,
+                                   double target) const;
+        double selfPairClearance(Work& work, const Eigen::Isometry3d* linkPoses, std::size_t pair,
+                                 double target) const;
+        /// The link poses changed: centres cached for the last ones are stale.
+        void forgetCentres(Work& work) const { ++work.stamp; }
+
         /// World entries: the moving bodies, in body order.
         std::size_t worldEntries() const { return world_.size(); }
         int worldBody(std::size_t entry) const { return world_[entry].body; }

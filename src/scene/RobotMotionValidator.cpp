@@ -29,17 +29,28 @@ namespace ompl_mgs
         std::size_t selfCount{covers.selfPairCount()};
         std::size_t stride{worldCount + selfCount};
         int records{0};
+        int posed{-1};  ///< the record whose link poses scratch.linkPoses holds
 
         double* record(int r) { return &work.records[static_cast<std::size_t>(r) * stride]; }
 
-        int newRecord()
+        int newRecord(double t)
         {
             const std::size_t need = static_cast<std::size_t>(records + 1) * stride;
             if (work.records.size() < need)
-                work.records.resize(std::max(need, 2 * work.records.size()));  // grows to the longest motion
+            {
+                // Grows to the longest motion seen, then stays.
+                work.records.resize(std::max(need, 2 * work.records.size()));
+                work.reached.resize(work.records.size());
+                work.recordT.resize(work.records.size() / std::max<std::size_t>(stride, 1) + 1);
+            }
             std::fill(record(records), record(records) + stride, kInfinity);
+            std::fill(reached(records), reached(records) + stride, 0.0);
+            work.recordT[static_cast<std::size_t>(records)] = t;
             return records++;
         }
+
+        /// Per record and entry: the target its clearance was refined to.
+        double* reached(int r) { return &work.reached[static_cast<std::size_t>(r) * stride]; }
 
         /// The motion's bounds: per body and pair, the most it moves from s1 to s2; which of them move.
         void prepare()
@@ -49,20 +60,23 @@ namespace ompl_mgs
             work.to.resize(n);
             checker.mapping_.toFull(space, s1, work.from.data());
             checker.mapping_.toFull(space, s2, work.to.data());
+            // Each group variable's step, once (SO2 components interpolate the short way round).
             const std::vector<int>& variables = checker.group_.variables;
+            work.steps.resize(variables.size());
+            for (std::size_t k = 0; k < variables.size(); ++k)
+            {
+                const auto v = static_cast<std::size_t>(variables[k]);
+                double step = work.to[v] - work.from[v];
+                if (checker.model_->variableIsAngle(v))
+                    step = std::remainder(step, 2.0 * M_PI);
+                work.steps[k] = std::abs(step);
+            }
             const auto motion = [&](const double* coefficients)
             {
                 double m = 0.0;
-                for (std::size_t k = 0; k < variables.size(); ++k)
-                {
-                    const auto v = static_cast<std::size_t>(variables[k]);
-                    double step = work.to[v] - work.from[v];
-                    // SO2 components interpolate the short way round.
-                    if (checker.model_->variableIsAngle(v))
-                        step = std::remainder(step, 2.0 * M_PI);
-                    if (step != 0.0)
-                        m += std::abs(step) * coefficients[k];
-                }
+                for (std::size_t k = 0; k < work.steps.size(); ++k)
+                    if (work.steps[k] != 0.0)  // an unmoved joint adds nothing, even with an unbounded reach
+                        m += work.steps[k] * coefficients[k];
                 return m;
             };
             work.worldMotion.resize(worldCount);
@@ -81,7 +95,8 @@ namespace ompl_mgs
                 work.selfMotion[p] = motion(covers.selfMotion(p));
                 work.selfActive[p] = work.selfMotion[p] > 0.0 ? 1 : 0;
             }
-            work.allActive.assign(std::max(worldCount, selfCount), 1);
+            if (work.allActive.size() != std::max(worldCount, selfCount))
+                work.allActive.assign(std::max(worldCount, selfCount), 1);
             work.queue.clear();
             work.head = 0;
         }
@@ -100,10 +115,9 @@ namespace ompl_mgs
         }
 
         /// Checks the state at fraction t into record r: its validity (fcl: FCL decides what the covers
-        /// leave open; else only proven contacts make it invalid) and the clearances, refined for a segment
-        /// of the given length (a fraction of the motion) on either side. all: every body and pair, else
-        /// only those the motion moves.
-        bool evaluate(double t, int r, double span, bool all, bool fcl)
+        /// leave open; else only proven contacts make it invalid) and the clearances the check found on the
+        /// way. all: every body and pair, else only those the motion moves.
+        bool evaluate(double t, int r, bool all, bool fcl)
         {
             place(t);
             scratch.counters.add(Counter::MotionStates);
@@ -112,13 +126,9 @@ namespace ompl_mgs
                 checker.staticFinding_.kind != RobotValidityChecker::Finding::Kind::None)
                 return false;
             checker.fast_->compute(scratch.positions.data(), scratch.linkPoses.data());
-            for (std::size_t e = 0; e < worldCount; ++e)
-                work.worldTarget[e] = 0.5 * span * work.worldMotion[e] + CoverChecker::kMargin;
-            for (std::size_t p = 0; p < selfCount; ++p)
-                work.selfTarget[p] = 0.5 * span * work.selfMotion[p] + CoverChecker::kMargin;
+            posed = r;
+            // Clearances as far as the validity check goes; certified() refines the ones it needs.
             CoverChecker::Query query;
-            query.worldTarget = work.worldTarget.data();
-            query.selfTarget = work.selfTarget.data();
             query.worldClearance = record(r);
             query.selfClearance = record(r) + worldCount;
             query.worldActive = all ? work.allActive.data() : work.worldActive.data();
@@ -138,18 +148,59 @@ namespace ompl_mgs
             return checker.undecidedPairs(scratch).kind == RobotValidityChecker::Finding::Kind::None;
         }
 
-        /// Whether every moving body and pair keeps clear over the segment of length span between records.
+        /// Refines the clearance of entry i (world entries first, then self pairs) at record r up to target;
+        /// false when it was refined that far already.
+        bool refine(int r, std::size_t i, double target)
+        {
+            double& reachedSoFar = reached(r)[i];
+            if (reachedSoFar >= target)
+                return false;
+            if (posed != r)
+            {
+                place(work.recordT[static_cast<std::size_t>(r)]);
+                checker.fast_->compute(scratch.positions.data(), scratch.linkPoses.data());
+                posed = r;
+                covers.forgetCentres(scratch.work);
+            }
+            const double refined =
+                i < worldCount ? covers.worldEntryClearance(scratch.work, scratch.linkPoses.data(), i, target)
+                               : covers.selfPairClearance(scratch.work, scratch.linkPoses.data(),
+                                                          i - worldCount, target);
+            record(r)[i] = std::max(record(r)[i], refined);
+            reachedSoFar = target;
+            return true;
+        }
+
+        /// Whether every moving body and pair keeps clear over the segment of length span between records,
+        /// refining the end states' clearances where the first ones fall short (all of one end, then all
+        /// of the other, so each end's poses are computed once).
         bool certified(int r0, int r1, double span)
         {
-            const double* a = record(r0);
-            const double* b = record(r1);
-            for (std::size_t e = 0; e < worldCount; ++e)
-                if (work.worldActive[e] &&
-                    !(a[e] + b[e] > span * work.worldMotion[e] + CoverChecker::kMargin))
-                    return false;
-            for (std::size_t p = 0; p < selfCount; ++p)
-                if (work.selfActive[p] && !(a[worldCount + p] + b[worldCount + p] >
-                                            span * work.selfMotion[p] + CoverChecker::kMargin))
+            const auto need = [&](std::size_t i)
+            {
+                const double motion = i < worldCount ? work.worldMotion[i] : work.selfMotion[i - worldCount];
+                return span * motion + CoverChecker::kMargin;
+            };
+            const auto active = [&](std::size_t i)
+            {
+                return i < worldCount ? work.worldActive[i] != 0 : work.selfActive[i - worldCount] != 0;
+            };
+            work.short_.clear();
+            for (std::size_t i = 0; i < stride; ++i)
+                if (active(i) && !(record(r0)[i] + record(r1)[i] > need(i)))
+                    work.short_.push_back(static_cast<int>(i));
+            if (work.short_.empty())
+                return true;
+            bool refinedAny = false;
+            for (const int end : {r0, r1})
+                for (const int i : work.short_)
+                    refinedAny = refine(end, static_cast<std::size_t>(i),
+                                        0.5 * need(static_cast<std::size_t>(i)) + CoverChecker::kMargin) ||
+                                 refinedAny;
+            if (!refinedAny)
+                return false;
+            for (const int i : work.short_)
+                if (!(record(r0)[i] + record(r1)[i] > need(static_cast<std::size_t>(i))))
                     return false;
             return true;
         }
@@ -198,9 +249,9 @@ namespace ompl_mgs
                     t = 0.5 * (interval.t0 + interval.t1);
                     scratch.counters.add(Counter::FinerStates);
                 }
-                const int r = newRecord();
+                const int r = newRecord(t);
                 ++evaluations;
-                if (!evaluate(t, r, 0.5 * span, false, true))
+                if (!evaluate(t, r, false, true))
                     return false;
                 push({interval.t0, t, interval.r0, r, middle >= 0 ? interval.i0 : -1, middle});
                 push({t, interval.t1, r, interval.r1, middle, middle >= 0 ? interval.i1 : -1});
@@ -238,16 +289,16 @@ namespace ompl_mgs
         // Both ends are checked in full (every body, every pair): what the motion does not move is decided
         // there for the whole motion. Sampled mode takes s1 as valid (OMPL's contract) and only wants its
         // clearances.
-        const int first = run.newRecord();
-        const bool firstValid = run.evaluate(0.0, first, 1.0, true, mode_ == MotionCheck::Certified);
+        const int first = run.newRecord(0.0);
+        const bool firstValid = run.evaluate(0.0, first, true, mode_ == MotionCheck::Certified);
         bool valid = firstValid || mode_ == MotionCheck::Sampled;
         if (!firstValid)
             std::fill(run.record(first), run.record(first) + run.stride, -kInfinity);
         int last = -1;
         if (valid)
         {
-            last = run.newRecord();
-            valid = run.evaluate(1.0, last, 1.0, true, true);
+            last = run.newRecord(1.0);
+            valid = run.evaluate(1.0, last, true, true);
         }
         if (valid)
         {
@@ -279,14 +330,14 @@ namespace ompl_mgs
 
         // In order: each state of the resolution, and (certified) each segment between two of them.
         const int segments = std::max(1u, space.validSegmentCount(s1, s2));
-        int previous = run.newRecord();
-        bool valid = run.evaluate(0.0, previous, 1.0 / segments, true, mode_ == MotionCheck::Certified) ||
+        int previous = run.newRecord(0.0);
+        bool valid = run.evaluate(0.0, previous, true, mode_ == MotionCheck::Certified) ||
                      mode_ == MotionCheck::Sampled;
         int lastGood = 0;
         for (int i = 1; valid && i <= segments; ++i)
         {
-            const int r = run.newRecord();
-            valid = run.evaluate(static_cast<double>(i) / segments, r, 1.0 / segments, true, true);
+            const int r = run.newRecord(static_cast<double>(i) / segments);
+            valid = run.evaluate(static_cast<double>(i) / segments, r, true, true);
             if (valid && mode_ == MotionCheck::Certified)
             {
                 run.push({static_cast<double>(i - 1) / segments, static_cast<double>(i) / segments, previous,
