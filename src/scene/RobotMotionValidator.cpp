@@ -269,21 +269,29 @@ namespace ompl_mgs
             throw std::invalid_argument("RobotMotionValidator: a checker is required");
     }
 
+    RobotMotionValidator::Run RobotMotionValidator::start(RobotValidityChecker::Scratch& scratch,
+                                                          const ompl::base::State* s1,
+                                                          const ompl::base::State* s2) const
+    {
+        const CoverChecker& covers = checker_->covers();
+        if (!scratch.workReady)
+        {
+            covers.prepare(scratch.work);
+            scratch.workReady = true;
+        }
+        if (!scratch.motion)
+            scratch.motion = std::make_unique<MotionWork>(si_->getStateSpace());
+        Run run{*checker_, scratch, *scratch.motion, covers, *si_->getStateSpace(), s1, s2};
+        run.prepare();
+        scratch.counters.add(Counter::Motions);
+        return run;
+    }
+
     bool RobotMotionValidator::checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const
     {
         std::unique_ptr<RobotValidityChecker::Scratch> scratch = checker_->acquire();
-        const CoverChecker& covers = checker_->covers();
-        if (!scratch->workReady)
-        {
-            covers.prepare(scratch->work);
-            scratch->workReady = true;
-        }
-        if (!scratch->motion)
-            scratch->motion = std::make_unique<MotionWork>(si_->getStateSpace());
         const ompl::base::StateSpace& space = *si_->getStateSpace();
-        Run run{*checker_, *scratch, *scratch->motion, covers, space, s1, s2};
-        run.prepare();
-        scratch->counters.add(Counter::Motions);
+        Run run = start(*scratch, s1, s2);
 
         const int segments = std::max(1u, space.validSegmentCount(s1, s2));
         // Both ends are checked in full (every body, every pair): what the motion does not move is decided
@@ -315,18 +323,8 @@ namespace ompl_mgs
                                            std::pair<ompl::base::State*, double>& lastValid) const
     {
         std::unique_ptr<RobotValidityChecker::Scratch> scratch = checker_->acquire();
-        const CoverChecker& covers = checker_->covers();
-        if (!scratch->workReady)
-        {
-            covers.prepare(scratch->work);
-            scratch->workReady = true;
-        }
-        if (!scratch->motion)
-            scratch->motion = std::make_unique<MotionWork>(si_->getStateSpace());
         const ompl::base::StateSpace& space = *si_->getStateSpace();
-        Run run{*checker_, *scratch, *scratch->motion, covers, space, s1, s2};
-        run.prepare();
-        scratch->counters.add(Counter::Motions);
+        Run run = start(*scratch, s1, s2);
 
         // In order: each state of the resolution, and (certified) each segment between two of them.
         const int segments = std::max(1u, space.validSegmentCount(s1, s2));

@@ -403,20 +403,9 @@ namespace ompl_mgs
             const auto [a, b] = checker.selfPair(static_cast<std::size_t>(p));
             placeBody(scratch, a);
             placeBody(scratch, b);
-            fcl::CollisionObjectd& objectA = *scratch.bodies[static_cast<std::size_t>(a)];
-            fcl::CollisionObjectd& objectB = *scratch.bodies[static_cast<std::size_t>(b)];
             scratch.counters.add(Counter::FclPairs);
-            if (!boxesOverlap(objectA.getAABB(), objectB.getAABB()))
-                continue;
-            scratch.collisionResult.clear();
-            fcl::collide(&objectA, &objectB, scratch.collisionRequest, scratch.collisionResult);
-            if (scratch.collisionResult.isCollision())
-            {
-                finding.kind = Finding::Kind::SelfCollision;
-                finding.first = a;
-                finding.second = b;
-                return finding;
-            }
+            if (selfPairCollides(scratch, a, b))
+                return {Finding::Kind::SelfCollision, a, b};
         }
         for (const auto& [body, obstacle] : scratch.work.worldUndecided)
         {
@@ -444,28 +433,26 @@ namespace ompl_mgs
         return finding;
     }
 
+    bool RobotValidityChecker::selfPairCollides(Scratch& scratch, int a, int b) const
+    {
+        fcl::CollisionObjectd& objectA = *scratch.bodies[static_cast<std::size_t>(a)];
+        fcl::CollisionObjectd& objectB = *scratch.bodies[static_cast<std::size_t>(b)];
+        // FCL's narrow phase does not test bounding boxes first; this rejects most pairs cheaply.
+        if (!boxesOverlap(objectA.getAABB(), objectB.getAABB()))
+            return false;
+        scratch.collisionResult.clear();
+        fcl::collide(&objectA, &objectB, scratch.collisionRequest, scratch.collisionResult);
+        return scratch.collisionResult.isCollision();
+    }
+
     RobotValidityChecker::Finding RobotValidityChecker::findCollision(
         Scratch& scratch, const std::vector<std::pair<int, int>>& pairs,
         const std::vector<int>& worldBodies) const
     {
         Finding finding;
         for (const auto& [a, b] : pairs)
-        {
-            fcl::CollisionObjectd& objectA = *scratch.bodies[static_cast<std::size_t>(a)];
-            fcl::CollisionObjectd& objectB = *scratch.bodies[static_cast<std::size_t>(b)];
-            // FCL's narrow phase does not test bounding boxes first; this rejects most pairs cheaply.
-            if (!boxesOverlap(objectA.getAABB(), objectB.getAABB()))
-                continue;
-            scratch.collisionResult.clear();
-            fcl::collide(&objectA, &objectB, scratch.collisionRequest, scratch.collisionResult);
-            if (scratch.collisionResult.isCollision())
-            {
-                finding.kind = Finding::Kind::SelfCollision;
-                finding.first = a;
-                finding.second = b;
-                return finding;
-            }
-        }
+            if (selfPairCollides(scratch, a, b))
+                return {Finding::Kind::SelfCollision, a, b};
 
         if (world_->bodyCount() == 0)
             return finding;

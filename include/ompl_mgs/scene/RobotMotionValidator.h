@@ -52,6 +52,9 @@ namespace ompl_mgs
 
       private:
         struct Run;
+        /// A motion check's state on a borrowed scratch set: buffers ready, the motion's bounds computed.
+        Run start(RobotValidityChecker::Scratch& scratch, const ompl::base::State* s1,
+                  const ompl::base::State* s2) const;
         std::shared_ptr<const RobotValidityChecker> checker_;
         MotionCheck mode_;
     };

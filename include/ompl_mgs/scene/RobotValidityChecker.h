@@ -146,6 +146,8 @@ namespace ompl_mgs
         /// (robot placed already).
         Finding findCollision(Scratch& scratch, const std::vector<std::pair<int, int>>& pairs,
                               const std::vector<int>& worldBodies) const;
+        /// FCL on self pair (a, b) placed already: bounding boxes, then the narrow phase.
+        bool selfPairCollides(Scratch& scratch, int a, int b) const;
         /// Whether a group variable moves link (through its chain of parent joints, mimic joints included).
         bool linkMovesWithGroup(int link) const;
         /// Places the robot's FCL objects at the link poses of scratch.positions.
