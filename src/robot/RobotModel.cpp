@@ -1,6 +1,7 @@
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/InputFile.h>
 #include <ompl_mgs/robot/RobotModel.h>
+#include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
 #include <cmath>
@@ -251,6 +252,10 @@ namespace ompl_mgs
                                      "urdfdom reads this link's name differently");
                 d.geometry[static_cast<std::size_t>(link->second)] = std::move(shapes);
             }
+            // Sphere covers once per robot (the validity checkers of every query share them).
+            for (std::vector<LinkGeometry>& shapes : d.geometry)
+                for (LinkGeometry& shape : shapes)
+                    shape.cover = std::make_shared<const BodyCover>(computeBodyCover(*shape.geometry));
 
             std::vector<std::pair<int, int>> disabled;
             if (!srdfXml.empty())
