@@ -26,7 +26,8 @@ namespace ompl_mgs
         MotionStates,
         CertifiedSegments,
         FinerStates,
-        Uncertifiable
+        Uncertifiable,
+        ExactClearances
     };
 
     /// The fields of CheckerCounters, in Counter's order.
@@ -37,13 +38,14 @@ namespace ompl_mgs
         &CheckerCounters::byFcl,        &CheckerCounters::fclPairs,
         &CheckerCounters::motions,      &CheckerCounters::invalidMotions,
         &CheckerCounters::motionStates, &CheckerCounters::certifiedSegments,
-        &CheckerCounters::finerStates,  &CheckerCounters::uncertifiable};
+        &CheckerCounters::finerStates,  &CheckerCounters::uncertifiable,
+        &CheckerCounters::exactClearances};
 
     class CounterSet
     {
       public:
         static constexpr std::size_t kSize = sizeof(kCounterFields) / sizeof(kCounterFields[0]);
-        static_assert(kSize == static_cast<std::size_t>(Counter::Uncertifiable) + 1, "one field per counter");
+        static_assert(kSize == static_cast<std::size_t>(Counter::ExactClearances) + 1, "one field per counter");
 
         void add(Counter counter, std::uint64_t n = 1)
         {

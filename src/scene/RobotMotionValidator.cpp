@@ -165,12 +165,28 @@ namespace ompl_mgs
                 posed = r;
                 covers.forgetCentres(scratch.work);
             }
-            const double refined =
+            double refined =
                 i < worldCount ? covers.worldEntryClearance(scratch.work, scratch.linkPoses.data(), i, target)
                                : covers.selfPairClearance(scratch.work, scratch.linkPoses.data(),
                                                           i - worldCount, target);
-            record(r)[i] = std::max(record(r)[i], refined);
             reachedSoFar = target;
+            if (refined < target && refined != -kInfinity)
+            {
+                // Near contact the covers' volume excess keeps their bound at or below zero (a padded hand
+                // beside a shelf board could then never leave): FCL's distance of the body itself, once.
+                // It is as far as refinement goes; scratch.linkPoses now hold the model's poses of r.
+                double exact;
+                if (i < worldCount)
+                    exact = checker.exactWorldClearance(scratch, covers.worldBody(i));
+                else
+                {
+                    const auto [a, b] = covers.selfPair(i - worldCount);
+                    exact = checker.exactSelfDistance(scratch, a, b);
+                }
+                refined = std::max(refined, exact - CoverChecker::kMargin);
+                reachedSoFar = kInfinity;
+            }
+            record(r)[i] = std::max(record(r)[i], refined);
             return true;
         }
 

@@ -553,6 +553,63 @@ namespace ompl_mgs
         return explainInvalidFull(positions.data());
     }
 
+    double RobotValidityChecker::pairDistance(Scratch& scratch, const fcl::CollisionObjectd* a,
+                                              const fcl::CollisionObjectd* b) const
+    {
+        // As distanceCallback: the smaller of both argument orders (FCL's GJK can overstate a distance).
+        double d = std::numeric_limits<double>::infinity();
+        for (const auto& [first, second] : {std::make_pair(a, b), std::make_pair(b, a)})
+        {
+            scratch.distanceResult.clear();
+            try
+            {
+                d = std::min(d, fcl::distance(first, second, scratch.distanceRequest, scratch.distanceResult));
+            }
+            catch (const std::exception&)
+            {
+                d = std::min(d, 0.0);  // only penetrating pairs throw
+            }
+        }
+        return d;
+    }
+
+    double RobotValidityChecker::exactWorldClearance(Scratch& scratch, int body) const
+    {
+        if (world_->bodyCount() == 0)
+            return std::numeric_limits<double>::infinity();
+        model_->forwardKinematics(scratch.positions.data(), scratch.linkPoses.data());
+        ++scratch.placeStamp;
+        placeBody(scratch, body);
+        // Object by object, not through the broadphase manager, whose distance traversal allocates.
+        double best = std::numeric_limits<double>::infinity();
+        for (int k = partBegin_[static_cast<std::size_t>(body)];
+             k < partBegin_[static_cast<std::size_t>(body) + 1] && best > 0.0; ++k)
+        {
+            fcl::CollisionObjectd* part = scratch.parts[static_cast<std::size_t>(k)];
+            for (std::size_t o = 0; o < world_->bodyCount() && best > 0.0; ++o)
+            {
+                const fcl::CollisionObjectd& worldObject = world_->object(o);
+                if (part->getAABB().distance(worldObject.getAABB()) >= best)
+                    continue;
+                best = std::min(best, pairDistance(scratch, part, &worldObject));
+            }
+        }
+        scratch.counters.add(Counter::ExactClearances);
+        return best;
+    }
+
+    double RobotValidityChecker::exactSelfDistance(Scratch& scratch, int a, int b) const
+    {
+        model_->forwardKinematics(scratch.positions.data(), scratch.linkPoses.data());
+        ++scratch.placeStamp;
+        placeBody(scratch, a);
+        placeBody(scratch, b);
+        const double d = pairDistance(scratch, scratch.bodies[static_cast<std::size_t>(a)].get(),
+                                      scratch.bodies[static_cast<std::size_t>(b)].get());
+        scratch.counters.add(Counter::ExactClearances);
+        return d;
+    }
+
     double RobotValidityChecker::worldDistance(Scratch& scratch) const
     {
         placeRobot(scratch);

@@ -152,12 +152,17 @@ TEST_CASE("isValid allocates nothing after warm-up (boxes against spheres)", "[s
             return validMotions;
         };
         pass();
+        const std::uint64_t exactBefore = ctx->checker->counters().exactClearances;
         countingAllocations = true;
         allocationCount = 0;
         const long validMotions = pass();
         countingAllocations = false;
+        // The one exception: FCL's distance, the last resort of a certificate near contact, allocates
+        // inside FCL (about a dozen per call: its GJK); everything of ours allocates nothing.
+        const std::uint64_t exact = ctx->checker->counters().exactClearances - exactBefore;
+        INFO("exact clearances " << exact);
         if (allocationCounting)
-            CHECK(allocationCount == 0);
+            CHECK(allocationCount <= 16 * static_cast<long>(exact));
         CHECK(validMotions > 10);
         CHECK(validMotions < 290);
     }

@@ -23,6 +23,7 @@ namespace ompl_mgs
         std::uint64_t certifiedSegments{0};  ///< segments proven free without looking at the states inside
         std::uint64_t finerStates{0};        ///< states between the resolution's samples (certified motions)
         std::uint64_t uncertifiable{0};      ///< motions rejected because no certificate was found in budget
+        std::uint64_t exactClearances{0};    ///< FCL distances where a cover's clearance bound fell short
 
         CheckerCounters& operator+=(const CheckerCounters& other)
         {
@@ -40,6 +41,7 @@ namespace ompl_mgs
             certifiedSegments += other.certifiedSegments;
             finerStates += other.finerStates;
             uncertifiable += other.uncertifiable;
+            exactClearances += other.exactClearances;
             return *this;
         }
     };

@@ -154,6 +154,14 @@ namespace ompl_mgs
         void placeRobot(Scratch& scratch) const;
         /// Places one body's FCL objects (its own and its world parts) at scratch.linkPoses, once per check.
         void placeBody(Scratch& scratch, int body) const;
+        /// FCL's distance from moving body's world parts (padded) to the world, and between the bodies of
+        /// self pair (a, b), at scratch.positions (placed here with the model's kinematics). The motion
+        /// validator's last resort where a cover's clearance bound falls short of what a segment needs:
+        /// near contact the covers' volume excess leaves them at or below zero while the body keeps clear.
+        double exactWorldClearance(Scratch& scratch, int body) const;
+        double exactSelfDistance(Scratch& scratch, int a, int b) const;
+        /// FCL's distance of two placed objects, the smaller of both argument orders.
+        double pairDistance(Scratch& scratch, const fcl::CollisionObjectd* a, const fcl::CollisionObjectd* b) const;
         /// Smallest robot-world distance at scratch.positions.
         double worldDistance(Scratch& scratch) const;
         std::string describe(const Finding& finding) const;
