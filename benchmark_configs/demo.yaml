@@ -3,7 +3,8 @@
 # 2 runs per query and 2 perturbed copies of every query: a few minutes on two cores. Paths are relative to
 # this file (docs/benchmark.md).
 robot:
-  urdf: ../robots/panda/panda.urdf
+  urdf: ../robots/panda/panda_mesh.urdf   # the vendor's meshes (numbers count on meshed robots)
+  packages: {panda: ../robots/panda}
   srdf: ../robots/panda/panda.srdf
   group: panda_arm
   end_effector: panda_hand

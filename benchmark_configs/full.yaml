@@ -3,7 +3,8 @@
 # scenarios cannot join this file: run mm_passage.yaml, mm_deep_shelf.yaml, mm_table.yaml and
 # mm_warehouse.yaml beside it (docs/scenarios.md, "Running the benchmark").
 robot:
-  urdf: ../robots/panda/panda.urdf
+  urdf: ../robots/panda/panda_mesh.urdf   # the vendor's meshes (numbers count on meshed robots)
+  packages: {panda: ../robots/panda}
   srdf: ../robots/panda/panda.srdf
   group: panda_arm
   end_effector: panda_hand
@@ -14,6 +15,7 @@ problems:
 planners:
   - {name: MGS}
   - {name: WAStar, params: {weight: 50}}  # the paper's w = 50, as MGS's epsilon
+  - {name: MHAStar}  # w1 * w2 = 10 * 5 = 50, the same bound
   - {name: RRTConnect}
   - {name: BiTRRT}
   - {name: PRM}

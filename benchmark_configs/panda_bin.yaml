@@ -2,7 +2,8 @@
 # 100 generated queries (benchmark_configs/scenarios/panda_bin, docs/scenarios.md), joint goals and the pose-goal
 # variant; the paper's protocol: every planner, 5 s per run, 5 runs per query.
 robot:
-  urdf: ../robots/panda/panda.urdf
+  urdf: ../robots/panda/panda_mesh.urdf   # the vendor's meshes (numbers count on meshed robots)
+  packages: {panda: ../robots/panda}
   srdf: ../robots/panda/panda.srdf
   group: panda_arm
   end_effector: panda_hand
@@ -12,6 +13,7 @@ problems:
 planners:
   - {name: MGS}
   - {name: WAStar, params: {weight: 50}}  # the paper's w = 50, as MGS's epsilon
+  - {name: MHAStar}  # w1 * w2 = 10 * 5 = 50, the same bound
   - {name: RRTConnect}
   - {name: BiTRRT}
   - {name: PRM}

@@ -13,6 +13,8 @@ namespace ompl_mgs
     namespace
     {
         constexpr double kInfinity = std::numeric_limits<double>::infinity();
+        /// Cover clearances below this (metres) get FCL's exact distance when a certificate needs more.
+        constexpr double kExactBelow = 1e-3;
     }  // namespace
 
     /// One motion check: the borrowed scratch set, the motion's bounds and the evaluated states' records.
@@ -170,11 +172,12 @@ namespace ompl_mgs
                                : covers.selfPairClearance(scratch.work, scratch.linkPoses.data(),
                                                           i - worldCount, target);
             reachedSoFar = target;
-            if (refined < target && refined != -kInfinity)
+            if (refined < std::min(target, kExactBelow) && refined != -kInfinity)
             {
                 // Near contact the covers' volume excess keeps their bound at or below zero (a padded hand
-                // beside a shelf board could then never leave): FCL's distance of the body itself, once.
-                // It is as far as refinement goes; scratch.linkPoses now hold the model's poses of r.
+                // beside a shelf board could then never leave), and splitting the segment cannot help:
+                // FCL's distance of the body itself, once (for meshes it costs ~100 covers' worth, so only
+                // there). It is as far as refinement goes; scratch.linkPoses now hold the model's poses of r.
                 double exact;
                 if (i < worldCount)
                     exact = checker.exactWorldClearance(scratch, covers.worldBody(i));
