@@ -10,6 +10,7 @@ problems:
 planners:
   - {name: MGS}
   - {name: WAStar, params: {weight: 50}}  # the paper's w = 50, as MGS's epsilon
+  - {name: MHAStar}  # w1 * w2 = 10 * 5 = 50, the same bound
   - {name: RRTConnect}
   - {name: BiTRRT}
   - {name: PRM}

@@ -85,7 +85,9 @@ namespace ompl_mgs
                 data.addGoalVertex(ob::PlannerDataVertex(nodes.state(g)));
         for (NodeId id = 0; id < records.size(); ++id)
         {
-            if (records.status(id) == NodeStatus::Unseen)
+            // Lazy states: a node seen before its check failed is not a vertex (unchecked ones are, as in
+            // OMPL's lazy planners).
+            if (records.status(id) == NodeStatus::Unseen || graph()->invalid(id))
                 continue;
             const NodeId p = records.parent(id);
             if (p == INVALID_NODE)

@@ -129,6 +129,8 @@ namespace ompl_mgs
             settings.bounds = grid.bounds;
             mgs->setRootSelector(std::make_shared<WorkspaceRootSelector>(context.robot, context.group,
                                                                          mapping, field, settings, tip));
+            if (!options.useWorkspaceRoots)
+                mgs->setRootSelection("goal");
         }
         return true;
     }

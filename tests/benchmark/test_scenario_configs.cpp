@@ -23,7 +23,7 @@ namespace
         return names;
     }
 
-    const std::vector<std::string> PAPER_PLANNERS{"MGS", "WAStar", "RRTConnect", "BiTRRT",
+    const std::vector<std::string> PAPER_PLANNERS{"MGS", "WAStar", "MHAStar", "RRTConnect", "BiTRRT",
                                                   "PRM", "RRT",    "BiEST",      "RRTstar"};
 }  // namespace
 

@@ -221,9 +221,9 @@ TEST_CASE("An unknown focal_heuristic is an error naming the parameter", "[mgs][
 {
     const GridProblem problem = makeProblem(OccupancyGrid(2, 4, 4), {0, 0, 0}, {3, 3, 0});
     MGS mgs(problem.si);
-    CHECK(mgs.getFocalHeuristic() == "task_joint");
+    CHECK(mgs.getFocalHeuristic() == "joint");  // the default (docs/mgs.md "Defaults")
     const std::string message = inputErrorOf([&] { mgs.setFocalHeuristic("euclid"); });
     CHECK_THAT(message, Catch::Contains("focal_heuristic") && Catch::Contains("euclid") &&
                             Catch::Contains("task_joint"));
-    CHECK(mgs.getFocalHeuristic() == "task_joint");
+    CHECK(mgs.getFocalHeuristic() == "joint");
 }

@@ -341,7 +341,18 @@ TEST_CASE("planner data: vertices, edges and the run properties", "[planners][da
 {
     quietOmplLogs();
     const auto problem = mazeProblem(7, 12);
+    {
+        // Lazy states (the default): seen nodes whose check failed are no vertices; still one tree.
+        auto lazy = gridWAStar(problem, 1.0);
+        REQUIRE(lazy->getLazyStates());
+        lazy->solve(10.0);
+        ob::PlannerData lazyData(problem.si);
+        lazy->getPlannerData(lazyData);
+        CHECK(lazyData.numEdges() == lazyData.numVertices() - 1);
+        CHECK(lazyData.numVertices() <= lazy->graph()->nodes().size() - lazy->graph()->invalidNodes());
+    }
     auto planner = gridWAStar(problem, 1.0);
+    planner->setLazyStates(false);  // eager: every node in the table was checked when generated
     planner->solve(10.0);
     ob::PlannerData data(problem.si);
     planner->getPlannerData(data);

@@ -104,7 +104,7 @@ namespace
 TEST_CASE("MGS on the Panda shelf: scene, robot along the path and the search layers", "[view]")
 {
     const auto context = shelfQuery();
-    const Run run = plan(*context, "MGS");
+    const Run run = plan(*context, "MGS", {"root_selection=workspace"});
     REQUIRE(run.status == ob::PlannerStatus::EXACT_SOLUTION);
     const PlanViewData view = viewOf(*context, run);
     CHECK(view.solved);
@@ -167,7 +167,7 @@ TEST_CASE("MGS on the Panda shelf: scene, robot along the path and the search la
     CHECK(s.merges == static_cast<std::int64_t>(mgs->search()->stats().merges));
     for (const SubGraphRootView& r : s.roots)
         CHECK((r.active || r.heldBy >= 0));
-    // Workspace roots (the robot default): attractors and the BFS field over the selector's grid.
+    // Workspace roots (root_selection=workspace): attractors and the BFS field over the selector's grid.
     CHECK_FALSE(s.attractors.empty());
     REQUIRE(s.field.has_value());
     CHECK(s.field->cells.size() == std::size_t(s.field->size.prod()));

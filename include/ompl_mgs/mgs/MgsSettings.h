@@ -26,7 +26,7 @@ namespace ompl_mgs
         bool lazyConnectKeys = false;
         /// h_connect keys may come from a frontier state up to (1 + this) times farther than the nearest one
         /// (a KD-tree query that prunes more); 0 = exact.
-        double keyApproximation = 0.0;
+        double keyApproximation = 2.0;
         /// Reopen anchor states that are reached again with a smaller g. Needed for the bound of Theorem 1
         /// under focal ordering; off gives the at-most-twice bound of Theorem 2 unconditionally.
         bool reopenInAnchor = true;

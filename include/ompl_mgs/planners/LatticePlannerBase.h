@@ -145,7 +145,7 @@ namespace ompl_mgs
         std::string heuristicName_ = "joint";
         bool reopen_ = false;
         bool lazyEdges_ = true;
-        bool lazyStates_ = false;
+        bool lazyStates_ = true;
         std::vector<MotionPrimitive> userPrimitives_;
         std::shared_ptr<const TaskSpaceProvider> taskSpace_;
         std::shared_ptr<WorkspaceDistance> workspace_;

@@ -60,7 +60,8 @@ namespace ompl_mgs
         /// Roots: "goal" (default), "none", "fixed", or the name of the installed selector ("workspace").
         void setRootSelection(const std::string& name);
         const std::string& getRootSelection() const { return rootSelection_; }
-        /// FOCAL's order: "task_joint" (default), "task" (the paper's) or "joint" (search/FocalHeuristic.h).
+        /// FOCAL's order: "joint" (default; base-aware with a mobile base), "task_joint", "task" (the paper's), "bfs",
+        /// "bfs_joint" (search/FocalHeuristic.h; docs/mgs.md has the measurements behind the default).
         void setFocalHeuristic(const std::string& name);
         const std::string& getFocalHeuristic() const { return focalHeuristicName_; }
         /// Installs a selector (e.g. workspace attractors) and selects it.
@@ -91,7 +92,7 @@ namespace ompl_mgs
         MgsSettings settings_;
         double connectRadius_{DEFAULT_CONNECT_RADIUS};
         std::string rootSelection_{"goal"};
-        std::string focalHeuristicName_{"task_joint"};
+        std::string focalHeuristicName_{"joint"};
         RootSelectorPtr customSelector_;
         std::string rootsText_;
         std::vector<std::vector<double>> fixedRoots_;

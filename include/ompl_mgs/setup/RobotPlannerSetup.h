@@ -27,8 +27,11 @@ namespace ompl_mgs
         std::string endEffectorLink;
         /// Workspace voxel size; <= 0 picks DEFAULT_WORKSPACE_VOXEL_SIZE.
         double voxelSize{0.0};
-        /// Install workspace root selection in MGS.
+        /// Install workspace root selection in MGS (selectable as root_selection=workspace).
         bool workspaceRoots{true};
+        /// Make it MGS's roots; false keeps the goal as the only root (the default: on our seven scenarios
+        /// goal roots solved more, faster; docs/mgs.md "Defaults").
+        bool useWorkspaceRoots{false};
     };
 
     /// Configures planner for context's robot and scene (see above). Returns true when the planner is one of

@@ -1,0 +1,45 @@
+#!/usr/bin/python3
+# Side-by-side comparison of planner settings through mgs_plan on the generated scenarios (one run per query;
+# docs/mgs.md "Defaults" shows a use):
+#   compare_mgs_settings.py BIN_DIR "LABEL:MGS_PLAN_ARGS" ... -- SCENARIO:FIRST:COUNT ...
+# Environment: T = seconds per run (5), MESH = 1 for the meshed Panda (default), 0 for its primitives.
+# Prints one line per run (label, scenario, query, OK/--, seconds, counters), then one summary line per label.
+import json, subprocess, sys, os, statistics, tempfile
+root=os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+if len(sys.argv) < 4 or '--' not in sys.argv:
+    sys.exit(__doc__ or 'usage: compare_mgs_settings.py BIN_DIR "LABEL:ARGS" ... -- SCENARIO:FIRST:COUNT ...')
+args=sys.argv[1:]
+binp=args[0]; i=args.index('--')
+variants=args[1:i]; sets=args[i+1:]
+time_limit=float(os.environ.get('T','5'))
+mesh=os.environ.get('MESH','1')=='1'
+def robot(sc):
+    if sc.startswith('panda'):
+        u='panda_mesh.urdf' if mesh else 'panda.urdf'
+        return ['--urdf',f'{root}/robots/panda/{u}','--srdf',f'{root}/robots/panda/panda.srdf','--package',f'panda={root}/robots/panda','--end-effector','panda_hand']
+    return ['--urdf',f'{root}/robots/ridgeback_ur10e/ridgeback_ur10e.urdf','--srdf',f'{root}/robots/ridgeback_ur10e/ridgeback_ur10e.srdf','--end-effector','tool0']
+queries=[]
+for s in sets:
+    sc,first,count=s.split(':')
+    for q in range(int(first),int(first)+int(count)):
+        queries.append((sc,q))
+res={}
+for v in variants:
+    label,_,params=v.partition(':')
+    rows=[]
+    for sc,q in queries:
+        d=f'{root}/benchmark_configs/scenarios/{sc}'
+        with tempfile.NamedTemporaryFile(suffix='.json') as tf:
+            cmd=[f'{binp}/mgs_plan']+robot(sc)+['--scene',f'{d}/scene{q:04d}.yaml','--request',f'{d}/request{q:04d}.yaml','--time',str(time_limit),'--padding','0.01','--json',tf.name]+params.split()
+            subprocess.run(cmd,stdout=subprocess.DEVNULL,stderr=subprocess.DEVNULL)
+            try: j=json.load(open(tf.name))
+            except Exception: j={'exact':False,'planning_time':time_limit,'counters':{}}
+        c=j.get('counters',{})
+        rows.append((sc,q,j.get('exact'),j.get('planning_time'),int(c.get('expansions INTEGER',0)),int(c.get('state_checks INTEGER',0)),int(c.get('motion_checks INTEGER',0))))
+        print(label,sc,q,'OK' if rows[-1][2] else '--', '%.3f'%rows[-1][3], 'exp',rows[-1][4],'sc',rows[-1][5],'mc',rows[-1][6], flush=True)
+    res[label]=rows
+print()
+for label,rows in res.items():
+    solved=[r for r in rows if r[2]]
+    times=[r[3] if r[2] else time_limit for r in rows]
+    print(f'{label:20s} solved {len(solved)}/{len(rows)}  mean time(all) {statistics.mean(times):.3f}  median solved {statistics.median([r[3] for r in solved]) if solved else float("nan"):.3f}  exp/s {sum(r[4] for r in rows)/max(1e-9,sum(r[3] for r in rows)):.0f}')
