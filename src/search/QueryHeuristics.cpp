@@ -19,7 +19,8 @@ namespace ompl_mgs
         const bool taskAvailable = choice.taskSpace && !goals.empty();
         const bool wantsWorkspace =
             choice.admissible == "bfs" || choice.focal == "bfs" || choice.focal == "bfs_joint" ||
-            std::find(choice.extra.begin(), choice.extra.end(), "bfs") != choice.extra.end();
+            std::find(choice.extra.begin(), choice.extra.end(), "bfs") != choice.extra.end() ||
+            std::find(choice.extra.begin(), choice.extra.end(), "bfs_joint") != choice.extra.end();
         if (wantsWorkspace && taskAvailable && choice.workspace)
         {
             // The goal's end-effector positions (for pose goals the IK samples, all at the target).
@@ -48,29 +49,42 @@ namespace ompl_mgs
         }
         // One long primitive's cost per cell: unit edges count cells, as the paper's baselines do.
         const double perCell = graph.primitives().costPerLength() * graph.primitives().longestLength();
+        const auto jointDistance = [&]()
+        {
+            auto joint = std::make_unique<JointDistanceHeuristic>(graph.lattice(), scale);
+            for (NodeId g : goals)
+                joint->addGoal(nodes.values(g));
+            return joint;
+        };
         for (const std::string& name : choice.extra)
         {
-            if (name != "bfs" && name != "task")
-                throw InputError("heuristics", "unknown heuristic '" + name + "' (valid: bfs, task)");
-            if (name == "bfs" && workspace_)
-                extra_.push_back(
-                    std::make_unique<WorkspaceDistanceHeuristic>(choice.taskSpace, workspace_, perCell));
+            // "X_joint" adds the joint distance to X: no plateau where the hand is at the goal and the arm is
+            // not (joint goals), which X alone leaves to the anchor.
+            const bool withJoint = name == "bfs_joint" || name == "task_joint";
+            const std::string base = withJoint ? name.substr(0, name.size() - 6) : name;
+            if (base != "bfs" && base != "task")
+                throw InputError("heuristics", "unknown heuristic '" + name +
+                                                   "' (valid: bfs, task, bfs_joint, task_joint)");
+            std::unique_ptr<Heuristic> h;
+            if (base == "bfs" && workspace_)
+                h = std::make_unique<WorkspaceDistanceHeuristic>(choice.taskSpace, workspace_, perCell);
             else if (taskAvailable)
             {
                 const double cell = workspace_ ? workspace_->cellSize() : DEFAULT_TASK_CELL;
                 auto task = std::make_unique<TaskSpaceHeuristic>(choice.taskSpace, perCell / cell);
                 for (NodeId g : goals)
                     task->addGoal(nodes.state(g));
-                extra_.push_back(std::move(task));
+                h = std::move(task);
             }
             else
             {
                 // No task space: the joint distance (inflated by the queue's weight like any other).
-                auto joint = std::make_unique<JointDistanceHeuristic>(graph.lattice(), scale);
-                for (NodeId g : goals)
-                    joint->addGoal(nodes.values(g));
-                extra_.push_back(std::move(joint));
+                extra_.push_back(jointDistance());
+                continue;
             }
+            if (withJoint)
+                h = std::make_unique<WeightedSumHeuristic>(jointDistance(), std::move(h), 1.0);
+            extra_.push_back(std::move(h));
         }
         extraCaches_.resize(extra_.size());
         if (choice.admissible == "bfs" && workspace_)

@@ -188,7 +188,7 @@ TEST_CASE("MHAStar is deterministic and its parameters are checked", "[planners]
     }
     const auto problem = makeGridProblem(grid, s, g);
     MHAStar planner(problem.si);
-    CHECK(planner.getHeuristics() == "bfs,task");
+    CHECK(planner.getHeuristics() == "bfs_joint,task_joint");
     CHECK(planner.getWeight() * planner.getAnchorWeight() == 50.0);
     CHECK_THROWS_AS(planner.setWeight(0.5), InputError);
     CHECK_THROWS_AS(planner.setAnchorWeight(std::nan("")), InputError);
@@ -196,4 +196,6 @@ TEST_CASE("MHAStar is deterministic and its parameters are checked", "[planners]
     CHECK_THROWS_AS(planner.setHeuristics(""), InputError);
     CHECK(planner.params().setParam("heuristics", "task"));
     CHECK(planner.getHeuristics() == "task");
+    CHECK(planner.params().setParam("heuristics", "task_joint, bfs"));
+    CHECK(planner.getHeuristics() == "task_joint,bfs");
 }

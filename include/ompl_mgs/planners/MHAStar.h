@@ -26,7 +26,8 @@ namespace ompl_mgs
         /// w2: how far an inadmissible queue may lead the anchor (>= 1, default 5).
         void setAnchorWeight(double weight);
         double getAnchorWeight() const { return anchorWeight_; }
-        /// The inadmissible heuristics, comma-separated: "bfs", "task" (default "bfs,task").
+        /// The inadmissible heuristics, comma-separated: "bfs", "task", "bfs_joint", "task_joint" (default
+        /// "bfs_joint,task_joint": bfs and task alone have a plateau for joint goals; 0 of 28 solved, docs/mgs.md).
         void setHeuristics(const std::string& names);
         std::string getHeuristics() const;
 
@@ -37,6 +38,6 @@ namespace ompl_mgs
       private:
         double weight_ = 10.0;
         double anchorWeight_ = 5.0;
-        std::vector<std::string> heuristics_{"bfs", "task"};
+        std::vector<std::string> heuristics_{"bfs_joint", "task_joint"};
     };
 }  // namespace ompl_mgs
