@@ -178,7 +178,8 @@ namespace ompl_mgs
     }
 
     std::vector<ob::ScopedState<>> MGS::selectRoots(const ob::State* start,
-                                                    const std::vector<const ob::State*>& goals)
+                                                    const std::vector<const ob::State*>& goals,
+                                                    const ob::PlannerTerminationCondition& ptc)
     {
         RootRequest request;
         request.si = si_;
@@ -186,6 +187,7 @@ namespace ompl_mgs
         request.goalStates = goals;
         request.goal = pdef_->getGoal().get();
         request.maxRoots = settings_.maxSubgraphs - 1;
+        request.ptc = &ptc;
         if (rootSelection_ == "none" || request.maxRoots == 0)
             return NoRootSelector().selectRoots(request);
         if (rootSelection_ == "goal")
@@ -216,7 +218,7 @@ namespace ompl_mgs
 
         // Root selection depends on the problem, so it runs (and is timed) here, not in setup().
         const auto t0 = std::chrono::steady_clock::now();
-        const std::vector<ob::ScopedState<>> roots = selectRoots(start, goals);
+        const std::vector<ob::ScopedState<>> roots = selectRoots(start, goals, ptc);
         rootSelectionTime_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         std::vector<const ob::State*> rootStates;
         for (const auto& r : roots)

@@ -85,7 +85,10 @@ def load_runs(path):
         sys.exit("benchmark_report.py: %s: no such database" % path)
     connection = sqlite3.connect(path)
     cursor = connection.cursor()
-    tables = {row[0] for row in cursor.execute("SELECT name FROM sqlite_master WHERE type='table'")}
+    try:
+        tables = {row[0] for row in cursor.execute("SELECT name FROM sqlite_master WHERE type='table'")}
+    except sqlite3.DatabaseError as e:
+        sys.exit("benchmark_report.py: %s: not an SQLite database (%s)" % (path, e))
     if not {"runs", "experiments", "plannerConfigs"} <= tables:
         sys.exit("benchmark_report.py: %s: not an OMPL benchmark database" % path)
     exp_cols = columns(cursor, "experiments")

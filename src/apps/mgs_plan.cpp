@@ -287,6 +287,15 @@ namespace
         return outcome.status == ompl::base::PlannerStatus::EXACT_SOLUTION ? ExitValid : ExitInvalid;
     }
 
+    /// @throws InputError(file, what + ": no folder '...'") when file's folder does not exist
+    void requireFolder(const std::string& file, const std::string& what)
+    {
+        const std::filesystem::path folder = std::filesystem::path(file).parent_path();
+        std::error_code ec;
+        if (!folder.empty() && !std::filesystem::is_directory(folder, ec))
+            throw ompl_mgs::InputError(file, what + ": no folder '" + folder.string() + "'");
+    }
+
     /// Numbers and names no run can use, refused before anything is loaded.
     void checkOptions(const Options& options)
     {
@@ -297,13 +306,9 @@ namespace
             throw ompl_mgs::InputError("--json", "empty file name");
         // Found out after planning, a missing folder would cost the plan.
         if (options.json)
-        {
-            const std::filesystem::path folder = std::filesystem::path(*options.json).parent_path();
-            std::error_code ec;
-            if (!folder.empty() && !std::filesystem::is_directory(folder, ec))
-                throw ompl_mgs::InputError(*options.json, "cannot write the --json file: no folder '" +
-                                                              folder.string() + "'");
-        }
+            requireFolder(*options.json, "cannot write the --json file");
+        if (!options.view.empty())
+            requireFolder(options.view, "cannot write the plan view (--view)");
     }
 
     int run(Options& options)

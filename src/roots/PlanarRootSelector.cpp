@@ -79,6 +79,12 @@ std::vector<ompl::base::ScopedState<>> ompl_mgs::PlanarRootSelector::selectRoots
     const Eigen::Vector2d startXy(startReals[settings_.xIndex], startReals[settings_.yIndex]);
     const Eigen::Vector2d goalXy(goalReals[settings_.xIndex], goalReals[settings_.yIndex]);
 
+    if (stopRequested(request, stats))
+    {
+        finishStats(stats, roots.size(), begin);
+        stats_ = stats;
+        return roots;
+    }
     const auto gridBegin = std::chrono::steady_clock::now();
     const bool hadGrid = static_cast<bool>(grid_);
     buildGrid(startXy, goalXy);
@@ -100,8 +106,9 @@ std::vector<ompl::base::ScopedState<>> ompl_mgs::PlanarRootSelector::selectRoots
     RootCandidates candidates;
     ompl::base::ScopedState<> state(space);
     std::vector<double> reals = startReals;
-    for (std::size_t cell : order.cells)
+    for (std::size_t k = 0; k < order.cells.size() && !stopRequested(request, stats); ++k)
     {
+        const std::size_t cell = order.cells[k];
         const Eigen::Vector2d xy = grid.centre(cell);
         Record record{cell, xy, (xy - startXy).norm() <= (xy - goalXy).norm(), false, false};
         reals = startReals;

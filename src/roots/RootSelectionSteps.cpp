@@ -72,6 +72,13 @@ namespace ompl_mgs
         return kept;
     }
 
+    bool stopRequested(const RootRequest& request, RootSelectionStats& stats)
+    {
+        if (request.ptc != nullptr && (*request.ptc)())
+            stats.stopped = true;
+        return stats.stopped;
+    }
+
     void finishStats(RootSelectionStats& stats, std::size_t rootCount,
                      std::chrono::steady_clock::time_point begin)
     {

@@ -64,6 +64,9 @@ namespace ompl_mgs
         std::vector<std::size_t> records_;
     };
 
+    /// Whether request's termination condition (if any) has fired; sets stats.stopped when it has.
+    bool stopRequested(const RootRequest& request, RootSelectionStats& stats);
+
     /// Records how a selection ended (roots returned, total time) in stats.
     void finishStats(RootSelectionStats& stats, std::size_t rootCount,
                      std::chrono::steady_clock::time_point begin);

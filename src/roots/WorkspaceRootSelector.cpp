@@ -96,8 +96,10 @@ std::vector<ompl::base::ScopedState<>> ompl_mgs::WorkspaceRootSelector::selectRo
         }
     }
     if (!haveGoal)
-    {
         OMPL_WARN("WorkspaceRootSelector: the goal gives no end-effector position; only goal roots are used");
+    // Out of time before the grid (built on first use) or the BFS: the goal roots alone.
+    if (!haveGoal || stopRequested(request, stats))
+    {
         finishStats(stats, roots.size(), begin);
         stats_ = stats;
         return roots;
@@ -106,6 +108,12 @@ std::vector<ompl::base::ScopedState<>> ompl_mgs::WorkspaceRootSelector::selectRo
     const bool gridCached = field_->prepared() || field_->gridSeconds() > 0.0;
     const OccupancyGrid3D& cells = field_->grid();
     stats.gridSeconds = gridCached ? 0.0 : field_->gridSeconds();
+    if (stopRequested(request, stats))
+    {
+        finishStats(stats, roots.size(), begin);
+        stats_ = stats;
+        return roots;
+    }
 
     // Backward BFS and forward rollout.
     const auto bfsBegin = std::chrono::steady_clock::now();
@@ -127,7 +135,9 @@ std::vector<ompl::base::ScopedState<>> ompl_mgs::WorkspaceRootSelector::selectRo
     std::vector<double> seed = startPositions;
     RootCandidates candidates;
     ompl::base::ScopedState<> state(si->getStateSpace());
-    for (std::size_t k = 0; k < order.cells.size(); ++k)
+    // One differential IK per attractor (up to a few hundred, each about a millisecond): the termination
+    // condition is checked before each; once it fires, the attractors mapped so far are the candidates.
+    for (std::size_t k = 0; k < order.cells.size() && !stopRequested(request, stats); ++k)
     {
         const std::size_t cell = order.cells[k];
         AttractorRecord record{cell, cells.centre(cell), k >= order.backwardCount, false, false, false};

@@ -41,7 +41,11 @@ experiments() { $PY -c "import sqlite3,sys; print(' '.join(r[0] for r in sqlite3
 
 # bad NAME PATTERN ARGS... : the program refuses ARGS with one line matching PATTERN (support/bad_input.bash).
 source "$SOURCE_DIR/tests/programs/support/bad_input.bash"
-bad() { expect_bad_input "$BENCH" "$@"; }
+# Nothing may come before the line (the banner used to): stdout stays empty too.
+bad() {
+    expect_bad_input "$BENCH" "$@"
+    [ -s "$WORK/$1.out" ] && fail "$1: printed on stdout before the error: $(head -c 300 "$WORK/$1.out")"
+}
 
 # 1. A full disk (here a file size limit: the write fails as with ENOSPC) fails the run, leaves no log.
 (trap '' XFSZ; ulimit -f 4; exec "$BENCH" "$CONFIG" --out "$WORK/full" --problems 1 --no-statistics) \

@@ -99,6 +99,11 @@ grep -q "matches no scenario" "$WORK/report3.out" || fail "--scenarios error: $(
 if $PY "$SOURCE_DIR/scripts/benchmark_report.py" "$WORK/run/results.db" --out "$WORK/report3" --planners Foo \
     >"$WORK/report3.out" 2>&1; then fail "--planners Foo: exit 0"; fi
 grep -q "Foo not in the database" "$WORK/report3.out" || fail "--planners error: $(cat "$WORK/report3.out")"
+# A file that is not a database: one line, not a traceback.
+$PY "$SOURCE_DIR/scripts/benchmark_report.py" "$CONFIG" --out "$WORK/report_nodb" >"$WORK/report_nodb.out" 2>&1 \
+    && fail "benchmark_report.py on a YAML file: exit 0"
+[ "$(wc -l <"$WORK/report_nodb.out")" -eq 1 ] && grep -q "not an SQLite database" "$WORK/report_nodb.out" \
+    || fail "benchmark_report.py on a YAML file: $(cat "$WORK/report_nodb.out")"
 # One planner's runs of a query in two logs (the same query run into two folders) would count twice: an error.
 cp -r "$WORK/run/logs" "$WORK/logs_again"
 $PY /usr/bin/ompl_benchmark_statistics "$WORK/run/logs/"*.log "$WORK/logs_again/"*.log -d "$WORK/twice.db" \

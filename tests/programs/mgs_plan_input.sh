@@ -46,6 +46,9 @@ bad json_full "^/dev/full: cannot write the --json file in full" "${ROBOT[@]}" "
 bad json_folder "^$WORK/none/plan.json: cannot write the --json file: no folder '$WORK/none'$" "${ROBOT[@]}" \
     "${QUERY[@]}" --planner RRTConnect --time 5 --json "$WORK/none/plan.json"
 grep -q "^RRTConnect" "$WORK/json_folder.out" && fail "json_folder: planned before the --json folder was checked"
+bad view_folder "^$WORK/none/plan.html: cannot write the plan view \(--view\): no folder '$WORK/none'$" "${ROBOT[@]}" \
+    "${QUERY[@]}" --planner RRTConnect --time 5 --view "$WORK/none/plan.html"
+grep -q "^RRTConnect" "$WORK/view_folder.out" && fail "view_folder: planned before the --view folder was checked"
 
 # Planner parameters: parsed against the declared type and range, one line naming planner, parameter, value.
 bad param_negative "^--param max_nodes=-5: MGS parameter 'max_nodes' takes a whole number >= 0.*got '-5'$" \

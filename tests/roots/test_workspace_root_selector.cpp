@@ -117,3 +117,51 @@ TEST_CASE("Workspace roots in free space: no wall, no attractor except the goal'
         CHECK(selector.selectRoots(request).empty());
     }
 }
+
+TEST_CASE("Workspace roots stop when the termination condition fires, and are the same when it does not",
+          "[roots][selector]")
+{
+    const auto p = roots_test::pandaWallProblem(true);
+    RootRequest request{p.si, p.start->get(), {p.goal->get()}, nullptr, 9};
+    WorkspaceRootSelector reference = makeSelector(p);
+    const auto all = reference.selectRoots(request);
+    REQUIRE(reference.lastStats().attractorsFound >= 2);
+    CHECK(!reference.lastStats().stopped);
+
+    SECTION("a condition that never fires changes nothing, bit for bit")
+    {
+        const ompl::base::PlannerTerminationCondition never([] { return false; });
+        request.ptc = &never;
+        WorkspaceRootSelector selector = makeSelector(p);
+        CHECK(sameStates(all, selector.selectRoots(request)));
+        CHECK(!selector.lastStats().stopped);
+        CHECK(selector.attractors().size() == reference.attractors().size());
+    }
+    SECTION("a condition already true: the goal root alone, no grid, no BFS, no IK")
+    {
+        const ompl::base::PlannerTerminationCondition fired([] { return true; });
+        request.ptc = &fired;
+        WorkspaceRootSelector selector = makeSelector(p);
+        const auto roots = selector.selectRoots(request);
+        REQUIRE(roots.size() == 1);
+        CHECK(roots.front() == *p.goal);
+        CHECK(selector.lastStats().stopped);
+        CHECK(selector.attractors().empty());
+        CHECK(selector.gridSeconds() == 0.0);
+        CHECK(!selector.goalField()->prepared());
+    }
+    SECTION("a condition that fires during the IK: the attractors tried so far, then no more")
+    {
+        // True from its fourth evaluation: the two stage checks and the first attractor pass.
+        int calls = 0;
+        const ompl::base::PlannerTerminationCondition later([&calls] { return ++calls > 3; });
+        request.ptc = &later;
+        WorkspaceRootSelector selector = makeSelector(p);
+        const auto roots = selector.selectRoots(request);
+        CHECK(selector.lastStats().stopped);
+        REQUIRE(selector.attractors().size() == 1);
+        CHECK(selector.attractors().front().cell == reference.attractors().front().cell);
+        CHECK(roots.size() == 1 + (selector.attractors().front().valid ? 1 : 0));
+        CHECK(roots.front() == *p.goal);
+    }
+}

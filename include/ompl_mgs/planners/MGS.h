@@ -86,7 +86,8 @@ namespace ompl_mgs
                         ompl::base::PlannerStatus& status);
         void publish();
         std::vector<ompl::base::ScopedState<>> selectRoots(
-            const ompl::base::State* start, const std::vector<const ompl::base::State*>& goals);
+            const ompl::base::State* start, const std::vector<const ompl::base::State*>& goals,
+            const ompl::base::PlannerTerminationCondition& ptc);
 
         MgsSettings settings_;
         double connectRadius_{DEFAULT_CONNECT_RADIUS};

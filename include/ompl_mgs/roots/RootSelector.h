@@ -5,6 +5,7 @@
 // states.
 
 #include <ompl/base/Goal.h>
+#include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
 
@@ -25,6 +26,10 @@ namespace ompl_mgs
         const ompl::base::Goal* goal{nullptr};
         /// Budget m - 1: the anchor (start) is not counted.
         std::size_t maxRoots{0};
+        /// The planner's termination condition (null: none). A selector that computes (workspace, planar)
+        /// checks it before each stage and each attractor and, once it fires, returns what it has: the goal
+        /// roots and the attractors mapped so far (RootSelectionStats::stopped).
+        const ompl::base::PlannerTerminationCondition* ptc{nullptr};
     };
 
     /// What the last selectRoots() call did, for the planner to report as run properties.
@@ -41,6 +46,7 @@ namespace ompl_mgs
         std::size_t attractorsValid{0};        ///< attractors mapped to valid configurations
         std::size_t goalRoots{0};              ///< roots that are goal states
         std::size_t rootsReturned{0};          ///< size of the answer
+        bool stopped{false};  ///< RootRequest::ptc fired: attractors were left untried (or the grid unbuilt)
     };
 
     class RootSelector
