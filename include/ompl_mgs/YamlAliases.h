@@ -89,18 +89,18 @@ namespace ompl_mgs
         };
     }  // namespace detail
 
-    /// @throws InputError(where, ...) when the aliases of text expand to more than MAX_YAML_ALIAS_NODES
-    /// nodes. Malformed text passes: the reader that loads it reports that, with its line.
+    /// @throws InputError(where, ...) when the aliases of text's first document expand to more than
+    /// MAX_YAML_ALIAS_NODES nodes. Malformed text passes: the reader that loads it reports that, with its line.
     inline void checkYamlAliases(const std::string& text, const std::string& where)
     {
         std::istringstream in(text);
         detail::AliasExpansion expansion;
         try
         {
+            // The first document only, as YAML::Load reads it. Not until the parser says there is no more:
+            // after a lone ',' yaml-cpp 0.7 reports empty documents for ever (found by fuzz_request).
             YAML::Parser parser(in);
-            while (parser.HandleNextDocument(expansion))
-            {
-            }
+            parser.HandleNextDocument(expansion);
         }
         catch (const detail::AliasExpansion::TooLarge&)
         {

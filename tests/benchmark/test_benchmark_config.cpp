@@ -186,6 +186,10 @@ TEST_CASE("faults name the file and the field")
     CHECK(whereOf(s, MINIMAL + "valid_segment_count_factor: 1001\n") ==
           "cfg.yaml: valid_segment_count_factor (line 4)");
     CHECK(whereOf(s, "robot: [\n").rfind("cfg.yaml", 0) == 0);
+    // A lone ',' (found by fuzz_request and fuzz_benchmark_config): yaml-cpp's parser then reports empty
+    // documents for ever, and the alias check, which read documents until the last, never returned.
+    CHECK(whereOf(s, ",\n").rfind("cfg.yaml", 0) == 0);
+    CHECK(whereOf(s, "# a comment\n,\n" + MINIMAL).rfind("cfg.yaml", 0) == 0);
     CHECK_THROWS_AS(loadBenchmarkConfig((s.dir / "missing.yaml").string()), InputError);
 }
 

@@ -35,6 +35,10 @@ bad scene_folder "$SHELF: is a folder, not a scene file" --urdf "$PANDA/panda.ur
     --scene "$SHELF" --request "$SHELF/request0001.yaml" --check
 bad scene_zero "^/dev/zero: is not a regular file" "${ROBOT[@]}" --scene /dev/zero --request "$SHELF/request0001.yaml" --check
 bad request_zero "^/dev/zero: is not a regular file" "${ROBOT[@]}" --scene "$SHELF/scene0001.yaml" --request /dev/zero --check
+# A lone ',' made the YAML alias check read empty documents for ever (found by fuzz_request).
+printf '# a scene\n,\n' >"$WORK/comma.yaml"
+bad scene_comma "comma.yaml" "${ROBOT[@]}" --scene "$WORK/comma.yaml" --request "$SHELF/request0001.yaml" --check
+bad request_comma "comma.yaml" "${ROBOT[@]}" --scene "$SHELF/scene0001.yaml" --request "$WORK/comma.yaml" --check
 truncate -s 40M "$WORK/huge.yaml"
 bad scene_huge "huge.yaml: the scene file has 41943040 bytes, more than the 32 MiB" \
     "${ROBOT[@]}" --scene "$WORK/huge.yaml" --request "$SHELF/request0001.yaml" --check
