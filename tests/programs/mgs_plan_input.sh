@@ -35,6 +35,10 @@ bad scene_folder "$SHELF: is a folder, not a scene file" --urdf "$PANDA/panda.ur
     --scene "$SHELF" --request "$SHELF/request0001.yaml" --check
 bad scene_zero "^/dev/zero: is not a regular file" "${ROBOT[@]}" --scene /dev/zero --request "$SHELF/request0001.yaml" --check
 bad request_zero "^/dev/zero: is not a regular file" "${ROBOT[@]}" --scene "$SHELF/scene0001.yaml" --request /dev/zero --check
+# A lone ',' made the YAML alias check read empty documents for ever (found by fuzz_request).
+printf '# a scene\n,\n' >"$WORK/comma.yaml"
+bad scene_comma "comma.yaml" "${ROBOT[@]}" --scene "$WORK/comma.yaml" --request "$SHELF/request0001.yaml" --check
+bad request_comma "comma.yaml" "${ROBOT[@]}" --scene "$SHELF/scene0001.yaml" --request "$WORK/comma.yaml" --check
 truncate -s 40M "$WORK/huge.yaml"
 bad scene_huge "huge.yaml: the scene file has 41943040 bytes, more than the 32 MiB" \
     "${ROBOT[@]}" --scene "$WORK/huge.yaml" --request "$SHELF/request0001.yaml" --check
@@ -46,6 +50,9 @@ bad json_full "^/dev/full: cannot write the --json file in full" "${ROBOT[@]}" "
 bad json_folder "^$WORK/none/plan.json: cannot write the --json file: no folder '$WORK/none'$" "${ROBOT[@]}" \
     "${QUERY[@]}" --planner RRTConnect --time 5 --json "$WORK/none/plan.json"
 grep -q "^RRTConnect" "$WORK/json_folder.out" && fail "json_folder: planned before the --json folder was checked"
+bad view_folder "^$WORK/none/plan.html: cannot write the plan view \(--view\): no folder '$WORK/none'$" "${ROBOT[@]}" \
+    "${QUERY[@]}" --planner RRTConnect --time 5 --view "$WORK/none/plan.html"
+grep -q "^RRTConnect" "$WORK/view_folder.out" && fail "view_folder: planned before the --view folder was checked"
 
 # Planner parameters: parsed against the declared type and range, one line naming planner, parameter, value.
 bad param_negative "^--param max_nodes=-5: MGS parameter 'max_nodes' takes a whole number >= 0.*got '-5'$" \
