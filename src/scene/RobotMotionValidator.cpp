@@ -167,17 +167,39 @@ namespace ompl_mgs
                 posed = r;
                 covers.forgetCentres(scratch.work);
             }
+            if (i >= worldCount)
+            {
+                const auto [a, b] = covers.selfPair(i - worldCount);
+                if (checker.closedFormSelfDistance(a, b))
+                {
+                    // Two capsules (or spheres): their exact distance costs less than refining the covers.
+                    reachedSoFar = kInfinity;
+                    record(r)[i] = std::max(record(r)[i],
+                                            checker.exactSelfDistance(scratch, a, b) - CoverChecker::kMargin);
+                    return true;
+                }
+            }
             double refined =
                 i < worldCount ? covers.worldEntryClearance(scratch.work, scratch.linkPoses.data(), i, target)
                                : covers.selfPairClearance(scratch.work, scratch.linkPoses.data(),
                                                           i - worldCount, target);
             reachedSoFar = target;
-            if (refined < std::min(target, kExactBelow) && refined != -kInfinity)
+            bool cheapExact;
+            if (i < worldCount)
+                cheapExact = checker.cheapWorldClearance(covers.worldBody(i));
+            else
+            {
+                const auto [a, b] = covers.selfPair(i - worldCount);
+                cheapExact = checker.cheapSelfDistance(a, b);
+            }
+            if (refined < (cheapExact ? target : std::min(target, kExactBelow)) && refined != -kInfinity)
             {
                 // Near contact the covers' volume excess keeps their bound at or below zero (a padded hand
-                // beside a shelf board could then never leave), and splitting the segment cannot help:
-                // FCL's distance of the body itself, once (for meshes it costs ~100 covers' worth, so only
-                // there). It is as far as refinement goes; scratch.linkPoses now hold the model's poses of r.
+                // beside a shelf board could then never leave), and splitting the segment cannot help: the
+                // body's exact distance, once. Spheres and capsules have it in closed form (cheaper than the
+                // covers), other primitives from FCL's GJK (a few microseconds); FCL's costs ~100 covers'
+                // worth for meshes, so only below kExactBelow there. It is as far as refinement goes;
+                // scratch.linkPoses still hold poses of r.
                 double exact;
                 if (i < worldCount)
                     exact = checker.exactWorldClearance(scratch, covers.worldBody(i));

@@ -12,6 +12,7 @@
 #include <limits>
 #include <sstream>
 
+#include "AxisDistance.h"
 #include "CheckerScratch.h"
 #include "PaddedGeometry.h"
 
@@ -196,7 +197,34 @@ namespace ompl_mgs
                                            shape.origin * Eigen::Translation3d(s.center)});
             }
             partBegin_.push_back(static_cast<int>(worldParts_.size()));
+            bodyAxes_.push_back(axisShapeOf(*shape.geometry, shape.origin));
         }
+        for (std::size_t i = 0; i < robotBodies_.size(); ++i)
+            for (int k = partBegin_[i]; k < partBegin_[i + 1]; ++k)
+            {
+                const WorldPart& part = worldParts_[static_cast<std::size_t>(k)];
+                const LinkGeometry& shape = model_->collisionGeometry(static_cast<std::size_t>(
+                    robotBodies_[i].link))[static_cast<std::size_t>(robotBodies_[i].geometry)];
+                partAxes_.push_back(
+                    axisShapeOf(part.geometry ? *part.geometry : *shape.geometry, part.offset));
+            }
+        bool worldHasMeshes = false;
+        for (std::size_t o = 0; o < world_->bodyCount(); ++o)
+            worldHasMeshes = worldHasMeshes || world_->object(o).getObjectType() != fcl::OT_GEOM;
+        for (std::size_t i = 0; i < robotBodies_.size(); ++i)
+        {
+            bool closed = true;
+            for (int k = partBegin_[i]; k < partBegin_[i + 1]; ++k)
+            {
+                const AxisShape& axis = partAxes_[static_cast<std::size_t>(k)];
+                closed = closed && axis.valid && (axis.halfLength == 0.0 || !worldHasMeshes);
+            }
+            closedFormWorld_.push_back(closed ? 1 : 0);
+            const LinkGeometry& shape = model_->collisionGeometry(static_cast<std::size_t>(
+                robotBodies_[i].link))[static_cast<std::size_t>(robotBodies_[i].geometry)];
+            meshBody_.push_back(shape.geometry->getObjectType() == fcl::OT_BVH ? 1 : 0);
+        }
+        worldHasMeshes_ = worldHasMeshes;
     }
 
     const CoverChecker& RobotValidityChecker::covers() const
@@ -577,37 +605,78 @@ namespace ompl_mgs
     {
         if (world_->bodyCount() == 0)
             return std::numeric_limits<double>::infinity();
-        model_->forwardKinematics(scratch.positions.data(), scratch.linkPoses.data());
-        ++scratch.placeStamp;
-        placeBody(scratch, body);
-        // Object by object, not through the broadphase manager, whose distance traversal allocates.
+        scratch.counters.add(Counter::ExactClearances);
+        const auto b = static_cast<std::size_t>(body);
+        const WorldDistanceGrid& grid = covers().grid();
         double best = std::numeric_limits<double>::infinity();
-        for (int k = partBegin_[static_cast<std::size_t>(body)];
-             k < partBegin_[static_cast<std::size_t>(body) + 1] && best > 0.0; ++k)
+        // Spheres and capsules in closed form (at scratch.linkPoses, the record's poses), the others with
+        // FCL (at the model's poses, placed once). Obstacle by obstacle, not through the broadphase
+        // manager, whose distance traversal allocates.
+        bool placed = false;
+        for (int k = partBegin_[b]; k < partBegin_[b + 1] && best > 0.0; ++k)
         {
-            fcl::CollisionObjectd* part = scratch.parts[static_cast<std::size_t>(k)];
+            const AxisShape& axis = partAxes_[static_cast<std::size_t>(k)];
+            Eigen::Vector3d a = Eigen::Vector3d::Zero(), e = Eigen::Vector3d::Zero();
+            if (axis.valid)
+                axis.ends(scratch.linkPoses[static_cast<std::size_t>(robotBodies_[b].link)], a, e);
+            const Eigen::Vector3d lower = a.cwiseMin(e).array() - axis.radius;
+            const Eigen::Vector3d upper = a.cwiseMax(e).array() + axis.radius;
             for (std::size_t o = 0; o < world_->bodyCount() && best > 0.0; ++o)
             {
+                const ObstacleShape& obstacle = grid.obstacle(o);
+                if (axis.valid && axisDistanceApplies(obstacle, axis.halfLength == 0.0))
+                {
+                    const double gap =
+                        (obstacle.lower() - upper).cwiseMax(lower - obstacle.upper()).cwiseMax(0.0).norm();
+                    if (gap < best)
+                        best = std::min(best, segmentObstacleDistance(obstacle, a, e, axis.radius));
+                    continue;
+                }
+                if (!placed)
+                {
+                    model_->forwardKinematics(scratch.positions.data(), scratch.linkPoses.data());
+                    ++scratch.placeStamp;
+                    placeBody(scratch, body);
+                    placed = true;
+                }
+                fcl::CollisionObjectd* part = scratch.parts[static_cast<std::size_t>(k)];
                 const fcl::CollisionObjectd& worldObject = world_->object(o);
                 if (part->getAABB().distance(worldObject.getAABB()) >= best)
                     continue;
                 best = std::min(best, pairDistance(scratch, part, &worldObject));
             }
         }
-        scratch.counters.add(Counter::ExactClearances);
         return best;
+    }
+
+    bool RobotValidityChecker::closedFormSelfDistance(int a, int b) const
+    {
+        return bodyAxes_[static_cast<std::size_t>(a)].valid && bodyAxes_[static_cast<std::size_t>(b)].valid;
     }
 
     double RobotValidityChecker::exactSelfDistance(Scratch& scratch, int a, int b) const
     {
+        scratch.counters.add(Counter::ExactClearances);
+        if (closedFormSelfDistance(a, b))
+        {
+            const AxisShape& sa = bodyAxes_[static_cast<std::size_t>(a)];
+            const AxisShape& sb = bodyAxes_[static_cast<std::size_t>(b)];
+            Eigen::Vector3d a0, a1, b0, b1;
+            sa.ends(
+                scratch.linkPoses[static_cast<std::size_t>(robotBodies_[static_cast<std::size_t>(a)].link)],
+                a0, a1);
+            sb.ends(
+                scratch.linkPoses[static_cast<std::size_t>(robotBodies_[static_cast<std::size_t>(b)].link)],
+                b0, b1);
+            // Segment distances are exact up to rounding; 1e-9 m keeps the result a lower bound.
+            return segmentSegmentDistance(a0, a1, b0, b1) - sa.radius - sb.radius - 1e-9;
+        }
         model_->forwardKinematics(scratch.positions.data(), scratch.linkPoses.data());
         ++scratch.placeStamp;
         placeBody(scratch, a);
         placeBody(scratch, b);
-        const double d = pairDistance(scratch, scratch.bodies[static_cast<std::size_t>(a)].get(),
-                                      scratch.bodies[static_cast<std::size_t>(b)].get());
-        scratch.counters.add(Counter::ExactClearances);
-        return d;
+        return pairDistance(scratch, scratch.bodies[static_cast<std::size_t>(a)].get(),
+                            scratch.bodies[static_cast<std::size_t>(b)].get());
     }
 
     double RobotValidityChecker::worldDistance(Scratch& scratch) const

@@ -41,6 +41,7 @@ namespace ompl_mgs
 {
     class CoverChecker;
     class FastKinematics;
+    struct AxisShape;
 
     class RobotValidityChecker : public ompl::base::StateValidityChecker
     {
@@ -158,8 +159,31 @@ namespace ompl_mgs
         /// self pair (a, b), at scratch.positions (placed here with the model's kinematics). The motion
         /// validator's last resort where a cover's clearance bound falls short of what a segment needs:
         /// near contact the covers' volume excess leaves them at or below zero while the body keeps clear.
+        /// Spheres and capsules are measured in closed form at scratch.linkPoses (AxisDistance.h: a lower
+        /// bound within 1e-9 m of FCL's distance, without GJK), other shapes and capsules against meshes with
+        /// FCL.
         double exactWorldClearance(Scratch& scratch, int body) const;
         double exactSelfDistance(Scratch& scratch, int a, int b) const;
+        /// Whether exactSelfDistance(a, b) is closed form (both spheres or capsules): then it costs less than
+        /// refining the covers' bound.
+        bool closedFormSelfDistance(int a, int b) const;
+        /// Whether exactWorldClearance(body) needs no FCL (its parts are spheres and capsules, and the world
+        /// has no meshes where a capsule would need one).
+        bool closedFormWorldClearance(int body) const
+        {
+            return closedFormWorld_[static_cast<std::size_t>(body)] != 0;
+        }
+        /// Whether exactWorldClearance(body) (exactSelfDistance(a, b)) involves no mesh: closed form, or
+        /// FCL's GJK on primitives, cheaper than splitting a motion's segments further.
+        bool cheapWorldClearance(int body) const
+        {
+            return closedFormWorldClearance(body) ||
+                   (!worldHasMeshes_ && !meshBody_[static_cast<std::size_t>(body)]);
+        }
+        bool cheapSelfDistance(int a, int b) const
+        {
+            return !meshBody_[static_cast<std::size_t>(a)] && !meshBody_[static_cast<std::size_t>(b)];
+        }
         /// FCL's distance of two placed objects, the smaller of both argument orders.
         double pairDistance(Scratch& scratch, const fcl::CollisionObjectd* a, const fcl::CollisionObjectd* b) const;
         /// Smallest robot-world distance at scratch.positions.
@@ -185,6 +209,11 @@ namespace ompl_mgs
         double padding_{0.0};
         std::vector<WorldPart> worldParts_;
         std::vector<int> partBegin_;  ///< body i's parts: worldParts_[partBegin_[i] .. partBegin_[i + 1])
+        std::vector<AxisShape> partAxes_;  ///< per world part: its sphere or capsule (exactWorldClearance)
+        std::vector<AxisShape> bodyAxes_;  ///< per body: its own sphere or capsule (exactSelfDistance)
+        std::vector<char> closedFormWorld_;  ///< per body: closedFormWorldClearance
+        std::vector<char> meshBody_;         ///< per body: its shape is a mesh (FCL's BVH)
+        bool worldHasMeshes_{false};
         Finding staticFinding_;       ///< collision among static bodies, decided at construction
 
         std::unique_ptr<const FastKinematics> fast_;  ///< the cover checker's poses (FCL gets the model's)
