@@ -4,7 +4,7 @@
 //            --scene S.yaml --request R.yaml --check
 //   mgs_plan ... --scene S.yaml --request R.yaml --planner NAME --time SECONDS [--param KEY=VALUE]...
 //            [--simplify] [--json OUT.json] [--end-effector LINK] [--valid-segment-count-factor K]
-//            [--view OUT.html]
+//            [--view OUT.html] [--state-check covers|fcl] [--motion-check certified|sampled]
 //   mgs_plan ... --scene S.yaml [--request R.yaml] --view OUT.html --view-from PLAN.json   (a saved plan)
 //
 // Flow: flags -> ProblemContext (robot + scene + request) -> one mode. Modes:
@@ -13,8 +13,8 @@
 //             limits", "goal 2 pose goal (not checked)"; exit 0 when all are valid, 1 when any is invalid.
 //   planning  (the default) plans with a planner of the registry (MGS unless --planner says otherwise),
 //             prints a one-line summary and, with --json, writes status, planner, planning time, joint
-//             names, the path's states, its length and the planner's counters; exit 0 on an exact
-//             solution, 1 on none.
+//             names, the path's states, its length, the checking modes and the planner's counters; exit 0 on
+//             an exact solution, 1 on none.
 // Bad input exits 2 with one line on stderr (docs/bad_input.md): files that are not regular or too large,
 // times and paddings out of range, planner parameters that do not fit their declared type and range, a --json
 // file that cannot be written in full.
@@ -76,6 +76,8 @@ namespace
         std::string view;      ///< the plan view page (docs/viewer.md)
         std::string viewFrom;  ///< a saved --json plan to view instead of planning
         unsigned int validSegmentCountFactor{ompl_mgs::DEFAULT_VALID_SEGMENT_COUNT_FACTOR};
+        std::string stateCheck{"covers"};      ///< --state-check (ValidityOptions.h)
+        std::string motionCheck{"certified"};  ///< --motion-check
     };
 
     /// Messages go out on one line, whatever the libraries put in them.
@@ -184,6 +186,8 @@ namespace
             << ",\n  \"planner\": " << quoted(planner.getName())
             << ",\n  \"planning_time\": " << number(outcome.seconds)
             << ",\n  \"simplified\": " << (options.simplify ? "true" : "false")
+            << ",\n  \"state_check\": " << quoted(ompl_mgs::toString(context.validity.states))
+            << ",\n  \"motion_check\": " << quoted(ompl_mgs::toString(context.validity.motions))
             << ",\n  \"group\": " << quoted(context.group.name) << ",\n  \"joint_names\": [";
         // The group's variables (what a path state holds), not its joints: chains include fixed joints.
         for (std::size_t i = 0; i < context.group.variables.size(); ++i)
@@ -287,12 +291,14 @@ namespace
         return outcome.status == ompl::base::PlannerStatus::EXACT_SOLUTION ? ExitValid : ExitInvalid;
     }
 
-    /// Numbers and names no run can use, refused before anything is loaded.
-    void checkOptions(const Options& options)
+    /// Numbers and names no run can use, refused before anything is loaded; the checking modes.
+    void checkOptions(Options& options)
     {
         if (options.time)
             ompl_mgs::checkedPlanningTime(*options.time, "--time");
         ompl_mgs::checkedPadding(options.files.padding, "--padding");
+        options.files.validity = {ompl_mgs::parseStateCheck(options.stateCheck, "--state-check"),
+                                  ompl_mgs::parseMotionCheck(options.motionCheck, "--motion-check")};
         if (options.json && options.json->empty())
             throw ompl_mgs::InputError("--json", "empty file name");
         // Found out after planning, a missing folder would cost the plan.
@@ -346,6 +352,12 @@ int main(int argc, char** argv)
                    "longest joint-space step checked as one (radians; default 1 degree)");
     app.add_option("--padding", options.files.padding,
                    "metres the moving links grow by against the world (planning and --check; default 0)");
+    app.add_option(
+        "--state-check", options.stateCheck,
+        "who decides a state: covers (sphere covers, FCL for what they leave open; default) or fcl");
+    app.add_option(
+        "--motion-check", options.motionCheck,
+        "what a valid motion means: certified (every state; default) or sampled (the resolution's)");
     app.add_flag("--check", options.check, "check the start and goal states and exit");
     app.add_option("--planner", options.planner, "planner name (MGS, WAStar, FocalSearch, RRTConnect, ...)");
     app.add_option("--time", options.time, "time limit in seconds (default: the request's, else 5)");

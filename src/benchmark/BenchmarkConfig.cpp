@@ -97,6 +97,23 @@ namespace ompl_mgs
                 }
             }
 
+            /// A text parsed by parse (parseStateCheck, parseMotionCheck), with the file, field and line in
+            /// the message.
+            template <typename T>
+            T parsed(const YAML::Node& node, const std::string& field,
+                     T (*parse)(const std::string&, const std::string&)) const
+            {
+                const std::string text = string(node, field);
+                try
+                {
+                    return parse(text, field);
+                }
+                catch (const InputError& e)
+                {
+                    fail(field, e.problem(), node);
+                }
+            }
+
             double nonNegative(const YAML::Node& node, const std::string& field) const
             {
                 const double value = number(node, field);
@@ -417,10 +434,10 @@ namespace ompl_mgs
         const FieldReader r(file, baseDir);
         if (!root.IsMap())
             throw InputError(file, "expected a mapping with robot, problems and planners");
-        r.allowOnly(
-            root, "",
-            {"robot", "problems", "planners", "time_limit", "runs", "max_memory", "simplify", "seed",
-             "valid_segment_count_factor", "padding", "perturbation", "time_parameterization", "output"});
+        r.allowOnly(root, "",
+                    {"robot", "problems", "planners", "time_limit", "runs", "max_memory", "simplify", "seed",
+                     "valid_segment_count_factor", "padding", "state_check", "motion_check", "perturbation",
+                     "time_parameterization", "output"});
         BenchmarkConfig config;
         config.file = file;
         for (const char* required : {"robot", "problems", "planners"})
@@ -451,6 +468,10 @@ namespace ompl_mgs
         }
         if (root["padding"])
             config.padding = r.bounded(root["padding"], "padding", checkedPadding);
+        if (root["state_check"])
+            config.validity.states = r.parsed(root["state_check"], "state_check", parseStateCheck);
+        if (root["motion_check"])
+            config.validity.motions = r.parsed(root["motion_check"], "motion_check", parseMotionCheck);
         if (root["perturbation"])
             config.perturbation = readPerturbation(r, root["perturbation"]);
         if (root["time_parameterization"])

@@ -142,7 +142,7 @@ namespace ompl_mgs
     {
         return ProblemContext::build(robot_, readPlanningScene(query.scene), query.scene,
                                      readMotionPlanRequest(query.request), query.request, config_.robot.group,
-                                     packages_, ProblemFiles().motionResolution, padding);
+                                     packages_, ProblemFiles().motionResolution, padding, config_.validity);
     }
 
     void BenchmarkSession::checkQueriesAndPlanners(const std::vector<QuerySpec>& base) const

@@ -131,6 +131,22 @@ TEST_CASE("defaults: 5 s, 5 runs, simplification on, no perturbation")
     CHECK(c.output.empty());
     CHECK(c.validSegmentCountFactor == 8);  // mgs_plan's default too (SegmentFactor.h)
     CHECK(c.padding == 0.0);
+    CHECK(c.validity.states == StateCheck::Covers);
+    CHECK(c.validity.motions == MotionCheck::Certified);
+}
+
+TEST_CASE("checking modes: state_check and motion_check")
+{
+    Scratch s;
+    const BenchmarkConfig c = s.parse(MINIMAL + "state_check: fcl\nmotion_check: sampled\n");
+    CHECK(c.validity.states == StateCheck::Fcl);
+    CHECK(c.validity.motions == MotionCheck::Sampled);
+    const BenchmarkConfig d = s.parse(MINIMAL + "state_check: covers\nmotion_check: certified\n");
+    CHECK(d.validity.states == StateCheck::Covers);
+    CHECK(d.validity.motions == MotionCheck::Certified);
+    CHECK(whereOf(s, MINIMAL + "state_check: gjk\n") == "cfg.yaml: state_check (line 4)");
+    CHECK(whereOf(s, MINIMAL + "motion_check: [sampled]\n") == "cfg.yaml: motion_check (line 4)");
+    CHECK(whereOf(s, MINIMAL + "motion_check: everywhere\n") == "cfg.yaml: motion_check (line 4)");
 }
 
 TEST_CASE("faults name the file and the field")

@@ -83,6 +83,23 @@ run padded_small 0 "${ROBOT[@]}" --scene "$WORK/scene.yaml" --request "$WORK/val
 run padded_negative 2 "${ROBOT[@]}" --scene "$WORK/scene.yaml" --request "$WORK/valid.yaml" --check --padding -0.01
 expect_line padded_negative err 'padding'
 
+# Checking modes (docs/scene.md): both state checks give the same answers; a plan records the modes it was
+# made with; unknown modes are bad input naming the option.
+run fcl_check 1 "${ROBOT[@]}" --scene "$WORK/scene.yaml" --request "$WORK/invalid.yaml" --check --state-check fcl
+expect_line fcl_check out '^goal 0 invalid: panda_[a-z0-9]+ <-> shelf_top$'
+run fcl_sampled 0 "${ROBOT[@]}" --scene "$WORK/scene.yaml" --request "$WORK/valid.yaml" --planner RRTConnect \
+    --time 5 --state-check fcl --motion-check sampled --json "$WORK/fcl_sampled.json"
+expect_line fcl_sampled json '"state_check": "fcl"'
+expect_line fcl_sampled json '"motion_check": "sampled"'
+run default_modes 0 "${ROBOT[@]}" --scene "$WORK/scene.yaml" --request "$WORK/valid.yaml" --planner RRTConnect \
+    --time 5 --json "$WORK/default_modes.json"
+expect_line default_modes json '"state_check": "covers"'
+expect_line default_modes json '"motion_check": "certified"'
+run state_check_bad 2 "${ROBOT[@]}" --scene "$WORK/scene.yaml" --request "$WORK/valid.yaml" --check --state-check gjk
+expect_line state_check_bad err "^--state-check: unknown state check 'gjk' \(covers or fcl\)$"
+run motion_check_bad 2 "${ROBOT[@]}" --scene "$WORK/scene.yaml" --request "$WORK/valid.yaml" --check --motion-check all
+expect_line motion_check_bad err "^--motion-check: unknown motion check 'all' \(certified or sampled\)$"
+
 run invalid 1 "${ROBOT[@]}" --scene "$WORK/scene.yaml" --request "$WORK/invalid.yaml" --check
 expect_line invalid out '^start valid$'
 expect_line invalid out '^goal 0 invalid: panda_[a-z0-9]+ <-> shelf_top$'

@@ -3,6 +3,7 @@
 // the format. Reading it checks every field and throws InputError("FILE: field", problem) on the first fault.
 
 #include <ompl_mgs/path/TimingSpec.h>
+#include <ompl_mgs/scene/ValidityOptions.h>
 #include <ompl_mgs/setup/SegmentFactor.h>
 
 #include <cstdint>
@@ -72,6 +73,9 @@ namespace ompl_mgs
         /// Metres the links the group moves grow by against the world while planning (ProblemFiles::padding);
         /// the fine re-check of the paths uses an unpadded context of the same query. 0 = none.
         double padding{0.0};
+        /// How states and motions are checked (state_check: covers|fcl, motion_check: certified|sampled;
+        /// ProblemFiles::validity, docs/scene.md "Checking modes"), planning and re-check alike.
+        ValidityOptions validity{};
         PerturbationSpec perturbation;
         TimingSpec timing;
         std::string output;  ///< output folder ("" when not given)
