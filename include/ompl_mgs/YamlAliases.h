@@ -90,7 +90,8 @@ namespace ompl_mgs
     }  // namespace detail
 
     /// @throws InputError(where, ...) when the aliases of text's first document expand to more than
-    /// MAX_YAML_ALIAS_NODES nodes. Malformed text passes: the reader that loads it reports that, with its line.
+    /// MAX_YAML_ALIAS_NODES nodes. Malformed text passes: the reader that loads it reports that, with its
+    /// line.
     inline void checkYamlAliases(const std::string& text, const std::string& where)
     {
         std::istringstream in(text);
