@@ -69,8 +69,10 @@ for t in "${targets[@]}"; do
   dict=()
   [ -f "tests/fuzz/$t.dict" ] && dict=(-dict="tests/fuzz/$t.dict")
   echo "fuzz.sh: $t ${limit[*]}"
+  # 60 s per input: a robot's sphere covers are built at load, about 3 s for the largest seed URDF under the
+  # sanitizers on an idle core (more on a loaded one); a hang still shows up, a slow seed is not a finding.
   if ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-      "$build/fuzz/$t" "${limit[@]}" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 "${dict[@]}" \
+      "$build/fuzz/$t" "${limit[@]}" -timeout=60 -rss_limit_mb=2048 -print_final_stats=1 "${dict[@]}" \
       -artifact_prefix="$findings/" "$corpus" "$seeds/$t" >"$build/$t.log" 2>&1; then
     runs=$(grep -o "stat::number_of_executed_units: *[0-9]*" "$build/$t.log" | grep -o "[0-9]*$" || echo "?")
     echo "fuzz.sh: $t: $runs executions, no finding (log: $build/$t.log)"
