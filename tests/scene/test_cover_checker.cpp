@@ -18,6 +18,7 @@
 
 #include "scene/TinyArm.h"
 #include "support/SceneTestSupport.h"
+#include "support/ScratchFolder.h"
 
 using namespace ompl_mgs;
 using namespace ompl_mgs::test;
@@ -58,7 +59,7 @@ namespace
         tetra.meshes.push_back(inline_);
         tetra.meshPoses.push_back(poseOf(at(-0.3, 0.7, 0.0)));
         scene.objects.push_back(tetra);
-        const std::string folder = std::string(OMPL_MGS_BINARY_DIR) + "/test_cover_checker";
+        const std::string folder = ompl_mgs::test::scratchFolder("test_cover_checker");
         std::filesystem::create_directories(folder);
         writeCubeStl(folder + "/cube.stl", 0.08);
         SceneObject cube;

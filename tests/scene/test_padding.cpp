@@ -13,6 +13,7 @@
 #include "scene/TinyArm.h"
 #include "support/InputErrorOf.h"
 #include "support/SceneTestSupport.h"
+#include "support/ScratchFolder.h"
 
 using namespace ompl_mgs;
 using namespace ompl_mgs::test;  // support/: scene objects, InputError helpers
@@ -66,7 +67,7 @@ namespace
     /// A 0.1 m cube STL (centred at the origin) in the test build folder; returns the folder.
     std::string cubeStlFolder()
     {
-        const std::string folder = std::string(OMPL_MGS_BINARY_DIR) + "/test_padding_meshes";
+        const std::string folder = ompl_mgs::test::scratchFolder("test_padding_meshes");
         std::filesystem::create_directories(folder);
         ompl_mgs::test::writeCubeStl(folder + "/cube.stl", 0.05);
         return folder;

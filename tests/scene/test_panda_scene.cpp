@@ -10,6 +10,8 @@
 #include <cstdio>
 #include <random>
 
+#include "support/ScratchFolder.h"
+
 using namespace ompl_mgs;
 
 namespace
@@ -80,7 +82,7 @@ TEST_CASE("Panda: a box 1 mm beside the hand is clear, 1 mm into it collides", "
 
 TEST_CASE("Panda: ProblemContext::load reads robot, scene and request files", "[scene][panda]")
 {
-    const std::string folder = std::string(OMPL_MGS_BINARY_DIR);
+    const std::string folder = ompl_mgs::test::scratchFolder("test_scene_panda");
     const std::string scenePath = folder + "/test_scene_panda_scene.yaml";
     const std::string requestPath = folder + "/test_scene_panda_request.yaml";
     PlanningScene scene =

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "YamlTestSupport.h"
+#include "support/ScratchFolder.h"
 
 using namespace ompl_mgs;
 
@@ -292,7 +293,7 @@ TEST_CASE("A scene path that is a folder, a device or a huge file is refused bef
           "[scene][yaml][errors]")
 {
     const std::filesystem::path dir =
-        std::filesystem::path(OMPL_MGS_BINARY_DIR) / "test_scratch" / "scene_paths";
+        std::filesystem::path(ompl_mgs::test::scratchFolder("scene_paths"));
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir / "scene0001.yaml");
     CHECK(test::inputErrorOf([&] { readPlanningScene((dir / "scene0001.yaml").string()); }) ==

@@ -13,6 +13,7 @@
 #include "scene/TinyArm.h"
 #include "support/InputErrorOf.h"
 #include "support/SceneTestSupport.h"
+#include "support/ScratchFolder.h"
 
 using namespace ompl_mgs;
 using namespace ompl_mgs::test;  // support/: scene objects, InputError helpers
@@ -158,7 +159,7 @@ TEST_CASE("A state beyond a joint limit names the joint", "[scene][checker]")
 TEST_CASE("Meshes: inline triangles and an STL file relative to the scene file collide", "[scene][checker]")
 {
     const std::vector<double> q{0.0, 0.0, 0.0};
-    const std::string folder = std::string(OMPL_MGS_BINARY_DIR) + "/test_scene_meshes";
+    const std::string folder = ompl_mgs::test::scratchFolder("test_scene_meshes");
     std::filesystem::create_directories(folder + "/meshes");
     // A unit cube centred at the origin, as an ASCII STL.
     ompl_mgs::test::writeCubeStl(folder + "/meshes/cube.stl", 0.5);
