@@ -69,6 +69,12 @@ namespace ompl_mgs
             if (!p.allFinite())
                 throw InputError(where, "mesh '" + path + "' has a non-finite vertex");
 
+        return makeMeshModel(points, triangles);
+    }
+
+    std::shared_ptr<fcl::CollisionGeometryd> makeMeshModel(const std::vector<fcl::Vector3d>& points,
+                                                           const std::vector<fcl::Triangle>& triangles)
+    {
         auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
         model->beginModel(static_cast<int>(triangles.size()), static_cast<int>(points.size()));
         model->addSubModel(points, triangles);

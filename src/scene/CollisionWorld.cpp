@@ -120,12 +120,7 @@ namespace ompl_mgs
                 throw InputError(where, "triangle refers to a vertex that does not exist");
             triangles.emplace_back(t[0], t[1], t[2]);
         }
-        auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
-        model->beginModel(static_cast<int>(triangles.size()), static_cast<int>(points.size()));
-        model->addSubModel(points, triangles);
-        model->endModel();
-        model->computeLocalAABB();
-        return model;
+        return makeMeshModel(points, triangles);
     }
 
     std::shared_ptr<const CollisionWorld> CollisionWorld::fromScene(const PlanningScene& scene,
