@@ -1,15 +1,14 @@
-#include <ompl_mgs/robot/MeshLoader.h>
-
-#include <assimp/Importer.hpp>
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/math/bv/OBBRSS.h>
+#include <ompl_mgs/InputError.h>
+#include <ompl_mgs/robot/MeshLoader.h>
+
+#include <assimp/Importer.hpp>
 #include <filesystem>
 #include <vector>
-
-#include <ompl_mgs/InputError.h>
 
 namespace ompl_mgs
 {

@@ -32,20 +32,21 @@ namespace ompl_mgs
 
     /// The fields of CheckerCounters, in Counter's order.
     inline constexpr std::uint64_t CheckerCounters::*kCounterFields[] = {
-        &CheckerCounters::states,       &CheckerCounters::invalidStates,
-        &CheckerCounters::byLimits,     &CheckerCounters::byStatic,
-        &CheckerCounters::coverFree,    &CheckerCounters::coverContact,
-        &CheckerCounters::byFcl,        &CheckerCounters::fclPairs,
-        &CheckerCounters::motions,      &CheckerCounters::invalidMotions,
-        &CheckerCounters::motionStates, &CheckerCounters::certifiedSegments,
-        &CheckerCounters::finerStates,  &CheckerCounters::uncertifiable,
+        &CheckerCounters::states,         &CheckerCounters::invalidStates,
+        &CheckerCounters::byLimits,       &CheckerCounters::byStatic,
+        &CheckerCounters::coverFree,      &CheckerCounters::coverContact,
+        &CheckerCounters::byFcl,          &CheckerCounters::fclPairs,
+        &CheckerCounters::motions,        &CheckerCounters::invalidMotions,
+        &CheckerCounters::motionStates,   &CheckerCounters::certifiedSegments,
+        &CheckerCounters::finerStates,    &CheckerCounters::uncertifiable,
         &CheckerCounters::exactClearances};
 
     class CounterSet
     {
       public:
         static constexpr std::size_t kSize = sizeof(kCounterFields) / sizeof(kCounterFields[0]);
-        static_assert(kSize == static_cast<std::size_t>(Counter::ExactClearances) + 1, "one field per counter");
+        static_assert(kSize == static_cast<std::size_t>(Counter::ExactClearances) + 1,
+                      "one field per counter");
 
         void add(Counter counter, std::uint64_t n = 1)
         {

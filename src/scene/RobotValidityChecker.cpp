@@ -591,7 +591,8 @@ namespace ompl_mgs
             scratch.distanceResult.clear();
             try
             {
-                d = std::min(d, fcl::distance(first, second, scratch.distanceRequest, scratch.distanceResult));
+                d = std::min(d,
+                             fcl::distance(first, second, scratch.distanceRequest, scratch.distanceResult));
             }
             catch (const std::exception&)
             {

@@ -24,7 +24,7 @@ namespace
     }
 
     const std::vector<std::string> PAPER_PLANNERS{"MGS", "WAStar", "MHAStar", "RRTConnect", "BiTRRT",
-                                                  "PRM", "RRT",    "BiEST",      "RRTstar"};
+                                                  "PRM", "RRT",    "BiEST",   "RRTstar"};
 }  // namespace
 
 TEST_CASE("Every scenario configuration loads with its folders, 100 queries per set, 5 s and 5 runs")

@@ -306,15 +306,15 @@ TEST_CASE("Negative or non-finite padding is an InputError", "[scene][padding][e
     CHECK(own->where() == "padding");
 }
 
-TEST_CASE("A padded link 1 mm clear of a wall can move away: certified motions near contact", "[scene][padding]")
+TEST_CASE("A padded link 1 mm clear of a wall can move away: certified motions near contact",
+          "[scene][padding]")
 {
     // A box link (its sphere cover sticks out beyond the faces by more than 1 mm) with 1 cm of padding,
     // 1 mm from a wall at +x once grown: the state is valid, the covers' clearance there is at most zero,
     // so only the exact distance (the validator's last resort) certifies a motion away from the wall.
     PlanningScene scene;
     const double face = 0.5 + 0.05 + 0.01 + 0.001;  // link1's centre + half side + padding + 1 mm
-    scene.objects.push_back(
-        boxObject("wall", Eigen::Vector3d(0.1, 1.0, 1.0), at(face + 0.05, 0.0, 0.5)));
+    scene.objects.push_back(boxObject("wall", Eigen::Vector3d(0.1, 1.0, 1.0), at(face + 0.05, 0.0, 0.5)));
     const auto context = probeContext(probeRobot(R"(<box size="0.1 0.1 0.1"/>)"), scene, 0.01);
     ompl::base::ScopedState<> nearWall(context->space), away(context->space), into(context->space);
     nearWall[0] = 0.0;

@@ -60,8 +60,9 @@ namespace ompl_mgs
         /// Roots: "goal" (default), "none", "fixed", or the name of the installed selector ("workspace").
         void setRootSelection(const std::string& name);
         const std::string& getRootSelection() const { return rootSelection_; }
-        /// FOCAL's order: "joint" (default; base-aware with a mobile base), "task_joint", "task" (the paper's), "bfs",
-        /// "bfs_joint" (search/FocalHeuristic.h; docs/mgs.md has the measurements behind the default).
+        /// FOCAL's order: "joint" (default; base-aware with a mobile base), "task_joint", "task" (the
+        /// paper's), "bfs", "bfs_joint" (search/FocalHeuristic.h; docs/mgs.md has the measurements behind the
+        /// default).
         void setFocalHeuristic(const std::string& name);
         const std::string& getFocalHeuristic() const { return focalHeuristicName_; }
         /// Installs a selector (e.g. workspace attractors) and selects it.

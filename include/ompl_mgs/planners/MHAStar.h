@@ -27,7 +27,8 @@ namespace ompl_mgs
         void setAnchorWeight(double weight);
         double getAnchorWeight() const { return anchorWeight_; }
         /// The inadmissible heuristics, comma-separated: "bfs", "task", "bfs_joint", "task_joint" (default
-        /// "bfs_joint,task_joint": bfs and task alone have a plateau for joint goals; 0 of 28 solved, docs/mgs.md).
+        /// "bfs_joint,task_joint": bfs and task alone have a plateau for joint goals; 0 of 28 solved,
+        /// docs/mgs.md).
         void setHeuristics(const std::string& names);
         std::string getHeuristics() const;
 

@@ -185,7 +185,8 @@ namespace ompl_mgs
             return !meshBody_[static_cast<std::size_t>(a)] && !meshBody_[static_cast<std::size_t>(b)];
         }
         /// FCL's distance of two placed objects, the smaller of both argument orders.
-        double pairDistance(Scratch& scratch, const fcl::CollisionObjectd* a, const fcl::CollisionObjectd* b) const;
+        double pairDistance(Scratch& scratch, const fcl::CollisionObjectd* a,
+                            const fcl::CollisionObjectd* b) const;
         /// Smallest robot-world distance at scratch.positions.
         double worldDistance(Scratch& scratch) const;
         std::string describe(const Finding& finding) const;
@@ -209,12 +210,12 @@ namespace ompl_mgs
         double padding_{0.0};
         std::vector<WorldPart> worldParts_;
         std::vector<int> partBegin_;  ///< body i's parts: worldParts_[partBegin_[i] .. partBegin_[i + 1])
-        std::vector<AxisShape> partAxes_;  ///< per world part: its sphere or capsule (exactWorldClearance)
-        std::vector<AxisShape> bodyAxes_;  ///< per body: its own sphere or capsule (exactSelfDistance)
+        std::vector<AxisShape> partAxes_;    ///< per world part: its sphere or capsule (exactWorldClearance)
+        std::vector<AxisShape> bodyAxes_;    ///< per body: its own sphere or capsule (exactSelfDistance)
         std::vector<char> closedFormWorld_;  ///< per body: closedFormWorldClearance
         std::vector<char> meshBody_;         ///< per body: its shape is a mesh (FCL's BVH)
         bool worldHasMeshes_{false};
-        Finding staticFinding_;       ///< collision among static bodies, decided at construction
+        Finding staticFinding_;  ///< collision among static bodies, decided at construction
 
         std::unique_ptr<const FastKinematics> fast_;  ///< the cover checker's poses (FCL gets the model's)
         mutable std::once_flag coversOnce_;

@@ -1,12 +1,15 @@
 #pragma once
 // What a robot model and a scene add to a planner that only knows an OMPL SpaceInformation:
-//  - every lattice planner (WAStar, FocalSearch, MGS) gets the end-effector position of its states, so FOCAL's
+//  - every lattice planner (WAStar, FocalSearch, MGS) gets the end-effector position of its states, so
+//  FOCAL's
 //    h-hat is the task-space distance and short primitives switch on near start and goal in task space;
 //  - MGS gets workspace-aware root selection (paper, Algorithm 2) installed and selected, so its default on a
-//    robot is the workspace attractors (root_selection "goal" / "none" / "fixed" still override it), on a grid
-//    over the obstacles within reach and the start and goal end-effector positions (plus a 0.3 m margin);
+//    robot is the workspace attractors (root_selection "goal" / "none" / "fixed" still override it), on a
+//    grid over the obstacles within reach and the start and goal end-effector positions (plus a 0.3 m
+//    margin);
 //  - OMPL's planners are left as they are.
-// mgs_plan and mgs_benchmark call this for every planner they make; library users with a ProblemContext may too.
+// mgs_plan and mgs_benchmark call this for every planner they make; library users with a ProblemContext may
+// too.
 
 #include <ompl/base/Planner.h>
 #include <ompl_mgs/scene/ProblemContext.h>
@@ -15,10 +18,10 @@
 
 namespace ompl_mgs
 {
-    /// 5 cm for arms and mobile manipulators alike. The paper's appendix uses 2 cm for arms; on our 2-core machines
-    /// a 2 cm grid (voxelisation, backward BFS, attractor IK) costs about a second per query on a Panda shelf scene,
-    /// most of a 2-5 s budget, against about 20 ms at 5 cm (docs/roots.md). RobotPlannerOptions::voxelSize = 0.02
-    /// gives the paper's setting.
+    /// 5 cm for arms and mobile manipulators alike. The paper's appendix uses 2 cm for arms; on our 2-core
+    /// machines a 2 cm grid (voxelisation, backward BFS, attractor IK) costs about a second per query on a
+    /// Panda shelf scene, most of a 2-5 s budget, against about 20 ms at 5 cm (docs/roots.md).
+    /// RobotPlannerOptions::voxelSize = 0.02 gives the paper's setting.
     constexpr double DEFAULT_WORKSPACE_VOXEL_SIZE = 0.05;
 
     struct RobotPlannerOptions
