@@ -57,7 +57,8 @@ TEST_CASE("MGS with workspace roots: a fired termination condition ends solve() 
 
     // Without a time limit the cage gives workspace roots (the dense scene the 0.05 s limits overran on).
     {
-        const auto planner = plannerFor("MGS", context, {{"max_expansions", "1"}});
+        const auto planner =
+            plannerFor("MGS", context, {{"root_selection", "workspace"}, {"max_expansions", "1"}});
         const auto selector =
             std::dynamic_pointer_cast<WorkspaceRootSelector>(planner->as<MGS>()->getRootSelector());
         REQUIRE(selector);
@@ -67,7 +68,7 @@ TEST_CASE("MGS with workspace roots: a fired termination condition ends solve() 
         CHECK(planner->as<MGS>()->rootsSelected() > 1);
     }
 
-    const auto planner = plannerFor("MGS", context);
+    const auto planner = plannerFor("MGS", context, {{"root_selection", "workspace"}});
     auto* mgs = planner->as<MGS>();
     const auto selector = std::dynamic_pointer_cast<WorkspaceRootSelector>(mgs->getRootSelector());
     REQUIRE(selector);
