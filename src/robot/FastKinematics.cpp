@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "JointFrames.h"
+
 namespace ompl_mgs
 {
     FastKinematics::FastKinematics(const RobotModel& model)
@@ -78,10 +80,8 @@ namespace ompl_mgs
                 {
                     // Same plane basis as RobotModel (x and y of a z normal).
                     const Eigen::Vector3d& n = step.axis;
-                    const Eigen::Vector3d u = std::abs(n.z() - 1.0) < 1e-12
-                                                  ? Eigen::Vector3d::UnitX()
-                                                  : Eigen::Vector3d(n.unitOrthogonal());
-                    const Eigen::Vector3d v = n.cross(u);
+                    Eigen::Vector3d u, v;
+                    detail::planeBasis(n, u, v);
                     const double* p = q + step.variable;
                     child.translation() += frame * (p[0] * u + p[1] * v);
                     child.linear() = frame * Eigen::AngleAxisd(p[2], n).toRotationMatrix();
@@ -90,14 +90,8 @@ namespace ompl_mgs
                 case JointType::Floating:
                 {
                     const double* p = q + step.variable;
-                    Eigen::Quaterniond rotation(p[6], p[3], p[4], p[5]);
-                    const double norm = rotation.norm();
-                    if (norm > 0)
-                        rotation.coeffs() /= norm;
-                    else
-                        rotation.setIdentity();
                     child.translation() += frame * Eigen::Vector3d(p[0], p[1], p[2]);
-                    child.linear() = frame * rotation.toRotationMatrix();
+                    child.linear() = frame * detail::floatingRotation(p);
                     break;
                 }
             }

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "JointFrames.h"
 #include "RobotModelData.h"
 
 namespace ompl_mgs
@@ -12,16 +13,6 @@ namespace ompl_mgs
     namespace
     {
         /// Two unit vectors spanning the plane of a planar joint (normal n), with u x v = n.
-        void planeBasis(const Eigen::Vector3d& n, Eigen::Vector3d& u, Eigen::Vector3d& v)
-        {
-            // Keep the plane's own x and y for the common case of a z normal, so that x/y mean what they say.
-            if (std::abs(n.z() - 1.0) < 1e-12)
-                u = Eigen::Vector3d::UnitX();
-            else
-                u = n.unitOrthogonal();
-            v = n.cross(u);
-        }
-
         /// Value of a one-variable joint, following mimic joints to their source variable.
         double jointValue(const RobotModel::Data& d, std::size_t j, const double* q)
         {
@@ -68,7 +59,7 @@ namespace ompl_mgs
                 case JointType::Planar:
                 {
                     Eigen::Vector3d u, v;
-                    planeBasis(joint.axis, u, v);
+                    detail::planeBasis(joint.axis, u, v);
                     const double* p = q + joint.firstVariable;
                     out.translation() = frame.translation() + frame.linear() * (p[0] * u + p[1] * v);
                     out.linear() = frame.linear() * Eigen::AngleAxisd(p[2], joint.axis).toRotationMatrix();
@@ -77,15 +68,9 @@ namespace ompl_mgs
                 case JointType::Floating:
                 {
                     const double* p = q + joint.firstVariable;
-                    Eigen::Quaterniond rotation(p[6], p[3], p[4], p[5]);
-                    const double norm = rotation.norm();
-                    if (norm > 0)
-                        rotation.coeffs() /= norm;
-                    else
-                        rotation.setIdentity();
                     out.translation() =
                         frame.translation() + frame.linear() * Eigen::Vector3d(p[0], p[1], p[2]);
-                    out.linear() = frame.linear() * rotation.toRotationMatrix();
+                    out.linear() = frame.linear() * detail::floatingRotation(p);
                     return;
                 }
             }
@@ -153,7 +138,7 @@ namespace ompl_mgs
                 case JointType::Planar:
                 {
                     Eigen::Vector3d u, v;
-                    planeBasis(joint.axis, u, v);
+                    detail::planeBasis(joint.axis, u, v);
                     const int c = joint.firstVariable;
                     const double* p = positions + c;
                     const Eigen::Vector3d axis = R * joint.axis;
