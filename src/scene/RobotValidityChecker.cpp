@@ -52,19 +52,19 @@ namespace ompl_mgs
             return true;  // one contact is enough
         }
 
-        bool distanceCallback(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data, double& bound)
+        /// FCL's distance of two placed objects. FCL 0.7's GJK distance (libccd) can stop early and overstate
+        /// a distance, and the answer depends on the argument order (box-box pairs off by 0.1 m seen): the
+        /// smaller of both orders.
+        double smallerOfBothOrders(const fcl::CollisionObjectd* a, const fcl::CollisionObjectd* b,
+                                   const fcl::DistanceRequestd& request, fcl::DistanceResultd& result)
         {
-            auto& query = *static_cast<WorldQuery*>(data);
-            // FCL 0.7's GJK distance (libccd) can stop early and overstate a distance, and the answer depends
-            // on the argument order (box-box pairs off by 0.1 m seen); the smaller of both orders is kept.
             double d = std::numeric_limits<double>::infinity();
             for (const auto& [first, second] : {std::make_pair(a, b), std::make_pair(b, a)})
             {
-                query.distanceResult->clear();
+                result.clear();
                 try
                 {
-                    d = std::min(d,
-                                 fcl::distance(first, second, *query.distanceRequest, *query.distanceResult));
+                    d = std::min(d, fcl::distance(first, second, request, result));
                 }
                 catch (const std::exception&)
                 {
@@ -73,6 +73,13 @@ namespace ompl_mgs
                     d = std::min(d, 0.0);
                 }
             }
+            return d;
+        }
+
+        bool distanceCallback(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data, double& bound)
+        {
+            auto& query = *static_cast<WorldQuery*>(data);
+            const double d = smallerOfBothOrders(a, b, *query.distanceRequest, *query.distanceResult);
             if (d < query.minDistance)
                 query.minDistance = d;
             bound = query.minDistance;  // lets the tree prune bodies farther than the best so far
@@ -581,27 +588,6 @@ namespace ompl_mgs
         return explainInvalidFull(positions.data());
     }
 
-    double RobotValidityChecker::pairDistance(Scratch& scratch, const fcl::CollisionObjectd* a,
-                                              const fcl::CollisionObjectd* b) const
-    {
-        // As distanceCallback: the smaller of both argument orders (FCL's GJK can overstate a distance).
-        double d = std::numeric_limits<double>::infinity();
-        for (const auto& [first, second] : {std::make_pair(a, b), std::make_pair(b, a)})
-        {
-            scratch.distanceResult.clear();
-            try
-            {
-                d = std::min(d,
-                             fcl::distance(first, second, scratch.distanceRequest, scratch.distanceResult));
-            }
-            catch (const std::exception&)
-            {
-                d = std::min(d, 0.0);  // only penetrating pairs throw
-            }
-        }
-        return d;
-    }
-
     double RobotValidityChecker::exactWorldClearance(Scratch& scratch, int body) const
     {
         if (world_->bodyCount() == 0)
@@ -644,7 +630,8 @@ namespace ompl_mgs
                 const fcl::CollisionObjectd& worldObject = world_->object(o);
                 if (part->getAABB().distance(worldObject.getAABB()) >= best)
                     continue;
-                best = std::min(best, pairDistance(scratch, part, &worldObject));
+                best = std::min(best, smallerOfBothOrders(part, &worldObject, scratch.distanceRequest,
+                                                          scratch.distanceResult));
             }
         }
         return best;
@@ -676,8 +663,9 @@ namespace ompl_mgs
         ++scratch.placeStamp;
         placeBody(scratch, a);
         placeBody(scratch, b);
-        return pairDistance(scratch, scratch.bodies[static_cast<std::size_t>(a)].get(),
-                            scratch.bodies[static_cast<std::size_t>(b)].get());
+        return smallerOfBothOrders(scratch.bodies[static_cast<std::size_t>(a)].get(),
+                                   scratch.bodies[static_cast<std::size_t>(b)].get(), scratch.distanceRequest,
+                                   scratch.distanceResult);
     }
 
     double RobotValidityChecker::worldDistance(Scratch& scratch) const

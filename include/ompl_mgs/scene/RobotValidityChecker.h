@@ -184,9 +184,6 @@ namespace ompl_mgs
         {
             return !meshBody_[static_cast<std::size_t>(a)] && !meshBody_[static_cast<std::size_t>(b)];
         }
-        /// FCL's distance of two placed objects, the smaller of both argument orders.
-        double pairDistance(Scratch& scratch, const fcl::CollisionObjectd* a,
-                            const fcl::CollisionObjectd* b) const;
         /// Smallest robot-world distance at scratch.positions.
         double worldDistance(Scratch& scratch) const;
         std::string describe(const Finding& finding) const;
