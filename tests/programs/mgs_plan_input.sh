@@ -91,16 +91,23 @@ URDF
 bad package_escape "escape.urdf: link 'arm' collision 0 <mesh> filename: 'package://panda/../../../etc/hostname' leaves the folder of package 'panda'" \
     --urdf "$WORK/escape.urdf" --package "panda=$PANDA" --group arm --check
 
-# The same set-up as mgs_benchmark: with 1-degree segments BiTRRT never connected its trees (K = 1 shows it
-# still times out); with the shared default K = 8 it solves these queries in milliseconds.
+# The same set-up as mgs_benchmark: with 1-degree segments BiTRRT rarely connects its trees; with the shared
+# default K = 8 it solves these queries in milliseconds. The factor the state space ended up with is in --json.
 for q in 0001 0002 0003; do
     timeout 60 "$PLAN" "${ROBOT[@]}" --scene "$SHELF/scene$q.yaml" --request "$SHELF/request$q.yaml" --planner BiTRRT \
-        --time 10 >"$WORK/bitrrt.out" 2>&1 || fail "BiTRRT on tiny shelf $q: $(cat "$WORK/bitrrt.out")"
+        --time 10 --json "$WORK/bitrrt$q.json" >"$WORK/bitrrt.out" 2>&1 || fail "BiTRRT on tiny shelf $q: $(cat "$WORK/bitrrt.out")"
     grep -q "^BiTRRT: Exact solution" "$WORK/bitrrt.out" || fail "BiTRRT on $q: $(cat "$WORK/bitrrt.out")"
+    grep -q '"valid_segment_count_factor": 8,' "$WORK/bitrrt$q.json" || fail "default factor not 8: $(cat "$WORK/bitrrt$q.json")"
 done
-timeout 60 "$PLAN" "${ROBOT[@]}" "${QUERY[@]}" --planner BiTRRT --time 1 --valid-segment-count-factor 1 \
-    >"$WORK/bitrrt1.out" 2>&1
-[ $? -eq 1 ] || fail "BiTRRT with 1-degree segments solved the query: the factor test shows nothing"
+# K = 1 reaches the space, and (sampling is random, one run may get lucky) at least one of three 1 s runs times out.
+timeouts=0
+for run in 1 2 3; do
+    timeout 60 "$PLAN" "${ROBOT[@]}" "${QUERY[@]}" --planner BiTRRT --time 1 --valid-segment-count-factor 1 \
+        --json "$WORK/bitrrt1.json" >"$WORK/bitrrt1.out" 2>&1
+    [ $? -eq 1 ] && timeouts=$((timeouts + 1))
+    grep -q '"valid_segment_count_factor": 1,' "$WORK/bitrrt1.json" || fail "--valid-segment-count-factor 1 not applied"
+done
+[ "$timeouts" -ge 1 ] || fail "BiTRRT with 1-degree segments solved the query 3 times of 3: the factor test shows nothing"
 
 if [ "$failures" -ne 0 ]; then
     echo "$failures failure(s)"
