@@ -80,6 +80,8 @@ namespace ompl_mgs
         declareParam<bool>("lazy_connect_keys", this, &MGS::setLazyConnectKeys, &MGS::getLazyConnectKeys);
         declareParam<double>("key_approximation", this, &MGS::setKeyApproximation, &MGS::getKeyApproximation,
                              "0.:0.1:10.");
+        declareParam<double>("connect_approximation", this, &MGS::setConnectApproximation,
+                             &MGS::getConnectApproximation, "0.:0.1:10.");
         declareParam<unsigned int>("key_refresh_budget", this, &MGS::setKeyRefreshBudget,
                                    &MGS::getKeyRefreshBudget, "0:1:1000");
         addPlannerProgressProperty("expansions INTEGER",
@@ -107,6 +109,13 @@ namespace ompl_mgs
         if (!(a >= 0.0) || !std::isfinite(a))
             throw InputError(getName() + ": key_approximation", "must be finite and >= 0");
         settings_.keyApproximation = a;
+    }
+
+    void MGS::setConnectApproximation(double a)
+    {
+        if (!(a >= 0.0) || !std::isfinite(a))
+            throw InputError(getName() + ": connect_approximation", "must be finite and >= 0");
+        settings_.connectApproximation = a;
     }
 
     void MGS::setConnectRadius(double radius)

@@ -22,8 +22,10 @@ endfunction()
 ompl_mgs_add_fuzz_target(fuzz_robot MODULES robot)
 ompl_mgs_add_fuzz_target(fuzz_scene MODULES scene)
 ompl_mgs_add_fuzz_target(fuzz_request MODULES scene)
-# The configuration reader and the query list need nothing of the benchmark module but these two files.
+# The configuration reader and the query list need nothing of the benchmark module but these two files (and
+# the scene module's parser of the checking modes).
 ompl_mgs_add_fuzz_target(fuzz_benchmark_config
   SOURCES ${PROJECT_SOURCE_DIR}/src/benchmark/BenchmarkConfig.cpp ${PROJECT_SOURCE_DIR}/src/benchmark/QuerySet.cpp
+          ${PROJECT_SOURCE_DIR}/src/scene/ValidityOptions.cpp
   LIBS yaml-cpp ompl_mgs_deps::ompl Eigen3::Eigen)
 add_custom_target(fuzz_targets DEPENDS ${fuzz_targets})

@@ -27,6 +27,9 @@ namespace ompl_mgs
         /// h_connect keys may come from a frontier state up to (1 + this) times farther than the nearest one
         /// (a KD-tree query that prunes more); 0 = exact.
         double keyApproximation = 2.0;
+        /// TryToConnect may pick a frontier state up to (1 + this) times farther than the nearest one within
+        /// connectRadius (the same cheaper KD-tree query); 0 = the paper's nearest state.
+        double connectApproximation = 0.0;
         /// Reopen anchor states that are reached again with a smaller g. Needed for the bound of Theorem 1
         /// under focal ordering; off gives the at-most-twice bound of Theorem 2 unconditionally.
         bool reopenInAnchor = true;

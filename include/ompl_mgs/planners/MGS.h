@@ -53,6 +53,9 @@ namespace ompl_mgs
         /// h_connect keys within (1 + a) of the nearest frontier distance (a cheaper query; 0 = exact).
         void setKeyApproximation(double a);
         double getKeyApproximation() const { return settings_.keyApproximation; }
+        /// TryToConnect's frontier state within (1 + a) of the nearest one (a cheaper query; 0 = exact).
+        void setConnectApproximation(double a);
+        double getConnectApproximation() const { return settings_.connectApproximation; }
         /// Key re-evaluations per connect pop (default 8).
         void setKeyRefreshBudget(unsigned int budget) { settings_.keyRefreshBudget = budget; }
         unsigned int getKeyRefreshBudget() const { return settings_.keyRefreshBudget; }
