@@ -187,9 +187,11 @@ namespace
             << ",\n  \"planning_time\": " << number(outcome.seconds)
             << ",\n  \"simplified\": " << (options.simplify ? "true" : "false")
             << ",\n  \"state_check\": " << quoted(ompl_mgs::toString(context.validity.states))
-            << ",\n  \"motion_check\": " << quoted(ompl_mgs::toString(context.validity.motions))
+            << ",\n  \"motion_check\": "
+            << quoted(ompl_mgs::toString(context.validity.motions))
             // What the state space was set to, not what was asked: shows the shared set-up reached it.
-            << ",\n  \"valid_segment_count_factor\": " << context.si->getStateSpace()->getValidSegmentCountFactor()
+            << ",\n  \"valid_segment_count_factor\": "
+            << context.si->getStateSpace()->getValidSegmentCountFactor()
             << ",\n  \"group\": " << quoted(context.group.name) << ",\n  \"joint_names\": [";
         // The group's variables (what a path state holds), not its joints: chains include fixed joints.
         for (std::size_t i = 0; i < context.group.variables.size(); ++i)

@@ -346,8 +346,8 @@ namespace ompl_mgs
             if (other.get() == &graph || !other->active() || !other->tracksFrontier() ||
                 other->frontier().empty())
                 continue;
-            const FrontierIndex::Nearest n = other->frontier().nearest(values, settings_.connectRadius,
-                                                                          settings_.connectApproximation);
+            const FrontierIndex::Nearest n =
+                other->frontier().nearest(values, settings_.connectRadius, settings_.connectApproximation);
             if (!n.found())
                 continue;
             if (n.key == id)

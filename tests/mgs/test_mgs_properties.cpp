@@ -2,6 +2,9 @@
 // Theorem 1 (cost <= epsilon * optimal), Theorem 2 (no state expanded more than twice), Theorem 3 (every
 // solvable problem solved, every unsolvable one reported as no solution), valid paths whose reported cost is
 // the sum of their edge costs, and determinism across runs and planner instances.
+#include <ompl_mgs/InputError.h>
+
+#include <limits>
 #include <random>
 
 #include "MgsGridHarness.h"
@@ -85,7 +88,7 @@ namespace
 
     void checkProblems(int dims, GridConnectivity connectivity, bool lengthCosts,
                        const std::vector<double>& epsilons, unsigned int m, bool reopen, int seeds,
-                       Tally& tally, bool lazyStates = false)
+                       Tally& tally, bool lazyStates = false, double connectApproximation = 0.0)
     {
         const auto moves = gridPrimitives(connectivity, lengthCosts);
         for (int seed = 1; seed <= seeds; ++seed)
@@ -95,11 +98,13 @@ namespace
             for (double eps : epsilons)
             {
                 INFO("dims " << dims << " seed " << seed << " eps " << eps << " m " << m << " reopen "
-                             << reopen << " lazy states " << lazyStates);
+                             << reopen << " lazy states " << lazyStates << " connect approximation "
+                             << connectApproximation);
                 const GridProblem problem = makeProblem(rp.grid, rp.start, rp.goal);
                 auto mgs = makeGridMgs(problem, moves, eps, m);
                 mgs->setReopen(reopen);
                 mgs->setLazyStates(lazyStates);
+                mgs->setConnectApproximation(connectApproximation);
                 if (!rp.roots.empty())
                     mgs->setRoots(rootsText(rp.roots, dims));
                 const MgsRun run = solveAndCheck(*mgs, problem, moves);
@@ -153,6 +158,22 @@ TEST_CASE("MGS with lazy state checks on random grids: bound, completeness, vali
             if (m > 1)
                 CHECK(tally.merged > 0);
         }
+}
+
+TEST_CASE("MGS with approximate TryToConnect queries keeps the bound and completeness", "[mgs][properties]")
+{
+    // Any frontier state TryToConnect picks gives a checked edge: which one it is changes the merges, never
+    // the guarantees.
+    Tally tally;
+    checkProblems(2, GridConnectivity::Eight, true, {1.0, 1.5, 50.0}, 6, true, 30, tally, false, 2.0);
+    checkProblems(2, GridConnectivity::Eight, false, {1.0, 50.0}, 6, true, 30, tally, true, 2.0);
+    CHECK(tally.solvable > 0);
+    CHECK(tally.unsolvable > 0);
+    CHECK(tally.merged > 0);
+    const RandomProblem rp = randomProblem(2, 1, 0);
+    MGS mgs(makeProblem(rp.grid, rp.start, rp.goal).si);
+    CHECK_THROWS_AS(mgs.setConnectApproximation(-1.0), InputError);
+    CHECK_THROWS_AS(mgs.setConnectApproximation(std::numeric_limits<double>::infinity()), InputError);
 }
 
 TEST_CASE("MGS on random 3D 26-connected grids: bound, completeness, valid paths", "[mgs][properties]")
