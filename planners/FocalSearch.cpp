@@ -11,17 +11,22 @@ namespace ompl_mgs
 {
     namespace
     {
-        /// OPEN by f = g + h, FOCAL = {f <= epsilon f_min} by h-hat.
+        static_assert(MAX_FOCAL_ORDERS <= FocalQueue::MAX_ORDERS,
+                      "every focal_heuristic list fits the queue");
+
+        /// OPEN by f = g + h, FOCAL = {f <= epsilon f_min} by h-hat (each order of the list in turn).
         class FocalPolicy : public SearchQueue
         {
           public:
             FocalPolicy(QueryHeuristics& heuristics, double epsilon)
-                : heuristics_(heuristics), queue_(epsilon)
+                : heuristics_(heuristics), queue_(epsilon, heuristics.focalCount())
             {
             }
             void push(NodeId id, double g) override
             {
-                queue_.push(id, g + heuristics_.h(id), heuristics_.hFocal(id));
+                double keys[FocalQueue::MAX_ORDERS];
+                heuristics_.focalKeys(id, keys);
+                queue_.push(id, g + heuristics_.h(id), keys);
             }
             bool empty() const override { return queue_.empty(); }
             NodeId pop() override { return queue_.pop(); }

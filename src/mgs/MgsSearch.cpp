@@ -118,7 +118,8 @@ namespace ompl_mgs
 
         start_ = graph_.startNode();
         track(start_);
-        graphs_.push_back(std::make_unique<SubGraph>(0, true, start_, metric_, settings_.epsilon));
+        graphs_.push_back(std::make_unique<SubGraph>(0, true, start_, metric_, settings_.epsilon,
+                                                     heuristics_.focalCount()));
         rootStartDistance_.push_back(0.0);
         for (const ob::State* r : roots)
         {
@@ -191,10 +192,13 @@ namespace ompl_mgs
     {
         closedIn_[id] &= ~bit(graph.id());
         if (graph.isAnchor())
-            graph.open(id, graph.g(id) + heuristics_.h(id), heuristics_.hFocal(id),
-                       graph_.nodes().values(id));
+        {
+            double keys[FocalQueue::MAX_ORDERS];
+            heuristics_.focalKeys(id, keys);
+            graph.open(id, graph.g(id) + heuristics_.h(id), keys, graph_.nodes().values(id));
+        }
         else
-            graph.open(id, lazyConnectKey(graph, id), 0.0, graph_.nodes().values(id));
+            graph.open(id, lazyConnectKey(graph, id), nullptr, graph_.nodes().values(id));
     }
 
     double MgsSearch::lazyConnectKey(const SubGraph& graph, NodeId id)

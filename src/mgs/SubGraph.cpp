@@ -6,8 +6,12 @@
 namespace ompl_mgs
 {
     SubGraph::SubGraph(unsigned int id, bool anchor, NodeId root, const MgsStateMetric& metric,
-                       double epsilon)
-        : id_(id), anchor_(anchor), root_(root), focal_(anchor ? epsilon : 1.0), frontier_(metric)
+                       double epsilon, std::size_t focalOrders)
+        : id_(id),
+          anchor_(anchor),
+          root_(root),
+          focal_(anchor ? epsilon : 1.0, anchor ? focalOrders : 1),
+          frontier_(metric)
     {
     }
 
@@ -35,12 +39,12 @@ namespace ompl_mgs
         records_.setParent(id, parent);
     }
 
-    void SubGraph::open(NodeId id, double key, double focalKey, const double* values)
+    void SubGraph::open(NodeId id, double key, const double* focalKeys, const double* values)
     {
         ensure(id);
         records_.setStatus(id, NodeStatus::Open);
         if (anchor_)
-            focal_.push(id, key, focalKey);
+            focal_.push(id, key, focalKeys);
         else
             open_.push(id, key);
         if (tracksFrontier_ && frontierSlot_[id] == FrontierIndex::NO_SLOT)

@@ -11,15 +11,37 @@ namespace ompl_mgs
         return names;
     }
 
-    void checkFocalHeuristicName(const std::string& name, const std::string& where)
+    std::vector<std::string> focalHeuristicList(const std::string& text, const std::string& where)
     {
         const auto& names = focalHeuristicNames();
-        if (std::find(names.begin(), names.end(), name) != names.end())
-            return;
         std::string known;
         for (const std::string& n : names)
             known += (known.empty() ? "" : ", ") + n;
-        throw InputError(where, "unknown '" + name + "' (known: " + known + ")");
+        std::vector<std::string> list;
+        std::size_t begin = 0;
+        for (;;)
+        {
+            const std::size_t end = std::min(text.find(',', begin), text.size());
+            const std::string name = text.substr(begin, end - begin);
+            if (std::find(names.begin(), names.end(), name) == names.end())
+                throw InputError(where, "unknown '" + name + "' (known: " + known +
+                                            "; several, comma-separated, are taken in turn)");
+            if (std::find(list.begin(), list.end(), name) != list.end())
+                throw InputError(where, "'" + name + "' is listed twice in '" + text + "'");
+            list.push_back(name);
+            if (end == text.size())
+                break;
+            begin = end + 1;
+        }
+        if (list.size() > MAX_FOCAL_ORDERS)
+            throw InputError(where, "at most " + std::to_string(MAX_FOCAL_ORDERS) + " names, got " +
+                                        std::to_string(list.size()) + " in '" + text + "'");
+        return list;
+    }
+
+    void checkFocalHeuristicName(const std::string& text, const std::string& where)
+    {
+        focalHeuristicList(text, where);
     }
 
     namespace
@@ -39,7 +61,8 @@ namespace ompl_mgs
 
     std::unique_ptr<Heuristic> makeFocalHeuristic(const std::string& name, const FocalHeuristicQuery& query)
     {
-        checkFocalHeuristicName(name, "focal_heuristic");
+        if (focalHeuristicList(name, "focal_heuristic").size() != 1)
+            throw InputError("focal_heuristic", "one name expected here, got the list '" + name + "'");
         const bool withBase = query.base && query.baseDims.valid() && !query.goalValues.empty();
         if (name == "joint")
             return withBase && query.exactGoals ? jointTerm(query) : nullptr;

@@ -1,12 +1,16 @@
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/search/FocalQueue.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace ompl_mgs
 {
-    FocalQueue::FocalQueue(double epsilon) : epsilon_(1.0)
+    FocalQueue::FocalQueue(double epsilon, std::size_t orders) : epsilon_(1.0), orders_(orders)
     {
+        if (orders < 1 || orders > MAX_ORDERS)
+            throw InputError("FocalQueue: orders", "must be in [1, " + std::to_string(MAX_ORDERS) +
+                                                       "], got " + std::to_string(orders));
         setEpsilon(epsilon);
     }
 
@@ -28,14 +32,16 @@ namespace ompl_mgs
     void FocalQueue::addToFocal(NodeId id)
     {
         Slot& s = slots_[id];
-        s.focalIt = focal_.insert(Entry{s.focalKey, s.order, id}).first;
+        for (std::size_t k = 0; k < orders_; ++k)
+            s.focalIts[k] = focal_[k].insert(Entry{s.focalKeys[k], s.order, id}).first;
         s.inFocal = true;
     }
 
     void FocalQueue::removeFromFocal(NodeId id)
     {
         Slot& s = slots_[id];
-        focal_.erase(s.focalIt);
+        for (std::size_t k = 0; k < orders_; ++k)
+            focal_[k].erase(s.focalIts[k]);
         s.inFocal = false;
     }
 
@@ -62,13 +68,20 @@ namespace ompl_mgs
 
     void FocalQueue::push(NodeId id, double f, double focalKey)
     {
+        std::array<double, MAX_ORDERS> keys;
+        keys.fill(focalKey);
+        push(id, f, keys.data());
+    }
+
+    void FocalQueue::push(NodeId id, double f, const double* focalKeys)
+    {
         if (id >= slots_.size())
             slots_.resize(std::size_t(id) + 1);
         if (slots_[id].inOpen)
             remove(id);
         Slot& s = slots_[id];
         s.f = f;
-        s.focalKey = focalKey;
+        std::copy(focalKeys, focalKeys + orders_, s.focalKeys.begin());
         s.order = nextOrder_++;
         s.openIt = open_.insert(Entry{f, s.order, id}).first;
         s.inOpen = true;
@@ -93,16 +106,19 @@ namespace ompl_mgs
 
     NodeId FocalQueue::pop()
     {
-        const NodeId id = focal_.begin()->id;
+        const NodeId id = focal_[turn_].begin()->id;
         remove(id);
+        turn_ = (turn_ + 1) % orders_;
         return id;
     }
 
     void FocalQueue::clear()
     {
         open_.clear();
-        focal_.clear();
+        for (Set& focal : focal_)
+            focal.clear();
         slots_.clear();
+        turn_ = 0;
         bound_ = -std::numeric_limits<double>::infinity();
         nextOrder_ = 0;
     }
@@ -121,6 +137,9 @@ namespace ompl_mgs
             if (slots_[e.id].inFocal != shouldBeIn)
                 return false;
         }
-        return expected == focal_.size();
+        for (std::size_t k = 0; k < orders_; ++k)
+            if (focal_[k].size() != expected)
+                return false;
+        return true;
     }
 }  // namespace ompl_mgs

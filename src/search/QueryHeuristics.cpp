@@ -17,8 +17,13 @@ namespace ompl_mgs
         const double scale = graph.primitives().costPerLength();
         const std::vector<NodeId>& goals = graph.goalNodes();
         const bool taskAvailable = choice.taskSpace && !goals.empty();
+        const std::vector<std::string> focalNames = focalHeuristicList(choice.focal, "focal_heuristic");
+        const auto listed = [&](const char* name)
+        {
+            return std::find(focalNames.begin(), focalNames.end(), name) != focalNames.end();
+        };
         const bool wantsWorkspace =
-            choice.admissible == "bfs" || choice.focal == "bfs" || choice.focal == "bfs_joint" ||
+            choice.admissible == "bfs" || listed("bfs") || listed("bfs_joint") ||
             std::find(choice.extra.begin(), choice.extra.end(), "bfs") != choice.extra.end() ||
             std::find(choice.extra.begin(), choice.extra.end(), "bfs_joint") != choice.extra.end();
         if (wantsWorkspace && taskAvailable && choice.workspace)
@@ -101,7 +106,9 @@ namespace ompl_mgs
             for (NodeId g : goals)
                 task->addGoal(nodes.state(g));
             admissible_ = std::move(task);
-            return;  // FOCAL orders by the task-space heuristic too
+            focals_.resize(1);  // FOCAL orders by the task-space heuristic too
+            focalCaches_.resize(1);
+            return;
         }
         else if (!goals.empty())
         {
@@ -132,7 +139,9 @@ namespace ompl_mgs
         query.workspace = workspace_;
         query.base = base;
         query.baseDims = choice.baseDims;
-        focal_ = makeFocalHeuristic(choice.focal, query);
+        for (const std::string& name : focalNames)
+            focals_.push_back(makeFocalHeuristic(name, query));
+        focalCaches_.resize(focals_.size());
     }
 
     double QueryHeuristics::cached(std::vector<double>& cache, const Heuristic& heuristic, NodeId id)

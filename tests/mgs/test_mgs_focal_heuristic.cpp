@@ -183,7 +183,7 @@ TEST_CASE("Every focal_heuristic keeps MGS within epsilon of the optimum", "[mgs
         grid.setBlocked(start, false);
         grid.setBlocked(goal, false);
         const auto optimum = gridDijkstra(grid, start, goal, moves);
-        for (const std::string focal : {"task", "joint", "task_joint"})
+        for (const std::string focal : {"task", "joint", "task_joint", "task,joint", "joint,task_joint,task"})
             for (bool xOnly : {false, true})
             {
                 INFO("seed " << seed << ", focal_heuristic " << focal << ", x only " << xOnly);
@@ -215,6 +215,10 @@ TEST_CASE("On a task-space plateau the summed focal heuristic expands fewer stat
     REQUIRE(joint.status == ob::PlannerStatus::EXACT_SOLUTION);
     CHECK(summed.expansions < task.expansions);
     CHECK(joint.expansions < task.expansions);
+    // Taking the orders in turn: every other pop follows the joint distance off the plateau.
+    const MgsRun turns = solveWith(grid, start, goal, "task,joint", true, 50.0);
+    REQUIRE(turns.status == ob::PlannerStatus::EXACT_SOLUTION);
+    CHECK(turns.expansions < task.expansions);
 }
 
 TEST_CASE("An unknown focal_heuristic is an error naming the parameter", "[mgs][heuristic]")
@@ -226,4 +230,12 @@ TEST_CASE("An unknown focal_heuristic is an error naming the parameter", "[mgs][
     CHECK_THAT(message, Catch::Contains("focal_heuristic") && Catch::Contains("euclid") &&
                             Catch::Contains("task_joint"));
     CHECK(mgs.getFocalHeuristic() == "joint");
+    // Lists: each name known, none twice, at most MAX_FOCAL_ORDERS.
+    mgs.setFocalHeuristic("joint,bfs_joint");
+    CHECK(mgs.getFocalHeuristic() == "joint,bfs_joint");
+    CHECK_THAT(inputErrorOf([&] { mgs.setFocalHeuristic("joint,,task"); }), Catch::Contains("unknown ''"));
+    CHECK_THAT(inputErrorOf([&] { mgs.setFocalHeuristic("joint,joint"); }), Catch::Contains("listed twice"));
+    CHECK_THAT(inputErrorOf([&] { mgs.setFocalHeuristic("joint,task,bfs,bfs_joint,task_joint"); }),
+               Catch::Contains("at most 4"));
+    CHECK(mgs.getFocalHeuristic() == "joint,bfs_joint");
 }

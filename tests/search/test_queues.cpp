@@ -10,6 +10,7 @@
 #include <map>
 #include <random>
 #include <set>
+#include <vector>
 
 using namespace ompl_mgs;
 
@@ -113,4 +114,74 @@ TEST_CASE("FocalQueue breaks ties by insertion order", "[search][focal]")
         q.push(id, 4.0, 7.0);
     for (NodeId id = 10; id > 0; --id)
         CHECK(q.pop() == id);
+}
+
+TEST_CASE("FocalQueue with several orders pops the best of each order in turn, within the bound",
+          "[search][focal]")
+{
+    // Hand-made: order 0 prefers state 1, order 1 prefers state 2; state 3 is outside FOCAL for both.
+    {
+        FocalQueue q(2.0, 2);
+        const double k0[] = {1.0, 9.0};
+        const double k1[] = {8.0, 0.5};
+        const double k2[] = {0.0, 0.0};
+        q.push(1, 10.0, k0);
+        q.push(2, 12.0, k1);
+        q.push(3, 25.0, k2);  // f > 2 * 10
+        CHECK(q.orders() == 2);
+        CHECK(q.top() == 1);
+        CHECK(q.pop() == 1);  // order 0's turn
+        CHECK(q.top() == 2);  // order 1's turn (f_min 12: bound 24, 3 still out)
+        CHECK(q.pop() == 2);
+        CHECK(q.pop() == 3);
+        CHECK(q.empty());
+        CHECK_THROWS_AS(FocalQueue(1.0, 0), InputError);
+        CHECK_THROWS_AS(FocalQueue(1.0, FocalQueue::MAX_ORDERS + 1), InputError);
+    }
+    // Random: each pop is a smallest key of the order whose turn it is, among {f <= eps f_min}.
+    for (std::uint32_t seed = 1; seed <= 10; ++seed)
+    {
+        std::mt19937 rng(seed);
+        const std::size_t orders = 2 + seed % 3;
+        const double eps = 1.0 + (seed % 3) * 0.75;
+        FocalQueue q(eps, orders);
+        std::map<NodeId, std::pair<double, std::vector<double>>> model;
+        std::size_t turn = 0;
+        for (int step = 0; step < 1500; ++step)
+        {
+            const unsigned op = rng() % 10;
+            const NodeId id = rng() % 150;
+            if (op < 5)
+            {
+                const double f = (rng() % 8 == 0) ? (rng() % 20) * 0.5 : 10.0 + (rng() % 400) * 0.25;
+                std::vector<double> keys(orders);
+                for (double& k : keys)
+                    k = (rng() % 50) * 1.0;
+                q.push(id, f, keys.data());
+                model[id] = {f, keys};
+            }
+            else if (op < 7)
+            {
+                q.remove(id);
+                model.erase(id);
+            }
+            else if (!model.empty())
+            {
+                double fmin = 1e300;
+                for (const auto& [n, v] : model)
+                    fmin = std::min(fmin, v.first);
+                double bestKey = 1e300;
+                for (const auto& [n, v] : model)
+                    if (v.first <= eps * fmin)
+                        bestKey = std::min(bestKey, v.second[turn]);
+                const NodeId popped = q.pop();
+                REQUIRE(model.count(popped) == 1);
+                CHECK(model[popped].first <= eps * fmin);
+                CHECK(model[popped].second[turn] == bestKey);
+                model.erase(popped);
+                turn = (turn + 1) % orders;
+            }
+            REQUIRE(q.invariantHolds());
+        }
+    }
 }

@@ -10,6 +10,8 @@
 //    one it is "task".
 //  - "bfs_joint": joint distance plus the BFS distance, weighted as task_joint.
 //  - "joint": joint distance (the admissible heuristic itself).
+// A comma-separated list ("joint,bfs_joint", at most MAX_FOCAL_ORDERS names) orders FOCAL each way at once;
+// the searches take the best state of each order in turn (FocalQueue), which keeps the epsilon bound.
 // With a mobile base (FocalHeuristicQuery::base) every joint term, "joint" included, takes the base's
 // distance through free floor space for its x-y part (BaseAwareJointDistanceHeuristic). For goal regions
 // (pose goals) the goal states are IK samples, not the goal: joint distance to one of them is no guide, so
@@ -20,16 +22,22 @@
 #include <ompl_mgs/lattice/TaskSpaceProvider.h>
 #include <ompl_mgs/search/Heuristic.h>
 
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <vector>
 
 namespace ompl_mgs
 {
-    /// The names focal_heuristic accepts.
+    /// The names focal_heuristic accepts (each alone, or several separated by commas).
     const std::vector<std::string>& focalHeuristicNames();
-    /// Throws InputError(where, ...) naming the known ones unless name is one of them.
-    void checkFocalHeuristicName(const std::string& name, const std::string& where);
+    /// Most names in one focal_heuristic list.
+    constexpr std::size_t MAX_FOCAL_ORDERS = 4;
+    /// The names of a focal_heuristic value, in order; throws InputError(where, ...) naming the known ones
+    /// for an unknown or empty name, a repeated one, or more than MAX_FOCAL_ORDERS.
+    std::vector<std::string> focalHeuristicList(const std::string& text, const std::string& where);
+    /// Throws as focalHeuristicList does unless text is a valid focal_heuristic value.
+    void checkFocalHeuristicName(const std::string& text, const std::string& where);
 
     /// The end-effector distance at the start counts as at least this (metres) in the task_joint weight: a
     /// hand that starts at its goal position would otherwise make the task term outweigh the joint term
@@ -57,7 +65,8 @@ namespace ompl_mgs
         PlanarBaseDims baseDims;
     };
 
-    /// The heuristic FOCAL orders by; nullptr when that is the admissible heuristic (name "joint" without a
-    /// base, or no task-space provider or no goal states). Throws InputError for an unknown name.
+    /// The heuristic FOCAL orders by (one name of the list); nullptr when that is the admissible heuristic
+    /// (name "joint" without a base, or no task-space provider or no goal states). Throws InputError for an
+    /// unknown name.
     std::unique_ptr<Heuristic> makeFocalHeuristic(const std::string& name, const FocalHeuristicQuery& query);
 }  // namespace ompl_mgs

@@ -5,10 +5,15 @@
 // states with small f) the states leaving FOCAL are found by walking OPEN between the new and the old bound:
 // both directions exact, each costing O(log n) per state that changes membership.
 // Ties break by key, then insertion order (a state that is pushed again gets a new insertion order).
+//
+// FOCAL may be ordered several ways at once (up to MAX_ORDERS focal keys per state, e.g. the joint distance
+// and the workspace BFS distance): pop() takes the best state of each order in turn. Any state of FOCAL may
+// be expanded without losing the epsilon bound, so the bound holds for every order and every turn.
 
 #include <ompl_mgs/search/NodeId.h>
 #include <ompl_mgs/search/detail/PoolAllocator.h>
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <set>
@@ -19,14 +24,20 @@ namespace ompl_mgs
     class FocalQueue
     {
       public:
-        explicit FocalQueue(double epsilon = 1.0);
+        static constexpr std::size_t MAX_ORDERS = 4;
+
+        /// orders in [1, MAX_ORDERS]: focal keys per state, popped in turn.
+        explicit FocalQueue(double epsilon = 1.0, std::size_t orders = 1);
+        std::size_t orders() const { return orders_; }
 
         /// epsilon >= 1; FOCAL is rebuilt for the new bound.
         void setEpsilon(double epsilon);
         double epsilon() const { return epsilon_; }
 
-        /// Inserts id, or moves it to the new keys if present.
+        /// Inserts id, or moves it to the new keys if present (one focal key: every order uses it).
         void push(NodeId id, double f, double focalKey);
+        /// The same with orders() focal keys.
+        void push(NodeId id, double f, const double* focalKeys);
         /// Removes id if present.
         void remove(NodeId id);
         bool contains(NodeId id) const { return id < slots_.size() && slots_[id].inOpen; }
@@ -34,9 +45,10 @@ namespace ompl_mgs
 
         bool empty() const { return open_.empty(); }
         std::size_t size() const { return open_.size(); }
-        std::size_t focalSize() const { return focal_.size(); }
-        /// Best FOCAL state (smallest focal key); the queue must not be empty.
-        NodeId top() const { return focal_.begin()->id; }
+        std::size_t focalSize() const { return focal_[0].size(); }
+        /// Best FOCAL state of the order whose turn it is (smallest focal key); the queue must not be empty.
+        NodeId top() const { return focal_[turn_].begin()->id; }
+        /// Takes top() out and passes the turn to the next order.
         NodeId pop();
         /// Smallest f in OPEN (infinity when empty) and the FOCAL bound epsilon * f_min.
         double minF() const
@@ -45,10 +57,10 @@ namespace ompl_mgs
         }
         double bound() const { return bound_; }
         double f(NodeId id) const { return slots_[id].f; }
-        double focalKey(NodeId id) const { return slots_[id].focalKey; }
+        double focalKey(NodeId id, std::size_t order = 0) const { return slots_[id].focalKeys[order]; }
         void clear();
 
-        /// Visits OPEN in f order / FOCAL in focal-key order; fn(NodeId).
+        /// Visits OPEN in f order / FOCAL in the first order's focal-key order; fn(NodeId).
         template <class F>
         void forEachOpen(F&& fn) const
         {
@@ -58,7 +70,7 @@ namespace ompl_mgs
         template <class F>
         void forEachFocal(F&& fn) const
         {
-            for (const Entry& e : focal_)
+            for (const Entry& e : focal_[0])
                 fn(e.id);
         }
 
@@ -83,10 +95,10 @@ namespace ompl_mgs
         struct Slot
         {
             double f = 0.0;
-            double focalKey = 0.0;
+            std::array<double, MAX_ORDERS> focalKeys{};
             std::uint64_t order = 0;
             Set::iterator openIt;
-            Set::iterator focalIt;
+            std::array<Set::iterator, MAX_ORDERS> focalIts;
             bool inOpen = false;
             bool inFocal = false;
         };
@@ -100,8 +112,10 @@ namespace ompl_mgs
 
         double epsilon_;
         double bound_ = -std::numeric_limits<double>::infinity();
+        std::size_t orders_;
+        std::size_t turn_ = 0;
         Set open_;
-        Set focal_;
+        std::array<Set, MAX_ORDERS> focal_;
         std::vector<Slot> slots_;
         std::uint64_t nextOrder_ = 0;
     };

@@ -5,7 +5,8 @@
 //    (end-effector distance, needs a TaskSpaceProvider), "bfs" (the workspace BFS distance in cells, one long
 //    primitive's cost per cell as the paper's baselines price it; needs a WorkspaceDistance) or "user" (a
 //    function of the state). Only "joint" is admissible: the others give up the planners' cost bound.
-//  - h-hat orders FOCAL (focal_heuristic, search/FocalHeuristic.h); with heuristic "task" it is h itself.
+//  - h-hat orders FOCAL (focal_heuristic, search/FocalHeuristic.h; a list gives one order per name); with
+//    heuristic "task" it is h itself.
 //  - extra inadmissible heuristics by name, in cost units (MHA*'s queues): "bfs" (as heuristic "bfs") and
 //    "task" (the end-effector distance in the same cells: metres / cell size x one long primitive's cost).
 // Both are cached per node, so each costs one virtual call per node of the query.
@@ -51,7 +52,20 @@ namespace ompl_mgs
                         const ompl::base::GoalRegion* region, bool exactGoals);
 
         double h(NodeId id) { return cached(hCache_, *admissible_, id); }
-        double hFocal(NodeId id) { return focal_ ? cached(focalCache_, *focal_, id) : h(id); }
+        /// FOCAL's first order (focal_heuristic's first name).
+        double hFocal(NodeId id) { return hFocal(0, id); }
+        /// FOCAL's order k < focalCount().
+        double hFocal(std::size_t k, NodeId id)
+        {
+            return focals_[k] ? cached(focalCaches_[k], *focals_[k], id) : h(id);
+        }
+        std::size_t focalCount() const { return focals_.size(); }
+        /// Writes the focalCount() focal keys of id.
+        void focalKeys(NodeId id, double* keys)
+        {
+            for (std::size_t k = 0; k < focals_.size(); ++k)
+                keys[k] = hFocal(k, id);
+        }
         /// The i-th extra heuristic of the choice (HeuristicChoice::extra).
         double hExtra(std::size_t i, NodeId id) { return cached(extraCaches_[i], *extra_[i], id); }
         std::size_t extraCount() const { return extra_.size(); }
@@ -66,12 +80,12 @@ namespace ompl_mgs
 
         const LatticeGraph& graph_;
         std::unique_ptr<Heuristic> admissible_;
-        std::unique_ptr<Heuristic> focal_;  // null: FOCAL orders by h
+        std::vector<std::unique_ptr<Heuristic>> focals_;  // one per order; null: that order is h
         std::vector<std::unique_ptr<Heuristic>> extra_;
         std::vector<std::vector<double>> extraCaches_;
         std::shared_ptr<WorkspaceDistance> workspace_;
         double workspaceSeconds_ = 0.0;
         std::vector<double> hCache_;
-        std::vector<double> focalCache_;
+        std::vector<std::vector<double>> focalCaches_;
     };
 }  // namespace ompl_mgs

@@ -20,7 +20,9 @@ namespace ompl_mgs
     class SubGraph
     {
       public:
-        SubGraph(unsigned int id, bool anchor, NodeId root, const MgsStateMetric& metric, double epsilon);
+        /// focalOrders: FOCAL's orders of the anchor (QueryHeuristics::focalCount()); 1 for connect searches.
+        SubGraph(unsigned int id, bool anchor, NodeId root, const MgsStateMetric& metric, double epsilon,
+                 std::size_t focalOrders = 1);
 
         unsigned int id() const { return id_; }
         bool isAnchor() const { return anchor_; }
@@ -38,9 +40,9 @@ namespace ompl_mgs
         /// Sets g and parent, making id a member if it was not (its status is left to open()/close()).
         void setCost(NodeId id, double g, NodeId parent);
 
-        /// Makes id Open and queues it (anchor: f and h-hat; connect: key, focalKey ignored). values are its
-        /// continuous values, for the frontier.
-        void open(NodeId id, double key, double focalKey, const double* values);
+        /// Makes id Open and queues it (anchor: f and the focal keys of every order; connect: key, focalKeys
+        /// ignored, may be null). values are its continuous values, for the frontier.
+        void open(NodeId id, double key, const double* focalKeys, const double* values);
         /// Makes id Closed and takes it out of the queue and the frontier.
         void close(NodeId id);
         /// Takes id out of the queue and the frontier, leaving it Open (lazy edges: no parent left).
