@@ -345,7 +345,18 @@ namespace ompl_mgs
         choice.extra = extraHeuristics;
         choice.base = base_;
         choice.baseDims = baseDims_;
+        choice.stop = [&ptc]
+        {
+            return ptc();
+        };
         heuristics_ = std::make_unique<QueryHeuristics>(*graph_, choice, goalRegion_, exactGoalsOnly_);
+        if (heuristics_->stopped())
+        {
+            // The time ran out while the workspace BFS was being built: no search without its heuristic.
+            OMPL_INFORM("%s: the time ran out while the workspace distance was prepared", getName().c_str());
+            status = ob::PlannerStatus::TIMEOUT;
+            return false;
+        }
         queryStarted_ = true;
         return true;
     }

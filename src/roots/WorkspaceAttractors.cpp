@@ -109,8 +109,9 @@ bool ompl_mgs::WorkspaceAttractors::hasNearerPredecessor(std::size_t cell, const
     return false;
 }
 
-void ompl_mgs::WorkspaceAttractors::computeBackward(std::size_t goalCell)
+bool ompl_mgs::WorkspaceAttractors::computeBackward(std::size_t goalCell, const std::function<bool()>& stop)
 {
+    computed_ = false;
     if (goalCell >= cellCount())
         throw InputError("WorkspaceAttractors: goal cell",
                          std::to_string(goalCell) + " is outside the grid of " + std::to_string(cellCount()));
@@ -128,6 +129,8 @@ void ompl_mgs::WorkspaceAttractors::computeBackward(std::size_t goalCell)
     queue.push_back(static_cast<std::int32_t>(goal_));
     for (std::size_t head = 0; head < queue.size(); ++head)
     {
+        if (stop && head % STOP_CHECK_PERIOD == 0 && stop())
+            return false;
         const std::size_t w = static_cast<std::size_t>(queue[head]);
         const int wDepth = depth_[w];
         const std::size_t a = static_cast<std::size_t>(attractor_[w]);
@@ -161,6 +164,7 @@ void ompl_mgs::WorkspaceAttractors::computeBackward(std::size_t goalCell)
         }
     }
     computed_ = true;
+    return true;
 }
 
 std::vector<std::size_t> ompl_mgs::WorkspaceAttractors::rollout(std::size_t startCell) const

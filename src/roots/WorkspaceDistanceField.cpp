@@ -6,10 +6,12 @@
 #include <limits>
 
 ompl_mgs::WorkspaceDistanceField::WorkspaceDistanceField(const OccupancyGrid3D& grid,
-                                                         const WorkspaceAttractors& attractors)
+                                                         const WorkspaceAttractors& attractors,
+                                                         const std::function<bool()>& stop)
     : lower_(grid.lower()), resolution_(grid.resolution()), size_(grid.size())
 {
-    if (attractors.cellCount() != grid.cellCount() || attractors.depths().size() != grid.cellCount())
+    if (!attractors.computed() || attractors.cellCount() != grid.cellCount() ||
+        attractors.depths().size() != grid.cellCount())
         throw InputError("WorkspaceDistanceField",
                          "the attractor field does not belong to this grid or has not run");
     const std::vector<std::int32_t>& depth = attractors.depths();
@@ -27,10 +29,13 @@ ompl_mgs::WorkspaceDistanceField::WorkspaceDistanceField(const OccupancyGrid3D& 
             steps_[i] = depth[i];
             buckets[static_cast<std::size_t>(depth[i])].push_back(static_cast<std::int32_t>(i));
         }
+    std::size_t visited = 0;
     for (std::size_t value = 0; value < buckets.size(); ++value)
     {
         for (std::size_t k = 0; k < buckets[value].size(); ++k)
         {
+            if (stop && ++visited % WorkspaceAttractors::STOP_CHECK_PERIOD == 0 && stop())
+                return;
             const std::size_t cell = static_cast<std::size_t>(buckets[value][k]);
             if (steps_[cell] != static_cast<std::int32_t>(value))
                 continue;  // stale entry
@@ -52,6 +57,7 @@ ompl_mgs::WorkspaceDistanceField::WorkspaceDistanceField(const OccupancyGrid3D& 
         }
         std::vector<std::int32_t>().swap(buckets[value]);  // done with it
     }
+    complete_ = true;
 }
 
 double ompl_mgs::WorkspaceDistanceField::distance(const Eigen::Vector3d& p) const

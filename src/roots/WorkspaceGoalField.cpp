@@ -44,6 +44,12 @@ namespace ompl_mgs
 
     void WorkspaceGoalField::prepare(const std::vector<std::array<double, 3>>& goals)
     {
+        prepareUntil(goals, {});
+    }
+
+    bool WorkspaceGoalField::prepareUntil(const std::vector<std::array<double, 3>>& goals,
+                                          const std::function<bool()>& stop)
+    {
         if (goals.empty())
             throw InputError("WorkspaceGoalField::prepare", "no goal position");
         const OccupancyGrid3D& cells = grid();
@@ -51,21 +57,32 @@ namespace ompl_mgs
         goal_ = Eigen::Vector3d(goals.front()[0], goals.front()[1], goals.front()[2]);
         goalCell_ = cells.index(cells.clampedCellOf(goal_));
         field_.reset();
+        bfs_.reset();
+        if (stop && stop())
+            return false;
         bfs_ = std::make_unique<WorkspaceAttractors>(cells);
-        bfs_->computeBackward(goalCell_);
-        field_ = std::make_shared<WorkspaceDistanceField>(cells, *bfs_);
+        std::shared_ptr<const WorkspaceDistanceField> field;
+        if (bfs_->computeBackward(goalCell_, stop))
+            field = std::make_shared<WorkspaceDistanceField>(cells, *bfs_, stop);
         bfsSeconds_ = secondsSince(begin);
+        if (!field || !field->complete())
+        {
+            bfs_.reset();  // stopped: nothing half-made is left for the next query to reuse
+            return false;
+        }
+        field_ = std::move(field);
+        return true;
     }
 
-    void WorkspaceGoalField::prepareFor(const Eigen::Vector3d& goal)
+    bool WorkspaceGoalField::prepareFor(const Eigen::Vector3d& goal, const std::function<bool()>& stop)
     {
         const OccupancyGrid3D& cells = grid();
         if (field_ && cells.index(cells.clampedCellOf(goal)) == goalCell_)
         {
             goal_ = goal;
-            return;
+            return true;
         }
-        prepare({{goal.x(), goal.y(), goal.z()}});
+        return prepareUntil({{goal.x(), goal.y(), goal.z()}}, stop);
     }
 
     double WorkspaceGoalField::distance(const double xyz[3]) const

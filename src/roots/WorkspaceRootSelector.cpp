@@ -121,7 +121,13 @@ std::vector<ompl::base::ScopedState<>> ompl_mgs::WorkspaceRootSelector::selectRo
     mapping_.toFull(space, request.start, startPositions.data());
     const Eigen::Vector3d startPosition = ik_.controlledPose(startPositions.data()).translation();
     // The heuristic may have run the BFS from this goal already (the same query): then it is reused.
-    field_->prepareFor(goalPosition_);
+    if (!field_->prepareFor(goalPosition_, [&] { return stopRequested(request, stats); }))
+    {
+        stats.bfsSeconds = secondsSince(bfsBegin);
+        finishStats(stats, roots.size(), begin);
+        stats_ = stats;
+        return roots;
+    }
     const WorkspaceAttractors& field = *field_->attractors();
     // With a goal state among the roots, the goal cell's attractor would only duplicate it.
     const AttractorOrder order = orderAttractors(field, cells.index(cells.clampedCellOf(startPosition)),

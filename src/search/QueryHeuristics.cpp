@@ -37,8 +37,9 @@ namespace ompl_mgs
                 choice.taskSpace->endEffectorPosition(nodes.state(g), p.data());
                 positions.push_back(p);
             }
-            choice.workspace->prepare(positions);
-            workspace_ = choice.workspace;
+            stopped_ = !choice.workspace->prepareUntil(positions, choice.stop);
+            if (!stopped_)
+                workspace_ = choice.workspace;
             workspaceSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         }
         std::shared_ptr<PlanarBaseDistance> base;

@@ -152,9 +152,17 @@ TEST_CASE("Workspace roots stop when the termination condition fires, and are th
     }
     SECTION("a condition that fires during the IK: the attractors tried so far, then no more")
     {
-        // True from its fourth evaluation: the two stage checks and the first attractor pass.
+        // A condition that never fires is asked once per attractor after the stages (grid, BFS): counted,
+        // it tells how many questions come before the IK. Fire on the one after the first attractor's.
+        int counted = 0;
+        const ompl::base::PlannerTerminationCondition counting([&counted] { return ++counted < 0; });
+        request.ptc = &counting;
+        WorkspaceRootSelector probe = makeSelector(p);
+        probe.selectRoots(request);
+        const int beforeIk = counted - static_cast<int>(probe.attractors().size());
+        REQUIRE(beforeIk >= 2);
         int calls = 0;
-        const ompl::base::PlannerTerminationCondition later([&calls] { return ++calls > 3; });
+        const ompl::base::PlannerTerminationCondition later([&] { return ++calls > beforeIk + 1; });
         request.ptc = &later;
         WorkspaceRootSelector selector = makeSelector(p);
         const auto roots = selector.selectRoots(request);

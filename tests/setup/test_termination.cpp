@@ -6,11 +6,13 @@
 #include <ompl/base/PlannerData.h>
 #include <ompl_mgs/planners/MGS.h>
 #include <ompl_mgs/planners/PlannerRegistry.h>
+#include <ompl_mgs/roots/WorkspaceGoalField.h>
 #include <ompl_mgs/roots/WorkspaceRootSelector.h>
 #include <ompl_mgs/setup/OmplPlannerSetup.h>
 
 #include <catch2/catch.hpp>
 #include <string>
+#include <tuple>
 
 using namespace ompl_mgs;
 
@@ -29,12 +31,28 @@ namespace
         return ProblemContext::load(files);
     }
 
+    /// A warehouse query of the mobile manipulator: its workspace grid (9 x 10^5 cells) takes a BFS of
+    /// about 0.2 s, twenty times a 10 ms limit.
+    std::shared_ptr<ProblemContext> warehouseQuery()
+    {
+        const std::string root = OMPL_MGS_SOURCE_DIR;
+        ProblemFiles files;
+        files.urdf = root + "/robots/ridgeback_ur10e/ridgeback_ur10e.urdf";
+        files.srdf = root + "/robots/ridgeback_ur10e/ridgeback_ur10e.srdf";
+        files.scene = root + "/benchmark_configs/scenarios/mm_warehouse/scene0001.yaml";
+        files.request = root + "/benchmark_configs/scenarios/mm_warehouse/request0001.yaml";
+        return ProblemContext::load(files);
+    }
+
     ompl::base::PlannerPtr plannerFor(const std::string& name, const std::shared_ptr<ProblemContext>& context,
-                                      const std::vector<std::pair<std::string, std::string>>& params = {})
+                                      const std::vector<std::pair<std::string, std::string>>& params = {},
+                                      const std::string& endEffector = "")
     {
         const PlannerRegistry registry = PlannerRegistry::withDefaults();
+        RobotPlannerOptions options;
+        options.endEffectorLink = endEffector;
         ompl::base::PlannerPtr planner =
-            makeRobotPlanner(registry, name, context->si, context.get(), RobotPlannerOptions(), params,
+            makeRobotPlanner(registry, name, context->si, context.get(), options, params,
                              [](const std::string& key, const std::string&) { return "--param " + key; });
         planner->setProblemDefinition(context->makeProblemDefinition());
         planner->setup();
@@ -94,5 +112,36 @@ TEST_CASE("WAStar, FocalSearch and MHAStar: a fired termination condition ends s
             planner->solve(ompl::base::PlannerTerminationCondition([] { return true; }));
         CHECK(status == ompl::base::PlannerStatus::TIMEOUT);
         CHECK(property(*planner, "expansions INTEGER") == "0");
+    }
+}
+
+TEST_CASE("The workspace BFS of the bfs heuristics stops with the termination condition",
+          "[setup][termination]")
+{
+    const auto context = warehouseQuery();
+    for (const auto& [name, key, value] :
+         {std::tuple<const char*, const char*, const char*>{"MGS", "focal_heuristic", "bfs_joint"},
+          {"WAStar", "heuristic", "bfs"},
+          {"MHAStar", "heuristics", "bfs_joint,task_joint"}})
+    {
+        INFO(name);
+        const auto planner = plannerFor(name, context, {{key, value}}, "tool0");
+        auto* lattice = planner->as<LatticePlannerBase>();
+        const auto field = std::dynamic_pointer_cast<WorkspaceGoalField>(lattice->getWorkspaceDistance());
+        REQUIRE(field);
+        // Fires on its third question: the BFS has started and gives up at its next check.
+        int asked = 0;
+        const ompl::base::PlannerStatus status =
+            planner->solve(ompl::base::PlannerTerminationCondition([&] { return ++asked > 2; }));
+        CHECK(status == ompl::base::PlannerStatus::TIMEOUT);
+        CHECK(property(*planner, "expansions INTEGER") == "0");
+        CHECK_FALSE(field->prepared());
+        CHECK(field->attractors() == nullptr);
+        // The next solve builds it whole and searches.
+        planner->clear();
+        planner->params().setParam("max_expansions", "1");
+        planner->solve(ompl::base::PlannerTerminationCondition([] { return false; }));
+        CHECK(field->prepared());
+        CHECK(property(*planner, "expansions INTEGER") != "0");  // it searched (MGS: one round)
     }
 }

@@ -27,6 +27,7 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace ompl_mgs
@@ -35,6 +36,9 @@ namespace ompl_mgs
     {
       public:
         static constexpr int UNREACHED = -1;
+        /// Cells between two questions to a stop function (a 26-connected step costs well under a
+        /// microsecond).
+        static constexpr std::size_t STOP_CHECK_PERIOD = 4096;
 
         /// 26-connected over the grid's free cells (the occupancy is copied).
         explicit WorkspaceAttractors(const OccupancyGrid3D& grid);
@@ -42,8 +46,10 @@ namespace ompl_mgs
         explicit WorkspaceAttractors(const OccupancyGrid2D& grid);
 
         /// The backward BFS from goalCell. Throws InputError when goalCell is outside the grid or every cell
-        /// is occupied.
-        void computeBackward(std::size_t goalCell);
+        /// is occupied. stop (may be empty) is asked every few thousand cells: once it says so the BFS gives
+        /// up and returns false, leaving the field unusable (computed() false).
+        bool computed() const { return computed_; }
+        bool computeBackward(std::size_t goalCell, const std::function<bool()>& stop = {});
 
         /// The cell the BFS started from (goalCell, or the nearest free cell when goalCell was occupied).
         std::size_t goalCell() const { return goal_; }

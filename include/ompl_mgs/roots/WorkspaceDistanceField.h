@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace ompl_mgs
@@ -16,8 +17,12 @@ namespace ompl_mgs
     class WorkspaceDistanceField
     {
       public:
-        /// attractors must have run computeBackward() on a field of this grid.
-        WorkspaceDistanceField(const OccupancyGrid3D& grid, const WorkspaceAttractors& attractors);
+        /// attractors must have run computeBackward() on a field of this grid. stop (may be empty) is asked
+        /// now and then; once it says so the filling gives up and complete() is false (the field is
+        /// unusable).
+        WorkspaceDistanceField(const OccupancyGrid3D& grid, const WorkspaceAttractors& attractors,
+                               const std::function<bool()>& stop = {});
+        bool complete() const { return complete_; }
 
         /// Distance from p to the goal through free workspace, in metres (nearest cell, no interpolation).
         /// No allocation.
@@ -30,5 +35,6 @@ namespace ompl_mgs
         double resolution_;
         Eigen::Vector3i size_;
         std::vector<std::int32_t> steps_;
+        bool complete_{false};
     };
 }  // namespace ompl_mgs

@@ -47,8 +47,12 @@ namespace ompl_mgs
 
         /// The BFS from the first goal's cell, always run anew (the planners call it once per query).
         void prepare(const std::vector<std::array<double, 3>>& goals) override;
-        /// The BFS from goal's cell unless the last one started there (root selection after the heuristic).
-        void prepareFor(const Eigen::Vector3d& goal);
+        /// The same, giving up (false, nothing prepared) once stop() says so; the grid, once built, stays.
+        bool prepareUntil(const std::vector<std::array<double, 3>>& goals,
+                          const std::function<bool()>& stop) override;
+        /// The BFS from goal's cell unless the last one started there (root selection after the heuristic);
+        /// false when stop() ended it first.
+        bool prepareFor(const Eigen::Vector3d& goal, const std::function<bool()>& stop = {});
         bool prepared() const { return static_cast<bool>(field_); }
         /// Seconds the last BFS and distance field took.
         double bfsSeconds() const { return bfsSeconds_; }

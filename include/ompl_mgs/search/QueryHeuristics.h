@@ -40,6 +40,9 @@ namespace ompl_mgs
         PlanarBaseDims baseDims;
         /// Extra inadmissible heuristics ("bfs", "task"), e.g. MHA*'s queues.
         std::vector<std::string> extra;
+        /// Asked while the workspace distance is prepared (the planner's termination condition; may be
+        /// empty); used during construction only.
+        std::function<bool()> stop;
     };
 
     class QueryHeuristics
@@ -74,6 +77,8 @@ namespace ompl_mgs
         const std::shared_ptr<WorkspaceDistance>& workspace() const { return workspace_; }
         /// Seconds spent preparing it.
         double workspaceSeconds() const { return workspaceSeconds_; }
+        /// HeuristicChoice::stop ended the preparation: these heuristics are not to be searched with.
+        bool stopped() const { return stopped_; }
 
       private:
         double cached(std::vector<double>& cache, const Heuristic& heuristic, NodeId id);
@@ -85,6 +90,7 @@ namespace ompl_mgs
         std::vector<std::vector<double>> extraCaches_;
         std::shared_ptr<WorkspaceDistance> workspace_;
         double workspaceSeconds_ = 0.0;
+        bool stopped_ = false;
         std::vector<double> hCache_;
         std::vector<std::vector<double>> focalCaches_;
     };
