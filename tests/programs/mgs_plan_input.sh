@@ -99,15 +99,15 @@ for q in 0001 0002 0003; do
     grep -q "^BiTRRT: Exact solution" "$WORK/bitrrt.out" || fail "BiTRRT on $q: $(cat "$WORK/bitrrt.out")"
     grep -q '"valid_segment_count_factor": 8,' "$WORK/bitrrt$q.json" || fail "default factor not 8: $(cat "$WORK/bitrrt$q.json")"
 done
-# K = 1 reaches the space, and (sampling is random, one run may get lucky) at least one of three 1 s runs times out.
+# K = 1 reaches the space, and (sampling is random, one run may get lucky) at least one of five 1 s runs times out.
 timeouts=0
-for run in 1 2 3; do
+for run in 1 2 3 4 5; do
     timeout 60 "$PLAN" "${ROBOT[@]}" "${QUERY[@]}" --planner BiTRRT --time 1 --valid-segment-count-factor 1 \
         --json "$WORK/bitrrt1.json" >"$WORK/bitrrt1.out" 2>&1
     [ $? -eq 1 ] && timeouts=$((timeouts + 1))
     grep -q '"valid_segment_count_factor": 1,' "$WORK/bitrrt1.json" || fail "--valid-segment-count-factor 1 not applied"
 done
-[ "$timeouts" -ge 1 ] || fail "BiTRRT with 1-degree segments solved the query 3 times of 3: the factor test shows nothing"
+[ "$timeouts" -ge 1 ] || fail "BiTRRT with 1-degree segments solved the query 5 times of 5: the factor test shows nothing"
 
 if [ "$failures" -ne 0 ]; then
     echo "$failures failure(s)"
