@@ -142,15 +142,11 @@ namespace ompl_mgs
         {
             name.erase(0, name.find_first_not_of(" \t"));
             name.erase(name.find_last_not_of(" \t") + 1);
-            if (name != "bfs" && name != "task" && name != "bfs_joint" && name != "task_joint")
-                throw InputError(
-                    getName() + ": heuristics",
-                    "unknown heuristic '" + name + "' (valid: bfs, task, bfs_joint, task_joint)");
+            checkExtraHeuristicName(name, getName() + ": heuristics");
             parsed.push_back(name);
         }
         if (parsed.empty())
-            throw InputError(getName() + ": heuristics",
-                             "give at least one of bfs, task, bfs_joint, task_joint");
+            throw InputError(getName() + ": heuristics", "give at least one of " + validExtraHeuristics());
         heuristics_ = std::move(parsed);
         invalidate();
     }

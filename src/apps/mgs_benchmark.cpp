@@ -4,6 +4,7 @@
 
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
+#include <ompl_mgs/CommaList.h>
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/benchmark/BenchmarkConfig.h>
 #include <ompl_mgs/benchmark/BenchmarkSession.h>
@@ -34,15 +35,10 @@ namespace
     /// "A,B,C" as labels; an empty one ("A,,B", ",") is a typo, not "all".
     std::vector<std::string> plannerLabels(const std::string& list)
     {
-        std::vector<std::string> labels;
-        for (std::size_t begin = 0; begin <= list.size();)
-        {
-            const std::size_t end = std::min(list.find(',', begin), list.size());
-            if (end == begin)
+        const std::vector<std::string> labels = ompl_mgs::splitCommaList(list);
+        for (const std::string& label : labels)
+            if (label.empty())
                 throw ompl_mgs::InputError("--planners", "empty planner label in '" + list + "'");
-            labels.push_back(list.substr(begin, end - begin));
-            begin = end + 1;
-        }
         return labels;
     }
 

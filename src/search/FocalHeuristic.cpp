@@ -1,3 +1,4 @@
+#include <ompl_mgs/CommaList.h>
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/search/FocalHeuristic.h>
 
@@ -18,20 +19,14 @@ namespace ompl_mgs
         for (const std::string& n : names)
             known += (known.empty() ? "" : ", ") + n;
         std::vector<std::string> list;
-        std::size_t begin = 0;
-        for (;;)
+        for (const std::string& name : splitCommaList(text))
         {
-            const std::size_t end = std::min(text.find(',', begin), text.size());
-            const std::string name = text.substr(begin, end - begin);
             if (std::find(names.begin(), names.end(), name) == names.end())
                 throw InputError(where, "unknown '" + name + "' (known: " + known +
                                             "; several, comma-separated, are taken in turn)");
             if (std::find(list.begin(), list.end(), name) != list.end())
                 throw InputError(where, "'" + name + "' is listed twice in '" + text + "'");
             list.push_back(name);
-            if (end == text.size())
-                break;
-            begin = end + 1;
         }
         if (list.size() > MAX_FOCAL_ORDERS)
             throw InputError(where, "at most " + std::to_string(MAX_FOCAL_ORDERS) + " names, got " +

@@ -9,6 +9,19 @@
 
 namespace ompl_mgs
 {
+    const std::string& validExtraHeuristics()
+    {
+        static const std::string names = "bfs, task, bfs_joint, task_joint";
+        return names;
+    }
+
+    void checkExtraHeuristicName(const std::string& name, const std::string& where)
+    {
+        if (name != "bfs" && name != "task" && name != "bfs_joint" && name != "task_joint")
+            throw InputError(where,
+                             "unknown heuristic '" + name + "' (valid: " + validExtraHeuristics() + ")");
+    }
+
     QueryHeuristics::QueryHeuristics(const LatticeGraph& graph, const HeuristicChoice& choice,
                                      const ompl::base::GoalRegion* region, bool exactGoals)
         : graph_(graph)
@@ -18,14 +31,14 @@ namespace ompl_mgs
         const std::vector<NodeId>& goals = graph.goalNodes();
         const bool taskAvailable = choice.taskSpace && !goals.empty();
         const std::vector<std::string> focalNames = focalHeuristicList(choice.focal, "focal_heuristic");
-        const auto listed = [&](const char* name)
+        // Any "bfs" or "bfs_joint" among the focal orders or the extra queues.
+        const auto namesBfs = [](const std::vector<std::string>& names)
         {
-            return std::find(focalNames.begin(), focalNames.end(), name) != focalNames.end();
+            return std::any_of(names.begin(), names.end(),
+                               [](const std::string& n) { return n == "bfs" || n == "bfs_joint"; });
         };
         const bool wantsWorkspace =
-            choice.admissible == "bfs" || listed("bfs") || listed("bfs_joint") ||
-            std::find(choice.extra.begin(), choice.extra.end(), "bfs") != choice.extra.end() ||
-            std::find(choice.extra.begin(), choice.extra.end(), "bfs_joint") != choice.extra.end();
+            choice.admissible == "bfs" || namesBfs(focalNames) || namesBfs(choice.extra);
         if (wantsWorkspace && taskAvailable && choice.workspace)
         {
             // The goal's end-effector positions (for pose goals the IK samples, all at the target).
@@ -66,11 +79,9 @@ namespace ompl_mgs
         {
             // "X_joint" adds the joint distance to X: no plateau where the hand is at the goal and the arm is
             // not (joint goals), which X alone leaves to the anchor.
+            checkExtraHeuristicName(name, "heuristics");
             const bool withJoint = name == "bfs_joint" || name == "task_joint";
             const std::string base = withJoint ? name.substr(0, name.size() - 6) : name;
-            if (base != "bfs" && base != "task")
-                throw InputError("heuristics", "unknown heuristic '" + name +
-                                                   "' (valid: bfs, task, bfs_joint, task_joint)");
             std::unique_ptr<Heuristic> h;
             if (base == "bfs" && workspace_)
                 h = std::make_unique<WorkspaceDistanceHeuristic>(choice.taskSpace, workspace_, perCell);

@@ -58,25 +58,33 @@ TEST_CASE("FocalQueue on a hand-made sequence", "[search][focal]")
     CHECK_THROWS_AS(q.setEpsilon(0.5), InputError);
 }
 
-TEST_CASE("FocalQueue keeps FOCAL exact under random pushes, updates, removals and pops", "[search][focal]")
+namespace
 {
-    for (std::uint32_t seed = 1; seed <= 20; ++seed)
+    /// Random pushes, updates, removals and pops on q against a brute-force model: each pop must be a
+    /// smallest focal key, of the order whose turn it is, among {f <= eps f_min}; FOCAL stays exact
+    /// throughout. A one-order queue is pushed through the single-key overload.
+    void checkAgainstModel(FocalQueue& q, std::mt19937& rng, int steps, NodeId ids)
     {
-        std::mt19937 rng(seed);
-        const double eps = 1.0 + (seed % 4) * 0.5;
-        FocalQueue q(eps);
-        std::map<NodeId, std::pair<double, double>> model;  // id -> (f, focal key)
-        for (int step = 0; step < 2000; ++step)
+        const std::size_t orders = q.orders();
+        const double eps = q.epsilon();
+        std::map<NodeId, std::pair<double, std::vector<double>>> model;  // id -> (f, focal keys)
+        std::size_t turn = 0;
+        for (int step = 0; step < steps; ++step)
         {
             const unsigned op = rng() % 10;
-            const NodeId id = rng() % 200;
+            const NodeId id = rng() % ids;
             if (op < 5)
             {
                 // Small f values now and then: f_min falls, as after a merge.
                 const double f = (rng() % 8 == 0) ? (rng() % 20) * 0.5 : 10.0 + (rng() % 400) * 0.25;
-                const double k = (rng() % 50) * 1.0;
-                q.push(id, f, k);
-                model[id] = {f, k};
+                std::vector<double> keys(orders);
+                for (double& k : keys)
+                    k = (rng() % 50) * 1.0;
+                if (orders == 1)
+                    q.push(id, f, keys[0]);
+                else
+                    q.push(id, f, keys.data());
+                model[id] = {f, keys};
             }
             else if (op < 7)
             {
@@ -85,23 +93,33 @@ TEST_CASE("FocalQueue keeps FOCAL exact under random pushes, updates, removals a
             }
             else if (!model.empty())
             {
-                // The popped state must be a smallest focal key among {f <= eps * f_min}.
                 double fmin = 1e300;
                 for (const auto& [n, v] : model)
                     fmin = std::min(fmin, v.first);
                 double bestKey = 1e300;
                 for (const auto& [n, v] : model)
                     if (v.first <= eps * fmin)
-                        bestKey = std::min(bestKey, v.second);
+                        bestKey = std::min(bestKey, v.second[turn]);
                 const NodeId popped = q.pop();
                 REQUIRE(model.count(popped) == 1);
                 CHECK(model[popped].first <= eps * fmin);
-                CHECK(model[popped].second == bestKey);
+                CHECK(model[popped].second[turn] == bestKey);
                 model.erase(popped);
+                turn = (turn + 1) % orders;
             }
             REQUIRE(q.invariantHolds());
             REQUIRE(q.size() == model.size());
         }
+    }
+}  // namespace
+
+TEST_CASE("FocalQueue keeps FOCAL exact under random pushes, updates, removals and pops", "[search][focal]")
+{
+    for (std::uint32_t seed = 1; seed <= 20; ++seed)
+    {
+        std::mt19937 rng(seed);
+        FocalQueue q(1.0 + (seed % 4) * 0.5);
+        checkAgainstModel(q, rng, 2000, 200);
         q.setEpsilon(1.0);
         CHECK(q.invariantHolds());
     }
@@ -142,46 +160,7 @@ TEST_CASE("FocalQueue with several orders pops the best of each order in turn, w
     for (std::uint32_t seed = 1; seed <= 10; ++seed)
     {
         std::mt19937 rng(seed);
-        const std::size_t orders = 2 + seed % 3;
-        const double eps = 1.0 + (seed % 3) * 0.75;
-        FocalQueue q(eps, orders);
-        std::map<NodeId, std::pair<double, std::vector<double>>> model;
-        std::size_t turn = 0;
-        for (int step = 0; step < 1500; ++step)
-        {
-            const unsigned op = rng() % 10;
-            const NodeId id = rng() % 150;
-            if (op < 5)
-            {
-                const double f = (rng() % 8 == 0) ? (rng() % 20) * 0.5 : 10.0 + (rng() % 400) * 0.25;
-                std::vector<double> keys(orders);
-                for (double& k : keys)
-                    k = (rng() % 50) * 1.0;
-                q.push(id, f, keys.data());
-                model[id] = {f, keys};
-            }
-            else if (op < 7)
-            {
-                q.remove(id);
-                model.erase(id);
-            }
-            else if (!model.empty())
-            {
-                double fmin = 1e300;
-                for (const auto& [n, v] : model)
-                    fmin = std::min(fmin, v.first);
-                double bestKey = 1e300;
-                for (const auto& [n, v] : model)
-                    if (v.first <= eps * fmin)
-                        bestKey = std::min(bestKey, v.second[turn]);
-                const NodeId popped = q.pop();
-                REQUIRE(model.count(popped) == 1);
-                CHECK(model[popped].first <= eps * fmin);
-                CHECK(model[popped].second[turn] == bestKey);
-                model.erase(popped);
-                turn = (turn + 1) % orders;
-            }
-            REQUIRE(q.invariantHolds());
-        }
+        FocalQueue q(1.0 + (seed % 3) * 0.75, 2 + seed % 3);
+        checkAgainstModel(q, rng, 1500, 150);
     }
 }

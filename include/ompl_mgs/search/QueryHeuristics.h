@@ -26,6 +26,11 @@ namespace ompl_mgs
     /// Metres per cell of the extra "task" heuristic when no workspace distance gives a cell size.
     constexpr double DEFAULT_TASK_CELL = 0.05;
 
+    /// The names HeuristicChoice::extra accepts (MHA*'s queues), comma-joined for messages.
+    const std::string& validExtraHeuristics();
+    /// Throws InputError(where, "unknown heuristic '...' (valid: ...)") unless name is one of them.
+    void checkExtraHeuristicName(const std::string& name, const std::string& where);
+
     struct HeuristicChoice
     {
         std::string admissible = "joint";  ///< "joint", "task" or "user"
