@@ -85,7 +85,8 @@ int main(int argc, char** argv)
     std::string shard;
     bool noResume = false;
     bool noStatistics = false;
-    app.add_option("CONFIG", configPath, "benchmark configuration (YAML)")->required();
+    // Checked after parsing, so that an unknown option is what a command with both mistakes hears about.
+    app.add_option("CONFIG", configPath, "benchmark configuration (YAML; required)");
     app.add_option("--out", options.output, "output folder (replaces the configuration's)");
     app.add_option("--time", options.timeLimit, "time limit per run, seconds");
     app.add_option("--runs", options.runs, "runs per planner and query");
@@ -111,6 +112,12 @@ int main(int argc, char** argv)
             return app.exit(e);  // --help
         // Bad options are bad input like a bad configuration: one line, status 2.
         std::cerr << "mgs_benchmark: " << oneLine(e.what()) << std::endl;
+        return 2;
+    }
+    if (configPath.empty())
+    {
+        std::cerr << "mgs_benchmark: CONFIG is required (a benchmark configuration YAML; see --help)"
+                  << std::endl;
         return 2;
     }
 

@@ -40,14 +40,15 @@ int main(int argc, char** argv)
         const auto robot = ompl_mgs::RobotModel::load(urdf, srdf, packages);
         const double loadSeconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-        std::printf("%s: loaded with covers in %.3f s\n", urdf.c_str(), loadSeconds);
+        std::printf("%s: loaded in %.3f s (covers are built on first use, below)\n", urdf.c_str(), loadSeconds);
         std::printf("%-20s %-34s %6s %6s %9s %9s %9s %9s %9s\n", "link", "method", "coarse", "fine",
                     "over_c mm", "over_f mm", "excess_c", "excess_f", "uncov_f");
         double body = 0.0, outsideCoarse = 0.0, outsideFine = 0.0, coverSeconds = 0.0;
         for (std::size_t link = 0; link < robot->linkCount(); ++link)
-            for (const ompl_mgs::LinkGeometry& shape : robot->collisionGeometry(link))
+            for (std::size_t index = 0; index < robot->collisionGeometry(link).size(); ++index)
             {
-                const ompl_mgs::BodyCover& cover = *shape.cover;
+                const ompl_mgs::LinkGeometry& shape = robot->collisionGeometry(link)[index];
+                const ompl_mgs::BodyCover& cover = robot->cover(link, index);
                 const auto started = std::chrono::steady_clock::now();
                 ompl_mgs::computeBodyCover(*shape.geometry);  // again, to time it
                 coverSeconds +=

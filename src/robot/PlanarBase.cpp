@@ -1,9 +1,18 @@
+#include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/collision_geometry.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/cone.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/math/bv/OBBRSS.h>
+#include <ompl_mgs/InputError.h>
 #include <ompl_mgs/robot/PlanarBase.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 namespace ompl_mgs
 {
@@ -40,7 +49,89 @@ namespace ompl_mgs
             }
             return true;
         }
+
+        /// Grows box by the corners of the local bounding boxes of the link's collision shapes, placed at pose.
+        void extendByGeometry(const RobotModel& robot, std::size_t link, const Eigen::Isometry3d& pose,
+                              Eigen::AlignedBox3d& box)
+        {
+            for (const LinkGeometry& g : robot.collisionGeometry(link))
+            {
+                g.geometry->computeLocalAABB();
+                const fcl::AABBd& local = g.geometry->aabb_local;
+                const Eigen::Isometry3d placed = pose * g.origin;
+                for (int corner = 0; corner < 8; ++corner)
+                {
+                    const Eigen::Vector3d p((corner & 1) ? local.max_[0] : local.min_[0],
+                                            (corner & 2) ? local.max_[1] : local.min_[1],
+                                            (corner & 4) ? local.max_[2] : local.min_[2]);
+                    box.extend(placed * p);
+                }
+            }
+        }
+
+        /// Highest point of a shape placed at pose: exact for primitives and meshes, so that a tilted link is
+        /// not taken for taller than it is (its bounding box's corners would be).
+        double shapeTop(fcl::CollisionGeometryd& geometry, const Eigen::Isometry3d& pose)
+        {
+            const double z = pose.translation().z();
+            const Eigen::Vector3d up = pose.linear().row(2).transpose();  // world z in the shape's frame
+            const double axial = std::abs(up.z()), radial = std::sqrt(std::max(0.0, 1.0 - up.z() * up.z()));
+            switch (geometry.getNodeType())
+            {
+                case fcl::GEOM_BOX:
+                    return z + 0.5 * static_cast<const fcl::Boxd&>(geometry).side.cwiseProduct(up.cwiseAbs()).sum();
+                case fcl::GEOM_SPHERE:
+                    return z + static_cast<const fcl::Sphered&>(geometry).radius;
+                case fcl::GEOM_CYLINDER:
+                {
+                    const auto& c = static_cast<const fcl::Cylinderd&>(geometry);
+                    return z + 0.5 * c.lz * axial + c.radius * radial;
+                }
+                case fcl::GEOM_CONE:  // within the cylinder of its base radius and height
+                {
+                    const auto& c = static_cast<const fcl::Coned&>(geometry);
+                    return z + 0.5 * c.lz * axial + c.radius * radial;
+                }
+                case fcl::GEOM_CAPSULE:
+                {
+                    const auto& c = static_cast<const fcl::Capsuled&>(geometry);
+                    return z + 0.5 * c.lz * axial + c.radius;
+                }
+                default:
+                    break;
+            }
+            if (const auto* mesh = dynamic_cast<const fcl::BVHModel<fcl::OBBRSSd>*>(&geometry);
+                mesh != nullptr && mesh->num_vertices > 0)
+            {
+                double top = -std::numeric_limits<double>::infinity();
+                for (int v = 0; v < mesh->num_vertices; ++v)
+                    top = std::max(top, z + up.dot(mesh->vertices[v]));
+                return top;
+            }
+            Eigen::AlignedBox3d box;  // anything else: its bounding box
+            geometry.computeLocalAABB();
+            const fcl::AABBd& local = geometry.aabb_local;
+            for (int corner = 0; corner < 8; ++corner)
+                box.extend(pose * Eigen::Vector3d((corner & 1) ? local.max_[0] : local.min_[0],
+                                                  (corner & 2) ? local.max_[1] : local.min_[1],
+                                                  (corner & 4) ? local.max_[2] : local.min_[2]));
+            return box.max().z();
+        }
     }  // namespace
+
+    double robotTop(const RobotModel& robot, const std::vector<double>& positions)
+    {
+        if (positions.size() != robot.variableCount())
+            throw InputError("robotTop", "expected " + std::to_string(robot.variableCount()) +
+                                             " positions, got " + std::to_string(positions.size()));
+        std::vector<Eigen::Isometry3d> poses(robot.linkCount());
+        robot.forwardKinematics(positions.data(), poses.data());
+        double top = -std::numeric_limits<double>::infinity();
+        for (std::size_t link = 0; link < robot.linkCount(); ++link)
+            for (const LinkGeometry& g : robot.collisionGeometry(link))
+                top = std::max(top, shapeTop(*g.geometry, poses[link] * g.origin));
+        return top;
+    }
 
     std::optional<PlanarBase> findPlanarBase(const RobotModel& robot, const PlanningGroup& group)
     {
@@ -97,19 +188,7 @@ namespace ompl_mgs
         {
             if (robot.parentJointOfLink(link) < 0 || !carriedOnly(robot, link, baseJoints))
                 continue;
-            for (const LinkGeometry& g : robot.collisionGeometry(link))
-            {
-                g.geometry->computeLocalAABB();
-                const fcl::AABBd& local = g.geometry->aabb_local;
-                const Eigen::Isometry3d pose = poses[link] * g.origin;
-                for (int corner = 0; corner < 8; ++corner)
-                {
-                    const Eigen::Vector3d p((corner & 1) ? local.max_[0] : local.min_[0],
-                                            (corner & 2) ? local.max_[1] : local.min_[1],
-                                            (corner & 4) ? local.max_[2] : local.min_[2]);
-                    box.extend(pose * p);
-                }
-            }
+            extendByGeometry(robot, link, poses[link], box);
         }
         if (!box.isEmpty())
         {

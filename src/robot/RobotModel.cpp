@@ -252,11 +252,6 @@ namespace ompl_mgs
                                      "urdfdom reads this link's name differently");
                 d.geometry[static_cast<std::size_t>(link->second)] = std::move(shapes);
             }
-            // Sphere covers once per robot (the validity checkers of every query share them).
-            for (std::vector<LinkGeometry>& shapes : d.geometry)
-                for (LinkGeometry& shape : shapes)
-                    shape.cover = std::make_shared<const BodyCover>(computeBodyCover(*shape.geometry));
-
             std::vector<std::pair<int, int>> disabled;
             if (!srdfXml.empty())
                 disabled = readSrdf(srdfXml, srdfWhere, d);
@@ -418,6 +413,20 @@ namespace ompl_mgs
     const std::vector<LinkGeometry>& RobotModel::collisionGeometry(std::size_t link) const
     {
         return d_->geometry.at(link);
+    }
+
+    const BodyCover& RobotModel::cover(std::size_t link, std::size_t shape) const
+    {
+        // One robot's covers serve every validity checker of every query (and PRM's thread): built once.
+        std::call_once(d_->coversBuilt,
+                       [this]
+                       {
+                           d_->covers.resize(d_->geometry.size());
+                           for (std::size_t l = 0; l < d_->geometry.size(); ++l)
+                               for (const LinkGeometry& g : d_->geometry[l])
+                                   d_->covers[l].push_back(computeBodyCover(*g.geometry));
+                       });
+        return d_->covers.at(link).at(shape);
     }
 
     const std::vector<std::pair<int, int>>& RobotModel::selfCollisionPairs() const

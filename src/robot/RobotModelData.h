@@ -6,6 +6,7 @@
 
 #include <boost/property_tree/ptree.hpp>
 #include <map>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,9 @@ namespace ompl_mgs
         std::vector<char> axisIsZ;                 ///< per joint: axis exactly (0, 0, 1), for a faster FK
         std::vector<std::vector<int>> pathJoints;  ///< per link: the joints from the root down to it
         std::vector<std::vector<LinkGeometry>> geometry;
+        // Sphere covers, parallel to geometry; built by the first RobotModel::cover() call.
+        mutable std::once_flag coversBuilt;
+        mutable std::vector<std::vector<BodyCover>> covers;
         std::map<std::string, PlanningGroup> groups;
 
         std::vector<std::pair<int, int>> selfCollisionPairs;

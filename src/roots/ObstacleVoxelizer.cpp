@@ -1,5 +1,5 @@
 #include <fcl/geometry/shape/box.h>
-#include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/collision_object.h>
@@ -120,12 +120,14 @@ void ompl_mgs::voxelizeObstacles(const std::vector<WorkspaceObstacle>& obstacles
     {
         const fcl::CollisionObjectd object(obstacle.geometry, obstacle.pose);
         const Eigen::AlignedBox3d aabb = worldAabb(obstacle);
-        if (aabb.max().z() < zMin - inflation || aabb.min().z() > zMax + inflation)
+        if (aabb.max().z() < zMin || aabb.min().z() > zMax)
             continue;  // entirely above or below the band
-        // FCL capsules lie along z, centred: the set of points within `inflation` of the band segment.
-        std::unique_ptr<Probe> capsule;
+        // FCL cylinders lie along z, centred: the disc of radius `inflation` swept through the band, which is
+        // what a base of that inscribed radius and height occupies (a capsule's round ends would also take
+        // in obstacles up to `inflation` above the band, such as a beam over a tunnel the robot fits under).
+        std::unique_ptr<Probe> disc;
         if (inflation > 0.0)
-            capsule = std::make_unique<Probe>(std::make_shared<fcl::Capsuled>(inflation, height));
+            disc = std::make_unique<Probe>(std::make_shared<fcl::Cylinderd>(inflation, height));
         std::unique_ptr<Probe> column;
         if (needBoxTest)
             column = std::make_unique<Probe>(std::make_shared<fcl::Boxd>(res, res, height));
@@ -143,7 +145,7 @@ void ompl_mgs::voxelizeObstacles(const std::vector<WorkspaceObstacle>& obstacles
                     continue;
                 const Eigen::Vector2d xy = grid.centre(c);
                 const Eigen::Vector3d centre(xy.x(), xy.y(), zMid);
-                if ((capsule && capsule->hits(centre, object)) || (column && column->hits(centre, object)))
+                if ((disc && disc->hits(centre, object)) || (column && column->hits(centre, object)))
                     grid.setOccupied(i, true);
             }
     }

@@ -113,7 +113,9 @@ namespace ompl_mgs
             floor.cellSize = grid.voxelSize;
             floor.inflation = base->inscribedRadius;
             floor.zMin = base->zMin;
-            floor.zMax = base->zMax;
+            // Up to the top of the robot as it starts, not only of the base: a table top under a raised arm
+            // blocks the base's way there (docs/mgs.md, "The floor's height band").
+            floor.zMax = std::max(base->zMax, robotTop(*context.robot, context.startPositions));
             floor.bounds = floorBounds(context, *base, workspaceObstacles(*context.world));
             if (!floor.bounds.isEmpty())
                 lattice->setPlanarBase(

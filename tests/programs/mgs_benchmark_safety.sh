@@ -158,6 +158,9 @@ for t in inf nan 1e308 0 -1; do
     bad "time_$t" "^mgs_benchmark: --time: a time limit must be a number of seconds in \(0, 86400\]" \
         "$CONFIG" --out "$WORK/b" --time "$t"
 done
+bad no_config "^mgs_benchmark: CONFIG is required"
+# Both mistakes at once: the unknown option is named (it used to be hidden behind "CONFIG is required").
+bad unknown_option_no_config "^mgs_benchmark: The following argument was not expected: --bogus" --bogus
 bad config_folder "^mgs_benchmark: $WORK/shelf: is a folder, not a benchmark configuration" "$WORK/shelf"
 bad config_zero "^mgs_benchmark: /dev/zero: is not a regular file" /dev/zero
 sed 's/group: panda_arm/group: tentacle/' "$CONFIG" >"$WORK/group.yaml"

@@ -1,4 +1,5 @@
 // findPlanarBase: the Ridgeback's x and y joints and footprint are found from its URDF; an arm has no base.
+#include <ompl_mgs/InputError.h>
 #include <ompl_mgs/robot/PlanarBase.h>
 #include <ompl_mgs/robot/RobotModel.h>
 
@@ -65,4 +66,30 @@ TEST_CASE("A planar joint is a base; a prismatic joint along z is not", "[robot]
     CHECK(base->zMin == Approx(0.0).margin(1e-9));
     CHECK(base->zMax == Approx(0.2));
     CHECK_FALSE(findPlanarBase(*robot, robot->group("lift")).has_value());
+}
+
+TEST_CASE("robotTop: the highest point of the robot's shapes at given positions", "[robot][base]")
+{
+    // A 0.2 m cube 0.5 m up a vertical slider, and a sphere of radius 0.1 on a 0.8 m arm that swings up.
+    const std::string urdf = R"(<robot name="top">
+      <link name="world"/>
+      <link name="slider"><collision><origin xyz="0 0 0.5"/><geometry><box size="0.2 0.2 0.2"/></geometry></collision></link>
+      <link name="arm"><collision><origin xyz="0.8 0 0"/><geometry><sphere radius="0.1"/></geometry></collision></link>
+      <joint name="lift" type="prismatic"><parent link="world"/><child link="slider"/><axis xyz="0 0 1"/>
+        <limit lower="0" upper="1" effort="1" velocity="1"/></joint>
+      <joint name="swing" type="revolute"><parent link="slider"/><child link="arm"/><axis xyz="0 -1 0"/>
+        <limit lower="-2" upper="2" effort="1" velocity="1"/></joint>
+    </robot>)";
+    const auto robot = RobotModel::fromStrings(urdf, "", PackageResolver(), ".");
+    const int lift = robot->variableIndex("lift"), swing = robot->variableIndex("swing");
+    REQUIRE(lift >= 0);
+    REQUIRE(swing >= 0);
+    std::vector<double> q(2, 0.0);
+    CHECK(robotTop(*robot, q) == Approx(0.6));  // the cube's top; the sphere reaches 0.1
+    q[static_cast<std::size_t>(lift)] = 0.25;
+    CHECK(robotTop(*robot, q) == Approx(0.85));
+    // Swung straight up: the sphere reaches 0.25 + 0.8 + 0.1.
+    q[static_cast<std::size_t>(swing)] = 1.5707963267948966;
+    CHECK(robotTop(*robot, q) == Approx(1.15).margin(1e-9));
+    CHECK_THROWS_AS(robotTop(*robot, std::vector<double>(3, 0.0)), InputError);
 }

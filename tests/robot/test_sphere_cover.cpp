@@ -15,6 +15,7 @@
 #include <catch2/catch.hpp>
 #include <functional>
 #include <memory>
+#include <thread>
 
 #include "robot/RobotTestFiles.h"
 
@@ -234,19 +235,56 @@ TEST_CASE("Covers of the meshed Panda's links hold their triangles", "[robot][co
                                         ompl_mgs_test::robotsDir() + "/panda/panda.srdf", packages);
     int meshes = 0;
     for (std::size_t link = 0; link < robot->linkCount(); ++link)
-        for (const LinkGeometry& shape : robot->collisionGeometry(link))
+        for (std::size_t index = 0; index < robot->collisionGeometry(link).size(); ++index)
         {
+            const LinkGeometry& shape = robot->collisionGeometry(link)[index];
+            const BodyCover& cover = robot->cover(link, index);
             INFO(robot->linkName(link) << " " << shape.description);
-            REQUIRE(shape.cover);
-            CHECK(shape.cover->interior == BodyCover::Interior::ClosedSurface);
-            checkCover(meshBody(shape.geometry), *shape.cover);
+            CHECK(cover.interior == BodyCover::Interior::ClosedSurface);
+            checkCover(meshBody(shape.geometry), cover);
             // The arm links are tessellated capsules: their fine spheres reach at most a few mm past them
             // (boxes, as the hand, base and fingers, need more spheres for the same).
             if (shape.description.find("link0") == std::string::npos &&
                 robot->linkName(link).find("link") != std::string::npos)
-                CHECK(shape.cover->fineOvershoot < 0.005);
-            CHECK(shape.cover->fineOvershoot < 0.025);
+                CHECK(cover.fineOvershoot < 0.005);
+            CHECK(cover.fineOvershoot < 0.025);
             ++meshes;
         }
     CHECK(meshes == 18);
+}
+
+TEST_CASE("A robot's covers are built once, on first use, and shared by every thread")
+{
+    PackageResolver packages;
+    packages.addPackage("panda", ompl_mgs_test::robotsDir() + "/panda");
+    const auto robot = RobotModel::load(ompl_mgs_test::robotsDir() + "/panda/panda.urdf",
+                                        ompl_mgs_test::robotsDir() + "/panda/panda.srdf", packages);
+    std::vector<std::pair<std::size_t, std::size_t>> shapes;
+    for (std::size_t link = 0; link < robot->linkCount(); ++link)
+        for (std::size_t index = 0; index < robot->collisionGeometry(link).size(); ++index)
+            shapes.emplace_back(link, index);
+    REQUIRE(shapes.size() > 5);
+    // Two threads ask at once (as PRM's growing thread and a checker would); both get the same covers.
+    std::vector<const BodyCover*> first(shapes.size()), second(shapes.size());
+    std::thread other(
+        [&]
+        {
+            for (std::size_t k = 0; k < shapes.size(); ++k)
+                second[k] = &robot->cover(shapes[k].first, shapes[k].second);
+        });
+    for (std::size_t k = 0; k < shapes.size(); ++k)
+        first[k] = &robot->cover(shapes[k].first, shapes[k].second);
+    other.join();
+    for (std::size_t k = 0; k < shapes.size(); ++k)
+    {
+        CHECK(first[k] == second[k]);
+        CHECK(first[k] == &robot->cover(shapes[k].first, shapes[k].second));
+        // The cached cover is the one computeBodyCover makes for that geometry.
+        const LinkGeometry& shape = robot->collisionGeometry(shapes[k].first)[shapes[k].second];
+        const BodyCover fresh = computeBodyCover(*shape.geometry);
+        CHECK(fresh.coarse.size() == first[k]->coarse.size());
+        CHECK(fresh.fine.size() == first[k]->fine.size());
+        CHECK(fresh.coarseOvershoot == first[k]->coarseOvershoot);
+    }
+    CHECK_THROWS(robot->cover(robot->linkCount(), 0));
 }

@@ -79,9 +79,13 @@ TEST_CASE("Voxelising a box: exact cell counts with and without inflation", "[ro
         CHECK(count2d(0.0, 0.3, 0.1) == 0);  // the cube starts 0.12 above the band
         CHECK(count2d(0.0, 0.4, 0.0) == 0);  // 0.02 above it, no inflation
         CHECK(count2d(0.0, 1.0, 0.0) == 9);  // the band crosses the cube: its 3 x 3 footprint
-        // 0.02 above the band with 0.1 inflation: horizontal reach sqrt(0.01 - 0.0004) = 0.098, so the four
-        // side rows (0.07 away) join and the corners (0.099) stay out: 9 + 4 * 3.
-        CHECK(count2d(0.0, 0.4, 0.1) == 21);
+        // 0.02 above the band: a base of that height passes under it however wide it is (a capsule-shaped
+        // probe, as before 2026-12-18, took 21 cells here).
+        CHECK(count2d(0.0, 0.4, 0.1) == 0);
+        // The band crosses the cube: its footprint grown by 0.1, the side rows (0.07 away) and the corners
+        // (0.099) too: 5 x 5.
+        CHECK(count2d(0.0, 0.5, 0.1) == 25);
+        CHECK(count2d(0.6, 2.0, 0.1) == 25);  // the band starts inside the cube
     }
     CHECK_THROWS_AS(countFor(-0.1), InputError);
     OccupancyGrid3D grid(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones(), 0.1);

@@ -257,7 +257,7 @@ TEST_CASE("A padded meshed link keeps the padding from obstacles, with both stat
     const auto fcl =
         ProblemContext::build(meshLink, scene, "scene.yaml", request, "request.yaml", "", PackageResolver(),
                               ProblemFiles().motionResolution, p, {StateCheck::Fcl, MotionCheck::Sampled});
-    const double overshoot = meshLink->collisionGeometry(1).front().cover->fineOvershoot;
+    const double overshoot = meshLink->cover(1, 0).fineOvershoot;
     CHECK(overshoot < 0.03);
     int valid = 0, invalid = 0;
     for (int i = 0; i <= 400; ++i)

@@ -7,6 +7,7 @@
 #include <ompl_mgs/robot/RobotModel.h>
 
 #include <optional>
+#include <vector>
 
 namespace ompl_mgs
 {
@@ -26,4 +27,9 @@ namespace ompl_mgs
 
     /// The group's planar base, or none when the group has no variables that move it along world x and y.
     std::optional<PlanarBase> findPlanarBase(const RobotModel& robot, const PlanningGroup& group);
+
+    /// Highest point of the robot's collision geometry at these positions (model variable order): exact for
+    /// boxes, spheres, cylinders, capsules and meshes (a cone counts as its cylinder); -infinity for a robot
+    /// without geometry.
+    double robotTop(const RobotModel& robot, const std::vector<double>& positions);
 }  // namespace ompl_mgs

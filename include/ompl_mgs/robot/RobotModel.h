@@ -54,8 +54,6 @@ namespace ompl_mgs
         std::shared_ptr<fcl::CollisionGeometryd> geometry;
         Eigen::Isometry3d origin;
         std::string description;  ///< e.g. "box 0.1x0.2x0.3", "mesh file.stl"
-        /// Sphere cover of geometry in the geometry's own frame (not moved by origin), made at load time.
-        std::shared_ptr<const BodyCover> cover;
     };
 
     class RobotModel
@@ -114,6 +112,11 @@ namespace ompl_mgs
                       Eigen::Ref<Eigen::Matrix<double, 6, Eigen::Dynamic>> J) const;
 
         const std::vector<LinkGeometry>& collisionGeometry(std::size_t link) const;
+
+        /// Sphere cover of collisionGeometry(link)[shape] in the geometry's own frame (not moved by origin).
+        /// Every cover of the robot is built on the first call (about 0.3 s for the meshed Panda), once per
+        /// robot and thread-safe, so that loading a robot for FK, IK or plain FCL checks does not pay for it.
+        const BodyCover& cover(std::size_t link, std::size_t shape) const;
 
         /// Self-collision pairs to check (a < b, sorted): all pairs of links with geometry except adjacent
         /// links (parent-child, also across fixed joints) and SRDF <disable_collisions>. Without an SRDF,

@@ -32,9 +32,10 @@ namespace ompl_mgs
     void voxelizeObstacles(const std::vector<WorkspaceObstacle>& obstacles, double inflation,
                            OccupancyGrid3D& grid);
 
-    /// 2D: a cell is occupied when an obstacle comes within `inflation` of the vertical segment
-    /// [zMin, zMax] above its centre, or intersects the cell's column of that height (obstacles projected
-    /// onto x-y within the height band). Throws InputError for zMax <= zMin.
+    /// 2D: a cell is occupied when an obstacle meets the vertical cylinder of radius `inflation` over the
+    /// band [zMin, zMax] around its centre, or the cell's column of that height (obstacles projected onto
+    /// x-y within the height band; nothing above or below the band counts). Throws InputError for
+    /// zMax <= zMin.
     void voxelizeObstacles(const std::vector<WorkspaceObstacle>& obstacles, double inflation, double zMin,
                            double zMax, OccupancyGrid2D& grid);
 
