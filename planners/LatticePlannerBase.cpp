@@ -218,11 +218,15 @@ namespace ompl_mgs
         invalidate();
     }
 
-    void LatticePlannerBase::setPlanarBase(std::shared_ptr<PlanarBaseDistance> distance, PlanarBaseDims dims)
+    void LatticePlannerBase::setPlanarBase(std::shared_ptr<PlanarBaseDistance> distance, PlanarBaseDims dims,
+                                           std::shared_ptr<PlanarBaseDistance> clearDistance)
     {
         if (distance && !dims.valid())
             throw InputError(getName() + ": planar base", "the base's x and y dimensions are not valid");
+        if (clearDistance && !distance)
+            throw InputError(getName() + ": planar base", "a clearance floor distance needs the plain one");
         base_ = std::move(distance);
+        baseClear_ = std::move(clearDistance);
         baseDims_ = dims;
         invalidate();
     }
@@ -344,6 +348,7 @@ namespace ompl_mgs
         choice.workspace = workspace_;
         choice.extra = extraHeuristics;
         choice.base = base_;
+        choice.baseClear = baseClear_;
         choice.baseDims = baseDims_;
         choice.stop = [&ptc]
         {

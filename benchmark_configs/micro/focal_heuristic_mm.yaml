@@ -14,6 +14,7 @@ problems:
 planners:
   - {name: MGS, label: MGS_focal_task, params: {focal_heuristic: task}}
   - {name: MGS, label: MGS_focal_joint, params: {focal_heuristic: joint}}
+  - {name: MGS, label: MGS_focal_joint_clear, params: {focal_heuristic: "joint,joint_clear"}}
   - {name: MGS, label: MGS_focal_task_joint, params: {focal_heuristic: task_joint}}
   - {name: WAStar}
 time_limit: 5

@@ -194,6 +194,9 @@ namespace ompl_mgs
         {
             base.inscribedRadius =
                 std::max(0.0, std::min({-box.min().x(), box.max().x(), -box.min().y(), box.max().y()}));
+            base.circumscribedRadius =
+                Eigen::Vector2d(std::max(-box.min().x(), box.max().x()), std::max(-box.min().y(), box.max().y()))
+                    .norm();
             base.zMin = box.min().z();
             base.zMax = box.max().z();
         }

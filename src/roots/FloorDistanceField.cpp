@@ -23,6 +23,11 @@ namespace ompl_mgs
             throw InputError("FloorDistanceField: bounds", "empty");
         if (!(settings_.inflation >= 0.0))
             throw InputError("FloorDistanceField: inflation", "must be >= 0");
+        if (!(settings_.clearance >= 0.0) || !std::isfinite(settings_.clearance))
+            throw InputError("FloorDistanceField: clearance", "must be >= 0 and finite");
+        if (!(settings_.nearFactor >= 1.0) || !(settings_.nearFactor <= OCCUPIED_FACTOR))
+            throw InputError("FloorDistanceField: near factor",
+                             "must be in [1, " + std::to_string(OCCUPIED_FACTOR) + "]");
         requireObstacleGeometry(obstacles_, "FloorDistanceField");
     }
 
@@ -33,6 +38,12 @@ namespace ompl_mgs
             grid_ = std::make_unique<OccupancyGrid2D>(settings_.bounds.min(), settings_.bounds.max(),
                                                       settings_.cellSize);
             voxelizeObstacles(obstacles_, settings_.inflation, settings_.zMin, settings_.zMax, *grid_);
+            if (settings_.clearance > settings_.inflation && settings_.nearFactor > 1.0)
+            {
+                near_ = std::make_unique<OccupancyGrid2D>(settings_.bounds.min(), settings_.bounds.max(),
+                                                          settings_.cellSize);
+                voxelizeObstacles(obstacles_, settings_.clearance, settings_.zMin, settings_.zMax, *near_);
+            }
         }
         return *grid_;
     }
@@ -66,8 +77,10 @@ namespace ompl_mgs
                     if (n.x() < 0 || n.y() < 0 || n.x() >= size.x() || n.y() >= size.y())
                         continue;
                     const std::size_t j = cells.index(n);
-                    const double cost =
-                        (dx != 0 && dy != 0 ? diagonal : step) * (cells.occupied(j) ? OCCUPIED_FACTOR : 1.0);
+                    const double factor = cells.occupied(j)                  ? OCCUPIED_FACTOR
+                                          : near_ && near_->occupied(j) ? settings_.nearFactor
+                                                                        : 1.0;
+                    const double cost = (dx != 0 && dy != 0 ? diagonal : step) * factor;
                     if (d + cost < distance_[j])
                     {
                         distance_[j] = d + cost;

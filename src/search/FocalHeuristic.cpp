@@ -8,7 +8,7 @@ namespace ompl_mgs
 {
     const std::vector<std::string>& focalHeuristicNames()
     {
-        static const std::vector<std::string> names{"task_joint", "task", "bfs", "bfs_joint", "joint"};
+        static const std::vector<std::string> names{"task_joint", "task", "bfs", "bfs_joint", "joint", "joint_clear"};
         return names;
     }
 
@@ -41,12 +41,13 @@ namespace ompl_mgs
 
     namespace
     {
-        /// The joint term of FOCAL's orders: base-aware with a mobile base.
-        std::unique_ptr<Heuristic> jointTerm(const FocalHeuristicQuery& query)
+        /// The joint term of FOCAL's orders: base-aware with a mobile base (floor: base or baseClear).
+        std::unique_ptr<Heuristic> jointTerm(const FocalHeuristicQuery& query,
+                                             const std::shared_ptr<const PlanarBaseDistance>& floor)
         {
-            if (query.base && query.baseDims.valid() && !query.goalValues.empty())
+            if (floor && query.baseDims.valid() && !query.goalValues.empty())
                 return std::make_unique<BaseAwareJointDistanceHeuristic>(
-                    *query.lattice, query.scale, query.baseDims, query.base, query.goalValues.front());
+                    *query.lattice, query.scale, query.baseDims, floor, query.goalValues.front());
             auto joint = std::make_unique<JointDistanceHeuristic>(*query.lattice, query.scale);
             for (const double* values : query.goalValues)
                 joint->addGoal(values);
@@ -59,10 +60,12 @@ namespace ompl_mgs
         if (focalHeuristicList(name, "focal_heuristic").size() != 1)
             throw InputError("focal_heuristic", "one name expected here, got the list '" + name + "'");
         const bool withBase = query.base && query.baseDims.valid() && !query.goalValues.empty();
-        if (name == "joint")
-            return withBase && query.exactGoals ? jointTerm(query) : nullptr;
+        if (name == "joint_clear" && query.baseClear && withBase && query.exactGoals)
+            return jointTerm(query, query.baseClear);
+        if (name == "joint" || name == "joint_clear")
+            return withBase && query.exactGoals ? jointTerm(query, query.base) : nullptr;
         if (!query.taskSpace || query.goalStates.empty())
-            return withBase && query.exactGoals ? jointTerm(query) : nullptr;
+            return withBase && query.exactGoals ? jointTerm(query, query.base) : nullptr;
         std::unique_ptr<Heuristic> task;
         const bool bfs = (name == "bfs" || name == "bfs_joint") && query.workspace;
         if (bfs)
@@ -77,7 +80,7 @@ namespace ompl_mgs
         }
         if (name == "task" || name == "bfs" || !query.exactGoals)
             return task;
-        std::unique_ptr<Heuristic> joint = jointTerm(query);
+        std::unique_ptr<Heuristic> joint = jointTerm(query, query.base);
         const double taskAtStart = task->estimate(query.start, query.startValues);
         const double jointAtStart = joint->estimate(query.start, query.startValues);
         const double weight = jointAtStart / std::max(taskAtStart, FOCAL_MIN_START_TASK_DISTANCE);

@@ -30,7 +30,9 @@ namespace ompl_mgs
         const double scale = graph.primitives().costPerLength();
         const std::vector<NodeId>& goals = graph.goalNodes();
         const bool taskAvailable = choice.taskSpace && !goals.empty();
-        const std::vector<std::string> focalNames = focalHeuristicList(choice.focal, "focal_heuristic");
+        std::vector<std::string> focalNames = focalHeuristicList(choice.focal, "focal_heuristic");
+        const bool wantsClear =
+            std::find(focalNames.begin(), focalNames.end(), "joint_clear") != focalNames.end();
         // Any "bfs" or "bfs_joint" among the focal orders or the extra queues.
         const auto namesBfs = [](const std::vector<std::string>& names)
         {
@@ -55,7 +57,7 @@ namespace ompl_mgs
                 workspace_ = choice.workspace;
             workspaceSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         }
-        std::shared_ptr<PlanarBaseDistance> base;
+        std::shared_ptr<PlanarBaseDistance> base, baseClear;
         if (choice.base && choice.baseDims.valid() && !goals.empty() &&
             static_cast<unsigned int>(std::max(choice.baseDims.x, choice.baseDims.y)) <
                 graph.lattice().dimension())
@@ -64,8 +66,17 @@ namespace ompl_mgs
             const double* g = nodes.values(goals.front());
             choice.base->prepare(g[choice.baseDims.x], g[choice.baseDims.y]);
             base = choice.base;
+            if (wantsClear && choice.baseClear)
+            {
+                choice.baseClear->prepare(g[choice.baseDims.x], g[choice.baseDims.y]);
+                baseClear = choice.baseClear;
+            }
             workspaceSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         }
+        // Without its floor distance "joint_clear" is "joint": listed with it, FOCAL is ordered once.
+        if (!baseClear && wantsClear &&
+            std::find(focalNames.begin(), focalNames.end(), "joint") != focalNames.end())
+            focalNames.erase(std::find(focalNames.begin(), focalNames.end(), "joint_clear"));
         // One long primitive's cost per cell: unit edges count cells, as the paper's baselines do.
         const double perCell = graph.primitives().costPerLength() * graph.primitives().longestLength();
         const auto jointDistance = [&]()
@@ -150,6 +161,7 @@ namespace ompl_mgs
         query.exactGoals = exactGoals;
         query.workspace = workspace_;
         query.base = base;
+        query.baseClear = baseClear;
         query.baseDims = choice.baseDims;
         for (const std::string& name : focalNames)
             focals_.push_back(makeFocalHeuristic(name, query));

@@ -117,10 +117,15 @@ namespace ompl_mgs
             // blocks the base's way there (docs/mgs.md, "The floor's height band").
             floor.zMax = std::max(base->zMax, robotTop(*context.robot, context.startPositions));
             floor.bounds = floorBounds(context, *base, workspaceObstacles(*context.world));
+            // The same floor with steps inside the base's turning circle dearer, for "joint_clear".
+            FloorFieldSettings clear = floor;
+            clear.clearance = base->circumscribedRadius;
+            clear.nearFactor = FLOOR_NEAR_FACTOR;
             if (!floor.bounds.isEmpty())
                 lattice->setPlanarBase(
                     std::make_shared<FloorDistanceField>(workspaceObstacles(*context.world), floor),
-                    PlanarBaseDims{base->xVariable, base->yVariable});
+                    PlanarBaseDims{base->xVariable, base->yVariable},
+                    std::make_shared<FloorDistanceField>(workspaceObstacles(*context.world), clear));
         }
 
         auto* mgs = dynamic_cast<MGS*>(&planner);

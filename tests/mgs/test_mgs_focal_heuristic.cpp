@@ -37,8 +37,22 @@ namespace
         double estimate(const ob::State*, const double*) const override { return value; }
     };
 
+    /// A floor distance: the straight distance to the prepared goal with x and y scaled.
+    struct ScaledFloor : PlanarBaseDistance
+    {
+        double fx, fy, gx{0.0}, gy{0.0};
+        ScaledFloor(double x, double y) : fx(x), fy(y) {}
+        void prepare(double x, double y) override
+        {
+            gx = x;
+            gy = y;
+        }
+        double distance(double x, double y) const override { return std::hypot(fx * (x - gx), fy * (y - gy)); }
+    };
+
     MgsRun solveWith(const OccupancyGrid& grid, const Cell& start, const Cell& goal, const std::string& focal,
-                     bool xOnly, double epsilon)
+                     bool xOnly, double epsilon, std::shared_ptr<PlanarBaseDistance> floor = nullptr,
+                     std::shared_ptr<PlanarBaseDistance> clearFloor = nullptr)
     {
         const auto moves = gridPrimitives(GridConnectivity::Eight, true);
         const GridProblem problem = makeProblem(grid, start, goal);
@@ -48,6 +62,8 @@ namespace
         provider->xOnly = xOnly;
         mgs.setTaskSpaceProvider(provider);
         mgs.params().setParam("focal_heuristic", focal);
+        if (floor)
+            mgs.setPlanarBase(floor, PlanarBaseDims{0, 1}, clearFloor);
         mgs.setProblemDefinition(problem.pdef);
         mgs.setup();
         return solveAndCheck(mgs, problem, moves);
@@ -183,7 +199,7 @@ TEST_CASE("Every focal_heuristic keeps MGS within epsilon of the optimum", "[mgs
         grid.setBlocked(start, false);
         grid.setBlocked(goal, false);
         const auto optimum = gridDijkstra(grid, start, goal, moves);
-        for (const std::string focal : {"task", "joint", "task_joint", "task,joint", "joint,task_joint,task"})
+        for (const std::string focal : {"task", "joint", "task_joint", "task,joint", "joint,task_joint,task", "joint_clear", "joint,joint_clear"})
             for (bool xOnly : {false, true})
             {
                 INFO("seed " << seed << ", focal_heuristic " << focal << ", x only " << xOnly);
@@ -225,11 +241,11 @@ TEST_CASE("An unknown focal_heuristic is an error naming the parameter", "[mgs][
 {
     const GridProblem problem = makeProblem(OccupancyGrid(2, 4, 4), {0, 0, 0}, {3, 3, 0});
     MGS mgs(problem.si);
-    CHECK(mgs.getFocalHeuristic() == "joint");  // the default (docs/mgs.md "Defaults")
+    CHECK(mgs.getFocalHeuristic() == "joint,joint_clear");  // the default (docs/mgs.md "Defaults")
     const std::string message = inputErrorOf([&] { mgs.setFocalHeuristic("euclid"); });
     CHECK_THAT(message, Catch::Contains("focal_heuristic") && Catch::Contains("euclid") &&
                             Catch::Contains("task_joint"));
-    CHECK(mgs.getFocalHeuristic() == "joint");
+    CHECK(mgs.getFocalHeuristic() == "joint,joint_clear");
     // Lists: each name known, none twice, at most MAX_FOCAL_ORDERS.
     mgs.setFocalHeuristic("joint,bfs_joint");
     CHECK(mgs.getFocalHeuristic() == "joint,bfs_joint");
@@ -238,4 +254,76 @@ TEST_CASE("An unknown focal_heuristic is an error naming the parameter", "[mgs][
     CHECK_THAT(inputErrorOf([&] { mgs.setFocalHeuristic("joint,task,bfs,bfs_joint,task_joint"); }),
                Catch::Contains("at most 4"));
     CHECK(mgs.getFocalHeuristic() == "joint,bfs_joint");
+}
+
+
+TEST_CASE("joint_clear: the joint distance over the clearance floor, and 'joint' without one",
+          "[mgs][heuristic]")
+{
+    Plane plane;
+    const std::size_t start = plane.add(0.0, 0.0), goal = plane.add(3.0, 4.0), other = plane.add(1.0, -2.0);
+    FocalHeuristicQuery query = plane.query(start, goal, false);
+    // The plane's two values are the base's x and y: the base-aware term is scale x floor distance.
+    auto plain = std::make_shared<ScaledFloor>(1.0, 1.0), clear = std::make_shared<ScaledFloor>(2.0, 2.0);
+    plain->prepare(3.0, 4.0);
+    clear->prepare(3.0, 4.0);
+    query.base = plain;
+    query.baseDims = PlanarBaseDims{0, 1};
+    const double straight = 0.5 * std::sqrt(4.0 + 36.0);
+
+    SECTION("without a clearance floor it is 'joint' (the plain floor's term)")
+    {
+        const auto joint = makeFocalHeuristic("joint", query), jointClear = makeFocalHeuristic("joint_clear", query);
+        REQUIRE(joint);
+        REQUIRE(jointClear);
+        CHECK(plane.at(*joint, other) == Approx(straight));
+        CHECK(plane.at(*jointClear, other) == Approx(straight));
+    }
+    SECTION("with one, its floor distance replaces the base's part")
+    {
+        query.baseClear = clear;
+        const auto jointClear = makeFocalHeuristic("joint_clear", query);
+        REQUIRE(jointClear);
+        CHECK(plane.at(*jointClear, other) == Approx(2.0 * straight));
+        CHECK(plane.at(*makeFocalHeuristic("joint", query), other) == Approx(straight));
+        // Goal regions: no joint term at all, as for "joint".
+        query.exactGoals = false;
+        CHECK_FALSE(makeFocalHeuristic("joint_clear", query));
+    }
+    SECTION("no base at all: the admissible heuristic, as 'joint'")
+    {
+        query.base = nullptr;
+        CHECK_FALSE(makeFocalHeuristic("joint_clear", query));
+    }
+}
+
+TEST_CASE("joint,joint_clear: one order without a clearance floor, two within the bound with one",
+          "[mgs][heuristic]")
+{
+    quietOmplLogs();
+    auto grid = OccupancyGrid::random(2, 24, 24, 1, 0.3, 11);
+    const Cell start{0, 0, 0}, goal{23, 23, 0};
+    grid.setBlocked(start, false);
+    grid.setBlocked(goal, false);
+    const auto optimum = gridDijkstra(grid, start, goal, gridPrimitives(GridConnectivity::Eight, true));
+    REQUIRE(optimum);
+    // No clearance floor: the list orders FOCAL once, so the search is "joint"'s, expansion for expansion.
+    const MgsRun joint = solveWith(grid, start, goal, "joint", false, 2.0);
+    const MgsRun both = solveWith(grid, start, goal, "joint,joint_clear", false, 2.0);
+    REQUIRE(both.status == ob::PlannerStatus::EXACT_SOLUTION);
+    CHECK(both.expansions == joint.expansions);
+    CHECK(both.states == joint.states);
+    // Two floors (the grid's x and y as the base): both orders in turn, still within epsilon; the clearance
+    // floor changes the search.
+    // The clearance floor makes x steps dearer: a different order, not a rescaled one.
+    const auto floor = std::make_shared<ScaledFloor>(1.0, 1.0), clear = std::make_shared<ScaledFloor>(4.0, 1.0);
+    const MgsRun plainFloor = solveWith(grid, start, goal, "joint", false, 2.0, floor, clear);
+    const MgsRun twoFloors = solveWith(grid, start, goal, "joint,joint_clear", false, 2.0, floor, clear);
+    const MgsRun clearOnly = solveWith(grid, start, goal, "joint_clear", false, 2.0, floor, clear);
+    for (const MgsRun* run : {&plainFloor, &twoFloors, &clearOnly})
+    {
+        REQUIRE(run->status == ob::PlannerStatus::EXACT_SOLUTION);
+        CHECK(run->reportedCost <= 2.0 * *optimum + 1e-9);
+    }
+    CHECK(clearOnly.expansions != plainFloor.expansions);
 }

@@ -4,6 +4,7 @@
 #include <ompl_mgs/robot/RobotModel.h>
 
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include "RobotTestFiles.h"
 
@@ -30,6 +31,7 @@ TEST_CASE("The Ridgeback + UR10e's planar base: x and y variables, footprint and
         // The published footprint 0.96 x 0.793 m, centred: the inscribed radius is half the width; the body
         // rises from 2 cm to the top plate at 0.296 m (docs/robots.md); the arm's mount may add to the top.
         CHECK(base->inscribedRadius == Approx(0.793 / 2).margin(0.02));
+        CHECK(base->circumscribedRadius == Approx(std::hypot(0.96 / 2, 0.793 / 2)).margin(0.02));
         CHECK(base->zMin == Approx(0.02).margin(1e-6));
         CHECK(base->zMax >= 0.296 - 1e-6);
         CHECK(base->xLower == Approx(-5.0));

@@ -1,5 +1,5 @@
 // FloorDistanceField: the way around a wall on the floor, finite inside obstacles, heights outside the band
-// ignored.
+// ignored, steps near obstacles dearer.
 #include <fcl/geometry/shape/box.h>
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/roots/FloorDistanceField.h>
@@ -74,6 +74,36 @@ TEST_CASE("FloorDistanceField ignores what lies above the base's band, and infla
     CHECK(robot.distance(-1.0, 0.0) > point.distance(-1.0, 0.0) + 0.5);
 }
 
+TEST_CASE("FloorDistanceField: steps within the clearance cost more, a passage only they reach stays open",
+          "[roots][floor]")
+{
+    FloorFieldSettings plain = settings();
+    plain.inflation = 0.1;
+    FloorFieldSettings careful = plain;
+    careful.clearance = 0.5;
+    careful.nearFactor = 3.0;
+
+    // A post: from a point 0.25 m off it (outside the inflation, inside the clearance) the way out of the
+    // clearance band costs three times as much; far from it nothing changes.
+    const std::vector<WorkspaceObstacle> post{box(0.2, 0.2, 0.5, 0.0, 0.0, 0.25)};
+    FloorDistanceField a(post, plain), b(post, careful);
+    a.prepare(1.5, 1.5);
+    b.prepare(1.5, 1.5);
+    CHECK(b.distance(0.0, 0.35) > a.distance(0.0, 0.35) + 0.2);
+    CHECK(b.distance(1.5, 0.9) == Approx(a.distance(1.5, 0.9)).margin(1e-9));
+
+    // A wall across the whole floor with a 0.6 m gap: the gap's middle is outside the inflation, all of it
+    // within the clearance. The way goes through the gap, at three times the cost where it is within 0.5 m
+    // of the wall's ends (|x| < 0.45 on y = 0): 1.1 m free + 3 x 0.9 m = 3.8 m, against 2 m without.
+    const std::vector<WorkspaceObstacle> walls{box(0.1, 1.7, 0.5, 0.0, 1.15, 0.25),
+                                               box(0.1, 1.7, 0.5, 0.0, -1.15, 0.25)};
+    FloorDistanceField c(walls, plain), d(walls, careful);
+    c.prepare(1.0, 0.0);
+    d.prepare(1.0, 0.0);
+    CHECK(c.distance(-1.0, 0.0) == Approx(2.0).margin(0.1));
+    CHECK(d.distance(-1.0, 0.0) == Approx(3.8).margin(0.25));
+}
+
 TEST_CASE("FloorDistanceField rejects bad settings", "[roots][floor]")
 {
     FloorFieldSettings s = settings();
@@ -84,5 +114,13 @@ TEST_CASE("FloorDistanceField rejects bad settings", "[roots][floor]")
     CHECK_THROWS_AS(FloorDistanceField({}, s), InputError);
     s = settings();
     s.bounds = Eigen::AlignedBox2d();
+    CHECK_THROWS_AS(FloorDistanceField({}, s), InputError);
+    s = settings();
+    s.clearance = std::nan("");
+    CHECK_THROWS_AS(FloorDistanceField({}, s), InputError);
+    s = settings();
+    s.nearFactor = 0.5;
+    CHECK_THROWS_AS(FloorDistanceField({}, s), InputError);
+    s.nearFactor = FloorDistanceField::OCCUPIED_FACTOR + 1.0;
     CHECK_THROWS_AS(FloorDistanceField({}, s), InputError);
 }

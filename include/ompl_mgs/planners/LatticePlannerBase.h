@@ -88,8 +88,10 @@ namespace ompl_mgs
         void setWorkspaceDistance(std::shared_ptr<WorkspaceDistance> distance);
         const std::shared_ptr<WorkspaceDistance>& getWorkspaceDistance() const { return workspace_; }
         /// A mobile base: its floor distance and where its x and y are among the state's values; FOCAL's
-        /// joint terms then route the base around obstacles.
-        void setPlanarBase(std::shared_ptr<PlanarBaseDistance> distance, PlanarBaseDims dims);
+        /// joint terms then route the base around obstacles. clearDistance (optional): the floor distance
+        /// that keeps the base's turning circle off obstacles, for focal_heuristic "joint_clear".
+        void setPlanarBase(std::shared_ptr<PlanarBaseDistance> distance, PlanarBaseDims dims,
+                           std::shared_ptr<PlanarBaseDistance> clearDistance = nullptr);
         /// A user heuristic (cost-to-go in edge-cost units); selects heuristic "user".
         void setHeuristic(std::function<double(const ompl::base::State*)> heuristic);
 
@@ -150,6 +152,7 @@ namespace ompl_mgs
         std::shared_ptr<const TaskSpaceProvider> taskSpace_;
         std::shared_ptr<WorkspaceDistance> workspace_;
         std::shared_ptr<PlanarBaseDistance> base_;
+        std::shared_ptr<PlanarBaseDistance> baseClear_;
         PlanarBaseDims baseDims_;
         std::function<double(const ompl::base::State*)> userHeuristic_;
 

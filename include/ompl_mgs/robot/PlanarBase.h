@@ -19,6 +19,9 @@ namespace ompl_mgs
         /// Radius of the largest circle around the base origin inside the footprint (metres; 0 when the base
         /// carries no geometry), and the height band of the footprint's geometry in the world.
         double inscribedRadius{0.0};
+        /// Radius of the smallest circle around the base origin that holds the footprint's bounding box: the
+        /// room the base needs to turn on the spot.
+        double circumscribedRadius{0.0};
         double zMin{0.0};
         double zMax{0.0};
         /// Joint limits of x and y (infinite when unbounded).

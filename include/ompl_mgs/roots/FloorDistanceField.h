@@ -3,7 +3,8 @@
 // grown by the base's inscribed radius, and per query a Dijkstra from the goal base position (8-connected,
 // cell and diagonal steps). Cells in obstacles are not walls but cost OCCUPIED_FACTOR times as much to
 // cross, so the distance is finite everywhere (also from or to a position inside an obstacle) while free
-// floor is always preferred. Implements the search core's PlanarBaseDistance.
+// floor is always preferred; cells closer to an obstacle than the base's circumscribed radius cost a
+// smaller factor. Implements the search core's PlanarBaseDistance.
 
 #include <ompl_mgs/roots/ObstacleVoxelizer.h>
 #include <ompl_mgs/roots/OccupancyGrid2D.h>
@@ -20,6 +21,11 @@ namespace ompl_mgs
         double cellSize{0.05};
         /// Obstacles grow by this (the base's inscribed radius: a lower bound on the room it needs).
         double inflation{0.0};
+        /// Cells nearer an obstacle than this (the base's circumscribed radius: room for any heading), but not
+        /// within `inflation`, cost nearFactor per step: the way keeps off corners a long base cannot turn
+        /// round, yet still goes through a passage only a well-turned base fits. 0 (or <= inflation) = none.
+        double clearance{0.0};
+        double nearFactor{1.0};
         /// The height band of the base's own geometry: only obstacles reaching into it block the floor.
         double zMin{0.0};
         double zMax{0.3};
@@ -38,7 +44,7 @@ namespace ompl_mgs
         void prepare(double goalX, double goalY) override;
         double distance(double x, double y) const override;
 
-        /// The grid (built on first use).
+        /// The grid of obstacles grown by the inflation (built on first use, with the clearance grid).
         const OccupancyGrid2D& grid();
         const FloorFieldSettings& settings() const { return settings_; }
 
@@ -46,6 +52,7 @@ namespace ompl_mgs
         std::vector<WorkspaceObstacle> obstacles_;
         FloorFieldSettings settings_;
         std::unique_ptr<OccupancyGrid2D> grid_;
+        std::unique_ptr<OccupancyGrid2D> near_;  ///< obstacles grown by the clearance; null without one
         std::vector<double> distance_;
     };
 }  // namespace ompl_mgs

@@ -10,6 +10,9 @@
 //    one it is "task".
 //  - "bfs_joint": joint distance plus the BFS distance, weighted as task_joint.
 //  - "joint": joint distance (the admissible heuristic itself).
+//  - "joint_clear": with a mobile base, joint distance whose base part is the floor distance that keeps the
+//    base's turning circle off obstacles where there is room (FocalHeuristicQuery::baseClear); otherwise, and
+//    without that distance, "joint" (a list naming both then orders FOCAL once).
 // A comma-separated list ("joint,bfs_joint", at most MAX_FOCAL_ORDERS names) orders FOCAL each way at once;
 // the searches take the best state of each order in turn (FocalQueue), which keeps the epsilon bound.
 // With a mobile base (FocalHeuristicQuery::base) every joint term, "joint" included, takes the base's
@@ -62,6 +65,8 @@ namespace ompl_mgs
         /// A mobile base's floor distance, prepared for the goal's base position (null: plain joint
         /// distance).
         std::shared_ptr<const PlanarBaseDistance> base;
+        /// The same, dearer near obstacles ("joint_clear"; null: "joint_clear" is "joint").
+        std::shared_ptr<const PlanarBaseDistance> baseClear;
         PlanarBaseDims baseDims;
     };
 

@@ -23,6 +23,9 @@ namespace ompl_mgs
     /// Panda shelf scene, most of a 2-5 s budget, against about 20 ms at 5 cm (docs/roots.md).
     /// RobotPlannerOptions::voxelSize = 0.02 gives the paper's setting.
     constexpr double DEFAULT_WORKSPACE_VOXEL_SIZE = 0.05;
+    /// A mobile base's floor distance: the cost factor of a step closer to an obstacle than the base's
+    /// circumscribed radius (FloorFieldSettings::nearFactor; docs/mgs.md, "The floor's height band").
+    constexpr double FLOOR_NEAR_FACTOR = 3.0;
 
     struct RobotPlannerOptions
     {
