@@ -40,7 +40,8 @@ int main(int argc, char** argv)
         const auto robot = ompl_mgs::RobotModel::load(urdf, srdf, packages);
         const double loadSeconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-        std::printf("%s: loaded in %.3f s (covers are built on first use, below)\n", urdf.c_str(), loadSeconds);
+        std::printf("%s: loaded in %.3f s (covers are built on first use, below)\n", urdf.c_str(),
+                    loadSeconds);
         std::printf("%-20s %-34s %6s %6s %9s %9s %9s %9s %9s\n", "link", "method", "coarse", "fine",
                     "over_c mm", "over_f mm", "excess_c", "excess_f", "uncov_f");
         double body = 0.0, outsideCoarse = 0.0, outsideFine = 0.0, coverSeconds = 0.0;

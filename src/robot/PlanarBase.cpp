@@ -50,14 +50,14 @@ namespace ompl_mgs
             return true;
         }
 
-        /// Grows box by the corners of the local bounding boxes of the link's collision shapes, placed at pose.
+        /// Grows box by the corners of the local bounding boxes of the link's collision shapes, placed at
+        /// pose.
         void extendByGeometry(const RobotModel& robot, std::size_t link, const Eigen::Isometry3d& pose,
                               Eigen::AlignedBox3d& box)
         {
             for (const LinkGeometry& g : robot.collisionGeometry(link))
             {
-                g.geometry->computeLocalAABB();
-                const fcl::AABBd& local = g.geometry->aabb_local;
+                const fcl::AABBd& local = g.geometry->aabb_local;  // computed when the shape was read
                 const Eigen::Isometry3d placed = pose * g.origin;
                 for (int corner = 0; corner < 8; ++corner)
                 {
@@ -71,7 +71,7 @@ namespace ompl_mgs
 
         /// Highest point of a shape placed at pose: exact for primitives and meshes, so that a tilted link is
         /// not taken for taller than it is (its bounding box's corners would be).
-        double shapeTop(fcl::CollisionGeometryd& geometry, const Eigen::Isometry3d& pose)
+        double shapeTop(const fcl::CollisionGeometryd& geometry, const Eigen::Isometry3d& pose)
         {
             const double z = pose.translation().z();
             const Eigen::Vector3d up = pose.linear().row(2).transpose();  // world z in the shape's frame
@@ -79,7 +79,9 @@ namespace ompl_mgs
             switch (geometry.getNodeType())
             {
                 case fcl::GEOM_BOX:
-                    return z + 0.5 * static_cast<const fcl::Boxd&>(geometry).side.cwiseProduct(up.cwiseAbs()).sum();
+                    return z +
+                           0.5 *
+                               static_cast<const fcl::Boxd&>(geometry).side.cwiseProduct(up.cwiseAbs()).sum();
                 case fcl::GEOM_SPHERE:
                     return z + static_cast<const fcl::Sphered&>(geometry).radius;
                 case fcl::GEOM_CYLINDER:
@@ -87,10 +89,10 @@ namespace ompl_mgs
                     const auto& c = static_cast<const fcl::Cylinderd&>(geometry);
                     return z + 0.5 * c.lz * axial + c.radius * radial;
                 }
-                case fcl::GEOM_CONE:  // within the cylinder of its base radius and height
+                case fcl::GEOM_CONE:  // base disc at -lz/2, apex at +lz/2: the higher of the two
                 {
                     const auto& c = static_cast<const fcl::Coned&>(geometry);
-                    return z + 0.5 * c.lz * axial + c.radius * radial;
+                    return z + std::max(0.5 * c.lz * up.z(), -0.5 * c.lz * up.z() + c.radius * radial);
                 }
                 case fcl::GEOM_CAPSULE:
                 {
@@ -108,8 +110,7 @@ namespace ompl_mgs
                     top = std::max(top, z + up.dot(mesh->vertices[v]));
                 return top;
             }
-            Eigen::AlignedBox3d box;  // anything else: its bounding box
-            geometry.computeLocalAABB();
+            Eigen::AlignedBox3d box;  // anything else: its bounding box (computed when the shape was read)
             const fcl::AABBd& local = geometry.aabb_local;
             for (int corner = 0; corner < 8; ++corner)
                 box.extend(pose * Eigen::Vector3d((corner & 1) ? local.max_[0] : local.min_[0],
@@ -194,9 +195,9 @@ namespace ompl_mgs
         {
             base.inscribedRadius =
                 std::max(0.0, std::min({-box.min().x(), box.max().x(), -box.min().y(), box.max().y()}));
-            base.circumscribedRadius =
-                Eigen::Vector2d(std::max(-box.min().x(), box.max().x()), std::max(-box.min().y(), box.max().y()))
-                    .norm();
+            base.circumscribedRadius = Eigen::Vector2d(std::max(-box.min().x(), box.max().x()),
+                                                       std::max(-box.min().y(), box.max().y()))
+                                           .norm();
             base.zMin = box.min().z();
             base.zMax = box.max().z();
         }

@@ -421,10 +421,12 @@ namespace ompl_mgs
         std::call_once(d_->coversBuilt,
                        [this]
                        {
-                           d_->covers.resize(d_->geometry.size());
+                           // Built aside and moved in: should a cover throw, the next call starts afresh.
+                           std::vector<std::vector<BodyCover>> covers(d_->geometry.size());
                            for (std::size_t l = 0; l < d_->geometry.size(); ++l)
                                for (const LinkGeometry& g : d_->geometry[l])
-                                   d_->covers[l].push_back(computeBodyCover(*g.geometry));
+                                   covers[l].push_back(computeBodyCover(*g.geometry));
+                           d_->covers = std::move(covers);
                        });
         return d_->covers.at(link).at(shape);
     }

@@ -77,7 +77,7 @@ namespace ompl_mgs
                     if (n.x() < 0 || n.y() < 0 || n.x() >= size.x() || n.y() >= size.y())
                         continue;
                     const std::size_t j = cells.index(n);
-                    const double factor = cells.occupied(j)                  ? OCCUPIED_FACTOR
+                    const double factor = cells.occupied(j)             ? OCCUPIED_FACTOR
                                           : near_ && near_->occupied(j) ? settings_.nearFactor
                                                                         : 1.0;
                     const double cost = (dx != 0 && dy != 0 ? diagonal : step) * factor;

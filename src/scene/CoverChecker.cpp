@@ -57,7 +57,8 @@ namespace ompl_mgs
             const Body& body = bodies[b];
             const LinkGeometry& shape = model.collisionGeometry(
                 static_cast<std::size_t>(body.link))[static_cast<std::size_t>(body.geometry)];
-            const BodyCover& own = model.cover(static_cast<std::size_t>(body.link), static_cast<std::size_t>(body.geometry));
+            const BodyCover& own =
+                model.cover(static_cast<std::size_t>(body.link), static_cast<std::size_t>(body.geometry));
             const bool convex = own.interior == BodyCover::Interior::Solid;
             const int selfTree = addTree(own, shape.origin, body.link, convex);
             selfTreeOfBody_[b] = selfTree;

@@ -198,7 +198,8 @@ namespace ompl_mgs
             else
             {
                 // A mesh: its cover's coarse spheres, grown (the same geometry the cover checker tests).
-                const BodyCover& cover = model_->cover(static_cast<std::size_t>(body.link), static_cast<std::size_t>(body.geometry));
+                const BodyCover& cover = model_->cover(static_cast<std::size_t>(body.link),
+                                                       static_cast<std::size_t>(body.geometry));
                 for (const CoverSphere& s : paddedSpheres(cover, padding_))
                     worldParts_.push_back({std::make_shared<fcl::Sphered>(s.radius),
                                            shape.origin * Eigen::Translation3d(s.center)});

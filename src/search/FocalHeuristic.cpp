@@ -8,7 +8,8 @@ namespace ompl_mgs
 {
     const std::vector<std::string>& focalHeuristicNames()
     {
-        static const std::vector<std::string> names{"task_joint", "task", "bfs", "bfs_joint", "joint", "joint_clear"};
+        static const std::vector<std::string> names{"task_joint", "task",  "bfs",
+                                                    "bfs_joint",  "joint", "joint_clear"};
         return names;
     }
 

@@ -66,14 +66,16 @@ namespace ompl_mgs
             const double* g = nodes.values(goals.front());
             choice.base->prepare(g[choice.baseDims.x], g[choice.baseDims.y]);
             base = choice.base;
-            if (wantsClear && choice.baseClear)
+            // Goal regions have no joint terms (FocalHeuristic.h), so there the clear floor would go unused.
+            if (wantsClear && choice.baseClear && exactGoals)
             {
                 choice.baseClear->prepare(g[choice.baseDims.x], g[choice.baseDims.y]);
                 baseClear = choice.baseClear;
             }
             workspaceSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         }
-        // Without its floor distance "joint_clear" is "joint": listed with it, FOCAL is ordered once.
+        // Without its floor distance (or for goal regions) "joint_clear" is "joint": listed with it, FOCAL is
+        // ordered once.
         if (!baseClear && wantsClear &&
             std::find(focalNames.begin(), focalNames.end(), "joint") != focalNames.end())
             focalNames.erase(std::find(focalNames.begin(), focalNames.end(), "joint_clear"));

@@ -47,7 +47,10 @@ namespace
             gx = x;
             gy = y;
         }
-        double distance(double x, double y) const override { return std::hypot(fx * (x - gx), fy * (y - gy)); }
+        double distance(double x, double y) const override
+        {
+            return std::hypot(fx * (x - gx), fy * (y - gy));
+        }
     };
 
     MgsRun solveWith(const OccupancyGrid& grid, const Cell& start, const Cell& goal, const std::string& focal,
@@ -199,7 +202,8 @@ TEST_CASE("Every focal_heuristic keeps MGS within epsilon of the optimum", "[mgs
         grid.setBlocked(start, false);
         grid.setBlocked(goal, false);
         const auto optimum = gridDijkstra(grid, start, goal, moves);
-        for (const std::string focal : {"task", "joint", "task_joint", "task,joint", "joint,task_joint,task", "joint_clear", "joint,joint_clear"})
+        for (const std::string focal : {"task", "joint", "task_joint", "task,joint", "joint,task_joint,task",
+                                        "joint_clear", "joint,joint_clear"})
             for (bool xOnly : {false, true})
             {
                 INFO("seed " << seed << ", focal_heuristic " << focal << ", x only " << xOnly);
@@ -256,7 +260,6 @@ TEST_CASE("An unknown focal_heuristic is an error naming the parameter", "[mgs][
     CHECK(mgs.getFocalHeuristic() == "joint,bfs_joint");
 }
 
-
 TEST_CASE("joint_clear: the joint distance over the clearance floor, and 'joint' without one",
           "[mgs][heuristic]")
 {
@@ -273,7 +276,8 @@ TEST_CASE("joint_clear: the joint distance over the clearance floor, and 'joint'
 
     SECTION("without a clearance floor it is 'joint' (the plain floor's term)")
     {
-        const auto joint = makeFocalHeuristic("joint", query), jointClear = makeFocalHeuristic("joint_clear", query);
+        const auto joint = makeFocalHeuristic("joint", query),
+                   jointClear = makeFocalHeuristic("joint_clear", query);
         REQUIRE(joint);
         REQUIRE(jointClear);
         CHECK(plane.at(*joint, other) == Approx(straight));
@@ -316,7 +320,8 @@ TEST_CASE("joint,joint_clear: one order without a clearance floor, two within th
     // Two floors (the grid's x and y as the base): both orders in turn, still within epsilon; the clearance
     // floor changes the search.
     // The clearance floor makes x steps dearer: a different order, not a rescaled one.
-    const auto floor = std::make_shared<ScaledFloor>(1.0, 1.0), clear = std::make_shared<ScaledFloor>(4.0, 1.0);
+    const auto floor = std::make_shared<ScaledFloor>(1.0, 1.0),
+               clear = std::make_shared<ScaledFloor>(4.0, 1.0);
     const MgsRun plainFloor = solveWith(grid, start, goal, "joint", false, 2.0, floor, clear);
     const MgsRun twoFloors = solveWith(grid, start, goal, "joint,joint_clear", false, 2.0, floor, clear);
     const MgsRun clearOnly = solveWith(grid, start, goal, "joint_clear", false, 2.0, floor, clear);

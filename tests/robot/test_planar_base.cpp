@@ -95,3 +95,24 @@ TEST_CASE("robotTop: the highest point of the robot's shapes at given positions"
     CHECK(robotTop(*robot, q) == Approx(1.15).margin(1e-9));
     CHECK_THROWS_AS(robotTop(*robot, std::vector<double>(3, 0.0)), InputError);
 }
+
+TEST_CASE("robotTop of tilted shapes: exact, not their bounding boxes' corners", "[robot][base]")
+{
+    // Each shape alone on a fixed link, centred at z = 1 and tilted 30 degrees about x.
+    const double tilt = 0.5235987755982988, c = std::cos(tilt), s = std::sin(tilt);
+    const auto topOf = [](const std::string& geometry)
+    {
+        const std::string urdf = R"(<robot name="tilt"><link name="world"/>
+          <link name="body"><collision><origin xyz="0 0 1" rpy="0.5235987755982988 0 0"/><geometry>)" +
+                                 geometry + R"(</geometry></collision></link>
+          <joint name="fix" type="fixed"><parent link="world"/><child link="body"/></joint></robot>)";
+        const auto robot = RobotModel::fromStrings(urdf, "", PackageResolver(), ".");
+        return robotTop(*robot, {});
+    };
+    // A box 0.2 x 0.4 x 0.6: half its y and z sides along the tilted axes.
+    CHECK(topOf(R"(<box size="0.2 0.4 0.6"/>)") == Approx(1.0 + 0.2 * s + 0.3 * c));
+    // A cylinder r 0.1, length 0.6: half its length along the axis plus the rim.
+    CHECK(topOf(R"(<cylinder radius="0.1" length="0.6"/>)") == Approx(1.0 + 0.3 * c + 0.1 * s));
+    CHECK(topOf(R"(<capsule radius="0.1" length="0.6"/>)") == Approx(1.0 + 0.3 * c + 0.1));
+    CHECK(topOf(R"(<sphere radius="0.25"/>)") == Approx(1.25));
+}

@@ -63,9 +63,9 @@ namespace ompl_mgs
         /// Roots: "goal" (default), "none", "fixed", or the name of the installed selector ("workspace").
         void setRootSelection(const std::string& name);
         const std::string& getRootSelection() const { return rootSelection_; }
-        /// FOCAL's order: "joint,joint_clear" (default: the joint distance, base-aware with a mobile base, and
-        /// with one also the version that keeps the base's turning circle clear, in turn; an arm's FOCAL is
-        /// "joint"'s alone), "joint", "task_joint", "task" (the paper's), "bfs", "bfs_joint", or a list
+        /// FOCAL's order: "joint,joint_clear" (default: the joint distance, base-aware with a mobile base,
+        /// and with one also the version that keeps the base's turning circle clear, in turn; an arm's FOCAL
+        /// is "joint"'s alone), "joint", "task_joint", "task" (the paper's), "bfs", "bfs_joint", or a list
         /// (search/FocalHeuristic.h; docs/mgs.md has the measurements behind the default).
         void setFocalHeuristic(const std::string& name);
         const std::string& getFocalHeuristic() const { return focalHeuristicName_; }

@@ -32,7 +32,6 @@ namespace ompl_mgs
     std::optional<PlanarBase> findPlanarBase(const RobotModel& robot, const PlanningGroup& group);
 
     /// Highest point of the robot's collision geometry at these positions (model variable order): exact for
-    /// boxes, spheres, cylinders, capsules and meshes (a cone counts as its cylinder); -infinity for a robot
-    /// without geometry.
+    /// boxes, spheres, cylinders, capsules, cones and meshes; -infinity for a robot without geometry.
     double robotTop(const RobotModel& robot, const std::vector<double>& positions);
 }  // namespace ompl_mgs

@@ -21,9 +21,10 @@ namespace ompl_mgs
         double cellSize{0.05};
         /// Obstacles grow by this (the base's inscribed radius: a lower bound on the room it needs).
         double inflation{0.0};
-        /// Cells nearer an obstacle than this (the base's circumscribed radius: room for any heading), but not
-        /// within `inflation`, cost nearFactor per step: the way keeps off corners a long base cannot turn
-        /// round, yet still goes through a passage only a well-turned base fits. 0 (or <= inflation) = none.
+        /// Cells nearer an obstacle than this (the base's circumscribed radius: room for any heading), but
+        /// not within `inflation`, cost nearFactor per step: the way keeps off corners a long base cannot
+        /// turn round, yet still goes through a passage only a well-turned base fits. 0 (or <= inflation) =
+        /// none.
         double clearance{0.0};
         double nearFactor{1.0};
         /// The height band of the base's own geometry: only obstacles reaching into it block the floor.

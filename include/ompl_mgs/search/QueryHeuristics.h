@@ -42,7 +42,8 @@ namespace ompl_mgs
         /// A mobile base's floor distance and where its x and y are (FOCAL's joint terms), prepared here for
         /// the first goal's base position.
         std::shared_ptr<PlanarBaseDistance> base;
-        /// The floor distance that keeps the base's turning circle off obstacles ("joint_clear"; may be null).
+        /// The floor distance that keeps the base's turning circle off obstacles ("joint_clear"; may be
+        /// null).
         std::shared_ptr<PlanarBaseDistance> baseClear;
         PlanarBaseDims baseDims;
         /// Extra inadmissible heuristics ("bfs", "task"), e.g. MHA*'s queues.

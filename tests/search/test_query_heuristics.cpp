@@ -1,0 +1,85 @@
+// QueryHeuristics: how many FOCAL orders a focal_heuristic list gives, with and without a mobile base's
+// clearance floor ("joint_clear" is "joint" without one, and a list naming both then orders FOCAL once).
+#include <ompl_mgs/search/LatticeGraph.h>
+#include <ompl_mgs/search/QueryHeuristics.h>
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "support/GridProblem.h"
+
+namespace ob = ompl::base;
+using namespace ompl_mgs;
+using namespace ompl_mgs::test;
+
+namespace
+{
+    /// A floor distance that counts how often it is prepared.
+    struct CountingFloor : PlanarBaseDistance
+    {
+        int prepared{0};
+        double gx{0.0}, gy{0.0};
+        void prepare(double x, double y) override
+        {
+            ++prepared;
+            gx = x;
+            gy = y;
+        }
+        double distance(double x, double y) const override { return std::hypot(x - gx, y - gy); }
+    };
+}  // namespace
+
+TEST_CASE("QueryHeuristics: joint_clear orders FOCAL only with a clearance floor and exact goals",
+          "[search][heuristic]")
+{
+    Cell s, g;
+    const auto grid = OccupancyGrid::fromAscii({"S..", "...", "..G"}, &s, &g);
+    const auto problem = makeGridProblem(grid, s, g);
+    auto lattice = std::make_shared<Lattice>(problem.si);
+    lattice->setSteps({1.0});
+    LatticeGraphOptions options;
+    options.goalThreshold = 0.0;
+    LatticeGraph graph(lattice,
+                       PrimitiveSet(*lattice, gridPrimitives(GridConnectivity::Eight, true), EdgeCostKind::Length),
+                       options);
+    graph.reset(problem.pdef->getStartState(0));
+    ob::State* goalState = cellState(problem.si, g);
+    graph.addGoal(goalState);
+
+    const auto orders = [&](const std::string& focal, bool withBase, bool withClear, bool exactGoals,
+                            int* clearPrepared = nullptr)
+    {
+        HeuristicChoice choice;
+        choice.admissible = "joint";
+        choice.focal = focal;
+        auto floor = std::make_shared<CountingFloor>(), clear = std::make_shared<CountingFloor>();
+        if (withBase)
+        {
+            choice.base = floor;
+            choice.baseDims = PlanarBaseDims{0, 1};
+            if (withClear)
+                choice.baseClear = clear;
+        }
+        QueryHeuristics heuristics(graph, choice, nullptr, exactGoals);
+        if (clearPrepared)
+            *clearPrepared = clear->prepared;
+        return heuristics.focalCount();
+    };
+    // An arm (no base): the list is "joint" once, whichever order it names them in.
+    CHECK(orders("joint,joint_clear", false, false, true) == 1);
+    CHECK(orders("joint_clear,joint", false, false, true) == 1);
+    CHECK(orders("joint_clear", false, false, true) == 1);
+    CHECK(orders("task,joint_clear", false, false, true) == 2);  // nothing to fold it into
+    // A base without a clearance floor: the same.
+    CHECK(orders("joint,joint_clear", true, false, true) == 1);
+    // With one: two orders, and the clearance floor is prepared for the query's goal.
+    int prepared = 0;
+    CHECK(orders("joint,joint_clear", true, true, true, &prepared) == 2);
+    CHECK(prepared == 1);
+    CHECK(orders("joint", true, true, true, &prepared) == 1);
+    CHECK(prepared == 0);  // not asked for: not prepared
+    // Goal regions have no joint terms: the clearance floor is neither prepared nor a second order.
+    CHECK(orders("joint,joint_clear", true, true, false, &prepared) == 1);
+    CHECK(prepared == 0);
+    problem.si->freeState(goalState);
+}
