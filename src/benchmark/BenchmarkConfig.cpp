@@ -151,20 +151,30 @@ namespace ompl_mgs
                 return (p.is_absolute() ? p : fs::path(baseDir_) / p).lexically_normal().string();
             }
 
+            // The error_code forms: a path the system refuses (a name too long, found by
+            // fuzz_benchmark_config) is bad input, not an escaping filesystem_error.
             std::string existingFile(const YAML::Node& node, const std::string& field) const
             {
                 const std::string p = path(node, field);
-                if (!fs::is_regular_file(p))
-                    fail(field, "no such file '" + p + "'", node);
+                std::error_code error;
+                if (!fs::is_regular_file(p, error))
+                    fail(field, "no such file '" + p + "'" + reason(error), node);
                 return p;
             }
 
             std::string existingFolder(const YAML::Node& node, const std::string& field) const
             {
                 const std::string p = path(node, field);
-                if (!fs::is_directory(p))
-                    fail(field, "no such folder '" + p + "'", node);
+                std::error_code error;
+                if (!fs::is_directory(p, error))
+                    fail(field, "no such folder '" + p + "'" + reason(error), node);
                 return p;
+            }
+
+            static std::string reason(const std::error_code& error)
+            {
+                return error && error != std::errc::no_such_file_or_directory ? " (" + error.message() + ")"
+                                                                              : std::string();
             }
 
             static std::string join(const std::string& field, const std::string& key)

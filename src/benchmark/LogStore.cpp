@@ -80,7 +80,7 @@ namespace ompl_mgs
     {
         std::error_code ec;
         fs::create_directories(folder_, ec);
-        if (ec || !fs::is_directory(folder_))
+        if (ec || !fs::is_directory(folder_, ec))
             throw InputError(outputDir, "cannot create the log folder '" + folder_ +
                                             "': " + (ec ? ec.message() : "not a folder"));
         checkWritable(outputDir, outputDir);

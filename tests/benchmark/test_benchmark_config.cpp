@@ -202,6 +202,14 @@ TEST_CASE("faults name the file and the field")
     CHECK(whereOf(s, MINIMAL + "valid_segment_count_factor: 1001\n") ==
           "cfg.yaml: valid_segment_count_factor (line 4)");
     CHECK(whereOf(s, "robot: [\n").rfind("cfg.yaml", 0) == 0);
+    // A path component longer than the system allows (found by fuzz_benchmark_config: std::filesystem threw
+    // "File name too long" out of the reader).
+    const std::string longName(300, 't');
+    CHECK(whereOf(s, ROBOT + "problems: [{name: p, folder: " + longName + "}]\nplanners: [MGS]\n")
+              .rfind("cfg.yaml: problems[0]", 0) == 0);
+    CHECK(whereOf(
+              s, "robot: {urdf: robot/" + longName + ".urdf, group: arm}\nproblems: shelf\nplanners: [MGS]\n")
+              .rfind("cfg.yaml: robot.urdf", 0) == 0);
     // A lone ',' (found by fuzz_request and fuzz_benchmark_config): yaml-cpp's parser then reports empty
     // documents for ever, and the alias check, which read documents until the last, never returned.
     CHECK(whereOf(s, ",\n").rfind("cfg.yaml", 0) == 0);
