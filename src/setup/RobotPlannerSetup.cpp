@@ -116,16 +116,17 @@ namespace ompl_mgs
             // Up to the top of the robot as it starts, not only of the base: a table top under a raised arm
             // blocks the base's way there (docs/mgs.md, "The floor's height band").
             floor.zMax = std::max(base->zMax, robotTop(*context.robot, context.startPositions));
-            floor.bounds = floorBounds(context, *base, workspaceObstacles(*context.world));
+            const std::vector<WorkspaceObstacle> floorObstacles = workspaceObstacles(*context.world);
+            floor.bounds = floorBounds(context, *base, floorObstacles);
             // The same floor with steps inside the base's turning circle dearer, for "joint_clear".
             FloorFieldSettings clear = floor;
             clear.clearance = base->circumscribedRadius;
             clear.nearFactor = FLOOR_NEAR_FACTOR;
             if (!floor.bounds.isEmpty())
                 lattice->setPlanarBase(
-                    std::make_shared<FloorDistanceField>(workspaceObstacles(*context.world), floor),
+                    std::make_shared<FloorDistanceField>(floorObstacles, floor),
                     PlanarBaseDims{base->xVariable, base->yVariable},
-                    std::make_shared<FloorDistanceField>(workspaceObstacles(*context.world), clear));
+                    std::make_shared<FloorDistanceField>(floorObstacles, clear));
         }
 
         auto* mgs = dynamic_cast<MGS*>(&planner);
