@@ -109,37 +109,39 @@ bool ompl_mgs::WorkspaceAttractors::hasNearerPredecessor(std::size_t cell, const
     return false;
 }
 
-bool ompl_mgs::WorkspaceAttractors::computeBackward(std::size_t goalCell, const std::function<bool()>& stop)
+bool ompl_mgs::WorkspaceAttractors::computeBackward(std::size_t goalCell, const std::function<bool()>& stop,
+                                                   bool withAttractors)
 {
     computed_ = false;
+    attractorsComputed_ = false;
     if (goalCell >= cellCount())
         throw InputError("WorkspaceAttractors: goal cell",
                          std::to_string(goalCell) + " is outside the grid of " + std::to_string(cellCount()));
     goal_ = nearestFreeCell(goalCell);
     depth_.assign(cellCount(), UNREACHED);
-    attractor_.assign(cellCount(), -1);
+    parent_.assign(cellCount(), -1);
+    attractor_.clear();
     backward_.clear();
-    std::vector<std::uint8_t> isAttractor(cellCount(), 0);
 
-    // FIFO queue as a vector read from the front: every cell enters at most once.
-    std::vector<std::int32_t> queue;
-    queue.reserve(1024);
+    // FIFO queue as a vector read from the front: every cell enters at most once. It is kept: its order is
+    // the discovery order the attractors are computed in.
+    order_.clear();
+    order_.reserve(1024);
     depth_[goal_] = 0;
-    attractor_[goal_] = static_cast<std::int32_t>(goal_);
-    queue.push_back(static_cast<std::int32_t>(goal_));
-    for (std::size_t head = 0; head < queue.size(); ++head)
+    parent_[goal_] = static_cast<std::int32_t>(goal_);
+    order_.push_back(static_cast<std::int32_t>(goal_));
+    for (std::size_t head = 0; head < order_.size(); ++head)
     {
         if (stop && head % STOP_CHECK_PERIOD == 0 && stop())
             return false;
-        const std::size_t w = static_cast<std::size_t>(queue[head]);
+        const std::size_t w = static_cast<std::size_t>(order_[head]);
         const int wDepth = depth_[w];
-        const std::size_t a = static_cast<std::size_t>(attractor_[w]);
         const Eigen::Vector3i wc = coordinates(w);
-        const Eigen::Vector3i ac = coordinates(a);
+        // Away from the grid's faces every neighbour is inside: no bounds test.
+        const bool interior = (wc.array() > 0).all() && (wc.array() < size_.array() - 1).all();
         for (std::size_t k = 0; k < offsets_.size(); ++k)
         {
-            const Eigen::Vector3i nc = wc + offsets_[k];
-            if (!inside(nc))
+            if (!interior && !inside(wc + offsets_[k]))
                 continue;
             const std::size_t n =
                 static_cast<std::size_t>(static_cast<std::ptrdiff_t>(w) + linearOffsets_[k]);
@@ -147,23 +149,51 @@ bool ompl_mgs::WorkspaceAttractors::computeBackward(std::size_t goalCell, const 
             if (occupied_[n] != 0 || depth_[n] != UNREACHED)
                 continue;
             depth_[n] = wDepth + 1;
-            // The greedy predecessor differs from w exactly when some predecessor is strictly nearer to a
-            // than w (w wins ties), so the first such one settles it.
-            if (hasNearerPredecessor(n, nc, wDepth, ac, squaredDistance(wc, ac)))
-            {
-                attractor_[n] = static_cast<std::int32_t>(w);
-                if (isAttractor[w] == 0)
-                {
-                    isAttractor[w] = 1;
-                    backward_.push_back(w);
-                }
-            }
-            else
-                attractor_[n] = static_cast<std::int32_t>(a);
-            queue.push_back(static_cast<std::int32_t>(n));
+            parent_[n] = static_cast<std::int32_t>(w);
+            order_.push_back(static_cast<std::int32_t>(n));
         }
     }
     computed_ = true;
+    return !withAttractors || computeAttractors(stop);
+}
+
+bool ompl_mgs::WorkspaceAttractors::computeAttractors(const std::function<bool()>& stop)
+{
+    if (!computed_)
+        throw InputError("WorkspaceAttractors", "computeBackward() must run before the attractors");
+    if (attractorsComputed_)
+        return true;
+    attractor_.assign(cellCount(), -1);
+    attractor_[goal_] = static_cast<std::int32_t>(goal_);
+    backward_.clear();
+    std::vector<std::uint8_t> isAttractor(cellCount(), 0);
+    // In discovery order each parent's attractor is final before its children's. Every cell of depth <= d
+    // is discovered before any cell of depth d is expanded, so the depths read now are the ones the BFS
+    // had when it discovered the cell: the answer is the BFS's own.
+    for (std::size_t i = 1; i < order_.size(); ++i)
+    {
+        if (stop && (i - 1) % STOP_CHECK_PERIOD == 0 && stop())
+            return false;  // nothing half-made is used: a later call starts again
+        const std::size_t n = static_cast<std::size_t>(order_[i]);
+        const std::size_t w = static_cast<std::size_t>(parent_[n]);
+        const std::size_t a = static_cast<std::size_t>(attractor_[w]);
+        const Eigen::Vector3i wc = coordinates(w);
+        const Eigen::Vector3i ac = coordinates(a);
+        // The greedy predecessor differs from w exactly when some predecessor is strictly nearer to a than w
+        // (w wins ties), so the first such one settles it.
+        if (hasNearerPredecessor(n, coordinates(n), depth_[w], ac, squaredDistance(wc, ac)))
+        {
+            attractor_[n] = static_cast<std::int32_t>(w);
+            if (isAttractor[w] == 0)
+            {
+                isAttractor[w] = 1;
+                backward_.push_back(w);
+            }
+        }
+        else
+            attractor_[n] = static_cast<std::int32_t>(a);
+    }
+    attractorsComputed_ = true;
     return true;
 }
 
@@ -173,6 +203,7 @@ std::vector<std::size_t> ompl_mgs::WorkspaceAttractors::rollout(std::size_t star
         throw InputError(
             "WorkspaceAttractors: start cell",
             std::to_string(startCell) + " is outside the grid of " + std::to_string(cellCount()));
+    requireAttractors();
     std::size_t current = nearestReachedCell(startCell);
     std::vector<std::size_t> path{current};
     while (depth_[current] > 0)
@@ -242,4 +273,12 @@ std::size_t ompl_mgs::WorkspaceAttractors::nearestReachedCell(std::size_t cell) 
     if (depth_[cell] != UNREACHED)
         return cell;
     return nearestCell(cell, true);  // the goal cell is always reached
+}
+
+void ompl_mgs::WorkspaceAttractors::requireAttractors() const
+{
+    if (!attractorsComputed_)
+        throw InputError("WorkspaceAttractors",
+                         computed_ ? "the attractors were not computed (computeAttractors())"
+                                   : "computeBackward() must run before the forward rollout");
 }

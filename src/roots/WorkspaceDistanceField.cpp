@@ -16,20 +16,58 @@ ompl_mgs::WorkspaceDistanceField::WorkspaceDistanceField(const OccupancyGrid3D& 
                          "the attractor field does not belong to this grid or has not run");
     const std::vector<std::int32_t>& depth = attractors.depths();
     const std::int32_t unset = std::numeric_limits<std::int32_t>::max();
-    steps_.assign(depth.size(), unset);
-    // Dial's algorithm: buckets by value; reached cells keep their BFS depth, the others get
-    // min(neighbour + 1) over any neighbour, occupied or not.
-    std::int32_t maxDepth = 0;
-    for (std::int32_t d : depth)
-        maxDepth = std::max(maxDepth, d);
-    std::vector<std::vector<std::int32_t>> buckets(static_cast<std::size_t>(maxDepth) + 1);
-    for (std::size_t i = 0; i < depth.size(); ++i)
-        if (depth[i] != WorkspaceAttractors::UNREACHED)
+    // Reached cells keep their BFS depth; the others get the fewest steps from a reached cell through
+    // unreached ones (min over a neighbour's value + 1, any neighbour). Dial's algorithm over the unreached
+    // cells only, seeded by those next to a reached cell: the same values as a Dial seeded by every reached
+    // cell, without visiting the reached ones again.
+    steps_ = depth;
+    const std::vector<Eigen::Vector3i>& offsets = attractors.neighbourOffsets();
+    const std::int64_t nx = size_.x(), nxy = std::int64_t(size_.x()) * size_.y();
+    std::vector<std::ptrdiff_t> linear;
+    for (const Eigen::Vector3i& o : offsets)
+        linear.push_back(o.x() + nx * o.y() + nxy * o.z());
+    // Visits the in-grid neighbours of cell at c: fn(neighbour index).
+    const auto forEachNeighbour = [&](std::size_t cell, const Eigen::Vector3i& c, auto&& fn)
+    {
+        const bool interior = (c.array() > 0).all() && (c.array() < size_.array() - 1).all();
+        for (std::size_t k = 0; k < offsets.size(); ++k)
         {
-            steps_[i] = depth[i];
-            buckets[static_cast<std::size_t>(depth[i])].push_back(static_cast<std::int32_t>(i));
+            if (!interior)
+            {
+                const Eigen::Vector3i n = c + offsets[k];
+                if ((n.array() < 0).any() || (n.array() >= size_.array()).any())
+                    continue;
+            }
+            fn(static_cast<std::size_t>(static_cast<std::ptrdiff_t>(cell) + linear[k]));
         }
+    };
+    std::vector<std::vector<std::int32_t>> buckets;
+    const auto push = [&](std::size_t cell, std::int32_t value)
+    {
+        steps_[cell] = value;
+        if (buckets.size() <= static_cast<std::size_t>(value))
+            buckets.resize(static_cast<std::size_t>(value) + 1);
+        buckets[static_cast<std::size_t>(value)].push_back(static_cast<std::int32_t>(cell));
+    };
     std::size_t visited = 0;
+    for (std::size_t i = 0; i < depth.size(); ++i)
+    {
+        if (depth[i] != WorkspaceAttractors::UNREACHED)
+            continue;
+        if (stop && ++visited % WorkspaceAttractors::STOP_CHECK_PERIOD == 0 && stop())
+            return;
+        std::int32_t best = unset;
+        forEachNeighbour(i, attractors.coordinates(i),
+                         [&](std::size_t n)
+                         {
+                             if (depth[n] != WorkspaceAttractors::UNREACHED)
+                                 best = std::min(best, depth[n] + 1);
+                         });
+        if (best != unset)
+            push(i, best);
+        else
+            steps_[i] = unset;
+    }
     for (std::size_t value = 0; value < buckets.size(); ++value)
     {
         for (std::size_t k = 0; k < buckets[value].size(); ++k)
@@ -39,21 +77,13 @@ ompl_mgs::WorkspaceDistanceField::WorkspaceDistanceField(const OccupancyGrid3D& 
             const std::size_t cell = static_cast<std::size_t>(buckets[value][k]);
             if (steps_[cell] != static_cast<std::int32_t>(value))
                 continue;  // stale entry
-            const Eigen::Vector3i c = attractors.coordinates(cell);
-            for (const Eigen::Vector3i& offset : attractors.neighbourOffsets())
-            {
-                const Eigen::Vector3i n = c + offset;
-                if ((n.array() < 0).any() || (n.array() >= size_.array()).any())
-                    continue;
-                const std::size_t ni = attractors.index(n);
-                const std::int32_t candidate = static_cast<std::int32_t>(value) + 1;
-                if (depth[ni] != WorkspaceAttractors::UNREACHED || steps_[ni] <= candidate)
-                    continue;
-                steps_[ni] = candidate;
-                if (buckets.size() <= static_cast<std::size_t>(candidate))
-                    buckets.resize(static_cast<std::size_t>(candidate) + 1);
-                buckets[static_cast<std::size_t>(candidate)].push_back(static_cast<std::int32_t>(ni));
-            }
+            const auto candidate = static_cast<std::int32_t>(value) + 1;
+            forEachNeighbour(cell, attractors.coordinates(cell),
+                             [&](std::size_t n)
+                             {
+                                 if (depth[n] == WorkspaceAttractors::UNREACHED && steps_[n] > candidate)
+                                     push(n, candidate);
+                             });
         }
         std::vector<std::int32_t>().swap(buckets[value]);  // done with it
     }

@@ -62,7 +62,8 @@ namespace ompl_mgs
             return false;
         bfs_ = std::make_unique<WorkspaceAttractors>(cells);
         std::shared_ptr<const WorkspaceDistanceField> field;
-        if (bfs_->computeBackward(goalCell_, stop))
+        // Depths only: the heuristic needs no attractors, root selection adds them (prepareFor).
+        if (bfs_->computeBackward(goalCell_, stop, false))
             field = std::make_shared<WorkspaceDistanceField>(cells, *bfs_, stop);
         bfsSeconds_ = secondsSince(begin);
         if (!field || !field->complete())
@@ -77,12 +78,11 @@ namespace ompl_mgs
     bool WorkspaceGoalField::prepareFor(const Eigen::Vector3d& goal, const std::function<bool()>& stop)
     {
         const OccupancyGrid3D& cells = grid();
-        if (field_ && cells.index(cells.clampedCellOf(goal)) == goalCell_)
-        {
-            goal_ = goal;
-            return true;
-        }
-        return prepareUntil({{goal.x(), goal.y(), goal.z()}}, stop);
+        if (!(field_ && cells.index(cells.clampedCellOf(goal)) == goalCell_) &&
+            !prepareUntil({{goal.x(), goal.y(), goal.z()}}, stop))
+            return false;
+        goal_ = goal;
+        return bfs_->computeAttractors(stop);
     }
 
     double WorkspaceGoalField::distance(const double xyz[3]) const

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <string>
+#include <limits>
+#include <random>
 
 using ompl_mgs::OccupancyGrid2D;
 using ompl_mgs::OccupancyGrid3D;
@@ -261,4 +263,158 @@ TEST_CASE("Distance field: BFS depths in metres, filled through the wall, extend
     CHECK(distance.steps(grid.index({2, 0, 0})) == 2);
     // Outside the grid: the clamped cell plus the distance to the grid (3 m beyond x = 2.5 at cell (4,0)).
     CHECK(distance.distance(Eigen::Vector3d(5.5, 0.25, 0.25)) == Approx(2.0 + 3.0));
+}
+
+namespace
+{
+    /// Algorithm 2 as one pass, written out plainly: each cell's attractor is decided when the BFS first
+    /// reaches it (the reference for the depth-first-then-attractors computation).
+    struct EagerAttractors
+    {
+        std::vector<int> depth;
+        std::vector<std::size_t> attractor;
+        std::vector<std::size_t> backward;
+    };
+
+    EagerAttractors eagerAttractors(const OccupancyGrid3D& grid, const WorkspaceAttractors& layout,
+                                    std::size_t goal)
+    {
+        const auto& offsets = layout.neighbourOffsets();
+        const Eigen::Vector3i size = grid.size();
+        auto inside = [&](const Eigen::Vector3i& c)
+        { return (c.array() >= 0).all() && (c.array() < size.array()).all(); };
+        auto sq = [](const Eigen::Vector3i& a, const Eigen::Vector3i& b)
+        { return (a - b).cast<std::int64_t>().squaredNorm(); };
+        EagerAttractors r;
+        r.depth.assign(grid.cellCount(), -1);
+        r.attractor.assign(grid.cellCount(), 0);
+        std::vector<std::size_t> queue{goal};
+        r.depth[goal] = 0;
+        r.attractor[goal] = goal;
+        for (std::size_t head = 0; head < queue.size(); ++head)
+        {
+            const std::size_t w = queue[head];
+            const Eigen::Vector3i wc = layout.coordinates(w), ac = layout.coordinates(r.attractor[w]);
+            for (const Eigen::Vector3i& o : offsets)
+            {
+                const Eigen::Vector3i nc = wc + o;
+                if (!inside(nc))
+                    continue;
+                const std::size_t n = layout.index(nc);
+                if (grid.occupied(n) || r.depth[n] != -1)
+                    continue;
+                r.depth[n] = r.depth[w] + 1;
+                bool nearer = false;  // a reached neighbour of n, no deeper than w, strictly nearer to a
+                for (const Eigen::Vector3i& p : offsets)
+                {
+                    const Eigen::Vector3i pc = nc + p;
+                    if (!inside(pc))
+                        continue;
+                    const int d = r.depth[layout.index(pc)];
+                    nearer = nearer || (d != -1 && d <= r.depth[w] && sq(pc, ac) < sq(wc, ac));
+                }
+                r.attractor[n] = nearer ? w : r.attractor[w];
+                if (nearer && std::find(r.backward.begin(), r.backward.end(), w) == r.backward.end())
+                    r.backward.push_back(w);
+                queue.push_back(n);
+            }
+        }
+        return r;
+    }
+}  // namespace
+
+TEST_CASE("Attractors computed after the depths equal the one-pass Algorithm 2", "[roots][attractors]")
+{
+    for (unsigned seed : {1u, 2u, 3u, 4u})
+    {
+        std::mt19937 rng(seed);
+        OccupancyGrid3D grid(Eigen::Vector3d::Zero(), Eigen::Vector3d(12, 10, 8), 1.0);
+        for (std::size_t i = 0; i < grid.cellCount(); ++i)
+            grid.setOccupied(i, rng() % 100 < 30);
+        const std::size_t goal = grid.index({1, 1, 1}), start = grid.index({10, 8, 6});
+        grid.setOccupied(goal, false);
+        grid.setOccupied(start, false);
+        WorkspaceAttractors lazy(grid);
+        REQUIRE(lazy.computeBackward(goal, {}, false));
+        // Depths only so far: the attractors are not there to read.
+        CHECK_FALSE(lazy.attractorsComputed());
+        CHECK_THROWS_AS(lazy.backwardAttractors(), ompl_mgs::InputError);
+        CHECK_THROWS_AS(lazy.rollout(start), ompl_mgs::InputError);
+        // A stopped pass leaves none; the next one starts again.
+        CHECK_FALSE(lazy.computeAttractors([] { return true; }));
+        CHECK_FALSE(lazy.attractorsComputed());
+        REQUIRE(lazy.computeAttractors());
+        const EagerAttractors eager = eagerAttractors(grid, lazy, goal);
+        INFO("seed " << seed);
+        CHECK(lazy.depths() == std::vector<std::int32_t>(eager.depth.begin(), eager.depth.end()));
+        CHECK(lazy.backwardAttractors() == eager.backward);
+        std::size_t reached = 0;
+        for (std::size_t i = 0; i < grid.cellCount(); ++i)
+            if (eager.depth[i] != -1)
+            {
+                ++reached;
+                CHECK(lazy.attractorOf(i) == eager.attractor[i]);
+            }
+        CHECK(reached > grid.cellCount() / 3);
+        // The one-call form is the same.
+        WorkspaceAttractors eagerForm(grid);
+        REQUIRE(eagerForm.computeBackward(goal));
+        CHECK(eagerForm.backwardAttractors() == lazy.backwardAttractors());
+        CHECK(eagerForm.forwardAttractors(start) == lazy.forwardAttractors(start));
+    }
+}
+
+TEST_CASE("Distance field on random grids: the fewest steps from a reached cell, by relaxation to a fixpoint",
+          "[roots][attractors]")
+{
+    for (unsigned seed : {5u, 6u, 7u})
+    {
+        std::mt19937 rng(seed);
+        OccupancyGrid3D grid(Eigen::Vector3d::Zero(), Eigen::Vector3d(11, 9, 7), 1.0);
+        for (std::size_t i = 0; i < grid.cellCount(); ++i)
+            grid.setOccupied(i, rng() % 100 < 45);
+        // A sealed pocket: a free cell walled in, unreachable, and a solid block the field must go into.
+        for (int z = 2; z <= 4; ++z)
+            for (int y = 2; y <= 4; ++y)
+                for (int x = 6; x <= 8; ++x)
+                    grid.setOccupied(grid.index({x, y, z}), !(x == 7 && y == 3 && z == 3));
+        const std::size_t goal = grid.index({0, 0, 0});
+        grid.setOccupied(goal, false);
+        WorkspaceAttractors bfs(grid);
+        REQUIRE(bfs.computeBackward(goal, {}, false));
+        const ompl_mgs::WorkspaceDistanceField field(grid, bfs);
+        REQUIRE(field.complete());
+        // Reference: reached cells fixed at their depth, every other cell relaxed from all its neighbours
+        // until nothing changes.
+        std::vector<std::int64_t> ref(grid.cellCount(), std::numeric_limits<std::int64_t>::max() / 2);
+        for (std::size_t i = 0; i < grid.cellCount(); ++i)
+            if (bfs.depth(i) != WorkspaceAttractors::UNREACHED)
+                ref[i] = bfs.depth(i);
+        for (bool changed = true; changed;)
+        {
+            changed = false;
+            for (std::size_t i = 0; i < grid.cellCount(); ++i)
+            {
+                if (bfs.depth(i) != WorkspaceAttractors::UNREACHED)
+                    continue;
+                const Eigen::Vector3i c = bfs.coordinates(i);
+                for (const Eigen::Vector3i& o : bfs.neighbourOffsets())
+                {
+                    const Eigen::Vector3i n = c + o;
+                    if ((n.array() < 0).any() || (n.array() >= grid.size().array()).any())
+                        continue;
+                    if (ref[bfs.index(n)] + 1 < ref[i])
+                    {
+                        ref[i] = ref[bfs.index(n)] + 1;
+                        changed = true;
+                    }
+                }
+            }
+        }
+        INFO("seed " << seed);
+        for (std::size_t i = 0; i < grid.cellCount(); ++i)
+            CHECK(field.steps(i) == ref[i]);
+        CHECK(bfs.depth(grid.index({7, 3, 3})) == WorkspaceAttractors::UNREACHED);
+        CHECK(field.steps(grid.index({7, 3, 3})) > 0);
+    }
 }

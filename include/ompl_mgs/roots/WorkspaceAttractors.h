@@ -48,8 +48,16 @@ namespace ompl_mgs
         /// The backward BFS from goalCell. Throws InputError when goalCell is outside the grid or every cell
         /// is occupied. stop (may be empty) is asked every few thousand cells: once it says so the BFS gives
         /// up and returns false, leaving the field unusable (computed() false).
+        /// withAttractors false: the depths only (what a distance field needs); computeAttractors() adds the
+        /// attractors later, the same as computing them at once.
         bool computed() const { return computed_; }
-        bool computeBackward(std::size_t goalCell, const std::function<bool()>& stop = {});
+        bool computeBackward(std::size_t goalCell, const std::function<bool()>& stop = {},
+                             bool withAttractors = true);
+        /// The attractors of the last computeBackward (a pass over the reached cells in discovery order);
+        /// nothing when they are there already. Throws InputError before computeBackward; false when stop
+        /// ended it first (no attractors; a later call starts again).
+        bool computeAttractors(const std::function<bool()>& stop = {});
+        bool attractorsComputed() const { return attractorsComputed_; }
 
         /// The cell the BFS started from (goalCell, or the nearest free cell when goalCell was occupied).
         std::size_t goalCell() const { return goal_; }
@@ -57,9 +65,18 @@ namespace ompl_mgs
         int depth(std::size_t cell) const { return depth_[cell]; }
         const std::vector<std::int32_t>& depths() const { return depth_; }
         /// The attractor of a reached cell (a cell index); the goal cell is its own attractor.
-        std::size_t attractorOf(std::size_t cell) const { return static_cast<std::size_t>(attractor_[cell]); }
+        /// The attractors' accessors and the rollout throw InputError until computeAttractors() ran.
+        std::size_t attractorOf(std::size_t cell) const
+        {
+            requireAttractors();
+            return static_cast<std::size_t>(attractor_[cell]);
+        }
         /// The branching points recorded by the BFS, in discovery order (the goal cell is not among them).
-        const std::vector<std::size_t>& backwardAttractors() const { return backward_; }
+        const std::vector<std::size_t>& backwardAttractors() const
+        {
+            requireAttractors();
+            return backward_;
+        }
 
         /// The cells visited by the forward rollout from startCell (or the nearest reached cell), ending at
         /// goalCell(). Throws InputError when startCell is outside the grid.
@@ -103,6 +120,7 @@ namespace ompl_mgs
         std::size_t greedyNeighbour(std::size_t cell, const Eigen::Vector3i& cellCoordinates, int wantedDepth,
                                     const Eigen::Vector3i& targetCoordinates, std::size_t preferred) const;
         std::size_t nearestCell(std::size_t cell, bool wantReached) const;
+        void requireAttractors() const;
         /// Whether a neighbour of cell with depth <= maxDepth is strictly nearer to t than bound (squared).
         bool hasNearerPredecessor(std::size_t cell, const Eigen::Vector3i& c, int maxDepth,
                                   const Eigen::Vector3i& t, std::int64_t bound) const;
@@ -112,9 +130,12 @@ namespace ompl_mgs
         std::vector<Eigen::Vector3i> offsets_;
         std::vector<std::ptrdiff_t> linearOffsets_;  ///< index change of each offset
         std::vector<std::int32_t> depth_;
+        std::vector<std::int32_t> parent_;  ///< BFS parent of each reached cell (the cell that found it)
         std::vector<std::int32_t> attractor_;
+        std::vector<std::int32_t> order_;  ///< reached cells in discovery order
         std::vector<std::size_t> backward_;
         std::size_t goal_{0};
         bool computed_{false};
+        bool attractorsComputed_{false};
     };
 }  // namespace ompl_mgs

@@ -4,10 +4,10 @@
 //  - an occupancy grid (voxelSize cells over the given bounds, or the reach sphere of the tip link around the
 //    planning frame's origin; obstacles inflated by `inflation` so that the hand, not a point, fits), built
 //    once, on first use (scene preprocessing: its time is reported apart, gridSeconds());
-//  - per query, the backward BFS from the goal's cell (WorkspaceAttractors: depths and attractors) and the
-//    distance field made from its depths (WorkspaceDistanceField: defined everywhere, also in cells the BFS
-//    cannot reach, so heuristics built on it keep searches complete). A goal inside an inflated obstacle
-//    starts the BFS from the nearest free cell.
+//  - per query, the backward BFS from the goal's cell (WorkspaceAttractors: depths, and attractors when root
+//    selection asks for them) and the distance field made from its depths (WorkspaceDistanceField: defined
+//    everywhere, also in cells the BFS cannot reach, so heuristics built on it keep searches complete). A
+//    goal inside an inflated obstacle starts the BFS from the nearest free cell.
 // As a WorkspaceDistance it is what the lattice planners' "bfs" heuristics read.
 
 #include <ompl_mgs/roots/ObstacleVoxelizer.h>
@@ -50,8 +50,8 @@ namespace ompl_mgs
         /// The same, giving up (false, nothing prepared) once stop() says so; the grid, once built, stays.
         bool prepareUntil(const std::vector<std::array<double, 3>>& goals,
                           const std::function<bool()>& stop) override;
-        /// The BFS from goal's cell unless the last one started there (root selection after the heuristic);
-        /// false when stop() ended it first.
+        /// The BFS from goal's cell unless the last one started there (root selection after the heuristic),
+        /// with its attractors (prepare computes the depths alone); false when stop() ended it first.
         bool prepareFor(const Eigen::Vector3d& goal, const std::function<bool()>& stop = {});
         bool prepared() const { return static_cast<bool>(field_); }
         /// Seconds the last BFS and distance field took.
