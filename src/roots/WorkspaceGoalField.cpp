@@ -52,6 +52,8 @@ namespace ompl_mgs
     {
         if (goals.empty())
             throw InputError("WorkspaceGoalField::prepare", "no goal position");
+        if (stop && stop())
+            return false;  // not even the grid: it is the slow part on a dense scene
         const OccupancyGrid3D& cells = grid();
         const auto begin = std::chrono::steady_clock::now();
         goal_ = Eigen::Vector3d(goals.front()[0], goals.front()[1], goals.front()[2]);

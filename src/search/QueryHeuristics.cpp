@@ -79,6 +79,12 @@ namespace ompl_mgs
         if (!baseClear && wantsClear &&
             std::find(focalNames.begin(), focalNames.end(), "joint") != focalNames.end())
             focalNames.erase(std::find(focalNames.begin(), focalNames.end(), "joint_clear"));
+        // Without a task space the end-effector orders are the joint distance too: listed with "joint", they
+        // would only order FOCAL the same way again.
+        const auto taskBased = [](const std::string& n)
+        { return n == "task" || n == "task_joint" || n == "bfs" || n == "bfs_joint"; };
+        if (!taskAvailable && std::find(focalNames.begin(), focalNames.end(), "joint") != focalNames.end())
+            focalNames.erase(std::remove_if(focalNames.begin(), focalNames.end(), taskBased), focalNames.end());
         // One long primitive's cost per cell: unit edges count cells, as the paper's baselines do.
         const double perCell = graph.primitives().costPerLength() * graph.primitives().longestLength();
         const auto jointDistance = [&]()

@@ -245,11 +245,11 @@ TEST_CASE("An unknown focal_heuristic is an error naming the parameter", "[mgs][
 {
     const GridProblem problem = makeProblem(OccupancyGrid(2, 4, 4), {0, 0, 0}, {3, 3, 0});
     MGS mgs(problem.si);
-    CHECK(mgs.getFocalHeuristic() == "joint,joint_clear");  // the default (docs/mgs.md "Defaults")
+    CHECK(mgs.getFocalHeuristic() == "joint,joint_clear,bfs_joint");  // the default (docs/mgs.md "Defaults")
     const std::string message = inputErrorOf([&] { mgs.setFocalHeuristic("euclid"); });
     CHECK_THAT(message, Catch::Contains("focal_heuristic") && Catch::Contains("euclid") &&
                             Catch::Contains("task_joint"));
-    CHECK(mgs.getFocalHeuristic() == "joint,joint_clear");
+    CHECK(mgs.getFocalHeuristic() == "joint,joint_clear,bfs_joint");
     // Lists: each name known, none twice, at most MAX_FOCAL_ORDERS.
     mgs.setFocalHeuristic("joint,bfs_joint");
     CHECK(mgs.getFocalHeuristic() == "joint,bfs_joint");

@@ -1,5 +1,6 @@
 // QueryHeuristics: how many FOCAL orders a focal_heuristic list gives, with and without a mobile base's
-// clearance floor ("joint_clear" is "joint" without one, and a list naming both then orders FOCAL once).
+// clearance floor ("joint_clear" is "joint" without one, and a list naming both then orders FOCAL once) and
+// without a task space (the end-effector orders are then the joint distance as well).
 #include <ompl_mgs/search/LatticeGraph.h>
 #include <ompl_mgs/search/QueryHeuristics.h>
 
@@ -70,6 +71,10 @@ TEST_CASE("QueryHeuristics: joint_clear orders FOCAL only with a clearance floor
     CHECK(orders("joint_clear,joint", false, false, true) == 1);
     CHECK(orders("joint_clear", false, false, true) == 1);
     CHECK(orders("task,joint_clear", false, false, true) == 2);  // nothing to fold it into
+    // No task space (this grid has none): the end-effector orders are the joint distance, folded into "joint".
+    CHECK(orders("joint,joint_clear,bfs_joint", false, false, true) == 1);
+    CHECK(orders("joint,task,task_joint,bfs", false, false, true) == 1);
+    CHECK(orders("bfs_joint", false, false, true) == 1);
     // A base without a clearance floor: the same.
     CHECK(orders("joint,joint_clear", true, false, true) == 1);
     // With one: two orders, and the clearance floor is prepared for the query's goal.

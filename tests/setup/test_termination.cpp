@@ -86,7 +86,10 @@ TEST_CASE("MGS with workspace roots: a fired termination condition ends solve() 
         CHECK(planner->as<MGS>()->rootsSelected() > 1);
     }
 
-    const auto planner = plannerFor("MGS", context, {{"root_selection", "workspace"}});
+    // FOCAL without the workspace BFS, so that root selection is the first thing the condition stops (the
+    // default's bfs_joint would stop MGS in the heuristic's set-up first: the next case).
+    const auto planner =
+        plannerFor("MGS", context, {{"root_selection", "workspace"}, {"focal_heuristic", "joint,joint_clear"}});
     auto* mgs = planner->as<MGS>();
     const auto selector = std::dynamic_pointer_cast<WorkspaceRootSelector>(mgs->getRootSelector());
     REQUIRE(selector);
@@ -97,6 +100,22 @@ TEST_CASE("MGS with workspace roots: a fired termination condition ends solve() 
     CHECK(selector->attractors().empty());  // no IK ran
     CHECK(selector->gridSeconds() == 0.0);  // the grid was not even built
     CHECK(mgs->rootsSelected() == 1);       // the goal state, which costs nothing
+    CHECK(property(*planner, "expansions INTEGER") == "0");
+}
+
+TEST_CASE("MGS with its default FOCAL orders: a fired termination condition ends solve() before the BFS",
+          "[setup][termination]")
+{
+    const auto context = cageQuery();
+    const auto planner = plannerFor("MGS", context, {{"root_selection", "workspace"}});
+    REQUIRE(planner->as<MGS>()->getFocalHeuristic() == "joint,joint_clear,bfs_joint");
+    const auto selector =
+        std::dynamic_pointer_cast<WorkspaceRootSelector>(planner->as<MGS>()->getRootSelector());
+    REQUIRE(selector);
+    CHECK(planner->solve(ompl::base::PlannerTerminationCondition([] { return true; })) ==
+          ompl::base::PlannerStatus::TIMEOUT);
+    CHECK(selector->gridSeconds() == 0.0);  // the workspace grid was not built for the heuristic either
+    CHECK(selector->attractors().empty());
     CHECK(property(*planner, "expansions INTEGER") == "0");
 }
 

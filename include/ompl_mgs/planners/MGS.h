@@ -63,10 +63,11 @@ namespace ompl_mgs
         /// Roots: "goal" (default), "none", "fixed", or the name of the installed selector ("workspace").
         void setRootSelection(const std::string& name);
         const std::string& getRootSelection() const { return rootSelection_; }
-        /// FOCAL's order: "joint,joint_clear" (default: the joint distance, base-aware with a mobile base,
-        /// and with one also the version that keeps the base's turning circle clear, in turn; an arm's FOCAL
-        /// is "joint"'s alone), "joint", "task_joint", "task" (the paper's), "bfs", "bfs_joint", or a list
-        /// (search/FocalHeuristic.h; docs/mgs.md has the measurements behind the default).
+        /// FOCAL's order: "joint,joint_clear,bfs_joint" (default, taken in turn: the joint distance,
+        /// base-aware with a mobile base; with one also the version that keeps the base's turning circle
+        /// clear; and the workspace BFS distance plus the joint distance, when there is a task space), "joint",
+        /// "task_joint", "task" (the paper's), "bfs", "bfs_joint", or a list (search/FocalHeuristic.h;
+        /// docs/mgs.md has the measurements behind the default).
         void setFocalHeuristic(const std::string& name);
         const std::string& getFocalHeuristic() const { return focalHeuristicName_; }
         /// Installs a selector (e.g. workspace attractors) and selects it.
@@ -98,7 +99,7 @@ namespace ompl_mgs
         MgsSettings settings_;
         double connectRadius_{DEFAULT_CONNECT_RADIUS};
         std::string rootSelection_{"goal"};
-        std::string focalHeuristicName_{"joint,joint_clear"};
+        std::string focalHeuristicName_{"joint,joint_clear,bfs_joint"};
         RootSelectorPtr customSelector_;
         std::string rootsText_;
         std::vector<std::vector<double>> fixedRoots_;
