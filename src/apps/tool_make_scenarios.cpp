@@ -59,7 +59,7 @@ int main(int argc, char** argv)
             const ompl_mgs::ScenarioRobotInfo info = ompl_mgs::scenarioRobotInfo(probe.robot);
             auto& model = robots[info.name];
             if (!model)
-                model = ompl_mgs::RobotModel::load(sourceDir + "/" + info.urdf, sourceDir + "/" + info.srdf);
+                model = ompl_mgs::loadScenarioRobot(info, sourceDir);
             const ompl_mgs::ScenarioQueryGenerator generator(name, model, querySettings);
             std::size_t draws = 0;
             std::size_t rejected = 0;

@@ -5,14 +5,23 @@
 
 namespace ompl_mgs
 {
+    std::shared_ptr<const RobotModel> loadScenarioRobot(const ScenarioRobotInfo& info, const std::string& sourceDir)
+    {
+        PackageResolver packages;
+        for (const auto& [name, folder] : info.packages)
+            packages.addPackage(name, sourceDir + "/" + folder);
+        return RobotModel::load(sourceDir + "/" + info.urdf, sourceDir + "/" + info.srdf, packages);
+    }
+
     ScenarioRobotInfo scenarioRobotInfo(ScenarioRobot robot)
     {
         ScenarioRobotInfo info;
         if (robot == ScenarioRobot::Panda)
         {
             info.name = "panda";
-            info.urdf = "robots/panda/panda.urdf";
+            info.urdf = "robots/panda/panda_mesh.urdf";
             info.srdf = "robots/panda/panda.srdf";
+            info.packages = {{"panda", "robots/panda"}};
             info.armGroup = "panda_arm";
             info.endEffectorLink = "panda_hand";
             info.planningFrame = "panda_link0";

@@ -181,8 +181,8 @@ namespace ompl_mgs
         const double cx = random.uniform(0.50, 0.62);
         const double cy = random.uniform(-0.25, 0.25);
         const double sx = random.uniform(0.30, 0.38);
-        const double sy = random.uniform(0.30, 0.42);
-        const double sz = random.uniform(0.26, 0.34);
+        const double sy = random.uniform(0.36, 0.46);
+        const double sz = random.uniform(0.30, 0.38);
         const double floorZ = random.uniform(0.15, 0.35);
         const double x0 = cx - 0.5 * sx;
         const double x1 = cx + 0.5 * sx;
@@ -197,10 +197,12 @@ namespace ompl_mgs
         builder.addAlignedBox("cage", {x1, y0 - PLANK, z0}, {x1 + PLANK, y1 + PLANK, z1});
         builder.addAlignedBox("cage", {x0 - PLANK, y0 - PLANK, z0}, {x1, y0, z1});
         builder.addAlignedBox("cage", {x0 - PLANK, y1, z0}, {x1, y1 + PLANK, z1});
-        // Front wall (facing the robot) with one window.
-        // The hand is 0.2 m across its fingers: the window is just large enough for it to pass flat.
-        const double windowWidth = random.uniform(0.22, 0.28);
-        const double windowHeight = random.uniform(0.19, 0.24);
+        // Front wall (facing the robot) with one window. The hand is 0.2 m across its fingers and 0.22 m with
+        // the benchmark's 1 cm padding; the wrist behind it is about 0.15 m across. A window of 0.28-0.34 by
+        // 0.22-0.28 m leaves the hand 3-6 cm to either side: a narrow passage, but a real one (the 0.22-0.28
+        // by 0.19-0.24 m of the first sets was barely wider than the padded hand; docs/scenarios.md).
+        const double windowWidth = random.uniform(0.28, std::min(0.34, sy - 0.04));
+        const double windowHeight = random.uniform(0.22, std::min(0.28, sz - 0.04));
         const double wy = random.uniform(y0 + 0.5 * windowWidth + 0.02, y1 - 0.5 * windowWidth - 0.02);
         const double wz = random.uniform(z0 + 0.5 * windowHeight + 0.02, z1 - 0.5 * windowHeight - 0.02);
         const double wy0 = wy - 0.5 * windowWidth;

@@ -20,9 +20,8 @@ namespace
 {
     std::shared_ptr<const RobotModel> pandaModel()
     {
-        const ScenarioRobotInfo info = scenarioRobotInfo(makeScenarioEnvironment("panda_shelf", 1, 1).robot);
-        return RobotModel::load(std::string(OMPL_MGS_SOURCE_DIR) + "/" + info.urdf,
-                                std::string(OMPL_MGS_SOURCE_DIR) + "/" + info.srdf);
+        return loadScenarioRobot(scenarioRobotInfo(makeScenarioEnvironment("panda_shelf", 1, 1).robot),
+                                 OMPL_MGS_SOURCE_DIR);
     }
 
     struct TempDir

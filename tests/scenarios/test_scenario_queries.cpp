@@ -27,9 +27,7 @@ namespace
 {
     std::shared_ptr<const RobotModel> robotFor(ScenarioRobot robot)
     {
-        const ScenarioRobotInfo info = scenarioRobotInfo(robot);
-        return RobotModel::load(std::string(OMPL_MGS_SOURCE_DIR) + "/" + info.urdf,
-                                std::string(OMPL_MGS_SOURCE_DIR) + "/" + info.srdf);
+        return loadScenarioRobot(scenarioRobotInfo(robot), OMPL_MGS_SOURCE_DIR);
     }
 
     std::shared_ptr<const RobotModel> robotForScenario(const std::string& name)
@@ -166,6 +164,8 @@ TEST_CASE("Generated problems: valid starts and goals read back from the files, 
             ProblemFiles files;
             files.urdf = std::string(OMPL_MGS_SOURCE_DIR) + "/" + generator.robotInfo().urdf;
             files.srdf = std::string(OMPL_MGS_SOURCE_DIR) + "/" + generator.robotInfo().srdf;
+            for (const auto& [name, folder] : generator.robotInfo().packages)
+                files.packages.emplace_back(name, std::string(OMPL_MGS_SOURCE_DIR) + "/" + folder);
             files.scene = sceneFile;
             files.request = requestFile;
             const auto context = ProblemContext::load(files);

@@ -7,37 +7,37 @@ goal_constraints:
   - name: ""
     joint_constraints:
       - joint_name: panda_joint1
-        position: -0.241516
+        position: 0.105164
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint2
-        position: 0.666935
+        position: 0.142867
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint3
-        position: -0.296216
+        position: -0.597316
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint4
-        position: -1.942763
+        position: -2.669834
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint5
-        position: 0.336039
+        position: 0.228046
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint6
-        position: 2.562122
+        position: 2.779609
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint7
-        position: -0.672952
+        position: -0.676187
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0

@@ -7,37 +7,37 @@ goal_constraints:
   - name: ""
     joint_constraints:
       - joint_name: panda_joint1
-        position: -0.007972
+        position: -0.058264
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint2
-        position: 0.614059
+        position: 0.587277
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint3
-        position: -0.106433
+        position: -0.19339
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint4
-        position: -2.054375
+        position: -1.915621
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint5
-        position: 0.133084
+        position: 0.175758
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint6
-        position: 2.66214
+        position: 2.486768
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint7
-        position: -0.32138
+        position: -0.447346
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0

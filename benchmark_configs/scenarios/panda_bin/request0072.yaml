@@ -7,37 +7,37 @@ goal_constraints:
   - name: ""
     joint_constraints:
       - joint_name: panda_joint1
-        position: -0.01745
+        position: -0.141952
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint2
-        position: 0.697668
+        position: 1.026553
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint3
-        position: -0.051181
+        position: -0.075855
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint4
-        position: -2.201307
+        position: -1.419127
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint5
-        position: 0.135703
+        position: 0.100846
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint6
-        position: 2.896181
+        position: 2.441898
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint7
-        position: -0.482665
+        position: 0.781147
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0

@@ -7,37 +7,37 @@ goal_constraints:
   - name: ""
     joint_constraints:
       - joint_name: panda_joint1
-        position: -2.267919
+        position: 0.110681
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint2
-        position: -0.535109
+        position: 0.452966
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint3
-        position: 2.573591
+        position: 0.280622
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint4
-        position: -2.429437
+        position: -2.437079
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint5
-        position: 0.858753
+        position: -0.433365
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint6
-        position: 2.770801
+        position: 2.848796
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint7
-        position: 1.366525
+        position: 2.612128
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0

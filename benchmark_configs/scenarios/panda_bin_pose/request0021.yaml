@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.618749, y: -0.123316, z: 0.045694}
+            - position: {x: 0.64817, y: -0.133937, z: 0.045021}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.8251406419840376, y: 0.5649273589890714, z: 2.2009999999574215e-06, w: 2.6379999999489675e-06}
+        orientation: {x: 0.9998055485055337, y: 0.019719663990247396, z: 5.357999997350135e-06, w: 9.759999995173071e-07}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.526137, y: -0.315972, z: 0.146815}
+            - position: {x: 0.357366, y: -0.213058, z: 0.198411}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.9398630632019179, y: 0.34155149307337807, z: 1.6790000003607123e-06, w: 2.2880000004915484e-06}
+        orientation: {x: 0.9285797707054281, y: 0.37113287288226604, z: -9.422999997010756e-06, w: 3.743999998812297e-06}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.494736, y: 0.1593, z: 0.130886}
+            - position: {x: 0.380816, y: 0.15697, z: 0.128656}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.9940507641802527, y: 0.10891775901975022, z: -1.5270000002768931e-06, w: 6.630000001202228e-07}
+        orientation: {x: -0.9657196414822129, y: -0.2595873148608178, z: 1.7389999990676054e-06, w: 3.973999997869272e-06}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

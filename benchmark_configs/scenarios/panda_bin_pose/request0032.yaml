@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.449712, y: 0.203779, z: 0.156431}
+            - position: {x: 0.484151, y: 0.281846, z: 0.19176}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.8304311166579413, y: 0.557121315770519, z: 4.6399999980887615e-07, w: 3.9399999983770945e-07}
+        orientation: {x: 0.7897973489501467, y: 0.6133678729612833, z: 3.1189999998031243e-06, w: 7.369999999534795e-07}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.581398, y: -0.071534, z: 0.134023}
+            - position: {x: 0.607792, y: -0.152457, z: 0.189094}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.9018600376030086, y: 0.43202832380982464, z: 7.149999996852628e-07, w: 5.119999997746218e-07}
+        orientation: {x: 0.9062494739739486, y: 0.42274329198784766, z: 8.519999999755081e-07, w: 7.019999999798201e-07}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.535502, y: 0.150536, z: 0.205578}
+            - position: {x: 0.522603, y: 0.089245, z: 0.189136}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.8973808384307796, y: 0.4412568762118214, z: 3.4810000016710226e-06, w: 9.690000004651597e-07}
+        orientation: {x: -0.7645430231514107, y: 0.6445727001276517, z: -4.730000000936733e-07, w: 6.530000001293206e-07}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.602401, y: 0.39872, z: 0.106839}
+            - position: {x: 0.54418, y: 0.268985, z: 0.155792}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.8486875429144866, y: 0.5288945589467088, z: -1.8119999998174235e-06, w: 3.879999999609053e-06}
+        orientation: {x: -0.8748163700828597, y: 0.48445466104588597, z: -2.7590000002613234e-06, w: 4.284000000405766e-06}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.524111, y: -0.046697, z: 0.062603}
+            - position: {x: 0.695884, y: -0.144212, z: 0.078323}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.8577876068883522, y: 0.5140043009330983, z: 8.580999998883116e-06, w: 4.1709999994571116e-06}
+        orientation: {x: 0.9919278941509836, y: -0.126803205019301, z: 1.4220000002164456e-06, w: 7.800000001187255e-08}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

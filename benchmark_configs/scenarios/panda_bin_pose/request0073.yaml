@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.428871, y: 0.073765, z: 0.087399}
+            - position: {x: 0.635779, y: 0.113246, z: 0.08674}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.9885776301308365, y: -0.15071253801994655, z: -4.499000000595434e-06, w: 8.261000001093327e-06}
+        orientation: {x: 0.9276677281878294, y: 0.37340673007560554, z: 3.5220000007131165e-06, w: 8.190000001658269e-07}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.452676, y: 0.075899, z: 0.123988}
+            - position: {x: 0.422232, y: 0.211759, z: 0.129393}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.8694826662141338, y: -0.49396345312165196, z: -4.144000001020573e-06, w: 1.0776000002653883e-05}
+        orientation: {x: 0.8664638389380164, y: -0.4992398379642862, z: -1.058999999924243e-06, w: 1.032999999926103e-06}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

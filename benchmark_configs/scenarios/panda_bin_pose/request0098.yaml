@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.40336, y: 0.165073, z: 0.134757}
+            - position: {x: 0.403388, y: 0.165092, z: 0.134745}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.9021041799880539, y: -0.43151830599428564, z: -6.252999999917195e-06, w: 8.959999999881346e-07}
+        orientation: {x: 0.9021052322896214, y: 0.43151610613853847, z: 3.624000001163487e-06, w: 2.3640000007589637e-06}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

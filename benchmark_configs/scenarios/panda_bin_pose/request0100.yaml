@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.43992, y: 0.292913, z: -0.028974}
+            - position: {x: 0.456356, y: 0.210389, z: 0.024097}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.9822827354077427, y: 0.18740498307779124, z: -5.228000002170127e-06, w: 3.188000001323329e-06}
+        orientation: {x: 0.8632394523216338, y: 0.5047946591880811, z: 2.7180000010126983e-06, w: 1.8020000006714062e-06}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

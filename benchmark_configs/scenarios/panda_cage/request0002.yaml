@@ -2,42 +2,42 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.007488, 0.366646, -0.32507, -0.7281, 0.130138, 1.080653, -0.536222, 0.035]
+    position: [-0.188425, -0.014095, 0.317886, -1.107652, 0.00496, 1.094281, 2.016902, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
       - joint_name: panda_joint1
-        position: 1.704613
+        position: -1.384439
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint2
-        position: -1.129212
+        position: -0.818666
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint3
-        position: -1.761474
+        position: 1.616655
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint4
-        position: -2.018405
+        position: -2.201004
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint5
-        position: -0.203334
+        position: 0.148022
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint6
-        position: 3.7525
+        position: 3.737198
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint7
-        position: 0.00363
+        position: 1.38017
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0

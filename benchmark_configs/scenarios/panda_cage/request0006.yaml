@@ -2,42 +2,42 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.070548, 0.11787, -0.392431, -0.695671, 0.062393, 0.80564, 0.103841, 0.035]
+    position: [0.202708, -0.047676, -0.190585, -1.138628, -0.010174, 1.091845, -0.195268, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
       - joint_name: panda_joint1
-        position: 1.554137
+        position: 1.332497
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint2
-        position: -0.972159
+        position: -1.407767
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint3
-        position: -1.477122
+        position: -1.400882
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint4
-        position: -2.148237
+        position: -2.365089
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint5
-        position: 0.072461
+        position: 0.237225
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint6
-        position: 3.633315
+        position: 3.610179
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint7
-        position: -0.076899
+        position: -0.779509
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0

@@ -2,42 +2,42 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.08309, -0.098937, 0.318079, -1.383955, 0.032158, 1.2901, 1.658204, 0.035]
+    position: [0.169481, -0.027685, -0.272703, -1.398674, -0.007607, 1.372026, -0.361055, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
       - joint_name: panda_joint1
-        position: -1.234072
+        position: 1.221958
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint2
-        position: -1.35012
+        position: -1.441143
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint3
-        position: 1.452408
+        position: -1.766179
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint4
-        position: -2.437744
+        position: -2.60569
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint5
-        position: 0.011795
+        position: -0.470793
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint6
-        position: 3.507387
+        position: 3.677692
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint7
-        position: 1.838643
+        position: -0.230834
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0

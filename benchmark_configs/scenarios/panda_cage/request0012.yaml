@@ -2,42 +2,42 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.126223, -0.216156, 0.217385, -1.645156, 0.046711, 1.434088, 0.862691, 0.035]
+    position: [0.243981, -0.197068, -0.118019, -1.39821, -0.024713, 1.202586, -0.07351, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
       - joint_name: panda_joint1
-        position: 1.268102
+        position: -1.63472
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint2
-        position: 0.861938
+        position: -1.127646
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint3
-        position: -1.079661
+        position: 1.566734
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint4
-        position: -1.915478
+        position: -2.001896
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint5
-        position: 0.639634
+        position: -4e-05
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint6
-        position: 3.7525
+        position: 3.564157
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint7
-        position: 0.882371
+        position: 1.876593
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0

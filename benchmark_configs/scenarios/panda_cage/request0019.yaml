@@ -2,42 +2,42 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.380705, 0.215529, -0.146527, -0.84699, 0.03579, 1.060563, 1.65323, 0.035]
+    position: [-0.331649, 0.170203, 0.083505, -0.63175, -0.019667, 0.80148, 1.977743, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
       - joint_name: panda_joint1
-        position: 1.310218
+        position: 0.993803
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint2
-        position: -0.802653
+        position: -0.889037
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint3
-        position: -1.58682
+        position: -1.651861
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint4
-        position: -2.384437
+        position: -2.575764
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint5
-        position: -0.516511
+        position: -1.00877
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint6
-        position: 3.733527
+        position: 3.7525
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint7
-        position: 0.519067
+        position: 0.859971
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0

@@ -2,12 +2,12 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.138332, -0.180523, -0.115504, -1.505074, -0.021332, 1.3258, 0.188447, 0.035]
+    position: [0.122933, -0.103221, -0.148922, -1.301945, -0.016405, 1.199912, 0.137779, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
       - joint_name: panda_joint1
-        position: -1.057291
+        position: -1.040029
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
@@ -17,27 +17,27 @@ goal_constraints:
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint3
-        position: 1.814517
+        position: 1.78059
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint4
-        position: -2.710125
+        position: -2.700243
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint5
-        position: 0.145952
+        position: 0.07967
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint6
-        position: 3.596508
+        position: 3.568122
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint7
-        position: 2.415781
+        position: 2.453526
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0

@@ -2,42 +2,42 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.124462, 0.062177, 0.331989, -1.33127, -0.020587, 1.390107, 2.0355, 0.035]
+    position: [-0.114007, 0.12761, 0.303156, -1.133941, -0.039965, 1.256039, 2.006721, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
       - joint_name: panda_joint1
-        position: -1.512566
+        position: -1.514602
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint2
-        position: -1.408084
+        position: -1.342291
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint3
-        position: 1.690627
+        position: 1.656028
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint4
-        position: -2.237648
+        position: -2.250347
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint5
-        position: 0.277684
+        position: 0.222877
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint6
-        position: 3.682922
+        position: 3.693996
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint7
-        position: 1.710783
+        position: 1.689305
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0

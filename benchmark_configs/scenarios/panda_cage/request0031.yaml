@@ -2,37 +2,37 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.041814, -0.050656, -0.031266, -1.212878, -0.001725, 1.162253, 0.59792, 0.035]
+    position: [-0.248401, -0.005542, -0.138696, -0.93465, -0.000957, 0.929174, 1.172843, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
       - joint_name: panda_joint1
-        position: 1.511209
+        position: 1.397589
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint2
-        position: -0.766218
+        position: -0.919959
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint3
-        position: -1.180193
+        position: -1.172432
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint4
-        position: -2.647894
+        position: -2.442802
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint5
-        position: -2.867699
+        position: -2.72815
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint6
-        position: 2.210622
+        position: 2.380726
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0

@@ -2,42 +2,42 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.073675, 0.078217, -0.002452, -0.663111, 0.000284, 0.741341, 0.584303, 0.035]
+    position: [-0.035224, -0.151476, 0.08424, -1.186496, 0.014762, 1.035605, 1.031847, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
       - joint_name: panda_joint1
-        position: 1.018267
+        position: 1.062027
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint2
-        position: -0.95486
+        position: -1.141777
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint3
-        position: -1.452045
+        position: -1.272409
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint4
-        position: -2.668868
+        position: -2.781846
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint5
-        position: -0.476781
+        position: -0.038229
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint6
-        position: 3.745216
+        position: 3.743685
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint7
-        position: -0.084965
+        position: -0.230494
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0

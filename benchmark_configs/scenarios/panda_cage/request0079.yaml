@@ -2,27 +2,27 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.306728, 0.357326, -0.413277, -0.680873, 0.165965, 1.016555, 0.43567, 0.035]
+    position: [0.09544, 0.05675, -0.813451, -1.227125, 0.043213, 1.266411, -0.980077, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
       - joint_name: panda_joint1
-        position: 1.204379
+        position: 1.27861
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint2
-        position: -1.719029
+        position: -1.393178
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint3
-        position: -1.494531
+        position: -1.385498
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint4
-        position: -2.566847
+        position: -2.407978
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
@@ -32,12 +32,12 @@ goal_constraints:
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint6
-        position: 2.565925
+        position: 2.475546
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint7
-        position: 1.843454
+        position: 2.166403
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.198]
+          dimensions: [0.1, 0.1, 0.267]
       primitive_poses:
-        - position: {x: 0.585, y: -0.204, z: 0.099}
+        - position: {x: 0.598, y: 0.224, z: 0.133}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.405, 0.444, 0.02]
+          dimensions: [0.38, 0.465, 0.02]
         - type: box
-          dimensions: [0.405, 0.444, 0.02]
+          dimensions: [0.38, 0.465, 0.02]
         - type: box
-          dimensions: [0.02, 0.444, 0.323]
+          dimensions: [0.02, 0.465, 0.309]
         - type: box
-          dimensions: [0.385, 0.02, 0.323]
+          dimensions: [0.36, 0.02, 0.309]
         - type: box
-          dimensions: [0.385, 0.02, 0.323]
+          dimensions: [0.36, 0.02, 0.309]
         - type: box
-          dimensions: [0.02, 0.051, 0.323]
+          dimensions: [0.02, 0.091, 0.309]
         - type: box
-          dimensions: [0.02, 0.118, 0.323]
+          dimensions: [0.02, 0.025, 0.309]
         - type: box
-          dimensions: [0.02, 0.236, 0.071]
+          dimensions: [0.02, 0.309, 0.02]
         - type: box
-          dimensions: [0.02, 0.236, 0.035]
+          dimensions: [0.02, 0.309, 0.02]
       primitive_poses:
-        - position: {x: 0.585, y: -0.204, z: 0.208}
+        - position: {x: 0.598, y: 0.224, z: 0.277}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.585, y: -0.204, z: 0.551}
+        - position: {x: 0.598, y: 0.224, z: 0.606}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.778, y: -0.204, z: 0.38}
+        - position: {x: 0.778, y: 0.224, z: 0.442}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.575, y: -0.416, z: 0.38}
+        - position: {x: 0.588, y: 0.001, z: 0.442}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.575, y: 0.008, z: 0.38}
+        - position: {x: 0.588, y: 0.446, z: 0.442}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.393, y: -0.381, z: 0.38}
+        - position: {x: 0.418, y: 0.057, z: 0.442}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.393, y: -0.061, z: 0.38}
+        - position: {x: 0.418, y: 0.424, z: 0.442}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.393, y: -0.237, z: 0.254}
+        - position: {x: 0.418, y: 0.257, z: 0.297}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.393, y: -0.237, z: 0.523}
+        - position: {x: 0.418, y: 0.257, z: 0.586}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.228]
+          dimensions: [0.1, 0.1, 0.267]
       primitive_poses:
-        - position: {x: 0.591, y: -0.161, z: 0.114}
+        - position: {x: 0.523, y: -0.125, z: 0.134}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.405, 0.44, 0.02]
+          dimensions: [0.349, 0.467, 0.02]
         - type: box
-          dimensions: [0.405, 0.44, 0.02]
+          dimensions: [0.349, 0.467, 0.02]
         - type: box
-          dimensions: [0.02, 0.44, 0.288]
+          dimensions: [0.02, 0.467, 0.339]
         - type: box
-          dimensions: [0.385, 0.02, 0.288]
+          dimensions: [0.329, 0.02, 0.339]
         - type: box
-          dimensions: [0.385, 0.02, 0.288]
+          dimensions: [0.329, 0.02, 0.339]
         - type: box
-          dimensions: [0.02, 0.064, 0.288]
+          dimensions: [0.02, 0.043, 0.339]
         - type: box
-          dimensions: [0.02, 0.098, 0.288]
+          dimensions: [0.02, 0.069, 0.339]
         - type: box
-          dimensions: [0.02, 0.238, 0.054]
+          dimensions: [0.02, 0.314, 0.026]
         - type: box
-          dimensions: [0.02, 0.238, 0.02]
+          dimensions: [0.02, 0.314, 0.058]
       primitive_poses:
-        - position: {x: 0.591, y: -0.161, z: 0.238}
+        - position: {x: 0.523, y: -0.125, z: 0.277}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.591, y: -0.161, z: 0.547}
+        - position: {x: 0.523, y: -0.125, z: 0.636}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.783, y: -0.161, z: 0.393}
+        - position: {x: 0.687, y: -0.125, z: 0.457}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.581, y: -0.371, z: 0.393}
+        - position: {x: 0.513, y: -0.348, z: 0.457}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.581, y: 0.049, z: 0.393}
+        - position: {x: 0.513, y: 0.098, z: 0.457}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.398, y: -0.329, z: 0.393}
+        - position: {x: 0.358, y: -0.317, z: 0.457}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.398, y: -0.01, z: 0.393}
+        - position: {x: 0.358, y: 0.054, z: 0.457}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.398, y: -0.178, z: 0.275}
+        - position: {x: 0.358, y: -0.138, z: 0.301}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.398, y: -0.178, z: 0.527}
+        - position: {x: 0.358, y: -0.138, z: 0.597}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

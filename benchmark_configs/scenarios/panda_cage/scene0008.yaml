@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.221]
+          dimensions: [0.1, 0.1, 0.218]
       primitive_poses:
-        - position: {x: 0.516, y: -0.185, z: 0.111}
+        - position: {x: 0.517, y: 0.192, z: 0.109}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.415, 0.431, 0.02]
+          dimensions: [0.363, 0.45, 0.02]
         - type: box
-          dimensions: [0.415, 0.431, 0.02]
+          dimensions: [0.363, 0.45, 0.02]
         - type: box
-          dimensions: [0.02, 0.431, 0.335]
+          dimensions: [0.02, 0.45, 0.325]
         - type: box
-          dimensions: [0.395, 0.02, 0.335]
+          dimensions: [0.343, 0.02, 0.325]
         - type: box
-          dimensions: [0.395, 0.02, 0.335]
+          dimensions: [0.343, 0.02, 0.325]
         - type: box
-          dimensions: [0.02, 0.031, 0.335]
+          dimensions: [0.02, 0.03, 0.325]
         - type: box
-          dimensions: [0.02, 0.081, 0.335]
+          dimensions: [0.02, 0.048, 0.325]
         - type: box
-          dimensions: [0.02, 0.279, 0.071]
+          dimensions: [0.02, 0.331, 0.029]
         - type: box
-          dimensions: [0.02, 0.279, 0.055]
+          dimensions: [0.02, 0.331, 0.039]
       primitive_poses:
-        - position: {x: 0.516, y: -0.185, z: 0.231}
+        - position: {x: 0.517, y: 0.192, z: 0.228}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.516, y: -0.185, z: 0.586}
+        - position: {x: 0.517, y: 0.192, z: 0.573}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.713, y: -0.185, z: 0.408}
+        - position: {x: 0.689, y: 0.192, z: 0.401}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.506, y: -0.39, z: 0.408}
+        - position: {x: 0.507, y: -0.023, z: 0.401}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.506, y: 0.02, z: 0.408}
+        - position: {x: 0.507, y: 0.407, z: 0.401}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.318, y: -0.365, z: 0.408}
+        - position: {x: 0.346, y: 0.002, z: 0.401}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.318, y: -0.03, z: 0.408}
+        - position: {x: 0.346, y: 0.373, z: 0.401}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.318, y: -0.21, z: 0.277}
+        - position: {x: 0.346, y: 0.183, z: 0.252}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.318, y: -0.21, z: 0.548}
+        - position: {x: 0.346, y: 0.183, z: 0.544}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

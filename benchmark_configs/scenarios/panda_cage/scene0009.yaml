@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.182]
+          dimensions: [0.1, 0.1, 0.13]
       primitive_poses:
-        - position: {x: 0.605, y: 0.224, z: 0.091}
+        - position: {x: 0.572, y: -0.236, z: 0.065}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.387, 0.355, 0.02]
+          dimensions: [0.4, 0.409, 0.02]
         - type: box
-          dimensions: [0.387, 0.355, 0.02]
+          dimensions: [0.4, 0.409, 0.02]
         - type: box
-          dimensions: [0.02, 0.355, 0.337]
+          dimensions: [0.02, 0.409, 0.308]
         - type: box
-          dimensions: [0.367, 0.02, 0.337]
+          dimensions: [0.38, 0.02, 0.308]
         - type: box
-          dimensions: [0.367, 0.02, 0.337]
+          dimensions: [0.38, 0.02, 0.308]
         - type: box
-          dimensions: [0.02, 0.024, 0.337]
+          dimensions: [0.02, 0.023, 0.308]
         - type: box
-          dimensions: [0.02, 0.039, 0.337]
+          dimensions: [0.02, 0.047, 0.308]
         - type: box
-          dimensions: [0.02, 0.252, 0.076]
+          dimensions: [0.02, 0.298, 0.026]
         - type: box
-          dimensions: [0.02, 0.252, 0.056]
+          dimensions: [0.02, 0.298, 0.04]
       primitive_poses:
-        - position: {x: 0.605, y: 0.224, z: 0.192}
+        - position: {x: 0.572, y: -0.236, z: 0.14}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.605, y: 0.224, z: 0.549}
+        - position: {x: 0.572, y: -0.236, z: 0.468}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.789, y: 0.224, z: 0.371}
+        - position: {x: 0.762, y: -0.236, z: 0.304}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.595, y: 0.057, z: 0.371}
+        - position: {x: 0.562, y: -0.43, z: 0.304}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.595, y: 0.391, z: 0.371}
+        - position: {x: 0.562, y: -0.042, z: 0.304}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.422, y: 0.079, z: 0.371}
+        - position: {x: 0.382, y: -0.409, z: 0.304}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.422, y: 0.362, z: 0.371}
+        - position: {x: 0.382, y: -0.075, z: 0.304}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.422, y: 0.217, z: 0.24}
+        - position: {x: 0.382, y: -0.248, z: 0.163}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.422, y: 0.217, z: 0.511}
+        - position: {x: 0.382, y: -0.248, z: 0.438}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.297]
+          dimensions: [0.1, 0.1, 0.186]
       primitive_poses:
-        - position: {x: 0.518, y: 0.19, z: 0.149}
+        - position: {x: 0.612, y: -0.246, z: 0.093}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.415, 0.451, 0.02]
+          dimensions: [0.39, 0.442, 0.02]
         - type: box
-          dimensions: [0.415, 0.451, 0.02]
+          dimensions: [0.39, 0.442, 0.02]
         - type: box
-          dimensions: [0.02, 0.451, 0.269]
+          dimensions: [0.02, 0.442, 0.305]
         - type: box
-          dimensions: [0.395, 0.02, 0.269]
+          dimensions: [0.37, 0.02, 0.305]
         - type: box
-          dimensions: [0.395, 0.02, 0.269]
+          dimensions: [0.37, 0.02, 0.305]
         - type: box
-          dimensions: [0.02, 0.072, 0.269]
+          dimensions: [0.02, 0.067, 0.305]
         - type: box
-          dimensions: [0.02, 0.089, 0.269]
+          dimensions: [0.02, 0.055, 0.305]
         - type: box
-          dimensions: [0.02, 0.25, 0.025]
+          dimensions: [0.02, 0.281, 0.02]
         - type: box
-          dimensions: [0.02, 0.25, 0.027]
+          dimensions: [0.02, 0.281, 0.052]
       primitive_poses:
-        - position: {x: 0.518, y: 0.19, z: 0.307}
+        - position: {x: 0.612, y: -0.246, z: 0.196}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.518, y: 0.19, z: 0.596}
+        - position: {x: 0.612, y: -0.246, z: 0.522}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.715, y: 0.19, z: 0.452}
+        - position: {x: 0.797, y: -0.246, z: 0.359}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.508, y: -0.026, z: 0.452}
+        - position: {x: 0.602, y: -0.458, z: 0.359}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.508, y: 0.406, z: 0.452}
+        - position: {x: 0.602, y: -0.035, z: 0.359}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.32, y: 0.02, z: 0.452}
+        - position: {x: 0.427, y: -0.414, z: 0.359}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.32, y: 0.351, z: 0.452}
+        - position: {x: 0.427, y: -0.072, z: 0.359}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.32, y: 0.182, z: 0.33}
+        - position: {x: 0.427, y: -0.24, z: 0.217}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.32, y: 0.182, z: 0.573}
+        - position: {x: 0.427, y: -0.24, z: 0.486}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

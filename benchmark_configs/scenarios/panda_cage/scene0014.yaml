@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.362, 0.451, 0.02]
+          dimensions: [0.362, 0.492, 0.02]
         - type: box
-          dimensions: [0.362, 0.451, 0.02]
+          dimensions: [0.362, 0.492, 0.02]
         - type: box
-          dimensions: [0.02, 0.451, 0.271]
+          dimensions: [0.02, 0.492, 0.311]
         - type: box
-          dimensions: [0.342, 0.02, 0.271]
+          dimensions: [0.342, 0.02, 0.311]
         - type: box
-          dimensions: [0.342, 0.02, 0.271]
+          dimensions: [0.342, 0.02, 0.311]
         - type: box
-          dimensions: [0.02, 0.099, 0.271]
+          dimensions: [0.02, 0.085, 0.311]
         - type: box
-          dimensions: [0.02, 0.047, 0.271]
+          dimensions: [0.02, 0.042, 0.311]
         - type: box
-          dimensions: [0.02, 0.265, 0.023]
+          dimensions: [0.02, 0.325, 0.024]
         - type: box
-          dimensions: [0.02, 0.265, 0.036]
+          dimensions: [0.02, 0.325, 0.044]
       primitive_poses:
         - position: {x: 0.552, y: 0.218, z: 0.228}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.552, y: 0.218, z: 0.52}
+        - position: {x: 0.552, y: 0.218, z: 0.56}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.722, y: 0.218, z: 0.374}
+        - position: {x: 0.722, y: 0.218, z: 0.394}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.542, y: 0.003, z: 0.374}
+        - position: {x: 0.542, y: -0.018, z: 0.394}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.542, y: 0.434, z: 0.374}
+        - position: {x: 0.542, y: 0.454, z: 0.394}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.381, y: 0.062, z: 0.374}
+        - position: {x: 0.381, y: 0.035, z: 0.394}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.381, y: 0.4, z: 0.374}
+        - position: {x: 0.381, y: 0.423, z: 0.394}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.381, y: 0.244, z: 0.25}
+        - position: {x: 0.381, y: 0.24, z: 0.251}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.381, y: 0.244, z: 0.492}
+        - position: {x: 0.381, y: 0.24, z: 0.528}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.248]
+          dimensions: [0.1, 0.1, 0.213]
       primitive_poses:
-        - position: {x: 0.62, y: -0.213, z: 0.124}
+        - position: {x: 0.564, y: 0.044, z: 0.107}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.392, 0.357, 0.02]
+          dimensions: [0.392, 0.493, 0.02]
         - type: box
-          dimensions: [0.392, 0.357, 0.02]
+          dimensions: [0.392, 0.493, 0.02]
         - type: box
-          dimensions: [0.02, 0.357, 0.261]
+          dimensions: [0.02, 0.493, 0.339]
         - type: box
-          dimensions: [0.372, 0.02, 0.261]
+          dimensions: [0.372, 0.02, 0.339]
         - type: box
-          dimensions: [0.372, 0.02, 0.261]
+          dimensions: [0.372, 0.02, 0.339]
         - type: box
-          dimensions: [0.02, 0.02, 0.261]
+          dimensions: [0.02, 0.033, 0.339]
         - type: box
-          dimensions: [0.02, 0.017, 0.261]
+          dimensions: [0.02, 0.084, 0.339]
         - type: box
-          dimensions: [0.02, 0.28, 0.02]
+          dimensions: [0.02, 0.336, 0.035]
         - type: box
-          dimensions: [0.02, 0.28, 0.014]
+          dimensions: [0.02, 0.336, 0.04]
       primitive_poses:
-        - position: {x: 0.62, y: -0.213, z: 0.258}
+        - position: {x: 0.564, y: 0.044, z: 0.223}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.62, y: -0.213, z: 0.539}
+        - position: {x: 0.564, y: 0.044, z: 0.582}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.806, y: -0.213, z: 0.399}
+        - position: {x: 0.75, y: 0.044, z: 0.403}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.61, y: -0.382, z: 0.399}
+        - position: {x: 0.554, y: -0.193, z: 0.403}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.61, y: -0.044, z: 0.399}
+        - position: {x: 0.554, y: 0.28, z: 0.403}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.434, y: -0.362, z: 0.399}
+        - position: {x: 0.378, y: -0.166, z: 0.403}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.434, y: -0.063, z: 0.399}
+        - position: {x: 0.378, y: 0.228, z: 0.403}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.434, y: -0.212, z: 0.278}
+        - position: {x: 0.378, y: 0.019, z: 0.251}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.434, y: -0.212, z: 0.522}
+        - position: {x: 0.378, y: 0.019, z: 0.552}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

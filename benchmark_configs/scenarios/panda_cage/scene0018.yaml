@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.372, 0.391, 0.02]
+          dimensions: [0.372, 0.443, 0.02]
         - type: box
-          dimensions: [0.372, 0.391, 0.02]
+          dimensions: [0.372, 0.443, 0.02]
         - type: box
-          dimensions: [0.02, 0.391, 0.272]
+          dimensions: [0.02, 0.443, 0.312]
         - type: box
-          dimensions: [0.352, 0.02, 0.272]
+          dimensions: [0.352, 0.02, 0.312]
         - type: box
-          dimensions: [0.352, 0.02, 0.272]
+          dimensions: [0.352, 0.02, 0.312]
         - type: box
-          dimensions: [0.02, 0.029, 0.272]
+          dimensions: [0.02, 0.026, 0.312]
         - type: box
-          dimensions: [0.02, 0.046, 0.272]
+          dimensions: [0.02, 0.039, 0.312]
         - type: box
-          dimensions: [0.02, 0.277, 0.026]
+          dimensions: [0.02, 0.337, 0.028]
         - type: box
-          dimensions: [0.02, 0.277, 0.041]
+          dimensions: [0.02, 0.337, 0.048]
       primitive_poses:
         - position: {x: 0.586, y: -0.164, z: 0.229}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.586, y: -0.164, z: 0.521}
+        - position: {x: 0.586, y: -0.164, z: 0.561}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.762, y: -0.164, z: 0.375}
+        - position: {x: 0.762, y: -0.164, z: 0.395}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.576, y: -0.349, z: 0.375}
+        - position: {x: 0.576, y: -0.375, z: 0.395}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.576, y: 0.022, z: 0.375}
+        - position: {x: 0.576, y: 0.048, z: 0.395}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.41, y: -0.325, z: 0.375}
+        - position: {x: 0.41, y: -0.352, z: 0.395}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.41, y: -0.011, z: 0.375}
+        - position: {x: 0.41, y: 0.018, z: 0.395}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.41, y: -0.172, z: 0.252}
+        - position: {x: 0.41, y: -0.17, z: 0.253}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.41, y: -0.172, z: 0.491}
+        - position: {x: 0.41, y: -0.17, z: 0.527}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.4, 0.364, 0.02]
+          dimensions: [0.4, 0.42, 0.02]
         - type: box
-          dimensions: [0.4, 0.364, 0.02]
+          dimensions: [0.4, 0.42, 0.02]
         - type: box
-          dimensions: [0.02, 0.364, 0.277]
+          dimensions: [0.02, 0.42, 0.317]
         - type: box
-          dimensions: [0.38, 0.02, 0.277]
+          dimensions: [0.38, 0.02, 0.317]
         - type: box
-          dimensions: [0.38, 0.02, 0.277]
+          dimensions: [0.38, 0.02, 0.317]
         - type: box
-          dimensions: [0.02, 0.029, 0.277]
+          dimensions: [0.02, 0.029, 0.317]
         - type: box
-          dimensions: [0.02, 0.066, 0.277]
+          dimensions: [0.02, 0.063, 0.317]
         - type: box
-          dimensions: [0.02, 0.228, 0.022]
+          dimensions: [0.02, 0.288, 0.026]
         - type: box
-          dimensions: [0.02, 0.228, 0.02]
+          dimensions: [0.02, 0.288, 0.02]
       primitive_poses:
         - position: {x: 0.603, y: 0.24, z: 0.27}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.603, y: 0.24, z: 0.567}
+        - position: {x: 0.603, y: 0.24, z: 0.607}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.793, y: 0.24, z: 0.418}
+        - position: {x: 0.793, y: 0.24, z: 0.438}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.593, y: 0.068, z: 0.418}
+        - position: {x: 0.593, y: 0.04, z: 0.438}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.593, y: 0.412, z: 0.418}
+        - position: {x: 0.593, y: 0.44, z: 0.438}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.413, y: 0.093, z: 0.418}
+        - position: {x: 0.413, y: 0.065, z: 0.438}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.413, y: 0.369, z: 0.418}
+        - position: {x: 0.413, y: 0.399, z: 0.438}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.413, y: 0.222, z: 0.291}
+        - position: {x: 0.413, y: 0.223, z: 0.293}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.413, y: 0.222, z: 0.547}
+        - position: {x: 0.413, y: 0.223, z: 0.586}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

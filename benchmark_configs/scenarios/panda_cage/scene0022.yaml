@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.244]
+          dimensions: [0.1, 0.1, 0.138]
       primitive_poses:
-        - position: {x: 0.501, y: -0.224, z: 0.122}
+        - position: {x: 0.582, y: -0.026, z: 0.069}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.419, 0.419, 0.02]
+          dimensions: [0.353, 0.427, 0.02]
         - type: box
-          dimensions: [0.419, 0.419, 0.02]
+          dimensions: [0.353, 0.427, 0.02]
         - type: box
-          dimensions: [0.02, 0.419, 0.296]
+          dimensions: [0.02, 0.427, 0.369]
         - type: box
-          dimensions: [0.399, 0.02, 0.296]
+          dimensions: [0.333, 0.02, 0.369]
         - type: box
-          dimensions: [0.399, 0.02, 0.296]
+          dimensions: [0.333, 0.02, 0.369]
         - type: box
-          dimensions: [0.02, 0.068, 0.296]
+          dimensions: [0.02, 0.028, 0.369]
         - type: box
-          dimensions: [0.02, 0.076, 0.296]
+          dimensions: [0.02, 0.076, 0.369]
         - type: box
-          dimensions: [0.02, 0.234, 0.024]
+          dimensions: [0.02, 0.283, 0.105]
         - type: box
-          dimensions: [0.02, 0.234, 0.062]
+          dimensions: [0.02, 0.283, 0.023]
       primitive_poses:
-        - position: {x: 0.501, y: -0.224, z: 0.254}
+        - position: {x: 0.582, y: -0.026, z: 0.148}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.501, y: -0.224, z: 0.57}
+        - position: {x: 0.582, y: -0.026, z: 0.537}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.7, y: -0.224, z: 0.412}
+        - position: {x: 0.749, y: -0.026, z: 0.343}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.491, y: -0.424, z: 0.412}
+        - position: {x: 0.572, y: -0.23, z: 0.343}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.491, y: -0.025, z: 0.412}
+        - position: {x: 0.572, y: 0.177, z: 0.343}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.301, y: -0.38, z: 0.412}
+        - position: {x: 0.415, y: -0.206, z: 0.343}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.301, y: -0.073, z: 0.412}
+        - position: {x: 0.415, y: 0.13, z: 0.343}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.301, y: -0.229, z: 0.276}
+        - position: {x: 0.415, y: -0.05, z: 0.211}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.301, y: -0.229, z: 0.529}
+        - position: {x: 0.415, y: -0.05, z: 0.516}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

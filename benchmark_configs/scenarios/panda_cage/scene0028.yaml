@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.362, 0.451, 0.02]
+          dimensions: [0.362, 0.492, 0.02]
         - type: box
-          dimensions: [0.362, 0.451, 0.02]
+          dimensions: [0.362, 0.492, 0.02]
         - type: box
-          dimensions: [0.02, 0.451, 0.266]
+          dimensions: [0.02, 0.492, 0.306]
         - type: box
-          dimensions: [0.342, 0.02, 0.266]
+          dimensions: [0.342, 0.02, 0.306]
         - type: box
-          dimensions: [0.342, 0.02, 0.266]
+          dimensions: [0.342, 0.02, 0.306]
         - type: box
-          dimensions: [0.02, 0.121, 0.266]
+          dimensions: [0.02, 0.104, 0.306]
         - type: box
-          dimensions: [0.02, 0.029, 0.266]
+          dimensions: [0.02, 0.028, 0.306]
         - type: box
-          dimensions: [0.02, 0.26, 0.021]
+          dimensions: [0.02, 0.32, 0.027]
         - type: box
-          dimensions: [0.02, 0.26, 0.021]
+          dimensions: [0.02, 0.32, 0.027]
       primitive_poses:
         - position: {x: 0.545, y: 0.202, z: 0.292}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.545, y: 0.202, z: 0.578}
+        - position: {x: 0.545, y: 0.202, z: 0.618}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.716, y: 0.202, z: 0.435}
+        - position: {x: 0.716, y: 0.202, z: 0.455}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.535, y: -0.013, z: 0.435}
+        - position: {x: 0.535, y: -0.034, z: 0.455}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.535, y: 0.417, z: 0.435}
+        - position: {x: 0.535, y: 0.438, z: 0.455}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.374, y: 0.057, z: 0.435}
+        - position: {x: 0.374, y: 0.028, z: 0.455}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.374, y: 0.393, z: 0.435}
+        - position: {x: 0.374, y: 0.414, z: 0.455}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.374, y: 0.248, z: 0.312}
+        - position: {x: 0.374, y: 0.24, z: 0.315}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.374, y: 0.248, z: 0.558}
+        - position: {x: 0.374, y: 0.24, z: 0.595}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.224]
+          dimensions: [0.1, 0.1, 0.207]
       primitive_poses:
-        - position: {x: 0.506, y: -0.188, z: 0.112}
+        - position: {x: 0.504, y: -0.237, z: 0.104}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.413, 0.451, 0.02]
+          dimensions: [0.396, 0.418, 0.02]
         - type: box
-          dimensions: [0.413, 0.451, 0.02]
+          dimensions: [0.396, 0.418, 0.02]
         - type: box
-          dimensions: [0.02, 0.451, 0.316]
+          dimensions: [0.02, 0.418, 0.336]
         - type: box
-          dimensions: [0.393, 0.02, 0.316]
+          dimensions: [0.376, 0.02, 0.336]
         - type: box
-          dimensions: [0.393, 0.02, 0.316]
+          dimensions: [0.376, 0.02, 0.336]
         - type: box
-          dimensions: [0.02, 0.097, 0.316]
+          dimensions: [0.02, 0.021, 0.336]
         - type: box
-          dimensions: [0.02, 0.093, 0.316]
+          dimensions: [0.02, 0.024, 0.336]
         - type: box
-          dimensions: [0.02, 0.221, 0.065]
+          dimensions: [0.02, 0.333, 0.026]
         - type: box
-          dimensions: [0.02, 0.221, 0.05]
+          dimensions: [0.02, 0.333, 0.032]
       primitive_poses:
-        - position: {x: 0.506, y: -0.188, z: 0.234}
+        - position: {x: 0.504, y: -0.237, z: 0.217}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.506, y: -0.188, z: 0.569}
+        - position: {x: 0.504, y: -0.237, z: 0.574}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.703, y: -0.188, z: 0.401}
+        - position: {x: 0.692, y: -0.237, z: 0.395}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.496, y: -0.403, z: 0.401}
+        - position: {x: 0.494, y: -0.436, z: 0.395}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.496, y: 0.028, z: 0.401}
+        - position: {x: 0.494, y: -0.038, z: 0.395}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.31, y: -0.345, z: 0.401}
+        - position: {x: 0.316, y: -0.416, z: 0.395}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.31, y: -0.029, z: 0.401}
+        - position: {x: 0.316, y: -0.06, z: 0.395}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.31, y: -0.186, z: 0.276}
+        - position: {x: 0.316, y: -0.239, z: 0.24}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.31, y: -0.186, z: 0.534}
+        - position: {x: 0.316, y: -0.239, z: 0.547}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.419, 0.409, 0.02]
+          dimensions: [0.419, 0.457, 0.02]
         - type: box
-          dimensions: [0.419, 0.409, 0.02]
+          dimensions: [0.419, 0.457, 0.02]
         - type: box
-          dimensions: [0.02, 0.409, 0.297]
+          dimensions: [0.02, 0.457, 0.337]
         - type: box
-          dimensions: [0.399, 0.02, 0.297]
+          dimensions: [0.399, 0.02, 0.337]
         - type: box
-          dimensions: [0.399, 0.02, 0.297]
+          dimensions: [0.399, 0.02, 0.337]
         - type: box
-          dimensions: [0.02, 0.04, 0.297]
+          dimensions: [0.02, 0.038, 0.337]
         - type: box
-          dimensions: [0.02, 0.082, 0.297]
+          dimensions: [0.02, 0.074, 0.337]
         - type: box
-          dimensions: [0.02, 0.246, 0.027]
+          dimensions: [0.02, 0.306, 0.028]
         - type: box
-          dimensions: [0.02, 0.246, 0.034]
+          dimensions: [0.02, 0.306, 0.035]
       primitive_poses:
         - position: {x: 0.515, y: -0.149, z: 0.237}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.515, y: -0.149, z: 0.554}
+        - position: {x: 0.515, y: -0.149, z: 0.594}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.714, y: -0.149, z: 0.395}
+        - position: {x: 0.714, y: -0.149, z: 0.415}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.505, y: -0.343, z: 0.395}
+        - position: {x: 0.505, y: -0.367, z: 0.415}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.505, y: 0.046, z: 0.395}
+        - position: {x: 0.505, y: 0.07, z: 0.415}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.316, y: -0.313, z: 0.395}
+        - position: {x: 0.316, y: -0.339, z: 0.415}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.316, y: -0.005, z: 0.395}
+        - position: {x: 0.316, y: 0.023, z: 0.415}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.316, y: -0.17, z: 0.26}
+        - position: {x: 0.316, y: -0.167, z: 0.26}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.316, y: -0.17, z: 0.527}
+        - position: {x: 0.316, y: -0.167, z: 0.566}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

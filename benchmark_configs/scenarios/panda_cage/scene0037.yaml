@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.136]
+          dimensions: [0.1, 0.1, 0.314]
       primitive_poses:
-        - position: {x: 0.529, y: -0.182, z: 0.068}
+        - position: {x: 0.537, y: 0.077, z: 0.157}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.378, 0.355, 0.02]
+          dimensions: [0.414, 0.459, 0.02]
         - type: box
-          dimensions: [0.378, 0.355, 0.02]
+          dimensions: [0.414, 0.459, 0.02]
         - type: box
-          dimensions: [0.02, 0.355, 0.273]
+          dimensions: [0.02, 0.459, 0.316]
         - type: box
-          dimensions: [0.358, 0.02, 0.273]
+          dimensions: [0.394, 0.02, 0.316]
         - type: box
-          dimensions: [0.358, 0.02, 0.273]
+          dimensions: [0.394, 0.02, 0.316]
         - type: box
-          dimensions: [0.02, 0.058, 0.273]
+          dimensions: [0.02, 0.051, 0.316]
         - type: box
-          dimensions: [0.02, 0.029, 0.273]
+          dimensions: [0.02, 0.066, 0.316]
         - type: box
-          dimensions: [0.02, 0.228, 0.036]
+          dimensions: [0.02, 0.303, 0.021]
         - type: box
-          dimensions: [0.02, 0.228, 0.023]
+          dimensions: [0.02, 0.303, 0.072]
       primitive_poses:
-        - position: {x: 0.529, y: -0.182, z: 0.146}
+        - position: {x: 0.537, y: 0.077, z: 0.324}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.529, y: -0.182, z: 0.44}
+        - position: {x: 0.537, y: 0.077, z: 0.66}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.709, y: -0.182, z: 0.293}
+        - position: {x: 0.734, y: 0.077, z: 0.492}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.519, y: -0.349, z: 0.293}
+        - position: {x: 0.527, y: -0.143, z: 0.492}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.519, y: -0.014, z: 0.293}
+        - position: {x: 0.527, y: 0.297, z: 0.492}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.35, y: -0.31, z: 0.293}
+        - position: {x: 0.34, y: -0.107, z: 0.492}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.35, y: -0.038, z: 0.293}
+        - position: {x: 0.34, y: 0.254, z: 0.492}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.35, y: -0.167, z: 0.174}
+        - position: {x: 0.34, y: 0.069, z: 0.345}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.35, y: -0.167, z: 0.418}
+        - position: {x: 0.34, y: 0.069, z: 0.614}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.137]
+          dimensions: [0.1, 0.1, 0.255]
       primitive_poses:
-        - position: {x: 0.559, y: 0.175, z: 0.069}
+        - position: {x: 0.518, y: -0.118, z: 0.128}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.405, 0.359, 0.02]
+          dimensions: [0.393, 0.489, 0.02]
         - type: box
-          dimensions: [0.405, 0.359, 0.02]
+          dimensions: [0.393, 0.489, 0.02]
         - type: box
-          dimensions: [0.02, 0.359, 0.298]
+          dimensions: [0.02, 0.489, 0.349]
         - type: box
-          dimensions: [0.385, 0.02, 0.298]
+          dimensions: [0.373, 0.02, 0.349]
         - type: box
-          dimensions: [0.385, 0.02, 0.298]
+          dimensions: [0.373, 0.02, 0.349]
         - type: box
-          dimensions: [0.02, 0.038, 0.298]
+          dimensions: [0.02, 0.063, 0.349]
         - type: box
-          dimensions: [0.02, 0.023, 0.298]
+          dimensions: [0.02, 0.05, 0.349]
         - type: box
-          dimensions: [0.02, 0.258, 0.034]
+          dimensions: [0.02, 0.336, 0.032]
         - type: box
-          dimensions: [0.02, 0.258, 0.03]
+          dimensions: [0.02, 0.336, 0.063]
       primitive_poses:
-        - position: {x: 0.559, y: 0.175, z: 0.147}
+        - position: {x: 0.518, y: -0.118, z: 0.265}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.559, y: 0.175, z: 0.465}
+        - position: {x: 0.518, y: -0.118, z: 0.634}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.752, y: 0.175, z: 0.306}
+        - position: {x: 0.704, y: -0.118, z: 0.45}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.549, y: 0.006, z: 0.306}
+        - position: {x: 0.508, y: -0.352, z: 0.45}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.549, y: 0.345, z: 0.306}
+        - position: {x: 0.508, y: 0.117, z: 0.45}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.367, y: 0.035, z: 0.306}
+        - position: {x: 0.332, y: -0.311, z: 0.45}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.367, y: 0.323, z: 0.306}
+        - position: {x: 0.332, y: 0.082, z: 0.45}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.367, y: 0.183, z: 0.174}
+        - position: {x: 0.332, y: -0.112, z: 0.292}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.367, y: 0.183, z: 0.44}
+        - position: {x: 0.332, y: -0.112, z: 0.593}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.219]
+          dimensions: [0.1, 0.1, 0.185]
       primitive_poses:
-        - position: {x: 0.597, y: -0.224, z: 0.11}
+        - position: {x: 0.52, y: 0.151, z: 0.093}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.41, 0.384, 0.02]
+          dimensions: [0.41, 0.468, 0.02]
         - type: box
-          dimensions: [0.41, 0.384, 0.02]
+          dimensions: [0.41, 0.468, 0.02]
         - type: box
-          dimensions: [0.02, 0.384, 0.269]
+          dimensions: [0.02, 0.468, 0.361]
         - type: box
-          dimensions: [0.39, 0.02, 0.269]
+          dimensions: [0.39, 0.02, 0.361]
         - type: box
-          dimensions: [0.39, 0.02, 0.269]
+          dimensions: [0.39, 0.02, 0.361]
         - type: box
-          dimensions: [0.02, 0.043, 0.269]
+          dimensions: [0.02, 0.028, 0.361]
         - type: box
-          dimensions: [0.02, 0.047, 0.269]
+          dimensions: [0.02, 0.101, 0.361]
         - type: box
-          dimensions: [0.02, 0.254, 0.024]
+          dimensions: [0.02, 0.3, 0.045]
         - type: box
-          dimensions: [0.02, 0.254, 0.023]
+          dimensions: [0.02, 0.3, 0.07]
       primitive_poses:
-        - position: {x: 0.597, y: -0.224, z: 0.229}
+        - position: {x: 0.52, y: 0.151, z: 0.195}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.597, y: -0.224, z: 0.518}
+        - position: {x: 0.52, y: 0.151, z: 0.576}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.792, y: -0.224, z: 0.374}
+        - position: {x: 0.715, y: 0.151, z: 0.386}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.587, y: -0.406, z: 0.374}
+        - position: {x: 0.51, y: -0.074, z: 0.386}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.587, y: -0.042, z: 0.374}
+        - position: {x: 0.51, y: 0.375, z: 0.386}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.402, y: -0.374, z: 0.374}
+        - position: {x: 0.324, y: -0.05, z: 0.386}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.402, y: -0.076, z: 0.374}
+        - position: {x: 0.324, y: 0.314, z: 0.386}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.402, y: -0.226, z: 0.251}
+        - position: {x: 0.324, y: 0.114, z: 0.228}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.402, y: -0.226, z: 0.497}
+        - position: {x: 0.324, y: 0.114, z: 0.531}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

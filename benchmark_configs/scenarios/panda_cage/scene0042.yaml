@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.375, 0.359, 0.02]
+          dimensions: [0.375, 0.416, 0.02]
         - type: box
-          dimensions: [0.375, 0.359, 0.02]
+          dimensions: [0.375, 0.416, 0.02]
         - type: box
-          dimensions: [0.02, 0.359, 0.322]
+          dimensions: [0.02, 0.416, 0.362]
         - type: box
-          dimensions: [0.355, 0.02, 0.322]
+          dimensions: [0.355, 0.02, 0.362]
         - type: box
-          dimensions: [0.355, 0.02, 0.322]
+          dimensions: [0.355, 0.02, 0.362]
         - type: box
-          dimensions: [0.02, 0.033, 0.322]
+          dimensions: [0.02, 0.032, 0.362]
         - type: box
-          dimensions: [0.02, 0.053, 0.322]
+          dimensions: [0.02, 0.051, 0.362]
         - type: box
-          dimensions: [0.02, 0.233, 0.079]
+          dimensions: [0.02, 0.293, 0.083]
         - type: box
-          dimensions: [0.02, 0.233, 0.03]
+          dimensions: [0.02, 0.293, 0.031]
       primitive_poses:
         - position: {x: 0.528, y: 0.198, z: 0.309}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.528, y: 0.198, z: 0.651}
+        - position: {x: 0.528, y: 0.198, z: 0.691}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.705, y: 0.198, z: 0.48}
+        - position: {x: 0.705, y: 0.198, z: 0.5}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.518, y: 0.029, z: 0.48}
+        - position: {x: 0.518, y: 0.0, z: 0.5}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.518, y: 0.368, z: 0.48}
+        - position: {x: 0.518, y: 0.396, z: 0.5}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.35, y: 0.055, z: 0.48}
+        - position: {x: 0.35, y: 0.027, z: 0.5}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.35, y: 0.332, z: 0.48}
+        - position: {x: 0.35, y: 0.361, z: 0.5}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.35, y: 0.188, z: 0.358}
+        - position: {x: 0.35, y: 0.189, z: 0.361}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.35, y: 0.188, z: 0.626}
+        - position: {x: 0.35, y: 0.189, z: 0.666}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.356, 0.418, 0.02]
+          dimensions: [0.356, 0.465, 0.02]
         - type: box
-          dimensions: [0.356, 0.418, 0.02]
+          dimensions: [0.356, 0.465, 0.02]
         - type: box
-          dimensions: [0.02, 0.418, 0.267]
+          dimensions: [0.02, 0.465, 0.307]
         - type: box
-          dimensions: [0.336, 0.02, 0.267]
+          dimensions: [0.336, 0.02, 0.307]
         - type: box
-          dimensions: [0.336, 0.02, 0.267]
+          dimensions: [0.336, 0.02, 0.307]
         - type: box
-          dimensions: [0.02, 0.04, 0.267]
+          dimensions: [0.02, 0.036, 0.307]
         - type: box
-          dimensions: [0.02, 0.066, 0.267]
+          dimensions: [0.02, 0.057, 0.307]
         - type: box
-          dimensions: [0.02, 0.272, 0.02]
+          dimensions: [0.02, 0.332, 0.025]
         - type: box
-          dimensions: [0.02, 0.272, 0.015]
+          dimensions: [0.02, 0.332, 0.023]
       primitive_poses:
         - position: {x: 0.605, y: -0.242, z: 0.15}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.605, y: -0.242, z: 0.437}
+        - position: {x: 0.605, y: -0.242, z: 0.477}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.773, y: -0.242, z: 0.294}
+        - position: {x: 0.773, y: -0.242, z: 0.314}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.595, y: -0.441, z: 0.294}
+        - position: {x: 0.595, y: -0.464, z: 0.314}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.595, y: -0.042, z: 0.294}
+        - position: {x: 0.595, y: -0.019, z: 0.314}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.437, y: -0.411, z: 0.294}
+        - position: {x: 0.437, y: -0.436, z: 0.314}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.437, y: -0.086, z: 0.294}
+        - position: {x: 0.437, y: -0.058, z: 0.314}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.437, y: -0.255, z: 0.17}
+        - position: {x: 0.437, y: -0.252, z: 0.173}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.437, y: -0.255, z: 0.419}
+        - position: {x: 0.437, y: -0.252, z: 0.455}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

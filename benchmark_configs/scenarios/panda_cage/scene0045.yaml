@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.34, 0.4, 0.02]
+          dimensions: [0.34, 0.45, 0.02]
         - type: box
-          dimensions: [0.34, 0.4, 0.02]
+          dimensions: [0.34, 0.45, 0.02]
         - type: box
-          dimensions: [0.02, 0.4, 0.302]
+          dimensions: [0.02, 0.45, 0.342]
         - type: box
-          dimensions: [0.32, 0.02, 0.302]
+          dimensions: [0.32, 0.02, 0.342]
         - type: box
-          dimensions: [0.32, 0.02, 0.302]
+          dimensions: [0.32, 0.02, 0.342]
         - type: box
-          dimensions: [0.02, 0.078, 0.302]
+          dimensions: [0.02, 0.072, 0.342]
         - type: box
-          dimensions: [0.02, 0.056, 0.302]
+          dimensions: [0.02, 0.052, 0.342]
         - type: box
-          dimensions: [0.02, 0.226, 0.049]
+          dimensions: [0.02, 0.286, 0.053]
         - type: box
-          dimensions: [0.02, 0.226, 0.052]
+          dimensions: [0.02, 0.286, 0.056]
       primitive_poses:
         - position: {x: 0.579, y: 0.131, z: 0.198}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.579, y: 0.131, z: 0.521}
+        - position: {x: 0.579, y: 0.131, z: 0.561}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.739, y: 0.131, z: 0.359}
+        - position: {x: 0.739, y: 0.131, z: 0.379}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.569, y: -0.059, z: 0.359}
+        - position: {x: 0.569, y: -0.084, z: 0.379}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.569, y: 0.321, z: 0.359}
+        - position: {x: 0.569, y: 0.346, z: 0.379}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.419, y: -0.01, z: 0.359}
+        - position: {x: 0.419, y: -0.038, z: 0.379}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.419, y: 0.283, z: 0.359}
+        - position: {x: 0.419, y: 0.31, z: 0.379}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.419, y: 0.142, z: 0.233}
+        - position: {x: 0.419, y: 0.141, z: 0.235}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.419, y: 0.142, z: 0.485}
+        - position: {x: 0.419, y: 0.141, z: 0.523}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

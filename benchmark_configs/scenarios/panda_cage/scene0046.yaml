@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.238]
+          dimensions: [0.1, 0.1, 0.266]
       primitive_poses:
-        - position: {x: 0.578, y: -0.159, z: 0.119}
+        - position: {x: 0.522, y: -0.19, z: 0.133}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.4, 0.457, 0.02]
+          dimensions: [0.417, 0.451, 0.02]
         - type: box
-          dimensions: [0.4, 0.457, 0.02]
+          dimensions: [0.417, 0.451, 0.02]
         - type: box
-          dimensions: [0.02, 0.457, 0.303]
+          dimensions: [0.02, 0.451, 0.31]
         - type: box
-          dimensions: [0.38, 0.02, 0.303]
+          dimensions: [0.397, 0.02, 0.31]
         - type: box
-          dimensions: [0.38, 0.02, 0.303]
+          dimensions: [0.397, 0.02, 0.31]
         - type: box
-          dimensions: [0.02, 0.085, 0.303]
+          dimensions: [0.02, 0.042, 0.31]
         - type: box
-          dimensions: [0.02, 0.105, 0.303]
+          dimensions: [0.02, 0.087, 0.31]
         - type: box
-          dimensions: [0.02, 0.228, 0.024]
+          dimensions: [0.02, 0.282, 0.021]
         - type: box
-          dimensions: [0.02, 0.228, 0.089]
+          dimensions: [0.02, 0.282, 0.064]
       primitive_poses:
-        - position: {x: 0.578, y: -0.159, z: 0.248}
+        - position: {x: 0.522, y: -0.19, z: 0.276}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.578, y: -0.159, z: 0.571}
+        - position: {x: 0.522, y: -0.19, z: 0.605}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.768, y: -0.159, z: 0.41}
+        - position: {x: 0.721, y: -0.19, z: 0.441}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.568, y: -0.378, z: 0.41}
+        - position: {x: 0.512, y: -0.405, z: 0.441}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.568, y: 0.059, z: 0.41}
+        - position: {x: 0.512, y: 0.026, z: 0.441}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.388, y: -0.326, z: 0.41}
+        - position: {x: 0.323, y: -0.374, z: 0.441}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.388, y: -0.003, z: 0.41}
+        - position: {x: 0.323, y: -0.027, z: 0.441}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.388, y: -0.169, z: 0.27}
+        - position: {x: 0.323, y: -0.212, z: 0.296}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.388, y: -0.169, z: 0.517}
+        - position: {x: 0.323, y: -0.212, z: 0.563}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.309]
+          dimensions: [0.1, 0.1, 0.296]
       primitive_poses:
-        - position: {x: 0.529, y: 0.229, z: 0.154}
+        - position: {x: 0.602, y: -0.207, z: 0.148}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.407, 0.409, 0.02]
+          dimensions: [0.391, 0.473, 0.02]
         - type: box
-          dimensions: [0.407, 0.409, 0.02]
+          dimensions: [0.391, 0.473, 0.02]
         - type: box
-          dimensions: [0.02, 0.409, 0.265]
+          dimensions: [0.02, 0.473, 0.312]
         - type: box
-          dimensions: [0.387, 0.02, 0.265]
+          dimensions: [0.371, 0.02, 0.312]
         - type: box
-          dimensions: [0.387, 0.02, 0.265]
+          dimensions: [0.371, 0.02, 0.312]
         - type: box
-          dimensions: [0.02, 0.082, 0.265]
+          dimensions: [0.02, 0.059, 0.312]
         - type: box
-          dimensions: [0.02, 0.021, 0.265]
+          dimensions: [0.02, 0.055, 0.312]
         - type: box
-          dimensions: [0.02, 0.266, 0.021]
+          dimensions: [0.02, 0.318, 0.021]
         - type: box
-          dimensions: [0.02, 0.266, 0.023]
+          dimensions: [0.02, 0.318, 0.022]
       primitive_poses:
-        - position: {x: 0.529, y: 0.229, z: 0.319}
+        - position: {x: 0.602, y: -0.207, z: 0.306}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.529, y: 0.229, z: 0.603}
+        - position: {x: 0.602, y: -0.207, z: 0.638}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.722, y: 0.229, z: 0.461}
+        - position: {x: 0.788, y: -0.207, z: 0.472}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.519, y: 0.035, z: 0.461}
+        - position: {x: 0.592, y: -0.433, z: 0.472}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.519, y: 0.424, z: 0.461}
+        - position: {x: 0.592, y: 0.02, z: 0.472}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.335, y: 0.086, z: 0.461}
+        - position: {x: 0.417, y: -0.393, z: 0.472}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.335, y: 0.404, z: 0.461}
+        - position: {x: 0.417, y: -0.018, z: 0.472}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.335, y: 0.26, z: 0.339}
+        - position: {x: 0.417, y: -0.205, z: 0.326}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.335, y: 0.26, z: 0.582}
+        - position: {x: 0.417, y: -0.205, z: 0.617}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

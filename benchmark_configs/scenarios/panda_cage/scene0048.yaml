@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.268]
+          dimensions: [0.1, 0.1, 0.237]
       primitive_poses:
-        - position: {x: 0.53, y: 0.229, z: 0.134}
+        - position: {x: 0.596, y: 0.028, z: 0.119}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.346, 0.423, 0.02]
+          dimensions: [0.371, 0.411, 0.02]
         - type: box
-          dimensions: [0.346, 0.423, 0.02]
+          dimensions: [0.371, 0.411, 0.02]
         - type: box
-          dimensions: [0.02, 0.423, 0.271]
+          dimensions: [0.02, 0.411, 0.312]
         - type: box
-          dimensions: [0.326, 0.02, 0.271]
+          dimensions: [0.351, 0.02, 0.312]
         - type: box
-          dimensions: [0.326, 0.02, 0.271]
+          dimensions: [0.351, 0.02, 0.312]
         - type: box
-          dimensions: [0.02, 0.088, 0.271]
+          dimensions: [0.02, 0.02, 0.312]
         - type: box
-          dimensions: [0.02, 0.043, 0.271]
+          dimensions: [0.02, 0.021, 0.312]
         - type: box
-          dimensions: [0.02, 0.252, 0.023]
+          dimensions: [0.02, 0.331, 0.024]
         - type: box
-          dimensions: [0.02, 0.252, 0.023]
+          dimensions: [0.02, 0.331, 0.025]
       primitive_poses:
-        - position: {x: 0.53, y: 0.229, z: 0.278}
+        - position: {x: 0.596, y: 0.028, z: 0.247}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.53, y: 0.229, z: 0.569}
+        - position: {x: 0.596, y: 0.028, z: 0.58}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.693, y: 0.229, z: 0.423}
+        - position: {x: 0.772, y: 0.028, z: 0.414}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.52, y: 0.027, z: 0.423}
+        - position: {x: 0.586, y: -0.168, z: 0.414}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.52, y: 0.43, z: 0.423}
+        - position: {x: 0.586, y: 0.223, z: 0.414}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.367, y: 0.081, z: 0.423}
+        - position: {x: 0.421, y: -0.148, z: 0.414}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.367, y: 0.398, z: 0.423}
+        - position: {x: 0.421, y: 0.203, z: 0.414}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.367, y: 0.251, z: 0.299}
+        - position: {x: 0.421, y: 0.028, z: 0.269}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.367, y: 0.251, z: 0.547}
+        - position: {x: 0.421, y: 0.028, z: 0.557}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

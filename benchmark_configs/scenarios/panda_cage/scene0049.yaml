@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.137]
+          dimensions: [0.1, 0.1, 0.245]
       primitive_poses:
-        - position: {x: 0.502, y: -0.173, z: 0.069}
+        - position: {x: 0.508, y: -0.204, z: 0.123}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.372, 0.458, 0.02]
+          dimensions: [0.368, 0.43, 0.02]
         - type: box
-          dimensions: [0.372, 0.458, 0.02]
+          dimensions: [0.368, 0.43, 0.02]
         - type: box
-          dimensions: [0.02, 0.458, 0.287]
+          dimensions: [0.02, 0.43, 0.304]
         - type: box
-          dimensions: [0.352, 0.02, 0.287]
+          dimensions: [0.348, 0.02, 0.304]
         - type: box
-          dimensions: [0.352, 0.02, 0.287]
+          dimensions: [0.348, 0.02, 0.304]
         - type: box
-          dimensions: [0.02, 0.054, 0.287]
+          dimensions: [0.02, 0.02, 0.304]
         - type: box
-          dimensions: [0.02, 0.089, 0.287]
+          dimensions: [0.02, 0.041, 0.304]
         - type: box
-          dimensions: [0.02, 0.275, 0.035]
+          dimensions: [0.02, 0.329, 0.04]
         - type: box
-          dimensions: [0.02, 0.275, 0.037]
+          dimensions: [0.02, 0.329, 0.029]
       primitive_poses:
-        - position: {x: 0.502, y: -0.173, z: 0.147}
+        - position: {x: 0.508, y: -0.204, z: 0.255}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.502, y: -0.173, z: 0.455}
+        - position: {x: 0.508, y: -0.204, z: 0.579}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.678, y: -0.173, z: 0.301}
+        - position: {x: 0.681, y: -0.204, z: 0.417}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.492, y: -0.392, z: 0.301}
+        - position: {x: 0.498, y: -0.409, z: 0.417}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.492, y: 0.046, z: 0.301}
+        - position: {x: 0.498, y: 0.001, z: 0.417}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.326, y: -0.355, z: 0.301}
+        - position: {x: 0.334, y: -0.389, z: 0.417}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.326, y: -0.008, z: 0.301}
+        - position: {x: 0.334, y: -0.029, z: 0.417}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.326, y: -0.19, z: 0.175}
+        - position: {x: 0.334, y: -0.214, z: 0.285}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.326, y: -0.19, z: 0.426}
+        - position: {x: 0.334, y: -0.214, z: 0.555}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

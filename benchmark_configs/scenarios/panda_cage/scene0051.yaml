@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.25]
+          dimensions: [0.1, 0.1, 0.265]
       primitive_poses:
-        - position: {x: 0.597, y: 0.192, z: 0.125}
+        - position: {x: 0.541, y: -0.207, z: 0.133}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.347, 0.347, 0.02]
+          dimensions: [0.383, 0.436, 0.02]
         - type: box
-          dimensions: [0.347, 0.347, 0.02]
+          dimensions: [0.383, 0.436, 0.02]
         - type: box
-          dimensions: [0.02, 0.347, 0.28]
+          dimensions: [0.02, 0.436, 0.365]
         - type: box
-          dimensions: [0.327, 0.02, 0.28]
+          dimensions: [0.363, 0.02, 0.365]
         - type: box
-          dimensions: [0.327, 0.02, 0.28]
+          dimensions: [0.363, 0.02, 0.365]
         - type: box
-          dimensions: [0.02, 0.032, 0.28]
+          dimensions: [0.02, 0.075, 0.365]
         - type: box
-          dimensions: [0.02, 0.043, 0.28]
+          dimensions: [0.02, 0.022, 0.365]
         - type: box
-          dimensions: [0.02, 0.232, 0.029]
+          dimensions: [0.02, 0.299, 0.024]
         - type: box
-          dimensions: [0.02, 0.232, 0.047]
+          dimensions: [0.02, 0.299, 0.094]
       primitive_poses:
-        - position: {x: 0.597, y: 0.192, z: 0.26}
+        - position: {x: 0.541, y: -0.207, z: 0.275}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.597, y: 0.192, z: 0.56}
+        - position: {x: 0.541, y: -0.207, z: 0.661}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.761, y: 0.192, z: 0.41}
+        - position: {x: 0.723, y: -0.207, z: 0.468}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.587, y: 0.029, z: 0.41}
+        - position: {x: 0.531, y: -0.415, z: 0.468}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.587, y: 0.355, z: 0.41}
+        - position: {x: 0.531, y: 0.001, z: 0.468}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.434, y: 0.055, z: 0.41}
+        - position: {x: 0.36, y: -0.368, z: 0.468}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.434, y: 0.324, z: 0.41}
+        - position: {x: 0.36, y: -0.02, z: 0.468}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.434, y: 0.186, z: 0.284}
+        - position: {x: 0.36, y: -0.181, z: 0.297}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.434, y: 0.186, z: 0.526}
+        - position: {x: 0.36, y: -0.181, z: 0.604}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

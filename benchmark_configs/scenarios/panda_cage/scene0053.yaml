@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.418, 0.415, 0.02]
+          dimensions: [0.418, 0.463, 0.02]
         - type: box
-          dimensions: [0.418, 0.415, 0.02]
+          dimensions: [0.418, 0.463, 0.02]
         - type: box
-          dimensions: [0.02, 0.415, 0.311]
+          dimensions: [0.02, 0.463, 0.351]
         - type: box
-          dimensions: [0.398, 0.02, 0.311]
+          dimensions: [0.398, 0.02, 0.351]
         - type: box
-          dimensions: [0.398, 0.02, 0.311]
+          dimensions: [0.398, 0.02, 0.351]
         - type: box
-          dimensions: [0.02, 0.044, 0.311]
+          dimensions: [0.02, 0.041, 0.351]
         - type: box
-          dimensions: [0.02, 0.102, 0.311]
+          dimensions: [0.02, 0.092, 0.351]
         - type: box
-          dimensions: [0.02, 0.23, 0.075]
+          dimensions: [0.02, 0.29, 0.08]
         - type: box
-          dimensions: [0.02, 0.23, 0.021]
+          dimensions: [0.02, 0.29, 0.021]
       primitive_poses:
         - position: {x: 0.599, y: -0.169, z: 0.211}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.599, y: -0.169, z: 0.542}
+        - position: {x: 0.599, y: -0.169, z: 0.582}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.798, y: -0.169, z: 0.377}
+        - position: {x: 0.798, y: -0.169, z: 0.397}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.589, y: -0.367, z: 0.377}
+        - position: {x: 0.589, y: -0.391, z: 0.397}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.589, y: 0.028, z: 0.377}
+        - position: {x: 0.589, y: 0.052, z: 0.397}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.401, y: -0.335, z: 0.377}
+        - position: {x: 0.401, y: -0.36, z: 0.397}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.401, y: -0.033, z: 0.377}
+        - position: {x: 0.401, y: -0.004, z: 0.397}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.401, y: -0.199, z: 0.259}
+        - position: {x: 0.401, y: -0.195, z: 0.261}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.401, y: -0.199, z: 0.522}
+        - position: {x: 0.401, y: -0.195, z: 0.562}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.279]
+          dimensions: [0.1, 0.1, 0.212]
       primitive_poses:
-        - position: {x: 0.62, y: -0.134, z: 0.139}
+        - position: {x: 0.546, y: 0.219, z: 0.106}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.404, 0.369, 0.02]
+          dimensions: [0.368, 0.402, 0.02]
         - type: box
-          dimensions: [0.404, 0.369, 0.02]
+          dimensions: [0.368, 0.402, 0.02]
         - type: box
-          dimensions: [0.02, 0.369, 0.283]
+          dimensions: [0.02, 0.402, 0.303]
         - type: box
-          dimensions: [0.384, 0.02, 0.283]
+          dimensions: [0.348, 0.02, 0.303]
         - type: box
-          dimensions: [0.384, 0.02, 0.283]
+          dimensions: [0.348, 0.02, 0.303]
         - type: box
-          dimensions: [0.02, 0.038, 0.283]
+          dimensions: [0.02, 0.02, 0.303]
         - type: box
-          dimensions: [0.02, 0.032, 0.283]
+          dimensions: [0.02, 0.037, 0.303]
         - type: box
-          dimensions: [0.02, 0.258, 0.025]
+          dimensions: [0.02, 0.305, 0.024]
         - type: box
-          dimensions: [0.02, 0.258, 0.044]
+          dimensions: [0.02, 0.305, 0.026]
       primitive_poses:
-        - position: {x: 0.62, y: -0.134, z: 0.289}
+        - position: {x: 0.546, y: 0.219, z: 0.222}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.62, y: -0.134, z: 0.592}
+        - position: {x: 0.546, y: 0.219, z: 0.546}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.812, y: -0.134, z: 0.44}
+        - position: {x: 0.72, y: 0.219, z: 0.384}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.61, y: -0.308, z: 0.44}
+        - position: {x: 0.536, y: 0.028, z: 0.384}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.61, y: 0.041, z: 0.44}
+        - position: {x: 0.536, y: 0.41, z: 0.384}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.428, y: -0.279, z: 0.44}
+        - position: {x: 0.372, y: 0.048, z: 0.384}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.428, y: 0.014, z: 0.44}
+        - position: {x: 0.372, y: 0.382, z: 0.384}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.428, y: -0.131, z: 0.311}
+        - position: {x: 0.372, y: 0.211, z: 0.244}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.428, y: -0.131, z: 0.56}
+        - position: {x: 0.372, y: 0.211, z: 0.523}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

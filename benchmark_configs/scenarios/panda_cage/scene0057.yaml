@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.212]
+          dimensions: [0.1, 0.1, 0.217]
       primitive_poses:
-        - position: {x: 0.612, y: -0.22, z: 0.106}
+        - position: {x: 0.503, y: 0.23, z: 0.109}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.416, 0.363, 0.02]
+          dimensions: [0.4, 0.427, 0.02]
         - type: box
-          dimensions: [0.416, 0.363, 0.02]
+          dimensions: [0.4, 0.427, 0.02]
         - type: box
-          dimensions: [0.02, 0.363, 0.31]
+          dimensions: [0.02, 0.427, 0.319]
         - type: box
-          dimensions: [0.396, 0.02, 0.31]
+          dimensions: [0.38, 0.02, 0.319]
         - type: box
-          dimensions: [0.396, 0.02, 0.31]
+          dimensions: [0.38, 0.02, 0.319]
         - type: box
-          dimensions: [0.02, 0.034, 0.31]
+          dimensions: [0.02, 0.054, 0.319]
         - type: box
-          dimensions: [0.02, 0.026, 0.31]
+          dimensions: [0.02, 0.039, 0.319]
         - type: box
-          dimensions: [0.02, 0.263, 0.024]
+          dimensions: [0.02, 0.295, 0.029]
         - type: box
-          dimensions: [0.02, 0.263, 0.063]
+          dimensions: [0.02, 0.295, 0.026]
       primitive_poses:
-        - position: {x: 0.612, y: -0.22, z: 0.222}
+        - position: {x: 0.503, y: 0.23, z: 0.227}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.612, y: -0.22, z: 0.553}
+        - position: {x: 0.503, y: 0.23, z: 0.566}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.81, y: -0.22, z: 0.388}
+        - position: {x: 0.693, y: 0.23, z: 0.397}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.602, y: -0.391, z: 0.388}
+        - position: {x: 0.493, y: 0.026, z: 0.397}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.602, y: -0.048, z: 0.388}
+        - position: {x: 0.493, y: 0.434, z: 0.397}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.414, y: -0.364, z: 0.388}
+        - position: {x: 0.313, y: 0.063, z: 0.397}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.414, y: -0.071, z: 0.388}
+        - position: {x: 0.313, y: 0.405, z: 0.397}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.414, y: -0.216, z: 0.245}
+        - position: {x: 0.313, y: 0.238, z: 0.252}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.414, y: -0.216, z: 0.511}
+        - position: {x: 0.313, y: 0.238, z: 0.543}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.141]
+          dimensions: [0.1, 0.1, 0.327]
       primitive_poses:
-        - position: {x: 0.616, y: 0.125, z: 0.07}
+        - position: {x: 0.615, y: -0.054, z: 0.163}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.395, 0.425, 0.02]
+          dimensions: [0.383, 0.469, 0.02]
         - type: box
-          dimensions: [0.395, 0.425, 0.02]
+          dimensions: [0.383, 0.469, 0.02]
         - type: box
-          dimensions: [0.02, 0.425, 0.329]
+          dimensions: [0.02, 0.469, 0.313]
         - type: box
-          dimensions: [0.375, 0.02, 0.329]
+          dimensions: [0.363, 0.02, 0.313]
         - type: box
-          dimensions: [0.375, 0.02, 0.329]
+          dimensions: [0.363, 0.02, 0.313]
         - type: box
-          dimensions: [0.02, 0.088, 0.329]
+          dimensions: [0.02, 0.075, 0.313]
         - type: box
-          dimensions: [0.02, 0.032, 0.329]
+          dimensions: [0.02, 0.054, 0.313]
         - type: box
-          dimensions: [0.02, 0.266, 0.089]
+          dimensions: [0.02, 0.3, 0.036]
         - type: box
-          dimensions: [0.02, 0.266, 0.031]
+          dimensions: [0.02, 0.3, 0.043]
       primitive_poses:
-        - position: {x: 0.616, y: 0.125, z: 0.151}
+        - position: {x: 0.615, y: -0.054, z: 0.337}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.616, y: 0.125, z: 0.5}
+        - position: {x: 0.615, y: -0.054, z: 0.67}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.803, y: 0.125, z: 0.325}
+        - position: {x: 0.797, y: -0.054, z: 0.504}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.606, y: -0.077, z: 0.325}
+        - position: {x: 0.605, y: -0.279, z: 0.504}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.606, y: 0.328, z: 0.325}
+        - position: {x: 0.605, y: 0.17, z: 0.504}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.428, y: -0.023, z: 0.325}
+        - position: {x: 0.434, y: -0.231, z: 0.504}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.428, y: 0.302, z: 0.325}
+        - position: {x: 0.434, y: 0.134, z: 0.504}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.428, y: 0.154, z: 0.206}
+        - position: {x: 0.434, y: -0.043, z: 0.365}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.428, y: 0.154, z: 0.474}
+        - position: {x: 0.434, y: -0.043, z: 0.639}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

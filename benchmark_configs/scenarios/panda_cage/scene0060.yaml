@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.179]
+          dimensions: [0.1, 0.1, 0.208]
       primitive_poses:
-        - position: {x: 0.526, y: 0.229, z: 0.089}
+        - position: {x: 0.552, y: -0.247, z: 0.104}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.381, 0.458, 0.02]
+          dimensions: [0.346, 0.449, 0.02]
         - type: box
-          dimensions: [0.381, 0.458, 0.02]
+          dimensions: [0.346, 0.449, 0.02]
         - type: box
-          dimensions: [0.02, 0.458, 0.281]
+          dimensions: [0.02, 0.449, 0.354]
         - type: box
-          dimensions: [0.361, 0.02, 0.281]
+          dimensions: [0.326, 0.02, 0.354]
         - type: box
-          dimensions: [0.361, 0.02, 0.281]
+          dimensions: [0.326, 0.02, 0.354]
         - type: box
-          dimensions: [0.02, 0.051, 0.281]
+          dimensions: [0.02, 0.033, 0.354]
         - type: box
-          dimensions: [0.02, 0.135, 0.281]
+          dimensions: [0.02, 0.044, 0.354]
         - type: box
-          dimensions: [0.02, 0.232, 0.021]
+          dimensions: [0.02, 0.332, 0.034]
         - type: box
-          dimensions: [0.02, 0.232, 0.023]
+          dimensions: [0.02, 0.332, 0.073]
       primitive_poses:
-        - position: {x: 0.526, y: 0.229, z: 0.189}
+        - position: {x: 0.552, y: -0.247, z: 0.218}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.526, y: 0.229, z: 0.489}
+        - position: {x: 0.552, y: -0.247, z: 0.592}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.706, y: 0.229, z: 0.339}
+        - position: {x: 0.715, y: -0.247, z: 0.405}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.516, y: 0.01, z: 0.339}
+        - position: {x: 0.542, y: -0.462, z: 0.405}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.516, y: 0.449, z: 0.339}
+        - position: {x: 0.542, y: -0.033, z: 0.405}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.345, y: 0.046, z: 0.339}
+        - position: {x: 0.388, y: -0.435, z: 0.405}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.345, y: 0.371, z: 0.339}
+        - position: {x: 0.388, y: -0.065, z: 0.405}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.345, y: 0.188, z: 0.209}
+        - position: {x: 0.388, y: -0.252, z: 0.245}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.345, y: 0.188, z: 0.468}
+        - position: {x: 0.388, y: -0.252, z: 0.545}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

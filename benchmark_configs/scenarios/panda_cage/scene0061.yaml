@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.241]
+          dimensions: [0.1, 0.1, 0.248]
       primitive_poses:
-        - position: {x: 0.615, y: -0.108, z: 0.121}
+        - position: {x: 0.53, y: 0.204, z: 0.124}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.348, 0.439, 0.02]
+          dimensions: [0.393, 0.493, 0.02]
         - type: box
-          dimensions: [0.348, 0.439, 0.02]
+          dimensions: [0.393, 0.493, 0.02]
         - type: box
-          dimensions: [0.02, 0.439, 0.332]
+          dimensions: [0.02, 0.493, 0.34]
         - type: box
-          dimensions: [0.328, 0.02, 0.332]
+          dimensions: [0.373, 0.02, 0.34]
         - type: box
-          dimensions: [0.328, 0.02, 0.332]
+          dimensions: [0.373, 0.02, 0.34]
         - type: box
-          dimensions: [0.02, 0.086, 0.332]
+          dimensions: [0.02, 0.098, 0.34]
         - type: box
-          dimensions: [0.02, 0.061, 0.332]
+          dimensions: [0.02, 0.029, 0.34]
         - type: box
-          dimensions: [0.02, 0.252, 0.078]
+          dimensions: [0.02, 0.326, 0.027]
         - type: box
-          dimensions: [0.02, 0.252, 0.021]
+          dimensions: [0.02, 0.326, 0.067]
       primitive_poses:
-        - position: {x: 0.615, y: -0.108, z: 0.251}
+        - position: {x: 0.53, y: 0.204, z: 0.258}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.615, y: -0.108, z: 0.603}
+        - position: {x: 0.53, y: 0.204, z: 0.618}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.779, y: -0.108, z: 0.427}
+        - position: {x: 0.717, y: 0.204, z: 0.438}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.605, y: -0.317, z: 0.427}
+        - position: {x: 0.52, y: -0.032, z: 0.438}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.605, y: 0.102, z: 0.427}
+        - position: {x: 0.52, y: 0.441, z: 0.438}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.451, y: -0.264, z: 0.427}
+        - position: {x: 0.344, y: 0.027, z: 0.438}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.451, y: 0.062, z: 0.427}
+        - position: {x: 0.344, y: 0.416, z: 0.438}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.451, y: -0.095, z: 0.3}
+        - position: {x: 0.344, y: 0.239, z: 0.282}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.451, y: -0.095, z: 0.583}
+        - position: {x: 0.344, y: 0.239, z: 0.575}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

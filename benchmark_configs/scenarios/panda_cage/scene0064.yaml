@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.175]
+          dimensions: [0.1, 0.1, 0.263]
       primitive_poses:
-        - position: {x: 0.616, y: 0.202, z: 0.088}
+        - position: {x: 0.616, y: 0.045, z: 0.132}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.407, 0.423, 0.02]
+          dimensions: [0.347, 0.418, 0.02]
         - type: box
-          dimensions: [0.407, 0.423, 0.02]
+          dimensions: [0.347, 0.418, 0.02]
         - type: box
-          dimensions: [0.02, 0.423, 0.284]
+          dimensions: [0.02, 0.418, 0.311]
         - type: box
-          dimensions: [0.387, 0.02, 0.284]
+          dimensions: [0.327, 0.02, 0.311]
         - type: box
-          dimensions: [0.387, 0.02, 0.284]
+          dimensions: [0.327, 0.02, 0.311]
         - type: box
-          dimensions: [0.02, 0.04, 0.284]
+          dimensions: [0.02, 0.051, 0.311]
         - type: box
-          dimensions: [0.02, 0.079, 0.284]
+          dimensions: [0.02, 0.042, 0.311]
         - type: box
-          dimensions: [0.02, 0.264, 0.073]
+          dimensions: [0.02, 0.285, 0.029]
         - type: box
-          dimensions: [0.02, 0.264, 0.021]
+          dimensions: [0.02, 0.285, 0.022]
       primitive_poses:
-        - position: {x: 0.616, y: 0.202, z: 0.185}
+        - position: {x: 0.616, y: 0.045, z: 0.273}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.616, y: 0.202, z: 0.49}
+        - position: {x: 0.616, y: 0.045, z: 0.604}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.809, y: 0.202, z: 0.338}
+        - position: {x: 0.78, y: 0.045, z: 0.439}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.606, y: 0.001, z: 0.338}
+        - position: {x: 0.606, y: -0.154, z: 0.439}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.606, y: 0.404, z: 0.338}
+        - position: {x: 0.606, y: 0.245, z: 0.439}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.422, y: 0.031, z: 0.338}
+        - position: {x: 0.453, y: -0.118, z: 0.439}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.422, y: 0.354, z: 0.338}
+        - position: {x: 0.453, y: 0.214, z: 0.439}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.422, y: 0.183, z: 0.232}
+        - position: {x: 0.453, y: 0.05, z: 0.298}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.422, y: 0.183, z: 0.469}
+        - position: {x: 0.453, y: 0.05, z: 0.584}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

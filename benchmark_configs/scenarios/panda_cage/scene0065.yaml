@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.276]
+          dimensions: [0.1, 0.1, 0.213]
       primitive_poses:
-        - position: {x: 0.541, y: 0.166, z: 0.138}
+        - position: {x: 0.539, y: 0.166, z: 0.106}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.411, 0.412, 0.02]
+          dimensions: [0.416, 0.483, 0.02]
         - type: box
-          dimensions: [0.411, 0.412, 0.02]
+          dimensions: [0.416, 0.483, 0.02]
         - type: box
-          dimensions: [0.02, 0.412, 0.331]
+          dimensions: [0.02, 0.483, 0.337]
         - type: box
-          dimensions: [0.391, 0.02, 0.331]
+          dimensions: [0.396, 0.02, 0.337]
         - type: box
-          dimensions: [0.391, 0.02, 0.331]
+          dimensions: [0.396, 0.02, 0.337]
         - type: box
-          dimensions: [0.02, 0.098, 0.331]
+          dimensions: [0.02, 0.041, 0.337]
         - type: box
-          dimensions: [0.02, 0.045, 0.331]
+          dimensions: [0.02, 0.072, 0.337]
         - type: box
-          dimensions: [0.02, 0.229, 0.044]
+          dimensions: [0.02, 0.33, 0.043]
         - type: box
-          dimensions: [0.02, 0.229, 0.071]
+          dimensions: [0.02, 0.33, 0.045]
       primitive_poses:
-        - position: {x: 0.541, y: 0.166, z: 0.286}
+        - position: {x: 0.539, y: 0.166, z: 0.223}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.541, y: 0.166, z: 0.636}
+        - position: {x: 0.539, y: 0.166, z: 0.58}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.736, y: 0.166, z: 0.461}
+        - position: {x: 0.737, y: 0.166, z: 0.401}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.531, y: -0.03, z: 0.461}
+        - position: {x: 0.529, y: -0.065, z: 0.401}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.531, y: 0.362, z: 0.461}
+        - position: {x: 0.529, y: 0.398, z: 0.401}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.345, y: 0.029, z: 0.461}
+        - position: {x: 0.341, y: -0.035, z: 0.401}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.345, y: 0.33, z: 0.461}
+        - position: {x: 0.341, y: 0.352, z: 0.401}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.345, y: 0.192, z: 0.318}
+        - position: {x: 0.341, y: 0.151, z: 0.254}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.345, y: 0.192, z: 0.591}
+        - position: {x: 0.341, y: 0.151, z: 0.547}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.267]
+          dimensions: [0.1, 0.1, 0.276]
       primitive_poses:
-        - position: {x: 0.589, y: 0.235, z: 0.134}
+        - position: {x: 0.57, y: -0.113, z: 0.138}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -48,37 +48,37 @@ world:
         - type: box
           dimensions: [0.397, 0.442, 0.02]
         - type: box
-          dimensions: [0.02, 0.442, 0.313]
+          dimensions: [0.02, 0.442, 0.321]
         - type: box
-          dimensions: [0.377, 0.02, 0.313]
+          dimensions: [0.377, 0.02, 0.321]
         - type: box
-          dimensions: [0.377, 0.02, 0.313]
+          dimensions: [0.377, 0.02, 0.321]
         - type: box
-          dimensions: [0.02, 0.072, 0.313]
+          dimensions: [0.02, 0.037, 0.321]
         - type: box
-          dimensions: [0.02, 0.081, 0.313]
+          dimensions: [0.02, 0.049, 0.321]
         - type: box
-          dimensions: [0.02, 0.248, 0.072]
+          dimensions: [0.02, 0.315, 0.025]
         - type: box
-          dimensions: [0.02, 0.248, 0.024]
+          dimensions: [0.02, 0.315, 0.033]
       primitive_poses:
-        - position: {x: 0.589, y: 0.235, z: 0.277}
+        - position: {x: 0.57, y: -0.113, z: 0.286}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.589, y: 0.235, z: 0.61}
+        - position: {x: 0.57, y: -0.113, z: 0.627}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.778, y: 0.235, z: 0.444}
+        - position: {x: 0.758, y: -0.113, z: 0.456}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.579, y: 0.024, z: 0.444}
+        - position: {x: 0.56, y: -0.324, z: 0.456}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.579, y: 0.446, z: 0.444}
+        - position: {x: 0.56, y: 0.098, z: 0.456}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.401, y: 0.071, z: 0.444}
+        - position: {x: 0.381, y: -0.295, z: 0.456}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.401, y: 0.395, z: 0.444}
+        - position: {x: 0.381, y: 0.063, z: 0.456}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.401, y: 0.231, z: 0.323}
+        - position: {x: 0.381, y: -0.119, z: 0.308}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.401, y: 0.231, z: 0.588}
+        - position: {x: 0.381, y: -0.119, z: 0.6}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

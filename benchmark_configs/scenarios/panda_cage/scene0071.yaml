@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.243]
+          dimensions: [0.1, 0.1, 0.147]
       primitive_poses:
-        - position: {x: 0.536, y: -0.224, z: 0.121}
+        - position: {x: 0.57, y: 0.151, z: 0.073}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.41, 0.356, 0.02]
+          dimensions: [0.362, 0.45, 0.02]
         - type: box
-          dimensions: [0.41, 0.356, 0.02]
+          dimensions: [0.362, 0.45, 0.02]
         - type: box
-          dimensions: [0.02, 0.356, 0.302]
+          dimensions: [0.02, 0.45, 0.318]
         - type: box
-          dimensions: [0.39, 0.02, 0.302]
+          dimensions: [0.342, 0.02, 0.318]
         - type: box
-          dimensions: [0.39, 0.02, 0.302]
+          dimensions: [0.342, 0.02, 0.318]
         - type: box
-          dimensions: [0.02, 0.053, 0.302]
+          dimensions: [0.02, 0.033, 0.318]
         - type: box
-          dimensions: [0.02, 0.022, 0.302]
+          dimensions: [0.02, 0.057, 0.318]
         - type: box
-          dimensions: [0.02, 0.242, 0.059]
+          dimensions: [0.02, 0.32, 0.041]
         - type: box
-          dimensions: [0.02, 0.242, 0.026]
+          dimensions: [0.02, 0.32, 0.055]
       primitive_poses:
-        - position: {x: 0.536, y: -0.224, z: 0.253}
+        - position: {x: 0.57, y: 0.151, z: 0.157}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.536, y: -0.224, z: 0.575}
+        - position: {x: 0.57, y: 0.151, z: 0.495}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.731, y: -0.224, z: 0.414}
+        - position: {x: 0.741, y: 0.151, z: 0.326}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.526, y: -0.392, z: 0.414}
+        - position: {x: 0.56, y: -0.064, z: 0.326}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.526, y: -0.056, z: 0.414}
+        - position: {x: 0.56, y: 0.366, z: 0.326}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.341, y: -0.356, z: 0.414}
+        - position: {x: 0.399, y: -0.038, z: 0.326}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.341, y: -0.077, z: 0.414}
+        - position: {x: 0.399, y: 0.327, z: 0.326}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.341, y: -0.209, z: 0.292}
+        - position: {x: 0.399, y: 0.138, z: 0.187}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.341, y: -0.209, z: 0.552}
+        - position: {x: 0.399, y: 0.138, z: 0.458}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.369, 0.376, 0.02]
+          dimensions: [0.369, 0.43, 0.02]
         - type: box
-          dimensions: [0.369, 0.376, 0.02]
+          dimensions: [0.369, 0.43, 0.02]
         - type: box
-          dimensions: [0.02, 0.376, 0.338]
+          dimensions: [0.02, 0.43, 0.378]
         - type: box
-          dimensions: [0.349, 0.02, 0.338]
+          dimensions: [0.349, 0.02, 0.378]
         - type: box
-          dimensions: [0.349, 0.02, 0.338]
+          dimensions: [0.349, 0.02, 0.378]
         - type: box
-          dimensions: [0.02, 0.023, 0.338]
+          dimensions: [0.02, 0.022, 0.378]
         - type: box
-          dimensions: [0.02, 0.048, 0.338]
+          dimensions: [0.02, 0.042, 0.378]
         - type: box
-          dimensions: [0.02, 0.265, 0.036]
+          dimensions: [0.02, 0.325, 0.038]
         - type: box
-          dimensions: [0.02, 0.265, 0.106]
+          dimensions: [0.02, 0.325, 0.113]
       primitive_poses:
         - position: {x: 0.543, y: 0.161, z: 0.225}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.543, y: 0.161, z: 0.583}
+        - position: {x: 0.543, y: 0.161, z: 0.623}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.718, y: 0.161, z: 0.404}
+        - position: {x: 0.718, y: 0.161, z: 0.424}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.533, y: -0.017, z: 0.404}
+        - position: {x: 0.533, y: -0.044, z: 0.424}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.533, y: 0.339, z: 0.404}
+        - position: {x: 0.533, y: 0.366, z: 0.424}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.369, y: 0.005, z: 0.404}
+        - position: {x: 0.369, y: -0.023, z: 0.424}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.369, y: 0.305, z: 0.404}
+        - position: {x: 0.369, y: 0.335, z: 0.424}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.369, y: 0.149, z: 0.253}
+        - position: {x: 0.369, y: 0.151, z: 0.254}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.369, y: 0.149, z: 0.52}
+        - position: {x: 0.369, y: 0.151, z: 0.556}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.324]
+          dimensions: [0.1, 0.1, 0.18]
       primitive_poses:
-        - position: {x: 0.518, y: 0.212, z: 0.162}
+        - position: {x: 0.533, y: 0.246, z: 0.09}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.388, 0.366, 0.02]
+          dimensions: [0.359, 0.443, 0.02]
         - type: box
-          dimensions: [0.388, 0.366, 0.02]
+          dimensions: [0.359, 0.443, 0.02]
         - type: box
-          dimensions: [0.02, 0.366, 0.33]
+          dimensions: [0.02, 0.443, 0.315]
         - type: box
-          dimensions: [0.368, 0.02, 0.33]
+          dimensions: [0.339, 0.02, 0.315]
         - type: box
-          dimensions: [0.368, 0.02, 0.33]
+          dimensions: [0.339, 0.02, 0.315]
         - type: box
-          dimensions: [0.02, 0.034, 0.33]
+          dimensions: [0.02, 0.037, 0.315]
         - type: box
-          dimensions: [0.02, 0.027, 0.33]
+          dimensions: [0.02, 0.061, 0.315]
         - type: box
-          dimensions: [0.02, 0.265, 0.062]
+          dimensions: [0.02, 0.305, 0.048]
         - type: box
-          dimensions: [0.02, 0.265, 0.029]
+          dimensions: [0.02, 0.305, 0.041]
       primitive_poses:
-        - position: {x: 0.518, y: 0.212, z: 0.334}
+        - position: {x: 0.533, y: 0.246, z: 0.19}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.518, y: 0.212, z: 0.684}
+        - position: {x: 0.533, y: 0.246, z: 0.525}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.702, y: 0.212, z: 0.509}
+        - position: {x: 0.702, y: 0.246, z: 0.358}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.508, y: 0.039, z: 0.509}
+        - position: {x: 0.523, y: 0.035, z: 0.358}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.508, y: 0.385, z: 0.509}
+        - position: {x: 0.523, y: 0.458, z: 0.358}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.333, y: 0.066, z: 0.509}
+        - position: {x: 0.363, y: 0.063, z: 0.358}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.333, y: 0.362, z: 0.509}
+        - position: {x: 0.363, y: 0.417, z: 0.358}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.333, y: 0.216, z: 0.376}
+        - position: {x: 0.363, y: 0.234, z: 0.224}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.333, y: 0.216, z: 0.659}
+        - position: {x: 0.363, y: 0.234, z: 0.495}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.323]
+          dimensions: [0.1, 0.1, 0.156]
       primitive_poses:
-        - position: {x: 0.523, y: 0.134, z: 0.162}
+        - position: {x: 0.579, y: -0.06, z: 0.078}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.402, 0.396, 0.02]
+          dimensions: [0.347, 0.433, 0.02]
         - type: box
-          dimensions: [0.402, 0.396, 0.02]
+          dimensions: [0.347, 0.433, 0.02]
         - type: box
-          dimensions: [0.02, 0.396, 0.285]
+          dimensions: [0.02, 0.433, 0.362]
         - type: box
-          dimensions: [0.382, 0.02, 0.285]
+          dimensions: [0.327, 0.02, 0.362]
         - type: box
-          dimensions: [0.382, 0.02, 0.285]
+          dimensions: [0.327, 0.02, 0.362]
         - type: box
-          dimensions: [0.02, 0.057, 0.285]
+          dimensions: [0.02, 0.052, 0.362]
         - type: box
-          dimensions: [0.02, 0.024, 0.285]
+          dimensions: [0.02, 0.051, 0.362]
         - type: box
-          dimensions: [0.02, 0.276, 0.021]
+          dimensions: [0.02, 0.29, 0.055]
         - type: box
-          dimensions: [0.02, 0.276, 0.046]
+          dimensions: [0.02, 0.29, 0.078]
       primitive_poses:
-        - position: {x: 0.523, y: 0.134, z: 0.333}
+        - position: {x: 0.579, y: -0.06, z: 0.166}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.523, y: 0.134, z: 0.638}
+        - position: {x: 0.579, y: -0.06, z: 0.548}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.713, y: 0.134, z: 0.486}
+        - position: {x: 0.743, y: -0.06, z: 0.357}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.513, y: -0.054, z: 0.486}
+        - position: {x: 0.569, y: -0.267, z: 0.357}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.513, y: 0.323, z: 0.486}
+        - position: {x: 0.569, y: 0.146, z: 0.357}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.332, y: -0.015, z: 0.486}
+        - position: {x: 0.416, y: -0.231, z: 0.357}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.332, y: 0.301, z: 0.486}
+        - position: {x: 0.416, y: 0.11, z: 0.357}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.332, y: 0.151, z: 0.353}
+        - position: {x: 0.416, y: -0.06, z: 0.204}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.332, y: 0.151, z: 0.605}
+        - position: {x: 0.416, y: -0.06, z: 0.499}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

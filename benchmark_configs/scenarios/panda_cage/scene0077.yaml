@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.31]
+          dimensions: [0.1, 0.1, 0.132]
       primitive_poses:
-        - position: {x: 0.602, y: 0.206, z: 0.155}
+        - position: {x: 0.616, y: 0.17, z: 0.066}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.41, 0.436, 0.02]
+          dimensions: [0.355, 0.429, 0.02]
         - type: box
-          dimensions: [0.41, 0.436, 0.02]
+          dimensions: [0.355, 0.429, 0.02]
         - type: box
-          dimensions: [0.02, 0.436, 0.304]
+          dimensions: [0.02, 0.429, 0.356]
         - type: box
-          dimensions: [0.39, 0.02, 0.304]
+          dimensions: [0.335, 0.02, 0.356]
         - type: box
-          dimensions: [0.39, 0.02, 0.304]
+          dimensions: [0.335, 0.02, 0.356]
         - type: box
-          dimensions: [0.02, 0.045, 0.304]
+          dimensions: [0.02, 0.07, 0.356]
         - type: box
-          dimensions: [0.02, 0.089, 0.304]
+          dimensions: [0.02, 0.033, 0.356]
         - type: box
-          dimensions: [0.02, 0.261, 0.053]
+          dimensions: [0.02, 0.286, 0.06]
         - type: box
-          dimensions: [0.02, 0.261, 0.041]
+          dimensions: [0.02, 0.286, 0.024]
       primitive_poses:
-        - position: {x: 0.602, y: 0.206, z: 0.32}
+        - position: {x: 0.616, y: 0.17, z: 0.142}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.602, y: 0.206, z: 0.644}
+        - position: {x: 0.616, y: 0.17, z: 0.518}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.797, y: 0.206, z: 0.482}
+        - position: {x: 0.784, y: 0.17, z: 0.33}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.592, y: -0.002, z: 0.482}
+        - position: {x: 0.606, y: -0.035, z: 0.33}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.592, y: 0.414, z: 0.482}
+        - position: {x: 0.606, y: 0.374, z: 0.33}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.407, y: 0.031, z: 0.482}
+        - position: {x: 0.449, y: 0.01, z: 0.33}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.407, y: 0.359, z: 0.482}
+        - position: {x: 0.449, y: 0.348, z: 0.33}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.407, y: 0.184, z: 0.357}
+        - position: {x: 0.449, y: 0.188, z: 0.182}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.407, y: 0.184, z: 0.613}
+        - position: {x: 0.449, y: 0.188, z: 0.496}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.373, 0.446, 0.02]
+          dimensions: [0.373, 0.488, 0.02]
         - type: box
-          dimensions: [0.373, 0.446, 0.02]
+          dimensions: [0.373, 0.488, 0.02]
         - type: box
-          dimensions: [0.02, 0.446, 0.311]
+          dimensions: [0.02, 0.488, 0.351]
         - type: box
-          dimensions: [0.353, 0.02, 0.311]
+          dimensions: [0.353, 0.02, 0.351]
         - type: box
-          dimensions: [0.353, 0.02, 0.311]
+          dimensions: [0.353, 0.02, 0.351]
         - type: box
-          dimensions: [0.02, 0.088, 0.311]
+          dimensions: [0.02, 0.078, 0.351]
         - type: box
-          dimensions: [0.02, 0.08, 0.311]
+          dimensions: [0.02, 0.072, 0.351]
         - type: box
-          dimensions: [0.02, 0.238, 0.06]
+          dimensions: [0.02, 0.298, 0.064]
         - type: box
-          dimensions: [0.02, 0.238, 0.038]
+          dimensions: [0.02, 0.298, 0.04]
       primitive_poses:
         - position: {x: 0.546, y: -0.145, z: 0.191}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.546, y: -0.145, z: 0.522}
+        - position: {x: 0.546, y: -0.145, z: 0.562}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.723, y: -0.145, z: 0.356}
+        - position: {x: 0.723, y: -0.145, z: 0.376}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.536, y: -0.358, z: 0.356}
+        - position: {x: 0.536, y: -0.379, z: 0.376}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.536, y: 0.068, z: 0.356}
+        - position: {x: 0.536, y: 0.089, z: 0.376}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.37, y: -0.304, z: 0.356}
+        - position: {x: 0.37, y: -0.33, z: 0.376}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.37, y: 0.018, z: 0.356}
+        - position: {x: 0.37, y: 0.043, z: 0.376}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.37, y: -0.141, z: 0.231}
+        - position: {x: 0.37, y: -0.142, z: 0.233}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.37, y: -0.141, z: 0.493}
+        - position: {x: 0.37, y: -0.142, z: 0.532}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.172]
+          dimensions: [0.1, 0.1, 0.247]
       primitive_poses:
-        - position: {x: 0.551, y: -0.195, z: 0.086}
+        - position: {x: 0.544, y: -0.117, z: 0.124}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.4, 0.367, 0.02]
+          dimensions: [0.375, 0.412, 0.02]
         - type: box
-          dimensions: [0.4, 0.367, 0.02]
+          dimensions: [0.375, 0.412, 0.02]
         - type: box
-          dimensions: [0.02, 0.367, 0.313]
+          dimensions: [0.02, 0.412, 0.352]
         - type: box
-          dimensions: [0.38, 0.02, 0.313]
+          dimensions: [0.355, 0.02, 0.352]
         - type: box
-          dimensions: [0.38, 0.02, 0.313]
+          dimensions: [0.355, 0.02, 0.352]
         - type: box
-          dimensions: [0.02, 0.053, 0.313]
+          dimensions: [0.02, 0.057, 0.352]
         - type: box
-          dimensions: [0.02, 0.03, 0.313]
+          dimensions: [0.02, 0.033, 0.352]
         - type: box
-          dimensions: [0.02, 0.244, 0.059]
+          dimensions: [0.02, 0.283, 0.027]
         - type: box
-          dimensions: [0.02, 0.244, 0.023]
+          dimensions: [0.02, 0.283, 0.063]
       primitive_poses:
-        - position: {x: 0.551, y: -0.195, z: 0.182}
+        - position: {x: 0.544, y: -0.117, z: 0.257}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.551, y: -0.195, z: 0.515}
+        - position: {x: 0.544, y: -0.117, z: 0.63}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.74, y: -0.195, z: 0.349}
+        - position: {x: 0.722, y: -0.117, z: 0.443}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.541, y: -0.368, z: 0.349}
+        - position: {x: 0.534, y: -0.313, z: 0.443}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.541, y: -0.021, z: 0.349}
+        - position: {x: 0.534, y: 0.079, z: 0.443}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.361, y: -0.332, z: 0.349}
+        - position: {x: 0.367, y: -0.275, z: 0.443}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.361, y: -0.046, z: 0.349}
+        - position: {x: 0.367, y: 0.053, z: 0.443}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.361, y: -0.183, z: 0.222}
+        - position: {x: 0.367, y: -0.105, z: 0.281}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.361, y: -0.183, z: 0.494}
+        - position: {x: 0.367, y: -0.105, z: 0.588}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

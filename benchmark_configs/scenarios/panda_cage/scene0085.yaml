@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.215]
+          dimensions: [0.1, 0.1, 0.176]
       primitive_poses:
-        - position: {x: 0.523, y: -0.021, z: 0.107}
+        - position: {x: 0.613, y: -0.2, z: 0.088}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.401, 0.392, 0.02]
+          dimensions: [0.382, 0.408, 0.02]
         - type: box
-          dimensions: [0.401, 0.392, 0.02]
+          dimensions: [0.382, 0.408, 0.02]
         - type: box
-          dimensions: [0.02, 0.392, 0.315]
+          dimensions: [0.02, 0.408, 0.349]
         - type: box
-          dimensions: [0.381, 0.02, 0.315]
+          dimensions: [0.362, 0.02, 0.349]
         - type: box
-          dimensions: [0.381, 0.02, 0.315]
+          dimensions: [0.362, 0.02, 0.349]
         - type: box
-          dimensions: [0.02, 0.045, 0.315]
+          dimensions: [0.02, 0.032, 0.349]
         - type: box
-          dimensions: [0.02, 0.044, 0.315]
+          dimensions: [0.02, 0.032, 0.349]
         - type: box
-          dimensions: [0.02, 0.263, 0.064]
+          dimensions: [0.02, 0.304, 0.052]
         - type: box
-          dimensions: [0.02, 0.263, 0.035]
+          dimensions: [0.02, 0.304, 0.023]
       primitive_poses:
-        - position: {x: 0.523, y: -0.021, z: 0.225}
+        - position: {x: 0.613, y: -0.2, z: 0.186}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.523, y: -0.021, z: 0.559}
+        - position: {x: 0.613, y: -0.2, z: 0.556}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.713, y: -0.021, z: 0.392}
+        - position: {x: 0.794, y: -0.2, z: 0.371}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.513, y: -0.207, z: 0.392}
+        - position: {x: 0.603, y: -0.394, z: 0.371}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.513, y: 0.165, z: 0.392}
+        - position: {x: 0.603, y: -0.006, z: 0.371}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.332, y: -0.175, z: 0.392}
+        - position: {x: 0.432, y: -0.368, z: 0.371}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.332, y: 0.133, z: 0.392}
+        - position: {x: 0.432, y: -0.032, z: 0.371}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.332, y: -0.021, z: 0.267}
+        - position: {x: 0.432, y: -0.2, z: 0.223}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.332, y: -0.021, z: 0.532}
+        - position: {x: 0.432, y: -0.2, z: 0.534}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

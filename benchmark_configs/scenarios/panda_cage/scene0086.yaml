@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.368, 0.435, 0.02]
+          dimensions: [0.368, 0.479, 0.02]
         - type: box
-          dimensions: [0.368, 0.435, 0.02]
+          dimensions: [0.368, 0.479, 0.02]
         - type: box
-          dimensions: [0.02, 0.435, 0.338]
+          dimensions: [0.02, 0.479, 0.378]
         - type: box
-          dimensions: [0.348, 0.02, 0.338]
+          dimensions: [0.348, 0.02, 0.378]
         - type: box
-          dimensions: [0.348, 0.02, 0.338]
+          dimensions: [0.348, 0.02, 0.378]
         - type: box
-          dimensions: [0.02, 0.064, 0.338]
+          dimensions: [0.02, 0.057, 0.378]
         - type: box
-          dimensions: [0.02, 0.076, 0.338]
+          dimensions: [0.02, 0.067, 0.378]
         - type: box
-          dimensions: [0.02, 0.255, 0.026]
+          dimensions: [0.02, 0.315, 0.026]
         - type: box
-          dimensions: [0.02, 0.255, 0.104]
+          dimensions: [0.02, 0.315, 0.109]
       primitive_poses:
         - position: {x: 0.504, y: 0.124, z: 0.179}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.504, y: 0.124, z: 0.537}
+        - position: {x: 0.504, y: 0.124, z: 0.577}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.679, y: 0.124, z: 0.358}
+        - position: {x: 0.679, y: 0.124, z: 0.378}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.494, y: -0.084, z: 0.358}
+        - position: {x: 0.494, y: -0.106, z: 0.378}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.494, y: 0.331, z: 0.358}
+        - position: {x: 0.494, y: 0.353, z: 0.378}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.33, y: -0.041, z: 0.358}
+        - position: {x: 0.33, y: -0.067, z: 0.378}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.33, y: 0.284, z: 0.358}
+        - position: {x: 0.33, y: 0.31, z: 0.378}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.33, y: 0.118, z: 0.201}
+        - position: {x: 0.33, y: 0.119, z: 0.202}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.33, y: 0.118, z: 0.475}
+        - position: {x: 0.33, y: 0.119, z: 0.512}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.19]
+          dimensions: [0.1, 0.1, 0.147]
       primitive_poses:
-        - position: {x: 0.59, y: 0.183, z: 0.095}
+        - position: {x: 0.529, y: -0.234, z: 0.074}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.399, 0.341, 0.02]
+          dimensions: [0.367, 0.496, 0.02]
         - type: box
-          dimensions: [0.399, 0.341, 0.02]
+          dimensions: [0.367, 0.496, 0.02]
         - type: box
-          dimensions: [0.02, 0.341, 0.338]
+          dimensions: [0.02, 0.496, 0.305]
         - type: box
-          dimensions: [0.379, 0.02, 0.338]
+          dimensions: [0.347, 0.02, 0.305]
         - type: box
-          dimensions: [0.379, 0.02, 0.338]
+          dimensions: [0.347, 0.02, 0.305]
         - type: box
-          dimensions: [0.02, 0.02, 0.338]
+          dimensions: [0.02, 0.073, 0.305]
         - type: box
-          dimensions: [0.02, 0.009, 0.338]
+          dimensions: [0.02, 0.054, 0.305]
         - type: box
-          dimensions: [0.02, 0.271, 0.104]
+          dimensions: [0.02, 0.329, 0.022]
         - type: box
-          dimensions: [0.02, 0.271, 0.022]
+          dimensions: [0.02, 0.329, 0.025]
       primitive_poses:
-        - position: {x: 0.59, y: 0.183, z: 0.2}
+        - position: {x: 0.529, y: -0.234, z: 0.157}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.59, y: 0.183, z: 0.558}
+        - position: {x: 0.529, y: -0.234, z: 0.482}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.779, y: 0.183, z: 0.379}
+        - position: {x: 0.702, y: -0.234, z: 0.32}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.58, y: 0.023, z: 0.379}
+        - position: {x: 0.519, y: -0.471, z: 0.32}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.58, y: 0.344, z: 0.379}
+        - position: {x: 0.519, y: 0.004, z: 0.32}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.4, y: 0.043, z: 0.379}
+        - position: {x: 0.355, y: -0.425, z: 0.32}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.4, y: 0.329, z: 0.379}
+        - position: {x: 0.355, y: -0.033, z: 0.32}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.4, y: 0.189, z: 0.262}
+        - position: {x: 0.355, y: -0.224, z: 0.178}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.4, y: 0.189, z: 0.537}
+        - position: {x: 0.355, y: -0.224, z: 0.46}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.299]
+          dimensions: [0.1, 0.1, 0.263]
       primitive_poses:
-        - position: {x: 0.595, y: 0.118, z: 0.15}
+        - position: {x: 0.559, y: -0.204, z: 0.131}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.385, 0.375, 0.02]
+          dimensions: [0.415, 0.489, 0.02]
         - type: box
-          dimensions: [0.385, 0.375, 0.02]
+          dimensions: [0.415, 0.489, 0.02]
         - type: box
-          dimensions: [0.02, 0.375, 0.322]
+          dimensions: [0.02, 0.489, 0.315]
         - type: box
-          dimensions: [0.365, 0.02, 0.322]
+          dimensions: [0.395, 0.02, 0.315]
         - type: box
-          dimensions: [0.365, 0.02, 0.322]
+          dimensions: [0.395, 0.02, 0.315]
         - type: box
-          dimensions: [0.02, 0.041, 0.322]
+          dimensions: [0.02, 0.039, 0.315]
         - type: box
-          dimensions: [0.02, 0.042, 0.322]
+          dimensions: [0.02, 0.086, 0.315]
         - type: box
-          dimensions: [0.02, 0.252, 0.053]
+          dimensions: [0.02, 0.324, 0.047]
         - type: box
-          dimensions: [0.02, 0.252, 0.059]
+          dimensions: [0.02, 0.324, 0.033]
       primitive_poses:
-        - position: {x: 0.595, y: 0.118, z: 0.309}
+        - position: {x: 0.559, y: -0.204, z: 0.273}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.595, y: 0.118, z: 0.652}
+        - position: {x: 0.559, y: -0.204, z: 0.608}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.777, y: 0.118, z: 0.48}
+        - position: {x: 0.757, y: -0.204, z: 0.44}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.585, y: -0.06, z: 0.48}
+        - position: {x: 0.549, y: -0.438, z: 0.44}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.585, y: 0.295, z: 0.48}
+        - position: {x: 0.549, y: 0.031, z: 0.44}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.412, y: -0.029, z: 0.48}
+        - position: {x: 0.362, y: -0.409, z: 0.44}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.412, y: 0.264, z: 0.48}
+        - position: {x: 0.362, y: -0.023, z: 0.44}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.412, y: 0.117, z: 0.346}
+        - position: {x: 0.362, y: -0.228, z: 0.306}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.412, y: 0.117, z: 0.612}
+        - position: {x: 0.362, y: -0.228, z: 0.581}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

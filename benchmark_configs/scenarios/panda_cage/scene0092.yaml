@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.416, 0.412, 0.02]
+          dimensions: [0.416, 0.46, 0.02]
         - type: box
-          dimensions: [0.416, 0.412, 0.02]
+          dimensions: [0.416, 0.46, 0.02]
         - type: box
-          dimensions: [0.02, 0.412, 0.321]
+          dimensions: [0.02, 0.46, 0.361]
         - type: box
-          dimensions: [0.396, 0.02, 0.321]
+          dimensions: [0.396, 0.02, 0.361]
         - type: box
-          dimensions: [0.396, 0.02, 0.321]
+          dimensions: [0.396, 0.02, 0.361]
         - type: box
-          dimensions: [0.02, 0.094, 0.321]
+          dimensions: [0.02, 0.086, 0.361]
         - type: box
-          dimensions: [0.02, 0.054, 0.321]
+          dimensions: [0.02, 0.05, 0.361]
         - type: box
-          dimensions: [0.02, 0.225, 0.048]
+          dimensions: [0.02, 0.285, 0.05]
         - type: box
-          dimensions: [0.02, 0.225, 0.06]
+          dimensions: [0.02, 0.285, 0.063]
       primitive_poses:
         - position: {x: 0.515, y: 0.178, z: 0.24}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.515, y: 0.178, z: 0.581}
+        - position: {x: 0.515, y: 0.178, z: 0.621}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.713, y: 0.178, z: 0.411}
+        - position: {x: 0.713, y: 0.178, z: 0.431}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.505, y: -0.018, z: 0.411}
+        - position: {x: 0.505, y: -0.042, z: 0.431}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.505, y: 0.374, z: 0.411}
+        - position: {x: 0.505, y: 0.398, z: 0.431}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.317, y: 0.038, z: 0.411}
+        - position: {x: 0.317, y: 0.01, z: 0.431}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.317, y: 0.337, z: 0.411}
+        - position: {x: 0.317, y: 0.363, z: 0.431}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.317, y: 0.198, z: 0.275}
+        - position: {x: 0.317, y: 0.195, z: 0.276}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.317, y: 0.198, z: 0.541}
+        - position: {x: 0.317, y: 0.195, z: 0.579}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

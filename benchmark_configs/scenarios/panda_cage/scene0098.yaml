@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.203]
+          dimensions: [0.1, 0.1, 0.174]
       primitive_poses:
-        - position: {x: 0.585, y: -0.229, z: 0.101}
+        - position: {x: 0.57, y: -0.234, z: 0.087}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.376, 0.448, 0.02]
+          dimensions: [0.349, 0.449, 0.02]
         - type: box
-          dimensions: [0.376, 0.448, 0.02]
+          dimensions: [0.349, 0.449, 0.02]
         - type: box
-          dimensions: [0.02, 0.448, 0.279]
+          dimensions: [0.02, 0.449, 0.373]
         - type: box
-          dimensions: [0.356, 0.02, 0.279]
+          dimensions: [0.329, 0.02, 0.373]
         - type: box
-          dimensions: [0.356, 0.02, 0.279]
+          dimensions: [0.329, 0.02, 0.373]
         - type: box
-          dimensions: [0.02, 0.023, 0.279]
+          dimensions: [0.02, 0.026, 0.373]
         - type: box
-          dimensions: [0.02, 0.154, 0.279]
+          dimensions: [0.02, 0.097, 0.373]
         - type: box
-          dimensions: [0.02, 0.23, 0.02]
+          dimensions: [0.02, 0.286, 0.058]
         - type: box
-          dimensions: [0.02, 0.23, 0.023]
+          dimensions: [0.02, 0.286, 0.056]
       primitive_poses:
-        - position: {x: 0.585, y: -0.229, z: 0.213}
+        - position: {x: 0.57, y: -0.234, z: 0.184}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.585, y: -0.229, z: 0.512}
+        - position: {x: 0.57, y: -0.234, z: 0.576}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.763, y: -0.229, z: 0.362}
+        - position: {x: 0.734, y: -0.234, z: 0.38}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.575, y: -0.443, z: 0.362}
+        - position: {x: 0.56, y: -0.449, z: 0.38}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.575, y: -0.015, z: 0.362}
+        - position: {x: 0.56, y: -0.02, z: 0.38}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.407, y: -0.421, z: 0.362}
+        - position: {x: 0.405, y: -0.426, z: 0.38}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.407, y: -0.102, z: 0.362}
+        - position: {x: 0.405, y: -0.078, z: 0.38}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.407, y: -0.295, z: 0.233}
+        - position: {x: 0.405, y: -0.27, z: 0.222}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.407, y: -0.295, z: 0.49}
+        - position: {x: 0.405, y: -0.27, z: 0.539}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

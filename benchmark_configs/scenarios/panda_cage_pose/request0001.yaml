@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.267746, -0.100899, 0.022823, -1.307453, 0.00246, 1.206591, 0.086553, 0.035]
+    position: [0.257537, 0.001933, 0.015048, -1.054612, -3.3e-05, 1.056557, 0.067792, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.586164, y: 0.2817, z: 0.351646}
+            - position: {x: 0.599298, y: 0.276477, z: 0.332949}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7030239380484667, y: 0.07597058200523744, z: 0.7039366360485297, w: 0.06677593600460356}
+        orientation: {x: -0.7037634299260509, y: 0.06869729199278152, z: -0.70538985092588, w: 0.04922270799482784}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.007488, 0.366646, -0.32507, -0.7281, 0.130138, 1.080653, -0.536222, 0.035]
+    position: [-0.188425, -0.014095, 0.317886, -1.107652, 0.00496, 1.094281, 2.016902, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.588398, y: -0.252006, z: 0.401209}
+            - position: {x: 0.50815, y: 0.277663, z: 0.492444}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.7040116643657661, y: 0.0677251540351863, z: -0.7056511663666178, w: 0.04286387002226973}
+        orientation: {x: -0.7021982772381344, y: -0.08317523302820698, z: -0.7070344222397745, w: 0.010088896003421418}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.220235, -0.148791, 0.451858, -1.361044, 0.068792, 1.227764, 2.211066, 0.035]
+    position: [-0.19446, -0.042659, 0.458745, -1.126174, 0.021326, 1.088026, 2.234447, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.406426, y: 0.234562, z: 0.344053}
+            - position: {x: 0.406427, y: 0.237013, z: 0.370233}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.6965290420477681, y: 0.12189050800835928, z: -0.7070050500484866, w: 0.01156965200079345}
+        orientation: {x: -0.6965244809740252, y: 0.12189194199545442, z: -0.7070093779736342, w: 0.011564658999568732}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

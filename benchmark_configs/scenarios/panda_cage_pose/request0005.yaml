@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.156775, -0.083941, -0.230349, -1.223218, -0.021056, 1.141582, -0.123364, 0.035]
+    position: [-0.187703, -0.188989, 0.078315, -1.163338, 0.017759, 0.974994, 1.382298, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.629532, y: -0.141221, z: 0.441879}
+            - position: {x: 0.446346, y: -0.172663, z: 0.465252}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.7027843403870082, y: -0.07807793104299585, z: -0.7066528383891385, w: 0.02529374601392872}
+        orientation: {x: -0.7064679142142141, y: -0.03008400100912202, z: -0.6998538622122086, w: 0.10100797303062749}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.070548, 0.11787, -0.392431, -0.695671, 0.062393, 0.80564, 0.103841, 0.035]
+    position: [0.202708, -0.047676, -0.190585, -1.138628, -0.010174, 1.091845, -0.195268, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.558468, y: -0.194461, z: 0.511881}
+            - position: {x: 0.48787, y: -0.257028, z: 0.417471}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.706547009744902, y: 0.028202964989817354, z: -0.7012906887467999, w: 0.09048362096733101}
+        orientation: {x: -0.7063478030995908, y: -0.032869825004634444, z: -0.7060338380995465, w: 0.03884038000547626}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

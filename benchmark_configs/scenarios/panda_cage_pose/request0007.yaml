@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.170043, -0.119155, -0.238633, -1.315254, -0.030157, 1.199602, -0.160157, 0.035]
+    position: [0.055469, -0.182458, -0.070226, -1.506137, -0.01313, 1.324144, 0.50092, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.581566, y: -0.167228, z: 0.488411}
+            - position: {x: 0.59767, y: 0.146283, z: 0.402496}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.696955065970465, y: 0.11943901999493851, z: 0.70155648697027, w: 0.0883541289962558}
+        orientation: {x: 0.706585427346959, y: -0.027381201013445156, z: 0.7011069593442687, w: 0.09184952504510142}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.343237, -0.144566, 0.07138, -1.023473, 0.013339, 0.879327, 1.743875, 0.035]
+    position: [0.149717, 0.029603, 0.249782, -0.842221, -0.009564, 0.870938, 0.894316, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.55164, y: -0.250539, z: 0.374839}
+            - position: {x: 0.437345, y: 0.275887, z: 0.406766}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.7067176611918111, y: -0.02379581900645845, z: -0.7042112421911308, w: 0.06379994301731602}
+        orientation: {x: 0.7024755178818912, y: 0.08081393798641258, z: 0.6971939528827792, w: 0.11797392198016478}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.08309, -0.098937, 0.318079, -1.383955, 0.032158, 1.2901, 1.658204, 0.035]
+    position: [0.169481, -0.027685, -0.272703, -1.398674, -0.007607, 1.372026, -0.361055, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.468206, y: 0.254926, z: 0.417877}
+            - position: {x: 0.429824, y: -0.210395, z: 0.305416}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7065641509604744, y: 0.027742731998448053, z: 0.6904673919613749, w: 0.1524867929914698}
+        orientation: {x: -0.70683509299482, y: -0.019627637999856156, z: -0.698098689994884, w: 0.1125038939991755}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.198591, 0.094049, -0.932092, -1.188277, 0.079655, 1.245425, -1.477862, 0.035]
+    position: [-0.133141, 0.369374, -0.931939, -0.739961, 0.352543, 0.996168, -1.605966, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.593265, y: -0.205345, z: 0.398437}
+            - position: {x: 0.593314, y: -0.216106, z: 0.42064}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.707085187867716, y: 0.006728820998741149, z: -0.7048939358681261, w: 0.055765573989567184}
+        orientation: {x: -0.7070766588182225, y: 0.00671739699827307, z: -0.7049011868187818, w: 0.05578343798565901}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.126223, -0.216156, 0.217385, -1.645156, 0.046711, 1.434088, 0.862691, 0.035]
+    position: [0.243981, -0.197068, -0.118019, -1.39821, -0.024713, 1.202586, -0.07351, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.60861, y: 0.216688, z: 0.421153}
+            - position: {x: 0.590675, y: 0.248676, z: 0.471272}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7070946170115503, y: 0.01925570300031454, z: 0.7016177290114608, w: 0.08590100600140319}
+        orientation: {x: 0.7069881490200169, y: -0.013045091000369345, z: 0.7060389600199901, w: 0.038814555001098955}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

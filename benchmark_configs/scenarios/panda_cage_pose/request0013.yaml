@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.03826, 0.027619, -0.345286, -1.092571, 0.01039, 1.118592, 0.149496, 0.035]
+    position: [-0.077428, 0.121091, 0.49902, -0.777607, -0.074738, 0.885433, 2.145611, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.53334, y: -0.121176, z: 0.466006}
+            - position: {x: 0.513206, y: 0.270089, z: 0.488835}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.6952444499819415, y: 0.12901637399664886, z: 0.704388616981704, w: 0.06185956899839324}
+        orientation: {x: -0.7068611781967648, y: 0.019092100005314555, z: -0.7055492621963996, w: 0.046722640013005905}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.077006, -0.4034, 0.167532, -1.7444, 0.067189, 1.346558, 1.25125, 0.035]
+    position: [-0.082548, -0.345339, 0.144346, -1.579881, 0.051539, 1.23827, 1.229209, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.482533, y: 0.249279, z: 0.391147}
+            - position: {x: 0.545433, y: 0.306461, z: 0.384532}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7058954532324937, y: 0.04139499101363385, z: 0.6868836882262319, w: 0.16789539205529802}
+        orientation: {x: 0.704154870677742, y: 0.06459911497043608, z: 0.7071016936763934, w: 0.0002593179998813226}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.402335, -0.116475, -0.079582, -1.190841, -0.010505, 1.074758, -0.443639, 0.035]
+    position: [-0.095605, 0.093405, 0.635658, -0.75406, -0.075061, 0.830712, 2.32461, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.411096, y: 0.315959, z: 0.487259}
+            - position: {x: 0.460215, y: 0.226346, z: 0.488766}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7041591465402415, y: -0.06452851295786813, z: 0.704331244540129, w: 0.06255769595915492}
+        orientation: {x: 0.7022114070215159, y: 0.08312531900254698, z: 0.7012648890214868, w: 0.09064698900277743}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.328111, 0.111297, -0.064811, -1.087384, 0.007723, 1.198466, 1.715111, 0.035]
+    position: [0.073989, 0.287344, 0.200334, -0.81589, -0.063369, 1.098615, 1.186894, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.630103, y: -0.18727, z: 0.465737}
+            - position: {x: 0.512196, y: 0.055476, z: 0.381185}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.6980749358862465, y: 0.1126593249816418, z: 0.7068810608848115, w: 0.01784449899709218}
+        orientation: {x: 0.7054322720177257, y: -0.048644798001222324, z: 0.7069669820177642, w: 0.014024249000352394}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.006793, -0.07003, -0.205169, -1.235934, -0.015501, 1.167421, 0.346979, 0.035]
+    position: [-0.009317, 0.060359, -0.204229, -0.940793, 0.014539, 0.999962, 0.345623, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.487446, y: -0.201089, z: 0.409875}
+            - position: {x: 0.545883, y: -0.205288, z: 0.372645}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.7071071412369564, y: -0.0021582300007232376, z: -0.7002133912346462, w: 0.09846847003299745}
+        orientation: {x: 0.6917414710622627, y: 0.14665682001320035, z: 0.7046167480634214, w: 0.05916715900532555}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.380705, 0.215529, -0.146527, -0.84699, 0.03579, 1.060563, 1.65323, 0.035]
+    position: [-0.331649, 0.170203, 0.083505, -0.63175, -0.019667, 0.80148, 1.977743, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.484412, y: -0.195181, z: 0.474227}
+            - position: {x: 0.381887, y: -0.230277, z: 0.419851}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.707088665418096, y: 0.005049393002985667, z: -0.7010257434145111, w: 0.0925366410547162}
+        orientation: {x: -0.7068071890477419, y: 0.027426426001852543, z: -0.6916234870467163, w: 0.14604225700986456}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.019559, -0.021818, 0.304624, -1.275314, 0.006888, 1.254522, 1.375619, 0.035]
+    position: [0.036218, 0.075583, 0.29729, -1.031845, -0.024768, 1.104253, 1.370927, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.617569, y: 0.239675, z: 0.440001}
+            - position: {x: 0.617595, y: 0.249391, z: 0.466639}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7068639760611516, y: 0.018659758001614277, z: 0.6899505520596885, w: 0.15480106101339203}
+        orientation: {x: 0.7068628636470502, y: 0.01865678599068432, z: 0.6899508856554947, w: 0.15480501192270296}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.101436, 0.000831, 0.294494, -1.158413, -0.000262, 1.159217, 1.739211, 0.035]
+    position: [-0.288291, 0.288282, -0.34595, -0.602549, 0.125567, 0.878506, 0.641049, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.601813, y: 0.164331, z: 0.46688}
+            - position: {x: 0.512138, y: -0.207557, z: 0.434159}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7070653420342705, y: -0.008257599000400233, z: 0.7028747550340673, w: 0.07718479700374103}
+        orientation: {x: -0.7059836350239391, y: -0.03995355200135478, z: -0.7065811360239594, w: 0.027090939000918624}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

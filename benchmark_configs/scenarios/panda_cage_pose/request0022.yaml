@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.06103, -0.492349, -0.152053, -1.627023, -0.078856, 1.140678, 0.657886, 0.035]
+    position: [0.223859, 0.152466, -0.198016, -0.684545, 0.040334, 0.834493, -0.387432, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.530204, y: -0.260529, z: 0.410071}
+            - position: {x: 0.46247, y: 0.018441, z: 0.380745}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.6988880559549541, y: 0.1075018419930711, z: 0.7036170159546493, w: 0.07015649699547814}
+        orientation: {x: 0.7067321320099196, y: 0.02302600600032319, z: 0.6999532220098245, w: 0.10032439200140814}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

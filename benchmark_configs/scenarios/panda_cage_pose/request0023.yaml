@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.138332, -0.180523, -0.115504, -1.505074, -0.021332, 1.3258, 0.188447, 0.035]
+    position: [0.122933, -0.103221, -0.148922, -1.301945, -0.016405, 1.199912, 0.137779, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.396583, y: 0.205365, z: 0.242284}
+            - position: {x: 0.396585, y: 0.215846, z: 0.24826}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7068015688815233, y: -0.02738765699540918, z: 0.6989103498828461, w: 0.10585736298225579}
+        orientation: {x: 0.7068070658835139, y: -0.027384823995486817, z: 0.6989045088848164, w: 0.10585995698255365}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

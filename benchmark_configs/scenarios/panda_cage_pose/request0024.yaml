@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.264254, -0.173526, -0.375318, -1.314325, -0.069289, 1.153567, -0.597163, 0.035]
+    position: [-0.025713, 0.225974, 0.459221, -1.050784, -0.104648, 1.255646, 2.269462, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.555322, y: -0.21652, z: 0.475147}
+            - position: {x: 0.47618, y: 0.189486, z: 0.402342}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.7069301206990213, y: 0.01583747199325712, z: -0.692009007705374, w: 0.14533585993812262}
+        orientation: {x: 0.7071349679647232, y: -0.007094071999646098, z: 0.70078490396504, w: 0.09386335599531744}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.188937, -0.067039, -0.420485, -1.162306, -0.030671, 1.101296, -0.558091, 0.035]
+    position: [0.122506, 0.110465, -0.439645, -0.804818, 0.059663, 0.905729, -0.591443, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.631247, y: -0.249115, z: 0.487792}
+            - position: {x: 0.631222, y: -0.255293, z: 0.525582}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7012087780283647, y: 0.09114164600368678, z: 0.7069386030285965, w: 0.01540329600062308}
+        orientation: {x: 0.7012095770474561, y: 0.09114099800616819, z: 0.7069378840478439, w: 0.015403754001042488}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

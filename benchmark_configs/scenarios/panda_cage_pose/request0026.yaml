@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.339662, 0.473521, -0.125171, -0.640598, 0.06355, 1.111756, 1.673251, 0.035]
+    position: [-0.402454, 0.165071, -0.060127, -0.755901, 0.012404, 0.920726, 1.867388, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.443006, y: -0.2248, z: 0.341643}
+            - position: {x: 0.491852, y: -0.243311, z: 0.437076}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.698429878112101, y: -0.11044861901772747, z: -0.7069045271134612, w: 0.016816583002699132}
+        orientation: {x: -0.7070135688851128, y: 0.011495158998132077, z: -0.7045657788855105, w: 0.059889380990268186}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

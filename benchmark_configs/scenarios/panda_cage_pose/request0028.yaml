@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.414973, -0.235244, -0.031338, -1.460482, -0.007762, 1.225369, -0.307256, 0.035]
+    position: [0.402919, -0.148017, -0.031634, -1.242081, -0.00525, 1.094147, -0.319903, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.544994, y: 0.28576, z: 0.438885}
+            - position: {x: 0.545017, y: 0.292358, z: 0.459692}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.6972220292349935, y: 0.11784969203972037, z: 0.7015015252364358, w: 0.0888172400299352}
+        orientation: {x: 0.6972184556353606, y: 0.11784782593836657, z: 0.7015051046331187, w: 0.08881949795354814}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.253384, -0.098075, 0.005822, -1.358016, 0.000599, 1.259948, 0.079831, 0.035]
+    position: [0.127498, -0.259374, -0.067752, -1.159267, -0.022158, 0.900585, 0.38424, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.429902, y: 0.21331, z: 0.393108}
+            - position: {x: 0.437436, y: 0.141809, z: 0.504259}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.705990689956906, y: -0.038022322997679096, z: 0.7053294679569463, w: 0.051398348996862624}
+        orientation: {x: 0.7069289396975654, y: 0.015959553993172268, z: 0.6957753057023371, w: 0.12606938894606567}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.416541, -0.242886, -0.296932, -1.127602, -0.090175, 0.896952, -0.668787, 0.035]
+    position: [-0.040494, -0.045065, -0.197789, -1.054831, -0.01045, 1.010673, 0.499424, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.548443, y: -0.174898, z: 0.421717}
+            - position: {x: 0.481189, y: -0.225675, z: 0.299419}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.7070509421883912, y: -0.00931714700248252, z: -0.6959862821854431, w: 0.12488094703327408}
+        orientation: {x: -0.7044506630985693, y: 0.06123465800856817, z: -0.6989006830977927, w: 0.10741236001502953}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.041814, -0.050656, -0.031266, -1.212878, -0.001725, 1.162253, 0.59792, 0.035]
+    position: [-0.248401, -0.005542, -0.138696, -0.93465, -0.000957, 0.929174, 1.172843, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.40969, y: 0.147404, z: 0.37834}
+            - position: {x: 0.467965, y: 0.052441, z: 0.465811}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.6980867849718846, y: -0.11258559399546562, z: -0.7070463569715237, w: 0.009207266999629178}
+        orientation: {x: -0.7055714160319646, y: 0.04658768900211057, z: -0.7048325510319311, w: 0.05665367700256659}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

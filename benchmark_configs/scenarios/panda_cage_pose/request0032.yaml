@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.158277, -0.082571, -0.409427, -1.062459, -0.03936, 0.987047, -0.383809, 0.035]
+    position: [-0.317231, -0.097584, 0.300887, -1.013854, 0.036276, 0.920952, 2.160903, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.458724, y: -0.172971, z: 0.421374}
+            - position: {x: 0.56306, y: -0.16336, z: 0.542878}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.7051853368861538, y: 0.052098763991589095, z: -0.6945246948878749, w: 0.1327961129785612}
+        orientation: {x: -0.7053322231072506, y: 0.05014550400762497, z: -0.6950811351056919, w: 0.12982333801974055}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

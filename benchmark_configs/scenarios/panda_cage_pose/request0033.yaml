@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.113216, 0.357277, 0.633528, -0.570795, -0.271628, 0.881445, 2.582887, 0.035]
+    position: [-0.201574, 0.001953, 0.092956, -1.099666, -0.000203, 1.10162, 1.597282, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.57715, y: 0.317556, z: 0.519336}
+            - position: {x: 0.465184, y: -0.277515, z: 0.417219}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7048493370925768, y: -0.05645222400741459, z: 0.7069436990928519, w: 0.015204102001996948}
+        orientation: {x: -0.7056452631410858, y: 0.045506294009098475, z: -0.6993032431398178, w: 0.1047325830209401}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

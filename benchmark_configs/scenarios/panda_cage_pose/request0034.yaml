@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.061656, -0.044622, -0.176359, -1.189393, -0.008593, 1.145487, 0.593842, 0.035]
+    position: [0.276282, 0.329965, 0.874704, -0.664935, -0.321216, 0.906758, 2.387985, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.611603, y: -0.232941, z: 0.424816}
+            - position: {x: 0.485355, y: 0.207825, z: 0.362167}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.702531354830458, y: 0.08031248698061819, z: -0.7009574018308379, w: 0.09305009797754421}
+        orientation: {x: 0.7066662078558582, y: 0.025027535994895024, z: 0.6887840868595058, w: 0.15991552396738132}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.284701, -0.011062, -0.237014, -1.103353, -0.002926, 1.092609, -0.582062, 0.035]
+    position: [0.2804, -0.035985, -0.392423, -0.921684, -0.017729, 0.888517, -0.704982, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.594643, y: 0.141492, z: 0.494551}
+            - position: {x: 0.395793, y: -0.237839, z: 0.323188}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.700342897913203, y: 0.09758842898790537, z: -0.7067403309124101, w: 0.022681016997189028}
+        orientation: {x: 0.6969009130640996, y: 0.1197426400110137, z: 0.706548339064987, w: 0.02793317200256924}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

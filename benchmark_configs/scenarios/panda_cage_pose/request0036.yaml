@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.073675, 0.078217, -0.002452, -0.663111, 0.000284, 0.741341, 0.584303, 0.035]
+    position: [-0.035224, -0.151476, 0.08424, -1.186496, 0.014762, 1.035605, 1.031847, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.398306, y: -0.198232, z: 0.444648}
+            - position: {x: 0.388363, y: -0.150097, z: 0.451728}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.6938360719436925, y: 0.13636892098893313, z: 0.7047234439428088, w: 0.05796455999529594}
+        orientation: {x: -0.7047019980293657, y: -0.058322095002430345, z: -0.7042945110293487, w: 0.06295132200262325}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

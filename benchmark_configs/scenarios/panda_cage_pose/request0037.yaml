@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.092132, 0.111666, -0.159011, -1.360885, 0.017732, 1.471185, 0.690742, 0.035]
+    position: [-0.143691, 0.209164, 0.345302, -0.599815, -0.098192, 0.799387, 2.165889, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.54413, y: -0.205558, z: 0.305554}
+            - position: {x: 0.564651, y: 0.131579, z: 0.529124}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.7066640008418857, y: -0.02504904799439534, z: -0.6978788908438514, w: 0.11385775697452462}
+        orientation: {x: -0.6959433463851624, y: 0.12516513006927132, z: -0.705115950390239, w: 0.052990993029327305}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.246477, -0.10516, -0.514216, -1.357482, -0.05415, 1.266277, -0.878422, 0.035]
+    position: [0.321319, -0.036611, 0.222119, -1.133132, 0.009061, 1.097447, 0.349233, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.557302, y: -0.155426, z: 0.43826}
+            - position: {x: 0.374376, y: 0.266858, z: 0.42064}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.706206744136664, y: -0.035807657006929436, z: -0.702992673136042, w: 0.07609959101472666}
+        orientation: {x: -0.705474183627635, y: 0.04802786897464982, z: -0.7064022556271451, w: 0.03154921998334762}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.060029, 0.360395, 0.519566, -1.017145, -0.18097, 1.337043, 2.508069, 0.035]
+    position: [0.184158, 0.141018, -0.334992, -0.847812, 0.055599, 0.98181, -0.670384, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.445542, y: 0.21236, z: 0.354404}
+            - position: {x: 0.495131, y: -0.054744, z: 0.414743}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7068231720404887, y: -0.02003796100114783, z: 0.7001780830401081, w: 0.09874277500565626}
+        orientation: {x: 0.7019980390235128, y: 0.08640156600289395, z: 0.7062646120236558, w: 0.030394414001018034}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

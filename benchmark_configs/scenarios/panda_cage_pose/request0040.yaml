@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.199794, 0.045348, 0.066834, -1.087804, -0.003342, 1.133064, 1.57369, 0.035]
+    position: [-0.077256, -0.009831, 0.357086, -1.083725, 0.003909, 1.074525, 1.748081, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.586057, y: -0.266522, z: 0.34721}
+            - position: {x: 0.417551, y: 0.177713, z: 0.34001}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.6997576288409305, y: -0.10168266297688541, z: -0.7070564928392713, w: 0.008426912998084386}
+        orientation: {x: 0.7050366080255757, y: 0.05407940500196176, z: 0.70350402202552, w: 0.07128036400258574}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.155475, -0.069651, 0.293259, -1.236186, 0.021856, 1.169592, 0.929624, 0.035]
+    position: [0.185115, 0.076175, 0.324165, -0.925365, -0.028851, 0.997782, 0.965783, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.552929, y: 0.171342, z: 0.466742}
+            - position: {x: 0.49832, y: 0.255146, z: 0.4731}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7064502967147683, y: -0.03047348698769623, z: 0.7047815687154422, w: 0.05729123197686847}
+        orientation: {x: 0.7060426391952579, y: 0.03885800401074628, z: 0.706025104195253, w: 0.03901793701079051}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.099482, 0.000893, 0.285608, -0.864712, -0.000329, 0.865584, 1.622523, 0.035]
+    position: [0.350304, 0.015194, -0.198688, -0.753057, 0.004316, 0.767966, -0.521796, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.423952, y: 0.239936, z: 0.506417}
+            - position: {x: 0.479002, y: 0.245787, z: 0.542218}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.707037234394381, y: 0.010297721005744005, z: 0.704460829392944, w: 0.061051175034053974}
+        orientation: {x: -0.7056720306792577, y: 0.04515233097947734, z: -0.6997518676819485, w: 0.10166403395379162}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

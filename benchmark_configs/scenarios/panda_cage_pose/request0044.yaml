@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.270272, -0.248191, -0.487173, -1.691645, -0.115819, 1.47201, -0.78231, 0.035]
+    position: [0.268176, -0.204384, -0.468636, -1.545883, -0.09381, 1.363913, -0.778056, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.596329, y: -0.223233, z: 0.30354}
+            - position: {x: 0.511961, y: -0.237422, z: 0.354589}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.7068755337730553, y: 0.018499006994060836, z: -0.6940317217771789, w: 0.1352949949565631}
+        orientation: {x: -0.706641470306443, y: 0.025688151011139953, z: -0.7039513923052765, w: 0.06671123302893008}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.165593, -0.190465, -0.056611, -1.555162, -0.010943, 1.365013, 0.232989, 0.035]
+    position: [0.156116, -0.126787, -0.072364, -1.371024, -0.009652, 1.244592, 0.206459, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.584179, y: 0.185959, z: 0.366147}
+            - position: {x: 0.516069, y: 0.165668, z: 0.357076}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7061860942494459, y: 0.036181338012780326, z: 0.6896030202435882, w: 0.15633229205522123}
+        orientation: {x: 0.7046726742942719, y: -0.058630162024484005, z: 0.7058536852947651, w: 0.04206543901756656}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.077617, 0.017304, -0.277227, -0.917651, 0.005888, 0.934309, 0.427555, 0.035]
+    position: [-0.088425, 0.176013, -0.276367, -0.716892, 0.061661, 0.887297, 0.336237, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.556015, y: -0.228063, z: 0.401393}
+            - position: {x: 0.561203, y: -0.245592, z: 0.424876}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.7070481741330046, y: -0.009413899001770872, z: -0.7043784831325025, w: 0.06200976101166481}
+        orientation: {x: 0.700505220174897, y: 0.0964883140240905, z: 0.6988119711744742, w: 0.10790862202694182}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

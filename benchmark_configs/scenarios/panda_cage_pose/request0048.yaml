@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.27, -0.112916, 0.102427, -1.172804, 0.013204, 1.060517, 0.276888, 0.035]
+    position: [-0.198482, -0.0238, 0.24293, -1.090241, 0.006537, 1.067158, 1.877051, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.46059, y: 0.287356, z: 0.471319}
+            - position: {x: 0.470887, y: 0.078126, z: 0.361416}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.7067471821272892, y: 0.022704074004089133, z: -0.7070982391273525, w: 0.0022418300004037666}
+        orientation: {x: 0.7036874188831838, y: 0.06945956598846931, z: 0.6929926478849592, w: 0.14057231297666417}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.092054, 0.337321, 0.103873, -0.602496, -0.042551, 0.938577, 0.83037, 0.035]
+    position: [-0.08025, -0.294315, -0.411155, -1.537572, -0.121742, 1.268681, 0.310351, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.594536, y: 0.113943, z: 0.505292}
+            - position: {x: 0.531549, y: -0.281503, z: 0.369655}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7067650417841261, y: 0.021991253993283003, z: 0.6905520877890782, w: 0.15210974495353968}
+        orientation: {x: -0.7057724314626294, y: 0.04342574802846531, z: -0.7063129334629837, w: 0.03348909402195189}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

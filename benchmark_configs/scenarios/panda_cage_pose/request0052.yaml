@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.051003, 0.372949, 0.477868, -0.740948, -0.19085, 1.082967, 2.426179, 0.035]
+    position: [-0.103296, 0.073351, -0.118538, -0.870514, 0.010705, 0.943391, 0.815173, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.451981, y: 0.278085, z: 0.339781}
+            - position: {x: 0.51208, y: -0.266339, z: 0.530375}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7053106521657799, y: -0.05037911001184137, z: 0.7027445881651768, w: 0.07841475001843103}
+        orientation: {x: 0.7053070118217099, y: -0.05042299298725388, z: 0.7044046038219379, w: 0.06175512098438931}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.040228, -0.075892, -0.15608, -1.123517, -0.013599, 1.048591, 0.58485, 0.035]
+    position: [-0.065089, 0.132351, -0.161959, -0.691415, 0.029047, 0.822279, 0.581614, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.628769, y: -0.203178, z: 0.389332}
+            - position: {x: 0.628774, y: -0.201786, z: 0.408032}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.7048249055270568, y: 0.05677284496190496, z: -0.7017075525291485, w: 0.08720783994148282}
+        orientation: {x: -0.7048242431562265, y: 0.05677315701258394, z: -0.7017080941555357, w: 0.08720863201933005}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.266813, -0.091454, 0.390778, -1.342798, 0.036565, 1.258403, 0.787884, 0.035]
+    position: [0.292688, 0.039254, 0.434806, -1.07228, -0.018474, 1.107963, 0.839474, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.524208, y: 0.276034, z: 0.442333}
+            - position: {x: 0.524184, y: 0.270599, z: 0.471737}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.7055269260164, y: 0.04724946400109831, z: -0.706221080016416, w: 0.03536991600082218}
+        orientation: {x: -0.7055310712498072, y: 0.047242268016727054, z: -0.70621705725005, w: 0.03537716301252598}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.196971, -0.108592, -0.358994, -1.239957, -0.041949, 1.138587, -0.447094, 0.035]
+    position: [0.145794, -0.091678, 0.07061, -1.410944, 0.006669, 1.319501, 0.515066, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.658583, y: -0.1305, z: 0.486716}
+            - position: {x: 0.541031, y: 0.252336, z: 0.416481}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.6992238082388165, y: -0.10529158703596185, z: -0.7071052592415085, w: 0.001378421000470793}
+        orientation: {x: 0.7029780558184889, y: -0.07633904398028903, z: 0.7054316588178554, w: 0.04858372298745554}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

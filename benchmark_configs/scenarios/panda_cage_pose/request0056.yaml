@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.172925, -0.172896, -0.018697, -1.278106, -0.0036, 1.105246, 1.190709, 0.035]
+    position: [-0.06638, 0.186893, -0.235633, -0.541148, 0.06553, 0.72407, 0.366319, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.505616, y: -0.205638, z: 0.453088}
+            - position: {x: 0.564827, y: -0.087337, z: 0.549611}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.7063109698863993, y: -0.03358789099459784, z: -0.7068116808863187, w: 0.020344904996727795}
+        orientation: {x: -0.7067793072186668, y: 0.021592384006680353, z: -0.69644653921547, w: 0.1223069820378399}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

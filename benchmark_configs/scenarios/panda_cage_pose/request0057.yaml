@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.110478, 0.065382, -0.22852, -0.940712, 0.017539, 1.00448, 0.593181, 0.035]
+    position: [0.222671, 0.223608, -0.048943, -0.813402, 0.012604, 1.036795, -0.153658, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.655217, y: -0.219757, z: 0.3175}
+            - position: {x: 0.480004, y: 0.293629, z: 0.442559}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.7058530681980573, y: 0.04178985601172593, z: -0.69948334419627, w: 0.10367306902908992}
+        orientation: {x: 0.7022317797526139, y: -0.0829054709707936, z: 0.7059025447513207, w: 0.04121659498547999}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.201591, -0.077731, -0.067744, -1.260083, -0.005679, 1.182538, 0.06774, 0.035]
+    position: [0.084655, 0.177476, 0.102902, -0.65103, -0.024629, 0.827749, 0.802035, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.603783, y: 0.137618, z: 0.381692}
+            - position: {x: 0.604778, y: 0.013708, z: 0.468435}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7071086521821981, y: -0.0006238770001607522, z: 0.6944474271789357, w: 0.13319059903431874}
+        orientation: {x: 0.7067266132137466, y: 0.023211190007020134, z: 0.703897601212891, w: 0.06728225502034925}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

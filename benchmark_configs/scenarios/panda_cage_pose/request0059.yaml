@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.077665, -0.066746, -0.325546, -1.021109, -0.026081, 0.958032, 0.384413, 0.035]
+    position: [-0.275124, 0.162343, -0.28572, -0.53087, 0.071802, 0.688018, 0.83069, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.562962, y: -0.111157, z: 0.555903}
+            - position: {x: 0.567866, y: -0.155669, z: 0.588898}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.7038161919015509, y: -0.06822403799045688, z: -0.7059430429012534, w: 0.04040629699434801}
+        orientation: {x: 0.7071073974307732, y: -0.0004901040002985737, z: 0.7068719914306297, w: 0.018189998011081433}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.272876, -0.252718, -0.172677, -1.563099, -0.04443, 1.31423, -0.234477, 0.035]
+    position: [0.008546, 0.047968, -0.308883, -0.967736, 0.017174, 1.013519, 0.078205, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.542919, y: 0.224661, z: 0.345051}
+            - position: {x: 0.491747, y: -0.286526, z: 0.376534}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.70694146124264, y: 0.015315708005256735, z: 0.69365568523808, w: 0.13726248504711192}
+        orientation: {x: -0.7062798012485662, y: -0.03432842301208145, z: -0.7067391462487278, w: 0.022587184007949273}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

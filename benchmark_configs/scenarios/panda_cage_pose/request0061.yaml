@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.113689, 0.2006, -0.163406, -0.710818, 0.041093, 0.909238, 0.692413, 0.035]
+    position: [0.202709, -0.076456, -0.128586, -1.132715, -0.011248, 1.056921, -0.03373, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.604567, y: -0.132828, z: 0.47734}
+            - position: {x: 0.415233, y: 0.237262, z: 0.391404}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.6908969260382136, y: 0.15056663600832787, z: 0.7067541170390907, w: 0.022130155001224023}
+        orientation: {x: -0.6964977822139249, y: 0.12204151703748428, z: -0.7046462112164277, w: 0.05891030901809393}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.212019, -0.103, 0.189254, -1.382945, 0.020181, 1.281833, 0.576332, 0.035]
+    position: [0.218104, -0.004098, 0.208385, -1.145619, 0.000933, 1.141616, 0.597162, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.43953, y: 0.210006, z: 0.377005}
+            - position: {x: 0.489306, y: 0.217044, z: 0.444825}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.6950613451692164, y: 0.13000307503164993, z: -0.7070107431721255, w: 0.011168526002719037}
+        orientation: {x: -0.6943442925961953, y: 0.13377313092220255, z: -0.7067602795889747, w: 0.021923958987249845}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.333495, -0.255433, -0.315735, -1.63841, -0.07976, 1.395651, -0.670786, 0.035]
+    position: [0.325669, -0.192664, -0.307592, -1.465495, -0.060511, 1.282172, -0.678044, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.494712, y: -0.064204, z: 0.264408}
+            - position: {x: 0.494718, y: -0.06695, z: 0.273685}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.6969528720124711, y: 0.11940706200213665, z: 0.7069877320126506, w: 0.012922636000231235}
+        orientation: {x: 0.6969520220969024, y: 0.11940708401660206, z: 0.7069885640982979, w: 0.012922748001796746}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.374796, 0.166964, 0.106254, -0.89829, -0.020155, 1.064428, -0.16259, 0.035]
+    position: [0.101086, -0.024446, -0.013761, -1.120169, -0.000378, 1.095733, 0.462285, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.463229, y: 0.237324, z: 0.397262}
+            - position: {x: 0.494768, y: 0.041682, z: 0.444317}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.6981867431860294, y: 0.1131413360301461, z: -0.7041042841876061, w: 0.06301957401679134}
+        orientation: {x: -0.7066911850777987, y: 0.024246140002669222, z: -0.690670346076035, w: 0.1515723150166864}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

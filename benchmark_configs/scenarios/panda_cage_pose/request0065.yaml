@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.136452, 0.025197, 0.130751, -0.842326, -0.004307, 0.867325, 1.436918, 0.035]
+    position: [-0.337042, -0.2308, 0.740608, -1.323449, 0.169386, 1.157062, 2.661708, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.580209, y: 0.176935, z: 0.463583}
+            - position: {x: 0.423983, y: 0.251504, z: 0.457168}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.6970513077746783, y: 0.11882768396158896, z: -0.7070259587714539, w: 0.01066533999655243}
+        orientation: {x: -0.707060114768929, y: 0.008519308997215844, z: -0.7060298927692656, w: 0.03892564698727889}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

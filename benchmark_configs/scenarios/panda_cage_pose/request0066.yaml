@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.12291, 0.0298, 0.10577, -0.914113, -0.003884, 0.943763, 0.666619, 0.035]
+    position: [0.019366, -0.0388, -0.129748, -0.956131, -0.00632, 0.917674, 0.475884, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.598323, y: 0.240782, z: 0.454157}
+            - position: {x: 0.439679, y: -0.111164, z: 0.443621}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7049029478039587, y: -0.05584057798447012, z: 0.7044958278040719, w: 0.06065717298313057}
+        orientation: {x: 0.7067412849669373, y: 0.027565713998710425, z: 0.6882833839678008, w: 0.16131605899245333}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

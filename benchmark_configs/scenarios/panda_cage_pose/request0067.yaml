@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.180553, -0.018026, -0.128587, -0.890796, -0.003017, 0.872928, 0.044364, 0.035]
+    position: [-0.150679, 0.01215, 0.159939, -1.009864, -0.002268, 1.021867, 1.577676, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.594653, y: -0.143297, z: 0.564031}
+            - position: {x: 0.586287, y: -0.152083, z: 0.435082}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.703517633716413, y: 0.07115459997131768, z: 0.7056054267155714, w: 0.046053704981435815}
+        orientation: {x: -0.7016447012457675, y: -0.08778136603074749, z: -0.7059506822472758, w: 0.040283734014110326}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.423646, 0.267905, -0.304739, -0.966127, 0.084572, 1.223392, 1.377399, 0.035]
+    position: [-0.214439, 0.212465, -0.456434, -0.889041, 0.105427, 1.082635, 0.263131, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.516143, y: -0.22697, z: 0.299894}
+            - position: {x: 0.464345, y: -0.226089, z: 0.297529}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.7071186487089697, y: -0.005342011997801377, z: -0.7054891607096404, w: 0.047325718980522055}
+        orientation: {x: -0.6946044382744918, y: 0.13238530305231566, z: -0.7041665022782705, w: 0.06440763102545242}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

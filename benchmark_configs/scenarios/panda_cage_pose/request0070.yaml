@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.183507, -0.263191, -0.072641, -1.411087, -0.020701, 1.148645, 0.210352, 0.035]
+    position: [0.169718, -0.159103, -0.106475, -1.168098, -0.019885, 1.009976, 0.159476, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.56983, y: 0.252506, z: 0.437811}
+            - position: {x: 0.486647, y: 0.271548, z: 0.440606}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7059089610545642, y: -0.041235889003187386, z: 0.7013600710542126, w: 0.08992325000695074}
+        orientation: {x: -0.707048675223836, y: 0.00952188500301442, z: -0.706700941223726, w: 0.02377570700752686}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

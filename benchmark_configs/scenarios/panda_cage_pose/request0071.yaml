@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.190887, 0.186783, -0.791598, -0.932311, 0.151257, 1.069206, -0.358011, 0.035]
+    position: [-0.1194, 0.146329, 0.070204, -1.238046, -0.010409, 1.384035, 1.433068, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.549015, y: -0.229974, z: 0.446935}
+            - position: {x: 0.44496, y: 0.227922, z: 0.321992}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.704342198221681, y: 0.06252845701967988, z: 0.706861492222474, w: 0.018414415005795656}
+        orientation: {x: -0.6904791729298846, y: 0.15247116098451718, z: -0.704764784928434, w: 0.057425209994168704}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

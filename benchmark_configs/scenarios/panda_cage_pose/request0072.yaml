@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.310885, 0.108845, 0.322958, -0.900011, -0.040886, 1.00366, 0.611962, 0.035]
+    position: [0.001997, -0.024541, 0.493943, -1.014744, 0.013889, 0.993188, 1.694021, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.546726, y: 0.183336, z: 0.391272}
+            - position: {x: 0.418228, y: 0.236915, z: 0.408305}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7060223545506039, y: -0.03918578997505753, z: 0.7040001855518911, w: 0.06618645995787112}
+        orientation: {x: 0.7058125263164035, y: -0.042764501019170585, z: 0.704896739315993, w: 0.05586109602504155}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

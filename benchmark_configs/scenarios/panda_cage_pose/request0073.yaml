@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.141148, 0.278697, 0.411431, -0.91994, -0.119324, 1.178964, 1.571073, 0.035]
+    position: [0.396303, -0.188011, -0.133479, -1.42881, -0.026281, 1.242548, -0.522184, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.489871, y: 0.276754, z: 0.360787}
+            - position: {x: 0.558979, y: 0.272102, z: 0.470173}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.6977100505951117, y: 0.11490247293332093, z: -0.7070467435896935, w: 0.009110948994712823}
+        orientation: {x: -0.7003500383051571, y: 0.0975223460424925, z: -0.7022462803059834, w: 0.08276096703606067}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

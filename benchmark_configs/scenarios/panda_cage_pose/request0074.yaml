@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.086044, 0.104897, 0.333394, -0.580999, -0.05446, 0.680897, 1.275071, 0.035]
+    position: [0.228635, 0.271936, 0.214102, -0.994107, -0.059964, 1.260657, 0.603705, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.516507, y: 0.209264, z: 0.564}
+            - position: {x: 0.422372, y: 0.228788, z: 0.352738}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.706064964914721, y: -0.0383877599953635, z: -0.7054706849147927, w: 0.04805994099419529}
+        orientation: {x: 0.7070484728542258, y: 0.009314640998079575, z: 0.7027786768551061, w: 0.07808857698390026}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

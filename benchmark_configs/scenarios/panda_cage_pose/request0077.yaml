@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.217304, 0.011995, 0.554269, -0.991907, -0.007491, 1.002128, 2.491271, 0.035]
+    position: [0.106695, 0.246482, 0.160212, -0.734314, -0.046939, 0.978287, 0.911413, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.585752, y: 0.25909, z: 0.550463}
+            - position: {x: 0.496141, y: 0.196596, z: 0.312285}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.7064904014746424, y: 0.02959545401988315, z: -0.7049994914736407, w: 0.05450815303662028}
+        orientation: {x: 0.7071067032143487, y: 0.0007957080002412068, z: 0.706692012214223, w: 0.024204896007337346}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

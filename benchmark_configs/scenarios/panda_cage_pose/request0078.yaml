@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.214864, -0.411582, 0.167934, -1.840236, 0.067549, 1.434135, 0.602367, 0.035]
+    position: [-0.045604, 0.076307, -0.47032, -0.994146, 0.039554, 1.062538, -0.108555, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.498268, y: 0.274213, z: 0.374124}
+            - position: {x: 0.533669, y: -0.208426, z: 0.417505}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7066478474223415, y: 0.025501262015241312, z: 0.6972317954167138, w: 0.11775537707037873}
+        orientation: {x: 0.7060367349209069, y: -0.041929027995302945, z: 0.7006785919215073, w: 0.09382748198948908}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.166636, -0.122934, 0.338416, -0.956531, 0.05464, 0.841261, 1.767008, 0.035]
+    position: [0.008482, 0.241475, 0.283126, -0.786501, -0.078475, 1.020095, 1.623726, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.501366, y: 0.217676, z: 0.395661}
+            - position: {x: 0.630397, y: 0.214365, z: 0.427254}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.6977612849761015, y: -0.1146234969960741, z: 0.707087227975782, w: 0.004277283999853502}
+        orientation: {x: 0.7069921469930347, y: -0.01296978299987222, z: 0.7032120389930718, w: 0.07407237699927023}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.017588, -0.020761, 0.495276, -1.306842, 0.010277, 1.288606, 1.714523, 0.035]
+    position: [0.078838, 0.125184, 0.540559, -1.019443, -0.071173, 1.127922, 1.784281, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.572844, y: 0.198464, z: 0.34856}
+            - position: {x: 0.57283, y: 0.216141, z: 0.379853}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7002451640724727, y: -0.0982876840101724, z: 0.7067737280731484, w: 0.021613391002236904}
+        orientation: {x: 0.7002476710871164, y: -0.09828513601222745, z: 0.7067716860879281, w: 0.021610528002688523}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.42239, 0.309484, -0.439833, -0.947949, 0.137905, 1.232594, 0.935873, 0.035]
+    position: [0.298777, -0.17691, -0.539052, -1.388508, -0.095741, 1.237692, -0.945374, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.556006, y: -0.252769, z: 0.422001}
+            - position: {x: 0.591759, y: -0.201976, z: 0.440272}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.6954306609292891, y: 0.12797360098698773, z: 0.7068861099281243, w: 0.017634649998206922}
+        orientation: {x: -0.706437026995768, y: -0.035986134999784425, z: -0.7044054549957802, w: 0.05886153199964739}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.110388, -0.195308, -0.110139, -1.338973, -0.023426, 1.144927, 0.85914, 0.035]
+    position: [-0.205277, 0.278726, -0.171121, -0.527933, 0.065114, 0.803864, 0.891027, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.502927, y: -0.226015, z: 0.346726}
+            - position: {x: 0.542881, y: -0.168583, z: 0.473392}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.7067682420840803, y: 0.022023914002620062, z: -0.6990628530831637, w: 0.10632368801264874}
+        orientation: {x: -0.7035150123260459, y: -0.07123870603301577, z: -0.706943717327635, w: 0.014908210006909249}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

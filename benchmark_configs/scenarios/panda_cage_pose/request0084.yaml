@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.110167, 0.033169, -0.546123, -0.816501, 0.023027, 0.844993, -0.546395, 0.035]
+    position: [-0.283829, 0.186684, -0.219688, -0.744304, 0.050583, 0.927228, 1.080599, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.511607, y: -0.236988, z: 0.333758}
+            - position: {x: 0.484644, y: -0.267757, z: 0.436007}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7008720693650973, y: 0.09372106604882105, z: 0.7061265673678345, w: 0.03714801501935109}
+        orientation: {x: -0.7058864519558589, y: 0.04159207099739913, z: -0.6977273169563691, w: 0.11476501099282342}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

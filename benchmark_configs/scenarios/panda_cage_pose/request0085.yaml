@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.087893, -0.113931, -0.095467, -1.407603, -0.011265, 1.294208, 0.3413, 0.035]
+    position: [-0.111661, -0.198052, -0.070168, -1.517062, -0.014243, 1.319512, 0.941021, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.436041, y: 0.029138, z: 0.390024}
+            - position: {x: 0.630044, y: -0.192868, z: 0.433854}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.6974378057346994, y: -0.11654110095566854, z: 0.7070543387310413, w: 0.00853469399675346}
+        orientation: {x: -0.701505995228401, y: -0.08882801402892121, z: -0.7061450442299113, w: 0.03685239601199865}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.390664, -0.231696, -0.063712, -1.561773, -0.015053, 1.330561, -0.339299, 0.035]
+    position: [0.38122, -0.158489, -0.055725, -1.367775, -0.009397, 1.20955, -0.341497, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.376077, y: 0.155112, z: 0.274688}
+            - position: {x: 0.376077, y: 0.170341, z: 0.280418}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7037680458861068, y: 0.06864010598889174, z: 0.6945450978875993, w: 0.13268828297852658}
+        orientation: {x: 0.7037701329588029, y: 0.06861756099598328, z: 0.6945492779593426, w: 0.13266699199223397}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.396771, 0.067648, 0.14073, -1.093078, -0.010342, 1.160085, -0.110952, 0.035]
+    position: [0.008876, -0.361015, -0.088355, -1.732735, -0.031793, 1.373113, 0.607713, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.598666, y: 0.210164, z: 0.481598}
+            - position: {x: 0.444689, y: -0.249241, z: 0.281273}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.7015179683791258, y: 0.0887316170479538, z: -0.7028798453798619, w: 0.07719561604171932}
+        orientation: {x: -0.705098449850592, y: 0.053286970988708666, z: -0.7016489488513229, w: 0.08766656898142373}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

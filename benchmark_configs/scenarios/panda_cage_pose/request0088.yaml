@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.172568, 0.093139, -0.174925, -0.930396, 0.01897, 1.022213, 0.8941, 0.035]
+    position: [-0.129721, -0.189846, 0.335792, -1.560082, 0.063362, 1.380982, 1.765051, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.518632, y: -0.220701, z: 0.5068}
+            - position: {x: 0.602601, y: 0.1819, z: 0.338001}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.7072121546219896, y: -0.014643946992172696, z: -0.706811010622204, w: 0.007397190996046144}
+        orientation: {x: 0.7055989438989471, y: 0.04616242599338881, z: 0.6915163409009639, w: 0.14766282897885233}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.062279, 0.199085, 0.726334, -0.730023, -0.170278, 0.886889, 2.714164, 0.035]
+    position: [-0.087004, 0.135981, 0.263572, -0.906547, -0.041006, 1.038264, 1.75471, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.349592, y: 0.206452, z: 0.412149}
+            - position: {x: 0.519015, y: 0.085176, z: 0.411572}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.707045249010449, y: 0.009777423000144494, z: 0.6954452560102774, w: 0.1278566140018895}
+        orientation: {x: 0.7071053555551686, y: 0.0017527719988973524, z: 0.702394637558132, w: 0.08149059494873526}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.158343, 0.115881, 0.186366, -0.717704, -0.028987, 0.831817, 1.687465, 0.035]
+    position: [-0.0085, 0.138563, -0.16699, -0.951319, 0.025921, 1.088128, 0.369984, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.612018, y: 0.093036, z: 0.528948}
+            - position: {x: 0.53541, y: -0.259964, z: 0.462848}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.69104187112275, y: 0.14988479302662405, z: -0.7068776681255629, w: 0.017878576003175776}
+        orientation: {x: -0.6982844999038967, y: 0.11142048798466546, z: -0.7047561379030061, w: 0.057471889992090276}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

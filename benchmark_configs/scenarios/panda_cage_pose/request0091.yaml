@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.332681, 0.111313, 0.038833, -0.876201, -0.005167, 0.987446, 1.9199, 0.035]
+    position: [0.175195, -0.093757, -0.545303, -1.128847, -0.056035, 1.049316, -0.626157, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.608688, y: -0.17293, z: 0.467883}
+            - position: {x: 0.486191, y: -0.217135, z: 0.429698}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.6964766253355466, y: 0.12359295205954426, z: 0.7060159333401423, w: 0.03444698001659577}
+        orientation: {x: 0.693781020359961, y: 0.1377503180714703, z: 0.7036320573650721, w: 0.06778402103516903}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

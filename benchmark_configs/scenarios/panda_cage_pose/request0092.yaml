@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.26112, -0.239906, 0.439271, -1.229151, 0.119279, 1.01448, 2.123489, 0.035]
+    position: [-0.220731, -0.061336, 0.49114, -0.896166, 0.038751, 0.842449, 2.188644, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.50165, y: 0.220431, z: 0.401306}
+            - position: {x: 0.501668, y: 0.229212, z: 0.419896}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7064998969718389, y: 0.029667446998817452, z: 0.7019478529720202, w: 0.08512901899660674}
+        orientation: {x: 0.7064904449185103, y: 0.02964694099658039, z: 0.7019544999190335, w: 0.08515979199017729}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

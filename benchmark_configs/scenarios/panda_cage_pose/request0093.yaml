@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.215405, 0.165791, -0.401577, -0.697627, 0.085796, 0.85228, -0.892962, 0.035]
+    position: [-0.198978, -0.054813, -0.276625, -1.108108, -0.017198, 1.055449, 0.783522, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.631007, y: -0.199335, z: 0.415658}
+            - position: {x: 0.430699, y: -0.111348, z: 0.25933}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7023372949573536, y: 0.08201101799502025, z: 0.7068628459570789, w: 0.01847793399887801}
+        orientation: {x: -0.7067593769717159, y: 0.022185854999112135, z: -0.6886319859724412, w: 0.16057695599357377}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.284135, 0.023128, -0.020661, -1.115267, 0.000526, 1.138402, -0.135322, 0.035]
+    position: [-0.052883, 0.021764, 0.306288, -0.978081, -0.007803, 0.998852, 1.591264, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.448344, y: 0.21954, z: 0.520899}
+            - position: {x: 0.582141, y: 0.153053, z: 0.435369}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.6997539121855556, y: 0.10170591802696963, z: -0.7051645901869903, w: 0.05237622901388874}
+        orientation: {x: 0.7047857532578697, y: -0.05733364502097746, z: 0.705620245258175, w: 0.045716131016726794}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

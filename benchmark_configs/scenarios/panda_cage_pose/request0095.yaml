@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.206707, 0.185973, 0.315061, -0.662262, -0.076969, 0.840761, 0.983439, 0.035]
+    position: [-0.193469, -0.077841, 0.333557, -1.004463, 0.031741, 0.931147, 1.910744, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.564715, y: 0.190149, z: 0.502572}
+            - position: {x: 0.472766, y: 0.180724, z: 0.544754}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.6941310079137426, y: 0.1348415449832437, z: -0.7059678429122717, w: 0.04011616099501489}
+        orientation: {x: 0.707116560966132, y: 0.002498012999880355, z: 0.7069657719661392, w: 0.013391280999358612}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

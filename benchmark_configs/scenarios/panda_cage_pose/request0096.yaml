@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.001944, 0.47654, 0.271503, -0.744764, -0.131905, 1.209168, 2.197836, 0.035]
+    position: [-0.158572, 0.317188, -0.231466, -0.810126, 0.079551, 1.120644, 0.577145, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.569197, y: 0.192603, z: 0.390573}
+            - position: {x: 0.451698, y: -0.224348, z: 0.403842}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7027038002892503, y: -0.078802354032437, z: 0.7068778092909683, w: 0.01792542300737855}
+        orientation: {x: -0.7042443888343405, y: 0.06363149698503195, z: -0.6945123268366298, w: 0.13282884196875466}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.226765, -0.351168, -0.245697, -1.45609, -0.093257, 1.11638, -0.149319, 0.035]
+    position: [-0.202753, -0.242789, 0.159512, -1.307631, 0.043589, 1.068219, 1.559607, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.550849, y: -0.230675, z: 0.423742}
+            - position: {x: 0.523389, y: 0.197507, z: 0.476331}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7032619007684126, y: 0.07364355997574884, z: 0.706947316767199, w: 0.014993875995062448}
+        orientation: {x: 0.7069702133549818, y: -0.014112595007086174, z: 0.6961953683495716, w: 0.12371726306212054}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.236676, 0.159838, -0.467939, -1.09739, 0.075943, 1.241191, 0.404672, 0.035]
+    position: [0.011557, -0.175704, -0.161814, -1.3367, -0.030678, 1.163426, 0.451216, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.604653, y: -0.306995, z: 0.348851}
+            - position: {x: 0.47964, y: -0.289819, z: 0.369196}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.7018133270649769, y: 0.08636114000799569, z: -0.696078659064446, w: 0.12439577101151711}
+        orientation: {x: 0.705499194978577, y: 0.04767369799855235, z: 0.7068219889785369, w: 0.020019497999392094}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.162247, 0.233806, -0.767574, -0.783023, 0.197392, 0.961996, -0.593654, 0.035]
+    position: [0.166145, -0.159787, -0.150858, -1.355889, -0.025679, 1.198003, 0.048146, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.543391, y: -0.272711, z: 0.451108}
+            - position: {x: 0.629217, y: -0.181107, z: 0.428459}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7043795057628808, y: 0.06205288697911079, z: 0.7069830077620044, w: 0.013190064995559756}
+        orientation: {x: 0.7018104238532265, y: 0.0863870409819334, z: 0.7065616608522327, w: 0.027749369994196617}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

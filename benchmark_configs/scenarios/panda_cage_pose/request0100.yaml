@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.165388, -0.105294, -0.400351, -1.255285, -0.044723, 1.158642, -0.432011, 0.035]
+    position: [0.125557, 0.032949, -0.418485, -0.965028, 0.015957, 0.995207, -0.465152, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.614046, y: -0.165151, z: 0.479266}
+            - position: {x: 0.613995, y: -0.174067, z: 0.510437}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.7058159159665617, y: 0.04271285199797646, z: -0.7006550649668061, w: 0.09529944899548515}
+        orientation: {x: -0.7058215956778354, y: 0.0427220259805, z: -0.7006502156801958, w: 0.0952889229565064}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.411, 0.421, 0.02]
+          dimensions: [0.411, 0.468, 0.02]
         - type: box
-          dimensions: [0.411, 0.421, 0.02]
+          dimensions: [0.411, 0.468, 0.02]
         - type: box
-          dimensions: [0.02, 0.421, 0.265]
+          dimensions: [0.02, 0.468, 0.305]
         - type: box
-          dimensions: [0.391, 0.02, 0.265]
+          dimensions: [0.391, 0.02, 0.305]
         - type: box
-          dimensions: [0.391, 0.02, 0.265]
+          dimensions: [0.391, 0.02, 0.305]
         - type: box
-          dimensions: [0.02, 0.086, 0.265]
+          dimensions: [0.02, 0.076, 0.305]
         - type: box
-          dimensions: [0.02, 0.046, 0.265]
+          dimensions: [0.02, 0.042, 0.305]
         - type: box
-          dimensions: [0.02, 0.249, 0.04]
+          dimensions: [0.02, 0.309, 0.051]
         - type: box
-          dimensions: [0.02, 0.249, 0.021]
+          dimensions: [0.02, 0.309, 0.021]
       primitive_poses:
         - position: {x: 0.579, y: 0.218, z: 0.161}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.579, y: 0.218, z: 0.446}
+        - position: {x: 0.579, y: 0.218, z: 0.486}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.774, y: 0.218, z: 0.303}
+        - position: {x: 0.774, y: 0.218, z: 0.323}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.569, y: 0.017, z: 0.303}
+        - position: {x: 0.569, y: -0.006, z: 0.323}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.569, y: 0.418, z: 0.303}
+        - position: {x: 0.569, y: 0.441, z: 0.323}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.383, y: 0.07, z: 0.303}
+        - position: {x: 0.383, y: 0.042, z: 0.323}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.383, y: 0.385, z: 0.303}
+        - position: {x: 0.383, y: 0.41, z: 0.323}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.383, y: 0.237, z: 0.191}
+        - position: {x: 0.383, y: 0.234, z: 0.196}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.383, y: 0.237, z: 0.426}
+        - position: {x: 0.383, y: 0.234, z: 0.466}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

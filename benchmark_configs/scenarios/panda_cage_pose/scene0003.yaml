@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.373, 0.389, 0.02]
+          dimensions: [0.373, 0.441, 0.02]
         - type: box
-          dimensions: [0.373, 0.389, 0.02]
+          dimensions: [0.373, 0.441, 0.02]
         - type: box
-          dimensions: [0.02, 0.389, 0.303]
+          dimensions: [0.02, 0.441, 0.343]
         - type: box
-          dimensions: [0.353, 0.02, 0.303]
+          dimensions: [0.353, 0.02, 0.343]
         - type: box
-          dimensions: [0.353, 0.02, 0.303]
+          dimensions: [0.353, 0.02, 0.343]
         - type: box
-          dimensions: [0.02, 0.07, 0.303]
+          dimensions: [0.02, 0.062, 0.343]
         - type: box
-          dimensions: [0.02, 0.022, 0.303]
+          dimensions: [0.02, 0.021, 0.343]
         - type: box
-          dimensions: [0.02, 0.258, 0.02]
+          dimensions: [0.02, 0.318, 0.02]
         - type: box
-          dimensions: [0.02, 0.258, 0.05]
+          dimensions: [0.02, 0.318, 0.051]
       primitive_poses:
         - position: {x: 0.513, y: 0.194, z: 0.17}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.513, y: 0.194, z: 0.493}
+        - position: {x: 0.513, y: 0.194, z: 0.533}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.689, y: 0.194, z: 0.332}
+        - position: {x: 0.689, y: 0.194, z: 0.352}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.503, y: 0.01, z: 0.332}
+        - position: {x: 0.503, y: -0.016, z: 0.352}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.503, y: 0.379, z: 0.332}
+        - position: {x: 0.503, y: 0.405, z: 0.352}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.336, y: 0.055, z: 0.332}
+        - position: {x: 0.336, y: 0.025, z: 0.352}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.336, y: 0.358, z: 0.332}
+        - position: {x: 0.336, y: 0.384, z: 0.352}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.336, y: 0.218, z: 0.19}
+        - position: {x: 0.336, y: 0.214, z: 0.19}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.336, y: 0.218, z: 0.459}
+        - position: {x: 0.336, y: 0.214, z: 0.498}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

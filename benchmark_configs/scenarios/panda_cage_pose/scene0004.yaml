@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.202]
+          dimensions: [0.1, 0.1, 0.186]
       primitive_poses:
-        - position: {x: 0.595, y: -0.199, z: 0.101}
+        - position: {x: 0.598, y: -0.149, z: 0.093}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.393, 0.399, 0.02]
+          dimensions: [0.377, 0.453, 0.02]
         - type: box
-          dimensions: [0.393, 0.399, 0.02]
+          dimensions: [0.377, 0.453, 0.02]
         - type: box
-          dimensions: [0.02, 0.399, 0.318]
+          dimensions: [0.02, 0.453, 0.301]
         - type: box
-          dimensions: [0.373, 0.02, 0.318]
+          dimensions: [0.357, 0.02, 0.301]
         - type: box
-          dimensions: [0.373, 0.02, 0.318]
+          dimensions: [0.357, 0.02, 0.301]
         - type: box
-          dimensions: [0.02, 0.071, 0.318]
+          dimensions: [0.02, 0.041, 0.301]
         - type: box
-          dimensions: [0.02, 0.058, 0.318]
+          dimensions: [0.02, 0.068, 0.301]
         - type: box
-          dimensions: [0.02, 0.229, 0.062]
+          dimensions: [0.02, 0.304, 0.02]
         - type: box
-          dimensions: [0.02, 0.229, 0.027]
+          dimensions: [0.02, 0.304, 0.021]
       primitive_poses:
-        - position: {x: 0.595, y: -0.199, z: 0.212}
+        - position: {x: 0.598, y: -0.149, z: 0.196}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.595, y: -0.199, z: 0.55}
+        - position: {x: 0.598, y: -0.149, z: 0.517}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.781, y: -0.199, z: 0.381}
+        - position: {x: 0.777, y: -0.149, z: 0.356}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.585, y: -0.388, z: 0.381}
+        - position: {x: 0.588, y: -0.366, z: 0.356}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.585, y: -0.009, z: 0.381}
+        - position: {x: 0.588, y: 0.067, z: 0.356}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.409, y: -0.342, z: 0.381}
+        - position: {x: 0.419, y: -0.336, z: 0.356}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.409, y: -0.048, z: 0.381}
+        - position: {x: 0.419, y: 0.023, z: 0.356}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.409, y: -0.192, z: 0.253}
+        - position: {x: 0.419, y: -0.163, z: 0.216}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.409, y: -0.192, z: 0.527}
+        - position: {x: 0.419, y: -0.163, z: 0.496}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

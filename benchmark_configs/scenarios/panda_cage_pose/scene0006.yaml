@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.311]
+          dimensions: [0.1, 0.1, 0.237]
       primitive_poses:
-        - position: {x: 0.567, y: -0.178, z: 0.155}
+        - position: {x: 0.566, y: -0.222, z: 0.118}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.417, 0.412, 0.02]
+          dimensions: [0.379, 0.488, 0.02]
         - type: box
-          dimensions: [0.417, 0.412, 0.02]
+          dimensions: [0.379, 0.488, 0.02]
         - type: box
-          dimensions: [0.02, 0.412, 0.286]
+          dimensions: [0.02, 0.488, 0.318]
         - type: box
-          dimensions: [0.397, 0.02, 0.286]
+          dimensions: [0.359, 0.02, 0.318]
         - type: box
-          dimensions: [0.397, 0.02, 0.286]
+          dimensions: [0.359, 0.02, 0.318]
         - type: box
-          dimensions: [0.02, 0.077, 0.286]
+          dimensions: [0.02, 0.09, 0.318]
         - type: box
-          dimensions: [0.02, 0.021, 0.286]
+          dimensions: [0.02, 0.032, 0.318]
         - type: box
-          dimensions: [0.02, 0.274, 0.021]
+          dimensions: [0.02, 0.327, 0.046]
         - type: box
-          dimensions: [0.02, 0.274, 0.037]
+          dimensions: [0.02, 0.327, 0.047]
       primitive_poses:
-        - position: {x: 0.567, y: -0.178, z: 0.321}
+        - position: {x: 0.566, y: -0.222, z: 0.247}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.567, y: -0.178, z: 0.627}
+        - position: {x: 0.566, y: -0.222, z: 0.585}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.765, y: -0.178, z: 0.474}
+        - position: {x: 0.746, y: -0.222, z: 0.416}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.557, y: -0.374, z: 0.474}
+        - position: {x: 0.556, y: -0.456, z: 0.416}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.557, y: 0.018, z: 0.474}
+        - position: {x: 0.556, y: 0.013, z: 0.416}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.368, y: -0.325, z: 0.474}
+        - position: {x: 0.387, y: -0.401, z: 0.416}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.368, y: -0.002, z: 0.474}
+        - position: {x: 0.387, y: -0.013, z: 0.416}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.368, y: -0.15, z: 0.342}
+        - position: {x: 0.387, y: -0.192, z: 0.28}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.368, y: -0.15, z: 0.598}
+        - position: {x: 0.387, y: -0.192, z: 0.552}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.246]
+          dimensions: [0.1, 0.1, 0.143]
       primitive_poses:
-        - position: {x: 0.6, y: -0.196, z: 0.123}
+        - position: {x: 0.574, y: 0.135, z: 0.071}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.369, 0.425, 0.02]
+          dimensions: [0.381, 0.455, 0.02]
         - type: box
-          dimensions: [0.369, 0.425, 0.02]
+          dimensions: [0.381, 0.455, 0.02]
         - type: box
-          dimensions: [0.02, 0.425, 0.298]
+          dimensions: [0.02, 0.455, 0.367]
         - type: box
-          dimensions: [0.349, 0.02, 0.298]
+          dimensions: [0.361, 0.02, 0.367]
         - type: box
-          dimensions: [0.349, 0.02, 0.298]
+          dimensions: [0.361, 0.02, 0.367]
         - type: box
-          dimensions: [0.02, 0.023, 0.298]
+          dimensions: [0.02, 0.059, 0.367]
         - type: box
-          dimensions: [0.02, 0.109, 0.298]
+          dimensions: [0.02, 0.053, 0.367]
         - type: box
-          dimensions: [0.02, 0.253, 0.04]
+          dimensions: [0.02, 0.304, 0.124]
         - type: box
-          dimensions: [0.02, 0.253, 0.022]
+          dimensions: [0.02, 0.304, 0.023]
       primitive_poses:
-        - position: {x: 0.6, y: -0.196, z: 0.256}
+        - position: {x: 0.574, y: 0.135, z: 0.153}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.6, y: -0.196, z: 0.573}
+        - position: {x: 0.574, y: 0.135, z: 0.54}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.775, y: -0.196, z: 0.414}
+        - position: {x: 0.755, y: 0.135, z: 0.346}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.59, y: -0.398, z: 0.414}
+        - position: {x: 0.564, y: -0.083, z: 0.346}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.59, y: 0.007, z: 0.414}
+        - position: {x: 0.564, y: 0.353, z: 0.346}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.426, y: -0.377, z: 0.414}
+        - position: {x: 0.394, y: -0.044, z: 0.346}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.426, y: -0.058, z: 0.414}
+        - position: {x: 0.394, y: 0.316, z: 0.346}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.426, y: -0.239, z: 0.286}
+        - position: {x: 0.394, y: 0.138, z: 0.225}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.426, y: -0.239, z: 0.552}
+        - position: {x: 0.394, y: 0.138, z: 0.519}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

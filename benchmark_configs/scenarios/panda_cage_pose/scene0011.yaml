@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.389, 0.389, 0.02]
+          dimensions: [0.389, 0.441, 0.02]
         - type: box
-          dimensions: [0.389, 0.389, 0.02]
+          dimensions: [0.389, 0.441, 0.02]
         - type: box
-          dimensions: [0.02, 0.389, 0.281]
+          dimensions: [0.02, 0.441, 0.321]
         - type: box
-          dimensions: [0.369, 0.02, 0.281]
+          dimensions: [0.369, 0.02, 0.321]
         - type: box
-          dimensions: [0.369, 0.02, 0.281]
+          dimensions: [0.369, 0.02, 0.321]
         - type: box
-          dimensions: [0.02, 0.044, 0.281]
+          dimensions: [0.02, 0.038, 0.321]
         - type: box
-          dimensions: [0.02, 0.03, 0.281]
+          dimensions: [0.02, 0.028, 0.321]
         - type: box
-          dimensions: [0.02, 0.274, 0.033]
+          dimensions: [0.02, 0.334, 0.036]
         - type: box
-          dimensions: [0.02, 0.274, 0.042]
+          dimensions: [0.02, 0.334, 0.046]
       primitive_poses:
         - position: {x: 0.589, y: -0.186, z: 0.241}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.589, y: -0.186, z: 0.542}
+        - position: {x: 0.589, y: -0.186, z: 0.582}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.774, y: -0.186, z: 0.391}
+        - position: {x: 0.774, y: -0.186, z: 0.411}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.579, y: -0.371, z: 0.391}
+        - position: {x: 0.579, y: -0.397, z: 0.411}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.579, y: -0.002, z: 0.391}
+        - position: {x: 0.579, y: 0.024, z: 0.411}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.405, y: -0.338, z: 0.391}
+        - position: {x: 0.405, y: -0.367, z: 0.411}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.405, y: -0.027, z: 0.391}
+        - position: {x: 0.405, y: 0.0, z: 0.411}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.405, y: -0.179, z: 0.267}
+        - position: {x: 0.405, y: -0.181, z: 0.268}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.405, y: -0.179, z: 0.511}
+        - position: {x: 0.405, y: -0.181, z: 0.549}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.382, 0.401, 0.02]
+          dimensions: [0.382, 0.451, 0.02]
         - type: box
-          dimensions: [0.382, 0.401, 0.02]
+          dimensions: [0.382, 0.451, 0.02]
         - type: box
-          dimensions: [0.02, 0.401, 0.272]
+          dimensions: [0.02, 0.451, 0.312]
         - type: box
-          dimensions: [0.362, 0.02, 0.272]
+          dimensions: [0.362, 0.02, 0.312]
         - type: box
-          dimensions: [0.362, 0.02, 0.272]
+          dimensions: [0.362, 0.02, 0.312]
         - type: box
-          dimensions: [0.02, 0.077, 0.272]
+          dimensions: [0.02, 0.071, 0.312]
         - type: box
-          dimensions: [0.02, 0.058, 0.272]
+          dimensions: [0.02, 0.054, 0.312]
         - type: box
-          dimensions: [0.02, 0.226, 0.02]
+          dimensions: [0.02, 0.286, 0.021]
         - type: box
-          dimensions: [0.02, 0.226, 0.015]
+          dimensions: [0.02, 0.286, 0.021]
       primitive_poses:
         - position: {x: 0.584, y: 0.237, z: 0.221}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.584, y: 0.237, z: 0.514}
+        - position: {x: 0.584, y: 0.237, z: 0.554}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.765, y: 0.237, z: 0.367}
+        - position: {x: 0.765, y: 0.237, z: 0.387}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.574, y: 0.046, z: 0.367}
+        - position: {x: 0.574, y: 0.021, z: 0.387}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.574, y: 0.427, z: 0.367}
+        - position: {x: 0.574, y: 0.452, z: 0.387}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.403, y: 0.095, z: 0.367}
+        - position: {x: 0.403, y: 0.067, z: 0.387}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.403, y: 0.389, z: 0.367}
+        - position: {x: 0.403, y: 0.415, z: 0.387}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.403, y: 0.246, z: 0.241}
+        - position: {x: 0.403, y: 0.245, z: 0.242}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.403, y: 0.246, z: 0.496}
+        - position: {x: 0.403, y: 0.245, z: 0.533}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

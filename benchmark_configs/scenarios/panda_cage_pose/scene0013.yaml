@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.284]
+          dimensions: [0.1, 0.1, 0.27]
       primitive_poses:
-        - position: {x: 0.587, y: -0.159, z: 0.142}
+        - position: {x: 0.542, y: 0.198, z: 0.135}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.341, 0.393, 0.02]
+          dimensions: [0.353, 0.44, 0.02]
         - type: box
-          dimensions: [0.341, 0.393, 0.02]
+          dimensions: [0.353, 0.44, 0.02]
         - type: box
-          dimensions: [0.02, 0.393, 0.285]
+          dimensions: [0.02, 0.44, 0.322]
         - type: box
-          dimensions: [0.321, 0.02, 0.285]
+          dimensions: [0.333, 0.02, 0.322]
         - type: box
-          dimensions: [0.321, 0.02, 0.285]
+          dimensions: [0.333, 0.02, 0.322]
         - type: box
-          dimensions: [0.02, 0.031, 0.285]
+          dimensions: [0.02, 0.021, 0.322]
         - type: box
-          dimensions: [0.02, 0.048, 0.285]
+          dimensions: [0.02, 0.064, 0.322]
         - type: box
-          dimensions: [0.02, 0.274, 0.044]
+          dimensions: [0.02, 0.315, 0.041]
         - type: box
-          dimensions: [0.02, 0.274, 0.032]
+          dimensions: [0.02, 0.315, 0.039]
       primitive_poses:
-        - position: {x: 0.587, y: -0.159, z: 0.294}
+        - position: {x: 0.542, y: 0.198, z: 0.28}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.587, y: -0.159, z: 0.599}
+        - position: {x: 0.542, y: 0.198, z: 0.622}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.748, y: -0.159, z: 0.447}
+        - position: {x: 0.708, y: 0.198, z: 0.451}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.577, y: -0.346, z: 0.447}
+        - position: {x: 0.532, y: -0.012, z: 0.451}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.577, y: 0.027, z: 0.447}
+        - position: {x: 0.532, y: 0.408, z: 0.451}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.427, y: -0.32, z: 0.447}
+        - position: {x: 0.375, y: 0.009, z: 0.451}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.427, y: -0.007, z: 0.447}
+        - position: {x: 0.375, y: 0.366, z: 0.451}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.427, y: -0.167, z: 0.327}
+        - position: {x: 0.375, y: 0.177, z: 0.311}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.427, y: -0.167, z: 0.574}
+        - position: {x: 0.375, y: 0.177, z: 0.593}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

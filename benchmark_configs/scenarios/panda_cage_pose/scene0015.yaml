@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.288]
+          dimensions: [0.1, 0.1, 0.278]
       primitive_poses:
-        - position: {x: 0.521, y: 0.233, z: 0.144}
+        - position: {x: 0.54, y: 0.203, z: 0.139}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.408, 0.443, 0.02]
+          dimensions: [0.362, 0.429, 0.02]
         - type: box
-          dimensions: [0.408, 0.443, 0.02]
+          dimensions: [0.362, 0.429, 0.02]
         - type: box
-          dimensions: [0.02, 0.443, 0.279]
+          dimensions: [0.02, 0.429, 0.358]
         - type: box
-          dimensions: [0.388, 0.02, 0.279]
+          dimensions: [0.342, 0.02, 0.358]
         - type: box
-          dimensions: [0.388, 0.02, 0.279]
+          dimensions: [0.342, 0.02, 0.358]
         - type: box
-          dimensions: [0.02, 0.145, 0.279]
+          dimensions: [0.02, 0.024, 0.358]
         - type: box
-          dimensions: [0.02, 0.022, 0.279]
+          dimensions: [0.02, 0.052, 0.358]
         - type: box
-          dimensions: [0.02, 0.235, 0.033]
+          dimensions: [0.02, 0.313, 0.055]
         - type: box
-          dimensions: [0.02, 0.235, 0.028]
+          dimensions: [0.02, 0.313, 0.029]
       primitive_poses:
-        - position: {x: 0.521, y: 0.233, z: 0.298}
+        - position: {x: 0.54, y: 0.203, z: 0.288}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.521, y: 0.233, z: 0.597}
+        - position: {x: 0.54, y: 0.203, z: 0.666}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.715, y: 0.233, z: 0.448}
+        - position: {x: 0.711, y: 0.203, z: 0.477}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.511, y: 0.021, z: 0.448}
+        - position: {x: 0.53, y: -0.002, z: 0.477}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.511, y: 0.444, z: 0.448}
+        - position: {x: 0.53, y: 0.407, z: 0.477}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.327, y: 0.104, z: 0.448}
+        - position: {x: 0.37, y: 0.02, z: 0.477}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.327, y: 0.423, z: 0.448}
+        - position: {x: 0.37, y: 0.371, z: 0.477}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.327, y: 0.295, z: 0.325}
+        - position: {x: 0.37, y: 0.189, z: 0.326}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.327, y: 0.295, z: 0.573}
+        - position: {x: 0.37, y: 0.189, z: 0.642}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.273]
+          dimensions: [0.1, 0.1, 0.237]
       primitive_poses:
-        - position: {x: 0.574, y: -0.169, z: 0.136}
+        - position: {x: 0.554, y: 0.122, z: 0.118}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.38, 0.437, 0.02]
+          dimensions: [0.353, 0.456, 0.02]
         - type: box
-          dimensions: [0.38, 0.437, 0.02]
+          dimensions: [0.353, 0.456, 0.02]
         - type: box
-          dimensions: [0.02, 0.437, 0.285]
+          dimensions: [0.02, 0.456, 0.345]
         - type: box
-          dimensions: [0.36, 0.02, 0.285]
+          dimensions: [0.333, 0.02, 0.345]
         - type: box
-          dimensions: [0.36, 0.02, 0.285]
+          dimensions: [0.333, 0.02, 0.345]
         - type: box
-          dimensions: [0.02, 0.071, 0.285]
+          dimensions: [0.02, 0.102, 0.345]
         - type: box
-          dimensions: [0.02, 0.096, 0.285]
+          dimensions: [0.02, 0.025, 0.345]
         - type: box
-          dimensions: [0.02, 0.229, 0.023]
+          dimensions: [0.02, 0.289, 0.048]
         - type: box
-          dimensions: [0.02, 0.229, 0.022]
+          dimensions: [0.02, 0.289, 0.032]
       primitive_poses:
-        - position: {x: 0.574, y: -0.169, z: 0.283}
+        - position: {x: 0.554, y: 0.122, z: 0.247}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.574, y: -0.169, z: 0.587}
+        - position: {x: 0.554, y: 0.122, z: 0.611}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.754, y: -0.169, z: 0.435}
+        - position: {x: 0.721, y: 0.122, z: 0.429}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.564, y: -0.378, z: 0.435}
+        - position: {x: 0.544, y: -0.095, z: 0.429}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.564, y: 0.039, z: 0.435}
+        - position: {x: 0.544, y: 0.34, z: 0.429}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.394, y: -0.332, z: 0.435}
+        - position: {x: 0.388, y: -0.034, z: 0.429}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.394, y: -0.019, z: 0.435}
+        - position: {x: 0.388, y: 0.318, z: 0.429}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.394, y: -0.182, z: 0.304}
+        - position: {x: 0.388, y: 0.161, z: 0.28}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.394, y: -0.182, z: 0.566}
+        - position: {x: 0.388, y: 0.161, z: 0.585}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

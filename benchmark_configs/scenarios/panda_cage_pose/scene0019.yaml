@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.254]
+          dimensions: [0.1, 0.1, 0.205]
       primitive_poses:
-        - position: {x: 0.539, y: -0.179, z: 0.127}
+        - position: {x: 0.502, y: -0.221, z: 0.102}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.409, 0.354, 0.02]
+          dimensions: [0.346, 0.416, 0.02]
         - type: box
-          dimensions: [0.409, 0.354, 0.02]
+          dimensions: [0.346, 0.416, 0.02]
         - type: box
-          dimensions: [0.02, 0.354, 0.279]
+          dimensions: [0.02, 0.416, 0.35]
         - type: box
-          dimensions: [0.389, 0.02, 0.279]
+          dimensions: [0.326, 0.02, 0.35]
         - type: box
-          dimensions: [0.389, 0.02, 0.279]
+          dimensions: [0.326, 0.02, 0.35]
         - type: box
-          dimensions: [0.02, 0.04, 0.279]
+          dimensions: [0.02, 0.022, 0.35]
         - type: box
-          dimensions: [0.02, 0.03, 0.279]
+          dimensions: [0.02, 0.03, 0.35]
         - type: box
-          dimensions: [0.02, 0.245, 0.02]
+          dimensions: [0.02, 0.324, 0.023]
         - type: box
-          dimensions: [0.02, 0.245, 0.02]
+          dimensions: [0.02, 0.324, 0.095]
       primitive_poses:
-        - position: {x: 0.539, y: -0.179, z: 0.264}
+        - position: {x: 0.502, y: -0.221, z: 0.215}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.539, y: -0.179, z: 0.563}
+        - position: {x: 0.502, y: -0.221, z: 0.584}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.733, y: -0.179, z: 0.414}
+        - position: {x: 0.665, y: -0.221, z: 0.399}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.529, y: -0.346, z: 0.414}
+        - position: {x: 0.492, y: -0.419, z: 0.399}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.529, y: -0.012, z: 0.414}
+        - position: {x: 0.492, y: -0.023, z: 0.399}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.345, y: -0.316, z: 0.414}
+        - position: {x: 0.34, y: -0.398, z: 0.399}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.345, y: -0.037, z: 0.414}
+        - position: {x: 0.34, y: -0.048, z: 0.399}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.345, y: -0.174, z: 0.284}
+        - position: {x: 0.34, y: -0.224, z: 0.236}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.345, y: -0.174, z: 0.543}
+        - position: {x: 0.34, y: -0.224, z: 0.527}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.263]
+          dimensions: [0.1, 0.1, 0.239]
       primitive_poses:
-        - position: {x: 0.588, y: 0.122, z: 0.131}
+        - position: {x: 0.566, y: -0.207, z: 0.119}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.358, 0.444, 0.02]
+          dimensions: [0.384, 0.46, 0.02]
         - type: box
-          dimensions: [0.358, 0.444, 0.02]
+          dimensions: [0.384, 0.46, 0.02]
         - type: box
-          dimensions: [0.02, 0.444, 0.286]
+          dimensions: [0.02, 0.46, 0.345]
         - type: box
-          dimensions: [0.338, 0.02, 0.286]
+          dimensions: [0.364, 0.02, 0.345]
         - type: box
-          dimensions: [0.338, 0.02, 0.286]
+          dimensions: [0.364, 0.02, 0.345]
         - type: box
-          dimensions: [0.02, 0.064, 0.286]
+          dimensions: [0.02, 0.052, 0.345]
         - type: box
-          dimensions: [0.02, 0.07, 0.286]
+          dimensions: [0.02, 0.049, 0.345]
         - type: box
-          dimensions: [0.02, 0.271, 0.025]
+          dimensions: [0.02, 0.319, 0.029]
         - type: box
-          dimensions: [0.02, 0.271, 0.06]
+          dimensions: [0.02, 0.319, 0.073]
       primitive_poses:
-        - position: {x: 0.588, y: 0.122, z: 0.273}
+        - position: {x: 0.566, y: -0.207, z: 0.249}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.588, y: 0.122, z: 0.579}
+        - position: {x: 0.566, y: -0.207, z: 0.614}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.757, y: 0.122, z: 0.426}
+        - position: {x: 0.748, y: -0.207, z: 0.431}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.578, y: -0.09, z: 0.426}
+        - position: {x: 0.556, y: -0.427, z: 0.431}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.578, y: 0.334, z: 0.426}
+        - position: {x: 0.556, y: 0.013, z: 0.431}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.419, y: -0.048, z: 0.426}
+        - position: {x: 0.384, y: -0.391, z: 0.431}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.419, y: 0.289, z: 0.426}
+        - position: {x: 0.384, y: -0.022, z: 0.431}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.419, y: 0.119, z: 0.296}
+        - position: {x: 0.384, y: -0.206, z: 0.273}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.419, y: 0.119, z: 0.538}
+        - position: {x: 0.384, y: -0.206, z: 0.567}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.417, 0.444, 0.02]
+          dimensions: [0.417, 0.487, 0.02]
         - type: box
-          dimensions: [0.417, 0.444, 0.02]
+          dimensions: [0.417, 0.487, 0.02]
         - type: box
-          dimensions: [0.02, 0.444, 0.288]
+          dimensions: [0.02, 0.487, 0.328]
         - type: box
-          dimensions: [0.397, 0.02, 0.288]
+          dimensions: [0.397, 0.02, 0.328]
         - type: box
-          dimensions: [0.397, 0.02, 0.288]
+          dimensions: [0.397, 0.02, 0.328]
         - type: box
-          dimensions: [0.02, 0.073, 0.288]
+          dimensions: [0.02, 0.067, 0.328]
         - type: box
-          dimensions: [0.02, 0.102, 0.288]
+          dimensions: [0.02, 0.092, 0.328]
         - type: box
-          dimensions: [0.02, 0.228, 0.022]
+          dimensions: [0.02, 0.288, 0.023]
         - type: box
-          dimensions: [0.02, 0.228, 0.059]
+          dimensions: [0.02, 0.288, 0.065]
       primitive_poses:
         - position: {x: 0.542, y: 0.201, z: 0.149}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.542, y: 0.201, z: 0.457}
+        - position: {x: 0.542, y: 0.201, z: 0.497}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.74, y: 0.201, z: 0.303}
+        - position: {x: 0.74, y: 0.201, z: 0.323}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.532, y: -0.011, z: 0.303}
+        - position: {x: 0.532, y: -0.032, z: 0.323}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.532, y: 0.413, z: 0.303}
+        - position: {x: 0.532, y: 0.435, z: 0.323}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.343, y: 0.036, z: 0.303}
+        - position: {x: 0.343, y: 0.011, z: 0.323}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.343, y: 0.352, z: 0.303}
+        - position: {x: 0.343, y: 0.379, z: 0.323}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.343, y: 0.187, z: 0.17}
+        - position: {x: 0.343, y: 0.189, z: 0.17}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.343, y: 0.187, z: 0.417}
+        - position: {x: 0.343, y: 0.189, z: 0.454}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.244]
+          dimensions: [0.1, 0.1, 0.178]
       primitive_poses:
-        - position: {x: 0.554, y: -0.225, z: 0.122}
+        - position: {x: 0.588, y: 0.145, z: 0.089}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.368, 0.381, 0.02]
+          dimensions: [0.387, 0.422, 0.02]
         - type: box
-          dimensions: [0.368, 0.381, 0.02]
+          dimensions: [0.387, 0.422, 0.02]
         - type: box
-          dimensions: [0.02, 0.381, 0.335]
+          dimensions: [0.02, 0.422, 0.33]
         - type: box
-          dimensions: [0.348, 0.02, 0.335]
+          dimensions: [0.367, 0.02, 0.33]
         - type: box
-          dimensions: [0.348, 0.02, 0.335]
+          dimensions: [0.367, 0.02, 0.33]
         - type: box
-          dimensions: [0.02, 0.057, 0.335]
+          dimensions: [0.02, 0.033, 0.33]
         - type: box
-          dimensions: [0.02, 0.037, 0.335]
+          dimensions: [0.02, 0.066, 0.33]
         - type: box
-          dimensions: [0.02, 0.247, 0.097]
+          dimensions: [0.02, 0.284, 0.035]
         - type: box
-          dimensions: [0.02, 0.247, 0.031]
+          dimensions: [0.02, 0.284, 0.05]
       primitive_poses:
-        - position: {x: 0.554, y: -0.225, z: 0.254}
+        - position: {x: 0.588, y: 0.145, z: 0.188}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.554, y: -0.225, z: 0.609}
+        - position: {x: 0.588, y: 0.145, z: 0.538}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.728, y: -0.225, z: 0.432}
+        - position: {x: 0.772, y: 0.145, z: 0.363}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.544, y: -0.405, z: 0.432}
+        - position: {x: 0.578, y: -0.056, z: 0.363}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.544, y: -0.044, z: 0.432}
+        - position: {x: 0.578, y: 0.346, z: 0.363}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.38, y: -0.367, z: 0.432}
+        - position: {x: 0.405, y: -0.03, z: 0.363}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.38, y: -0.073, z: 0.432}
+        - position: {x: 0.405, y: 0.304, z: 0.363}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.38, y: -0.214, z: 0.313}
+        - position: {x: 0.405, y: 0.129, z: 0.216}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.38, y: -0.214, z: 0.584}
+        - position: {x: 0.405, y: 0.129, z: 0.503}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.415, 0.405, 0.02]
+          dimensions: [0.415, 0.454, 0.02]
         - type: box
-          dimensions: [0.415, 0.405, 0.02]
+          dimensions: [0.415, 0.454, 0.02]
         - type: box
-          dimensions: [0.02, 0.405, 0.289]
+          dimensions: [0.02, 0.454, 0.329]
         - type: box
-          dimensions: [0.395, 0.02, 0.289]
+          dimensions: [0.395, 0.02, 0.329]
         - type: box
-          dimensions: [0.395, 0.02, 0.289]
+          dimensions: [0.395, 0.02, 0.329]
         - type: box
-          dimensions: [0.02, 0.039, 0.289]
+          dimensions: [0.02, 0.036, 0.329]
         - type: box
-          dimensions: [0.02, 0.095, 0.289]
+          dimensions: [0.02, 0.086, 0.329]
         - type: box
-          dimensions: [0.02, 0.232, 0.047]
+          dimensions: [0.02, 0.292, 0.051]
         - type: box
-          dimensions: [0.02, 0.232, 0.029]
+          dimensions: [0.02, 0.292, 0.031]
       primitive_poses:
         - position: {x: 0.614, y: -0.2, z: 0.261}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.614, y: -0.2, z: 0.57}
+        - position: {x: 0.614, y: -0.2, z: 0.61}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.812, y: -0.2, z: 0.416}
+        - position: {x: 0.812, y: -0.2, z: 0.436}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.604, y: -0.393, z: 0.416}
+        - position: {x: 0.604, y: -0.417, z: 0.436}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.604, y: -0.008, z: 0.416}
+        - position: {x: 0.604, y: 0.017, z: 0.436}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.417, y: -0.364, z: 0.416}
+        - position: {x: 0.417, y: -0.389, z: 0.436}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.417, y: -0.065, z: 0.416}
+        - position: {x: 0.417, y: -0.036, z: 0.436}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.417, y: -0.228, z: 0.295}
+        - position: {x: 0.417, y: -0.225, z: 0.297}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.417, y: -0.228, z: 0.546}
+        - position: {x: 0.417, y: -0.225, z: 0.585}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.362, 0.389, 0.02]
+          dimensions: [0.362, 0.441, 0.02]
         - type: box
-          dimensions: [0.362, 0.389, 0.02]
+          dimensions: [0.362, 0.441, 0.02]
         - type: box
-          dimensions: [0.02, 0.389, 0.325]
+          dimensions: [0.02, 0.441, 0.365]
         - type: box
-          dimensions: [0.342, 0.02, 0.325]
+          dimensions: [0.342, 0.02, 0.365]
         - type: box
-          dimensions: [0.342, 0.02, 0.325]
+          dimensions: [0.342, 0.02, 0.365]
         - type: box
-          dimensions: [0.02, 0.054, 0.325]
+          dimensions: [0.02, 0.048, 0.365]
         - type: box
-          dimensions: [0.02, 0.032, 0.325]
+          dimensions: [0.02, 0.03, 0.365]
         - type: box
-          dimensions: [0.02, 0.262, 0.087]
+          dimensions: [0.02, 0.322, 0.094]
         - type: box
-          dimensions: [0.02, 0.262, 0.039]
+          dimensions: [0.02, 0.322, 0.041]
       primitive_poses:
         - position: {x: 0.57, y: -0.229, z: 0.175}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.57, y: -0.229, z: 0.52}
+        - position: {x: 0.57, y: -0.229, z: 0.56}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.741, y: -0.229, z: 0.347}
+        - position: {x: 0.741, y: -0.229, z: 0.367}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.56, y: -0.413, z: 0.347}
+        - position: {x: 0.56, y: -0.439, z: 0.367}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.56, y: -0.045, z: 0.347}
+        - position: {x: 0.56, y: -0.019, z: 0.367}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.399, y: -0.376, z: 0.347}
+        - position: {x: 0.399, y: -0.405, z: 0.367}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.399, y: -0.071, z: 0.347}
+        - position: {x: 0.399, y: -0.044, z: 0.367}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.399, y: -0.218, z: 0.228}
+        - position: {x: 0.399, y: -0.22, z: 0.231}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.399, y: -0.218, z: 0.49}
+        - position: {x: 0.399, y: -0.22, z: 0.529}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.401, 0.381, 0.02]
+          dimensions: [0.401, 0.434, 0.02]
         - type: box
-          dimensions: [0.401, 0.381, 0.02]
+          dimensions: [0.401, 0.434, 0.02]
         - type: box
-          dimensions: [0.02, 0.381, 0.302]
+          dimensions: [0.02, 0.434, 0.342]
         - type: box
-          dimensions: [0.381, 0.02, 0.302]
+          dimensions: [0.381, 0.02, 0.342]
         - type: box
-          dimensions: [0.381, 0.02, 0.302]
+          dimensions: [0.381, 0.02, 0.342]
         - type: box
-          dimensions: [0.02, 0.064, 0.302]
+          dimensions: [0.02, 0.059, 0.342]
         - type: box
-          dimensions: [0.02, 0.031, 0.302]
+          dimensions: [0.02, 0.03, 0.342]
         - type: box
-          dimensions: [0.02, 0.245, 0.042]
+          dimensions: [0.02, 0.305, 0.044]
         - type: box
-          dimensions: [0.02, 0.245, 0.036]
+          dimensions: [0.02, 0.305, 0.037]
       primitive_poses:
         - position: {x: 0.527, y: 0.245, z: 0.154}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.527, y: 0.245, z: 0.476}
+        - position: {x: 0.527, y: 0.245, z: 0.516}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.717, y: 0.245, z: 0.315}
+        - position: {x: 0.717, y: 0.245, z: 0.335}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.517, y: 0.064, z: 0.315}
+        - position: {x: 0.517, y: 0.038, z: 0.335}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.517, y: 0.425, z: 0.315}
+        - position: {x: 0.517, y: 0.452, z: 0.335}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.336, y: 0.106, z: 0.315}
+        - position: {x: 0.336, y: 0.077, z: 0.335}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.336, y: 0.399, z: 0.315}
+        - position: {x: 0.336, y: 0.427, z: 0.335}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.336, y: 0.261, z: 0.184}
+        - position: {x: 0.336, y: 0.259, z: 0.185}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.336, y: 0.261, z: 0.448}
+        - position: {x: 0.336, y: 0.259, z: 0.487}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.271]
+          dimensions: [0.1, 0.1, 0.257]
       primitive_poses:
-        - position: {x: 0.54, y: 0.228, z: 0.135}
+        - position: {x: 0.514, y: 0.109, z: 0.128}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.344, 0.445, 0.02]
+          dimensions: [0.418, 0.441, 0.02]
         - type: box
-          dimensions: [0.344, 0.445, 0.02]
+          dimensions: [0.418, 0.441, 0.02]
         - type: box
-          dimensions: [0.02, 0.445, 0.268]
+          dimensions: [0.02, 0.441, 0.342]
         - type: box
-          dimensions: [0.324, 0.02, 0.268]
+          dimensions: [0.398, 0.02, 0.342]
         - type: box
-          dimensions: [0.324, 0.02, 0.268]
+          dimensions: [0.398, 0.02, 0.342]
         - type: box
-          dimensions: [0.02, 0.033, 0.268]
+          dimensions: [0.02, 0.042, 0.342]
         - type: box
-          dimensions: [0.02, 0.128, 0.268]
+          dimensions: [0.02, 0.029, 0.342]
         - type: box
-          dimensions: [0.02, 0.244, 0.034]
+          dimensions: [0.02, 0.329, 0.033]
         - type: box
-          dimensions: [0.02, 0.244, 0.04]
+          dimensions: [0.02, 0.329, 0.038]
       primitive_poses:
-        - position: {x: 0.54, y: 0.228, z: 0.281}
+        - position: {x: 0.514, y: 0.109, z: 0.267}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.54, y: 0.228, z: 0.569}
+        - position: {x: 0.514, y: 0.109, z: 0.629}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.702, y: 0.228, z: 0.425}
+        - position: {x: 0.713, y: 0.109, z: 0.448}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.53, y: 0.015, z: 0.425}
+        - position: {x: 0.504, y: -0.101, z: 0.448}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.53, y: 0.44, z: 0.425}
+        - position: {x: 0.504, y: 0.32, z: 0.448}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.377, y: 0.042, z: 0.425}
+        - position: {x: 0.315, y: -0.07, z: 0.448}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.377, y: 0.366, z: 0.425}
+        - position: {x: 0.315, y: 0.295, z: 0.448}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.377, y: 0.18, z: 0.308}
+        - position: {x: 0.315, y: 0.115, z: 0.293}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.377, y: 0.18, z: 0.539}
+        - position: {x: 0.315, y: 0.115, z: 0.6}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

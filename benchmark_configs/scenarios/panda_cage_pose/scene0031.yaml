@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.232]
+          dimensions: [0.1, 0.1, 0.281]
       primitive_poses:
-        - position: {x: 0.527, y: 0.084, z: 0.116}
+        - position: {x: 0.557, y: -0.002, z: 0.14}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.355, 0.452, 0.02]
+          dimensions: [0.365, 0.422, 0.02]
         - type: box
-          dimensions: [0.355, 0.452, 0.02]
+          dimensions: [0.365, 0.422, 0.02]
         - type: box
-          dimensions: [0.02, 0.452, 0.328]
+          dimensions: [0.02, 0.422, 0.338]
         - type: box
-          dimensions: [0.335, 0.02, 0.328]
+          dimensions: [0.345, 0.02, 0.338]
         - type: box
-          dimensions: [0.335, 0.02, 0.328]
+          dimensions: [0.345, 0.02, 0.338]
         - type: box
-          dimensions: [0.02, 0.093, 0.328]
+          dimensions: [0.02, 0.026, 0.338]
         - type: box
-          dimensions: [0.02, 0.047, 0.328]
+          dimensions: [0.02, 0.033, 0.338]
         - type: box
-          dimensions: [0.02, 0.272, 0.049]
+          dimensions: [0.02, 0.324, 0.032]
         - type: box
-          dimensions: [0.02, 0.272, 0.06]
+          dimensions: [0.02, 0.324, 0.04]
       primitive_poses:
-        - position: {x: 0.527, y: 0.084, z: 0.242}
+        - position: {x: 0.557, y: -0.002, z: 0.291}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.527, y: 0.084, z: 0.589}
+        - position: {x: 0.557, y: -0.002, z: 0.649}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.695, y: 0.084, z: 0.416}
+        - position: {x: 0.73, y: -0.002, z: 0.47}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.517, y: -0.132, z: 0.416}
+        - position: {x: 0.547, y: -0.203, z: 0.47}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.517, y: 0.3, z: 0.416}
+        - position: {x: 0.547, y: 0.199, z: 0.47}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.36, y: -0.075, z: 0.416}
+        - position: {x: 0.385, y: -0.18, z: 0.47}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.36, y: 0.266, z: 0.416}
+        - position: {x: 0.385, y: 0.173, z: 0.47}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.36, y: 0.107, z: 0.276}
+        - position: {x: 0.385, y: -0.006, z: 0.316}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.36, y: 0.107, z: 0.549}
+        - position: {x: 0.385, y: -0.006, z: 0.619}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

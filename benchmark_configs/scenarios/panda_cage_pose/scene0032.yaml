@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.373, 0.379, 0.02]
+          dimensions: [0.373, 0.432, 0.02]
         - type: box
-          dimensions: [0.373, 0.379, 0.02]
+          dimensions: [0.373, 0.432, 0.02]
         - type: box
-          dimensions: [0.02, 0.379, 0.277]
+          dimensions: [0.02, 0.432, 0.317]
         - type: box
-          dimensions: [0.353, 0.02, 0.277]
+          dimensions: [0.353, 0.02, 0.317]
         - type: box
-          dimensions: [0.353, 0.02, 0.277]
+          dimensions: [0.353, 0.02, 0.317]
         - type: box
-          dimensions: [0.02, 0.039, 0.277]
+          dimensions: [0.02, 0.036, 0.317]
         - type: box
-          dimensions: [0.02, 0.053, 0.277]
+          dimensions: [0.02, 0.049, 0.317]
         - type: box
-          dimensions: [0.02, 0.247, 0.022]
+          dimensions: [0.02, 0.307, 0.025]
         - type: box
-          dimensions: [0.02, 0.247, 0.02]
+          dimensions: [0.02, 0.307, 0.021]
       primitive_poses:
         - position: {x: 0.539, y: -0.14, z: 0.321}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.539, y: -0.14, z: 0.618}
+        - position: {x: 0.539, y: -0.14, z: 0.658}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.715, y: -0.14, z: 0.469}
+        - position: {x: 0.715, y: -0.14, z: 0.489}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.529, y: -0.319, z: 0.469}
+        - position: {x: 0.529, y: -0.346, z: 0.489}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.529, y: 0.04, z: 0.469}
+        - position: {x: 0.529, y: 0.066, z: 0.489}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.362, y: -0.29, z: 0.469}
+        - position: {x: 0.362, y: -0.318, z: 0.489}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.362, y: 0.003, z: 0.469}
+        - position: {x: 0.362, y: 0.032, z: 0.489}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.362, y: -0.147, z: 0.342}
+        - position: {x: 0.362, y: -0.146, z: 0.343}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.362, y: -0.147, z: 0.598}
+        - position: {x: 0.362, y: -0.146, z: 0.637}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.305]
+          dimensions: [0.1, 0.1, 0.196]
       primitive_poses:
-        - position: {x: 0.585, y: 0.241, z: 0.153}
+        - position: {x: 0.508, y: -0.224, z: 0.098}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.353, 0.441, 0.02]
+          dimensions: [0.374, 0.415, 0.02]
         - type: box
-          dimensions: [0.353, 0.441, 0.02]
+          dimensions: [0.374, 0.415, 0.02]
         - type: box
-          dimensions: [0.02, 0.441, 0.27]
+          dimensions: [0.02, 0.415, 0.368]
         - type: box
-          dimensions: [0.333, 0.02, 0.27]
+          dimensions: [0.354, 0.02, 0.368]
         - type: box
-          dimensions: [0.333, 0.02, 0.27]
+          dimensions: [0.354, 0.02, 0.368]
         - type: box
-          dimensions: [0.02, 0.089, 0.27]
+          dimensions: [0.02, 0.031, 0.368]
         - type: box
-          dimensions: [0.02, 0.032, 0.27]
+          dimensions: [0.02, 0.045, 0.368]
         - type: box
-          dimensions: [0.02, 0.279, 0.028]
+          dimensions: [0.02, 0.3, 0.032]
         - type: box
-          dimensions: [0.02, 0.279, 0.023]
+          dimensions: [0.02, 0.3, 0.064]
       primitive_poses:
-        - position: {x: 0.585, y: 0.241, z: 0.315}
+        - position: {x: 0.508, y: -0.224, z: 0.206}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.585, y: 0.241, z: 0.606}
+        - position: {x: 0.508, y: -0.224, z: 0.594}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.752, y: 0.241, z: 0.461}
+        - position: {x: 0.685, y: -0.224, z: 0.4}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.575, y: 0.031, z: 0.461}
+        - position: {x: 0.498, y: -0.422, z: 0.4}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.575, y: 0.451, z: 0.461}
+        - position: {x: 0.498, y: -0.027, z: 0.4}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.419, y: 0.085, z: 0.461}
+        - position: {x: 0.331, y: -0.397, z: 0.4}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.419, y: 0.425, z: 0.461}
+        - position: {x: 0.331, y: -0.059, z: 0.4}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.419, y: 0.269, z: 0.339}
+        - position: {x: 0.331, y: -0.231, z: 0.231}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.419, y: 0.269, z: 0.584}
+        - position: {x: 0.331, y: -0.231, z: 0.551}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

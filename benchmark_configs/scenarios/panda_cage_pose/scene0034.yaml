@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.267]
+          dimensions: [0.1, 0.1, 0.209]
       primitive_poses:
-        - position: {x: 0.592, y: -0.218, z: 0.134}
+        - position: {x: 0.508, y: 0.201, z: 0.105}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.397, 0.34, 0.02]
+          dimensions: [0.35, 0.434, 0.02]
         - type: box
-          dimensions: [0.397, 0.34, 0.02]
+          dimensions: [0.35, 0.434, 0.02]
         - type: box
-          dimensions: [0.02, 0.34, 0.309]
+          dimensions: [0.02, 0.434, 0.337]
         - type: box
-          dimensions: [0.377, 0.02, 0.309]
+          dimensions: [0.33, 0.02, 0.337]
         - type: box
-          dimensions: [0.377, 0.02, 0.309]
+          dimensions: [0.33, 0.02, 0.337]
         - type: box
-          dimensions: [0.02, 0.036, 0.309]
+          dimensions: [0.02, 0.04, 0.337]
         - type: box
-          dimensions: [0.02, 0.027, 0.309]
+          dimensions: [0.02, 0.05, 0.337]
         - type: box
-          dimensions: [0.02, 0.238, 0.045]
+          dimensions: [0.02, 0.304, 0.029]
         - type: box
-          dimensions: [0.02, 0.238, 0.051]
+          dimensions: [0.02, 0.304, 0.045]
       primitive_poses:
-        - position: {x: 0.592, y: -0.218, z: 0.277}
+        - position: {x: 0.508, y: 0.201, z: 0.219}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.592, y: -0.218, z: 0.607}
+        - position: {x: 0.508, y: 0.201, z: 0.577}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.781, y: -0.218, z: 0.442}
+        - position: {x: 0.673, y: 0.201, z: 0.398}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.582, y: -0.378, z: 0.442}
+        - position: {x: 0.498, y: -0.006, z: 0.398}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.582, y: -0.057, z: 0.442}
+        - position: {x: 0.498, y: 0.409, z: 0.398}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.403, y: -0.35, z: 0.442}
+        - position: {x: 0.343, y: 0.024, z: 0.398}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.403, y: -0.081, z: 0.442}
+        - position: {x: 0.343, y: 0.374, z: 0.398}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.403, y: -0.213, z: 0.31}
+        - position: {x: 0.343, y: 0.196, z: 0.244}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.403, y: -0.213, z: 0.571}
+        - position: {x: 0.343, y: 0.196, z: 0.544}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

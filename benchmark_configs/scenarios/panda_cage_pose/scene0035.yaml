@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.309]
+          dimensions: [0.1, 0.1, 0.153]
       primitive_poses:
-        - position: {x: 0.575, y: 0.106, z: 0.155}
+        - position: {x: 0.506, y: -0.202, z: 0.076}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.368, 0.407, 0.02]
+          dimensions: [0.411, 0.428, 0.02]
         - type: box
-          dimensions: [0.368, 0.407, 0.02]
+          dimensions: [0.411, 0.428, 0.02]
         - type: box
-          dimensions: [0.02, 0.407, 0.26]
+          dimensions: [0.02, 0.428, 0.337]
         - type: box
-          dimensions: [0.348, 0.02, 0.26]
+          dimensions: [0.391, 0.02, 0.337]
         - type: box
-          dimensions: [0.348, 0.02, 0.26]
+          dimensions: [0.391, 0.02, 0.337]
         - type: box
-          dimensions: [0.02, 0.048, 0.26]
+          dimensions: [0.02, 0.032, 0.337]
         - type: box
-          dimensions: [0.02, 0.059, 0.26]
+          dimensions: [0.02, 0.076, 0.337]
         - type: box
-          dimensions: [0.02, 0.261, 0.025]
+          dimensions: [0.02, 0.28, 0.044]
         - type: box
-          dimensions: [0.02, 0.261, 0.021]
+          dimensions: [0.02, 0.28, 0.034]
       primitive_poses:
-        - position: {x: 0.575, y: 0.106, z: 0.319}
+        - position: {x: 0.506, y: -0.202, z: 0.163}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.575, y: 0.106, z: 0.599}
+        - position: {x: 0.506, y: -0.202, z: 0.52}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.749, y: 0.106, z: 0.459}
+        - position: {x: 0.701, y: -0.202, z: 0.341}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.565, y: -0.087, z: 0.459}
+        - position: {x: 0.496, y: -0.406, z: 0.341}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.565, y: 0.3, z: 0.459}
+        - position: {x: 0.496, y: 0.002, z: 0.341}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.401, y: -0.053, z: 0.459}
+        - position: {x: 0.311, y: -0.38, z: 0.341}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.401, y: 0.261, z: 0.459}
+        - position: {x: 0.311, y: -0.046, z: 0.341}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.401, y: 0.101, z: 0.342}
+        - position: {x: 0.311, y: -0.224, z: 0.195}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.401, y: 0.101, z: 0.579}
+        - position: {x: 0.311, y: -0.224, z: 0.493}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.237]
+          dimensions: [0.1, 0.1, 0.249]
       primitive_poses:
-        - position: {x: 0.547, y: -0.115, z: 0.118}
+        - position: {x: 0.508, y: 0.218, z: 0.124}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.345, 0.384, 0.02]
+          dimensions: [0.375, 0.457, 0.02]
         - type: box
-          dimensions: [0.345, 0.384, 0.02]
+          dimensions: [0.375, 0.457, 0.02]
         - type: box
-          dimensions: [0.02, 0.384, 0.263]
+          dimensions: [0.02, 0.457, 0.303]
         - type: box
-          dimensions: [0.325, 0.02, 0.263]
+          dimensions: [0.355, 0.02, 0.303]
         - type: box
-          dimensions: [0.325, 0.02, 0.263]
+          dimensions: [0.355, 0.02, 0.303]
         - type: box
-          dimensions: [0.02, 0.027, 0.263]
+          dimensions: [0.02, 0.068, 0.303]
         - type: box
-          dimensions: [0.02, 0.051, 0.263]
+          dimensions: [0.02, 0.061, 0.303]
         - type: box
-          dimensions: [0.02, 0.266, 0.038]
+          dimensions: [0.02, 0.288, 0.034]
         - type: box
-          dimensions: [0.02, 0.266, 0.027]
+          dimensions: [0.02, 0.288, 0.024]
       primitive_poses:
-        - position: {x: 0.547, y: -0.115, z: 0.247}
+        - position: {x: 0.508, y: 0.218, z: 0.259}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.547, y: -0.115, z: 0.53}
+        - position: {x: 0.508, y: 0.218, z: 0.582}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.71, y: -0.115, z: 0.388}
+        - position: {x: 0.685, y: 0.218, z: 0.421}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.537, y: -0.297, z: 0.388}
+        - position: {x: 0.498, y: -0.001, z: 0.421}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.537, y: 0.067, z: 0.388}
+        - position: {x: 0.498, y: 0.436, z: 0.421}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.385, y: -0.273, z: 0.388}
+        - position: {x: 0.331, y: 0.043, z: 0.421}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.385, y: 0.032, z: 0.388}
+        - position: {x: 0.331, y: 0.396, z: 0.421}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.385, y: -0.127, z: 0.276}
+        - position: {x: 0.331, y: 0.221, z: 0.286}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.385, y: -0.127, z: 0.507}
+        - position: {x: 0.331, y: 0.221, z: 0.561}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.395, 0.401, 0.02]
+          dimensions: [0.395, 0.451, 0.02]
         - type: box
-          dimensions: [0.395, 0.401, 0.02]
+          dimensions: [0.395, 0.451, 0.02]
         - type: box
-          dimensions: [0.02, 0.401, 0.275]
+          dimensions: [0.02, 0.451, 0.315]
         - type: box
-          dimensions: [0.375, 0.02, 0.275]
+          dimensions: [0.375, 0.02, 0.315]
         - type: box
-          dimensions: [0.375, 0.02, 0.275]
+          dimensions: [0.375, 0.02, 0.315]
         - type: box
-          dimensions: [0.02, 0.037, 0.275]
+          dimensions: [0.02, 0.035, 0.315]
         - type: box
-          dimensions: [0.02, 0.087, 0.275]
+          dimensions: [0.02, 0.079, 0.315]
         - type: box
-          dimensions: [0.02, 0.237, 0.021]
+          dimensions: [0.02, 0.297, 0.023]
         - type: box
-          dimensions: [0.02, 0.237, 0.022]
+          dimensions: [0.02, 0.297, 0.025]
       primitive_poses:
         - position: {x: 0.522, y: 0.206, z: 0.293}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.522, y: 0.206, z: 0.588}
+        - position: {x: 0.522, y: 0.206, z: 0.628}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.709, y: 0.206, z: 0.441}
+        - position: {x: 0.709, y: 0.206, z: 0.461}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.512, y: 0.015, z: 0.441}
+        - position: {x: 0.512, y: -0.01, z: 0.461}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.512, y: 0.396, z: 0.441}
+        - position: {x: 0.512, y: 0.421, z: 0.461}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.334, y: 0.044, z: 0.441}
+        - position: {x: 0.334, y: 0.018, z: 0.461}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.334, y: 0.343, z: 0.441}
+        - position: {x: 0.334, y: 0.372, z: 0.461}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.334, y: 0.181, z: 0.314}
+        - position: {x: 0.334, y: 0.184, z: 0.315}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.334, y: 0.181, z: 0.568}
+        - position: {x: 0.334, y: 0.184, z: 0.606}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.412, 0.348, 0.02]
+          dimensions: [0.412, 0.407, 0.02]
         - type: box
-          dimensions: [0.412, 0.348, 0.02]
+          dimensions: [0.412, 0.407, 0.02]
         - type: box
-          dimensions: [0.02, 0.348, 0.317]
+          dimensions: [0.02, 0.407, 0.357]
         - type: box
-          dimensions: [0.392, 0.02, 0.317]
+          dimensions: [0.392, 0.02, 0.357]
         - type: box
-          dimensions: [0.392, 0.02, 0.317]
+          dimensions: [0.392, 0.02, 0.357]
         - type: box
-          dimensions: [0.02, 0.022, 0.317]
+          dimensions: [0.02, 0.023, 0.357]
         - type: box
-          dimensions: [0.02, 0.031, 0.317]
+          dimensions: [0.02, 0.037, 0.357]
         - type: box
-          dimensions: [0.02, 0.255, 0.053]
+          dimensions: [0.02, 0.308, 0.055]
         - type: box
-          dimensions: [0.02, 0.255, 0.037]
+          dimensions: [0.02, 0.308, 0.038]
       primitive_poses:
         - position: {x: 0.608, y: -0.211, z: 0.161}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.608, y: -0.211, z: 0.499}
+        - position: {x: 0.608, y: -0.211, z: 0.539}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.805, y: -0.211, z: 0.33}
+        - position: {x: 0.805, y: -0.211, z: 0.35}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.598, y: -0.375, z: 0.33}
+        - position: {x: 0.598, y: -0.404, z: 0.35}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.598, y: -0.047, z: 0.33}
+        - position: {x: 0.598, y: -0.017, z: 0.35}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.412, y: -0.354, z: 0.33}
+        - position: {x: 0.412, y: -0.383, z: 0.35}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.412, y: -0.072, z: 0.33}
+        - position: {x: 0.412, y: -0.046, z: 0.35}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.412, y: -0.215, z: 0.198}
+        - position: {x: 0.412, y: -0.218, z: 0.199}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.412, y: -0.215, z: 0.47}
+        - position: {x: 0.412, y: -0.218, z: 0.51}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.254]
+          dimensions: [0.1, 0.1, 0.159]
       primitive_poses:
-        - position: {x: 0.587, y: 0.142, z: 0.127}
+        - position: {x: 0.517, y: -0.197, z: 0.08}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.391, 0.361, 0.02]
+          dimensions: [0.41, 0.472, 0.02]
         - type: box
-          dimensions: [0.391, 0.361, 0.02]
+          dimensions: [0.41, 0.472, 0.02]
         - type: box
-          dimensions: [0.02, 0.361, 0.333]
+          dimensions: [0.02, 0.472, 0.3]
         - type: box
-          dimensions: [0.371, 0.02, 0.333]
+          dimensions: [0.39, 0.02, 0.3]
         - type: box
-          dimensions: [0.371, 0.02, 0.333]
+          dimensions: [0.39, 0.02, 0.3]
         - type: box
-          dimensions: [0.02, 0.037, 0.333]
+          dimensions: [0.02, 0.07, 0.3]
         - type: box
-          dimensions: [0.02, 0.063, 0.333]
+          dimensions: [0.02, 0.028, 0.3]
         - type: box
-          dimensions: [0.02, 0.22, 0.093]
+          dimensions: [0.02, 0.334, 0.046]
         - type: box
-          dimensions: [0.02, 0.22, 0.041]
+          dimensions: [0.02, 0.334, 0.026]
       primitive_poses:
-        - position: {x: 0.587, y: 0.142, z: 0.264}
+        - position: {x: 0.517, y: -0.197, z: 0.169}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.587, y: 0.142, z: 0.617}
+        - position: {x: 0.517, y: -0.197, z: 0.49}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.773, y: 0.142, z: 0.441}
+        - position: {x: 0.712, y: -0.197, z: 0.329}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.577, y: -0.028, z: 0.441}
+        - position: {x: 0.507, y: -0.423, z: 0.329}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.577, y: 0.313, z: 0.441}
+        - position: {x: 0.507, y: 0.029, z: 0.329}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.401, y: 0.0, z: 0.441}
+        - position: {x: 0.322, y: -0.379, z: 0.329}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.401, y: 0.271, z: 0.441}
+        - position: {x: 0.322, y: 0.004, z: 0.329}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.401, y: 0.129, z: 0.321}
+        - position: {x: 0.322, y: -0.177, z: 0.202}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.401, y: 0.129, z: 0.587}
+        - position: {x: 0.322, y: -0.177, z: 0.467}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.168]
+          dimensions: [0.1, 0.1, 0.286]
       primitive_poses:
-        - position: {x: 0.57, y: 0.221, z: 0.084}
+        - position: {x: 0.525, y: -0.216, z: 0.143}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.348, 0.388, 0.02]
+          dimensions: [0.344, 0.407, 0.02]
         - type: box
-          dimensions: [0.348, 0.388, 0.02]
+          dimensions: [0.344, 0.407, 0.02]
         - type: box
-          dimensions: [0.02, 0.388, 0.311]
+          dimensions: [0.02, 0.407, 0.317]
         - type: box
-          dimensions: [0.328, 0.02, 0.311]
+          dimensions: [0.324, 0.02, 0.317]
         - type: box
-          dimensions: [0.328, 0.02, 0.311]
+          dimensions: [0.324, 0.02, 0.317]
         - type: box
-          dimensions: [0.02, 0.09, 0.311]
+          dimensions: [0.02, 0.02, 0.317]
         - type: box
-          dimensions: [0.02, 0.026, 0.311]
+          dimensions: [0.02, 0.053, 0.317]
         - type: box
-          dimensions: [0.02, 0.232, 0.026]
+          dimensions: [0.02, 0.294, 0.025]
         - type: box
-          dimensions: [0.02, 0.232, 0.086]
+          dimensions: [0.02, 0.294, 0.021]
       primitive_poses:
-        - position: {x: 0.57, y: 0.221, z: 0.178}
+        - position: {x: 0.525, y: -0.216, z: 0.296}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.57, y: 0.221, z: 0.509}
+        - position: {x: 0.525, y: -0.216, z: 0.632}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.734, y: 0.221, z: 0.344}
+        - position: {x: 0.687, y: -0.216, z: 0.464}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.56, y: 0.037, z: 0.344}
+        - position: {x: 0.515, y: -0.41, z: 0.464}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.56, y: 0.405, z: 0.344}
+        - position: {x: 0.515, y: -0.023, z: 0.464}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.406, y: 0.092, z: 0.344}
+        - position: {x: 0.363, y: -0.39, z: 0.464}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.406, y: 0.382, z: 0.344}
+        - position: {x: 0.363, y: -0.059, z: 0.464}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.406, y: 0.253, z: 0.201}
+        - position: {x: 0.363, y: -0.233, z: 0.318}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.406, y: 0.253, z: 0.456}
+        - position: {x: 0.363, y: -0.233, z: 0.612}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.392, 0.457, 0.02]
+          dimensions: [0.392, 0.497, 0.02]
         - type: box
-          dimensions: [0.392, 0.457, 0.02]
+          dimensions: [0.392, 0.497, 0.02]
         - type: box
-          dimensions: [0.02, 0.457, 0.295]
+          dimensions: [0.02, 0.497, 0.335]
         - type: box
-          dimensions: [0.372, 0.02, 0.295]
+          dimensions: [0.372, 0.02, 0.335]
         - type: box
-          dimensions: [0.372, 0.02, 0.295]
+          dimensions: [0.372, 0.02, 0.335]
         - type: box
-          dimensions: [0.02, 0.134, 0.295]
+          dimensions: [0.02, 0.119, 0.335]
         - type: box
-          dimensions: [0.02, 0.053, 0.295]
+          dimensions: [0.02, 0.049, 0.335]
         - type: box
-          dimensions: [0.02, 0.23, 0.027]
+          dimensions: [0.02, 0.29, 0.027]
         - type: box
-          dimensions: [0.02, 0.23, 0.029]
+          dimensions: [0.02, 0.29, 0.03]
       primitive_poses:
         - position: {x: 0.524, y: 0.235, z: 0.248}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.524, y: 0.235, z: 0.563}
+        - position: {x: 0.524, y: 0.235, z: 0.603}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.711, y: 0.235, z: 0.406}
+        - position: {x: 0.711, y: 0.235, z: 0.426}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.514, y: 0.017, z: 0.406}
+        - position: {x: 0.514, y: -0.003, z: 0.426}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.514, y: 0.454, z: 0.406}
+        - position: {x: 0.514, y: 0.474, z: 0.426}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.338, y: 0.094, z: 0.406}
+        - position: {x: 0.338, y: 0.066, z: 0.426}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.338, y: 0.417, z: 0.406}
+        - position: {x: 0.338, y: 0.44, z: 0.426}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.338, y: 0.276, z: 0.272}
+        - position: {x: 0.338, y: 0.271, z: 0.272}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.338, y: 0.276, z: 0.539}
+        - position: {x: 0.338, y: 0.271, z: 0.579}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

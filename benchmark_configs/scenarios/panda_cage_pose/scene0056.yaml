@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.307]
+          dimensions: [0.1, 0.1, 0.303]
       primitive_poses:
-        - position: {x: 0.546, y: -0.168, z: 0.153}
+        - position: {x: 0.56, y: -0.101, z: 0.151}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.412, 0.418, 0.02]
+          dimensions: [0.4, 0.44, 0.02]
         - type: box
-          dimensions: [0.412, 0.418, 0.02]
+          dimensions: [0.4, 0.44, 0.02]
         - type: box
-          dimensions: [0.02, 0.418, 0.284]
+          dimensions: [0.02, 0.44, 0.343]
         - type: box
-          dimensions: [0.392, 0.02, 0.284]
+          dimensions: [0.38, 0.02, 0.343]
         - type: box
-          dimensions: [0.392, 0.02, 0.284]
+          dimensions: [0.38, 0.02, 0.343]
         - type: box
-          dimensions: [0.02, 0.082, 0.284]
+          dimensions: [0.02, 0.064, 0.343]
         - type: box
-          dimensions: [0.02, 0.064, 0.284]
+          dimensions: [0.02, 0.023, 0.343]
         - type: box
-          dimensions: [0.02, 0.232, 0.038]
+          dimensions: [0.02, 0.313, 0.021]
         - type: box
-          dimensions: [0.02, 0.232, 0.047]
+          dimensions: [0.02, 0.313, 0.053]
       primitive_poses:
-        - position: {x: 0.546, y: -0.168, z: 0.317}
+        - position: {x: 0.56, y: -0.101, z: 0.313}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.546, y: -0.168, z: 0.62}
+        - position: {x: 0.56, y: -0.101, z: 0.676}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.742, y: -0.168, z: 0.468}
+        - position: {x: 0.75, y: -0.101, z: 0.494}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.536, y: -0.367, z: 0.468}
+        - position: {x: 0.55, y: -0.31, z: 0.494}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.536, y: 0.03, z: 0.468}
+        - position: {x: 0.55, y: 0.109, z: 0.494}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.35, y: -0.316, z: 0.468}
+        - position: {x: 0.37, y: -0.269, z: 0.494}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.35, y: -0.012, z: 0.468}
+        - position: {x: 0.37, y: 0.088, z: 0.494}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.35, y: -0.159, z: 0.345}
+        - position: {x: 0.37, y: -0.08, z: 0.334}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.35, y: -0.159, z: 0.587}
+        - position: {x: 0.37, y: -0.08, z: 0.639}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.417, 0.394, 0.02]
+          dimensions: [0.417, 0.445, 0.02]
         - type: box
-          dimensions: [0.417, 0.394, 0.02]
+          dimensions: [0.417, 0.445, 0.02]
         - type: box
-          dimensions: [0.02, 0.394, 0.314]
+          dimensions: [0.02, 0.445, 0.354]
         - type: box
-          dimensions: [0.397, 0.02, 0.314]
+          dimensions: [0.397, 0.02, 0.354]
         - type: box
-          dimensions: [0.397, 0.02, 0.314]
+          dimensions: [0.397, 0.02, 0.354]
         - type: box
-          dimensions: [0.02, 0.089, 0.314]
+          dimensions: [0.02, 0.08, 0.354]
         - type: box
-          dimensions: [0.02, 0.026, 0.314]
+          dimensions: [0.02, 0.025, 0.354]
         - type: box
-          dimensions: [0.02, 0.24, 0.099]
+          dimensions: [0.02, 0.3, 0.108]
         - type: box
-          dimensions: [0.02, 0.24, 0.024]
+          dimensions: [0.02, 0.3, 0.024]
       primitive_poses:
         - position: {x: 0.533, y: -0.142, z: 0.325}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.533, y: -0.142, z: 0.66}
+        - position: {x: 0.533, y: -0.142, z: 0.7}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.732, y: -0.142, z: 0.493}
+        - position: {x: 0.732, y: -0.142, z: 0.513}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.523, y: -0.329, z: 0.493}
+        - position: {x: 0.523, y: -0.354, z: 0.513}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.523, y: 0.045, z: 0.493}
+        - position: {x: 0.523, y: 0.071, z: 0.513}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.334, y: -0.275, z: 0.493}
+        - position: {x: 0.334, y: -0.304, z: 0.513}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.334, y: 0.023, z: 0.493}
+        - position: {x: 0.334, y: 0.048, z: 0.513}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.334, y: -0.11, z: 0.385}
+        - position: {x: 0.334, y: -0.114, z: 0.39}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.334, y: -0.11, z: 0.638}
+        - position: {x: 0.334, y: -0.114, z: 0.678}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.343, 0.393, 0.02]
+          dimensions: [0.343, 0.444, 0.02]
         - type: box
-          dimensions: [0.343, 0.393, 0.02]
+          dimensions: [0.343, 0.444, 0.02]
         - type: box
-          dimensions: [0.02, 0.393, 0.321]
+          dimensions: [0.02, 0.444, 0.361]
         - type: box
-          dimensions: [0.323, 0.02, 0.321]
+          dimensions: [0.323, 0.02, 0.361]
         - type: box
-          dimensions: [0.323, 0.02, 0.321]
+          dimensions: [0.323, 0.02, 0.361]
         - type: box
-          dimensions: [0.02, 0.061, 0.321]
+          dimensions: [0.02, 0.057, 0.361]
         - type: box
-          dimensions: [0.02, 0.065, 0.321]
+          dimensions: [0.02, 0.06, 0.361]
         - type: box
-          dimensions: [0.02, 0.228, 0.106]
+          dimensions: [0.02, 0.288, 0.116]
         - type: box
-          dimensions: [0.02, 0.228, 0.023]
+          dimensions: [0.02, 0.288, 0.023]
       primitive_poses:
         - position: {x: 0.536, y: 0.177, z: 0.185}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.536, y: 0.177, z: 0.525}
+        - position: {x: 0.536, y: 0.177, z: 0.565}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.698, y: 0.177, z: 0.355}
+        - position: {x: 0.698, y: 0.177, z: 0.375}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.526, y: -0.01, z: 0.355}
+        - position: {x: 0.526, y: -0.035, z: 0.375}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.526, y: 0.363, z: 0.355}
+        - position: {x: 0.526, y: 0.389, z: 0.375}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.374, y: 0.031, z: 0.355}
+        - position: {x: 0.374, y: 0.003, z: 0.375}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.374, y: 0.321, z: 0.355}
+        - position: {x: 0.374, y: 0.349, z: 0.375}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.374, y: 0.175, z: 0.248}
+        - position: {x: 0.374, y: 0.175, z: 0.253}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.374, y: 0.175, z: 0.504}
+        - position: {x: 0.374, y: 0.175, z: 0.544}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.359, 0.372, 0.02]
+          dimensions: [0.359, 0.426, 0.02]
         - type: box
-          dimensions: [0.359, 0.372, 0.02]
+          dimensions: [0.359, 0.426, 0.02]
         - type: box
-          dimensions: [0.02, 0.372, 0.299]
+          dimensions: [0.02, 0.426, 0.339]
         - type: box
-          dimensions: [0.339, 0.02, 0.299]
+          dimensions: [0.339, 0.02, 0.339]
         - type: box
-          dimensions: [0.339, 0.02, 0.299]
+          dimensions: [0.339, 0.02, 0.339]
         - type: box
-          dimensions: [0.02, 0.039, 0.299]
+          dimensions: [0.02, 0.036, 0.339]
         - type: box
-          dimensions: [0.02, 0.037, 0.299]
+          dimensions: [0.02, 0.034, 0.339]
         - type: box
-          dimensions: [0.02, 0.256, 0.021]
+          dimensions: [0.02, 0.316, 0.021]
         - type: box
-          dimensions: [0.02, 0.256, 0.041]
+          dimensions: [0.02, 0.316, 0.041]
       primitive_poses:
         - position: {x: 0.613, y: -0.058, z: 0.156}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.613, y: -0.058, z: 0.475}
+        - position: {x: 0.613, y: -0.058, z: 0.515}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.783, y: -0.058, z: 0.316}
+        - position: {x: 0.783, y: -0.058, z: 0.336}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.603, y: -0.234, z: 0.316}
+        - position: {x: 0.603, y: -0.262, z: 0.336}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.603, y: 0.117, z: 0.316}
+        - position: {x: 0.603, y: 0.145, z: 0.336}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.444, y: -0.205, z: 0.316}
+        - position: {x: 0.444, y: -0.234, z: 0.336}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.444, y: 0.089, z: 0.316}
+        - position: {x: 0.444, y: 0.118, z: 0.336}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.444, y: -0.057, z: 0.177}
+        - position: {x: 0.444, y: -0.058, z: 0.177}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.444, y: -0.057, z: 0.445}
+        - position: {x: 0.444, y: -0.058, z: 0.485}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.302]
+          dimensions: [0.1, 0.1, 0.172]
       primitive_poses:
-        - position: {x: 0.576, y: -0.108, z: 0.151}
+        - position: {x: 0.563, y: -0.088, z: 0.086}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.41, 0.37, 0.02]
+          dimensions: [0.385, 0.447, 0.02]
         - type: box
-          dimensions: [0.41, 0.37, 0.02]
+          dimensions: [0.385, 0.447, 0.02]
         - type: box
-          dimensions: [0.02, 0.37, 0.338]
+          dimensions: [0.02, 0.447, 0.348]
         - type: box
-          dimensions: [0.39, 0.02, 0.338]
+          dimensions: [0.365, 0.02, 0.348]
         - type: box
-          dimensions: [0.39, 0.02, 0.338]
+          dimensions: [0.365, 0.02, 0.348]
         - type: box
-          dimensions: [0.02, 0.069, 0.338]
+          dimensions: [0.02, 0.028, 0.348]
         - type: box
-          dimensions: [0.02, 0.038, 0.338]
+          dimensions: [0.02, 0.047, 0.348]
         - type: box
-          dimensions: [0.02, 0.223, 0.053]
+          dimensions: [0.02, 0.332, 0.042]
         - type: box
-          dimensions: [0.02, 0.223, 0.055]
+          dimensions: [0.02, 0.332, 0.028]
       primitive_poses:
-        - position: {x: 0.576, y: -0.108, z: 0.312}
+        - position: {x: 0.563, y: -0.088, z: 0.182}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.576, y: -0.108, z: 0.67}
+        - position: {x: 0.563, y: -0.088, z: 0.551}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.771, y: -0.108, z: 0.491}
+        - position: {x: 0.745, y: -0.088, z: 0.367}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.566, y: -0.283, z: 0.491}
+        - position: {x: 0.553, y: -0.301, z: 0.367}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.566, y: 0.067, z: 0.491}
+        - position: {x: 0.553, y: 0.125, z: 0.367}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.381, y: -0.239, z: 0.491}
+        - position: {x: 0.38, y: -0.277, z: 0.367}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.381, y: 0.038, z: 0.491}
+        - position: {x: 0.38, y: 0.092, z: 0.367}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.381, y: -0.092, z: 0.349}
+        - position: {x: 0.38, y: -0.097, z: 0.213}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.381, y: -0.092, z: 0.633}
+        - position: {x: 0.38, y: -0.097, z: 0.527}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.267]
+          dimensions: [0.1, 0.1, 0.167]
       primitive_poses:
-        - position: {x: 0.546, y: 0.223, z: 0.134}
+        - position: {x: 0.562, y: 0.07, z: 0.084}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.388, 0.447, 0.02]
+          dimensions: [0.34, 0.5, 0.02]
         - type: box
-          dimensions: [0.388, 0.447, 0.02]
+          dimensions: [0.34, 0.5, 0.02]
         - type: box
-          dimensions: [0.02, 0.447, 0.278]
+          dimensions: [0.02, 0.5, 0.344]
         - type: box
-          dimensions: [0.368, 0.02, 0.278]
+          dimensions: [0.32, 0.02, 0.344]
         - type: box
-          dimensions: [0.368, 0.02, 0.278]
+          dimensions: [0.32, 0.02, 0.344]
         - type: box
-          dimensions: [0.02, 0.035, 0.278]
+          dimensions: [0.02, 0.081, 0.344]
         - type: box
-          dimensions: [0.02, 0.096, 0.278]
+          dimensions: [0.02, 0.053, 0.344]
         - type: box
-          dimensions: [0.02, 0.275, 0.027]
+          dimensions: [0.02, 0.327, 0.047]
         - type: box
-          dimensions: [0.02, 0.275, 0.03]
+          dimensions: [0.02, 0.327, 0.025]
       primitive_poses:
-        - position: {x: 0.546, y: 0.223, z: 0.277}
+        - position: {x: 0.562, y: 0.07, z: 0.177}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.546, y: 0.223, z: 0.576}
+        - position: {x: 0.562, y: 0.07, z: 0.542}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.73, y: 0.223, z: 0.426}
+        - position: {x: 0.722, y: 0.07, z: 0.36}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.536, y: 0.01, z: 0.426}
+        - position: {x: 0.552, y: -0.169, z: 0.36}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.536, y: 0.436, z: 0.426}
+        - position: {x: 0.552, y: 0.31, z: 0.36}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.362, y: 0.037, z: 0.426}
+        - position: {x: 0.402, y: -0.119, z: 0.36}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.362, y: 0.378, z: 0.426}
+        - position: {x: 0.402, y: 0.274, z: 0.36}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.362, y: 0.192, z: 0.301}
+        - position: {x: 0.402, y: 0.084, z: 0.211}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.362, y: 0.192, z: 0.55}
+        - position: {x: 0.402, y: 0.084, z: 0.519}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

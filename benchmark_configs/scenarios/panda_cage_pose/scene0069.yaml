@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.382, 0.454, 0.02]
+          dimensions: [0.382, 0.495, 0.02]
         - type: box
-          dimensions: [0.382, 0.454, 0.02]
+          dimensions: [0.382, 0.495, 0.02]
         - type: box
-          dimensions: [0.02, 0.454, 0.278]
+          dimensions: [0.02, 0.495, 0.318]
         - type: box
-          dimensions: [0.362, 0.02, 0.278]
+          dimensions: [0.362, 0.02, 0.318]
         - type: box
-          dimensions: [0.362, 0.02, 0.278]
+          dimensions: [0.362, 0.02, 0.318]
         - type: box
-          dimensions: [0.02, 0.132, 0.278]
+          dimensions: [0.02, 0.116, 0.318]
         - type: box
-          dimensions: [0.02, 0.039, 0.278]
+          dimensions: [0.02, 0.036, 0.318]
         - type: box
-          dimensions: [0.02, 0.243, 0.022]
+          dimensions: [0.02, 0.303, 0.024]
         - type: box
-          dimensions: [0.02, 0.243, 0.021]
+          dimensions: [0.02, 0.303, 0.021]
       primitive_poses:
         - position: {x: 0.563, y: -0.227, z: 0.182}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.563, y: -0.227, z: 0.48}
+        - position: {x: 0.563, y: -0.227, z: 0.52}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.744, y: -0.227, z: 0.331}
+        - position: {x: 0.744, y: -0.227, z: 0.351}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.553, y: -0.444, z: 0.331}
+        - position: {x: 0.553, y: -0.465, z: 0.351}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.553, y: -0.01, z: 0.331}
+        - position: {x: 0.553, y: 0.011, z: 0.351}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.382, y: -0.368, z: 0.331}
+        - position: {x: 0.382, y: -0.397, z: 0.351}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.382, y: -0.04, z: 0.331}
+        - position: {x: 0.382, y: -0.018, z: 0.351}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.382, y: -0.181, z: 0.203}
+        - position: {x: 0.382, y: -0.187, z: 0.204}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.382, y: -0.181, z: 0.46}
+        - position: {x: 0.382, y: -0.187, z: 0.499}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

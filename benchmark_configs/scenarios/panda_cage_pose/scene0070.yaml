@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.383, 0.46, 0.02]
+          dimensions: [0.383, 0.5, 0.02]
         - type: box
-          dimensions: [0.383, 0.46, 0.02]
+          dimensions: [0.383, 0.5, 0.02]
         - type: box
-          dimensions: [0.02, 0.46, 0.301]
+          dimensions: [0.02, 0.5, 0.341]
         - type: box
-          dimensions: [0.363, 0.02, 0.301]
+          dimensions: [0.363, 0.02, 0.341]
         - type: box
-          dimensions: [0.363, 0.02, 0.301]
+          dimensions: [0.363, 0.02, 0.341]
         - type: box
-          dimensions: [0.02, 0.065, 0.301]
+          dimensions: [0.02, 0.059, 0.341]
         - type: box
-          dimensions: [0.02, 0.129, 0.301]
+          dimensions: [0.02, 0.115, 0.341]
         - type: box
-          dimensions: [0.02, 0.226, 0.02]
+          dimensions: [0.02, 0.286, 0.02]
         - type: box
-          dimensions: [0.02, 0.226, 0.084]
+          dimensions: [0.02, 0.286, 0.093]
       primitive_poses:
         - position: {x: 0.568, y: 0.237, z: 0.272}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.568, y: 0.237, z: 0.593}
+        - position: {x: 0.568, y: 0.237, z: 0.633}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.75, y: 0.237, z: 0.432}
+        - position: {x: 0.75, y: 0.237, z: 0.452}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.558, y: 0.017, z: 0.432}
+        - position: {x: 0.558, y: -0.003, z: 0.452}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.558, y: 0.457, z: 0.432}
+        - position: {x: 0.558, y: 0.477, z: 0.452}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.387, y: 0.06, z: 0.432}
+        - position: {x: 0.387, y: 0.037, z: 0.452}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.387, y: 0.382, z: 0.432}
+        - position: {x: 0.387, y: 0.409, z: 0.452}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.387, y: 0.205, z: 0.292}
+        - position: {x: 0.387, y: 0.209, z: 0.292}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.387, y: 0.205, z: 0.541}
+        - position: {x: 0.387, y: 0.209, z: 0.577}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

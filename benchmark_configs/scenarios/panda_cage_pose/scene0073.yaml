@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.403, 0.349, 0.02]
+          dimensions: [0.403, 0.407, 0.02]
         - type: box
-          dimensions: [0.403, 0.349, 0.02]
+          dimensions: [0.403, 0.407, 0.02]
         - type: box
-          dimensions: [0.02, 0.349, 0.319]
+          dimensions: [0.02, 0.407, 0.359]
         - type: box
-          dimensions: [0.383, 0.02, 0.319]
+          dimensions: [0.383, 0.02, 0.359]
         - type: box
-          dimensions: [0.383, 0.02, 0.319]
+          dimensions: [0.383, 0.02, 0.359]
         - type: box
-          dimensions: [0.02, 0.031, 0.319]
+          dimensions: [0.02, 0.036, 0.359]
         - type: box
-          dimensions: [0.02, 0.022, 0.319]
+          dimensions: [0.02, 0.023, 0.359]
         - type: box
-          dimensions: [0.02, 0.256, 0.041]
+          dimensions: [0.02, 0.308, 0.042]
         - type: box
-          dimensions: [0.02, 0.256, 0.054]
+          dimensions: [0.02, 0.308, 0.056]
       primitive_poses:
         - position: {x: 0.558, y: 0.238, z: 0.205}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.558, y: 0.238, z: 0.543}
+        - position: {x: 0.558, y: 0.238, z: 0.583}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.75, y: 0.238, z: 0.374}
+        - position: {x: 0.75, y: 0.238, z: 0.394}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.548, y: 0.074, z: 0.374}
+        - position: {x: 0.548, y: 0.044, z: 0.394}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.548, y: 0.403, z: 0.374}
+        - position: {x: 0.548, y: 0.432, z: 0.394}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.367, y: 0.099, z: 0.374}
+        - position: {x: 0.367, y: 0.072, z: 0.394}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.367, y: 0.381, z: 0.374}
+        - position: {x: 0.367, y: 0.41, z: 0.394}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.367, y: 0.243, z: 0.235}
+        - position: {x: 0.367, y: 0.245, z: 0.236}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.367, y: 0.243, z: 0.506}
+        - position: {x: 0.367, y: 0.245, z: 0.545}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.365, 0.349, 0.02]
+          dimensions: [0.365, 0.408, 0.02]
         - type: box
-          dimensions: [0.365, 0.349, 0.02]
+          dimensions: [0.365, 0.408, 0.02]
         - type: box
-          dimensions: [0.02, 0.349, 0.293]
+          dimensions: [0.02, 0.408, 0.333]
         - type: box
-          dimensions: [0.345, 0.02, 0.293]
+          dimensions: [0.345, 0.02, 0.333]
         - type: box
-          dimensions: [0.345, 0.02, 0.293]
+          dimensions: [0.345, 0.02, 0.333]
         - type: box
-          dimensions: [0.02, 0.02, 0.293]
+          dimensions: [0.02, 0.024, 0.333]
         - type: box
-          dimensions: [0.02, 0.018, 0.293]
+          dimensions: [0.02, 0.023, 0.333]
         - type: box
-          dimensions: [0.02, 0.272, 0.053]
+          dimensions: [0.02, 0.321, 0.025]
         - type: box
-          dimensions: [0.02, 0.272, 0.04]
+          dimensions: [0.02, 0.321, 0.076]
       primitive_poses:
         - position: {x: 0.566, y: 0.215, z: 0.236}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.566, y: 0.215, z: 0.549}
+        - position: {x: 0.566, y: 0.215, z: 0.589}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.738, y: 0.215, z: 0.392}
+        - position: {x: 0.738, y: 0.215, z: 0.412}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.556, y: 0.05, z: 0.392}
+        - position: {x: 0.556, y: 0.021, z: 0.412}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.556, y: 0.38, z: 0.392}
+        - position: {x: 0.556, y: 0.409, z: 0.412}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.394, y: 0.07, z: 0.392}
+        - position: {x: 0.394, y: 0.043, z: 0.412}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.394, y: 0.361, z: 0.392}
+        - position: {x: 0.394, y: 0.388, z: 0.412}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.394, y: 0.216, z: 0.272}
+        - position: {x: 0.394, y: 0.216, z: 0.258}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.394, y: 0.216, z: 0.519}
+        - position: {x: 0.394, y: 0.216, z: 0.541}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

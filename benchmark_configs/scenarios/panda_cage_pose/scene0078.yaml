@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.164]
+          dimensions: [0.1, 0.1, 0.214]
       primitive_poses:
-        - position: {x: 0.534, y: 0.219, z: 0.082}
+        - position: {x: 0.566, y: -0.228, z: 0.107}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.405, 0.451, 0.02]
+          dimensions: [0.349, 0.495, 0.02]
         - type: box
-          dimensions: [0.405, 0.451, 0.02]
+          dimensions: [0.349, 0.495, 0.02]
         - type: box
-          dimensions: [0.02, 0.451, 0.301]
+          dimensions: [0.02, 0.495, 0.312]
         - type: box
-          dimensions: [0.385, 0.02, 0.301]
+          dimensions: [0.329, 0.02, 0.312]
         - type: box
-          dimensions: [0.385, 0.02, 0.301]
+          dimensions: [0.329, 0.02, 0.312]
         - type: box
-          dimensions: [0.02, 0.12, 0.301]
+          dimensions: [0.02, 0.039, 0.312]
         - type: box
-          dimensions: [0.02, 0.035, 0.301]
+          dimensions: [0.02, 0.121, 0.312]
         - type: box
-          dimensions: [0.02, 0.256, 0.054]
+          dimensions: [0.02, 0.295, 0.05]
         - type: box
-          dimensions: [0.02, 0.256, 0.045]
+          dimensions: [0.02, 0.295, 0.027]
       primitive_poses:
-        - position: {x: 0.534, y: 0.219, z: 0.174}
+        - position: {x: 0.566, y: -0.228, z: 0.224}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.534, y: 0.219, z: 0.495}
+        - position: {x: 0.566, y: -0.228, z: 0.556}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.726, y: 0.219, z: 0.334}
+        - position: {x: 0.731, y: -0.228, z: 0.39}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.524, y: 0.004, z: 0.334}
+        - position: {x: 0.556, y: -0.465, z: 0.39}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.524, y: 0.435, z: 0.334}
+        - position: {x: 0.556, y: 0.01, z: 0.39}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.341, y: 0.074, z: 0.334}
+        - position: {x: 0.402, y: -0.436, z: 0.39}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.341, y: 0.407, z: 0.334}
+        - position: {x: 0.402, y: -0.06, z: 0.39}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.341, y: 0.262, z: 0.211}
+        - position: {x: 0.402, y: -0.269, z: 0.259}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.341, y: 0.262, z: 0.462}
+        - position: {x: 0.402, y: -0.269, z: 0.532}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

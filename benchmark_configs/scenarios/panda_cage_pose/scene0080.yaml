@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.192]
+          dimensions: [0.1, 0.1, 0.248]
       primitive_poses:
-        - position: {x: 0.529, y: 0.181, z: 0.096}
+        - position: {x: 0.604, y: 0.175, z: 0.124}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.401, 0.408, 0.02]
+          dimensions: [0.402, 0.415, 0.02]
         - type: box
-          dimensions: [0.401, 0.408, 0.02]
+          dimensions: [0.402, 0.415, 0.02]
         - type: box
-          dimensions: [0.02, 0.408, 0.32]
+          dimensions: [0.02, 0.415, 0.322]
         - type: box
-          dimensions: [0.381, 0.02, 0.32]
+          dimensions: [0.382, 0.02, 0.322]
         - type: box
-          dimensions: [0.381, 0.02, 0.32]
+          dimensions: [0.382, 0.02, 0.322]
         - type: box
-          dimensions: [0.02, 0.057, 0.32]
+          dimensions: [0.02, 0.034, 0.322]
         - type: box
-          dimensions: [0.02, 0.062, 0.32]
+          dimensions: [0.02, 0.023, 0.322]
         - type: box
-          dimensions: [0.02, 0.249, 0.042]
+          dimensions: [0.02, 0.318, 0.028]
         - type: box
-          dimensions: [0.02, 0.249, 0.04]
+          dimensions: [0.02, 0.318, 0.054]
       primitive_poses:
-        - position: {x: 0.529, y: 0.181, z: 0.202}
+        - position: {x: 0.604, y: 0.175, z: 0.258}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.529, y: 0.181, z: 0.543}
+        - position: {x: 0.604, y: 0.175, z: 0.6}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.72, y: 0.181, z: 0.373}
+        - position: {x: 0.795, y: 0.175, z: 0.429}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.519, y: -0.013, z: 0.373}
+        - position: {x: 0.594, y: -0.023, z: 0.429}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.519, y: 0.375, z: 0.373}
+        - position: {x: 0.594, y: 0.372, z: 0.429}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.339, y: 0.026, z: 0.373}
+        - position: {x: 0.413, y: 0.004, z: 0.429}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.339, y: 0.334, z: 0.373}
+        - position: {x: 0.413, y: 0.35, z: 0.429}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.339, y: 0.179, z: 0.234}
+        - position: {x: 0.413, y: 0.18, z: 0.281}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.339, y: 0.179, z: 0.513}
+        - position: {x: 0.413, y: 0.18, z: 0.563}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

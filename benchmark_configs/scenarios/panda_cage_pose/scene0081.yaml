@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.375, 0.419, 0.02]
+          dimensions: [0.375, 0.466, 0.02]
         - type: box
-          dimensions: [0.375, 0.419, 0.02]
+          dimensions: [0.375, 0.466, 0.02]
         - type: box
-          dimensions: [0.02, 0.419, 0.33]
+          dimensions: [0.02, 0.466, 0.37]
         - type: box
-          dimensions: [0.355, 0.02, 0.33]
+          dimensions: [0.355, 0.02, 0.37]
         - type: box
-          dimensions: [0.355, 0.02, 0.33]
+          dimensions: [0.355, 0.02, 0.37]
         - type: box
-          dimensions: [0.02, 0.044, 0.33]
+          dimensions: [0.02, 0.039, 0.37]
         - type: box
-          dimensions: [0.02, 0.059, 0.33]
+          dimensions: [0.02, 0.051, 0.37]
         - type: box
-          dimensions: [0.02, 0.276, 0.041]
+          dimensions: [0.02, 0.336, 0.043]
         - type: box
-          dimensions: [0.02, 0.276, 0.095]
+          dimensions: [0.02, 0.336, 0.102]
       primitive_poses:
         - position: {x: 0.561, y: 0.159, z: 0.149}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.561, y: 0.159, z: 0.5}
+        - position: {x: 0.561, y: 0.159, z: 0.54}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.738, y: 0.159, z: 0.324}
+        - position: {x: 0.738, y: 0.159, z: 0.344}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.551, y: -0.041, z: 0.324}
+        - position: {x: 0.551, y: -0.064, z: 0.344}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.551, y: 0.358, z: 0.324}
+        - position: {x: 0.551, y: 0.382, z: 0.344}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.383, y: -0.009, z: 0.324}
+        - position: {x: 0.383, y: -0.035, z: 0.344}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.383, y: 0.319, z: 0.324}
+        - position: {x: 0.383, y: 0.346, z: 0.344}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.383, y: 0.151, z: 0.18}
+        - position: {x: 0.383, y: 0.153, z: 0.181}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.383, y: 0.151, z: 0.442}
+        - position: {x: 0.383, y: 0.153, z: 0.478}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.39, 0.352, 0.02]
+          dimensions: [0.39, 0.41, 0.02]
         - type: box
-          dimensions: [0.39, 0.352, 0.02]
+          dimensions: [0.39, 0.41, 0.02]
         - type: box
-          dimensions: [0.02, 0.352, 0.301]
+          dimensions: [0.02, 0.41, 0.341]
         - type: box
-          dimensions: [0.37, 0.02, 0.301]
+          dimensions: [0.37, 0.02, 0.341]
         - type: box
-          dimensions: [0.37, 0.02, 0.301]
+          dimensions: [0.37, 0.02, 0.341]
         - type: box
-          dimensions: [0.02, 0.069, 0.301]
+          dimensions: [0.02, 0.067, 0.341]
         - type: box
-          dimensions: [0.02, 0.024, 0.301]
+          dimensions: [0.02, 0.024, 0.341]
         - type: box
-          dimensions: [0.02, 0.22, 0.053]
+          dimensions: [0.02, 0.28, 0.056]
         - type: box
-          dimensions: [0.02, 0.22, 0.032]
+          dimensions: [0.02, 0.28, 0.033]
       primitive_poses:
         - position: {x: 0.571, y: -0.247, z: 0.197}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.571, y: -0.247, z: 0.518}
+        - position: {x: 0.571, y: -0.247, z: 0.558}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.756, y: -0.247, z: 0.357}
+        - position: {x: 0.756, y: -0.247, z: 0.377}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.561, y: -0.413, z: 0.357}
+        - position: {x: 0.561, y: -0.442, z: 0.377}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.561, y: -0.081, z: 0.357}
+        - position: {x: 0.561, y: -0.052, z: 0.377}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.386, y: -0.369, z: 0.357}
+        - position: {x: 0.386, y: -0.399, z: 0.377}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.386, y: -0.103, z: 0.357}
+        - position: {x: 0.386, y: -0.073, z: 0.377}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.386, y: -0.224, z: 0.233}
+        - position: {x: 0.386, y: -0.225, z: 0.235}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.386, y: -0.224, z: 0.492}
+        - position: {x: 0.386, y: -0.225, z: 0.531}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

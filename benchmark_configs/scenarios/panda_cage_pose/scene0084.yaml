@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.346, 0.407, 0.02]
+          dimensions: [0.346, 0.455, 0.02]
         - type: box
-          dimensions: [0.346, 0.407, 0.02]
+          dimensions: [0.346, 0.455, 0.02]
         - type: box
-          dimensions: [0.02, 0.407, 0.315]
+          dimensions: [0.02, 0.455, 0.355]
         - type: box
-          dimensions: [0.326, 0.02, 0.315]
+          dimensions: [0.326, 0.02, 0.355]
         - type: box
-          dimensions: [0.326, 0.02, 0.315]
+          dimensions: [0.326, 0.02, 0.355]
         - type: box
-          dimensions: [0.02, 0.096, 0.315]
+          dimensions: [0.02, 0.088, 0.355]
         - type: box
-          dimensions: [0.02, 0.043, 0.315]
+          dimensions: [0.02, 0.04, 0.355]
         - type: box
-          dimensions: [0.02, 0.228, 0.034]
+          dimensions: [0.02, 0.288, 0.034]
         - type: box
-          dimensions: [0.02, 0.228, 0.043]
+          dimensions: [0.02, 0.288, 0.043]
       primitive_poses:
         - position: {x: 0.51, y: -0.242, z: 0.203}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.51, y: -0.242, z: 0.538}
+        - position: {x: 0.51, y: -0.242, z: 0.578}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.673, y: -0.242, z: 0.37}
+        - position: {x: 0.673, y: -0.242, z: 0.39}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.5, y: -0.435, z: 0.37}
+        - position: {x: 0.5, y: -0.459, z: 0.39}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.5, y: -0.048, z: 0.37}
+        - position: {x: 0.5, y: -0.024, z: 0.39}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.347, y: -0.377, z: 0.37}
+        - position: {x: 0.347, y: -0.405, z: 0.39}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.347, y: -0.08, z: 0.37}
+        - position: {x: 0.347, y: -0.054, z: 0.39}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.347, y: -0.215, z: 0.23}
+        - position: {x: 0.347, y: -0.218, z: 0.23}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.347, y: -0.215, z: 0.507}
+        - position: {x: 0.347, y: -0.218, z: 0.546}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.272]
+          dimensions: [0.1, 0.1, 0.131]
       primitive_poses:
-        - position: {x: 0.515, y: -0.23, z: 0.136}
+        - position: {x: 0.605, y: 0.133, z: 0.065}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.341, 0.365, 0.02]
+          dimensions: [0.361, 0.434, 0.02]
         - type: box
-          dimensions: [0.341, 0.365, 0.02]
+          dimensions: [0.361, 0.434, 0.02]
         - type: box
-          dimensions: [0.02, 0.365, 0.31]
+          dimensions: [0.02, 0.434, 0.349]
         - type: box
-          dimensions: [0.321, 0.02, 0.31]
+          dimensions: [0.341, 0.02, 0.349]
         - type: box
-          dimensions: [0.321, 0.02, 0.31]
+          dimensions: [0.341, 0.02, 0.349]
         - type: box
-          dimensions: [0.02, 0.027, 0.31]
+          dimensions: [0.02, 0.032, 0.349]
         - type: box
-          dimensions: [0.02, 0.051, 0.31]
+          dimensions: [0.02, 0.025, 0.349]
         - type: box
-          dimensions: [0.02, 0.247, 0.069]
+          dimensions: [0.02, 0.338, 0.059]
         - type: box
-          dimensions: [0.02, 0.247, 0.047]
+          dimensions: [0.02, 0.338, 0.025]
       primitive_poses:
-        - position: {x: 0.515, y: -0.23, z: 0.282}
+        - position: {x: 0.605, y: 0.133, z: 0.141}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.515, y: -0.23, z: 0.612}
+        - position: {x: 0.605, y: 0.133, z: 0.509}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.676, y: -0.23, z: 0.447}
+        - position: {x: 0.775, y: 0.133, z: 0.325}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.505, y: -0.403, z: 0.447}
+        - position: {x: 0.595, y: -0.074, z: 0.325}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.505, y: -0.058, z: 0.447}
+        - position: {x: 0.595, y: 0.341, z: 0.325}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.355, y: -0.379, z: 0.447}
+        - position: {x: 0.434, y: -0.048, z: 0.325}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.355, y: -0.093, z: 0.447}
+        - position: {x: 0.434, y: 0.318, z: 0.325}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.355, y: -0.242, z: 0.327}
+        - position: {x: 0.434, y: 0.137, z: 0.18}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.355, y: -0.242, z: 0.579}
+        - position: {x: 0.434, y: 0.137, z: 0.487}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.299]
+          dimensions: [0.1, 0.1, 0.248]
       primitive_poses:
-        - position: {x: 0.507, y: 0.176, z: 0.15}
+        - position: {x: 0.605, y: 0.014, z: 0.124}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.416, 0.43, 0.02]
+          dimensions: [0.349, 0.489, 0.02]
         - type: box
-          dimensions: [0.416, 0.43, 0.02]
+          dimensions: [0.349, 0.489, 0.02]
         - type: box
-          dimensions: [0.02, 0.43, 0.277]
+          dimensions: [0.02, 0.489, 0.316]
         - type: box
-          dimensions: [0.396, 0.02, 0.277]
+          dimensions: [0.329, 0.02, 0.316]
         - type: box
-          dimensions: [0.396, 0.02, 0.277]
+          dimensions: [0.329, 0.02, 0.316]
         - type: box
-          dimensions: [0.02, 0.066, 0.277]
+          dimensions: [0.02, 0.097, 0.316]
         - type: box
-          dimensions: [0.02, 0.052, 0.277]
+          dimensions: [0.02, 0.032, 0.316]
         - type: box
-          dimensions: [0.02, 0.272, 0.021]
+          dimensions: [0.02, 0.321, 0.022]
         - type: box
-          dimensions: [0.02, 0.272, 0.021]
+          dimensions: [0.02, 0.321, 0.02]
       primitive_poses:
-        - position: {x: 0.507, y: 0.176, z: 0.309}
+        - position: {x: 0.605, y: 0.014, z: 0.258}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.507, y: 0.176, z: 0.606}
+        - position: {x: 0.605, y: 0.014, z: 0.594}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.705, y: 0.176, z: 0.458}
+        - position: {x: 0.769, y: 0.014, z: 0.426}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.497, y: -0.029, z: 0.458}
+        - position: {x: 0.595, y: -0.221, z: 0.426}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.497, y: 0.381, z: 0.458}
+        - position: {x: 0.595, y: 0.249, z: 0.426}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.309, y: 0.014, z: 0.458}
+        - position: {x: 0.44, y: -0.162, z: 0.426}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.309, y: 0.345, z: 0.458}
+        - position: {x: 0.44, y: 0.223, z: 0.426}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.309, y: 0.183, z: 0.33}
+        - position: {x: 0.44, y: 0.047, z: 0.279}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.309, y: 0.183, z: 0.586}
+        - position: {x: 0.44, y: 0.047, z: 0.574}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

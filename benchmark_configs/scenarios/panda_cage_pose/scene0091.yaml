@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.29]
+          dimensions: [0.1, 0.1, 0.212]
       primitive_poses:
-        - position: {x: 0.589, y: -0.188, z: 0.145}
+        - position: {x: 0.541, y: -0.185, z: 0.106}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.4, 0.344, 0.02]
+          dimensions: [0.379, 0.415, 0.02]
         - type: box
-          dimensions: [0.4, 0.344, 0.02]
+          dimensions: [0.379, 0.415, 0.02]
         - type: box
-          dimensions: [0.02, 0.344, 0.317]
+          dimensions: [0.02, 0.415, 0.323]
         - type: box
-          dimensions: [0.38, 0.02, 0.317]
+          dimensions: [0.359, 0.02, 0.323]
         - type: box
-          dimensions: [0.38, 0.02, 0.317]
+          dimensions: [0.359, 0.02, 0.323]
         - type: box
-          dimensions: [0.02, 0.063, 0.317]
+          dimensions: [0.02, 0.034, 0.323]
         - type: box
-          dimensions: [0.02, 0.02, 0.317]
+          dimensions: [0.02, 0.043, 0.323]
         - type: box
-          dimensions: [0.02, 0.221, 0.051]
+          dimensions: [0.02, 0.298, 0.042]
         - type: box
-          dimensions: [0.02, 0.221, 0.061]
+          dimensions: [0.02, 0.298, 0.026]
       primitive_poses:
-        - position: {x: 0.589, y: -0.188, z: 0.3}
+        - position: {x: 0.541, y: -0.185, z: 0.222}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.589, y: -0.188, z: 0.637}
+        - position: {x: 0.541, y: -0.185, z: 0.565}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.779, y: -0.188, z: 0.469}
+        - position: {x: 0.721, y: -0.185, z: 0.393}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.579, y: -0.35, z: 0.469}
+        - position: {x: 0.531, y: -0.382, z: 0.393}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.579, y: -0.026, z: 0.469}
+        - position: {x: 0.531, y: 0.013, z: 0.393}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.399, y: -0.309, z: 0.469}
+        - position: {x: 0.362, y: -0.356, z: 0.393}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.399, y: -0.046, z: 0.469}
+        - position: {x: 0.362, y: -0.019, z: 0.393}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.399, y: -0.167, z: 0.336}
+        - position: {x: 0.362, y: -0.19, z: 0.252}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.399, y: -0.167, z: 0.597}
+        - position: {x: 0.362, y: -0.19, z: 0.542}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.286]
+          dimensions: [0.1, 0.1, 0.144]
       primitive_poses:
-        - position: {x: 0.611, y: -0.189, z: 0.143}
+        - position: {x: 0.559, y: -0.115, z: 0.072}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.402, 0.413, 0.02]
+          dimensions: [0.408, 0.487, 0.02]
         - type: box
-          dimensions: [0.402, 0.413, 0.02]
+          dimensions: [0.408, 0.487, 0.02]
         - type: box
-          dimensions: [0.02, 0.413, 0.333]
+          dimensions: [0.02, 0.487, 0.312]
         - type: box
-          dimensions: [0.382, 0.02, 0.333]
+          dimensions: [0.388, 0.02, 0.312]
         - type: box
-          dimensions: [0.382, 0.02, 0.333]
+          dimensions: [0.388, 0.02, 0.312]
         - type: box
-          dimensions: [0.02, 0.042, 0.333]
+          dimensions: [0.02, 0.089, 0.312]
         - type: box
-          dimensions: [0.02, 0.097, 0.333]
+          dimensions: [0.02, 0.062, 0.312]
         - type: box
-          dimensions: [0.02, 0.234, 0.047]
+          dimensions: [0.02, 0.297, 0.023]
         - type: box
-          dimensions: [0.02, 0.234, 0.077]
+          dimensions: [0.02, 0.297, 0.022]
       primitive_poses:
-        - position: {x: 0.611, y: -0.189, z: 0.296}
+        - position: {x: 0.559, y: -0.115, z: 0.154}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.611, y: -0.189, z: 0.649}
+        - position: {x: 0.559, y: -0.115, z: 0.486}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.802, y: -0.189, z: 0.473}
+        - position: {x: 0.753, y: -0.115, z: 0.32}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.601, y: -0.385, z: 0.473}
+        - position: {x: 0.549, y: -0.349, z: 0.32}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.601, y: 0.008, z: 0.473}
+        - position: {x: 0.549, y: 0.119, z: 0.32}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.42, y: -0.354, z: 0.473}
+        - position: {x: 0.364, y: -0.295, z: 0.32}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.42, y: -0.051, z: 0.473}
+        - position: {x: 0.364, y: 0.078, z: 0.32}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.42, y: -0.217, z: 0.33}
+        - position: {x: 0.364, y: -0.102, z: 0.176}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.42, y: -0.217, z: 0.6}
+        - position: {x: 0.364, y: -0.102, z: 0.465}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

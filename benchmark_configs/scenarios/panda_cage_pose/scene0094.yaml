@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.312]
+          dimensions: [0.1, 0.1, 0.141]
       primitive_poses:
-        - position: {x: 0.524, y: 0.226, z: 0.156}
+        - position: {x: 0.566, y: 0.137, z: 0.071}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.39, 0.343, 0.02]
+          dimensions: [0.366, 0.409, 0.02]
         - type: box
-          dimensions: [0.39, 0.343, 0.02]
+          dimensions: [0.366, 0.409, 0.02]
         - type: box
-          dimensions: [0.02, 0.343, 0.262]
+          dimensions: [0.02, 0.409, 0.369]
         - type: box
-          dimensions: [0.37, 0.02, 0.262]
+          dimensions: [0.346, 0.02, 0.369]
         - type: box
-          dimensions: [0.37, 0.02, 0.262]
+          dimensions: [0.346, 0.02, 0.369]
         - type: box
-          dimensions: [0.02, 0.029, 0.262]
+          dimensions: [0.02, 0.023, 0.369]
         - type: box
-          dimensions: [0.02, 0.037, 0.262]
+          dimensions: [0.02, 0.035, 0.369]
         - type: box
-          dimensions: [0.02, 0.237, 0.02]
+          dimensions: [0.02, 0.311, 0.091]
         - type: box
-          dimensions: [0.02, 0.237, 0.003]
+          dimensions: [0.02, 0.311, 0.044]
       primitive_poses:
-        - position: {x: 0.524, y: 0.226, z: 0.322}
+        - position: {x: 0.566, y: 0.137, z: 0.151}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.524, y: 0.226, z: 0.604}
+        - position: {x: 0.566, y: 0.137, z: 0.54}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.709, y: 0.226, z: 0.463}
+        - position: {x: 0.739, y: 0.137, z: 0.346}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.514, y: 0.064, z: 0.463}
+        - position: {x: 0.556, y: -0.058, z: 0.346}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.514, y: 0.387, z: 0.463}
+        - position: {x: 0.556, y: 0.331, z: 0.346}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.339, y: 0.089, z: 0.463}
+        - position: {x: 0.393, y: -0.036, z: 0.346}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.339, y: 0.359, z: 0.463}
+        - position: {x: 0.393, y: 0.304, z: 0.346}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.339, y: 0.222, z: 0.342}
+        - position: {x: 0.393, y: 0.131, z: 0.207}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.339, y: 0.222, z: 0.593}
+        - position: {x: 0.393, y: 0.131, z: 0.508}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.36, 0.45, 0.02]
+          dimensions: [0.36, 0.492, 0.02]
         - type: box
-          dimensions: [0.36, 0.45, 0.02]
+          dimensions: [0.36, 0.492, 0.02]
         - type: box
-          dimensions: [0.02, 0.45, 0.307]
+          dimensions: [0.02, 0.492, 0.347]
         - type: box
-          dimensions: [0.34, 0.02, 0.307]
+          dimensions: [0.34, 0.02, 0.347]
         - type: box
-          dimensions: [0.34, 0.02, 0.307]
+          dimensions: [0.34, 0.02, 0.347]
         - type: box
-          dimensions: [0.02, 0.062, 0.307]
+          dimensions: [0.02, 0.056, 0.347]
         - type: box
-          dimensions: [0.02, 0.105, 0.307]
+          dimensions: [0.02, 0.093, 0.347]
         - type: box
-          dimensions: [0.02, 0.243, 0.077]
+          dimensions: [0.02, 0.303, 0.083]
         - type: box
-          dimensions: [0.02, 0.243, 0.031]
+          dimensions: [0.02, 0.303, 0.032]
       primitive_poses:
         - position: {x: 0.55, y: 0.162, z: 0.301}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.55, y: 0.162, z: 0.628}
+        - position: {x: 0.55, y: 0.162, z: 0.668}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.72, y: 0.162, z: 0.464}
+        - position: {x: 0.72, y: 0.162, z: 0.484}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.54, y: -0.053, z: 0.464}
+        - position: {x: 0.54, y: -0.074, z: 0.484}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.54, y: 0.377, z: 0.464}
+        - position: {x: 0.54, y: 0.398, z: 0.484}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.38, y: -0.012, z: 0.464}
+        - position: {x: 0.38, y: -0.036, z: 0.484}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.38, y: 0.315, z: 0.464}
+        - position: {x: 0.38, y: 0.342, z: 0.484}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.38, y: 0.141, z: 0.349}
+        - position: {x: 0.38, y: 0.144, z: 0.353}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.38, y: 0.141, z: 0.602}
+        - position: {x: 0.38, y: 0.144, z: 0.642}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.192]
+          dimensions: [0.1, 0.1, 0.143]
       primitive_poses:
-        - position: {x: 0.55, y: 0.142, z: 0.096}
+        - position: {x: 0.54, y: -0.171, z: 0.071}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.359, 0.414, 0.02]
+          dimensions: [0.342, 0.492, 0.02]
         - type: box
-          dimensions: [0.359, 0.414, 0.02]
+          dimensions: [0.342, 0.492, 0.02]
         - type: box
-          dimensions: [0.02, 0.414, 0.278]
+          dimensions: [0.02, 0.492, 0.369]
         - type: box
-          dimensions: [0.339, 0.02, 0.278]
+          dimensions: [0.322, 0.02, 0.369]
         - type: box
-          dimensions: [0.339, 0.02, 0.278]
+          dimensions: [0.322, 0.02, 0.369]
         - type: box
-          dimensions: [0.02, 0.096, 0.278]
+          dimensions: [0.02, 0.05, 0.369]
         - type: box
-          dimensions: [0.02, 0.026, 0.278]
+          dimensions: [0.02, 0.085, 0.369]
         - type: box
-          dimensions: [0.02, 0.252, 0.04]
+          dimensions: [0.02, 0.317, 0.09]
         - type: box
-          dimensions: [0.02, 0.252, 0.042]
+          dimensions: [0.02, 0.317, 0.047]
       primitive_poses:
-        - position: {x: 0.55, y: 0.142, z: 0.202}
+        - position: {x: 0.54, y: -0.171, z: 0.153}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.55, y: 0.142, z: 0.5}
+        - position: {x: 0.54, y: -0.171, z: 0.542}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.719, y: 0.142, z: 0.351}
+        - position: {x: 0.701, y: -0.171, z: 0.348}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.54, y: -0.055, z: 0.351}
+        - position: {x: 0.53, y: -0.407, z: 0.348}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.54, y: 0.339, z: 0.351}
+        - position: {x: 0.53, y: 0.064, z: 0.348}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.38, y: 0.003, z: 0.351}
+        - position: {x: 0.379, y: -0.372, z: 0.348}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.38, y: 0.316, z: 0.351}
+        - position: {x: 0.379, y: 0.012, z: 0.348}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.38, y: 0.177, z: 0.232}
+        - position: {x: 0.379, y: -0.189, z: 0.208}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.38, y: 0.177, z: 0.469}
+        - position: {x: 0.379, y: -0.189, z: 0.508}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

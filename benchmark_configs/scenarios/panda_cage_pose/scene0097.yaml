@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.24]
+          dimensions: [0.1, 0.1, 0.251]
       primitive_poses:
-        - position: {x: 0.52, y: -0.184, z: 0.12}
+        - position: {x: 0.519, y: 0.155, z: 0.126}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.389, 0.453, 0.02]
+          dimensions: [0.351, 0.45, 0.02]
         - type: box
-          dimensions: [0.389, 0.453, 0.02]
+          dimensions: [0.351, 0.45, 0.02]
         - type: box
-          dimensions: [0.02, 0.453, 0.296]
+          dimensions: [0.02, 0.45, 0.342]
         - type: box
-          dimensions: [0.369, 0.02, 0.296]
+          dimensions: [0.331, 0.02, 0.342]
         - type: box
-          dimensions: [0.369, 0.02, 0.296]
+          dimensions: [0.331, 0.02, 0.342]
         - type: box
-          dimensions: [0.02, 0.023, 0.296]
+          dimensions: [0.02, 0.034, 0.342]
         - type: box
-          dimensions: [0.02, 0.141, 0.296]
+          dimensions: [0.02, 0.087, 0.342]
         - type: box
-          dimensions: [0.02, 0.249, 0.04]
+          dimensions: [0.02, 0.29, 0.076]
         - type: box
-          dimensions: [0.02, 0.249, 0.021]
+          dimensions: [0.02, 0.29, 0.021]
       primitive_poses:
-        - position: {x: 0.52, y: -0.184, z: 0.25}
+        - position: {x: 0.519, y: 0.155, z: 0.261}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.52, y: -0.184, z: 0.566}
+        - position: {x: 0.519, y: 0.155, z: 0.623}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.705, y: -0.184, z: 0.408}
+        - position: {x: 0.684, y: 0.155, z: 0.442}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.51, y: -0.401, z: 0.408}
+        - position: {x: 0.509, y: -0.06, z: 0.442}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.51, y: 0.033, z: 0.408}
+        - position: {x: 0.509, y: 0.37, z: 0.442}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.335, y: -0.379, z: 0.408}
+        - position: {x: 0.353, y: -0.033, z: 0.442}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.335, y: -0.048, z: 0.408}
+        - position: {x: 0.353, y: 0.317, z: 0.442}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.335, y: -0.243, z: 0.28}
+        - position: {x: 0.353, y: 0.129, z: 0.31}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.335, y: -0.243, z: 0.546}
+        - position: {x: 0.353, y: 0.129, z: 0.603}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,9 +29,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.1, 0.1, 0.308]
+          dimensions: [0.1, 0.1, 0.231]
       primitive_poses:
-        - position: {x: 0.532, y: -0.247, z: 0.154}
+        - position: {x: 0.606, y: -0.141, z: 0.116}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.366, 0.404, 0.02]
+          dimensions: [0.391, 0.434, 0.02]
         - type: box
-          dimensions: [0.366, 0.404, 0.02]
+          dimensions: [0.391, 0.434, 0.02]
         - type: box
-          dimensions: [0.02, 0.404, 0.279]
+          dimensions: [0.02, 0.434, 0.323]
         - type: box
-          dimensions: [0.346, 0.02, 0.279]
+          dimensions: [0.371, 0.02, 0.323]
         - type: box
-          dimensions: [0.346, 0.02, 0.279]
+          dimensions: [0.371, 0.02, 0.323]
         - type: box
-          dimensions: [0.02, 0.061, 0.279]
+          dimensions: [0.02, 0.026, 0.323]
         - type: box
-          dimensions: [0.02, 0.056, 0.279]
+          dimensions: [0.02, 0.084, 0.323]
         - type: box
-          dimensions: [0.02, 0.246, 0.031]
+          dimensions: [0.02, 0.285, 0.051]
         - type: box
-          dimensions: [0.02, 0.246, 0.033]
+          dimensions: [0.02, 0.285, 0.043]
       primitive_poses:
-        - position: {x: 0.532, y: -0.247, z: 0.318}
+        - position: {x: 0.606, y: -0.141, z: 0.241}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.532, y: -0.247, z: 0.618}
+        - position: {x: 0.606, y: -0.141, z: 0.585}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.705, y: -0.247, z: 0.468}
+        - position: {x: 0.792, y: -0.141, z: 0.413}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.522, y: -0.439, z: 0.468}
+        - position: {x: 0.596, y: -0.348, z: 0.413}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.522, y: -0.055, z: 0.468}
+        - position: {x: 0.596, y: 0.067, z: 0.413}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.359, y: -0.398, z: 0.468}
+        - position: {x: 0.421, y: -0.325, z: 0.413}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.359, y: -0.093, z: 0.468}
+        - position: {x: 0.421, y: 0.015, z: 0.413}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.359, y: -0.244, z: 0.344}
+        - position: {x: 0.421, y: -0.169, z: 0.277}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.359, y: -0.244, z: 0.591}
+        - position: {x: 0.421, y: -0.169, z: 0.553}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

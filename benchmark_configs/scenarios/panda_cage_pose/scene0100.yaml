@@ -44,41 +44,41 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.414, 0.441, 0.02]
+          dimensions: [0.414, 0.484, 0.02]
         - type: box
-          dimensions: [0.414, 0.441, 0.02]
+          dimensions: [0.414, 0.484, 0.02]
         - type: box
-          dimensions: [0.02, 0.441, 0.314]
+          dimensions: [0.02, 0.484, 0.354]
         - type: box
-          dimensions: [0.394, 0.02, 0.314]
+          dimensions: [0.394, 0.02, 0.354]
         - type: box
-          dimensions: [0.394, 0.02, 0.314]
+          dimensions: [0.394, 0.02, 0.354]
         - type: box
-          dimensions: [0.02, 0.1, 0.314]
+          dimensions: [0.02, 0.087, 0.354]
         - type: box
-          dimensions: [0.02, 0.043, 0.314]
+          dimensions: [0.02, 0.04, 0.354]
         - type: box
-          dimensions: [0.02, 0.257, 0.032]
+          dimensions: [0.02, 0.317, 0.033]
         - type: box
-          dimensions: [0.02, 0.257, 0.044]
+          dimensions: [0.02, 0.317, 0.044]
       primitive_poses:
         - position: {x: 0.611, y: -0.182, z: 0.273}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.611, y: -0.182, z: 0.607}
+        - position: {x: 0.611, y: -0.182, z: 0.647}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.808, y: -0.182, z: 0.44}
+        - position: {x: 0.808, y: -0.182, z: 0.46}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.601, y: -0.393, z: 0.44}
+        - position: {x: 0.601, y: -0.414, z: 0.46}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.601, y: 0.028, z: 0.44}
+        - position: {x: 0.601, y: 0.05, z: 0.46}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.414, y: -0.332, z: 0.44}
+        - position: {x: 0.414, y: -0.36, z: 0.46}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.414, y: -0.004, z: 0.44}
+        - position: {x: 0.414, y: 0.02, z: 0.46}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.414, y: -0.154, z: 0.299}
+        - position: {x: 0.414, y: -0.158, z: 0.299}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.414, y: -0.154, z: 0.575}
+        - position: {x: 0.414, y: -0.158, z: 0.615}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -7,37 +7,37 @@ goal_constraints:
   - name: ""
     joint_constraints:
       - joint_name: panda_joint1
-        position: 1.247097
+        position: 0.527414
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint2
-        position: -0.453981
+        position: -0.183934
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint3
-        position: -0.973288
+        position: -0.540929
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint4
-        position: -1.900687
+        position: -1.959413
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint5
-        position: 0.397699
+        position: 0.002505
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint6
-        position: 3.221865
+        position: 3.372112
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint7
-        position: -0.32517
+        position: 0.579296
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0

@@ -2,42 +2,42 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.022302, 0.415729, 0.798512, -0.676722, -1.133411, 2.409941, 0.833435, 0.035]
+    position: [-1.323845, -0.796189, 1.390412, -1.746128, -0.763092, 2.990768, 2.107368, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
       - joint_name: panda_joint1
-        position: -1.162193
+        position: -0.008578
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint2
-        position: 0.343888
+        position: 0.084814
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint3
-        position: 1.632617
+        position: 0.339736
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint4
-        position: -1.784441
+        position: -1.030361
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint5
-        position: -2.173649
+        position: -0.462956
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint6
-        position: 2.513781
+        position: 2.642004
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint7
-        position: 2.8973
+        position: 0.843598
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0

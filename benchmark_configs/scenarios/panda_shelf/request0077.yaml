@@ -7,7 +7,7 @@ goal_constraints:
   - name: ""
     joint_constraints:
       - joint_name: panda_joint1
-        position: -1.678238
+        position: 1.687843
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
@@ -17,27 +17,27 @@ goal_constraints:
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint3
-        position: 1.860669
+        position: -1.647937
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint4
-        position: -2.01123
+        position: -1.425513
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint5
-        position: 0.614484
+        position: 0.196833
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint6
-        position: 3.658209
+        position: 2.868528
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0
       - joint_name: panda_joint7
-        position: 1.640209
+        position: -1.724452
         tolerance_above: 0.001
         tolerance_below: 0.001
         weight: 1.0

@@ -29,82 +29,63 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.33, 0.945, 0.02]
+          dimensions: [0.334, 0.822, 0.02]
         - type: box
-          dimensions: [0.33, 0.945, 0.02]
+          dimensions: [0.334, 0.822, 0.02]
         - type: box
-          dimensions: [0.33, 0.945, 0.02]
+          dimensions: [0.334, 0.822, 0.02]
         - type: box
-          dimensions: [0.33, 0.945, 0.02]
+          dimensions: [0.334, 0.02, 0.77]
         - type: box
-          dimensions: [0.33, 0.02, 1.015]
+          dimensions: [0.334, 0.02, 0.77]
         - type: box
-          dimensions: [0.33, 0.02, 1.015]
+          dimensions: [0.02, 0.862, 0.77]
         - type: box
-          dimensions: [0.02, 0.985, 1.015]
-        - type: box
-          dimensions: [0.33, 0.02, 0.852]
+          dimensions: [0.334, 0.02, 0.659]
       primitive_poses:
-        - position: {x: 0.645, y: 0.075, z: 0.133}
+        - position: {x: 0.662, y: 0.026, z: 0.081}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.645, y: 0.075, z: 0.424}
+        - position: {x: 0.662, y: 0.026, z: 0.421}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.645, y: 0.075, z: 0.714}
+        - position: {x: 0.662, y: 0.026, z: 0.76}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.645, y: 0.075, z: 1.005}
+        - position: {x: 0.662, y: -0.395, z: 0.385}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.645, y: -0.408, z: 0.508}
+        - position: {x: 0.662, y: 0.447, z: 0.385}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.645, y: 0.557, z: 0.508}
+        - position: {x: 0.84, y: 0.026, z: 0.385}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.821, y: 0.075, z: 0.508}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.645, y: -0.043, z: 0.569}
+        - position: {x: 0.662, y: 0.136, z: 0.421}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
       mesh_poses:
         []
-    - id: object_1_0
+    - id: object_0_0
       header: {frame_id: panda_link0}
       pose:
         position: {x: 0.0, y: 0.0, z: 0.0}
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.127, 0.034]
+          dimensions: [0.113, 0.033]
       primitive_poses:
-        - position: {x: 0.694, y: -0.284, z: 0.498}
+        - position: {x: 0.718, y: -0.099, z: 0.148}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
       mesh_poses:
         []
-    - id: object_1_1
+    - id: object_0_1
       header: {frame_id: panda_link0}
       pose:
         position: {x: 0.0, y: 0.0, z: 0.0}
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.129, 0.032]
+          dimensions: [0.143, 0.025]
       primitive_poses:
-        - position: {x: 0.728, y: -0.229, z: 0.499}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      meshes:
-        []
-      mesh_poses:
-        []
-    - id: object_2_0
-      header: {frame_id: panda_link0}
-      pose:
-        position: {x: 0.0, y: 0.0, z: 0.0}
-        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      primitives:
-        - type: cylinder
-          dimensions: [0.164, 0.029]
-      primitive_poses:
-        - position: {x: 0.723, y: 0.034, z: 0.806}
+        - position: {x: 0.713, y: 0.127, z: 0.162}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,67 +29,33 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.375, 0.883, 0.02]
+          dimensions: [0.346, 0.822, 0.02]
         - type: box
-          dimensions: [0.375, 0.883, 0.02]
+          dimensions: [0.346, 0.822, 0.02]
         - type: box
-          dimensions: [0.375, 0.883, 0.02]
+          dimensions: [0.346, 0.822, 0.02]
         - type: box
-          dimensions: [0.375, 0.883, 0.02]
+          dimensions: [0.346, 0.822, 0.02]
         - type: box
-          dimensions: [0.375, 0.02, 1.1]
+          dimensions: [0.346, 0.02, 1.1]
         - type: box
-          dimensions: [0.375, 0.02, 1.1]
+          dimensions: [0.346, 0.02, 1.1]
         - type: box
-          dimensions: [0.02, 0.923, 1.1]
-        - type: box
-          dimensions: [0.375, 0.02, 0.941]
+          dimensions: [0.02, 0.862, 1.1]
       primitive_poses:
-        - position: {x: 0.638, y: -0.093, z: 0.129}
+        - position: {x: 0.739, y: -0.114, z: 0.19}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.638, y: -0.093, z: 0.449}
+        - position: {x: 0.739, y: -0.114, z: 0.49}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.638, y: -0.093, z: 0.77}
+        - position: {x: 0.739, y: -0.114, z: 0.79}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.638, y: -0.093, z: 1.09}
+        - position: {x: 0.739, y: -0.114, z: 1.09}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.638, y: -0.544, z: 0.55}
+        - position: {x: 0.739, y: -0.535, z: 0.55}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.638, y: 0.358, z: 0.55}
+        - position: {x: 0.739, y: 0.307, z: 0.55}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.835, y: -0.093, z: 0.55}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.638, y: -0.154, z: 0.609}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      meshes:
-        []
-      mesh_poses:
-        []
-    - id: object_0_0
-      header: {frame_id: panda_link0}
-      pose:
-        position: {x: 0.0, y: 0.0, z: 0.0}
-        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      primitives:
-        - type: cylinder
-          dimensions: [0.084, 0.033]
-      primitive_poses:
-        - position: {x: 0.669, y: -0.253, z: 0.181}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      meshes:
-        []
-      mesh_poses:
-        []
-    - id: object_0_1
-      header: {frame_id: panda_link0}
-      pose:
-        position: {x: 0.0, y: 0.0, z: 0.0}
-        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      primitives:
-        - type: cylinder
-          dimensions: [0.087, 0.034]
-      primitive_poses:
-        - position: {x: 0.618, y: -0.229, z: 0.183}
+        - position: {x: 0.922, y: -0.114, z: 0.55}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -102,9 +68,24 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.095, 0.027]
+          dimensions: [0.152, 0.033]
       primitive_poses:
-        - position: {x: 0.63, y: -0.045, z: 0.507}
+        - position: {x: 0.807, y: 0.085, z: 0.576}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+      meshes:
+        []
+      mesh_poses:
+        []
+    - id: object_2_0
+      header: {frame_id: panda_link0}
+      pose:
+        position: {x: 0.0, y: 0.0, z: 0.0}
+        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+      primitives:
+        - type: cylinder
+          dimensions: [0.174, 0.036]
+      primitive_poses:
+        - position: {x: 0.824, y: 0.043, z: 0.887}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

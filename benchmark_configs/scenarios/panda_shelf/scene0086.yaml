@@ -29,59 +29,48 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.302, 0.748, 0.02]
+          dimensions: [0.307, 0.802, 0.02]
         - type: box
-          dimensions: [0.302, 0.748, 0.02]
+          dimensions: [0.307, 0.802, 0.02]
         - type: box
-          dimensions: [0.302, 0.748, 0.02]
+          dimensions: [0.307, 0.802, 0.02]
         - type: box
-          dimensions: [0.302, 0.02, 0.697]
+          dimensions: [0.307, 0.802, 0.02]
         - type: box
-          dimensions: [0.302, 0.02, 0.697]
+          dimensions: [0.307, 0.02, 1.1]
         - type: box
-          dimensions: [0.02, 0.788, 0.697]
+          dimensions: [0.307, 0.02, 1.1]
+        - type: box
+          dimensions: [0.02, 0.842, 1.1]
       primitive_poses:
-        - position: {x: 0.719, y: -0.035, z: 0.14}
+        - position: {x: 0.681, y: 0.031, z: 0.187}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.719, y: -0.035, z: 0.413}
+        - position: {x: 0.681, y: 0.031, z: 0.488}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.719, y: -0.035, z: 0.687}
+        - position: {x: 0.681, y: 0.031, z: 0.789}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.719, y: -0.419, z: 0.349}
+        - position: {x: 0.681, y: 0.031, z: 1.09}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.719, y: 0.349, z: 0.349}
+        - position: {x: 0.681, y: -0.38, z: 0.55}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.88, y: -0.035, z: 0.349}
+        - position: {x: 0.681, y: 0.442, z: 0.55}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+        - position: {x: 0.845, y: 0.031, z: 0.55}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
       mesh_poses:
         []
-    - id: object_0_0
+    - id: object_1_0
       header: {frame_id: panda_link0}
       pose:
         position: {x: 0.0, y: 0.0, z: 0.0}
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.175, 0.029]
+          dimensions: [0.155, 0.027]
       primitive_poses:
-        - position: {x: 0.683, y: -0.2, z: 0.238}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      meshes:
-        []
-      mesh_poses:
-        []
-    - id: object_0_1
-      header: {frame_id: panda_link0}
-      pose:
-        position: {x: 0.0, y: 0.0, z: 0.0}
-        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      primitives:
-        - type: cylinder
-          dimensions: [0.101, 0.027]
-      primitive_poses:
-        - position: {x: 0.761, y: -0.047, z: 0.201}
+        - position: {x: 0.737, y: -0.07, z: 0.576}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.635692, -0.397618, -0.26473, -2.833061, 2.283168, 2.142759, -1.257912, 0.035]
+    position: [-0.661102, 0.021627, 0.019483, -2.623693, 2.610228, 2.007757, -1.463379, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.657687, y: -0.128078, z: 0.602619}
+            - position: {x: 0.629774, y: -0.042017, z: 0.549976}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.707027497928847, y: 0.010724252998920745, z: -0.7065856889288914, w: 0.027088221997273926}
+        orientation: {x: -0.6564381741140105, y: 0.2628508390456521, z: -0.7026797241220418, w: 0.07899091901371919}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

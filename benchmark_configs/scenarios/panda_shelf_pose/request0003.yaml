@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.528777, y: -0.037716, z: 0.755236}
+            - position: {x: 0.531151, y: -0.041686, z: 0.736824}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.6718954859830041, y: 0.22037764399442544, z: 0.7068630809821195, w: 0.0182957559995372}
+        orientation: {x: 0.7061767589961776, y: 0.03630583099980348, z: 0.7059160889961791, w: 0.04097251499977823}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-1.387916, -0.893545, 1.414191, -2.155301, -0.195313, 3.659339, 1.794451, 0.035]
+    position: [0.889423, -1.341136, -1.042197, -2.995923, 0.305924, 3.708872, 0.287767, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.598862, y: 0.418618, z: 0.306772}
+            - position: {x: 0.583013, y: -0.119222, z: 0.251354}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.685624823002751, y: 0.17297775500069407, z: -0.6563054130026333, w: 0.2631739030010559}
+        orientation: {x: 0.6770830821507734, y: 0.20415211004546074, z: 0.7065067081573255, w: 0.02699420600601109}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.366956, -0.948067, -1.229043, -2.949707, -0.594688, 3.7525, 0.006897, 0.035]
+    position: [-1.97729, -1.057661, 1.365505, -1.924659, -0.54384, 3.718983, 2.8973, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.602288, y: -0.322394, z: 0.248939}
+            - position: {x: 0.582879, y: -0.103538, z: 0.20305}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.67992800894472, y: 0.19450142498418652, z: -0.7028792879428539, w: 0.07634006099379334}
+        orientation: {x: -0.7040014818947687, y: 0.0662019469901044, z: -0.6791946628984766, w: 0.19670746197059696}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

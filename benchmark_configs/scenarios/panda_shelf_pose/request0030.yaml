@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [-0.680636, -1.360025, 1.137615, -2.615867, 2.598223, 2.774423, -0.513197, 0.035]
+    position: [-0.51858, -1.23203, 0.813314, -2.821905, 2.516194, 2.5913, -0.945907, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.60286, y: 0.237955, z: 0.234229}
+            - position: {x: 0.626958, y: 0.082574, z: 0.362672}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.6793407628888289, y: 0.19621992496788948, z: 0.6430560978947667, w: 0.294062448951878}
+        orientation: {x: 0.6846035992858572, y: 0.17696677007389272, z: 0.6503563922715572, w: 0.2775558271158938}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

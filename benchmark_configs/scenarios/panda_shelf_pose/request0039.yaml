@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.475798, -1.740869, -1.903469, -2.751068, -0.842628, 3.066908, -0.897211, 0.035]
+    position: [-0.824788, -0.64911, 1.37035, -2.313692, 0.648641, 3.609779, 1.626545, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.684602, y: -0.238166, z: 0.244136}
+            - position: {x: 0.664887, y: -0.05301, z: 0.56949}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.67772310403064, y: 0.2017310370091203, z: 0.7020694250317407, w: 0.084228887003808}
+        orientation: {x: 0.6963395796961379, y: 0.12295516594634599, z: 0.6650455567097937, w: 0.2402241128951733}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

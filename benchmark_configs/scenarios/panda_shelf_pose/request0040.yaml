@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.531405, y: 0.095496, z: 0.31727}
+            - position: {x: 0.528097, y: 0.231799, z: 0.303138}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7049801839741073, y: 0.05480469099798713, z: 0.6958161509744439, w: 0.1258541619953776}
+        orientation: {x: 0.6921337037091883, y: 0.14476905993917283, z: 0.6662336877200706, w: 0.23690827090045896}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

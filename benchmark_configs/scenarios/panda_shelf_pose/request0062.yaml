@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.560821, -1.471118, -1.345335, -2.811894, 0.045159, 3.252522, -0.192693, 0.035]
+    position: [-0.732759, -0.197419, 0.28106, -2.850096, 2.563329, 1.954588, -1.510285, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.587508, y: -0.226727, z: 0.472045}
+            - position: {x: 0.55751, y: 0.162612, z: 0.632124}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.7034564960324377, y: 0.07175768300330887, z: 0.6962497200321052, w: 0.12343468100569178}
+        orientation: {x: 0.6589907921349764, y: 0.25637993305251244, z: 0.6990364721431785, w: 0.10652922802181962}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

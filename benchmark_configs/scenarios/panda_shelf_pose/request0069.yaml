@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.569968, y: -0.078875, z: 0.890563}
+            - position: {x: 0.506799, y: -0.061857, z: 0.365259}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.6465991177464956, y: 0.2861988568877934, z: -0.6928349377283683, w: 0.14134901594458296}
+        orientation: {x: -0.7066109960484294, y: 0.0265022790018164, z: -0.6794640270465687, w: 0.19577325001341783}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.433022, -1.202329, -0.501358, -2.974271, -2.470951, 2.641158, 2.375622, 0.035]
+    position: [1.738764, -1.277062, -1.783568, -2.000452, -0.655618, 3.54541, -0.493376, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.541258, y: 0.012836, z: 0.613399}
+            - position: {x: 0.586336, y: -0.248225, z: 0.874545}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.6997587609716088, y: -0.10175976499587132, z: 0.7038661189714421, w: 0.06749157899726167}
+        orientation: {x: -0.6960153861414303, y: -0.12474636602534844, z: -0.7070298611436684, w: 0.010473866002128289}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

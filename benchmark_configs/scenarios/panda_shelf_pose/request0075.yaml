@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.575955, y: 0.218285, z: 0.443448}
+            - position: {x: 0.516646, y: 0.180988, z: 0.718698}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.7012774390448016, y: -0.09061602000578907, z: -0.7070795510451722, w: 0.006099090000389644}
+        orientation: {x: -0.700815690936883, y: -0.09413402399152208, z: -0.7069252759363328, w: 0.01589990899856802}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

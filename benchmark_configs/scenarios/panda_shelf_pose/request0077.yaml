@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.57985, y: 0.218308, z: 0.189945}
+            - position: {x: 0.620665, y: -0.436212, z: 0.178998}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: 0.701757570876133, y: 0.0868196429846755, z: 0.6874619728786563, w: 0.16551343497078527}
+        orientation: {x: 0.6524875368799538, y: 0.27252740394985975, z: 0.69876278287144, w: 0.10825618498008277}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

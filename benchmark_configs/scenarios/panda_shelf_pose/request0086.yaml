@@ -2,7 +2,7 @@ group_name: panda_arm
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1]
-    position: [0.479304, 0.398089, -1.039466, -1.654503, 2.13786, 2.209814, -0.741375, 0.035]
+    position: [1.821125, -0.873031, -1.462442, -1.575762, 0.868843, 3.587838, -0.624114, 0.035]
 goal_constraints:
   - name: ""
     joint_constraints:
@@ -16,13 +16,13 @@ goal_constraints:
             - type: sphere
               dimensions: [0.01]
           primitive_poses:
-            - position: {x: 0.667797, y: 0.080294, z: 0.540751}
+            - position: {x: 0.619771, y: 0.200171, z: 0.66762}
               orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
         weight: 1.0
     orientation_constraints:
       - header: {frame_id: panda_link0}
         link_name: panda_hand
-        orientation: {x: -0.6963559181851353, y: 0.12284185803265911, z: -0.7026561441868103, w: 0.07920010202105637}
+        orientation: {x: 0.7053446719548222, y: 0.04986802299680592, z: 0.7040725559549037, w: 0.06545158499580779}
         absolute_x_axis_tolerance: 0.05
         absolute_y_axis_tolerance: 0.05
         absolute_z_axis_tolerance: 0.05

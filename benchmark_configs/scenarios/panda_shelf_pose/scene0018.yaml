@@ -29,33 +29,33 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.347, 0.717, 0.02]
+          dimensions: [0.345, 0.857, 0.02]
         - type: box
-          dimensions: [0.347, 0.717, 0.02]
+          dimensions: [0.345, 0.857, 0.02]
         - type: box
-          dimensions: [0.347, 0.717, 0.02]
+          dimensions: [0.345, 0.857, 0.02]
         - type: box
-          dimensions: [0.347, 0.717, 0.02]
+          dimensions: [0.345, 0.857, 0.02]
         - type: box
-          dimensions: [0.347, 0.02, 1.1]
+          dimensions: [0.345, 0.02, 1.1]
         - type: box
-          dimensions: [0.347, 0.02, 1.1]
+          dimensions: [0.345, 0.02, 1.1]
         - type: box
-          dimensions: [0.02, 0.757, 1.1]
+          dimensions: [0.02, 0.897, 1.1]
       primitive_poses:
-        - position: {x: 0.642, y: 0.082, z: 0.235}
+        - position: {x: 0.71, y: 0.111, z: 0.143}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.642, y: 0.082, z: 0.52}
+        - position: {x: 0.71, y: 0.111, z: 0.458}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.642, y: 0.082, z: 0.805}
+        - position: {x: 0.71, y: 0.111, z: 0.774}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.642, y: 0.082, z: 1.09}
+        - position: {x: 0.71, y: 0.111, z: 1.09}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.642, y: -0.286, z: 0.55}
+        - position: {x: 0.71, y: -0.327, z: 0.55}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.642, y: 0.451, z: 0.55}
+        - position: {x: 0.71, y: 0.55, z: 0.55}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.826, y: 0.082, z: 0.55}
+        - position: {x: 0.892, y: 0.111, z: 0.55}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -68,24 +68,39 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.144, 0.035]
+          dimensions: [0.104, 0.029]
       primitive_poses:
-        - position: {x: 0.53, y: -0.042, z: 0.317}
+        - position: {x: 0.782, y: -0.059, z: 0.205}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
       mesh_poses:
         []
-    - id: object_0_1
+    - id: object_2_0
       header: {frame_id: panda_link0}
       pose:
         position: {x: 0.0, y: 0.0, z: 0.0}
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.147, 0.027]
+          dimensions: [0.128, 0.028]
       primitive_poses:
-        - position: {x: 0.576, y: 0.321, z: 0.319}
+        - position: {x: 0.604, y: 0.127, z: 0.848}
+          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+      meshes:
+        []
+      mesh_poses:
+        []
+    - id: object_2_1
+      header: {frame_id: panda_link0}
+      pose:
+        position: {x: 0.0, y: 0.0, z: 0.0}
+        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
+      primitives:
+        - type: cylinder
+          dimensions: [0.161, 0.03]
+      primitive_poses:
+        - position: {x: 0.75, y: 0.431, z: 0.865}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,41 +29,33 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.313, 0.754, 0.02]
+          dimensions: [0.369, 0.78, 0.02]
         - type: box
-          dimensions: [0.313, 0.754, 0.02]
+          dimensions: [0.369, 0.78, 0.02]
         - type: box
-          dimensions: [0.313, 0.754, 0.02]
+          dimensions: [0.369, 0.78, 0.02]
         - type: box
-          dimensions: [0.313, 0.754, 0.02]
+          dimensions: [0.369, 0.02, 0.907]
         - type: box
-          dimensions: [0.313, 0.754, 0.02]
+          dimensions: [0.369, 0.02, 0.907]
         - type: box
-          dimensions: [0.313, 0.02, 1.1]
+          dimensions: [0.02, 0.82, 0.907]
         - type: box
-          dimensions: [0.313, 0.02, 1.1]
-        - type: box
-          dimensions: [0.02, 0.794, 1.1]
-        - type: box
-          dimensions: [0.313, 0.02, 0.977]
+          dimensions: [0.369, 0.02, 0.653]
       primitive_poses:
-        - position: {x: 0.726, y: 0.014, z: 0.093}
+        - position: {x: 0.695, y: 0.109, z: 0.224}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.726, y: 0.014, z: 0.342}
+        - position: {x: 0.695, y: 0.109, z: 0.56}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.726, y: 0.014, z: 0.591}
+        - position: {x: 0.695, y: 0.109, z: 0.897}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.726, y: 0.014, z: 0.841}
+        - position: {x: 0.695, y: -0.291, z: 0.453}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.726, y: 0.014, z: 1.09}
+        - position: {x: 0.695, y: 0.509, z: 0.453}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.726, y: -0.373, z: 0.55}
+        - position: {x: 0.89, y: 0.109, z: 0.453}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.726, y: 0.401, z: 0.55}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.893, y: 0.014, z: 0.55}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.726, y: 0.059, z: 0.591}
+        - position: {x: 0.695, y: 0.202, z: 0.56}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -76,54 +68,54 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.15, 0.027]
+          dimensions: [0.119, 0.025]
       primitive_poses:
-        - position: {x: 0.733, y: 0.1, z: 0.178}
+        - position: {x: 0.802, y: 0.398, z: 0.294}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
       mesh_poses:
         []
-    - id: object_2_0
+    - id: object_0_1
       header: {frame_id: panda_link0}
       pose:
         position: {x: 0.0, y: 0.0, z: 0.0}
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.112, 0.03]
+          dimensions: [0.168, 0.035]
       primitive_poses:
-        - position: {x: 0.715, y: -0.294, z: 0.657}
+        - position: {x: 0.581, y: 0.32, z: 0.318}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
       mesh_poses:
         []
-    - id: object_3_0
+    - id: object_1_0
       header: {frame_id: panda_link0}
       pose:
         position: {x: 0.0, y: 0.0, z: 0.0}
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.084, 0.037]
+          dimensions: [0.174, 0.039]
       primitive_poses:
-        - position: {x: 0.799, y: -0.289, z: 0.893}
+        - position: {x: 0.711, y: -0.068, z: 0.657}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
       mesh_poses:
         []
-    - id: object_3_1
+    - id: object_1_1
       header: {frame_id: panda_link0}
       pose:
         position: {x: 0.0, y: 0.0, z: 0.0}
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.169, 0.032]
+          dimensions: [0.104, 0.027]
       primitive_poses:
-        - position: {x: 0.711, y: -0.261, z: 0.936}
+        - position: {x: 0.605, y: 0.397, z: 0.622}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

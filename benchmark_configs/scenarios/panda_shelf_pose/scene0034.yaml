@@ -29,37 +29,33 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.337, 0.961, 0.02]
+          dimensions: [0.32, 0.737, 0.02]
         - type: box
-          dimensions: [0.337, 0.961, 0.02]
+          dimensions: [0.32, 0.737, 0.02]
         - type: box
-          dimensions: [0.337, 0.961, 0.02]
+          dimensions: [0.32, 0.737, 0.02]
         - type: box
-          dimensions: [0.337, 0.961, 0.02]
+          dimensions: [0.32, 0.02, 0.783]
         - type: box
-          dimensions: [0.337, 0.961, 0.02]
+          dimensions: [0.32, 0.02, 0.783]
         - type: box
-          dimensions: [0.337, 0.02, 1.1]
+          dimensions: [0.02, 0.777, 0.783]
         - type: box
-          dimensions: [0.337, 0.02, 1.1]
-        - type: box
-          dimensions: [0.02, 1.001, 1.1]
+          dimensions: [0.32, 0.02, 0.617]
       primitive_poses:
-        - position: {x: 0.728, y: 0.149, z: 0.218}
+        - position: {x: 0.704, y: -0.148, z: 0.136}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.728, y: 0.149, z: 0.436}
+        - position: {x: 0.704, y: -0.148, z: 0.455}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.728, y: 0.149, z: 0.654}
+        - position: {x: 0.704, y: -0.148, z: 0.773}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.728, y: 0.149, z: 0.872}
+        - position: {x: 0.704, y: -0.526, z: 0.392}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.728, y: 0.149, z: 1.09}
+        - position: {x: 0.704, y: 0.231, z: 0.392}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.728, y: -0.341, z: 0.55}
+        - position: {x: 0.874, y: -0.148, z: 0.392}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.728, y: 0.639, z: 0.55}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.906, y: 0.149, z: 0.55}
+        - position: {x: 0.704, y: -0.074, z: 0.455}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -72,84 +68,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.128, 0.03]
+          dimensions: [0.131, 0.032]
       primitive_poses:
-        - position: {x: 0.651, y: 0.376, z: 0.292}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      meshes:
-        []
-      mesh_poses:
-        []
-    - id: object_1_0
-      header: {frame_id: panda_link0}
-      pose:
-        position: {x: 0.0, y: 0.0, z: 0.0}
-        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      primitives:
-        - type: cylinder
-          dimensions: [0.101, 0.031]
-      primitive_poses:
-        - position: {x: 0.748, y: 0.1, z: 0.497}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      meshes:
-        []
-      mesh_poses:
-        []
-    - id: object_1_1
-      header: {frame_id: panda_link0}
-      pose:
-        position: {x: 0.0, y: 0.0, z: 0.0}
-        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      primitives:
-        - type: cylinder
-          dimensions: [0.147, 0.029]
-      primitive_poses:
-        - position: {x: 0.648, y: 0.239, z: 0.52}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      meshes:
-        []
-      mesh_poses:
-        []
-    - id: object_2_0
-      header: {frame_id: panda_link0}
-      pose:
-        position: {x: 0.0, y: 0.0, z: 0.0}
-        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      primitives:
-        - type: cylinder
-          dimensions: [0.132, 0.038]
-      primitive_poses:
-        - position: {x: 0.78, y: -0.27, z: 0.73}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      meshes:
-        []
-      mesh_poses:
-        []
-    - id: object_2_1
-      header: {frame_id: panda_link0}
-      pose:
-        position: {x: 0.0, y: 0.0, z: 0.0}
-        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      primitives:
-        - type: cylinder
-          dimensions: [0.093, 0.035]
-      primitive_poses:
-        - position: {x: 0.765, y: 0.535, z: 0.711}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      meshes:
-        []
-      mesh_poses:
-        []
-    - id: object_3_0
-      header: {frame_id: panda_link0}
-      pose:
-        position: {x: 0.0, y: 0.0, z: 0.0}
-        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      primitives:
-        - type: cylinder
-          dimensions: [0.098, 0.038]
-      primitive_poses:
-        - position: {x: 0.697, y: 0.523, z: 0.931}
+        - position: {x: 0.809, y: 0.029, z: 0.212}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

@@ -29,41 +29,33 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.33, 0.776, 0.02]
+          dimensions: [0.36, 0.925, 0.02]
         - type: box
-          dimensions: [0.33, 0.776, 0.02]
+          dimensions: [0.36, 0.925, 0.02]
         - type: box
-          dimensions: [0.33, 0.776, 0.02]
+          dimensions: [0.36, 0.925, 0.02]
         - type: box
-          dimensions: [0.33, 0.776, 0.02]
+          dimensions: [0.36, 0.925, 0.02]
         - type: box
-          dimensions: [0.33, 0.776, 0.02]
+          dimensions: [0.36, 0.02, 0.953]
         - type: box
-          dimensions: [0.33, 0.02, 1.1]
+          dimensions: [0.36, 0.02, 0.953]
         - type: box
-          dimensions: [0.33, 0.02, 1.1]
-        - type: box
-          dimensions: [0.02, 0.816, 1.1]
-        - type: box
-          dimensions: [0.33, 0.02, 0.896]
+          dimensions: [0.02, 0.965, 0.953]
       primitive_poses:
-        - position: {x: 0.645, y: 0.113, z: 0.174}
+        - position: {x: 0.712, y: 0.119, z: 0.076}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.645, y: 0.113, z: 0.403}
+        - position: {x: 0.712, y: 0.119, z: 0.365}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.645, y: 0.113, z: 0.632}
+        - position: {x: 0.712, y: 0.119, z: 0.654}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.645, y: 0.113, z: 0.861}
+        - position: {x: 0.712, y: 0.119, z: 0.943}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.645, y: 0.113, z: 1.09}
+        - position: {x: 0.712, y: -0.353, z: 0.477}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.645, y: -0.285, z: 0.55}
+        - position: {x: 0.712, y: 0.592, z: 0.477}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.645, y: 0.511, z: 0.55}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.82, y: 0.113, z: 0.55}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.645, y: 0.218, z: 0.632}
+        - position: {x: 0.902, y: 0.119, z: 0.477}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -76,69 +68,54 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.11, 0.032]
+          dimensions: [0.103, 0.036]
       primitive_poses:
-        - position: {x: 0.735, y: -0.066, z: 0.239}
+        - position: {x: 0.769, y: 0.347, z: 0.137}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
       mesh_poses:
         []
-    - id: object_1_0
+    - id: object_0_1
       header: {frame_id: panda_link0}
       pose:
         position: {x: 0.0, y: 0.0, z: 0.0}
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.11, 0.037]
+          dimensions: [0.114, 0.036]
       primitive_poses:
-        - position: {x: 0.757, y: 0.262, z: 0.468}
+        - position: {x: 0.766, y: 0.376, z: 0.143}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
       mesh_poses:
         []
-    - id: object_1_1
+    - id: object_2_0
       header: {frame_id: panda_link0}
       pose:
         position: {x: 0.0, y: 0.0, z: 0.0}
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.117, 0.04]
+          dimensions: [0.114, 0.037]
       primitive_poses:
-        - position: {x: 0.558, y: 0.163, z: 0.472}
+        - position: {x: 0.66, y: 0.446, z: 0.721}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
       mesh_poses:
         []
-    - id: object_3_0
+    - id: object_2_1
       header: {frame_id: panda_link0}
       pose:
         position: {x: 0.0, y: 0.0, z: 0.0}
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.158, 0.039]
+          dimensions: [0.108, 0.035]
       primitive_poses:
-        - position: {x: 0.742, y: 0.054, z: 0.95}
-          orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      meshes:
-        []
-      mesh_poses:
-        []
-    - id: object_3_1
-      header: {frame_id: panda_link0}
-      pose:
-        position: {x: 0.0, y: 0.0, z: 0.0}
-        orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-      primitives:
-        - type: cylinder
-          dimensions: [0.15, 0.027]
-      primitive_poses:
-        - position: {x: 0.679, y: 0.282, z: 0.946}
+        - position: {x: 0.675, y: 0.307, z: 0.718}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

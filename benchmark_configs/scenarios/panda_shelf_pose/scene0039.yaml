@@ -29,29 +29,29 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: box
-          dimensions: [0.344, 0.95, 0.02]
+          dimensions: [0.316, 0.744, 0.02]
         - type: box
-          dimensions: [0.344, 0.95, 0.02]
+          dimensions: [0.316, 0.744, 0.02]
         - type: box
-          dimensions: [0.344, 0.95, 0.02]
+          dimensions: [0.316, 0.744, 0.02]
         - type: box
-          dimensions: [0.344, 0.02, 0.634]
+          dimensions: [0.316, 0.02, 0.767]
         - type: box
-          dimensions: [0.344, 0.02, 0.634]
+          dimensions: [0.316, 0.02, 0.767]
         - type: box
-          dimensions: [0.02, 0.99, 0.634]
+          dimensions: [0.02, 0.784, 0.767]
       primitive_poses:
-        - position: {x: 0.75, y: -0.047, z: 0.093}
+        - position: {x: 0.72, y: -0.103, z: 0.156}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.75, y: -0.047, z: 0.359}
+        - position: {x: 0.72, y: -0.103, z: 0.456}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.75, y: -0.047, z: 0.624}
+        - position: {x: 0.72, y: -0.103, z: 0.757}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.75, y: -0.532, z: 0.317}
+        - position: {x: 0.72, y: -0.485, z: 0.383}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.75, y: 0.438, z: 0.317}
+        - position: {x: 0.72, y: 0.28, z: 0.383}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
-        - position: {x: 0.932, y: -0.047, z: 0.317}
+        - position: {x: 0.888, y: -0.103, z: 0.383}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -64,9 +64,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.101, 0.035]
+          dimensions: [0.177, 0.026]
       primitive_poses:
-        - position: {x: 0.76, y: 0.255, z: 0.154}
+        - position: {x: 0.73, y: -0.209, z: 0.255}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []
@@ -79,9 +79,9 @@ world:
         orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       primitives:
         - type: cylinder
-          dimensions: [0.122, 0.03]
+          dimensions: [0.158, 0.035]
       primitive_poses:
-        - position: {x: 0.769, y: -0.032, z: 0.43}
+        - position: {x: 0.671, y: -0.374, z: 0.545}
           orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}
       meshes:
         []

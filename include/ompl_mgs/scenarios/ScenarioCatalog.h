@@ -2,9 +2,11 @@
 // The named scenarios and the robots they use: one place that maps a scenario name to its generator, its
 // robot files, planning group and end-effector link.
 
+#include <ompl_mgs/robot/RobotModel.h>
 #include <ompl_mgs/scenarios/ScenarioEnvironment.h>
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -14,7 +16,9 @@ namespace ompl_mgs
     struct ScenarioRobotInfo
     {
         std::string name;             ///< folder under robots/
-        std::string urdf;             ///< relative to the source tree
+        /// Relative to the source tree. The Panda's is the meshed model the benchmarks plan with, so that
+        /// every start and goal is valid, with the required clearance, for the real link shapes.
+        std::string urdf;
         std::string srdf;             ///< relative to the source tree
         std::string armGroup;         ///< the group of the reaching queries
         std::string endEffectorLink;  ///< the link of pose goals and IK targets
@@ -25,9 +29,14 @@ namespace ompl_mgs
         std::vector<std::pair<std::string, double>> tuckedPositions;
         /// Mobile robots: the base variables (x, y, heading), in that order (empty for fixed arms).
         std::vector<std::string> baseVariables;
+        /// package:// names the URDF uses, with their folders relative to the source tree.
+        std::vector<std::pair<std::string, std::string>> packages;
     };
 
     ScenarioRobotInfo scenarioRobotInfo(ScenarioRobot robot);
+
+    /// The robot of info, loaded from the ompl_mgs tree at sourceDir (its packages resolved there).
+    std::shared_ptr<const RobotModel> loadScenarioRobot(const ScenarioRobotInfo& info, const std::string& sourceDir);
 
     /// Every scenario with robot queries, in a fixed order: panda_shelf, panda_bin, panda_cage, mm_passage,
     /// mm_deep_shelf, mm_table, mm_warehouse, nav_xytheta.
