@@ -16,12 +16,16 @@ namespace ompl_mgs
     std::vector<std::string> focalHeuristicList(const std::string& text, const std::string& where)
     {
         const auto& names = focalHeuristicNames();
-        std::string known;
+        std::string known = "auto";
         for (const std::string& n : names)
-            known += (known.empty() ? "" : ", ") + n;
+            known += ", " + n;
+        if (text == "auto")
+            return {"auto"};
         std::vector<std::string> list;
         for (const std::string& name : splitCommaList(text))
         {
+            if (name == "auto")
+                throw InputError(where, "'auto' stands alone, not in a list ('" + text + "')");
             if (std::find(names.begin(), names.end(), name) == names.end())
                 throw InputError(where, "unknown '" + name + "' (known: " + known +
                                             "; several, comma-separated, are taken in turn)");

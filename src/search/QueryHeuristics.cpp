@@ -31,6 +31,16 @@ namespace ompl_mgs
         const std::vector<NodeId>& goals = graph.goalNodes();
         const bool taskAvailable = choice.taskSpace && !goals.empty();
         std::vector<std::string> focalNames = focalHeuristicList(choice.focal, "focal_heuristic");
+        if (focalNames == std::vector<std::string>{"auto"})
+        {
+            const bool mobileBase = choice.base && choice.baseDims.valid() &&
+                                    static_cast<unsigned int>(std::max(choice.baseDims.x, choice.baseDims.y)) <
+                                        graph.lattice().dimension();
+            focalNames = focalHeuristicList(mobileBase                                ? AUTO_FOCAL_MOBILE_BASE
+                                            : taskAvailable && choice.workspace ? "bfs"
+                                                                                      : "joint",
+                                            "focal_heuristic");
+        }
         const bool wantsClear =
             std::find(focalNames.begin(), focalNames.end(), "joint_clear") != focalNames.end();
         // Any "bfs" or "bfs_joint" among the focal orders or the extra queues.
@@ -79,6 +89,13 @@ namespace ompl_mgs
         if (!baseClear && wantsClear &&
             std::find(focalNames.begin(), focalNames.end(), "joint") != focalNames.end())
             focalNames.erase(std::find(focalNames.begin(), focalNames.end(), "joint_clear"));
+        // For goal regions the *_joint orders are their task term alone (FocalHeuristic.h): listed with it, they
+        // would order FOCAL the same way again.
+        for (const auto& [withJoint, alone] : {std::pair<const char*, const char*>{"bfs_joint", "bfs"},
+                                               std::pair<const char*, const char*>{"task_joint", "task"}})
+            if (!exactGoals && std::find(focalNames.begin(), focalNames.end(), alone) != focalNames.end())
+                focalNames.erase(std::remove(focalNames.begin(), focalNames.end(), std::string(withJoint)),
+                                 focalNames.end());
         // Without a task space the end-effector orders are the joint distance too: listed with "joint", they
         // would only order FOCAL the same way again.
         const auto taskBased = [](const std::string& n)

@@ -245,16 +245,17 @@ TEST_CASE("An unknown focal_heuristic is an error naming the parameter", "[mgs][
 {
     const GridProblem problem = makeProblem(OccupancyGrid(2, 4, 4), {0, 0, 0}, {3, 3, 0});
     MGS mgs(problem.si);
-    CHECK(mgs.getFocalHeuristic() == "joint,joint_clear,bfs_joint");  // the default (docs/mgs.md "Defaults")
+    CHECK(mgs.getFocalHeuristic() == "auto");  // the default (docs/mgs.md "Defaults")
     const std::string message = inputErrorOf([&] { mgs.setFocalHeuristic("euclid"); });
     CHECK_THAT(message, Catch::Contains("focal_heuristic") && Catch::Contains("euclid") &&
                             Catch::Contains("task_joint"));
-    CHECK(mgs.getFocalHeuristic() == "joint,joint_clear,bfs_joint");
+    CHECK(mgs.getFocalHeuristic() == "auto");
     // Lists: each name known, none twice, at most MAX_FOCAL_ORDERS.
     mgs.setFocalHeuristic("joint,bfs_joint");
     CHECK(mgs.getFocalHeuristic() == "joint,bfs_joint");
     CHECK_THAT(inputErrorOf([&] { mgs.setFocalHeuristic("joint,,task"); }), Catch::Contains("unknown ''"));
     CHECK_THAT(inputErrorOf([&] { mgs.setFocalHeuristic("joint,joint"); }), Catch::Contains("listed twice"));
+    CHECK_THAT(inputErrorOf([&] { mgs.setFocalHeuristic("auto,joint"); }), Catch::Contains("stands alone"));
     CHECK_THAT(inputErrorOf([&] { mgs.setFocalHeuristic("joint,task,bfs,bfs_joint,task_joint"); }),
                Catch::Contains("at most 4"));
     CHECK(mgs.getFocalHeuristic() == "joint,bfs_joint");

@@ -75,6 +75,12 @@ TEST_CASE("QueryHeuristics: joint_clear orders FOCAL only with a clearance floor
     CHECK(orders("joint,joint_clear,bfs_joint", false, false, true) == 1);
     CHECK(orders("joint,task,task_joint,bfs", false, false, true) == 1);
     CHECK(orders("bfs_joint", false, false, true) == 1);
+    // "auto": without a task space "joint" (one order); with a base and its clearance floor the mobile list,
+    // whose end-effector orders fold away here (no task space): joint and joint_clear.
+    CHECK(orders("auto", false, false, true) == 1);
+    CHECK(orders("auto", true, true, true) == 2);
+    // Goal regions: no clearance order either.
+    CHECK(orders("auto", true, true, false) == 1);
     // A base without a clearance floor: the same.
     CHECK(orders("joint,joint_clear", true, false, true) == 1);
     // With one: two orders, and the clearance floor is prepared for the query's goal.

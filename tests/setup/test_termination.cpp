@@ -87,7 +87,7 @@ TEST_CASE("MGS with workspace roots: a fired termination condition ends solve() 
     }
 
     // FOCAL without the workspace BFS, so that root selection is the first thing the condition stops (the
-    // default's bfs_joint would stop MGS in the heuristic's set-up first: the next case).
+    // default's bfs would stop MGS in the heuristic's set-up first: the next case).
     const auto planner =
         plannerFor("MGS", context, {{"root_selection", "workspace"}, {"focal_heuristic", "joint,joint_clear"}});
     auto* mgs = planner->as<MGS>();
@@ -108,7 +108,7 @@ TEST_CASE("MGS with its default FOCAL orders: a fired termination condition ends
 {
     const auto context = cageQuery();
     const auto planner = plannerFor("MGS", context, {{"root_selection", "workspace"}});
-    REQUIRE(planner->as<MGS>()->getFocalHeuristic() == "joint,joint_clear,bfs_joint");
+    REQUIRE(planner->as<MGS>()->getFocalHeuristic() == "auto");  // an arm: "bfs"
     const auto selector =
         std::dynamic_pointer_cast<WorkspaceRootSelector>(planner->as<MGS>()->getRootSelector());
     REQUIRE(selector);

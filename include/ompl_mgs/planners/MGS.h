@@ -63,11 +63,10 @@ namespace ompl_mgs
         /// Roots: "goal" (default), "none", "fixed", or the name of the installed selector ("workspace").
         void setRootSelection(const std::string& name);
         const std::string& getRootSelection() const { return rootSelection_; }
-        /// FOCAL's order: "joint,joint_clear,bfs_joint" (default, taken in turn: the joint distance,
-        /// base-aware with a mobile base; with one also the version that keeps the base's turning circle
-        /// clear; and the workspace BFS distance plus the joint distance, when there is a task space), "joint",
-        /// "task_joint", "task" (the paper's), "bfs", "bfs_joint", or a list (search/FocalHeuristic.h;
-        /// docs/mgs.md has the measurements behind the default).
+        /// FOCAL's order: "auto" (default: with a mobile base "joint,joint_clear,bfs,bfs_joint" in turn, for
+        /// an arm with a workspace distance "bfs", else "joint"), "joint", "joint_clear", "task_joint", "task"
+        /// (the paper's), "bfs", "bfs_joint", or a list taken in turn (search/FocalHeuristic.h; docs/mgs.md
+        /// has the measurements behind the default).
         void setFocalHeuristic(const std::string& name);
         const std::string& getFocalHeuristic() const { return focalHeuristicName_; }
         /// Installs a selector (e.g. workspace attractors) and selects it.
@@ -99,7 +98,7 @@ namespace ompl_mgs
         MgsSettings settings_;
         double connectRadius_{DEFAULT_CONNECT_RADIUS};
         std::string rootSelection_{"goal"};
-        std::string focalHeuristicName_{"joint,joint_clear,bfs_joint"};
+        std::string focalHeuristicName_{"auto"};
         RootSelectorPtr customSelector_;
         std::string rootsText_;
         std::vector<std::vector<double>> fixedRoots_;

@@ -13,6 +13,10 @@
 //  - "joint_clear": with a mobile base, joint distance whose base part is the floor distance that keeps the
 //    base's turning circle off obstacles where there is room (FocalHeuristicQuery::baseClear); otherwise, and
 //    without that distance, "joint" (a list naming both then orders FOCAL once).
+//  - "auto" (alone; MGS's default): chosen per query from what the robot has, as measured on our scenarios
+//    (docs/mgs.md, "FOCAL's orders per robot"): with a mobile base AUTO_FOCAL_MOBILE_BASE; an arm with a
+//    workspace distance "bfs" alone (a joint term beside it drags the hand off the workspace's way); without
+//    a task space "joint".
 // A comma-separated list ("joint,bfs_joint", at most MAX_FOCAL_ORDERS names) orders FOCAL each way at once;
 // the searches take the best state of each order in turn (FocalQueue), which keeps the epsilon bound.
 // With a mobile base (FocalHeuristicQuery::base) every joint term, "joint" included, takes the base's
@@ -36,8 +40,11 @@ namespace ompl_mgs
     const std::vector<std::string>& focalHeuristicNames();
     /// Most names in one focal_heuristic list.
     constexpr std::size_t MAX_FOCAL_ORDERS = 4;
-    /// The names of a focal_heuristic value, in order; throws InputError(where, ...) naming the known ones
-    /// for an unknown or empty name, a repeated one, or more than MAX_FOCAL_ORDERS.
+    /// What "auto" is with a mobile base.
+    constexpr const char* AUTO_FOCAL_MOBILE_BASE = "joint,joint_clear,bfs,bfs_joint";
+    /// The names of a focal_heuristic value, in order ({"auto"} for "auto", which stands alone); throws
+    /// InputError(where, ...) naming the known ones for an unknown or empty name, a repeated one, "auto" in a
+    /// list, or more than MAX_FOCAL_ORDERS.
     std::vector<std::string> focalHeuristicList(const std::string& text, const std::string& where);
     /// Throws as focalHeuristicList does unless text is a valid focal_heuristic value.
     void checkFocalHeuristicName(const std::string& text, const std::string& where);
