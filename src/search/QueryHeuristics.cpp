@@ -22,6 +22,30 @@ namespace ompl_mgs
                              "unknown heuristic '" + name + "' (valid: " + validExtraHeuristics() + ")");
     }
 
+    namespace
+    {
+        /// Drops the orders of a focal_heuristic list that would order FOCAL the same way as another listed
+        /// one for this query: "joint_clear" without its floor is "joint"; for goal regions the *_joint orders
+        /// are their task term alone; without a task space the end-effector orders are the joint distance.
+        void foldEquivalentOrders(std::vector<std::string>& names, bool clearFloor, bool exactGoals,
+                                  bool taskSpace)
+        {
+            const auto listed = [&](const char* name)
+            { return std::find(names.begin(), names.end(), name) != names.end(); };
+            const auto drop = [&](auto&& which)
+            { names.erase(std::remove_if(names.begin(), names.end(), which), names.end()); };
+            if (!clearFloor && listed("joint"))
+                drop([](const std::string& n) { return n == "joint_clear"; });
+            if (!exactGoals && listed("bfs"))
+                drop([](const std::string& n) { return n == "bfs_joint"; });
+            if (!exactGoals && listed("task"))
+                drop([](const std::string& n) { return n == "task_joint"; });
+            if (!taskSpace && listed("joint"))
+                drop([](const std::string& n)
+                     { return n == "task" || n == "task_joint" || n == "bfs" || n == "bfs_joint"; });
+        }
+    }  // namespace
+
     QueryHeuristics::QueryHeuristics(const LatticeGraph& graph, const HeuristicChoice& choice,
                                      const ompl::base::GoalRegion* region, bool exactGoals)
         : graph_(graph)
@@ -30,17 +54,16 @@ namespace ompl_mgs
         const double scale = graph.primitives().costPerLength();
         const std::vector<NodeId>& goals = graph.goalNodes();
         const bool taskAvailable = choice.taskSpace && !goals.empty();
+        const bool mobileBase = choice.base && choice.baseDims.valid() && !goals.empty() &&
+                                static_cast<unsigned int>(std::max(choice.baseDims.x, choice.baseDims.y)) <
+                                    graph.lattice().dimension();
         std::vector<std::string> focalNames = focalHeuristicList(choice.focal, "focal_heuristic");
+        // "auto": what we measured best for the robot (FocalHeuristic.h).
         if (focalNames == std::vector<std::string>{"auto"})
-        {
-            const bool mobileBase = choice.base && choice.baseDims.valid() &&
-                                    static_cast<unsigned int>(std::max(choice.baseDims.x, choice.baseDims.y)) <
-                                        graph.lattice().dimension();
-            focalNames = focalHeuristicList(mobileBase                                ? AUTO_FOCAL_MOBILE_BASE
+            focalNames = focalHeuristicList(mobileBase                          ? AUTO_FOCAL_MOBILE_BASE
                                             : taskAvailable && choice.workspace ? "bfs"
-                                                                                      : "joint",
+                                                                                : "joint",
                                             "focal_heuristic");
-        }
         const bool wantsClear =
             std::find(focalNames.begin(), focalNames.end(), "joint_clear") != focalNames.end();
         // Any "bfs" or "bfs_joint" among the focal orders or the extra queues.
@@ -68,9 +91,7 @@ namespace ompl_mgs
             workspaceSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         }
         std::shared_ptr<PlanarBaseDistance> base, baseClear;
-        if (choice.base && choice.baseDims.valid() && !goals.empty() &&
-            static_cast<unsigned int>(std::max(choice.baseDims.x, choice.baseDims.y)) <
-                graph.lattice().dimension())
+        if (mobileBase)
         {
             const auto t0 = std::chrono::steady_clock::now();
             const double* g = nodes.values(goals.front());
@@ -84,24 +105,7 @@ namespace ompl_mgs
             }
             workspaceSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         }
-        // Without its floor distance (or for goal regions) "joint_clear" is "joint": listed with it, FOCAL is
-        // ordered once.
-        if (!baseClear && wantsClear &&
-            std::find(focalNames.begin(), focalNames.end(), "joint") != focalNames.end())
-            focalNames.erase(std::find(focalNames.begin(), focalNames.end(), "joint_clear"));
-        // For goal regions the *_joint orders are their task term alone (FocalHeuristic.h): listed with it, they
-        // would order FOCAL the same way again.
-        for (const auto& [withJoint, alone] : {std::pair<const char*, const char*>{"bfs_joint", "bfs"},
-                                               std::pair<const char*, const char*>{"task_joint", "task"}})
-            if (!exactGoals && std::find(focalNames.begin(), focalNames.end(), alone) != focalNames.end())
-                focalNames.erase(std::remove(focalNames.begin(), focalNames.end(), std::string(withJoint)),
-                                 focalNames.end());
-        // Without a task space the end-effector orders are the joint distance too: listed with "joint", they
-        // would only order FOCAL the same way again.
-        const auto taskBased = [](const std::string& n)
-        { return n == "task" || n == "task_joint" || n == "bfs" || n == "bfs_joint"; };
-        if (!taskAvailable && std::find(focalNames.begin(), focalNames.end(), "joint") != focalNames.end())
-            focalNames.erase(std::remove_if(focalNames.begin(), focalNames.end(), taskBased), focalNames.end());
+        foldEquivalentOrders(focalNames, baseClear != nullptr, exactGoals, taskAvailable);
         // One long primitive's cost per cell: unit edges count cells, as the paper's baselines do.
         const double perCell = graph.primitives().costPerLength() * graph.primitives().longestLength();
         const auto jointDistance = [&]()
