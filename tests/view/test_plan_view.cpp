@@ -104,7 +104,10 @@ namespace
 TEST_CASE("MGS on the Panda shelf: scene, robot along the path and the search layers", "[view]")
 {
     const auto context = shelfQuery();
-    const Run run = plan(*context, "MGS", {"root_selection=workspace"});
+    // Workspace roots, so that the view has attractors and a BFS field to show. FOCAL by the joint distance:
+    // on this query the arm's default (bfs alone) sits on the goal cell's plateau for seconds (docs/mgs.md,
+    // "Known weaknesses"), and what is tested here is the view, not the planner's speed.
+    const Run run = plan(*context, "MGS", {"root_selection=workspace", "focal_heuristic=joint"});
     REQUIRE(run.status == ob::PlannerStatus::EXACT_SOLUTION);
     const PlanViewData view = viewOf(*context, run);
     CHECK(view.solved);
