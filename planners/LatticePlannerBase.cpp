@@ -290,7 +290,7 @@ namespace ompl_mgs
 
     bool LatticePlannerBase::beginQuery(const ob::PlannerTerminationCondition& ptc,
                                         const std::string& focalHeuristic, ob::PlannerStatus& status,
-                                        const std::vector<std::string>& extraHeuristics)
+                                        const std::vector<std::string>& extraHeuristics, bool goalSearch)
     {
         if (!configured_ || !graph_)
             configure();
@@ -347,6 +347,7 @@ namespace ompl_mgs
         choice.taskSpace = taskSpace_;
         choice.workspace = workspace_;
         choice.extra = extraHeuristics;
+        choice.goalSearch = goalSearch;
         choice.base = base_;
         choice.baseClear = baseClear_;
         choice.baseDims = baseDims_;

@@ -217,7 +217,9 @@ namespace ompl_mgs
     bool MGS::startQuery(const ob::PlannerTerminationCondition& ptc, ob::PlannerStatus& status)
     {
         search_.reset();
-        if (!beginQuery(ptc, focalHeuristicName_, status))
+        // Every root selection but "none" starts with the goal states (a search from the goal) when m > 1.
+        const bool goalSearch = rootSelection_ != "none" && settings_.maxSubgraphs > 1;
+        if (!beginQuery(ptc, focalHeuristicName_, status, {}, goalSearch))
             return false;
         const LatticeGraph& g = *graph();
         const ob::State* start = g.nodes().state(g.startNode());

@@ -61,7 +61,8 @@ namespace ompl_mgs
         // "auto": what we measured best for the robot (FocalHeuristic.h).
         if (focalNames == std::vector<std::string>{"auto"})
             focalNames = focalHeuristicList(mobileBase                          ? AUTO_FOCAL_MOBILE_BASE
-                                            : taskAvailable && choice.workspace ? "bfs"
+                                            : taskAvailable && choice.workspace ? (choice.goalSearch ? "bfs"
+                                                                                                     : AUTO_ANCHOR_ONLY_ARM)
                                                                                 : "joint",
                                             "focal_heuristic");
         const bool wantsClear =
@@ -194,6 +195,7 @@ namespace ompl_mgs
         query.baseDims = choice.baseDims;
         for (const std::string& name : focalNames)
             focals_.push_back(makeFocalHeuristic(name, query));
+        focalNames_ = focalNames;
         focalCaches_.resize(focals_.size());
     }
 

@@ -1,9 +1,13 @@
 // QueryHeuristics: how many FOCAL orders a focal_heuristic list gives, with and without a mobile base's
 // clearance floor ("joint_clear" is "joint" without one, and a list naming both then orders FOCAL once) and
-// without a task space (the end-effector orders are then the joint distance as well).
+// without a task space (the end-effector orders are then the joint distance as well), and what "auto" is.
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl_mgs/lattice/TaskSpaceProvider.h>
 #include <ompl_mgs/search/LatticeGraph.h>
 #include <ompl_mgs/search/QueryHeuristics.h>
+#include <ompl_mgs/search/WorkspaceDistance.h>
 
+#include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -27,6 +31,29 @@ namespace
             gy = y;
         }
         double distance(double x, double y) const override { return std::hypot(x - gx, y - gy); }
+    };
+    /// The "hand" at the grid cell itself.
+    struct CellHand : TaskSpaceProvider
+    {
+        void endEffectorPosition(const ob::State* s, double xyz[3]) const override
+        {
+            const double* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
+            xyz[0] = v[0];
+            xyz[1] = v[1];
+            xyz[2] = 0.0;
+        }
+    };
+
+    /// A workspace distance: the straight distance to the prepared goal (no obstacles).
+    struct StraightWorkspace : WorkspaceDistance
+    {
+        std::array<double, 3> goal{};
+        void prepare(const std::vector<std::array<double, 3>>& goals) override { goal = goals.front(); }
+        double distance(const double xyz[3]) const override
+        {
+            return std::hypot(xyz[0] - goal[0], xyz[1] - goal[1]);
+        }
+        double cellSize() const override { return 1.0; }
     };
 }  // namespace
 
@@ -81,6 +108,32 @@ TEST_CASE("QueryHeuristics: joint_clear orders FOCAL only with a clearance floor
     CHECK(orders("auto", true, true, true) == 2);
     // Goal regions: no clearance order either.
     CHECK(orders("auto", true, true, false) == 1);
+
+    // "auto" for an arm with a task space and a workspace distance: the BFS distance alone when a search also
+    // grows from the goal, with the joint distance when none does; a mobile base keeps its list.
+    const auto autoNames = [&](bool goalSearch, bool withBase, bool exactGoals)
+    {
+        HeuristicChoice choice;
+        choice.admissible = "joint";
+        choice.focal = "auto";
+        choice.taskSpace = std::make_shared<CellHand>();
+        choice.workspace = std::make_shared<StraightWorkspace>();
+        choice.goalSearch = goalSearch;
+        if (withBase)
+        {
+            choice.base = std::make_shared<CountingFloor>();
+            choice.baseClear = std::make_shared<CountingFloor>();
+            choice.baseDims = PlanarBaseDims{0, 1};
+        }
+        return QueryHeuristics(graph, choice, nullptr, exactGoals).focalNames();
+    };
+    using Names = std::vector<std::string>;
+    CHECK(autoNames(true, false, true) == Names{"bfs"});
+    CHECK(autoNames(false, false, true) == Names{"bfs_joint"});
+    CHECK(autoNames(true, true, true) == Names{"joint", "joint_clear", "bfs", "bfs_joint"});
+    CHECK(autoNames(false, true, true) == Names{"joint", "joint_clear", "bfs", "bfs_joint"});
+    // Goal regions on a base: no clearance floor and bfs_joint is bfs.
+    CHECK(autoNames(true, true, false) == Names{"joint", "bfs"});
     // A base without a clearance floor: the same.
     CHECK(orders("joint,joint_clear", true, false, true) == 1);
     // With one: two orders, and the clearance floor is prepared for the query's goal.

@@ -113,11 +113,11 @@ namespace ompl_mgs
         bool queryStarted() const { return queryStarted_ && configured_ && queryProblem_ == pdef_; }
         void endQuery() { queryStarted_ = false; }
         /// Starts a query: rebuilds the graph if needed, puts the start and goals in it and makes the
-        /// heuristics (FOCAL ordered by focalHeuristic; extraHeuristics for planners with more queues). False
-        /// with status set when the problem is unusable.
+        /// heuristics (FOCAL ordered by focalHeuristic; extraHeuristics for planners with more queues;
+        /// goalSearch: HeuristicChoice::goalSearch). False with status set when the problem is unusable.
         bool beginQuery(const ompl::base::PlannerTerminationCondition& ptc, const std::string& focalHeuristic,
                         ompl::base::PlannerStatus& status,
-                        const std::vector<std::string>& extraHeuristics = {});
+                        const std::vector<std::string>& extraHeuristics = {}, bool goalSearch = false);
         LatticeGraph& mutableGraph() { return *graph_; }
         QueryHeuristics& heuristics() { return *heuristics_; }
         /// The goal region a search also ends in (any satisfying state), or null when only the exact goal

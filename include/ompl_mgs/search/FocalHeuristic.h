@@ -15,8 +15,9 @@
 //    without that distance, "joint" (a list naming both then orders FOCAL once).
 //  - "auto" (alone; MGS's default): chosen per query from what the robot has, as measured on our scenarios
 //    (docs/mgs.md, "FOCAL's orders per robot"): with a mobile base AUTO_FOCAL_MOBILE_BASE; an arm with a
-//    workspace distance "bfs" alone (a joint term beside it drags the hand off the workspace's way); without
-//    a task space "joint".
+//    workspace distance "bfs" alone when a search also grows from the goal (a joint term beside it drags the
+//    hand off the workspace's way; the goal's search supplies the posture), else AUTO_ANCHOR_ONLY_ARM;
+//    without a task space "joint".
 // A comma-separated list ("joint,bfs_joint", at most MAX_FOCAL_ORDERS names) orders FOCAL each way at once;
 // the searches take the best state of each order in turn (FocalQueue), which keeps the epsilon bound.
 // With a mobile base (FocalHeuristicQuery::base) every joint term, "joint" included, takes the base's
@@ -42,6 +43,9 @@ namespace ompl_mgs
     constexpr std::size_t MAX_FOCAL_ORDERS = 4;
     /// What "auto" is with a mobile base.
     constexpr const char* AUTO_FOCAL_MOBILE_BASE = "joint,joint_clear,bfs,bfs_joint";
+    /// What "auto" is for an arm when no search grows from the goal (HeuristicChoice::goalSearch false):
+    /// a joint term for the posture "bfs" alone cannot see.
+    constexpr const char* AUTO_ANCHOR_ONLY_ARM = "bfs_joint";
     /// The names of a focal_heuristic value, in order ({"auto"} for "auto", which stands alone); throws
     /// InputError(where, ...) naming the known ones for an unknown or empty name, a repeated one, "auto" in a
     /// list, or more than MAX_FOCAL_ORDERS.

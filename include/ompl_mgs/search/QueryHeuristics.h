@@ -46,6 +46,10 @@ namespace ompl_mgs
         /// null).
         std::shared_ptr<PlanarBaseDistance> baseClear;
         PlanarBaseDims baseDims;
+        /// The planner also searches from the goal states (MGS with goal roots): the goal's search then
+        /// supplies the arm's posture at the goal, which an order on the hand's position alone does not see
+        /// ("auto").
+        bool goalSearch = false;
         /// Extra inadmissible heuristics ("bfs", "task"), e.g. MHA*'s queues.
         std::vector<std::string> extra;
         /// Asked while the workspace distance is prepared (the planner's termination condition; may be
@@ -71,6 +75,9 @@ namespace ompl_mgs
             return focals_[k] ? cached(focalCaches_[k], *focals_[k], id) : h(id);
         }
         std::size_t focalCount() const { return focals_.size(); }
+        /// The focal_heuristic names FOCAL is ordered by for this query, after "auto" and the folds (empty
+        /// when the admissible heuristic is "task", which orders FOCAL itself).
+        const std::vector<std::string>& focalNames() const { return focalNames_; }
         /// Writes the focalCount() focal keys of id.
         void focalKeys(NodeId id, double* keys)
         {
@@ -94,6 +101,7 @@ namespace ompl_mgs
         const LatticeGraph& graph_;
         std::unique_ptr<Heuristic> admissible_;
         std::vector<std::unique_ptr<Heuristic>> focals_;  // one per order; null: that order is h
+        std::vector<std::string> focalNames_;
         std::vector<std::unique_ptr<Heuristic>> extra_;
         std::vector<std::vector<double>> extraCaches_;
         std::shared_ptr<WorkspaceDistance> workspace_;
