@@ -17,18 +17,6 @@ using namespace ompl_mgs::test;
 
 namespace
 {
-    // The "end effector" of a grid state is the point itself.
-    struct PointProvider : TaskSpaceProvider
-    {
-        void endEffectorPosition(const ob::State* s, double xyz[3]) const override
-        {
-            const double* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
-            xyz[0] = v[0];
-            xyz[1] = v[1];
-            xyz[2] = 0.0;
-        }
-    };
-
     void gridSetup(LatticePlannerBase& p, const GridProblem& problem, GridConnectivity c)
     {
         p.setResolution("1");
@@ -81,7 +69,7 @@ TEST_CASE("task-space and user heuristics", "[planners][heuristic]")
         // FOCAL ordered by the end-effector distance: still within epsilon of the optimum.
         const auto problem = makeGridProblem(grid, {0, 0, 0}, {19, 19, 0});
         FocalSearch focal(problem.si);
-        focal.setTaskSpaceProvider(std::make_shared<PointProvider>());
+        focal.setTaskSpaceProvider(std::make_shared<GridPointProvider>());
         focal.setEpsilon(1.5);
         gridSetup(focal, problem, GridConnectivity::Eight);
         REQUIRE(focal.solve(10.0) == ob::PlannerStatus::EXACT_SOLUTION);
@@ -92,7 +80,7 @@ TEST_CASE("task-space and user heuristics", "[planners][heuristic]")
         // optimal.
         const auto problem = makeGridProblem(grid, {0, 0, 0}, {19, 19, 0});
         WAStar wastar(problem.si);
-        wastar.setTaskSpaceProvider(std::make_shared<PointProvider>());
+        wastar.setTaskSpaceProvider(std::make_shared<GridPointProvider>());
         wastar.setHeuristicName("task");
         wastar.setWeight(1.0);
         gridSetup(wastar, problem, GridConnectivity::Eight);

@@ -32,18 +32,6 @@ namespace
         }
         double distance(double x, double y) const override { return std::hypot(x - gx, y - gy); }
     };
-    /// The "hand" at the grid cell itself.
-    struct CellHand : TaskSpaceProvider
-    {
-        void endEffectorPosition(const ob::State* s, double xyz[3]) const override
-        {
-            const double* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
-            xyz[0] = v[0];
-            xyz[1] = v[1];
-            xyz[2] = 0.0;
-        }
-    };
-
     /// A workspace distance: the straight distance to the prepared goal (no obstacles).
     struct StraightWorkspace : WorkspaceDistance
     {
@@ -116,7 +104,7 @@ TEST_CASE("QueryHeuristics: joint_clear orders FOCAL only with a clearance floor
         HeuristicChoice choice;
         choice.admissible = "joint";
         choice.focal = "auto";
-        choice.taskSpace = std::make_shared<CellHand>();
+        choice.taskSpace = std::make_shared<GridPointProvider>();
         choice.workspace = std::make_shared<StraightWorkspace>();
         choice.goalSearch = goalSearch;
         if (withBase)

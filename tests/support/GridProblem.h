@@ -9,7 +9,9 @@
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateValidityChecker.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl_mgs/lattice/MotionPrimitive.h>
+#include <ompl_mgs/lattice/TaskSpaceProvider.h>
 
 #include <array>
 #include <atomic>
@@ -22,6 +24,18 @@ namespace ompl_mgs
 {
     namespace test
     {
+        /// The "end effector" of a grid state is the point itself (z = 0).
+        struct GridPointProvider : TaskSpaceProvider
+        {
+            void endEffectorPosition(const ompl::base::State* s, double xyz[3]) const override
+            {
+                const double* v = s->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+                xyz[0] = v[0];
+                xyz[1] = v[1];
+                xyz[2] = 0.0;
+            }
+        };
+
         struct Cell
         {
             int x = 0;
