@@ -110,7 +110,7 @@ bool ompl_mgs::WorkspaceAttractors::hasNearerPredecessor(std::size_t cell, const
 }
 
 bool ompl_mgs::WorkspaceAttractors::computeBackward(std::size_t goalCell, const std::function<bool()>& stop,
-                                                   bool withAttractors)
+                                                    bool withAttractors)
 {
     computed_ = false;
     attractorsComputed_ = false;
@@ -137,11 +137,10 @@ bool ompl_mgs::WorkspaceAttractors::computeBackward(std::size_t goalCell, const 
         const std::size_t w = static_cast<std::size_t>(order_[head]);
         const int wDepth = depth_[w];
         const Eigen::Vector3i wc = coordinates(w);
-        // Away from the grid's faces every neighbour is inside: no bounds test.
-        const bool interior = (wc.array() > 0).all() && (wc.array() < size_.array() - 1).all();
+        const bool away = interior(wc);
         for (std::size_t k = 0; k < offsets_.size(); ++k)
         {
-            if (!interior && !inside(wc + offsets_[k]))
+            if (!away && !inside(wc + offsets_[k]))
                 continue;
             const std::size_t n =
                 static_cast<std::size_t>(static_cast<std::ptrdiff_t>(w) + linearOffsets_[k]);

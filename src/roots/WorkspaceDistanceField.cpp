@@ -22,24 +22,14 @@ ompl_mgs::WorkspaceDistanceField::WorkspaceDistanceField(const OccupancyGrid3D& 
     // cell, without visiting the reached ones again.
     steps_ = depth;
     const std::vector<Eigen::Vector3i>& offsets = attractors.neighbourOffsets();
-    const std::int64_t nx = size_.x(), nxy = std::int64_t(size_.x()) * size_.y();
-    std::vector<std::ptrdiff_t> linear;
-    for (const Eigen::Vector3i& o : offsets)
-        linear.push_back(o.x() + nx * o.y() + nxy * o.z());
+    const std::vector<std::ptrdiff_t>& linear = attractors.linearNeighbourOffsets();
     // Visits the in-grid neighbours of cell at c: fn(neighbour index).
     const auto forEachNeighbour = [&](std::size_t cell, const Eigen::Vector3i& c, auto&& fn)
     {
-        const bool interior = (c.array() > 0).all() && (c.array() < size_.array() - 1).all();
+        const bool away = attractors.interior(c);
         for (std::size_t k = 0; k < offsets.size(); ++k)
-        {
-            if (!interior)
-            {
-                const Eigen::Vector3i n = c + offsets[k];
-                if ((n.array() < 0).any() || (n.array() >= size_.array()).any())
-                    continue;
-            }
-            fn(static_cast<std::size_t>(static_cast<std::ptrdiff_t>(cell) + linear[k]));
-        }
+            if (away || attractors.inside(c + offsets[k]))
+                fn(static_cast<std::size_t>(static_cast<std::ptrdiff_t>(cell) + linear[k]));
     };
     std::vector<std::vector<std::int32_t>> buckets;
     const auto push = [&](std::size_t cell, std::int32_t value)

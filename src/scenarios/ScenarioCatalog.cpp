@@ -5,7 +5,8 @@
 
 namespace ompl_mgs
 {
-    std::shared_ptr<const RobotModel> loadScenarioRobot(const ScenarioRobotInfo& info, const std::string& sourceDir)
+    std::shared_ptr<const RobotModel> loadScenarioRobot(const ScenarioRobotInfo& info,
+                                                        const std::string& sourceDir)
     {
         PackageResolver packages;
         for (const auto& [name, folder] : info.packages)

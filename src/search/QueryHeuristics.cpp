@@ -25,15 +25,20 @@ namespace ompl_mgs
     namespace
     {
         /// Drops the orders of a focal_heuristic list that would order FOCAL the same way as another listed
-        /// one for this query: "joint_clear" without its floor is "joint"; for goal regions the *_joint orders
-        /// are their task term alone; without a task space the end-effector orders are the joint distance.
+        /// one for this query: "joint_clear" without its floor is "joint"; for goal regions the *_joint
+        /// orders are their task term alone; without a task space the end-effector orders are the joint
+        /// distance.
         void foldEquivalentOrders(std::vector<std::string>& names, bool clearFloor, bool exactGoals,
                                   bool taskSpace)
         {
             const auto listed = [&](const char* name)
-            { return std::find(names.begin(), names.end(), name) != names.end(); };
+            {
+                return std::find(names.begin(), names.end(), name) != names.end();
+            };
             const auto drop = [&](auto&& which)
-            { names.erase(std::remove_if(names.begin(), names.end(), which), names.end()); };
+            {
+                names.erase(std::remove_if(names.begin(), names.end(), which), names.end());
+            };
             if (!clearFloor && listed("joint"))
                 drop([](const std::string& n) { return n == "joint_clear"; });
             if (!exactGoals && listed("bfs"))
@@ -43,6 +48,16 @@ namespace ompl_mgs
             if (!taskSpace && listed("joint"))
                 drop([](const std::string& n)
                      { return n == "task" || n == "task_joint" || n == "bfs" || n == "bfs_joint"; });
+        }
+
+        /// What "auto" is for the robot (FocalHeuristic.h).
+        const char* autoFocalOrders(bool mobileBase, bool workspace, bool goalSearch)
+        {
+            if (mobileBase)
+                return AUTO_FOCAL_MOBILE_BASE;
+            if (workspace)
+                return goalSearch ? "bfs" : AUTO_ANCHOR_ONLY_ARM;
+            return "joint";
         }
     }  // namespace
 
@@ -60,11 +75,9 @@ namespace ompl_mgs
         std::vector<std::string> focalNames = focalHeuristicList(choice.focal, "focal_heuristic");
         // "auto": what we measured best for the robot (FocalHeuristic.h).
         if (focalNames == std::vector<std::string>{"auto"})
-            focalNames = focalHeuristicList(mobileBase                          ? AUTO_FOCAL_MOBILE_BASE
-                                            : taskAvailable && choice.workspace ? (choice.goalSearch ? "bfs"
-                                                                                                     : AUTO_ANCHOR_ONLY_ARM)
-                                                                                : "joint",
-                                            "focal_heuristic");
+            focalNames = focalHeuristicList(
+                autoFocalOrders(mobileBase, taskAvailable && choice.workspace, choice.goalSearch),
+                "focal_heuristic");
         const bool wantsClear =
             std::find(focalNames.begin(), focalNames.end(), "joint_clear") != focalNames.end();
         // Any "bfs" or "bfs_joint" among the focal orders or the extra queues.

@@ -6,9 +6,9 @@
 
 #include <algorithm>
 #include <catch2/catch.hpp>
-#include <string>
 #include <limits>
 #include <random>
+#include <string>
 
 using ompl_mgs::OccupancyGrid2D;
 using ompl_mgs::OccupancyGrid3D;
@@ -282,9 +282,13 @@ namespace
         const auto& offsets = layout.neighbourOffsets();
         const Eigen::Vector3i size = grid.size();
         auto inside = [&](const Eigen::Vector3i& c)
-        { return (c.array() >= 0).all() && (c.array() < size.array()).all(); };
+        {
+            return (c.array() >= 0).all() && (c.array() < size.array()).all();
+        };
         auto sq = [](const Eigen::Vector3i& a, const Eigen::Vector3i& b)
-        { return (a - b).cast<std::int64_t>().squaredNorm(); };
+        {
+            return (a - b).cast<std::int64_t>().squaredNorm();
+        };
         EagerAttractors r;
         r.depth.assign(grid.cellCount(), -1);
         r.attractor.assign(grid.cellCount(), 0);

@@ -55,9 +55,9 @@ TEST_CASE("QueryHeuristics: joint_clear orders FOCAL only with a clearance floor
     lattice->setSteps({1.0});
     LatticeGraphOptions options;
     options.goalThreshold = 0.0;
-    LatticeGraph graph(lattice,
-                       PrimitiveSet(*lattice, gridPrimitives(GridConnectivity::Eight, true), EdgeCostKind::Length),
-                       options);
+    LatticeGraph graph(
+        lattice, PrimitiveSet(*lattice, gridPrimitives(GridConnectivity::Eight, true), EdgeCostKind::Length),
+        options);
     graph.reset(problem.pdef->getStartState(0));
     ob::State* goalState = cellState(problem.si, g);
     graph.addGoal(goalState);
@@ -86,7 +86,8 @@ TEST_CASE("QueryHeuristics: joint_clear orders FOCAL only with a clearance floor
     CHECK(orders("joint_clear,joint", false, false, true) == 1);
     CHECK(orders("joint_clear", false, false, true) == 1);
     CHECK(orders("task,joint_clear", false, false, true) == 2);  // nothing to fold it into
-    // No task space (this grid has none): the end-effector orders are the joint distance, folded into "joint".
+    // No task space (this grid has none): the end-effector orders are the joint distance, folded into
+    // "joint".
     CHECK(orders("joint,joint_clear,bfs_joint", false, false, true) == 1);
     CHECK(orders("joint,task,task_joint,bfs", false, false, true) == 1);
     CHECK(orders("bfs_joint", false, false, true) == 1);

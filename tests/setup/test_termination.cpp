@@ -88,8 +88,8 @@ TEST_CASE("MGS with workspace roots: a fired termination condition ends solve() 
 
     // FOCAL without the workspace BFS, so that root selection is the first thing the condition stops (the
     // default's bfs would stop MGS in the heuristic's set-up first: the next case).
-    const auto planner =
-        plannerFor("MGS", context, {{"root_selection", "workspace"}, {"focal_heuristic", "joint,joint_clear"}});
+    const auto planner = plannerFor(
+        "MGS", context, {{"root_selection", "workspace"}, {"focal_heuristic", "joint,joint_clear"}});
     auto* mgs = planner->as<MGS>();
     const auto selector = std::dynamic_pointer_cast<WorkspaceRootSelector>(mgs->getRootSelector());
     REQUIRE(selector);

@@ -64,7 +64,8 @@ namespace ompl_mgs
         void setRootSelection(const std::string& name);
         const std::string& getRootSelection() const { return rootSelection_; }
         /// FOCAL's order: "auto" (default: with a mobile base "joint,joint_clear,bfs,bfs_joint" in turn, for
-        /// an arm with a workspace distance "bfs", else "joint"), "joint", "joint_clear", "task_joint", "task"
+        /// an arm with a workspace distance "bfs" (with a goal root) or "bfs_joint", without a task space
+        /// "joint"), "joint", "joint_clear", "task_joint", "task"
         /// (the paper's), "bfs", "bfs_joint", or a list taken in turn (search/FocalHeuristic.h; docs/mgs.md
         /// has the measurements behind the default).
         void setFocalHeuristic(const std::string& name);

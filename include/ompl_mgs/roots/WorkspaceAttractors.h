@@ -50,13 +50,13 @@ namespace ompl_mgs
         /// up and returns false, leaving the field unusable (computed() false).
         /// withAttractors false: the depths only (what a distance field needs); computeAttractors() adds the
         /// attractors later, the same as computing them at once.
-        bool computed() const { return computed_; }
         bool computeBackward(std::size_t goalCell, const std::function<bool()>& stop = {},
                              bool withAttractors = true);
         /// The attractors of the last computeBackward (a pass over the reached cells in discovery order);
         /// nothing when they are there already. Throws InputError before computeBackward; false when stop
         /// ended it first (no attractors; a later call starts again).
         bool computeAttractors(const std::function<bool()>& stop = {});
+        bool computed() const { return computed_; }
         bool attractorsComputed() const { return attractorsComputed_; }
 
         /// The cell the BFS started from (goalCell, or the nearest free cell when goalCell was occupied).
@@ -102,9 +102,8 @@ namespace ompl_mgs
         }
         /// Neighbour offsets in the fixed order described above.
         const std::vector<Eigen::Vector3i>& neighbourOffsets() const { return offsets_; }
-
-      private:
-        void initialise(const Eigen::Vector3i& size, const std::vector<std::uint8_t>& occupancy, bool planar);
+        /// The cell index change of each neighbour offset, in the same order.
+        const std::vector<std::ptrdiff_t>& linearNeighbourOffsets() const { return linearOffsets_; }
         bool inside(const Eigen::Vector3i& c) const
         {
             // Negative values wrap to large unsigned ones: one comparison per axis.
@@ -112,6 +111,15 @@ namespace ompl_mgs
                    static_cast<unsigned>(c.y()) < static_cast<unsigned>(size_.y()) &&
                    static_cast<unsigned>(c.z()) < static_cast<unsigned>(size_.z());
         }
+        /// Away from the grid's faces every neighbour of c is inside: no bounds test is needed (never on a
+        /// 2D grid, whose single layer is a face).
+        bool interior(const Eigen::Vector3i& c) const
+        {
+            return (c.array() > 0).all() && (c.array() < size_.array() - 1).all();
+        }
+
+      private:
+        void initialise(const Eigen::Vector3i& size, const std::vector<std::uint8_t>& occupancy, bool planar);
         /// The neighbour of `cell` with depth `wantedDepth` nearest to `target`, preferring `preferred` on
         /// ties; returns cellCount() when there is none.
         std::size_t greedyNeighbour(std::size_t cell, int wantedDepth, std::size_t target,

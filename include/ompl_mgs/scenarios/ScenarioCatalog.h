@@ -15,7 +15,7 @@ namespace ompl_mgs
 {
     struct ScenarioRobotInfo
     {
-        std::string name;             ///< folder under robots/
+        std::string name;  ///< folder under robots/
         /// Relative to the source tree. The Panda's is the meshed model the benchmarks plan with, so that
         /// every start and goal is valid, with the required clearance, for the real link shapes.
         std::string urdf;
@@ -36,7 +36,8 @@ namespace ompl_mgs
     ScenarioRobotInfo scenarioRobotInfo(ScenarioRobot robot);
 
     /// The robot of info, loaded from the ompl_mgs tree at sourceDir (its packages resolved there).
-    std::shared_ptr<const RobotModel> loadScenarioRobot(const ScenarioRobotInfo& info, const std::string& sourceDir);
+    std::shared_ptr<const RobotModel> loadScenarioRobot(const ScenarioRobotInfo& info,
+                                                        const std::string& sourceDir);
 
     /// Every scenario with robot queries, in a fixed order: panda_shelf, panda_bin, panda_cage, mm_passage,
     /// mm_deep_shelf, mm_table, mm_warehouse, nav_xytheta.
