@@ -133,23 +133,48 @@ namespace ompl_mgs
 
     void MGS::setRootSelection(const std::string& name)
     {
-        if (name == "goal" || name == "none" || name == "fixed")
+        if (name == "goal" || name == "none" || name == "fixed" || rootSelector(name))
+        {
             rootSelection_ = name;
-        else if (customSelector_ && (name == customSelector_->name() || name == "workspace"))
-            rootSelection_ = customSelector_->name();
-        else
-            throw InputError(getName() + ": root_selection",
-                             "unknown root selection '" + name + "' (valid: goal, none, fixed" +
-                                 (customSelector_ ? ", " + customSelector_->name() : std::string()) +
-                                 "; 'workspace' needs setRootSelector)");
+            return;
+        }
+        std::string valid = "goal, none, fixed";
+        for (const auto& selector : selectors_)
+            valid += ", " + selector->name();
+        throw InputError(getName() + ": root_selection",
+                         "unknown root selection '" + name + "' (valid: " + valid +
+                             (rootSelector("workspace") ? "" : "; 'workspace' needs a robot set-up") + ")");
+    }
+
+    void MGS::addRootSelector(RootSelectorPtr selector)
+    {
+        if (!selector)
+            throw InputError(getName() + ": addRootSelector", "null selector");
+        const std::string name = selector->name();
+        if (name == "goal" || name == "none" || name == "fixed")
+            throw InputError(getName() + ": addRootSelector", "'" + name + "' is built in");
+        for (auto& installed : selectors_)
+            if (installed->name() == name)
+            {
+                installed = std::move(selector);
+                return;
+            }
+        selectors_.push_back(std::move(selector));
     }
 
     void MGS::setRootSelector(RootSelectorPtr selector)
     {
-        if (!selector)
-            throw InputError(getName() + ": setRootSelector", "null selector");
-        customSelector_ = std::move(selector);
-        rootSelection_ = customSelector_->name();
+        const std::string name = selector ? selector->name() : std::string();
+        addRootSelector(std::move(selector));
+        rootSelection_ = name;
+    }
+
+    RootSelectorPtr MGS::rootSelector(const std::string& name) const
+    {
+        for (const auto& selector : selectors_)
+            if (selector->name() == name)
+                return selector;
+        return nullptr;
     }
 
     void MGS::setRoots(const std::string& roots)
@@ -211,7 +236,7 @@ namespace ompl_mgs
                 roots.push_back(std::move(r));
             return roots;
         }
-        return customSelector_->selectRoots(request);
+        return rootSelector(rootSelection_)->selectRoots(request);
     }
 
     bool MGS::startQuery(const ob::PlannerTerminationCondition& ptc, ob::PlannerStatus& status)

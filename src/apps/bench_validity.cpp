@@ -234,9 +234,10 @@ int main(int argc, char** argv)
             const double m = static_cast<double>(std::max<std::size_t>(pairs.size(), 1));
             std::printf(
                 "  %s: states per motion: certified %.1f (%.1f between the resolution's), sampled %.1f, "
-                "plain FCL up to %.1f\n",
+                "plain FCL up to %.1f; exact clearances per motion: certified %.2f, sampled %.2f\n",
                 r.name.c_str(), certifiedCounts.motionStates / m, certifiedCounts.finerStates / m,
-                sampledCounts.motionStates / m, resolutionStates / m);
+                sampledCounts.motionStates / m, resolutionStates / m, certifiedCounts.exactClearances / m,
+                sampledCounts.exactClearances / m);
             if (mismatches + motionMismatches + certifiedWrong > 0)
             {
                 std::fprintf(stderr, "bench_validity: the checkers disagree\n");

@@ -54,13 +54,18 @@ namespace ompl_mgs
 
         /// FCL's distance of two placed objects. FCL 0.7's GJK distance (libccd) can stop early and overstate
         /// a distance, and the answer depends on the argument order (box-box pairs off by 0.1 m seen): the
-        /// smaller of both orders.
+        /// smaller of both orders. Two meshes need no GJK (exact triangle-triangle distances under a BVH
+        /// traversal that prunes by lower bounds only): both orders agreed to 3e-16 m on 604 Panda link
+        /// pairs, so one call does.
         double smallerOfBothOrders(const fcl::CollisionObjectd* a, const fcl::CollisionObjectd* b,
                                    const fcl::DistanceRequestd& request, fcl::DistanceResultd& result)
         {
             double d = std::numeric_limits<double>::infinity();
+            const bool meshes = a->getObjectType() == fcl::OT_BVH && b->getObjectType() == fcl::OT_BVH;
             for (const auto& [first, second] : {std::make_pair(a, b), std::make_pair(b, a)})
             {
+                if (meshes && first == b)
+                    break;
                 result.clear();
                 try
                 {

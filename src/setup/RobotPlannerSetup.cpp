@@ -5,6 +5,7 @@
 #include <ompl_mgs/roots/EndEffectorPositionProvider.h>
 #include <ompl_mgs/roots/FloorDistanceField.h>
 #include <ompl_mgs/roots/ObstacleVoxelizer.h>
+#include <ompl_mgs/roots/RetreatRootSelector.h>
 #include <ompl_mgs/roots/WorkspaceGoalField.h>
 #include <ompl_mgs/roots/WorkspaceRootSelector.h>
 #include <ompl_mgs/scene/PoseGoal.h>
@@ -123,22 +124,22 @@ namespace ompl_mgs
             clear.clearance = base->circumscribedRadius;
             clear.nearFactor = FLOOR_NEAR_FACTOR;
             if (!floor.bounds.isEmpty())
-                lattice->setPlanarBase(
-                    std::make_shared<FloorDistanceField>(floorObstacles, floor),
-                    PlanarBaseDims{base->xVariable, base->yVariable},
-                    std::make_shared<FloorDistanceField>(floorObstacles, clear));
+                lattice->setPlanarBase(std::make_shared<FloorDistanceField>(floorObstacles, floor),
+                                       PlanarBaseDims{base->xVariable, base->yVariable},
+                                       std::make_shared<FloorDistanceField>(floorObstacles, clear));
         }
 
         auto* mgs = dynamic_cast<MGS*>(&planner);
-        if (mgs != nullptr && options.workspaceRoots)
+        if (mgs != nullptr && options.robotRootSelectors)
         {
             WorkspaceRootSettings settings;
             settings.voxelSize = grid.voxelSize;
             settings.bounds = grid.bounds;
-            mgs->setRootSelector(std::make_shared<WorkspaceRootSelector>(context.robot, context.group,
+            mgs->addRootSelector(std::make_shared<WorkspaceRootSelector>(context.robot, context.group,
                                                                          mapping, field, settings, tip));
-            if (!options.useWorkspaceRoots)
-                mgs->setRootSelection("goal");
+            mgs->addRootSelector(std::make_shared<RetreatRootSelector>(context.robot, context.group, mapping,
+                                                                       RetreatRootSettings(), tip));
+            mgs->setRootSelection(options.rootSelection);
         }
         return true;
     }

@@ -60,7 +60,8 @@ namespace ompl_mgs
         void setKeyRefreshBudget(unsigned int budget) { settings_.keyRefreshBudget = budget; }
         unsigned int getKeyRefreshBudget() const { return settings_.keyRefreshBudget; }
 
-        /// Roots: "goal" (default), "none", "fixed", or the name of the installed selector ("workspace").
+        /// Roots: "goal" (default), "none", "fixed", or the name of an installed selector ("retreat",
+        /// "workspace"; configurePlannerForRobot installs both and selects "retreat").
         void setRootSelection(const std::string& name);
         const std::string& getRootSelection() const { return rootSelection_; }
         /// FOCAL's order: "auto" (default: with a mobile base "joint,joint_clear,bfs,bfs_joint" in turn, for
@@ -70,9 +71,14 @@ namespace ompl_mgs
         /// has the measurements behind the default).
         void setFocalHeuristic(const std::string& name);
         const std::string& getFocalHeuristic() const { return focalHeuristicName_; }
-        /// Installs a selector (e.g. workspace attractors) and selects it.
+        /// Installs a selector (e.g. workspace attractors), replacing one of the same name, and selects it.
         void setRootSelector(RootSelectorPtr selector);
-        const RootSelectorPtr& getRootSelector() const { return customSelector_; }
+        /// Installs a selector without selecting it (root_selection=NAME selects it later).
+        void addRootSelector(RootSelectorPtr selector);
+        /// The installed selector that root_selection names (null for goal, none and fixed).
+        RootSelectorPtr getRootSelector() const { return rootSelector(rootSelection_); }
+        /// The installed selector of that name, or null.
+        RootSelectorPtr rootSelector(const std::string& name) const;
         /// User roots as "q1;q2" with comma-separated values (copyFromReals order); selects "fixed".
         void setRoots(const std::string& roots);
         const std::string& getRoots() const { return rootsText_; }
@@ -100,7 +106,7 @@ namespace ompl_mgs
         double connectRadius_{DEFAULT_CONNECT_RADIUS};
         std::string rootSelection_{"goal"};
         std::string focalHeuristicName_{"auto"};
-        RootSelectorPtr customSelector_;
+        std::vector<RootSelectorPtr> selectors_;  ///< installed ones, in installation order
         std::string rootsText_;
         std::vector<std::vector<double>> fixedRoots_;
 

@@ -3,10 +3,10 @@
 //  - every lattice planner (WAStar, FocalSearch, MGS) gets the end-effector position of its states, so
 //  FOCAL's
 //    h-hat is the task-space distance and short primitives switch on near start and goal in task space;
-//  - MGS gets workspace-aware root selection (paper, Algorithm 2) installed and selected, so its default on a
-//    robot is the workspace attractors (root_selection "goal" / "none" / "fixed" still override it), on a
-//    grid over the obstacles within reach and the start and goal end-effector positions (plus a 0.3 m
-//    margin);
+//  - MGS gets two root selectors installed: hand retreats from the goal (RetreatRootSelector, selected: its
+//    default on a robot) and workspace attractors (paper, Algorithm 2, root_selection=workspace), on a grid
+//    over the obstacles within reach and the start and goal end-effector positions (plus a 0.3 m margin);
+//    root_selection "goal" / "none" / "fixed" still override them;
 //  - OMPL's planners are left as they are.
 // mgs_plan and mgs_benchmark call this for every planner they make; library users with a ProblemContext may
 // too.
@@ -33,11 +33,13 @@ namespace ompl_mgs
         std::string endEffectorLink;
         /// Workspace voxel size; <= 0 picks DEFAULT_WORKSPACE_VOXEL_SIZE.
         double voxelSize{0.0};
-        /// Install workspace root selection in MGS (selectable as root_selection=workspace).
-        bool workspaceRoots{true};
-        /// Make it MGS's roots; false keeps the goal as the only root (the default: on our seven scenarios
-        /// goal roots solved more, faster; docs/mgs.md "Defaults").
-        bool useWorkspaceRoots{false};
+        /// Install the robot's root selectors in MGS: hand retreats (root_selection=retreat) and workspace
+        /// attractors (root_selection=workspace).
+        bool robotRootSelectors{true};
+        /// MGS's root selection after set-up (a parameter given later overrides it). "retreat", the goal
+        /// and its hand retreat, solved the most on our scenarios; the paper's "workspace" attractors and
+        /// the goal alone fewer (docs/mgs.md, "Retreat roots").
+        std::string rootSelection{"retreat"};
     };
 
     /// Configures planner for context's robot and scene (see above). Returns true when the planner is one of
