@@ -635,6 +635,21 @@ namespace ompl_mgs
         return outcome;
     }
 
+    NodeId MgsSearch::popAnchor(SubGraph& anchor)
+    {
+        // A goal state in FOCAL goes first. Any FOCAL state keeps the bound (f <= eps * f_min) and this one
+        // ends the search; by FOCAL's order alone it can wait for seconds behind a plateau (an arm's `bfs`
+        // order is flat over the goal's cell once the goal's sub-graph has merged into the anchor).
+        FocalQueue& focal = anchor.focal();
+        for (const NodeId goal : graph_.goalNodes())
+            if (focal.inFocal(goal))
+            {
+                focal.remove(goal);
+                return goal;
+            }
+        return anchor.pop();
+    }
+
     SearchOutcome MgsSearch::search(const ob::PlannerTerminationCondition& ptc)
     {
         SubGraph& anchor = *graphs_.front();
@@ -650,7 +665,7 @@ namespace ompl_mgs
                 return SearchOutcome::NodeCap;
 
             // Phase 1: one anchor expansion (FOCAL keeps exactly {f <= eps * f_min}).
-            const NodeId a = anchor.pop();
+            const NodeId a = popAnchor(anchor);
             if (settings_.lazyEdges && !checkParent(anchor, a))
                 continue;
             if (goalSatisfied(a))

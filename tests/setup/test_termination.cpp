@@ -14,6 +14,8 @@
 #include <string>
 #include <tuple>
 
+#include "RobotQueries.h"
+
 using namespace ompl_mgs;
 
 namespace
@@ -21,14 +23,7 @@ namespace
     /// The dense cage scene of the benchmark (its first query), on the Panda without meshes.
     std::shared_ptr<ProblemContext> cageQuery()
     {
-        const std::string root = OMPL_MGS_SOURCE_DIR;
-        ProblemFiles files;
-        files.urdf = root + "/robots/panda/panda.urdf";
-        files.srdf = root + "/robots/panda/panda.srdf";
-        files.packages = {{"panda", root + "/robots/panda"}};
-        files.scene = root + "/benchmark_configs/scenarios/panda_cage/scene0001.yaml";
-        files.request = root + "/benchmark_configs/scenarios/panda_cage/request0001.yaml";
-        return ProblemContext::load(files);
+        return setup_test::pandaQuery("scenarios/panda_cage", "0001");
     }
 
     /// A warehouse query of the mobile manipulator: its workspace grid (9 x 10^5 cells) takes a BFS of
@@ -44,27 +39,8 @@ namespace
         return ProblemContext::load(files);
     }
 
-    ompl::base::PlannerPtr plannerFor(const std::string& name, const std::shared_ptr<ProblemContext>& context,
-                                      const std::vector<std::pair<std::string, std::string>>& params = {},
-                                      const std::string& endEffector = "")
-    {
-        const PlannerRegistry registry = PlannerRegistry::withDefaults();
-        RobotPlannerOptions options;
-        options.endEffectorLink = endEffector;
-        ompl::base::PlannerPtr planner =
-            makeRobotPlanner(registry, name, context->si, context.get(), options, params,
-                             [](const std::string& key, const std::string&) { return "--param " + key; });
-        planner->setProblemDefinition(context->makeProblemDefinition());
-        planner->setup();
-        return planner;
-    }
-
-    std::string property(const ompl::base::Planner& planner, const std::string& key)
-    {
-        ompl::base::PlannerData data(planner.getSpaceInformation());
-        planner.getPlannerData(data);
-        return data.properties.at(key);
-    }
+    using setup_test::plannerFor;
+    using setup_test::property;
 }  // namespace
 
 TEST_CASE("MGS with workspace roots: a fired termination condition ends solve() before any root is mapped",

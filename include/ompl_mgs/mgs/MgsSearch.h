@@ -77,6 +77,8 @@ namespace ompl_mgs
 
       private:
         /// run()'s loop: one anchor expansion, then one per connect search, until an outcome.
+        /// The anchor's next state: a goal state in FOCAL if there is one, else FOCAL's best.
+        NodeId popAnchor(SubGraph& anchor);
         SearchOutcome search(const ompl::base::PlannerTerminationCondition& ptc);
 
         struct Connection
