@@ -131,9 +131,18 @@ namespace ompl_mgs
         focalHeuristicName_ = name;
     }
 
+    namespace
+    {
+        /// Root selections MGS makes itself (selectRoots), not through an installed selector.
+        bool builtInRootSelection(const std::string& name)
+        {
+            return name == "goal" || name == "none" || name == "fixed";
+        }
+    }  // namespace
+
     void MGS::setRootSelection(const std::string& name)
     {
-        if (name == "goal" || name == "none" || name == "fixed" || rootSelector(name))
+        if (builtInRootSelection(name) || rootSelector(name))
         {
             rootSelection_ = name;
             return;
@@ -143,7 +152,8 @@ namespace ompl_mgs
             valid += ", " + selector->name();
         throw InputError(getName() + ": root_selection",
                          "unknown root selection '" + name + "' (valid: " + valid +
-                             (rootSelector("workspace") ? "" : "; 'workspace' needs a robot set-up") + ")");
+                             (selectors_.empty() ? "; 'retreat' and 'workspace' need a robot set-up" : "") +
+                             ")");
     }
 
     void MGS::addRootSelector(RootSelectorPtr selector)
@@ -151,7 +161,7 @@ namespace ompl_mgs
         if (!selector)
             throw InputError(getName() + ": addRootSelector", "null selector");
         const std::string name = selector->name();
-        if (name == "goal" || name == "none" || name == "fixed")
+        if (builtInRootSelection(name))
             throw InputError(getName() + ": addRootSelector", "'" + name + "' is built in");
         for (auto& installed : selectors_)
             if (installed->name() == name)

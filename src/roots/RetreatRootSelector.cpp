@@ -45,14 +45,13 @@ namespace ompl_mgs
     }
 
     bool RetreatRootSelector::walk(const RootRequest& request, const ompl::base::State* source,
-                                   const Eigen::Vector3d& direction, RetreatRecord& record,
-                                   ompl::base::ScopedState<>& root)
+                                   const Eigen::Isometry3d& origin, const Eigen::Vector3d& direction,
+                                   RetreatRecord& record, ompl::base::ScopedState<>& root)
     {
         const ompl::base::SpaceInformation& si = *request.si;
         const ompl::base::StateSpace& space = *si.getStateSpace();
         std::vector<double> positions(model_->variableCount());
-        mapping_.toFull(space, source, positions.data());
-        const Eigen::Isometry3d origin = ik_.controlledPose(positions.data());
+        mapping_.toFull(space, source, positions.data());  // the IK's first seed
 
         const auto steps = static_cast<std::size_t>(std::floor(settings_.distance / settings_.step + 1e-9));
         std::vector<ompl::base::ScopedState<>> walked;
@@ -113,8 +112,8 @@ namespace ompl_mgs
         for (const auto& [source, fromStart] : sources)
         {
             mapping_.toFull(*request.si->getStateSpace(), source, positions.data());
-            const Eigen::Vector3d back =
-                -(ik_.controlledPose(positions.data()).linear() * settings_.approachAxis);
+            const Eigen::Isometry3d origin = ik_.controlledPose(positions.data());
+            const Eigen::Vector3d back = -(origin.linear() * settings_.approachAxis);
             std::vector<Eigen::Vector3d> directions{back};
             if (settings_.worldAxes)
                 for (const Eigen::Vector3d& axis :
@@ -128,7 +127,7 @@ namespace ompl_mgs
                     break;
                 RetreatRecord record{fromStart, direction};
                 ompl::base::ScopedState<> root(request.si->getStateSpace());
-                if (walk(request, source, direction, record, root))
+                if (walk(request, source, origin, direction, record, root))
                     roots.push_back(root);
                 records_.push_back(record);
             }

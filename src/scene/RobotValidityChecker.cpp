@@ -60,25 +60,24 @@ namespace ompl_mgs
         double smallerOfBothOrders(const fcl::CollisionObjectd* a, const fcl::CollisionObjectd* b,
                                    const fcl::DistanceRequestd& request, fcl::DistanceResultd& result)
         {
-            double d = std::numeric_limits<double>::infinity();
-            const bool meshes = a->getObjectType() == fcl::OT_BVH && b->getObjectType() == fcl::OT_BVH;
-            for (const auto& [first, second] : {std::make_pair(a, b), std::make_pair(b, a)})
+            const auto once = [&](const fcl::CollisionObjectd* first, const fcl::CollisionObjectd* second)
             {
-                if (meshes && first == b)
-                    break;
                 result.clear();
                 try
                 {
-                    d = std::min(d, fcl::distance(first, second, request, result));
+                    return fcl::distance(first, second, request, result);
                 }
                 catch (const std::exception&)
                 {
                     // The signed distance (EPA) throws on some penetrating pairs (degenerate face); only
                     // penetrating pairs get there, so the distance is at most zero.
-                    d = std::min(d, 0.0);
+                    return 0.0;
                 }
-            }
-            return d;
+            };
+            const double d = once(a, b);
+            if (a->getObjectType() == fcl::OT_BVH && b->getObjectType() == fcl::OT_BVH)
+                return d;
+            return std::min(d, once(b, a));
         }
 
         bool distanceCallback(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data, double& bound)

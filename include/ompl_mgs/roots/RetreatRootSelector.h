@@ -73,9 +73,11 @@ namespace ompl_mgs
         const RetreatRootSettings& settings() const { return settings_; }
 
       private:
-        /// Walks from source along direction (world frame, unit); false when no root came of it.
+        /// Walks from source (its tip pose: origin) along direction (world frame, unit); false when no root
+        /// came of it.
         bool walk(const RootRequest& request, const ompl::base::State* source,
-                  const Eigen::Vector3d& direction, RetreatRecord& record, ompl::base::ScopedState<>& root);
+                  const Eigen::Isometry3d& origin, const Eigen::Vector3d& direction, RetreatRecord& record,
+                  ompl::base::ScopedState<>& root);
 
         std::shared_ptr<const RobotModel> model_;
         GroupStateMapping mapping_;
