@@ -80,6 +80,11 @@ namespace ompl_mgs
         }
     }  // namespace
 
+    double defaultWorkspaceVoxelSize(const RobotModel& robot, const PlanningGroup& group)
+    {
+        return findPlanarBase(robot, group) ? MOBILE_VOXEL_SIZE : ARM_VOXEL_SIZE;
+    }
+
     bool configurePlannerForRobot(ompl::base::Planner& planner, const ProblemContext& context,
                                   const RobotPlannerOptions& options)
     {
@@ -101,7 +106,8 @@ namespace ompl_mgs
         // One workspace grid and goal BFS for the "bfs" heuristics and workspace root selection.
         std::vector<WorkspaceObstacle> obstacles = workspaceObstacles(*context.world);
         WorkspaceGridSettings grid;
-        grid.voxelSize = options.voxelSize > 0.0 ? options.voxelSize : DEFAULT_WORKSPACE_VOXEL_SIZE;
+        grid.voxelSize = options.voxelSize > 0.0 ? options.voxelSize
+                                               : defaultWorkspaceVoxelSize(*context.robot, context.group);
         grid.bounds = taskBounds(context, *ee, obstacles, tip);
         const auto field = std::make_shared<WorkspaceGoalField>(std::move(obstacles), grid);
         lattice->setWorkspaceDistance(field);

@@ -79,3 +79,18 @@ TEST_CASE("makeRobotPlanner configures, then applies the parameters with their s
     CHECK_THROWS_AS(makeRobotPlanner(registry, "MGS", context->si, context.get(), badLink, {}, where),
                     InputError);
 }
+
+TEST_CASE("The workspace grid's default voxel: 2 cm for an arm on a fixed base, 5 cm with a mobile base",
+          "[setup]")
+{
+    const std::string robots = std::string(OMPL_MGS_SOURCE_DIR) + "/robots";
+    const auto panda = RobotModel::load(robots + "/panda/panda.urdf", robots + "/panda/panda.srdf");
+    CHECK(defaultWorkspaceVoxelSize(*panda, panda->group("panda_arm")) == ARM_VOXEL_SIZE);
+    const auto mobile = RobotModel::load(robots + "/ridgeback_ur10e/ridgeback_ur10e.urdf",
+                                         robots + "/ridgeback_ur10e/ridgeback_ur10e.srdf");
+    CHECK(defaultWorkspaceVoxelSize(*mobile, mobile->group("mobile_manipulator")) == MOBILE_VOXEL_SIZE);
+    // The arm alone, its base left where the start puts it: a fixed base again.
+    CHECK(defaultWorkspaceVoxelSize(*mobile, mobile->group("ur_arm")) == ARM_VOXEL_SIZE);
+    CHECK(ARM_VOXEL_SIZE == 0.02);
+    CHECK(MOBILE_VOXEL_SIZE == 0.05);
+}

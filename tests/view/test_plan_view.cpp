@@ -8,6 +8,7 @@
 #include <ompl_mgs/mgs/MgsSearch.h>
 #include <ompl_mgs/planners/MGS.h>
 #include <ompl_mgs/planners/PlannerRegistry.h>
+#include <ompl_mgs/roots/ObstacleVoxelizer.h>
 #include <ompl_mgs/scene/PoseGoal.h>
 #include <ompl_mgs/setup/RobotPlannerSetup.h>
 #include <ompl_mgs/view/PlanView.h>
@@ -174,7 +175,7 @@ TEST_CASE("MGS on the Panda shelf: scene, robot along the path and the search la
     CHECK_FALSE(s.attractors.empty());
     REQUIRE(s.field.has_value());
     CHECK(s.field->cells.size() == std::size_t(s.field->size.prod()));
-    CHECK(s.voxelSize == Approx(DEFAULT_WORKSPACE_VOXEL_SIZE));
+    CHECK(s.voxelSize == Approx(ARM_VOXEL_SIZE));  // the Panda stands on a fixed base
 }
 
 TEST_CASE("The same plan gives the same page, byte for byte", "[view]")

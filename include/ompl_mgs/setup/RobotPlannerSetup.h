@@ -12,17 +12,19 @@
 // too.
 
 #include <ompl/base/Planner.h>
+#include <ompl_mgs/roots/ObstacleVoxelizer.h>
 #include <ompl_mgs/scene/ProblemContext.h>
 
 #include <string>
 
 namespace ompl_mgs
 {
-    /// 5 cm for arms and mobile manipulators alike. The paper's appendix uses 2 cm for arms; on our 2-core
-    /// machines a 2 cm grid (voxelisation, backward BFS, attractor IK) costs about a second per query on a
-    /// Panda shelf scene, most of a 2-5 s budget, against about 20 ms at 5 cm (docs/roots.md).
-    /// RobotPlannerOptions::voxelSize = 0.02 gives the paper's setting.
-    constexpr double DEFAULT_WORKSPACE_VOXEL_SIZE = 0.05;
+    /// The workspace grid's voxel size when RobotPlannerOptions::voxelSize is not set: the paper's appendix
+    /// values, 2 cm for an arm on a fixed base (ARM_VOXEL_SIZE) and 5 cm with a mobile base
+    /// (MOBILE_VOXEL_SIZE). Measured on our scenarios (docs/mgs.md, "The workspace grid's voxel size"): on
+    /// the Panda 2 cm solves more cage queries than 5 cm (15 against 11 of 20) for about 0.1 s more
+    /// heuristic time per query; with a base the grid spans the room and 2 cm costs seconds per query.
+    double defaultWorkspaceVoxelSize(const RobotModel& robot, const PlanningGroup& group);
     /// A mobile base's floor distance: the cost factor of a step closer to an obstacle than the base's
     /// circumscribed radius (FloorFieldSettings::nearFactor; docs/mgs.md, "The floor's height band").
     constexpr double FLOOR_NEAR_FACTOR = 3.0;
@@ -31,7 +33,7 @@ namespace ompl_mgs
     {
         /// The end-effector link; "" = the group's tip link.
         std::string endEffectorLink;
-        /// Workspace voxel size; <= 0 picks DEFAULT_WORKSPACE_VOXEL_SIZE.
+        /// Workspace voxel size; <= 0 picks defaultWorkspaceVoxelSize().
         double voxelSize{0.0};
         /// Install the robot's root selectors in MGS: hand retreats (root_selection=retreat) and workspace
         /// attractors (root_selection=workspace).
