@@ -125,8 +125,13 @@ bool ompl_mgs::WorkspaceAttractors::computeBackward(std::size_t goalCell, const 
 
     // FIFO queue as a vector read from the front: every cell enters at most once. It is kept: its order is
     // the discovery order the attractors are computed in.
+    // Sized once: a 2 cm grid has about a million cells, and growing the queue by doubling costs more
+    // than the search itself.
     order_.clear();
-    order_.reserve(1024);
+    order_.reserve(cellCount());
+    // Occupied or already discovered, one byte per cell: the inner loop reads one small array.
+    std::vector<std::uint8_t> closed = occupied_;
+    closed[goal_] = 1;
     depth_[goal_] = 0;
     parent_[goal_] = static_cast<std::int32_t>(goal_);
     order_.push_back(static_cast<std::int32_t>(goal_));
@@ -145,8 +150,9 @@ bool ompl_mgs::WorkspaceAttractors::computeBackward(std::size_t goalCell, const 
             const std::size_t n =
                 static_cast<std::size_t>(static_cast<std::ptrdiff_t>(w) + linearOffsets_[k]);
             // With uniform cost a reached cell can never be improved: only first discoveries matter.
-            if (occupied_[n] != 0 || depth_[n] != UNREACHED)
+            if (closed[n] != 0)
                 continue;
+            closed[n] = 1;
             depth_[n] = wDepth + 1;
             parent_[n] = static_cast<std::int32_t>(w);
             order_.push_back(static_cast<std::int32_t>(n));

@@ -108,6 +108,14 @@ namespace ompl_mgs
             if (existing != INVALID_NODE)
                 return existing;
         }
+        else
+        {
+            // A goal state (MGS's goal roots) is the goal node itself, not a copy beside it: the searches
+            // then know it as a goal wherever it goes.
+            for (const NodeId goal : goals_)
+                if (std::equal(values_.begin(), values_.end(), nodes_.values(goal)))
+                    return goal;
+        }
         const NodeValidity validity = checkState(state) ? NodeValidity::Valid : NodeValidity::Invalid;
         // The exact state is stored, also for a lattice point (no rounding of roots).
         return addNode(onLattice, values_.data(), state, validity);

@@ -152,8 +152,17 @@ TEST_CASE("LatticeGraph: off-lattice nodes step onto the lattice; goal connectio
     v[1] = 2.5;
     const NodeId goal = graph.addGoal(off);
     CHECK_FALSE(graph.nodes().onLattice(goal));
-    const NodeId root = graph.nodeForState(off);  // an off-lattice state that is no goal: its own node
+    // The goal state as a root (MGS's goal roots) is the goal node itself, taken as valid.
+    CHECK(graph.nodeForState(off) == goal);
+    CHECK(graph.stateChecks() == 0);
+    // An off-lattice state that is no goal: its own node, checked now.
+    ob::State* other = problem.si->allocState();
+    other->as<ob::RealVectorStateSpace::StateType>()->values[0] = 3.0;
+    other->as<ob::RealVectorStateSpace::StateType>()->values[1] = 2.4;
+    const NodeId root = graph.nodeForState(other);
+    problem.si->freeState(other);
     CHECK(root != goal);
+    CHECK_FALSE(graph.isGoalNode(root));
     CHECK(graph.valid(root));
     CHECK(graph.stateChecks() == 1);
     const ob::PlannerTerminationCondition never([] { return false; });
@@ -167,7 +176,7 @@ TEST_CASE("LatticeGraph: off-lattice nodes step onto the lattice; goal connectio
     // First the step onto its nearest lattice point, then the four moves, priced by length.
     REQUIRE(kinds.size() == 5);
     CHECK(kinds[0].first == SuccessorKind::LatticeStep);
-    CHECK(kinds[0].second == Approx(0.5));
+    CHECK(kinds[0].second == Approx(0.4));
     for (std::size_t i = 1; i < kinds.size(); ++i)
         CHECK(kinds[i].first == SuccessorKind::Primitive);
 

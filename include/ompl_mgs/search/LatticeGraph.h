@@ -84,8 +84,9 @@ namespace ompl_mgs
         /// Adds an exact goal state (valid, as the planner's input states are): the lattice node itself when
         /// the state is a lattice point, otherwise an off-lattice node. Returns its id.
         NodeId addGoal(const ompl::base::State* goal);
-        /// The node of any other state (an MGS root): the existing lattice node when it is one, otherwise a
-        /// new node holding the exact state, whose validity is checked now (counted).
+        /// The node of any other state (an MGS root): the existing lattice node when it is one, the goal
+        /// node when it is a goal state (added by addGoal), otherwise a new node holding the exact state,
+        /// whose validity is checked now (counted).
         NodeId nodeForState(const ompl::base::State* state);
         bool isGoalNode(NodeId id) const;
         const std::vector<NodeId>& goalNodes() const { return goals_; }
