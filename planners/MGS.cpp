@@ -324,6 +324,7 @@ namespace ompl_mgs
         p["anchor_reopened INTEGER"] = std::to_string(stats.anchorReopened);
         p["merges INTEGER"] = std::to_string(stats.merges);
         p["subgraphs INTEGER"] = std::to_string(stats.subgraphs);
+        p["goal_searches_restarted INTEGER"] = std::to_string(stats.goalSearchesRestarted);
         p["connect_attempts INTEGER"] = std::to_string(stats.connectAttempts);
         p["connections INTEGER"] = std::to_string(stats.connections);
         p["lazy_invalid_edges INTEGER"] = std::to_string(stats.lazyInvalid);

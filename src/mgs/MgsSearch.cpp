@@ -502,6 +502,13 @@ namespace ompl_mgs
                     queue.push_back(n->node);
                 }
         }
+        // A goal the walk could not reach (with lazy edges every stored way to it can fail once checked) would
+        // be lost with the absorbed graph: the anchor reaches an off-lattice goal only from within two
+        // primitives of it. Its search begins again instead (panda_shelf 60, docs/mgs.md).
+        std::vector<NodeId> leftBehind;
+        for (const NodeId goal : graph_.goalNodes())
+            if (absorbed.contains(goal) && receiver.status(goal) == NodeStatus::Unseen)
+                leftBehind.push_back(goal);
         if (!receiver.isAnchor())
             receiver.edges().append(absorbed.edges());
         for (NodeId id : absorbed.members())
@@ -509,7 +516,25 @@ namespace ompl_mgs
         retiredFrontierSeconds_ += absorbed.frontierSeconds;
         absorbed.frontierSeconds = 0.0;
         absorbed.deactivate();
+        for (const NodeId goal : leftBehind)
+            if (addConnectSearch(goal))
+                ++stats_.goalSearchesRestarted;
         updateFrontierTracking();
+    }
+
+    bool MgsSearch::addConnectSearch(NodeId root)
+    {
+        // Sub-graph ids are bits of closedIn_: a merged graph's id is not reused, so the ids can run out.
+        if (graphs_.size() >= MAX_SUBGRAPHS)
+            return false;
+        const auto graphId = static_cast<unsigned int>(graphs_.size());
+        graphs_.push_back(std::make_unique<SubGraph>(graphId, false, root, metric_, settings_.epsilon));
+        rootStartDistance_.push_back(graph_.straightCost(root, start_));
+        SubGraph& graph = *graphs_.back();
+        graph.setCost(root, 0.0, INVALID_NODE);
+        updateFrontierTracking();  // before its key, which is measured against the other frontiers
+        enqueue(graph, root);
+        return true;
     }
 
     void MgsSearch::updateFrontierTracking()

@@ -28,6 +28,22 @@ namespace setup_test
         return ompl_mgs::ProblemContext::load(files);
     }
 
+    /// The meshed Panda (robots/panda/panda_mesh.urdf) with the benchmark's 1 cm padding, as mgs_plan
+    /// --padding 0.01 loads it, on a generated scenario query (benchmark_configs/scenarios/SET).
+    inline std::shared_ptr<ompl_mgs::ProblemContext> meshedPandaQuery(const std::string& set,
+                                                                       const std::string& number)
+    {
+        const std::string root = OMPL_MGS_SOURCE_DIR;
+        ompl_mgs::ProblemFiles files;
+        files.urdf = root + "/robots/panda/panda_mesh.urdf";
+        files.srdf = root + "/robots/panda/panda.srdf";
+        files.packages = {{"panda", root + "/robots/panda"}};
+        files.scene = root + "/benchmark_configs/scenarios/" + set + "/scene" + number + ".yaml";
+        files.request = root + "/benchmark_configs/scenarios/" + set + "/request" + number + ".yaml";
+        files.padding = 0.01;
+        return ompl_mgs::ProblemContext::load(files);
+    }
+
     inline ompl::base::PlannerPtr plannerFor(
         const std::string& name, const std::shared_ptr<ompl_mgs::ProblemContext>& context,
         const std::vector<std::pair<std::string, std::string>>& params = {},

@@ -15,6 +15,7 @@ namespace ompl_mgs
         std::size_t anchorReopened{0};  ///< anchor states expanded again after a cheaper path was found
         std::size_t merges{0};
         std::size_t subgraphs{0};        ///< sub-graphs the search started with (anchor included)
+        std::size_t goalSearchesRestarted{0};  ///< goal searches begun again after a merge left the goal behind
         std::size_t connectAttempts{0};  ///< motions checked by TryToConnect
         std::size_t connections{0};      ///< of which collision-free
         std::uint64_t lazyInvalid{0};    ///< edges found invalid when checked lazily
