@@ -14,34 +14,35 @@
 
 namespace setup_test
 {
-    /// The primitive Panda (robots/panda/panda.urdf) on a scene and request under benchmark_configs/.
-    inline std::shared_ptr<ompl_mgs::ProblemContext> pandaQuery(const std::string& folder,
-                                                                const std::string& number)
+    /// The Panda of robots/panda (urdf: "panda.urdf", primitives, or "panda_mesh.urdf") on the scene and
+    /// request numbered `number` in benchmark_configs/FOLDER.
+    inline std::shared_ptr<ompl_mgs::ProblemContext> pandaQueryWith(const std::string& urdf, const std::string& folder,
+                                                                    const std::string& number, double padding)
     {
         const std::string root = OMPL_MGS_SOURCE_DIR;
         ompl_mgs::ProblemFiles files;
-        files.urdf = root + "/robots/panda/panda.urdf";
+        files.urdf = root + "/robots/panda/" + urdf;
         files.srdf = root + "/robots/panda/panda.srdf";
         files.packages = {{"panda", root + "/robots/panda"}};
         files.scene = root + "/benchmark_configs/" + folder + "/scene" + number + ".yaml";
         files.request = root + "/benchmark_configs/" + folder + "/request" + number + ".yaml";
+        files.padding = padding;
         return ompl_mgs::ProblemContext::load(files);
     }
 
-    /// The meshed Panda (robots/panda/panda_mesh.urdf) with the benchmark's 1 cm padding, as mgs_plan
-    /// --padding 0.01 loads it, on a generated scenario query (benchmark_configs/scenarios/SET).
+    /// The primitive Panda (robots/panda/panda.urdf) on a scene and request under benchmark_configs/.
+    inline std::shared_ptr<ompl_mgs::ProblemContext> pandaQuery(const std::string& folder,
+                                                                const std::string& number)
+    {
+        return pandaQueryWith("panda.urdf", folder, number, 0.0);
+    }
+
+    /// The meshed Panda with the benchmark's 1 cm padding, as mgs_plan --padding 0.01 loads it, on a
+    /// generated scenario query (benchmark_configs/scenarios/SET).
     inline std::shared_ptr<ompl_mgs::ProblemContext> meshedPandaQuery(const std::string& set,
                                                                        const std::string& number)
     {
-        const std::string root = OMPL_MGS_SOURCE_DIR;
-        ompl_mgs::ProblemFiles files;
-        files.urdf = root + "/robots/panda/panda_mesh.urdf";
-        files.srdf = root + "/robots/panda/panda.srdf";
-        files.packages = {{"panda", root + "/robots/panda"}};
-        files.scene = root + "/benchmark_configs/scenarios/" + set + "/scene" + number + ".yaml";
-        files.request = root + "/benchmark_configs/scenarios/" + set + "/request" + number + ".yaml";
-        files.padding = 0.01;
-        return ompl_mgs::ProblemContext::load(files);
+        return pandaQueryWith("panda_mesh.urdf", "scenarios/" + set, number, 0.01);
     }
 
     inline ompl::base::PlannerPtr plannerFor(
