@@ -1,4 +1,4 @@
-# Issue 6: the same ablation on the four Ridgeback + UR10e scenarios (joint goals).
+# The same root-selection ablation on the four Ridgeback + UR10e scenarios (joint goals).
 #   mgs_benchmark benchmark_configs/ablation_mm.yaml --problems 3 --runs 1
 robot:
   urdf: ../robots/ridgeback_ur10e/ridgeback_ur10e.urdf
@@ -11,7 +11,8 @@ problems:
   - {name: mm_table, folder: scenarios/mm_table}
   - {name: mm_warehouse, folder: scenarios/mm_warehouse}
 planners:
-  - {name: MGS, label: MGS_workspace}
+  - {name: MGS, label: MGS_retreat}  # the default on a robot: the goal and its hand retreat
+  - {name: MGS, label: MGS_workspace, params: {root_selection: workspace}}  # the paper's attractors
   - {name: MGS, label: MGS_goal, params: {root_selection: goal}}
   - {name: MGS, label: MGS_none, params: {root_selection: none}}
   - {name: WAStar, params: {weight: 50}}  # the paper's w = 50, as MGS's epsilon

@@ -1,8 +1,10 @@
-# Issue 6: root-selection ablation on the Panda scenarios: MGS with workspace roots (the default with a
-# robot), with the goal only (bidirectional), with no roots (focal search), and weighted A*.
+# Root-selection ablation on the Panda scenarios (meshed Panda): MGS with the goal and its hand retreat (the
+# default with a robot), with the paper's workspace attractors, with the goal only (bidirectional), with no
+# roots (focal search), and weighted A*.
 #   mgs_benchmark benchmark_configs/ablation_panda.yaml --problems 4 --runs 1
 robot:
-  urdf: ../robots/panda/panda.urdf
+  urdf: ../robots/panda/panda_mesh.urdf   # the vendor's meshes (numbers count on meshed robots)
+  packages: {panda: ../robots/panda}
   srdf: ../robots/panda/panda.srdf
   group: panda_arm
   end_effector: panda_hand
@@ -11,7 +13,8 @@ problems:
   - {name: panda_bin, folder: scenarios/panda_bin}
   - {name: panda_cage, folder: scenarios/panda_cage}
 planners:
-  - {name: MGS, label: MGS_workspace}
+  - {name: MGS, label: MGS_retreat}  # the default on a robot: the goal and its hand retreat
+  - {name: MGS, label: MGS_workspace, params: {root_selection: workspace}}  # the paper's attractors
   - {name: MGS, label: MGS_goal, params: {root_selection: goal}}
   - {name: MGS, label: MGS_none, params: {root_selection: none}}
   - {name: WAStar, params: {weight: 50}}  # the paper's w = 50, as MGS's epsilon
