@@ -134,9 +134,7 @@ namespace ompl_mgs
                 duplicate = duplicate || g->root() == id;
             if (duplicate)
                 continue;
-            const auto graphId = static_cast<unsigned int>(graphs_.size());
-            graphs_.push_back(std::make_unique<SubGraph>(graphId, false, id, metric_, settings_.epsilon));
-            rootStartDistance_.push_back(graph_.straightCost(id, start_));
+            pushConnectGraph(id);
         }
         stats_.subgraphs = graphs_.size();
         updateFrontierTracking();
@@ -522,15 +520,20 @@ namespace ompl_mgs
         updateFrontierTracking();
     }
 
+    SubGraph& MgsSearch::pushConnectGraph(NodeId root)
+    {
+        const auto graphId = static_cast<unsigned int>(graphs_.size());
+        graphs_.push_back(std::make_unique<SubGraph>(graphId, false, root, metric_, settings_.epsilon));
+        rootStartDistance_.push_back(graph_.straightCost(root, start_));
+        return *graphs_.back();
+    }
+
     bool MgsSearch::addConnectSearch(NodeId root)
     {
         // Sub-graph ids are bits of closedIn_: a merged graph's id is not reused, so the ids can run out.
         if (graphs_.size() >= MAX_SUBGRAPHS)
             return false;
-        const auto graphId = static_cast<unsigned int>(graphs_.size());
-        graphs_.push_back(std::make_unique<SubGraph>(graphId, false, root, metric_, settings_.epsilon));
-        rootStartDistance_.push_back(graph_.straightCost(root, start_));
-        SubGraph& graph = *graphs_.back();
+        SubGraph& graph = pushConnectGraph(root);
         graph.setCost(root, 0.0, INVALID_NODE);
         updateFrontierTracking();  // before its key, which is measured against the other frontiers
         enqueue(graph, root);

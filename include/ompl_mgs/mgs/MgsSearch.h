@@ -105,7 +105,10 @@ namespace ompl_mgs
         void tryToConnect(const SubGraph& graph, NodeId id, std::vector<Connection>& out);
         std::pair<SubGraph*, SubGraph*> chooseMergingOrder(SubGraph& a, SubGraph& b);
         void merge(SubGraph& receiver, SubGraph& absorbed, NodeId mergePoint);
-        /// A new connect search rooted at root (a goal a merge left behind); false when the ids ran out.
+        /// Appends a connect sub-graph rooted at root (not yet queued), with the next id.
+        SubGraph& pushConnectGraph(NodeId root);
+        /// A new connect search rooted at root (a goal a merge left behind), queued; false when the ids ran
+        /// out.
         bool addConnectSearch(NodeId root);
         void addState(SubGraph& receiver, const SubGraph& absorbed, NodeId id, double g, NodeId parent,
                       double edgeCost);
