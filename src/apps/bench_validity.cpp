@@ -6,6 +6,7 @@
 // answers are compared too (a mismatch is an error).
 //
 //   bench_validity [--configs N] [--motions M] [--seed S] [--min-seconds T] [--robot NAME]...
+//                  [--profile states|motions]
 //
 // Checkers: "fcl" is FCL with OMPL's DiscreteMotionValidator (the checking of earlier versions); "covers"
 // is the default RobotValidityChecker with certified motions; "covers/sampled" checks motions at the
@@ -99,6 +100,10 @@ int main(int argc, char** argv)
     app.add_option("--seed", seed, "random seed");
     app.add_option("--min-seconds", minSeconds, "least time spent per checker and measurement");
     app.add_option("--robot", only, "only these robots (panda, panda_mesh, ridgeback)");
+    std::string profile;
+    app.add_option("--profile", profile,
+                   "run only the cover checker's state or motion job for --min-seconds (for a profiler)")
+        ->check(CLI::IsMember({"states", "motions"}));
     CLI11_PARSE(app, argc, argv);
 
     const std::vector<Robot> robots{
@@ -198,6 +203,18 @@ int main(int argc, char** argv)
                     return pairs.size();
                 };
             };
+            if (!profile.empty())
+            {
+                const double rate = alternate({profile == "states"
+                                                   ? std::function<std::size_t()>(stateJob(*covers))
+                                                   : std::function<std::size_t()>(
+                                                         motionJob(*covers->motionValidator))},
+                                              minSeconds)
+                                        .front();
+                std::printf("%-11s %-15s %12.0f %s/s (profile run)\n", r.name.c_str(), "covers", rate,
+                            profile.c_str());
+                continue;
+            }
             covers->checker->resetCounters();
             const std::vector<double> stateRates = alternate({stateJob(*fcl), stateJob(*covers)}, minSeconds);
             const ompl_mgs::CheckerCounters counted = covers->checker->counters();

@@ -179,6 +179,14 @@ namespace ompl_mgs
                 fineSlot_.push_back(slots_++);
             }
             fineBegin_.push_back(static_cast<int>(fine_.size()));
+            // Fine spheres cover the coarse one's part of the surface but may stick out of it.
+            double reach = coarse_.back().radius;
+            for (int f = fineBegin_[fineBegin_.size() - 2]; f < fineBegin_.back(); ++f)
+            {
+                const CoverSphere& child = fine_[static_cast<std::size_t>(f)];
+                reach = std::max(reach, (child.center - coarse_.back().center).norm() + child.radius);
+            }
+            childReach_.push_back(reach * (1.0 + 1e-12) + 1e-12);
         }
         t.coarseEnd = static_cast<int>(coarse_.size());
         trees_.push_back(t);
@@ -444,6 +452,11 @@ namespace ompl_mgs
                 clearance = std::min(clearance, coarse);
                 continue;
             }
+            // Branch and bound (as in selfClearance): the obstacles are at least coarse + radius from the
+            // centre, so no child comes closer than that less the children's reach.
+            if (clearance > kMargin &&
+                coarse + s.radius - childReach_[static_cast<std::size_t>(i)] >= clearance)
+                continue;
             for (int f = fineBegin_[static_cast<std::size_t>(i)];
                  f < fineBegin_[static_cast<std::size_t>(i) + 1]; ++f)
             {
@@ -659,10 +672,27 @@ namespace ompl_mgs
                     clearance = std::min(clearance, g);
                     continue;
                 }
+                // Branch and bound: once the clearance so far is above the margin (nothing undecided, no
+                // contact), children that cannot come closer than it change nothing, so the answer is the
+                // one of testing every pair.
+                const bool bounded = clearance > kMargin;
+                const double reachJ = childReach_[static_cast<std::size_t>(j)];
+                if (bounded)
+                {
+                    const double most = childReach_[static_cast<std::size_t>(i)] + reachJ + clearance;
+                    if (d2 >= most * most)
+                        continue;
+                }
                 const Span fa = children(i), fb = children(j);
                 for (int k = 0; k < fa.count; ++k)
                 {
                     const Eigen::Vector3d& ck = centre(work, fa.slots[k], poseA, fa.spheres[k].center);
+                    if (bounded)
+                    {
+                        const double most = fa.spheres[k].radius + reachJ + clearance;
+                        if ((ck - cj).squaredNorm() >= most * most)
+                            continue;
+                    }
                     for (int l = 0; l < fb.count; ++l)
                     {
                         const Eigen::Vector3d& cl = centre(work, fb.slots[l], poseB, fb.spheres[l].center);

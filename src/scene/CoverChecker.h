@@ -199,6 +199,7 @@ namespace ompl_mgs
         std::vector<CoverSphere> coarse_;
         std::vector<int> coarseSlot_;
         std::vector<int> fineBegin_;  ///< coarse_.size() + 1
+        std::vector<double> childReach_;  ///< per coarse sphere: radius about its centre enclosing its children
         std::vector<CoverSphere> fine_;
         std::vector<int> fineSlot_;
         std::vector<Eigen::Vector3d> surface_;  ///< surface points of mesh trees, link frames

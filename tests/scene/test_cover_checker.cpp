@@ -5,6 +5,7 @@
 // (docs/scene.md).
 
 #include <ompl/base/DiscreteMotionValidator.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl_mgs/InputError.h>
 #include <ompl_mgs/PortableRandom.h>
 #include <ompl_mgs/scene/ProblemContext.h>
@@ -12,6 +13,7 @@
 #include <ompl_mgs/scene/SceneYaml.h>
 #include <ompl_mgs/scene/ValidityComparison.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <thread>
@@ -198,6 +200,64 @@ TEST_CASE("A certified motion is valid at every state, 100 times finer than the 
     }
     CHECK(certified > 50);
     CHECK(rejected > 20);
+}
+
+TEST_CASE("Long certified motions of the meshed Panda are valid at every tenth of the resolution",
+          "[scene][covers]")
+{
+    // Long motions make the certificate refine clearances far (most of the covers' sphere pairs, where
+    // selfClearance and worldClearance prune by branch and bound); a clearance above the truth shows up
+    // here as a certified motion through a contact. Plain FCL re-checks every certified motion.
+    const std::string scenarios = std::string(OMPL_MGS_SOURCE_DIR) + "/benchmark_configs/scenarios/";
+    PackageResolver packages;
+    packages.addPackage("panda", std::string(OMPL_MGS_SOURCE_DIR) + "/robots/panda");
+    const PlanningScene scene = readPlanningScene(scenarios + "panda_cage/scene0016.yaml");
+    const auto meshed = panda("panda_mesh.urdf");
+    const auto reference = context(meshed, scene, "panda_arm", 0.0, plainFcl, packages);
+    const auto covers = context(meshed, scene, "panda_arm", 0.0, {}, packages);
+    const auto& space = covers->space;
+    std::mt19937 engine(11);
+    ompl::base::ScopedState<> a(space), b(space), probe(space);
+    int certified = 0, rejected = 0;
+    while (certified + rejected < 300)
+    {
+        for (std::size_t k = 0; k < 7; ++k)
+        {
+            const double lo = space->as<ompl::base::RealVectorStateSpace>()->getBounds().low[k];
+            const double hi = space->as<ompl::base::RealVectorStateSpace>()->getBounds().high[k];
+            a[k] = lo + (hi - lo) * uniformUnit(engine);
+            // Inside the limits: an interpolated end may round past a limit it sits on.
+            b[k] = std::clamp(a[k] + 3.0 * (uniformUnit(engine) - 0.5), lo + 1e-6, hi - 1e-6);
+        }
+        if (!reference->checker->isValid(a.get()) || !reference->checker->isValid(b.get()))
+            continue;
+        if (!covers->si->checkMotion(a.get(), b.get()))
+        {
+            ++rejected;
+            continue;
+        }
+        ++certified;
+        const unsigned steps = 10 * space->validSegmentCount(a.get(), b.get());
+        for (unsigned i = 0; i <= steps; ++i)
+        {
+            space->interpolate(a.get(), b.get(), static_cast<double>(i) / steps, probe.get());
+            if (!reference->checker->isValid(probe.get()))
+            {
+                std::string text;
+                for (std::size_t k = 0; k < 7; ++k)
+                    text += std::to_string(a[k]) + " ";
+                text += "-> ";
+                for (std::size_t k = 0; k < 7; ++k)
+                    text += std::to_string(b[k]) + " ";
+                INFO(text << " at " << i << "/" << steps << ": "
+                          << reference->checker->explainInvalid(probe.get()).value_or("")
+                          << " covers say " << covers->checker->isValid(probe.get()));
+                REQUIRE(reference->checker->isValid(probe.get()));
+            }
+        }
+    }
+    CHECK(certified > 150);
+    CHECK(rejected > 15);
 }
 
 TEST_CASE("Sampled motions agree with OMPL's DiscreteMotionValidator, also with lastValid", "[scene][covers]")
