@@ -216,8 +216,7 @@ namespace ompl_mgs
         }
 
         /// Whether every moving body and pair keeps clear over the segment of length span between records,
-        /// refining the end states' clearances where the first ones fall short (all of one end, then all
-        /// of the other, so each end's poses are computed once).
+        /// refining the end states' clearances where the first ones fall short.
         bool certified(int r0, int r1, double span)
         {
             const auto need = [&](std::size_t i)
@@ -235,17 +234,32 @@ namespace ompl_mgs
                     work.short_.push_back(static_cast<int>(i));
             if (work.short_.empty())
                 return true;
-            bool refinedAny = false;
-            for (const int end : {r0, r1})
-                for (const int i : work.short_)
-                    refinedAny = refine(end, static_cast<std::size_t>(i),
-                                        0.5 * need(static_cast<std::size_t>(i)) + CoverChecker::kMargin) ||
-                                 refinedAny;
-            if (!refinedAny)
-                return false;
+            // Both ends refined to half of each need, one end after the other (each end's poses are computed
+            // once). The shortest entry first: where the certificate fails it mostly fails there, and the
+            // second end's other entries are then left as they are.
+            std::size_t shortest = 0;
+            double most = -kInfinity;
+            for (std::size_t k = 0; k < work.short_.size(); ++k)
+            {
+                const int i = work.short_[k];
+                const double deficit = need(static_cast<std::size_t>(i)) - record(r0)[i] - record(r1)[i];
+                if (deficit > most)
+                {
+                    most = deficit;
+                    shortest = k;
+                }
+            }
+            std::swap(work.short_[0], work.short_[shortest]);
+            const auto half = [&](int i)
+            { return 0.5 * need(static_cast<std::size_t>(i)) + CoverChecker::kMargin; };
             for (const int i : work.short_)
+                refine(r0, static_cast<std::size_t>(i), half(i));
+            for (const int i : work.short_)
+            {
+                refine(r1, static_cast<std::size_t>(i), half(i));
                 if (!(record(r0)[i] + record(r1)[i] > need(static_cast<std::size_t>(i))))
                     return false;
+            }
             return true;
         }
 
