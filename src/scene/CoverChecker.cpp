@@ -214,6 +214,7 @@ namespace ompl_mgs
         work.centres.assign(static_cast<std::size_t>(slots_), Eigen::Vector3d::Zero());
         work.stamps.assign(static_cast<std::size_t>(slots_), 0);
         work.stamp = 0;
+        work.lastContactLink = work.lastContactPair = -1;
         work.worldUndecided.clear();
         work.worldUndecided.reserve(world_.size() * grid_->obstacleCount());
         work.selfUndecided.clear();
@@ -264,9 +265,8 @@ namespace ompl_mgs
             const Eigen::Isometry3d& pose = linkPoses[link.link];
             work.selfLinkCentres[l] = pose.linear() * link.bound.center + pose.translation();
         }
-        // The world first (in cluttered scenes most contacts are there), then the link pairs: far apart,
-        // every body pair of them is.
-        for (std::size_t l = 0; l < worldLinks_.size(); ++l)
+        // One moving link against the world, and one link pair: false on a proven contact.
+        const auto worldLink = [&](std::size_t l)
         {
             const LinkBound& link = worldLinks_[l];
             double most = -kInfinity;
@@ -274,14 +274,14 @@ namespace ompl_mgs
                 if (active(query.worldActive, e))
                     most = std::max(most, target(query.worldTarget, e));
             if (most == -kInfinity)
-                continue;
+                return true;
             const double gap = grid_->lookup(work.worldLinkCentres[l]).lowerBound - link.bound.radius;
             if (gap > most + kMargin)
             {
                 if (query.worldClearance)
                     for (int e = link.first; e < link.last; ++e)
                         query.worldClearance[e] = gap;
-                continue;
+                return true;
             }
             for (int e = link.first; e < link.last; ++e)
             {
@@ -294,15 +294,17 @@ namespace ompl_mgs
                 if (query.worldClearance)
                     query.worldClearance[e] = clearance;
             }
-        }
-        for (const LinkPair& lp : linkPairs_)
+            return true;
+        };
+        const auto linkPair = [&](std::size_t pairIndex)
         {
+            const LinkPair& lp = linkPairs_[pairIndex];
             double most = -kInfinity;
             for (int p = lp.first; p < lp.last; ++p)
                 if (active(query.selfActive, p))
                     most = std::max(most, target(query.selfTarget, p));
             if (most == -kInfinity)
-                continue;
+                return true;
             const LinkBound& la = selfLinks_[static_cast<std::size_t>(lp.boundA)];
             const LinkBound& lb = selfLinks_[static_cast<std::size_t>(lp.boundB)];
             const Eigen::Vector3d& ca = work.selfLinkCentres[static_cast<std::size_t>(lp.boundA)];
@@ -317,7 +319,7 @@ namespace ompl_mgs
                     for (int p = lp.first; p < lp.last; ++p)
                         query.selfClearance[p] = gap;
                 }
-                continue;
+                return true;
             }
             for (int p = lp.first; p < lp.last; ++p)
             {
@@ -331,7 +333,35 @@ namespace ompl_mgs
                 if (query.selfClearance)
                     query.selfClearance[p] = clearance;
             }
-        }
+            return true;
+        };
+        // A plain check (a verdict, no clearances) tests the link and the link pair of the last contact
+        // this scratch proved first: successive states of a planner are close, and so are their contacts.
+        // Only the order changes, so the verdict does not (the undecided pairs are FCL's in any order).
+        const bool plain = !query.worldClearance && !query.selfClearance && !query.worldActive &&
+                           !query.selfActive && !query.worldTarget && !query.selfTarget;
+        const int hintLink = plain ? work.lastContactLink : -1;
+        const int hintPair = plain ? work.lastContactPair : -1;
+        if (hintLink >= 0 && !worldLink(static_cast<std::size_t>(hintLink)))
+            return false;
+        if (hintPair >= 0 && !linkPair(static_cast<std::size_t>(hintPair)))
+            return false;
+        // The world first (in cluttered scenes most contacts are there), then the link pairs: far apart,
+        // every body pair of them is.
+        for (std::size_t l = 0; l < worldLinks_.size(); ++l)
+            if (static_cast<int>(l) != hintLink && !worldLink(l))
+            {
+                if (plain)
+                    work.lastContactLink = static_cast<int>(l);
+                return false;
+            }
+        for (std::size_t p = 0; p < linkPairs_.size(); ++p)
+            if (static_cast<int>(p) != hintPair && !linkPair(p))
+            {
+                if (plain)
+                    work.lastContactPair = static_cast<int>(p);
+                return false;
+            }
         return true;
     }
 

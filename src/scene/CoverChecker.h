@@ -58,6 +58,7 @@ namespace ompl_mgs
             std::vector<std::uint64_t> obstacleMark;          ///< dedupes worldUndecided per body
             std::uint64_t mark{0};
             std::vector<Eigen::Vector3d> selfLinkCentres, worldLinkCentres;  ///< per check, link bounds
+            int lastContactLink{-1}, lastContactPair{-1};  ///< of the last contact a plain check proved
         };
         void prepare(Work& work) const;
 
