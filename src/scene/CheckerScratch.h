@@ -52,6 +52,15 @@ namespace ompl_mgs
             reached;  ///< per evaluated state and entry: the target its clearance was refined to
         std::vector<double> recordT;  ///< per evaluated state: its fraction of the motion
         std::vector<int> short_;      ///< entries a segment's first clearances do not certify
+        std::vector<double> shortNeed;  ///< their local bounds (RobotMotionValidator::Run::localNeed)
+        /// Per motion term (CoverChecker::motionTerms): how far the later joints of its path move its tree
+        /// over the whole motion.
+        std::vector<double> suffix;
+        /// Per evaluated state: its link poses; per motion term about an axis, its tree's greatest distance
+        /// from the axis, and per tree whether those are computed.
+        std::vector<Eigen::Isometry3d> recordPoses;
+        std::vector<double> levers;
+        std::vector<std::uint8_t> leversDone;
         std::vector<Interval> queue;
         std::size_t head{0};
     };

@@ -773,6 +773,55 @@ namespace ompl_mgs
         return clearance;
     }
 
+    void CoverChecker::motionSuffix(const double* steps, double* out) const
+    {
+        for (const auto& [first, last] : treeTerms_)
+        {
+            double later = 0.0;
+            for (int q = last - 1; q >= first; --q)
+            {
+                const MotionTerm& term = terms_[static_cast<std::size_t>(q)];
+                out[q] = later;
+                if (steps[term.variable] != 0.0)  // an unmoved joint adds nothing, even an unbounded one
+                    later += steps[term.variable] * term.global;
+            }
+        }
+    }
+
+    void CoverChecker::treeLevers(int tree, const Eigen::Isometry3d* linkPoses, double* out) const
+    {
+        const Tree& t = trees_[static_cast<std::size_t>(tree)];
+        const Eigen::Vector3d centre = linkPoses[t.link] * t.bound.center;
+        const auto [first, last] = treeTerms_[static_cast<std::size_t>(tree)];
+        for (int q = first; q < last; ++q)
+        {
+            const int a = terms_[static_cast<std::size_t>(q)].axis;
+            if (a < 0)
+                continue;
+            const Axis& axis = axes_[static_cast<std::size_t>(a)];
+            const Eigen::Isometry3d& child = linkPoses[axis.childLink];
+            out[q] = (centre - child.translation()).cross(child.linear() * axis.axis).norm() + t.bound.radius;
+        }
+    }
+
+    double CoverChecker::localMotion(const TermSpan& part, const double* l0, const double* l1,
+                                     const double* steps, const double* suffix, double span) const
+    {
+        double motion = 0.0;
+        for (int q = part.begin; q < part.end; ++q)
+        {
+            const MotionTerm& term = terms_[static_cast<std::size_t>(q)];
+            const double step = steps[term.variable];
+            if (step == 0.0)
+                continue;
+            double share = term.global;
+            if (term.axis >= 0)
+                share = std::min(share, term.multiplier * (std::min(l0[q], l1[q]) + span * suffix[q]));
+            motion += step * share;
+        }
+        return motion;
+    }
+
     void CoverChecker::computeMotionBounds(const RobotModel& model, const std::vector<int>& groupVariables)
     {
         variables_ = groupVariables.size();
@@ -822,19 +871,32 @@ namespace ompl_mgs
             const auto v = static_cast<std::size_t>(driver(j, m));
             return std::abs(m) * std::max(std::abs(model.variableLower(v)), std::abs(model.variableUpper(v)));
         };
-        // Adds to coefficients the motion bound of sphere (centre, radius) of link through joint path[index].
+        // The axis slot of a joint that turns what follows it about an axis (revolute, continuous, planar).
+        std::vector<int> slotOfJoint(model.jointCount(), -1);
+        const auto axisSlot = [&](int j)
+        {
+            int& slot = slotOfJoint[static_cast<std::size_t>(j)];
+            if (slot < 0)
+            {
+                const Joint& joint = model.joint(static_cast<std::size_t>(j));
+                slot = static_cast<int>(axes_.size());
+                axes_.push_back({joint.childLink, joint.axis});
+            }
+            return slot;
+        };
+        // Appends to terms_ the motion bound of sphere (centre, radius) of link through joint path[index].
         const auto contribute = [&](const std::vector<int>& joints, std::size_t index, int link,
-                                    const CoverSphere& sphere, double* coefficients)
+                                    const CoverSphere& sphere)
         {
             const int j = joints[index];
             const Joint& joint = model.joint(static_cast<std::size_t>(j));
-            const auto add = [&](int variable, double value)
+            const auto add = [&](int variable, double value, int axis = -1, double multiplier = 1.0)
             {
                 if (variable < 0)
                     return;
                 const int k = groupIndex[static_cast<std::size_t>(variable)];
                 if (k >= 0)
-                    coefficients[k] += value;
+                    terms_.push_back({k, axis, value, multiplier});
             };
             // Distance bound from the joint's axis (through its frame's origin) to any point of the sphere.
             const auto axisDistance = [&]()
@@ -863,15 +925,18 @@ namespace ompl_mgs
                     return;
                 case JointType::Revolute:
                 case JointType::Continuous:
-                    add(driver(j, m), std::abs(m) * axisDistance());
+                {
+                    const int variable = driver(j, m);
+                    add(variable, std::abs(m) * axisDistance(), axisSlot(j), std::abs(m));
                     return;
+                }
                 case JointType::Prismatic:
                     add(driver(j, m), std::abs(m));
                     return;
                 case JointType::Planar:
                     add(joint.firstVariable, 1.0);
                     add(joint.firstVariable + 1, 1.0);
-                    add(joint.firstVariable + 2, axisDistance());
+                    add(joint.firstVariable + 2, axisDistance(), axisSlot(j));
                     return;
                 case JointType::Floating:
                     for (int v = 0; v < joint.variableCount; ++v)
@@ -880,26 +945,60 @@ namespace ompl_mgs
             }
         };
 
+        // Every tree's terms over its whole path, root first; how many of them come from each joint.
+        std::vector<std::vector<int>> termsPerJoint(trees_.size());
+        treeTerms_.assign(trees_.size(), {0, 0});
+        std::vector<char> needed(trees_.size(), 0);
+        for (const WorldEntry& e : world_)
+            needed[static_cast<std::size_t>(e.tree)] = 1;
+        for (const SelfEntry& e : self_)
+            needed[static_cast<std::size_t>(e.treeA)] = needed[static_cast<std::size_t>(e.treeB)] = 1;
+        std::vector<std::vector<int>> paths(trees_.size());
+        for (std::size_t t = 0; t < trees_.size(); ++t)
+        {
+            if (!needed[t])
+                continue;
+            paths[t] = path(trees_[t].link);
+            treeTerms_[t].first = static_cast<int>(terms_.size());
+            for (std::size_t i = 0; i < paths[t].size(); ++i)
+            {
+                const std::size_t before = terms_.size();
+                contribute(paths[t], i, trees_[t].link, trees_[t].bound);
+                termsPerJoint[t].push_back(static_cast<int>(terms_.size() - before));
+            }
+            treeTerms_[t].second = static_cast<int>(terms_.size());
+        }
+        const auto sum = [&](int first, int last, double* coefficients)
+        {
+            for (int q = first; q < last; ++q)
+                coefficients[terms_[static_cast<std::size_t>(q)].variable] +=
+                    terms_[static_cast<std::size_t>(q)].global;
+        };
         worldMotion_.assign(world_.size() * variables_, 0.0);
         for (std::size_t e = 0; e < world_.size(); ++e)
         {
-            const Tree& t = trees_[static_cast<std::size_t>(world_[e].tree)];
-            const std::vector<int> joints = path(t.link);
-            for (std::size_t i = 0; i < joints.size(); ++i)
-                contribute(joints, i, t.link, t.bound, &worldMotion_[e * variables_]);
+            const auto [first, last] = treeTerms_[static_cast<std::size_t>(world_[e].tree)];
+            sum(first, last, &worldMotion_[e * variables_]);
         }
-        // Self pairs: the joints above both links move them together; only the others move them apart.
+        // Self pairs: the joints above both links move them together; only the others move them apart. Paths
+        // from the root share a beginning, so each side's own joints are the rest of its path.
         selfMotion_.assign(self_.size() * variables_, 0.0);
+        selfTerms_.assign(self_.size(), {});
         for (std::size_t p = 0; p < self_.size(); ++p)
         {
-            const Tree& ta = trees_[static_cast<std::size_t>(self_[p].treeA)];
-            const Tree& tb = trees_[static_cast<std::size_t>(self_[p].treeB)];
-            const std::vector<int> ja = path(ta.link), jb = path(tb.link);
-            for (const auto& [mine, theirs, tree] :
-                 {std::make_tuple(&ja, &jb, &ta), std::make_tuple(&jb, &ja, &tb)})
-                for (std::size_t i = 0; i < mine->size(); ++i)
-                    if (std::find(theirs->begin(), theirs->end(), (*mine)[i]) == theirs->end())
-                        contribute(*mine, i, tree->link, tree->bound, &selfMotion_[p * variables_]);
+            const auto ta = static_cast<std::size_t>(self_[p].treeA), tb = static_cast<std::size_t>(self_[p].treeB);
+            std::size_t shared = 0;
+            while (shared < paths[ta].size() && shared < paths[tb].size() && paths[ta][shared] == paths[tb][shared])
+                ++shared;
+            for (const std::size_t t : {ta, tb})
+            {
+                int first = treeTerms_[t].first;
+                for (std::size_t i = 0; i < shared; ++i)
+                    first += termsPerJoint[t][i];
+                const TermSpan span{static_cast<int>(t), first, treeTerms_[t].second};
+                (t == ta ? selfTerms_[p].first : selfTerms_[p].second) = span;
+                sum(span.begin, span.end, &selfMotion_[p * variables_]);
+            }
         }
     }
 }  // namespace ompl_mgs

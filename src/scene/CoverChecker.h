@@ -99,6 +99,61 @@ namespace ompl_mgs
         const double* worldMotion(std::size_t entry) const { return &worldMotion_[entry * variables_]; }
         const double* selfMotion(std::size_t pair) const { return &selfMotion_[pair * variables_]; }
         std::size_t variables() const { return variables_; }
+
+        /// Local motion bounds (a segment's bound from the poses at its ends). One joint's share of a tree's
+        /// bound per unit of group variable `variable` is at most `global`; a joint that turns the tree about
+        /// an axis (slot `axis`, else -1) moves it at most multiplier times the tree's bound sphere's distance
+        /// from that axis, which along a segment changes by no more than the later joints of the path move
+        /// the tree.
+        struct MotionTerm
+        {
+            int variable;  ///< group index
+            int axis;
+            double global;
+            double multiplier;
+        };
+        /// A tree's terms [begin, end) in path order (the root's joint first).
+        struct TermSpan
+        {
+            int tree;
+            int begin, end;
+        };
+        /// An axis a joint turns about: through the child link's origin, along axis (child link frame).
+        struct Axis
+        {
+            int childLink;
+            Eigen::Vector3d axis;
+        };
+        const std::vector<MotionTerm>& motionTerms() const { return terms_; }
+        const std::vector<Axis>& motionAxes() const { return axes_; }
+        /// Terms of the tree's whole path: a world entry's bound.
+        TermSpan worldTerms(std::size_t entry) const
+        {
+            const int tree = world_[entry].tree;
+            return {tree, treeTerms_[static_cast<std::size_t>(tree)].first,
+                    treeTerms_[static_cast<std::size_t>(tree)].second};
+        }
+        /// A self pair's bound: the terms of each side's joints the other side does not have.
+        const std::pair<TermSpan, TermSpan>& selfTerms(std::size_t pair) const { return selfTerms_[pair]; }
+        /// Per term, how far the later joints of its tree's path can move the tree over a whole motion of
+        /// steps (per group variable, absolute): out[motionTerms().size()].
+        void motionSuffix(const double* steps, double* out) const;
+        /// Per term of tree t about an axis: the greatest distance of the tree's bound sphere from the axis
+        /// at linkPoses: out[q] for q in treeTerms(t) (others untouched).
+        void treeLevers(int tree, const Eigen::Isometry3d* linkPoses, double* out) const;
+        /// The most a point of part's tree can move per unit of segment length over a segment (span, a
+        /// fraction of the motion of steps) between two states with levers l0 and l1 (treeLevers): each
+        /// rotation's share is the lever at the nearer end plus what the later joints of the path can move
+        /// the tree along the segment (span * suffix; a point's distance from an axis changes no faster than
+        /// the point moves relative to it), when that is below its global bound.
+        double localMotion(const TermSpan& part, const double* l0, const double* l1, const double* steps,
+                           const double* suffix, double span) const;
+        /// Every tree's terms (empty for trees no entry uses).
+        std::pair<int, int> treeTerms(int tree) const { return treeTerms_[static_cast<std::size_t>(tree)]; }
+        std::size_t treeCount() const { return trees_.size(); }
+        /// The tree's bound sphere in its link's frame, and the link.
+        const CoverSphere& treeBound(int tree) const { return trees_[static_cast<std::size_t>(tree)].bound; }
+        int treeLink(int tree) const { return trees_[static_cast<std::size_t>(tree)].link; }
         const WorldDistanceGrid& grid() const { return *grid_; }
 
       private:
@@ -215,5 +270,9 @@ namespace ompl_mgs
         std::vector<int> selfTreeOfBody_;  ///< per body
         std::size_t variables_{0};
         std::vector<double> worldMotion_, selfMotion_;
+        std::vector<MotionTerm> terms_;
+        std::vector<Axis> axes_;
+        std::vector<std::pair<int, int>> treeTerms_;  ///< per tree: [first, last) in terms_
+        std::vector<std::pair<TermSpan, TermSpan>> selfTerms_;
     };
 }  // namespace ompl_mgs

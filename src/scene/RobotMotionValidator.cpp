@@ -50,6 +50,18 @@ namespace ompl_mgs
                 work.recordT.resize(std::max<std::size_t>(2 * work.recordT.size(), 16));
             std::fill(record(records), record(records) + stride, kInfinity);
             std::fill(reached(records), reached(records) + stride, 0.0);
+            // Local motion bounds: the record's link poses, and its levers when asked for.
+            const auto grow = [&](auto& buffer, std::size_t perRecord)
+            {
+                const std::size_t size = static_cast<std::size_t>(records + 1) * perRecord;
+                if (buffer.size() < size)
+                    buffer.resize(std::max(size, 2 * buffer.size()));
+            };
+            grow(work.levers, covers.motionTerms().size());
+            grow(work.leversDone, covers.treeCount());
+            grow(work.recordPoses, checker.model_->linkCount());
+            std::fill_n(work.leversDone.begin() + static_cast<std::ptrdiff_t>(records * covers.treeCount()),
+                        covers.treeCount(), 0);
             work.recordT[static_cast<std::size_t>(records)] = t;
             return records++;
         }
@@ -84,6 +96,9 @@ namespace ompl_mgs
                         m += work.steps[k] * coefficients[k];
                 return m;
             };
+            // Per term, how far the later joints of its tree's path move the tree over the whole motion.
+            work.suffix.resize(covers.motionTerms().size());
+            covers.motionSuffix(work.steps.data(), work.suffix.data());
             work.worldMotion.resize(worldCount);
             work.worldActive.resize(worldCount);
             work.worldTarget.resize(worldCount);
@@ -132,6 +147,9 @@ namespace ompl_mgs
                 return false;
             checker.fast_->compute(scratch.positions.data(), scratch.linkPoses.data());
             posed = r;
+            std::copy(scratch.linkPoses.begin(), scratch.linkPoses.end(),
+                      work.recordPoses.begin() + static_cast<std::ptrdiff_t>(r) *
+                                                     static_cast<std::ptrdiff_t>(scratch.linkPoses.size()));
             // Clearances as far as the validity check goes; certified() refines the ones it needs.
             CoverChecker::Query query;
             query.worldClearance = record(r);
@@ -151,6 +169,40 @@ namespace ompl_mgs
             if (!fcl || (scratch.work.worldUndecided.empty() && scratch.work.selfUndecided.empty()))
                 return true;
             return checker.undecidedPairs(scratch).kind == RobotValidityChecker::Finding::Kind::None;
+        }
+
+        /// Tree t's levers at record r (CoverChecker::treeLevers), computed when first asked for.
+        const double* levers(int r, int t)
+        {
+            double* out = work.levers.data() + static_cast<std::size_t>(r) * covers.motionTerms().size();
+            std::uint8_t& done =
+                work.leversDone[static_cast<std::size_t>(r) * covers.treeCount() + static_cast<std::size_t>(t)];
+            if (!done)
+            {
+                covers.treeLevers(
+                    t, work.recordPoses.data() + static_cast<std::size_t>(r) * checker.model_->linkCount(), out);
+                done = 1;
+            }
+            return out;
+        }
+
+        /// CoverChecker::localMotion of entry i over the segment of length span between records r0 and r1.
+        double localNeed(std::size_t i, int r0, int r1, double span)
+        {
+            const auto part = [&](const CoverChecker::TermSpan& terms)
+            {
+                return covers.localMotion(terms, levers(r0, terms.tree), levers(r1, terms.tree),
+                                          work.steps.data(), work.suffix.data(), span);
+            };
+            double motion;
+            if (i < worldCount)
+                motion = part(covers.worldTerms(i));
+            else
+            {
+                const auto& [a, b] = covers.selfTerms(i - worldCount);
+                motion = part(a) + part(b);
+            }
+            return span * motion + CoverChecker::kMargin;
         }
 
         /// Refines the clearance of entry i (world entries first, then self pairs) at record r up to target;
@@ -228,10 +280,22 @@ namespace ompl_mgs
             {
                 return i < worldCount ? work.worldActive[i] != 0 : work.selfActive[i - worldCount] != 0;
             };
+            // The global bound first (cheap), the local one where it falls short.
             work.short_.clear();
+            work.shortNeed.clear();
             for (std::size_t i = 0; i < stride; ++i)
-                if (active(i) && !(record(r0)[i] + record(r1)[i] > need(i)))
-                    work.short_.push_back(static_cast<int>(i));
+            {
+                if (!active(i))
+                    continue;
+                const double sum = record(r0)[i] + record(r1)[i];
+                if (sum > need(i))
+                    continue;
+                const double local = std::min(need(i), localNeed(i, r0, r1, span));
+                if (sum > local)
+                    continue;
+                work.short_.push_back(static_cast<int>(i));
+                work.shortNeed.push_back(local);
+            }
             if (work.short_.empty())
                 return true;
             // Both ends refined to half of each need, one end after the other (each end's poses are computed
@@ -242,7 +306,7 @@ namespace ompl_mgs
             for (std::size_t k = 0; k < work.short_.size(); ++k)
             {
                 const int i = work.short_[k];
-                const double deficit = need(static_cast<std::size_t>(i)) - record(r0)[i] - record(r1)[i];
+                const double deficit = work.shortNeed[k] - record(r0)[i] - record(r1)[i];
                 if (deficit > most)
                 {
                     most = deficit;
@@ -250,14 +314,15 @@ namespace ompl_mgs
                 }
             }
             std::swap(work.short_[0], work.short_[shortest]);
-            const auto half = [&](int i)
-            { return 0.5 * need(static_cast<std::size_t>(i)) + CoverChecker::kMargin; };
-            for (const int i : work.short_)
-                refine(r0, static_cast<std::size_t>(i), half(i));
-            for (const int i : work.short_)
+            std::swap(work.shortNeed[0], work.shortNeed[shortest]);
+            const auto half = [&](std::size_t k) { return 0.5 * work.shortNeed[k] + CoverChecker::kMargin; };
+            for (std::size_t k = 0; k < work.short_.size(); ++k)
+                refine(r0, static_cast<std::size_t>(work.short_[k]), half(k));
+            for (std::size_t k = 0; k < work.short_.size(); ++k)
             {
-                refine(r1, static_cast<std::size_t>(i), half(i));
-                if (!(record(r0)[i] + record(r1)[i] > need(static_cast<std::size_t>(i))))
+                const int i = work.short_[k];
+                refine(r1, static_cast<std::size_t>(i), half(k));
+                if (!(record(r0)[i] + record(r1)[i] > work.shortNeed[k]))
                     return false;
             }
             return true;

@@ -170,6 +170,10 @@ TEST_CASE(
 TEST_CASE("A certified motion is valid at every state, 100 times finer than the resolution",
           "[scene][covers]")
 {
+    // Short motions, and long ones that fold and unfold the arm (its tip is farthest from joint1 in the
+    // middle of such a motion: the local motion bound must not take it from the ends alone).
+    const double range = GENERATE(1.2, 5.0);
+    CAPTURE(range);
     const PlanningScene scene = mixedScene();
     const auto covers = context(tinyArm(), scene, "arm", 0.0, {});
     const auto& space = covers->space;
@@ -181,7 +185,7 @@ TEST_CASE("A certified motion is valid at every state, 100 times finer than the 
         for (int k = 0; k < 3; ++k)
         {
             a[k] = -2.5 + 5.0 * uniformUnit(engine);
-            b[k] = a[k] + 1.2 * (uniformUnit(engine) - 0.5);
+            b[k] = std::clamp(a[k] + range * (uniformUnit(engine) - 0.5), -2.8, 2.8);
         }
         if (!covers->checker->isValid(a.get()))
             continue;
@@ -198,7 +202,7 @@ TEST_CASE("A certified motion is valid at every state, 100 times finer than the 
             REQUIRE(covers->checker->isValid(probe.get()));
         }
     }
-    CHECK(certified > 50);
+    CHECK(certified > (range < 2.0 ? 50 : 20));
     CHECK(rejected > 20);
 }
 
