@@ -51,6 +51,8 @@ ompl_mgs_add_module_tests(lattice NEEDS lattice)
 ompl_mgs_add_module_tests(search NEEDS search)
 ompl_mgs_add_module_tests(robot NEEDS robot)
 ompl_mgs_add_module_tests(scene NEEDS scene)
+# test_motion_bounds.cpp checks the cover checker's motion bounds, internal to the module.
+target_include_directories(test_scene PRIVATE ${PROJECT_SOURCE_DIR}/src/scene)
 ompl_mgs_add_module_tests(roots NEEDS roots)
 ompl_mgs_add_module_tests(planners NEEDS planners)
 ompl_mgs_add_module_tests(mgs NEEDS planners)
