@@ -61,6 +61,19 @@ namespace ompl_mgs
         std::vector<Eigen::Isometry3d> recordPoses;
         std::vector<double> levers;
         std::vector<std::uint8_t> leversDone;
+        /// The last two motion ends checked in full on this scratch set, as evaluated (before refinement): a
+        /// motion from where the last one ended, or from the same state again, starts from them.
+        struct End
+        {
+            bool used{false};
+            bool fcl{false};  ///< FCL decided what the covers left open
+            bool valid{false};
+            std::vector<double> positions;  ///< full
+            std::vector<double> record;
+            std::vector<Eigen::Isometry3d> poses;
+        };
+        End ends[2];
+        int nextEnd{0};
         std::vector<Interval> queue;
         std::size_t head{0};
     };

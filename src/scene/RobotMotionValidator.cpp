@@ -205,6 +205,34 @@ namespace ompl_mgs
             return span * motion + CoverChecker::kMargin;
         }
 
+        /// Evaluates an end of the motion (t = 0 or 1) in full into record r, or copies it from the last ends
+        /// this scratch set evaluated when its positions are the same: the same values either way, since the
+        /// copies are taken before any refinement.
+        bool evaluateEnd(double t, int r, bool fcl)
+        {
+            const std::vector<double>& positions = t <= 0.0 ? work.from : work.to;
+            const std::size_t links = checker.model_->linkCount();
+            const auto poses = [&](int record)
+            { return work.recordPoses.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(record) * links); };
+            for (const MotionWork::End& end : work.ends)
+                if (end.used && (end.fcl || !fcl) && end.positions == positions)
+                {
+                    std::copy(end.record.begin(), end.record.end(), record(r));
+                    std::copy(end.poses.begin(), end.poses.end(), poses(r));
+                    return end.valid;
+                }
+            const bool valid = evaluate(t, r, true, fcl);
+            MotionWork::End& end = work.ends[work.nextEnd];
+            work.nextEnd = 1 - work.nextEnd;
+            end.used = true;
+            end.fcl = fcl;
+            end.valid = valid;
+            end.positions = positions;
+            end.record.assign(record(r), record(r) + stride);
+            end.poses.assign(poses(r), poses(r) + static_cast<std::ptrdiff_t>(links));
+            return valid;
+        }
+
         /// Refines the clearance of entry i (world entries first, then self pairs) at record r up to target;
         /// false when it was refined that far already.
         bool refine(int r, std::size_t i, double target)
@@ -421,7 +449,7 @@ namespace ompl_mgs
         // there for the whole motion. Sampled mode takes s1 as valid (OMPL's contract) and only wants its
         // clearances.
         const int first = run.newRecord(0.0);
-        const bool firstValid = run.evaluate(0.0, first, true, mode_ == MotionCheck::Certified);
+        const bool firstValid = run.evaluateEnd(0.0, first, mode_ == MotionCheck::Certified);
         bool valid = firstValid || mode_ == MotionCheck::Sampled;
         if (!firstValid)
             std::fill(run.record(first), run.record(first) + run.stride, -kInfinity);
@@ -429,7 +457,7 @@ namespace ompl_mgs
         if (valid)
         {
             last = run.newRecord(1.0);
-            valid = run.evaluate(1.0, last, true, true);
+            valid = run.evaluateEnd(1.0, last, true);
         }
         if (valid)
         {
@@ -452,13 +480,14 @@ namespace ompl_mgs
         // In order: each state of the resolution, and (certified) each segment between two of them.
         const int segments = std::max(1u, space.validSegmentCount(s1, s2));
         int previous = run.newRecord(0.0);
-        bool valid = run.evaluate(0.0, previous, true, mode_ == MotionCheck::Certified) ||
+        bool valid = run.evaluateEnd(0.0, previous, mode_ == MotionCheck::Certified) ||
                      mode_ == MotionCheck::Sampled;
         int lastGood = 0;
         for (int i = 1; valid && i <= segments; ++i)
         {
             const int r = run.newRecord(static_cast<double>(i) / segments);
-            valid = run.evaluate(static_cast<double>(i) / segments, r, true, true);
+            valid = i == segments ? run.evaluateEnd(1.0, r, true)
+                                  : run.evaluate(static_cast<double>(i) / segments, r, true, true);
             if (valid && mode_ == MotionCheck::Certified)
             {
                 run.push({static_cast<double>(i - 1) / segments, static_cast<double>(i) / segments, previous,
