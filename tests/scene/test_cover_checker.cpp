@@ -264,6 +264,63 @@ TEST_CASE("Long certified motions of the meshed Panda are valid at every tenth o
     CHECK(rejected > 15);
 }
 
+TEST_CASE("A motion from where the last one ended gives the answer of checking it afresh", "[scene][covers]")
+{
+    // The motion validator reuses the last two ends it checked in full. A chain of motions (each from the
+    // previous end, some repeated) on one problem; the same motions on a second one, each after two
+    // unrelated motions, so that nothing is reused there.
+    const PlanningScene scene = mixedScene();
+    const auto chained = context(tinyArm(), scene, "arm", 0.0, {});
+    const auto fresh = context(tinyArm(), scene, "arm", 0.0, {});
+    const auto& space = chained->space;
+    std::mt19937 engine(5);
+    ompl::base::ScopedState<> a(space), b(space), other(space), probe(space), stop(space);
+    for (int k = 0; k < 3; ++k)
+        a[k] = 0.3 * k;
+    int valid = 0, invalid = 0;
+    std::uint64_t chainedStates = 0, freshStates = 0;  // in the motions compared
+    const auto states = [](const ProblemContext& c) { return c.checker->counters().motionStates; };
+    for (int m = 0; m < 200; ++m)
+    {
+        for (int k = 0; k < 3; ++k)
+            b[k] = std::clamp(a[k] + 0.8 * (uniformUnit(engine) - 0.5), -2.8, 2.8);
+        for (int k = 0; k < 3; ++k)
+            other[k] = -2.5 + 5.0 * uniformUnit(engine);
+        std::pair<ompl::base::State*, double> last{stop.get(), 0.0}, lastFresh{stop.get(), 0.0};
+        // Two unrelated motions (neither end is a or b) push a and b out of fresh's reused ends.
+        const auto unrelated = [&]()
+        {
+            fresh->si->checkMotion(other.get(), probe.get());
+            fresh->si->checkMotion(probe.get(), other.get());
+        };
+        for (int k = 0; k < 3; ++k)
+            probe[k] = -2.5 + 5.0 * uniformUnit(engine);
+        unrelated();
+        std::uint64_t before = states(*fresh);
+        const bool expected = fresh->si->checkMotion(a.get(), b.get());
+        freshStates += states(*fresh) - before;
+        unrelated();
+        before = states(*fresh);
+        const bool expectedLast = fresh->si->getMotionValidator()->checkMotion(a.get(), b.get(), lastFresh);
+        freshStates += states(*fresh) - before;
+
+        before = states(*chained);
+        REQUIRE(chained->si->checkMotion(a.get(), b.get()) == expected);
+        REQUIRE(chained->si->getMotionValidator()->checkMotion(a.get(), b.get(), last) == expectedLast);
+        chainedStates += states(*chained) - before;
+        if (!expectedLast)
+            REQUIRE(last.second == lastFresh.second);
+        REQUIRE(chained->si->checkMotion(a.get(), b.get()) == expected);  // both ends reused
+        ++(expected ? valid : invalid);
+        if (expected)
+            a = b;  // the next motion starts where this one ended
+    }
+    CHECK(valid > 40);
+    CHECK(invalid > 20);
+    // Reuse shows in the states looked at: at least one end per step (the start, from the step before).
+    CHECK(chainedStates + 200 <= freshStates);
+}
+
 TEST_CASE("Sampled motions agree with OMPL's DiscreteMotionValidator, also with lastValid", "[scene][covers]")
 {
     const PlanningScene scene = mixedScene();
