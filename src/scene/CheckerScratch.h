@@ -66,7 +66,7 @@ namespace ompl_mgs
         struct End
         {
             bool used{false};
-            bool fcl{false};  ///< FCL decided what the covers left open
+            bool fcl{false};  ///< evaluated with FCL deciding what the covers left open
             bool valid{false};
             std::vector<double> positions;  ///< full
             std::vector<double> record;

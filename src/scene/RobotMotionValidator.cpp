@@ -206,8 +206,8 @@ namespace ompl_mgs
         }
 
         /// Evaluates an end of the motion (t = 0 or 1) in full into record r, or copies it from the last ends
-        /// this scratch set evaluated when its positions are the same: the same values either way, since the
-        /// copies are taken before any refinement.
+        /// this scratch set evaluated when its positions and fcl are the same: the same values either way,
+        /// since the copies are taken before any refinement.
         bool evaluateEnd(double t, int r, bool fcl)
         {
             const std::vector<double>& positions = t <= 0.0 ? work.from : work.to;
@@ -215,7 +215,7 @@ namespace ompl_mgs
             const auto poses = [&](int record)
             { return work.recordPoses.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(record) * links); };
             for (const MotionWork::End& end : work.ends)
-                if (end.used && (end.fcl || !fcl) && end.positions == positions)
+                if (end.used && end.fcl == fcl && end.positions == positions)
                 {
                     std::copy(end.record.begin(), end.record.end(), record(r));
                     std::copy(end.poses.begin(), end.poses.end(), poses(r));
