@@ -66,6 +66,12 @@ namespace ompl_mgs
             return records++;
         }
 
+        /// Per record: its link poses (kept for the local motion bounds).
+        Eigen::Isometry3d* recordPoses(int r)
+        {
+            return work.recordPoses.data() + static_cast<std::size_t>(r) * checker.model_->linkCount();
+        }
+
         /// Per record and entry: the target its clearance was refined to.
         double* reached(int r) { return work.reached.data() + static_cast<std::size_t>(r) * stride; }
 
@@ -147,9 +153,7 @@ namespace ompl_mgs
                 return false;
             checker.fast_->compute(scratch.positions.data(), scratch.linkPoses.data());
             posed = r;
-            std::copy(scratch.linkPoses.begin(), scratch.linkPoses.end(),
-                      work.recordPoses.begin() + static_cast<std::ptrdiff_t>(r) *
-                                                     static_cast<std::ptrdiff_t>(scratch.linkPoses.size()));
+            std::copy(scratch.linkPoses.begin(), scratch.linkPoses.end(), recordPoses(r));
             // Clearances as far as the validity check goes; certified() refines the ones it needs.
             CoverChecker::Query query;
             query.worldClearance = record(r);
@@ -179,8 +183,7 @@ namespace ompl_mgs
                 work.leversDone[static_cast<std::size_t>(r) * covers.treeCount() + static_cast<std::size_t>(t)];
             if (!done)
             {
-                covers.treeLevers(
-                    t, work.recordPoses.data() + static_cast<std::size_t>(r) * checker.model_->linkCount(), out);
+                covers.treeLevers(t, recordPoses(r), out);
                 done = 1;
             }
             return out;
@@ -211,14 +214,11 @@ namespace ompl_mgs
         bool evaluateEnd(double t, int r, bool fcl)
         {
             const std::vector<double>& positions = t <= 0.0 ? work.from : work.to;
-            const std::size_t links = checker.model_->linkCount();
-            const auto poses = [&](int record)
-            { return work.recordPoses.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(record) * links); };
             for (const MotionWork::End& end : work.ends)
                 if (end.used && end.fcl == fcl && end.positions == positions)
                 {
                     std::copy(end.record.begin(), end.record.end(), record(r));
-                    std::copy(end.poses.begin(), end.poses.end(), poses(r));
+                    std::copy(end.poses.begin(), end.poses.end(), recordPoses(r));
                     return end.valid;
                 }
             const bool valid = evaluate(t, r, true, fcl);
@@ -229,7 +229,7 @@ namespace ompl_mgs
             end.valid = valid;
             end.positions = positions;
             end.record.assign(record(r), record(r) + stride);
-            end.poses.assign(poses(r), poses(r) + static_cast<std::ptrdiff_t>(links));
+            end.poses.assign(recordPoses(r), recordPoses(r) + checker.model_->linkCount());
             return valid;
         }
 

@@ -105,6 +105,32 @@ namespace
         CHECK(r.certifiedValid > 0);
     }
 
+    /// Every state of the straight motion a -> b at factor times the resolution is valid for checker's
+    /// problem (the failing state's reason in the message).
+    void requireValidAlong(const ProblemContext& checker, const ompl::base::ScopedState<>& a,
+                           const ompl::base::ScopedState<>& b, unsigned factor)
+    {
+        const auto& space = checker.space;
+        ompl::base::ScopedState<> probe(space);
+        const unsigned steps = factor * space->validSegmentCount(a.get(), b.get());
+        for (unsigned i = 0; i <= steps; ++i)
+        {
+            space->interpolate(a.get(), b.get(), static_cast<double>(i) / steps, probe.get());
+            if (!checker.checker->isValid(probe.get()))
+            {
+                std::string motion;
+                for (const double v : a.reals())
+                    motion += std::to_string(v) + " ";
+                motion += "-> ";
+                for (const double v : b.reals())
+                    motion += std::to_string(v) + " ";
+                INFO(motion << " at " << i << "/" << steps << ": "
+                            << checker.checker->explainInvalid(probe.get()).value_or(""));
+                REQUIRE(checker.checker->isValid(probe.get()));
+            }
+        }
+    }
+
     std::shared_ptr<const RobotModel> panda(const std::string& urdf)
     {
         PackageResolver packages;
@@ -178,7 +204,7 @@ TEST_CASE("A certified motion is valid at every state, 100 times finer than the 
     const auto covers = context(tinyArm(), scene, "arm", 0.0, {});
     const auto& space = covers->space;
     std::mt19937 engine(7);
-    ompl::base::ScopedState<> a(space), b(space), probe(space);
+    ompl::base::ScopedState<> a(space), b(space);
     int certified = 0, rejected = 0;
     for (int m = 0; m < 300; ++m)
     {
@@ -195,12 +221,7 @@ TEST_CASE("A certified motion is valid at every state, 100 times finer than the 
             continue;
         }
         ++certified;
-        const unsigned steps = 100 * space->validSegmentCount(a.get(), b.get());
-        for (unsigned i = 0; i <= steps; ++i)
-        {
-            space->interpolate(a.get(), b.get(), static_cast<double>(i) / steps, probe.get());
-            REQUIRE(covers->checker->isValid(probe.get()));
-        }
+        requireValidAlong(*covers, a, b, 100);
     }
     CHECK(certified > (range < 2.0 ? 50 : 20));
     CHECK(rejected > 20);
@@ -221,7 +242,7 @@ TEST_CASE("Long certified motions of the meshed Panda are valid at every tenth o
     const auto covers = context(meshed, scene, "panda_arm", 0.0, {}, packages);
     const auto& space = covers->space;
     std::mt19937 engine(11);
-    ompl::base::ScopedState<> a(space), b(space), probe(space);
+    ompl::base::ScopedState<> a(space), b(space);
     int certified = 0, rejected = 0;
     while (certified + rejected < 300)
     {
@@ -241,24 +262,7 @@ TEST_CASE("Long certified motions of the meshed Panda are valid at every tenth o
             continue;
         }
         ++certified;
-        const unsigned steps = 10 * space->validSegmentCount(a.get(), b.get());
-        for (unsigned i = 0; i <= steps; ++i)
-        {
-            space->interpolate(a.get(), b.get(), static_cast<double>(i) / steps, probe.get());
-            if (!reference->checker->isValid(probe.get()))
-            {
-                std::string text;
-                for (std::size_t k = 0; k < 7; ++k)
-                    text += std::to_string(a[k]) + " ";
-                text += "-> ";
-                for (std::size_t k = 0; k < 7; ++k)
-                    text += std::to_string(b[k]) + " ";
-                INFO(text << " at " << i << "/" << steps << ": "
-                          << reference->checker->explainInvalid(probe.get()).value_or("")
-                          << " covers say " << covers->checker->isValid(probe.get()));
-                REQUIRE(reference->checker->isValid(probe.get()));
-            }
-        }
+        requireValidAlong(*reference, a, b, 10);
     }
     CHECK(certified > 150);
     CHECK(rejected > 15);
