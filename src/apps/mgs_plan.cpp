@@ -163,6 +163,7 @@ namespace
         double seconds{0.0};
         std::shared_ptr<ompl::geometric::PathGeometric> path;  ///< null when there is no solution
         std::map<std::string, std::string> counters;           ///< the planner's PlannerData properties
+        ompl_mgs::CheckerCounters checker;                     ///< the validity checker's, during solve()
     };
 
     /// OMPL 1.5's PlannerStatus::asString says "Unknown status" for ABORT, which our lattice planners return
@@ -220,7 +221,32 @@ namespace
             out << (first ? "\n    " : ",\n    ") << quoted(key) << ": " << quoted(value);
             first = false;
         }
-        out << (first ? "" : "\n  ") << "}\n}\n";
+        // What the validity checker's levels decided during the solve (docs/scene.md, "Counters").
+        const ompl_mgs::CheckerCounters& c = outcome.checker;
+        out << (first ? "" : "\n  ") << "},\n  \"checker\": {";
+        const std::pair<const char*, std::uint64_t> checkerCounts[] = {
+            {"states", c.states},
+            {"invalid_states", c.invalidStates},
+            {"by_limits", c.byLimits},
+            {"by_static", c.byStatic},
+            {"cover_free", c.coverFree},
+            {"cover_contact", c.coverContact},
+            {"by_fcl", c.byFcl},
+            {"fcl_pairs", c.fclPairs},
+            {"motions", c.motions},
+            {"invalid_motions", c.invalidMotions},
+            {"motion_states", c.motionStates},
+            {"certified_segments", c.certifiedSegments},
+            {"finer_states", c.finerStates},
+            {"uncertifiable", c.uncertifiable},
+            {"exact_clearances", c.exactClearances}};
+        first = true;
+        for (const auto& [key, value] : checkerCounts)
+        {
+            out << (first ? "\n    " : ",\n    ") << quoted(key) << ": " << value;
+            first = false;
+        }
+        out << "\n  }\n}\n";
         // Buffered text reaches the file only when flushed: a full disk shows up there, or at close.
         out.flush();
         const bool written = static_cast<bool>(out);
@@ -252,6 +278,7 @@ namespace
                                    ? context.request.allowedPlanningTime
                                    : 5.0;
         PlanOutcome outcome;
+        context.checker->resetCounters();  // the start and goal checks above are not the planner's
         const ompl::time::point started = ompl::time::now();
         outcome.status = planner->solve(seconds);
         outcome.seconds = ompl::time::seconds(ompl::time::now() - started);
@@ -266,6 +293,7 @@ namespace
                 ompl_mgs::SeededPathSimplifier(context.si, pdef->getGoal(), SIMPLIFIER_SEED)
                     .simplifyDeterministically(*outcome.path);
         }
+        outcome.checker = context.checker->counters();
         ompl::base::PlannerData data(context.si);
         planner->getPlannerData(data);
         outcome.counters = data.properties;
