@@ -242,8 +242,9 @@ namespace ompl_mgs
                 return false;
             if (posed != r)
             {
+                // The positions for FCL, the record's kept link poses for the covers.
                 place(work.recordT[static_cast<std::size_t>(r)]);
-                checker.fast_->compute(scratch.positions.data(), scratch.linkPoses.data());
+                std::copy(recordPoses(r), recordPoses(r) + checker.model_->linkCount(), scratch.linkPoses.begin());
                 posed = r;
                 covers.forgetCentres(scratch.work);
             }
@@ -326,9 +327,10 @@ namespace ompl_mgs
             }
             if (work.short_.empty())
                 return true;
-            // Both ends refined to half of each need, one end after the other (each end's poses are computed
-            // once). The shortest entry first: where the certificate fails it mostly fails there, and the
-            // second end's other entries are then left as they are.
+            // Entry by entry, the first end refined to half the need and the second to what is left. The
+            // shortest entry first: where the certificate fails it mostly fails there, and the other entries
+            // are then left as they are (a failed certificate used to refine every entry at the first end,
+            // mostly in vain on long motions: a third of the exact distances on a mobile base's RRT motions).
             std::size_t shortest = 0;
             double most = -kInfinity;
             for (std::size_t k = 0; k < work.short_.size(); ++k)
@@ -345,11 +347,11 @@ namespace ompl_mgs
             std::swap(work.shortNeed[0], work.shortNeed[shortest]);
             const auto half = [&](std::size_t k) { return 0.5 * work.shortNeed[k] + CoverChecker::kMargin; };
             for (std::size_t k = 0; k < work.short_.size(); ++k)
-                refine(r0, static_cast<std::size_t>(work.short_[k]), half(k));
-            for (std::size_t k = 0; k < work.short_.size(); ++k)
             {
                 const int i = work.short_[k];
-                refine(r1, static_cast<std::size_t>(i), half(k));
+                refine(r0, static_cast<std::size_t>(i), half(k));
+                // What the second end needs, given the first (more than half when the first fell short).
+                refine(r1, static_cast<std::size_t>(i), work.shortNeed[k] - record(r0)[i] + CoverChecker::kMargin);
                 if (!(record(r0)[i] + record(r1)[i] > work.shortNeed[k]))
                     return false;
             }
