@@ -36,41 +36,7 @@ namespace ompl_mgs
     double segmentObstacleDistance(const ObstacleShape& o, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                    double radius)
     {
-        const Eigen::Vector3d d = b - a;
-        const double length = d.norm();
-        if (length <= 1e-12)
-            return o.distance(a) - radius - length;
-        // f(s) = distance(a + s d) is convex and length-Lipschitz on [0, 1]: golden-section search keeps a
-        // minimiser in [lo, hi]; every value there is at least the best seen less length * (hi - lo).
-        constexpr double kInverseGolden = 0.6180339887498949;
-        constexpr double kSlack = 1e-9;  // metres the bound may stay below the distance
-        double lo = 0.0, hi = 1.0;
-        double x1 = hi - kInverseGolden * (hi - lo), x2 = lo + kInverseGolden * (hi - lo);
-        double f1 = o.distance(a + x1 * d), f2 = o.distance(a + x2 * d);
-        double best = std::min({o.distance(a), o.distance(b), f1, f2});
-        while (length * (hi - lo) > kSlack)
-        {
-            if (f1 <= f2)
-            {
-                hi = x2;
-                x2 = x1;
-                f2 = f1;
-                x1 = hi - kInverseGolden * (hi - lo);
-                f1 = o.distance(a + x1 * d);
-                best = std::min(best, f1);
-            }
-            else
-            {
-                lo = x1;
-                x1 = x2;
-                f1 = f2;
-                x2 = lo + kInverseGolden * (hi - lo);
-                f2 = o.distance(a + x2 * d);
-                best = std::min(best, f2);
-            }
-        }
-        // Rounding in the comparisons above can only err by about 1e-16 m per step; kSlack covers it.
-        return best - length * (hi - lo) - kSlack - radius;
+        return convexSegmentDistance([&o](const Eigen::Vector3d& p) { return o.distance(p); }, a, b, radius);
     }
 
     namespace

@@ -9,6 +9,7 @@
 #include <ompl_mgs/scene/ObstacleShape.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 
 namespace ompl_mgs
 {
@@ -43,6 +44,50 @@ namespace ompl_mgs
     /// the segment (convex for a convex obstacle), less the Lipschitz slack of the last bracket.
     double segmentObstacleDistance(const ObstacleShape& o, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                    double radius);
+
+    /// A lower bound, within 1e-9 m of the truth, on min over the segment [a, b] of distance(p) - radius, for
+    /// a convex, 1-Lipschitz distance function (a convex solid's signed distance): golden-section search
+    /// along the segment, less the Lipschitz slack of the last bracket.
+    template <class Distance>
+    double convexSegmentDistance(const Distance& distance, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                 double radius)
+    {
+        const Eigen::Vector3d d = b - a;
+        const double length = d.norm();
+        if (length <= 1e-12)
+            return distance(a) - radius - length;
+        // f(s) = distance(a + s d) is convex and length-Lipschitz on [0, 1]: golden-section search keeps a
+        // minimiser in [lo, hi]; every value there is at least the best seen less length * (hi - lo).
+        constexpr double kInverseGolden = 0.6180339887498949;
+        constexpr double kSlack = 1e-9;  // metres the bound may stay below the distance
+        double lo = 0.0, hi = 1.0;
+        double x1 = hi - kInverseGolden * (hi - lo), x2 = lo + kInverseGolden * (hi - lo);
+        double f1 = distance(a + x1 * d), f2 = distance(a + x2 * d);
+        double best = std::min({distance(a), distance(b), f1, f2});
+        while (length * (hi - lo) > kSlack)
+        {
+            if (f1 <= f2)
+            {
+                hi = x2;
+                x2 = x1;
+                f2 = f1;
+                x1 = hi - kInverseGolden * (hi - lo);
+                f1 = distance(a + x1 * d);
+                best = std::min(best, f1);
+            }
+            else
+            {
+                lo = x1;
+                x1 = x2;
+                f1 = f2;
+                x2 = lo + kInverseGolden * (hi - lo);
+                f2 = distance(a + x2 * d);
+                best = std::min(best, f2);
+            }
+        }
+        // Rounding in the comparisons above can only err by about 1e-16 m per step; kSlack covers it.
+        return best - length * (hi - lo) - kSlack - radius;
+    }
 
     /// Distance between segments [a0, a1] and [b0, b1] (closed form).
     double segmentSegmentDistance(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1,

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "AxisDistance.h"
+#include "BoxDistance.h"
 #include "CheckerScratch.h"
 #include "PaddedGeometry.h"
 
@@ -210,6 +211,7 @@ namespace ompl_mgs
             }
             partBegin_.push_back(static_cast<int>(worldParts_.size()));
             bodyAxes_.push_back(axisShapeOf(*shape.geometry, shape.origin));
+            bodyBoxes_.push_back(boxShapeOf(*shape.geometry, shape.origin));
         }
         for (std::size_t i = 0; i < robotBodies_.size(); ++i)
             for (int k = partBegin_[i]; k < partBegin_[i + 1]; ++k)
@@ -219,6 +221,8 @@ namespace ompl_mgs
                     robotBodies_[i].link))[static_cast<std::size_t>(robotBodies_[i].geometry)];
                 partAxes_.push_back(
                     axisShapeOf(part.geometry ? *part.geometry : *shape.geometry, part.offset));
+                partBoxes_.push_back(
+                    boxShapeOf(part.geometry ? *part.geometry : *shape.geometry, part.offset));
             }
         bool worldHasMeshes = false;
         for (std::size_t o = 0; o < world_->bodyCount(); ++o)
@@ -624,6 +628,11 @@ namespace ompl_mgs
                         best = std::min(best, segmentObstacleDistance(obstacle, a, e, axis.radius));
                     continue;
                 }
+                if (const std::optional<double> d = closedFormBoxDistance(scratch, body, k, obstacle, best))
+                {
+                    best = std::min(best, *d);
+                    continue;
+                }
                 if (!placed)
                 {
                     model_->forwardKinematics(scratch.positions.data(), scratch.linkPoses.data());
@@ -642,14 +651,56 @@ namespace ompl_mgs
         return best;
     }
 
+    std::optional<double> RobotValidityChecker::closedFormBoxDistance(const Scratch& scratch, int body, int part,
+                                                                      const ObstacleShape& obstacle,
+                                                                      double below) const
+    {
+        const BoxShape& shape = partBoxes_[static_cast<std::size_t>(part)];
+        if (!shape.valid ||
+            (obstacle.kind() != ObstacleShape::Kind::Box && obstacle.kind() != ObstacleShape::Kind::Sphere))
+            return std::nullopt;
+        const int link = robotBodies_[static_cast<std::size_t>(body)].link;
+        const OrientedBox box = shape.placed(scratch.linkPoses[static_cast<std::size_t>(link)]);
+        // The bounding boxes' gap first: a lower bound, enough when it is not below what is asked.
+        const Eigen::Vector3d extent = box.rotation.cwiseAbs() * box.half;
+        const double gap = (obstacle.lower() - box.centre - extent)
+                               .cwiseMax(box.centre - extent - obstacle.upper())
+                               .cwiseMax(0.0)
+                               .norm();
+        if (gap >= below)
+            return gap;
+        if (obstacle.kind() == ObstacleShape::Kind::Sphere)
+            return std::max(0.0, boxPointDistance(box, obstacle.position()) - obstacle.radius() - 1e-9);
+        OrientedBox other;
+        obstacle.boundingBox(other.rotation, other.centre, other.half);  // a box's box is itself
+        return boxBoxDistance(box, other);
+    }
+
     bool RobotValidityChecker::closedFormSelfDistance(int a, int b) const
     {
-        return bodyAxes_[static_cast<std::size_t>(a)].valid && bodyAxes_[static_cast<std::size_t>(b)].valid;
+        // Spheres and capsules against each other or against a box; two boxes go to FCL.
+        const auto axis = [&](int i) { return bodyAxes_[static_cast<std::size_t>(i)].valid; };
+        const auto box = [&](int i) { return bodyBoxes_[static_cast<std::size_t>(i)].valid; };
+        return (axis(a) && (axis(b) || box(b))) || (box(a) && axis(b));
     }
 
     double RobotValidityChecker::exactSelfDistance(Scratch& scratch, int a, int b) const
     {
         scratch.counters.add(Counter::ExactClearances);
+        if (closedFormSelfDistance(a, b) &&
+            !(bodyAxes_[static_cast<std::size_t>(a)].valid && bodyAxes_[static_cast<std::size_t>(b)].valid))
+        {
+            // A sphere or capsule against a box.
+            const int round = bodyAxes_[static_cast<std::size_t>(a)].valid ? a : b;
+            const int boxed = round == a ? b : a;
+            const auto pose = [&](int i)
+            { return scratch.linkPoses[static_cast<std::size_t>(robotBodies_[static_cast<std::size_t>(i)].link)]; };
+            Eigen::Vector3d e0, e1;
+            const AxisShape& axis = bodyAxes_[static_cast<std::size_t>(round)];
+            axis.ends(pose(round), e0, e1);
+            return segmentBoxDistance(bodyBoxes_[static_cast<std::size_t>(boxed)].placed(pose(boxed)), e0, e1,
+                                      axis.radius);
+        }
         if (closedFormSelfDistance(a, b))
         {
             const AxisShape& sa = bodyAxes_[static_cast<std::size_t>(a)];

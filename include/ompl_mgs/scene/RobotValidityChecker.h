@@ -42,6 +42,8 @@ namespace ompl_mgs
     class CoverChecker;
     class FastKinematics;
     struct AxisShape;
+    struct BoxShape;
+    class ObstacleShape;
 
     class RobotValidityChecker : public ompl::base::StateValidityChecker
     {
@@ -163,6 +165,11 @@ namespace ompl_mgs
         /// bound within 1e-9 m of FCL's distance, without GJK), other shapes and capsules against meshes with
         /// FCL.
         double exactWorldClearance(Scratch& scratch, int body) const;
+        /// The distance of body's world part (a box) to a box or sphere obstacle at scratch.linkPoses, in
+        /// closed form: a lower bound, exact up to 1e-9 m when below `below`; none for other shapes or when
+        /// the boxes share no axis direction (FCL then).
+        std::optional<double> closedFormBoxDistance(const Scratch& scratch, int body, int part,
+                                                    const ObstacleShape& obstacle, double below) const;
         double exactSelfDistance(Scratch& scratch, int a, int b) const;
         /// Whether exactSelfDistance(a, b) is closed form (both spheres or capsules): then it costs less than
         /// refining the covers' bound.
@@ -209,6 +216,8 @@ namespace ompl_mgs
         std::vector<int> partBegin_;  ///< body i's parts: worldParts_[partBegin_[i] .. partBegin_[i + 1])
         std::vector<AxisShape> partAxes_;    ///< per world part: its sphere or capsule (exactWorldClearance)
         std::vector<AxisShape> bodyAxes_;    ///< per body: its own sphere or capsule (exactSelfDistance)
+        std::vector<BoxShape> partBoxes_;    ///< per world part: its box, if it is one (exactWorldClearance)
+        std::vector<BoxShape> bodyBoxes_;    ///< per body: its own box, if it is one (exactSelfDistance)
         std::vector<char> closedFormWorld_;  ///< per body: closedFormWorldClearance
         std::vector<char> meshBody_;         ///< per body: its shape is a mesh (FCL's BVH)
         bool worldHasMeshes_{false};
