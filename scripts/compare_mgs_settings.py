@@ -43,3 +43,18 @@ for label,rows in res.items():
     solved=[r for r in rows if r[2]]
     times=[r[3] if r[2] else time_limit for r in rows]
     print(f'{label:20s} solved {len(solved)}/{len(rows)}  mean time(all) {statistics.mean(times):.3f}  median solved {statistics.median([r[3] for r in solved]) if solved else float("nan"):.3f}  exp/s {sum(r[4] for r in rows)/max(1e-9,sum(r[3] for r in rows)):.0f}')
+# Labels NAME/A and NAME/B (the same NAME, e.g. RRTConnect/new and RRTConnect/old) are compared run by run:
+# the mean time on the runs both solved, and its ratio A / B (a query listed twice is run twice).
+pairs={}
+for label in res:
+    name,_,side=label.partition('/')
+    if side: pairs.setdefault(name,[]).append(label)
+if any(len(v)==2 for v in pairs.values()):
+    print('\n# planner  solved A  solved B  both  mean time on both (A / B)  ratio   (A, B = the two labels in order)')
+for name,labels in pairs.items():
+    if len(labels)!=2: continue
+    A,B=res[labels[0]],res[labels[1]]
+    both=[(a[3],b[3]) for a,b in zip(A,B) if a[2] and b[2]]
+    ta=statistics.mean(x for x,_ in both) if both else float('nan')
+    tb=statistics.mean(y for _,y in both) if both else float('nan')
+    print(f'# {name:12s} {sum(1 for r in A if r[2]):6d} {sum(1 for r in B if r[2]):9d} {len(both):5d}     {ta:.3f} / {tb:.3f} s            {ta/tb if both else float("nan"):.2f}')

@@ -268,6 +268,56 @@ TEST_CASE("Long certified motions of the meshed Panda are valid at every tenth o
     CHECK(rejected > 15);
 }
 
+TEST_CASE("Long certified motions of the padded Ridgeback + UR10e through a passage are valid at every tenth "
+          "of the resolution",
+          "[scene][covers]")
+{
+    // The chassis (a box) beside the walls and under the beam, the arm's capsules beside the chassis: the
+    // exact clearances are the closed-form box distances (BoxDistance.h). One above the truth shows up here
+    // as a certified motion through a contact; plain FCL (with the same padding) re-checks every one.
+    const std::string scenarios = std::string(OMPL_MGS_SOURCE_DIR) + "/benchmark_configs/scenarios/";
+    const std::string mobile = std::string(OMPL_MGS_SOURCE_DIR) + "/robots/ridgeback_ur10e/";
+    const auto ridgeback = RobotModel::load(mobile + "ridgeback_ur10e.urdf", mobile + "ridgeback_ur10e.srdf");
+    const PlanningScene scene = readPlanningScene(scenarios + "mm_passage/scene0004.yaml");
+    const auto reference = context(ridgeback, scene, "mobile_manipulator", 0.01, plainFcl);
+    const auto covers = context(ridgeback, scene, "mobile_manipulator", 0.01, {});
+    const auto& space = covers->space;
+    REQUIRE(space->getDimension() == 9);
+    std::mt19937 engine(5);
+    const auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * uniformUnit(engine); };
+    ompl::base::ScopedState<> a(space), b(space);
+    int certified = 0, rejected = 0, tries = 0;
+    while (certified + rejected < 200 && ++tries < 100000)
+    {
+        // Base x, y (metres) and heading about the passage in the wall (x = 0, y from -1 to 0.2), arm joints.
+        a[0] = uniform(-1.2, 1.2);
+        a[1] = uniform(-1.4, 0.7);
+        a[2] = uniform(-M_PI, M_PI);
+        for (std::size_t k = 3; k < 9; ++k)
+            a[k] = uniform(-M_PI, M_PI);
+        b[0] = a[0] + uniform(-0.8, 0.8);
+        b[1] = a[1] + uniform(-0.8, 0.8);
+        b[2] = a[2] + uniform(-1.5, 1.5);
+        for (std::size_t k = 3; k < 9; ++k)
+            b[k] = a[k] + uniform(-1.5, 1.5);
+        space->enforceBounds(a.get());
+        space->enforceBounds(b.get());
+        if (!reference->checker->isValid(a.get()) || !reference->checker->isValid(b.get()))
+            continue;
+        if (!covers->si->checkMotion(a.get(), b.get()))
+        {
+            ++rejected;
+            continue;
+        }
+        ++certified;
+        requireValidAlong(*reference, a, b, 10);
+    }
+    CAPTURE(certified, rejected);
+    CHECK(certified > 60);
+    CHECK(rejected > 20);
+    CHECK(covers->checker->counters().exactClearances > 1000);  // the certificates went down to them
+}
+
 TEST_CASE("A motion from where the last one ended gives the answer of checking it afresh", "[scene][covers]")
 {
     // The motion validator reuses the last two ends it checked in full. A chain of motions (each from the
