@@ -287,15 +287,17 @@ TEST_CASE("Long certified motions of the padded Ridgeback + UR10e through a pass
     const auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * uniformUnit(engine); };
     ompl::base::ScopedState<> a(space), b(space);
     int certified = 0, rejected = 0, tries = 0;
-    while (certified + rejected < 200 && ++tries < 100000)
+    while (certified + rejected < 300 && ++tries < 100000)
     {
-        // Base x, y (metres) and heading about the passage in the wall (x = 0, y from -1 to 0.2), arm joints.
-        a[0] = uniform(-1.2, 1.2);
-        a[1] = uniform(-1.4, 0.7);
+        // Base x, y (metres) and heading: beside the wall (x from -0.26 to 0.18, with a passage for y
+        // from -1 to 0.2) and moving along it, or through the passage; the arm's joints anywhere.
+        const bool along = tries % 2 == 0;
+        a[0] = along ? (tries % 4 == 0 ? 1.0 : -1.0) * uniform(0.45, 0.9) : uniform(-1.2, 1.2);
+        a[1] = along ? uniform(-2.5, 2.0) : uniform(-1.4, 0.7);
         a[2] = uniform(-M_PI, M_PI);
         for (std::size_t k = 3; k < 9; ++k)
             a[k] = uniform(-M_PI, M_PI);
-        b[0] = a[0] + uniform(-0.8, 0.8);
+        b[0] = a[0] + (along ? uniform(-0.2, 0.2) : uniform(-0.8, 0.8));
         b[1] = a[1] + uniform(-0.8, 0.8);
         b[2] = a[2] + uniform(-1.5, 1.5);
         for (std::size_t k = 3; k < 9; ++k)
@@ -316,6 +318,49 @@ TEST_CASE("Long certified motions of the padded Ridgeback + UR10e through a pass
     CHECK(certified > 60);
     CHECK(rejected > 20);
     CHECK(covers->checker->counters().exactClearances > 1000);  // the certificates went down to them
+}
+
+TEST_CASE("Long certified arm motions of the Ridgeback + UR10e over its chassis are valid at every tenth of "
+          "the resolution",
+          "[scene][covers]")
+{
+    // No obstacles: only the self pairs count, the arm's capsules against the chassis (a box) among them,
+    // whose exact distance is segmentBoxDistance.
+    const std::string mobile = std::string(OMPL_MGS_SOURCE_DIR) + "/robots/ridgeback_ur10e/";
+    const auto ridgeback = RobotModel::load(mobile + "ridgeback_ur10e.urdf", mobile + "ridgeback_ur10e.srdf");
+    const auto reference = context(ridgeback, PlanningScene(), "mobile_manipulator", 0.0, plainFcl);
+    const auto covers = context(ridgeback, PlanningScene(), "mobile_manipulator", 0.0, {});
+    const auto& space = covers->space;
+    std::mt19937 engine(9);
+    const auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * uniformUnit(engine); };
+    ompl::base::ScopedState<> a(space), b(space);
+    int certified = 0, rejected = 0, tries = 0;
+    while (certified + rejected < 300 && ++tries < 100000)
+    {
+        for (std::size_t k = 0; k < 3; ++k)
+            b[k] = a[k] = uniform(-1.0, 1.0);
+        for (std::size_t k = 3; k < 9; ++k)
+        {
+            a[k] = uniform(-M_PI, M_PI);
+            b[k] = a[k] + uniform(-3.0, 3.0);
+        }
+        // The upper arm lowered towards the chassis (shoulder lift from level to about 70 degrees down).
+        a[4] = uniform(-0.2, 1.2);
+        b[4] = a[4] + uniform(-0.4, 0.4);
+        space->enforceBounds(b.get());
+        if (!reference->checker->isValid(a.get()) || !reference->checker->isValid(b.get()))
+            continue;
+        if (!covers->si->checkMotion(a.get(), b.get()))
+        {
+            ++rejected;
+            continue;
+        }
+        ++certified;
+        requireValidAlong(*reference, a, b, 10);
+    }
+    CAPTURE(certified, rejected);
+    CHECK(certified > 60);
+    CHECK(rejected > 20);
 }
 
 TEST_CASE("A motion from where the last one ended gives the answer of checking it afresh", "[scene][covers]")
