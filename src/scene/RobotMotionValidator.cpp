@@ -49,7 +49,7 @@ namespace ompl_mgs
             if (work.recordT.size() <= static_cast<std::size_t>(records))
                 work.recordT.resize(std::max<std::size_t>(2 * work.recordT.size(), 16));
             std::fill(record(records), record(records) + stride, kInfinity);
-            std::fill(reached(records), reached(records) + stride, 0.0);
+            std::fill(reached(records), reached(records) + stride, -kInfinity);  // nothing refined yet
             // Local motion bounds: the record's link poses, and its levers when asked for.
             const auto grow = [&](auto& buffer, std::size_t perRecord)
             {
@@ -234,11 +234,11 @@ namespace ompl_mgs
         }
 
         /// Refines the clearance of entry i (world entries first, then self pairs) at record r up to target;
-        /// false when it was refined that far already.
+        /// false when it was refined that far already or holds that much.
         bool refine(int r, std::size_t i, double target)
         {
             double& reachedSoFar = reached(r)[i];
-            if (reachedSoFar >= target)
+            if (reachedSoFar >= target || record(r)[i] >= target)  // refined that far, or there already
                 return false;
             if (posed != r)
             {
@@ -350,8 +350,13 @@ namespace ompl_mgs
             {
                 const int i = work.short_[k];
                 refine(r0, static_cast<std::size_t>(i), half(k));
-                // What the second end needs, given the first (more than half when the first fell short).
-                refine(r1, static_cast<std::size_t>(i), work.shortNeed[k] - record(r0)[i] + CoverChecker::kMargin);
+                // What the second end needs, given the first (more than half when the first fell short),
+                // and then the first end again when the second fell short (near a wall one end may
+                // have almost nothing, the other almost all).
+                const auto rest = [&](int r) { return work.shortNeed[k] - record(r)[i] + CoverChecker::kMargin; };
+                refine(r1, static_cast<std::size_t>(i), rest(r0));
+                if (!(record(r0)[i] + record(r1)[i] > work.shortNeed[k]))
+                    refine(r0, static_cast<std::size_t>(i), rest(r1));
                 if (!(record(r0)[i] + record(r1)[i] > work.shortNeed[k]))
                     return false;
             }
