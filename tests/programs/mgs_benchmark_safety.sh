@@ -89,8 +89,12 @@ grep -q "ompl_benchmark_statistics did not finish in 0.01 s and was stopped" "$W
 [ "$(md5sum <"$WORK/run/results.db")" = "$before" ] || fail "a stopped statistics step replaced the database"
 ls "$WORK/run" | grep -q partial && fail "partial database left: $(ls "$WORK/run")"
 
-# 5. A second benchmark on a folder in use is refused with one line; the first finishes untouched.
-"$BENCH" "$CONFIG" --out "$WORK/locked" --problems 3 --time 1 --no-statistics >"$WORK/first.out" 2>"$WORK/first.err" &
+# 5. A second benchmark on a folder in use is refused with one line; the first finishes untouched. The first
+# runs RRT*, which optimises until its time is up (RRTConnect solves these queries in milliseconds, so the
+# first run could end before the second starts).
+sed 's/planners: \[{name: RRTConnect}\]/planners: [{name: RRTstar}]/' "$CONFIG" >"$WORK/slow.yaml"
+grep -q "name: RRTstar" "$WORK/slow.yaml" || fail "slow.yaml: the planner was not replaced"
+"$BENCH" "$WORK/slow.yaml" --out "$WORK/locked" --problems 3 --time 1 --no-statistics >"$WORK/first.out" 2>"$WORK/first.err" &
 background=$!
 for _ in $(seq 1 600); do
     grep -q "queries x" "$WORK/first.err" 2>/dev/null && break
