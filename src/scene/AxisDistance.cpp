@@ -34,9 +34,10 @@ namespace ompl_mgs
     }
 
     double segmentObstacleDistance(const ObstacleShape& o, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                                   double radius)
+                                   double radius, double below)
     {
-        return convexSegmentDistance([&o](const Eigen::Vector3d& p) { return o.distance(p); }, a, b, radius);
+        return convexSegmentDistance([&o](const Eigen::Vector3d& p) { return o.distance(p); }, a, b, radius,
+                                     below);
     }
 
     namespace

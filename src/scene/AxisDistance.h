@@ -10,6 +10,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <limits>
 
 namespace ompl_mgs
 {
@@ -39,18 +40,19 @@ namespace ompl_mgs
     /// and Other's bounding box, a lower bound) or a point (a == b) against any obstacle.
     bool axisDistanceApplies(const ObstacleShape& o, bool point);
 
-    /// A lower bound, within 1e-9 m of the truth, on the signed distance from the segment [a, b] grown by
-    /// radius to obstacle o (axisDistanceApplies must hold): golden-section search of the distance along
-    /// the segment (convex for a convex obstacle), less the Lipschitz slack of the last bracket.
+    /// A lower bound, within 1e-9 m of the truth when that is below `below`, on the signed distance from the
+    /// segment [a, b] grown by radius to obstacle o (axisDistanceApplies must hold): convexSegmentDistance
+    /// (the distance to a convex obstacle is convex along the segment).
     double segmentObstacleDistance(const ObstacleShape& o, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                                   double radius);
+                                   double radius, double below = std::numeric_limits<double>::infinity());
 
-    /// A lower bound, within 1e-9 m of the truth, on min over the segment [a, b] of distance(p) - radius, for
-    /// a convex, 1-Lipschitz distance function (a convex solid's signed distance): golden-section search
-    /// along the segment, less the Lipschitz slack of the last bracket.
+    /// A lower bound on min over the segment [a, b] of distance(p) - radius, for a convex, 1-Lipschitz
+    /// distance function (a convex solid's signed distance), within 1e-9 m of the truth when that is below
+    /// `below` (else it may stop at any bound of at least `below`): golden-section search along the
+    /// segment, less the Lipschitz slack of the last bracket.
     template <class Distance>
     double convexSegmentDistance(const Distance& distance, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                                 double radius)
+                                 double radius, double below = std::numeric_limits<double>::infinity())
     {
         const Eigen::Vector3d d = b - a;
         const double length = d.norm();
@@ -66,6 +68,9 @@ namespace ompl_mgs
         double best = std::min({distance(a), distance(b), f1, f2});
         while (length * (hi - lo) > kSlack)
         {
+            // Far enough: a certificate asking for `below` needs no more digits.
+            if (best - length * (hi - lo) - kSlack - radius >= below)
+                break;
             if (f1 <= f2)
             {
                 hi = x2;

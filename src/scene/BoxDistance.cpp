@@ -114,9 +114,9 @@ namespace ompl_mgs
     }
 
     double segmentBoxDistance(const OrientedBox& box, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                              double radius)
+                              double radius, double below)
     {
         return convexSegmentDistance([&box](const Eigen::Vector3d& p) { return boxPointDistance(box, p); }, a,
-                                     b, radius);
+                                     b, radius, below);
     }
 }  // namespace ompl_mgs

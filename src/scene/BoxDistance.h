@@ -7,6 +7,7 @@
 #include <fcl/geometry/collision_geometry.h>
 
 #include <Eigen/Geometry>
+#include <limits>
 #include <optional>
 
 #include "OrientedBox.h"
@@ -37,7 +38,8 @@ namespace ompl_mgs
     /// both (the boxes' difference is a prism). No value when no axis is shared.
     std::optional<double> boxBoxDistance(const OrientedBox& a, const OrientedBox& b);
 
-    /// The distance from the segment [a, b] grown by radius (a capsule, or a sphere when a == b) to the box.
+    /// The distance from the segment [a, b] grown by radius (a capsule, or a sphere when a == b) to the box:
+    /// within 1e-9 m when below `below`, else some lower bound of at least `below`.
     double segmentBoxDistance(const OrientedBox& box, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                              double radius);
+                              double radius, double below = std::numeric_limits<double>::infinity());
 }  // namespace ompl_mgs

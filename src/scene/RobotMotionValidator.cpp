@@ -233,6 +233,13 @@ namespace ompl_mgs
             return valid;
         }
 
+        /// What refinement reached after an exact distance asked for target (below = target + kMargin): the
+        /// target when the distance got there (it may have stopped early), else all there is (it is exact).
+        static double exactUnless(double exact, double target)
+        {
+            return exact - CoverChecker::kMargin >= target ? target : kInfinity;
+        }
+
         /// Refines the clearance of entry i (world entries first, then self pairs) at record r up to target;
         /// false when it was refined that far already or holds that much.
         bool refine(int r, std::size_t i, double target)
@@ -253,10 +260,11 @@ namespace ompl_mgs
                 const auto [a, b] = covers.selfPair(i - worldCount);
                 if (checker.closedFormSelfDistance(a, b))
                 {
-                    // Two capsules (or spheres): their exact distance costs less than refining the covers.
-                    reachedSoFar = kInfinity;
-                    record(r)[i] = std::max(record(r)[i],
-                                            checker.exactSelfDistance(scratch, a, b) - CoverChecker::kMargin);
+                    // Capsules and spheres against each other or a box: their exact distance costs less
+                    // than refining the covers.
+                    const double exact = checker.exactSelfDistance(scratch, a, b, target + CoverChecker::kMargin);
+                    reachedSoFar = exactUnless(exact, target);
+                    record(r)[i] = std::max(record(r)[i], exact - CoverChecker::kMargin);
                     return true;
                 }
             }
@@ -279,18 +287,19 @@ namespace ompl_mgs
                 // beside a shelf board could then never leave), and splitting the segment cannot help: the
                 // body's exact distance, once. Spheres and capsules have it in closed form (cheaper than the
                 // covers), other primitives from FCL's GJK (a few microseconds); FCL's costs ~100 covers'
-                // worth for meshes, so only below kExactBelow there. It is as far as refinement goes;
-                // scratch.linkPoses still hold poses of r.
+                // worth for meshes, so only below kExactBelow there. It is as far as refinement goes (or,
+                // when it reaches the target, far enough); scratch.linkPoses still hold poses of r.
                 double exact;
+                const double below = target + CoverChecker::kMargin;
                 if (i < worldCount)
-                    exact = checker.exactWorldClearance(scratch, covers.worldBody(i));
+                    exact = checker.exactWorldClearance(scratch, covers.worldBody(i), below);
                 else
                 {
                     const auto [a, b] = covers.selfPair(i - worldCount);
-                    exact = checker.exactSelfDistance(scratch, a, b);
+                    exact = checker.exactSelfDistance(scratch, a, b, below);
                 }
                 refined = std::max(refined, exact - CoverChecker::kMargin);
-                reachedSoFar = kInfinity;
+                reachedSoFar = exactUnless(exact, target);
             }
             record(r)[i] = std::max(record(r)[i], refined);
             return true;

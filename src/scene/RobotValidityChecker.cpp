@@ -597,7 +597,7 @@ namespace ompl_mgs
         return explainInvalidFull(positions.data());
     }
 
-    double RobotValidityChecker::exactWorldClearance(Scratch& scratch, int body) const
+    double RobotValidityChecker::exactWorldClearance(Scratch& scratch, int body, double below) const
     {
         if (world_->bodyCount() == 0)
             return std::numeric_limits<double>::infinity();
@@ -607,7 +607,9 @@ namespace ompl_mgs
         double best = std::numeric_limits<double>::infinity();
         // Spheres and capsules in closed form (at scratch.linkPoses, the record's poses), the others with
         // FCL (at the model's poses, placed once). Obstacle by obstacle, not through the broadphase
-        // manager, whose distance traversal allocates.
+        // manager, whose distance traversal allocates. Each obstacle is measured exactly only below
+        // cap(): a bound at or above it cannot become the smallest below `below`.
+        const auto cap = [&] { return std::min(best, below); };
         bool placed = false;
         for (int k = partBegin_[b]; k < partBegin_[b + 1] && best > 0.0; ++k)
         {
@@ -624,11 +626,11 @@ namespace ompl_mgs
                 {
                     const double gap =
                         (obstacle.lower() - upper).cwiseMax(lower - obstacle.upper()).cwiseMax(0.0).norm();
-                    if (gap < best)
-                        best = std::min(best, segmentObstacleDistance(obstacle, a, e, axis.radius));
+                    best = std::min(best, gap < cap() ? segmentObstacleDistance(obstacle, a, e, axis.radius, cap())
+                                                      : gap);
                     continue;
                 }
-                if (const std::optional<double> d = closedFormBoxDistance(scratch, body, k, obstacle, best))
+                if (const std::optional<double> d = closedFormBoxDistance(scratch, body, k, obstacle, cap()))
                 {
                     best = std::min(best, *d);
                     continue;
@@ -642,8 +644,12 @@ namespace ompl_mgs
                 }
                 fcl::CollisionObjectd* part = scratch.parts[static_cast<std::size_t>(k)];
                 const fcl::CollisionObjectd& worldObject = world_->object(o);
-                if (part->getAABB().distance(worldObject.getAABB()) >= best)
+                const double gap = part->getAABB().distance(worldObject.getAABB());
+                if (gap >= cap())
+                {
+                    best = std::min(best, gap);
                     continue;
+                }
                 best = std::min(best, smallerOfBothOrders(part, &worldObject, scratch.distanceRequest,
                                                           scratch.distanceResult));
             }
@@ -684,7 +690,7 @@ namespace ompl_mgs
         return (axis(a) && (axis(b) || box(b))) || (box(a) && axis(b));
     }
 
-    double RobotValidityChecker::exactSelfDistance(Scratch& scratch, int a, int b) const
+    double RobotValidityChecker::exactSelfDistance(Scratch& scratch, int a, int b, double below) const
     {
         scratch.counters.add(Counter::ExactClearances);
         if (closedFormSelfDistance(a, b) &&
@@ -699,7 +705,7 @@ namespace ompl_mgs
             const AxisShape& axis = bodyAxes_[static_cast<std::size_t>(round)];
             axis.ends(pose(round), e0, e1);
             return segmentBoxDistance(bodyBoxes_[static_cast<std::size_t>(boxed)].placed(pose(boxed)), e0, e1,
-                                      axis.radius);
+                                      axis.radius, below);
         }
         if (closedFormSelfDistance(a, b))
         {

@@ -59,6 +59,16 @@ TEST_CASE("capsules against a box and a cylinder: a lower bound within micrometr
             const double sampled = sampledDistance(o, a, b, r, 20000);
             CHECK(exact <= sampled + 1e-12);
             CHECK(exact >= sampled - (b - a).norm() / 20000 - 1e-8);
+            // Asked only whether it reaches `below`: a lower bound still, and either at least `below` or
+            // (when the distance is below it) as exact as before.
+            for (const double below : {exact - 0.05, exact - 1e-4, exact + 1e-4})
+            {
+                const double bounded = segmentObstacleDistance(o, a, b, r, below);
+                CHECK(bounded <= exact + 1e-12);
+                CHECK((bounded >= below || bounded >= exact - 1e-12));
+                if (below > exact)
+                    CHECK(bounded == exact);
+            }
         }
     }
     // A capsule parallel to a board's face: the distance is the same all along it.

@@ -31,6 +31,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -162,15 +163,19 @@ namespace ompl_mgs
         /// validator's last resort where a cover's clearance bound falls short of what a segment needs:
         /// near contact the covers' volume excess leaves them at or below zero while the body keeps clear.
         /// Spheres and capsules are measured in closed form at scratch.linkPoses (AxisDistance.h: a lower
-        /// bound within 1e-9 m of FCL's distance, without GJK), other shapes and capsules against meshes with
-        /// FCL.
-        double exactWorldClearance(Scratch& scratch, int body) const;
+        /// bound within 1e-9 m of FCL's distance, without GJK), boxes against boxes and spheres too
+        /// (BoxDistance.h), other shapes and capsules against meshes with FCL. Exact only below `below`:
+        /// at or above it the result is some lower bound of at least `below` (a certificate asking for that
+        /// much needs no more).
+        double exactWorldClearance(Scratch& scratch, int body,
+                                   double below = std::numeric_limits<double>::infinity()) const;
         /// The distance of body's world part (a box) to a box or sphere obstacle at scratch.linkPoses, in
         /// closed form: a lower bound, exact up to 1e-9 m when below `below`; none for other shapes or when
         /// the boxes share no axis direction (FCL then).
         std::optional<double> closedFormBoxDistance(const Scratch& scratch, int body, int part,
                                                     const ObstacleShape& obstacle, double below) const;
-        double exactSelfDistance(Scratch& scratch, int a, int b) const;
+        double exactSelfDistance(Scratch& scratch, int a, int b,
+                                 double below = std::numeric_limits<double>::infinity()) const;
         /// Whether exactSelfDistance(a, b) is closed form (both spheres or capsules): then it costs less than
         /// refining the covers' bound.
         bool closedFormSelfDistance(int a, int b) const;
