@@ -255,6 +255,16 @@ namespace ompl_mgs
                 posed = r;
                 covers.forgetCentres(scratch.work);
             }
+            if (i < worldCount && checker.closedFormWorldClearance(covers.worldBody(i)))
+            {
+                // Capsules and spheres among solids: their exact distance (stopping at the target) costs
+                // less than refining the covers.
+                const double exact =
+                    checker.exactWorldClearance(scratch, covers.worldBody(i), target + CoverChecker::kMargin);
+                reachedSoFar = exactUnless(exact, target);
+                record(r)[i] = std::max(record(r)[i], exact - CoverChecker::kMargin);
+                return true;
+            }
             if (i >= worldCount)
             {
                 const auto [a, b] = covers.selfPair(i - worldCount);
