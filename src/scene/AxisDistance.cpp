@@ -1,6 +1,7 @@
 #include "AxisDistance.h"
 
 #include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
 
 #include <algorithm>
@@ -23,6 +24,20 @@ namespace ompl_mgs
             shape.valid = true;
             shape.radius = capsule.radius;
             shape.halfLength = 0.5 * capsule.lz;
+        }
+        return shape;
+    }
+
+    AxisShape enclosingCapsuleOf(const fcl::CollisionGeometryd& geometry, const Eigen::Isometry3d& offset)
+    {
+        AxisShape shape;
+        shape.offset = offset;
+        if (geometry.getNodeType() == fcl::GEOM_CYLINDER)
+        {
+            const auto& cylinder = static_cast<const fcl::Cylinderd&>(geometry);
+            shape.valid = true;
+            shape.radius = cylinder.radius;
+            shape.halfLength = 0.5 * cylinder.lz;  // FCL's cylinder axis is its z axis, as its capsule's
         }
         return shape;
     }

@@ -36,6 +36,11 @@ namespace ompl_mgs
     /// geometry (at offset in its link's frame) as an AxisShape; valid only for spheres and capsules.
     AxisShape axisShapeOf(const fcl::CollisionGeometryd& geometry, const Eigen::Isometry3d& offset);
 
+    /// The capsule that holds a cylinder (the same axis and radius; at offset in its link's frame): its
+    /// distances are lower bounds on the cylinder's, which is its caps' height shorter at most. Valid only
+    /// for cylinders.
+    AxisShape enclosingCapsuleOf(const fcl::CollisionGeometryd& geometry, const Eigen::Isometry3d& offset);
+
     /// Whether segmentObstacleDistance is exact (up to 1e-9 m) for o: a convex distance function (solids,
     /// and Other's bounding box, a lower bound) or a point (a == b) against any obstacle.
     bool axisDistanceApplies(const ObstacleShape& o, bool point);

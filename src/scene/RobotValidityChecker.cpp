@@ -212,6 +212,7 @@ namespace ompl_mgs
             partBegin_.push_back(static_cast<int>(worldParts_.size()));
             bodyAxes_.push_back(axisShapeOf(*shape.geometry, shape.origin));
             bodyBoxes_.push_back(boxShapeOf(*shape.geometry, shape.origin));
+            bodyHulls_.push_back(enclosingCapsuleOf(*shape.geometry, shape.origin));
         }
         for (std::size_t i = 0; i < robotBodies_.size(); ++i)
             for (int k = partBegin_[i]; k < partBegin_[i + 1]; ++k)
@@ -223,6 +224,8 @@ namespace ompl_mgs
                     axisShapeOf(part.geometry ? *part.geometry : *shape.geometry, part.offset));
                 partBoxes_.push_back(
                     boxShapeOf(part.geometry ? *part.geometry : *shape.geometry, part.offset));
+                partHulls_.push_back(
+                    enclosingCapsuleOf(part.geometry ? *part.geometry : *shape.geometry, part.offset));
             }
         bool worldHasMeshes = false;
         for (std::size_t o = 0; o < world_->bodyCount(); ++o)
@@ -635,6 +638,19 @@ namespace ompl_mgs
                     best = std::min(best, *d);
                     continue;
                 }
+                const AxisShape& hull = partHulls_[static_cast<std::size_t>(k)];
+                if (hull.valid && axisDistanceApplies(obstacle, false))
+                {
+                    // A cylinder: its capsule's distance first, enough when it reaches what is asked.
+                    Eigen::Vector3d h0, h1;
+                    hull.ends(scratch.linkPoses[static_cast<std::size_t>(robotBodies_[b].link)], h0, h1);
+                    const double bound = segmentObstacleDistance(obstacle, h0, h1, hull.radius, cap());
+                    if (bound >= cap())
+                    {
+                        best = std::min(best, bound);
+                        continue;
+                    }
+                }
                 if (!placed)
                 {
                     model_->forwardKinematics(scratch.positions.data(), scratch.linkPoses.data());
@@ -720,6 +736,37 @@ namespace ompl_mgs
                 b0, b1);
             // Segment distances are exact up to rounding; 1e-9 m keeps the result a lower bound.
             return segmentSegmentDistance(a0, a1, b0, b1) - sa.radius - sb.radius - 1e-9;
+        }
+        // A cylinder: with its capsule instead, a lower bound, enough when it reaches what is asked.
+        const auto round = [&](int i) -> const AxisShape*
+        {
+            const auto k = static_cast<std::size_t>(i);
+            return bodyAxes_[k].valid ? &bodyAxes_[k] : bodyHulls_[k].valid ? &bodyHulls_[k] : nullptr;
+        };
+        const AxisShape* ra = round(a);
+        const AxisShape* rb = round(b);
+        if ((ra || rb) && below < std::numeric_limits<double>::infinity())
+        {
+            const auto pose = [&](int i)
+            { return scratch.linkPoses[static_cast<std::size_t>(robotBodies_[static_cast<std::size_t>(i)].link)]; };
+            double bound = -std::numeric_limits<double>::infinity();
+            Eigen::Vector3d a0, a1, b0, b1;
+            if (ra && rb)
+            {
+                ra->ends(pose(a), a0, a1);
+                rb->ends(pose(b), b0, b1);
+                bound = segmentSegmentDistance(a0, a1, b0, b1) - ra->radius - rb->radius - 1e-9;
+            }
+            else if (bodyBoxes_[static_cast<std::size_t>(ra ? b : a)].valid)
+            {
+                const int boxed = ra ? b : a;
+                const AxisShape& r = ra ? *ra : *rb;
+                r.ends(pose(ra ? a : b), a0, a1);
+                bound = segmentBoxDistance(bodyBoxes_[static_cast<std::size_t>(boxed)].placed(pose(boxed)), a0,
+                                           a1, r.radius, below);
+            }
+            if (bound >= below)
+                return bound;
         }
         model_->forwardKinematics(scratch.positions.data(), scratch.linkPoses.data());
         ++scratch.placeStamp;

@@ -164,9 +164,10 @@ namespace ompl_mgs
         /// near contact the covers' volume excess leaves them at or below zero while the body keeps clear.
         /// Spheres and capsules are measured in closed form at scratch.linkPoses (AxisDistance.h: a lower
         /// bound within 1e-9 m of FCL's distance, without GJK), boxes against boxes and spheres too
-        /// (BoxDistance.h), other shapes and capsules against meshes with FCL. Exact only below `below`:
-        /// at or above it the result is some lower bound of at least `below` (a certificate asking for that
-        /// much needs no more).
+        /// (BoxDistance.h), capsules and spheres against a box (self pairs), other shapes and capsules
+        /// against meshes with FCL; a cylinder's capsule is tried before FCL (a lower bound). Exact only
+        /// below `below`: at or above it the result is some lower bound of at least `below` (a certificate
+        /// asking for that much needs no more).
         double exactWorldClearance(Scratch& scratch, int body,
                                    double below = std::numeric_limits<double>::infinity()) const;
         /// The distance of body's world part (a box) to a box or sphere obstacle at scratch.linkPoses, in
@@ -176,8 +177,8 @@ namespace ompl_mgs
                                                     const ObstacleShape& obstacle, double below) const;
         double exactSelfDistance(Scratch& scratch, int a, int b,
                                  double below = std::numeric_limits<double>::infinity()) const;
-        /// Whether exactSelfDistance(a, b) is closed form (both spheres or capsules): then it costs less than
-        /// refining the covers' bound.
+        /// Whether exactSelfDistance(a, b) is closed form (spheres and capsules against each other or a box):
+        /// then it costs less than refining the covers' bound.
         bool closedFormSelfDistance(int a, int b) const;
         /// Whether exactWorldClearance(body) needs no FCL (its parts are spheres and capsules, and the world
         /// has no meshes where a capsule would need one).
@@ -223,6 +224,8 @@ namespace ompl_mgs
         std::vector<AxisShape> bodyAxes_;    ///< per body: its own sphere or capsule (exactSelfDistance)
         std::vector<BoxShape> partBoxes_;    ///< per world part: its box, if it is one (exactWorldClearance)
         std::vector<BoxShape> bodyBoxes_;    ///< per body: its own box, if it is one (exactSelfDistance)
+        std::vector<AxisShape> partHulls_;   ///< per world part: the capsule around it, if a cylinder
+        std::vector<AxisShape> bodyHulls_;   ///< per body: the capsule around it, if a cylinder
         std::vector<char> closedFormWorld_;  ///< per body: closedFormWorldClearance
         std::vector<char> meshBody_;         ///< per body: its shape is a mesh (FCL's BVH)
         bool worldHasMeshes_{false};
