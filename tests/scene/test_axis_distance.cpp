@@ -124,3 +124,32 @@ TEST_CASE("sphere and capsule shapes of FCL geometry")
     CHECK((b - Eigen::Vector3d(1, 0, 0.1)).norm() < 1e-15);
     CHECK_FALSE(axisShapeOf(fcl::Boxd(1, 1, 1), Eigen::Isometry3d::Identity()).valid);
 }
+
+TEST_CASE("a cylinder's enclosing capsule holds every point of it and touches its rims")
+{
+    Eigen::Isometry3d offset = Eigen::Isometry3d::Identity();
+    offset.linear() = Eigen::AngleAxisd(0.8, Eigen::Vector3d(1, 0, 1).normalized()).toRotationMatrix();
+    offset.translation() = Eigen::Vector3d(0.1, 0.2, -0.3);
+    const double radius = 0.095, length = 0.1;
+    const AxisShape hull = enclosingCapsuleOf(fcl::Cylinderd(radius, length), offset);
+    REQUIRE(hull.valid);
+    CHECK_FALSE(enclosingCapsuleOf(fcl::Capsuled(0.1, 0.2), offset).valid);
+    const Eigen::Isometry3d link(Eigen::Translation3d(1.0, -0.5, 0.2));
+    Eigen::Vector3d a, b;
+    hull.ends(link, a, b);
+    std::mt19937 engine(13);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    double farthest = 0.0;
+    for (int k = 0; k < 5000; ++k)
+    {
+        // A point of the cylinder's surface or inside (its own frame, z along the axis), placed.
+        const double angle = M_PI * u(engine), rho = k % 2 ? radius : radius * std::abs(u(engine));
+        const Eigen::Vector3d local(rho * std::cos(angle), rho * std::sin(angle), 0.5 * length * u(engine));
+        const Eigen::Vector3d p = link * offset * local;
+        const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+        const double d = (a + t * (b - a) - p).norm();
+        CHECK(d <= hull.radius + 1e-12);
+        farthest = std::max(farthest, d);
+    }
+    CHECK(farthest > hull.radius - 1e-9);  // the rim is on the capsule's surface: not a larger capsule
+}
