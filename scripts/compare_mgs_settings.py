@@ -51,10 +51,15 @@ for label in res:
     if side: pairs.setdefault(name,[]).append(label)
 if any(len(v)==2 for v in pairs.values()):
     print('\n# planner  solved A  solved B  both  mean time on both (A / B)  ratio   (A, B = the two labels in order)')
-for name,labels in pairs.items():
-    if len(labels)!=2: continue
-    A,B=res[labels[0]],res[labels[1]]
+def compare(name,A,B):
     both=[(a[3],b[3]) for a,b in zip(A,B) if a[2] and b[2]]
     ta=statistics.mean(x for x,_ in both) if both else float('nan')
     tb=statistics.mean(y for _,y in both) if both else float('nan')
     print(f'# {name:12s} {sum(1 for r in A if r[2]):6d} {sum(1 for r in B if r[2]):9d} {len(both):5d}     {ta:.3f} / {tb:.3f} s            {ta/tb if both else float("nan"):.2f}')
+for robot,prefix in (('',''),(' Panda','panda'),(' mobile','mm_')):
+    chosen=[(n,l) for n,l in pairs.items() if len(l)==2]
+    rows=lambda label: [r for r in res[label] if r[0].startswith(prefix)]
+    if prefix and not any(rows(l[0]) for _,l in chosen): continue
+    if prefix: print(f'#{robot} queries only:')
+    for name,labels in chosen:
+        compare(name,rows(labels[0]),rows(labels[1]))
