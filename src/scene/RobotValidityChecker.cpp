@@ -706,68 +706,47 @@ namespace ompl_mgs
         return (axis(a) && (axis(b) || box(b))) || (box(a) && axis(b));
     }
 
-    double RobotValidityChecker::exactSelfDistance(Scratch& scratch, int a, int b, double below) const
+    std::optional<double> RobotValidityChecker::roundSelfDistance(const Scratch& scratch, int a, int b,
+                                                                  double below) const
     {
-        scratch.counters.add(Counter::ExactClearances);
-        if (closedFormSelfDistance(a, b) &&
-            !(bodyAxes_[static_cast<std::size_t>(a)].valid && bodyAxes_[static_cast<std::size_t>(b)].valid))
-        {
-            // A sphere or capsule against a box.
-            const int round = bodyAxes_[static_cast<std::size_t>(a)].valid ? a : b;
-            const int boxed = round == a ? b : a;
-            const auto pose = [&](int i)
-            { return scratch.linkPoses[static_cast<std::size_t>(robotBodies_[static_cast<std::size_t>(i)].link)]; };
-            Eigen::Vector3d e0, e1;
-            const AxisShape& axis = bodyAxes_[static_cast<std::size_t>(round)];
-            axis.ends(pose(round), e0, e1);
-            return segmentBoxDistance(bodyBoxes_[static_cast<std::size_t>(boxed)].placed(pose(boxed)), e0, e1,
-                                      axis.radius, below);
-        }
-        if (closedFormSelfDistance(a, b))
-        {
-            const AxisShape& sa = bodyAxes_[static_cast<std::size_t>(a)];
-            const AxisShape& sb = bodyAxes_[static_cast<std::size_t>(b)];
-            Eigen::Vector3d a0, a1, b0, b1;
-            sa.ends(
-                scratch.linkPoses[static_cast<std::size_t>(robotBodies_[static_cast<std::size_t>(a)].link)],
-                a0, a1);
-            sb.ends(
-                scratch.linkPoses[static_cast<std::size_t>(robotBodies_[static_cast<std::size_t>(b)].link)],
-                b0, b1);
-            // Segment distances are exact up to rounding; 1e-9 m keeps the result a lower bound.
-            return segmentSegmentDistance(a0, a1, b0, b1) - sa.radius - sb.radius - 1e-9;
-        }
-        // A cylinder: with its capsule instead, a lower bound, enough when it reaches what is asked.
+        // Each body's sphere or capsule, else the capsule around its cylinder.
         const auto round = [&](int i) -> const AxisShape*
         {
             const auto k = static_cast<std::size_t>(i);
             return bodyAxes_[k].valid ? &bodyAxes_[k] : bodyHulls_[k].valid ? &bodyHulls_[k] : nullptr;
         };
+        const auto pose = [&](int i) -> const Eigen::Isometry3d&
+        { return scratch.linkPoses[static_cast<std::size_t>(robotBodies_[static_cast<std::size_t>(i)].link)]; };
         const AxisShape* ra = round(a);
         const AxisShape* rb = round(b);
-        if ((ra || rb) && below < std::numeric_limits<double>::infinity())
+        Eigen::Vector3d a0, a1;
+        if (ra && rb)
         {
-            const auto pose = [&](int i)
-            { return scratch.linkPoses[static_cast<std::size_t>(robotBodies_[static_cast<std::size_t>(i)].link)]; };
-            double bound = -std::numeric_limits<double>::infinity();
-            Eigen::Vector3d a0, a1, b0, b1;
-            if (ra && rb)
-            {
-                ra->ends(pose(a), a0, a1);
-                rb->ends(pose(b), b0, b1);
-                bound = segmentSegmentDistance(a0, a1, b0, b1) - ra->radius - rb->radius - 1e-9;
-            }
-            else if (bodyBoxes_[static_cast<std::size_t>(ra ? b : a)].valid)
-            {
-                const int boxed = ra ? b : a;
-                const AxisShape& r = ra ? *ra : *rb;
-                r.ends(pose(ra ? a : b), a0, a1);
-                bound = segmentBoxDistance(bodyBoxes_[static_cast<std::size_t>(boxed)].placed(pose(boxed)), a0,
-                                           a1, r.radius, below);
-            }
-            if (bound >= below)
-                return bound;
+            Eigen::Vector3d b0, b1;
+            ra->ends(pose(a), a0, a1);
+            rb->ends(pose(b), b0, b1);
+            // Segment distances are exact up to rounding; 1e-9 m keeps the result a lower bound.
+            return segmentSegmentDistance(a0, a1, b0, b1) - ra->radius - rb->radius - 1e-9;
         }
+        const int rounded = ra ? a : b, boxed = ra ? b : a;
+        const AxisShape* r = ra ? ra : rb;
+        if (!r || !bodyBoxes_[static_cast<std::size_t>(boxed)].valid)
+            return std::nullopt;
+        r->ends(pose(rounded), a0, a1);
+        return segmentBoxDistance(bodyBoxes_[static_cast<std::size_t>(boxed)].placed(pose(boxed)), a0, a1,
+                                  r->radius, below);
+    }
+
+    double RobotValidityChecker::exactSelfDistance(Scratch& scratch, int a, int b, double below) const
+    {
+        scratch.counters.add(Counter::ExactClearances);
+        // Closed form where both shapes allow it; with a cylinder its capsule's distance is a lower bound,
+        // enough when it reaches `below`; FCL for the rest.
+        const bool closed = closedFormSelfDistance(a, b);
+        if (closed || below < std::numeric_limits<double>::infinity())
+            if (const std::optional<double> d = roundSelfDistance(scratch, a, b, below))
+                if (closed || *d >= below)
+                    return *d;
         model_->forwardKinematics(scratch.positions.data(), scratch.linkPoses.data());
         ++scratch.placeStamp;
         placeBody(scratch, a);

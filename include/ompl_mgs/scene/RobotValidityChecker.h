@@ -177,6 +177,10 @@ namespace ompl_mgs
                                                     const ObstacleShape& obstacle, double below) const;
         double exactSelfDistance(Scratch& scratch, int a, int b,
                                  double below = std::numeric_limits<double>::infinity()) const;
+        /// Self pair (a, b) from their spheres, capsules (a cylinder's: the capsule around it) and boxes at
+        /// scratch.linkPoses: exact (within 1e-9 m below `below`) when closedFormSelfDistance(a, b), else a
+        /// lower bound; none when the shapes are not such a pair.
+        std::optional<double> roundSelfDistance(const Scratch& scratch, int a, int b, double below) const;
         /// Whether exactSelfDistance(a, b) is closed form (spheres and capsules against each other or a box):
         /// then it costs less than refining the covers' bound.
         bool closedFormSelfDistance(int a, int b) const;
