@@ -95,6 +95,14 @@ run default_modes 0 "${ROBOT[@]}" --scene "$WORK/scene.yaml" --request "$WORK/va
     --time 5 --json "$WORK/default_modes.json"
 expect_line default_modes json '"state_check": "covers"'
 expect_line default_modes json '"motion_check": "certified"'
+# The checker's counters for the solve: FCL decided every state with --state-check fcl, and (OMPL's own
+# motion validator checking the states) no certified motion; by default certified motions and cover decisions.
+expect_line fcl_sampled json '^    "by_fcl": [1-9][0-9]*,$'
+expect_line fcl_sampled json '^    "cover_free": 0,$'
+expect_line fcl_sampled json '^    "certified_segments": 0,$'
+expect_line default_modes json '^    "motions": [1-9][0-9]*,$'
+expect_line default_modes json '^    "certified_segments": [1-9][0-9]*,$'
+expect_line default_modes json '^    "cover_free": [1-9][0-9]*,$'
 run state_check_bad 2 "${ROBOT[@]}" --scene "$WORK/scene.yaml" --request "$WORK/valid.yaml" --check --state-check gjk
 expect_line state_check_bad err "^--state-check: unknown state check 'gjk' \(covers or fcl\)$"
 run motion_check_bad 2 "${ROBOT[@]}" --scene "$WORK/scene.yaml" --request "$WORK/valid.yaml" --check --motion-check all
