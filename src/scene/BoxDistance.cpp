@@ -96,12 +96,14 @@ namespace ompl_mgs
         // that it stays a lower bound.
         const double angle = std::sqrt(2.0 * std::max(0.0, 1.0 - std::abs(cosine)));
         const Eigen::Vector3d u = a.rotation.col(i);
-        const double gapAlong =
-            std::max(0.0, std::abs((b.centre - a.centre).dot(u)) - a.half[i] - b.half[j]);
+        const double gapAlong = std::max(0.0, std::abs((b.centre - a.centre).dot(u)) - a.half[i] - b.half[j]);
         // Across the axis: the plane of a's two other axes, and b's two other axes projected into it.
         const int p = (i + 1) % 3, q = (i + 2) % 3;
         const Eigen::Vector3d ep = a.rotation.col(p), eq = a.rotation.col(q);
-        const auto inPlane = [&](const Eigen::Vector3d& x) { return Eigen::Vector2d(x.dot(ep), x.dot(eq)); };
+        const auto inPlane = [&](const Eigen::Vector3d& x)
+        {
+            return Eigen::Vector2d(x.dot(ep), x.dot(eq));
+        };
         Rectangle ra{inPlane(a.centre), Eigen::Matrix2d::Identity(), Eigen::Vector2d(a.half[p], a.half[q])};
         const int s = (j + 1) % 3, t = (j + 2) % 3;
         Eigen::Vector2d bs = inPlane(b.rotation.col(s)).normalized();
@@ -110,7 +112,8 @@ namespace ompl_mgs
         rb.axes.col(0) = bs;
         rb.axes.col(1) = Eigen::Vector2d(-bs.y(), bs.x());
         const double across = rectangleDistance(ra, rb);
-        return std::max(0.0, std::sqrt(gapAlong * gapAlong + across * across) - 2.0 * angle * b.half.norm() - 1e-9);
+        return std::max(
+            0.0, std::sqrt(gapAlong * gapAlong + across * across) - 2.0 * angle * b.half.norm() - 1e-9);
     }
 
     double segmentBoxDistance(const OrientedBox& box, const Eigen::Vector3d& a, const Eigen::Vector3d& b,

@@ -179,8 +179,8 @@ namespace ompl_mgs
         const double* levers(int r, int t)
         {
             double* out = work.levers.data() + static_cast<std::size_t>(r) * covers.motionTerms().size();
-            std::uint8_t& done =
-                work.leversDone[static_cast<std::size_t>(r) * covers.treeCount() + static_cast<std::size_t>(t)];
+            std::uint8_t& done = work.leversDone[static_cast<std::size_t>(r) * covers.treeCount() +
+                                                 static_cast<std::size_t>(t)];
             if (!done)
             {
                 covers.treeLevers(t, recordPoses(r), out);
@@ -251,32 +251,28 @@ namespace ompl_mgs
             {
                 // The positions for FCL, the record's kept link poses for the covers.
                 place(work.recordT[static_cast<std::size_t>(r)]);
-                std::copy(recordPoses(r), recordPoses(r) + checker.model_->linkCount(), scratch.linkPoses.begin());
+                std::copy(recordPoses(r), recordPoses(r) + checker.model_->linkCount(),
+                          scratch.linkPoses.begin());
                 posed = r;
                 covers.forgetCentres(scratch.work);
             }
-            if (i < worldCount && checker.closedFormWorldClearance(covers.worldBody(i)))
+            // Capsules and spheres among solids, or against each other or a box: their exact distance
+            // (stopping at the target) costs less than refining the covers.
+            const auto takeExact = [&](double exact)
             {
-                // Capsules and spheres among solids: their exact distance (stopping at the target) costs
-                // less than refining the covers.
-                const double exact =
-                    checker.exactWorldClearance(scratch, covers.worldBody(i), target + CoverChecker::kMargin);
                 reachedSoFar = exactUnless(exact, target);
                 record(r)[i] = std::max(record(r)[i], exact - CoverChecker::kMargin);
                 return true;
-            }
+            };
+            if (i < worldCount && checker.closedFormWorldClearance(covers.worldBody(i)))
+                return takeExact(checker.exactWorldClearance(scratch, covers.worldBody(i),
+                                                             target + CoverChecker::kMargin));
             if (i >= worldCount)
             {
                 const auto [a, b] = covers.selfPair(i - worldCount);
                 if (checker.closedFormSelfDistance(a, b))
-                {
-                    // Capsules and spheres against each other or a box: their exact distance costs less
-                    // than refining the covers.
-                    const double exact = checker.exactSelfDistance(scratch, a, b, target + CoverChecker::kMargin);
-                    reachedSoFar = exactUnless(exact, target);
-                    record(r)[i] = std::max(record(r)[i], exact - CoverChecker::kMargin);
-                    return true;
-                }
+                    return takeExact(
+                        checker.exactSelfDistance(scratch, a, b, target + CoverChecker::kMargin));
             }
             double refined =
                 i < worldCount ? covers.worldEntryClearance(scratch.work, scratch.linkPoses.data(), i, target)
@@ -349,7 +345,8 @@ namespace ompl_mgs
             // Entry by entry, the first end refined to half the need and the second to what is left. The
             // shortest entry first: where the certificate fails it mostly fails there, and the other entries
             // are then left as they are (a failed certificate used to refine every entry at the first end,
-            // mostly in vain on long motions: a third of the exact distances on a mobile base's RRT motions).
+            // mostly in vain on long motions: two thirds of the exact distances on a mobile base's RRT
+            // motions).
             std::size_t shortest = 0;
             double most = -kInfinity;
             for (std::size_t k = 0; k < work.short_.size(); ++k)
@@ -364,7 +361,10 @@ namespace ompl_mgs
             }
             std::swap(work.short_[0], work.short_[shortest]);
             std::swap(work.shortNeed[0], work.shortNeed[shortest]);
-            const auto half = [&](std::size_t k) { return 0.5 * work.shortNeed[k] + CoverChecker::kMargin; };
+            const auto half = [&](std::size_t k)
+            {
+                return 0.5 * work.shortNeed[k] + CoverChecker::kMargin;
+            };
             for (std::size_t k = 0; k < work.short_.size(); ++k)
             {
                 const int i = work.short_[k];
@@ -372,7 +372,10 @@ namespace ompl_mgs
                 // What the second end needs, given the first (more than half when the first fell short),
                 // and then the first end again when the second fell short (near a wall one end may
                 // have almost nothing, the other almost all).
-                const auto rest = [&](int r) { return work.shortNeed[k] - record(r)[i] + CoverChecker::kMargin; };
+                const auto rest = [&](int r)
+                {
+                    return work.shortNeed[k] - record(r)[i] + CoverChecker::kMargin;
+                };
                 refine(r1, static_cast<std::size_t>(i), rest(r0));
                 if (!(record(r0)[i] + record(r1)[i] > work.shortNeed[k]))
                     refine(r0, static_cast<std::size_t>(i), rest(r1));
@@ -506,8 +509,8 @@ namespace ompl_mgs
         // In order: each state of the resolution, and (certified) each segment between two of them.
         const int segments = std::max(1u, space.validSegmentCount(s1, s2));
         int previous = run.newRecord(0.0);
-        bool valid = run.evaluateEnd(0.0, previous, mode_ == MotionCheck::Certified) ||
-                     mode_ == MotionCheck::Sampled;
+        bool valid =
+            run.evaluateEnd(0.0, previous, mode_ == MotionCheck::Certified) || mode_ == MotionCheck::Sampled;
         int lastGood = 0;
         for (int i = 1; valid && i <= segments; ++i)
         {

@@ -612,7 +612,10 @@ namespace ompl_mgs
         // FCL (at the model's poses, placed once). Obstacle by obstacle, not through the broadphase
         // manager, whose distance traversal allocates. Each obstacle is measured exactly only below
         // cap(): a bound at or above it cannot become the smallest below `below`.
-        const auto cap = [&] { return std::min(best, below); };
+        const auto cap = [&]
+        {
+            return std::min(best, below);
+        };
         bool placed = false;
         for (int k = partBegin_[b]; k < partBegin_[b + 1] && best > 0.0; ++k)
         {
@@ -629,8 +632,9 @@ namespace ompl_mgs
                 {
                     const double gap =
                         (obstacle.lower() - upper).cwiseMax(lower - obstacle.upper()).cwiseMax(0.0).norm();
-                    best = std::min(best, gap < cap() ? segmentObstacleDistance(obstacle, a, e, axis.radius, cap())
-                                                      : gap);
+                    best = std::min(best, gap < cap()
+                                              ? segmentObstacleDistance(obstacle, a, e, axis.radius, cap())
+                                              : gap);
                     continue;
                 }
                 if (const std::optional<double> d = closedFormBoxDistance(scratch, body, k, obstacle, cap()))
@@ -673,8 +677,8 @@ namespace ompl_mgs
         return best;
     }
 
-    std::optional<double> RobotValidityChecker::closedFormBoxDistance(const Scratch& scratch, int body, int part,
-                                                                      const ObstacleShape& obstacle,
+    std::optional<double> RobotValidityChecker::closedFormBoxDistance(const Scratch& scratch, int body,
+                                                                      int part, const ObstacleShape& obstacle,
                                                                       double below) const
     {
         const BoxShape& shape = partBoxes_[static_cast<std::size_t>(part)];
@@ -701,8 +705,14 @@ namespace ompl_mgs
     bool RobotValidityChecker::closedFormSelfDistance(int a, int b) const
     {
         // Spheres and capsules against each other or against a box; two boxes go to FCL.
-        const auto axis = [&](int i) { return bodyAxes_[static_cast<std::size_t>(i)].valid; };
-        const auto box = [&](int i) { return bodyBoxes_[static_cast<std::size_t>(i)].valid; };
+        const auto axis = [&](int i)
+        {
+            return bodyAxes_[static_cast<std::size_t>(i)].valid;
+        };
+        const auto box = [&](int i)
+        {
+            return bodyBoxes_[static_cast<std::size_t>(i)].valid;
+        };
         return (axis(a) && (axis(b) || box(b))) || (box(a) && axis(b));
     }
 
@@ -716,7 +726,10 @@ namespace ompl_mgs
             return bodyAxes_[k].valid ? &bodyAxes_[k] : bodyHulls_[k].valid ? &bodyHulls_[k] : nullptr;
         };
         const auto pose = [&](int i) -> const Eigen::Isometry3d&
-        { return scratch.linkPoses[static_cast<std::size_t>(robotBodies_[static_cast<std::size_t>(i)].link)]; };
+        {
+            return scratch
+                .linkPoses[static_cast<std::size_t>(robotBodies_[static_cast<std::size_t>(i)].link)];
+        };
         const AxisShape* ra = round(a);
         const AxisShape* rb = round(b);
         Eigen::Vector3d a0, a1;

@@ -16,12 +16,16 @@ using namespace ompl_mgs;
 
 namespace
 {
-    OrientedBox box(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& centre, const Eigen::Vector3d& half)
+    OrientedBox box(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& centre,
+                    const Eigen::Vector3d& half)
     {
         return {rotation, centre, half};
     }
 
-    Eigen::Matrix3d yaw(double angle) { return Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix(); }
+    Eigen::Matrix3d yaw(double angle)
+    {
+        return Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    }
 
     /// FCL's distance between the two boxes (GJK: can overstate by its tolerance, never by more).
     double fclDistance(const OrientedBox& a, const OrientedBox& b)
@@ -51,7 +55,8 @@ TEST_CASE("box to box: exact answers for boxes that share an axis")
     CHECK(*boxBoxDistance(unit, box(I, {2.0, 3.0, 0.0}, Eigen::Vector3d::Constant(0.5))) ==
           Approx(std::sqrt(5.0)).margin(1e-8));
     // Overlapping across z, apart along it by 0.25.
-    CHECK(*boxBoxDistance(unit, box(yaw(0.7), {0.2, 0.1, 1.0}, {0.3, 0.2, 0.25})) == Approx(0.25).margin(1e-8));
+    CHECK(*boxBoxDistance(unit, box(yaw(0.7), {0.2, 0.1, 1.0}, {0.3, 0.2, 0.25})) ==
+          Approx(0.25).margin(1e-8));
     // Overlapping: 0.
     CHECK(*boxBoxDistance(unit, box(yaw(0.3), {0.6, 0.0, 0.0}, {0.3, 0.3, 0.3})) == 0.0);
     // A base turned by 45 degrees whose corner points at a wall: the corner is 0.5 * sqrt(2) from its centre.
@@ -61,10 +66,13 @@ TEST_CASE("box to box: exact answers for boxes that share an axis")
     // The shared axis need not be z: both turned about x.
     const Eigen::Matrix3d roll = Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitX()).toRotationMatrix();
     CHECK(*boxBoxDistance(box(roll, Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(0.5)),
-                          box(roll, {3.0, 0.0, 0.0}, Eigen::Vector3d::Constant(0.5))) == Approx(2.0).margin(1e-8));
+                          box(roll, {3.0, 0.0, 0.0}, Eigen::Vector3d::Constant(0.5))) ==
+          Approx(2.0).margin(1e-8));
     // No shared axis: no closed form.
-    const Eigen::Matrix3d tilted = Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 1, 0).normalized()).toRotationMatrix();
-    CHECK_FALSE(boxBoxDistance(unit, box(tilted, {3.0, 0.0, 0.0}, Eigen::Vector3d::Constant(0.5))).has_value());
+    const Eigen::Matrix3d tilted =
+        Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 1, 0).normalized()).toRotationMatrix();
+    CHECK_FALSE(
+        boxBoxDistance(unit, box(tilted, {3.0, 0.0, 0.0}, Eigen::Vector3d::Constant(0.5))).has_value());
 }
 
 TEST_CASE("box to box: FCL's distance on random upright boxes, never above it")
@@ -105,12 +113,14 @@ TEST_CASE("capsules and spheres against a box: a lower bound within micrometres 
     for (int k = 0; k < 500; ++k)
     {
         const Eigen::Vector3d a(u(engine), u(engine), u(engine) + 0.4);
-        const Eigen::Vector3d b = k % 5 ? Eigen::Vector3d(a + 0.5 * Eigen::Vector3d(u(engine), u(engine), u(engine))) : a;
+        const Eigen::Vector3d b =
+            k % 5 ? Eigen::Vector3d(a + 0.5 * Eigen::Vector3d(u(engine), u(engine), u(engine))) : a;
         const double r = 0.05;
         double sampled = std::numeric_limits<double>::infinity();
         const int n = 20000;
         for (int i = 0; i <= n; ++i)
-            sampled = std::min(sampled, boxPointDistance(chassis, a + (b - a) * (static_cast<double>(i) / n)) - r);
+            sampled =
+                std::min(sampled, boxPointDistance(chassis, a + (b - a) * (static_cast<double>(i) / n)) - r);
         const double d = segmentBoxDistance(chassis, a, b, r);
         CHECK(d <= sampled + 1e-12);
         CHECK(d >= sampled - (b - a).norm() / n - 1e-8);
@@ -119,7 +129,8 @@ TEST_CASE("capsules and spheres against a box: a lower bound within micrometres 
 
 TEST_CASE("box shapes of FCL geometry")
 {
-    const BoxShape shape = boxShapeOf(fcl::Boxd(0.96, 0.8, 0.28), Eigen::Isometry3d(Eigen::Translation3d(0, 0, 0.16)));
+    const BoxShape shape =
+        boxShapeOf(fcl::Boxd(0.96, 0.8, 0.28), Eigen::Isometry3d(Eigen::Translation3d(0, 0, 0.16)));
     REQUIRE(shape.valid);
     CHECK((shape.half - Eigen::Vector3d(0.48, 0.4, 0.14)).norm() < 1e-15);
     const OrientedBox placed = shape.placed(Eigen::Isometry3d(Eigen::Translation3d(1, 2, 0)));

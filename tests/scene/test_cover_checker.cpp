@@ -268,9 +268,10 @@ TEST_CASE("Long certified motions of the meshed Panda are valid at every tenth o
     CHECK(rejected > 15);
 }
 
-TEST_CASE("Long certified motions of the padded Ridgeback + UR10e through a passage are valid at every tenth "
-          "of the resolution",
-          "[scene][covers]")
+TEST_CASE(
+    "Long certified motions of the padded Ridgeback + UR10e through a passage are valid at every tenth "
+    "of the resolution",
+    "[scene][covers]")
 {
     // The chassis (a box) beside the walls and under the beam, the arm's capsules beside the chassis: the
     // exact clearances are the closed-form box distances (BoxDistance.h). One above the truth shows up here
@@ -284,7 +285,10 @@ TEST_CASE("Long certified motions of the padded Ridgeback + UR10e through a pass
     const auto& space = covers->space;
     REQUIRE(space->getDimension() == 9);
     std::mt19937 engine(5);
-    const auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * uniformUnit(engine); };
+    const auto uniform = [&](double lo, double hi)
+    {
+        return lo + (hi - lo) * uniformUnit(engine);
+    };
     ompl::base::ScopedState<> a(space), b(space);
     int certified = 0, rejected = 0, tries = 0;
     while (certified + rejected < 300 && ++tries < 100000)
@@ -320,9 +324,10 @@ TEST_CASE("Long certified motions of the padded Ridgeback + UR10e through a pass
     CHECK(covers->checker->counters().exactClearances > 1000);  // the certificates went down to them
 }
 
-TEST_CASE("Long certified arm motions of the Ridgeback + UR10e over its chassis are valid at every tenth of "
-          "the resolution",
-          "[scene][covers]")
+TEST_CASE(
+    "Long certified arm motions of the Ridgeback + UR10e over its chassis are valid at every tenth of "
+    "the resolution",
+    "[scene][covers]")
 {
     // No obstacles: only the self pairs count, the arm's capsules against the chassis (a box) among them,
     // whose exact distance is segmentBoxDistance.
@@ -332,7 +337,10 @@ TEST_CASE("Long certified arm motions of the Ridgeback + UR10e over its chassis 
     const auto covers = context(ridgeback, PlanningScene(), "mobile_manipulator", 0.0, {});
     const auto& space = covers->space;
     std::mt19937 engine(9);
-    const auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * uniformUnit(engine); };
+    const auto uniform = [&](double lo, double hi)
+    {
+        return lo + (hi - lo) * uniformUnit(engine);
+    };
     ompl::base::ScopedState<> a(space), b(space);
     int certified = 0, rejected = 0, tries = 0;
     while (certified + rejected < 300 && ++tries < 100000)
@@ -378,7 +386,10 @@ TEST_CASE("A motion from where the last one ended gives the answer of checking i
         a[k] = 0.3 * k;
     int valid = 0, invalid = 0;
     std::uint64_t chainedStates = 0, freshStates = 0;  // in the motions compared
-    const auto states = [](const ProblemContext& c) { return c.checker->counters().motionStates; };
+    const auto states = [](const ProblemContext& c)
+    {
+        return c.checker->counters().motionStates;
+    };
     for (int m = 0; m < 200; ++m)
     {
         for (int k = 0; k < 3; ++k)
