@@ -116,6 +116,23 @@ namespace ompl_mgs
             0.0, std::sqrt(gapAlong * gapAlong + across * across) - 2.0 * angle * b.half.norm() - 1e-9);
     }
 
+    std::optional<double> boxObstacleDistance(const OrientedBox& box, const ObstacleShape& obstacle,
+                                              double below)
+    {
+        if (obstacle.kind() != ObstacleShape::Kind::Box && obstacle.kind() != ObstacleShape::Kind::Sphere)
+            return std::nullopt;
+        // The bounding boxes' gap first: a lower bound, enough when it is not below what is asked.
+        const Eigen::Vector3d extent = box.rotation.cwiseAbs() * box.half;
+        const double gap = obstacle.boundingBoxGap(box.centre - extent, box.centre + extent);
+        if (gap >= below)
+            return gap;
+        if (obstacle.kind() == ObstacleShape::Kind::Sphere)
+            return std::max(0.0, boxPointDistance(box, obstacle.position()) - obstacle.radius() - 1e-9);
+        OrientedBox other;
+        obstacle.boundingBox(other.rotation, other.centre, other.half);  // a box's box is itself
+        return boxBoxDistance(box, other);
+    }
+
     double segmentBoxDistance(const OrientedBox& box, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                               double radius, double below)
     {

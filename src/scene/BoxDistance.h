@@ -5,6 +5,7 @@
 // lower bound within 1e-9 m of the true distance (0 when the shapes touch or overlap).
 
 #include <fcl/geometry/collision_geometry.h>
+#include <ompl_mgs/scene/ObstacleShape.h>
 
 #include <Eigen/Geometry>
 #include <limits>
@@ -37,6 +38,12 @@ namespace ompl_mgs
     /// shared axis the gap of two intervals, across it the distance of two rectangles; the Euclidean sum of
     /// both (the boxes' difference is a prism). No value when no axis is shared.
     std::optional<double> boxBoxDistance(const OrientedBox& a, const OrientedBox& b);
+
+    /// The distance of a box to a box or sphere obstacle in closed form: a lower bound, exact up to 1e-9 m
+    /// when below `below` (at or above it, the bounding boxes' gap may be all that is measured); none for
+    /// other obstacles or when the boxes share no axis direction (FCL then).
+    std::optional<double> boxObstacleDistance(const OrientedBox& box, const ObstacleShape& obstacle,
+                                              double below);
 
     /// The distance from the segment [a, b] grown by radius (a capsule, or a sphere when a == b) to the box:
     /// within 1e-9 m when below `below`, else some lower bound of at least `below`.

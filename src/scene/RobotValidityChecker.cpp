@@ -617,38 +617,42 @@ namespace ompl_mgs
             return std::min(best, below);
         };
         bool placed = false;
+        const Eigen::Isometry3d& linkPose = scratch.linkPoses[static_cast<std::size_t>(robotBodies_[b].link)];
         for (int k = partBegin_[b]; k < partBegin_[b + 1] && best > 0.0; ++k)
         {
+            // The part placed once: its sphere or capsule (else a cylinder's capsule, a lower bound) with
+            // its bounding box, or its box.
             const AxisShape& axis = partAxes_[static_cast<std::size_t>(k)];
+            const AxisShape& hull = partHulls_[static_cast<std::size_t>(k)];
+            const AxisShape& round = axis.valid ? axis : hull;
             Eigen::Vector3d a = Eigen::Vector3d::Zero(), e = Eigen::Vector3d::Zero();
-            if (axis.valid)
-                axis.ends(scratch.linkPoses[static_cast<std::size_t>(robotBodies_[b].link)], a, e);
-            const Eigen::Vector3d lower = a.cwiseMin(e).array() - axis.radius;
-            const Eigen::Vector3d upper = a.cwiseMax(e).array() + axis.radius;
+            if (round.valid)
+                round.ends(linkPose, a, e);
+            const Eigen::Vector3d lower = a.cwiseMin(e).array() - round.radius;
+            const Eigen::Vector3d upper = a.cwiseMax(e).array() + round.radius;
+            const BoxShape& boxShape = partBoxes_[static_cast<std::size_t>(k)];
+            const OrientedBox box = boxShape.valid ? boxShape.placed(linkPose) : OrientedBox{};
             for (std::size_t o = 0; o < world_->bodyCount() && best > 0.0; ++o)
             {
                 const ObstacleShape& obstacle = grid.obstacle(o);
                 if (axis.valid && axisDistanceApplies(obstacle, axis.halfLength == 0.0))
                 {
-                    const double gap =
-                        (obstacle.lower() - upper).cwiseMax(lower - obstacle.upper()).cwiseMax(0.0).norm();
+                    const double gap = obstacle.boundingBoxGap(lower, upper);
                     best = std::min(best, gap < cap()
                                               ? segmentObstacleDistance(obstacle, a, e, axis.radius, cap())
                                               : gap);
                     continue;
                 }
-                if (const std::optional<double> d = closedFormBoxDistance(scratch, body, k, obstacle, cap()))
-                {
-                    best = std::min(best, *d);
-                    continue;
-                }
-                const AxisShape& hull = partHulls_[static_cast<std::size_t>(k)];
+                if (boxShape.valid)
+                    if (const std::optional<double> d = boxObstacleDistance(box, obstacle, cap()))
+                    {
+                        best = std::min(best, *d);
+                        continue;
+                    }
                 if (hull.valid && axisDistanceApplies(obstacle, false))
                 {
                     // A cylinder: its capsule's distance first, enough when it reaches what is asked.
-                    Eigen::Vector3d h0, h1;
-                    hull.ends(scratch.linkPoses[static_cast<std::size_t>(robotBodies_[b].link)], h0, h1);
-                    const double bound = segmentObstacleDistance(obstacle, h0, h1, hull.radius, cap());
+                    const double bound = segmentObstacleDistance(obstacle, a, e, hull.radius, cap());
                     if (bound >= cap())
                     {
                         best = std::min(best, bound);
@@ -675,31 +679,6 @@ namespace ompl_mgs
             }
         }
         return best;
-    }
-
-    std::optional<double> RobotValidityChecker::closedFormBoxDistance(const Scratch& scratch, int body,
-                                                                      int part, const ObstacleShape& obstacle,
-                                                                      double below) const
-    {
-        const BoxShape& shape = partBoxes_[static_cast<std::size_t>(part)];
-        if (!shape.valid ||
-            (obstacle.kind() != ObstacleShape::Kind::Box && obstacle.kind() != ObstacleShape::Kind::Sphere))
-            return std::nullopt;
-        const int link = robotBodies_[static_cast<std::size_t>(body)].link;
-        const OrientedBox box = shape.placed(scratch.linkPoses[static_cast<std::size_t>(link)]);
-        // The bounding boxes' gap first: a lower bound, enough when it is not below what is asked.
-        const Eigen::Vector3d extent = box.rotation.cwiseAbs() * box.half;
-        const double gap = (obstacle.lower() - box.centre - extent)
-                               .cwiseMax(box.centre - extent - obstacle.upper())
-                               .cwiseMax(0.0)
-                               .norm();
-        if (gap >= below)
-            return gap;
-        if (obstacle.kind() == ObstacleShape::Kind::Sphere)
-            return std::max(0.0, boxPointDistance(box, obstacle.position()) - obstacle.radius() - 1e-9);
-        OrientedBox other;
-        obstacle.boundingBox(other.rotation, other.centre, other.half);  // a box's box is itself
-        return boxBoxDistance(box, other);
     }
 
     bool RobotValidityChecker::closedFormSelfDistance(int a, int b) const

@@ -131,6 +131,36 @@ namespace
         }
     }
 
+    struct Recheck
+    {
+        int certified{0}, rejected{0};
+    };
+
+    /// Draws motions with sample(a, b, draw) (draw counts from 1) until 300 have both ends valid for
+    /// reference (or 100000 draws); every one covers certifies is re-checked by reference at a tenth of the
+    /// resolution (requireValidAlong).
+    template <class Sample>
+    Recheck recheckCertifiedMotions(const ProblemContext& reference, const ProblemContext& covers,
+                                    Sample sample)
+    {
+        ompl::base::ScopedState<> a(covers.space), b(covers.space);
+        Recheck r;
+        for (int draw = 1; r.certified + r.rejected < 300 && draw < 100000; ++draw)
+        {
+            sample(a, b, draw);
+            if (!reference.checker->isValid(a.get()) || !reference.checker->isValid(b.get()))
+                continue;
+            if (!covers.si->checkMotion(a.get(), b.get()))
+            {
+                ++r.rejected;
+                continue;
+            }
+            ++r.certified;
+            requireValidAlong(reference, a, b, 10);
+        }
+        return r;
+    }
+
     std::shared_ptr<const RobotModel> panda(const std::string& urdf)
     {
         PackageResolver packages;
@@ -240,32 +270,22 @@ TEST_CASE("Long certified motions of the meshed Panda are valid at every tenth o
     const auto meshed = panda("panda_mesh.urdf");
     const auto reference = context(meshed, scene, "panda_arm", 0.0, plainFcl, packages);
     const auto covers = context(meshed, scene, "panda_arm", 0.0, {}, packages);
-    const auto& space = covers->space;
+    const auto& bounds = covers->space->as<ompl::base::RealVectorStateSpace>()->getBounds();
     std::mt19937 engine(11);
-    ompl::base::ScopedState<> a(space), b(space);
-    int certified = 0, rejected = 0;
-    while (certified + rejected < 300)
-    {
-        for (std::size_t k = 0; k < 7; ++k)
+    const Recheck r = recheckCertifiedMotions(
+        *reference, *covers,
+        [&](ompl::base::ScopedState<>& a, ompl::base::ScopedState<>& b, int)
         {
-            const double lo = space->as<ompl::base::RealVectorStateSpace>()->getBounds().low[k];
-            const double hi = space->as<ompl::base::RealVectorStateSpace>()->getBounds().high[k];
-            a[k] = lo + (hi - lo) * uniformUnit(engine);
-            // Inside the limits: an interpolated end may round past a limit it sits on.
-            b[k] = std::clamp(a[k] + 3.0 * (uniformUnit(engine) - 0.5), lo + 1e-6, hi - 1e-6);
-        }
-        if (!reference->checker->isValid(a.get()) || !reference->checker->isValid(b.get()))
-            continue;
-        if (!covers->si->checkMotion(a.get(), b.get()))
-        {
-            ++rejected;
-            continue;
-        }
-        ++certified;
-        requireValidAlong(*reference, a, b, 10);
-    }
-    CHECK(certified > 150);
-    CHECK(rejected > 15);
+            for (std::size_t k = 0; k < 7; ++k)
+            {
+                const double lo = bounds.low[k], hi = bounds.high[k];
+                a[k] = lo + (hi - lo) * uniformUnit(engine);
+                // Inside the limits: an interpolated end may round past a limit it sits on.
+                b[k] = std::clamp(a[k] + 3.0 * (uniformUnit(engine) - 0.5), lo + 1e-6, hi - 1e-6);
+            }
+        });
+    CHECK(r.certified > 150);
+    CHECK(r.rejected > 15);
 }
 
 TEST_CASE(
@@ -289,38 +309,29 @@ TEST_CASE(
     {
         return lo + (hi - lo) * uniformUnit(engine);
     };
-    ompl::base::ScopedState<> a(space), b(space);
-    int certified = 0, rejected = 0, tries = 0;
-    while (certified + rejected < 300 && ++tries < 100000)
-    {
-        // Base x, y (metres) and heading: beside the wall (x from -0.26 to 0.18, with a passage for y
-        // from -1 to 0.2) and moving along it, or through the passage; the arm's joints anywhere.
-        const bool along = tries % 2 == 0;
-        a[0] = along ? (tries % 4 == 0 ? 1.0 : -1.0) * uniform(0.45, 0.9) : uniform(-1.2, 1.2);
-        a[1] = along ? uniform(-2.5, 2.0) : uniform(-1.4, 0.7);
-        a[2] = uniform(-M_PI, M_PI);
-        for (std::size_t k = 3; k < 9; ++k)
-            a[k] = uniform(-M_PI, M_PI);
-        b[0] = a[0] + (along ? uniform(-0.2, 0.2) : uniform(-0.8, 0.8));
-        b[1] = a[1] + uniform(-0.8, 0.8);
-        b[2] = a[2] + uniform(-1.5, 1.5);
-        for (std::size_t k = 3; k < 9; ++k)
-            b[k] = a[k] + uniform(-1.5, 1.5);
-        space->enforceBounds(a.get());
-        space->enforceBounds(b.get());
-        if (!reference->checker->isValid(a.get()) || !reference->checker->isValid(b.get()))
-            continue;
-        if (!covers->si->checkMotion(a.get(), b.get()))
+    const Recheck r = recheckCertifiedMotions(
+        *reference, *covers,
+        [&](ompl::base::ScopedState<>& a, ompl::base::ScopedState<>& b, int draw)
         {
-            ++rejected;
-            continue;
-        }
-        ++certified;
-        requireValidAlong(*reference, a, b, 10);
-    }
-    CAPTURE(certified, rejected);
-    CHECK(certified > 60);
-    CHECK(rejected > 20);
+            // Base x, y (metres) and heading: beside the wall (x from -0.26 to 0.18, with a passage for y
+            // from -1 to 0.2) and moving along it, or through the passage; the arm's joints anywhere.
+            const bool along = draw % 2 == 0;
+            a[0] = along ? (draw % 4 == 0 ? 1.0 : -1.0) * uniform(0.45, 0.9) : uniform(-1.2, 1.2);
+            a[1] = along ? uniform(-2.5, 2.0) : uniform(-1.4, 0.7);
+            a[2] = uniform(-M_PI, M_PI);
+            for (std::size_t k = 3; k < 9; ++k)
+                a[k] = uniform(-M_PI, M_PI);
+            b[0] = a[0] + (along ? uniform(-0.2, 0.2) : uniform(-0.8, 0.8));
+            b[1] = a[1] + uniform(-0.8, 0.8);
+            b[2] = a[2] + uniform(-1.5, 1.5);
+            for (std::size_t k = 3; k < 9; ++k)
+                b[k] = a[k] + uniform(-1.5, 1.5);
+            space->enforceBounds(a.get());
+            space->enforceBounds(b.get());
+        });
+    CAPTURE(r.certified, r.rejected);
+    CHECK(r.certified > 60);
+    CHECK(r.rejected > 20);
     CHECK(covers->checker->counters().exactClearances > 1000);  // the certificates went down to them
 }
 
@@ -341,34 +352,26 @@ TEST_CASE(
     {
         return lo + (hi - lo) * uniformUnit(engine);
     };
-    ompl::base::ScopedState<> a(space), b(space);
-    int certified = 0, rejected = 0, tries = 0;
-    while (certified + rejected < 300 && ++tries < 100000)
-    {
-        for (std::size_t k = 0; k < 3; ++k)
-            b[k] = a[k] = uniform(-1.0, 1.0);
-        for (std::size_t k = 3; k < 9; ++k)
-        {
-            a[k] = uniform(-M_PI, M_PI);
-            b[k] = a[k] + uniform(-3.0, 3.0);
-        }
-        // The upper arm lowered towards the chassis (shoulder lift from level to about 70 degrees down).
-        a[4] = uniform(-0.2, 1.2);
-        b[4] = a[4] + uniform(-0.4, 0.4);
-        space->enforceBounds(b.get());
-        if (!reference->checker->isValid(a.get()) || !reference->checker->isValid(b.get()))
-            continue;
-        if (!covers->si->checkMotion(a.get(), b.get()))
-        {
-            ++rejected;
-            continue;
-        }
-        ++certified;
-        requireValidAlong(*reference, a, b, 10);
-    }
-    CAPTURE(certified, rejected);
-    CHECK(certified > 60);
-    CHECK(rejected > 20);
+    const Recheck r =
+        recheckCertifiedMotions(*reference, *covers,
+                                [&](ompl::base::ScopedState<>& a, ompl::base::ScopedState<>& b, int)
+                                {
+                                    for (std::size_t k = 0; k < 3; ++k)
+                                        b[k] = a[k] = uniform(-1.0, 1.0);
+                                    for (std::size_t k = 3; k < 9; ++k)
+                                    {
+                                        a[k] = uniform(-M_PI, M_PI);
+                                        b[k] = a[k] + uniform(-3.0, 3.0);
+                                    }
+                                    // The upper arm lowered towards the chassis (shoulder lift from level to
+                                    // about 70 degrees down).
+                                    a[4] = uniform(-0.2, 1.2);
+                                    b[4] = a[4] + uniform(-0.4, 0.4);
+                                    space->enforceBounds(b.get());
+                                });
+    CAPTURE(r.certified, r.rejected);
+    CHECK(r.certified > 60);
+    CHECK(r.rejected > 20);
 }
 
 TEST_CASE("A motion from where the last one ended gives the answer of checking it afresh", "[scene][covers]")

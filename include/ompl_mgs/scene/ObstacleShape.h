@@ -56,6 +56,12 @@ namespace ompl_mgs
         bool solid() const { return kind_ != Kind::Mesh && kind_ != Kind::Other; }
         const Eigen::Vector3d& lower() const { return lower_; }  ///< world bounding box
         const Eigen::Vector3d& upper() const { return upper_; }
+        /// The gap between the world bounding box and the box [lower, upper]: a lower bound on the distance
+        /// from anything inside that box.
+        double boundingBoxGap(const Eigen::Vector3d& lower, const Eigen::Vector3d& upper) const
+        {
+            return (lower_ - upper).cwiseMax(lower - upper_).cwiseMax(0.0).norm();
+        }
 
       private:
         /// Signed distance and the nearest boundary direction, in the obstacle's frame (solids).

@@ -44,7 +44,6 @@ namespace ompl_mgs
     class FastKinematics;
     struct AxisShape;
     struct BoxShape;
-    class ObstacleShape;
 
     class RobotValidityChecker : public ompl::base::StateValidityChecker
     {
@@ -170,11 +169,6 @@ namespace ompl_mgs
         /// asking for that much needs no more).
         double exactWorldClearance(Scratch& scratch, int body,
                                    double below = std::numeric_limits<double>::infinity()) const;
-        /// The distance of body's world part (a box) to a box or sphere obstacle at scratch.linkPoses, in
-        /// closed form: a lower bound, exact up to 1e-9 m when below `below`; none for other shapes or when
-        /// the boxes share no axis direction (FCL then).
-        std::optional<double> closedFormBoxDistance(const Scratch& scratch, int body, int part,
-                                                    const ObstacleShape& obstacle, double below) const;
         double exactSelfDistance(Scratch& scratch, int a, int b,
                                  double below = std::numeric_limits<double>::infinity()) const;
         /// Self pair (a, b) from their spheres, capsules (a cylinder's: the capsule around it) and boxes at
